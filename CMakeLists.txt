@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(flythrough VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the renderer and the arc-length tables are the hot paths.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FLYTHROUGH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FLYTHROUGH_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# Precise floating point everywhere: no -ffast-math, no FMA contraction surprises across builds.
+add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
+if(FLYTHROUGH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+# One target per layer; each folder owns its CMakeLists.txt.
+add_subdirectory(src/motion)
+add_subdirectory(src/pathfile)
+foreach(layer image scene render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+add_subdirectory(src/app)
+
+add_subdirectory(tests)
+if(FLYTHROUGH_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

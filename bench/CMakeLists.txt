@@ -1,0 +1,10 @@
+# Google Benchmark targets; built, never run as tests.
+find_package(benchmark REQUIRED)
+add_executable(bench_motion bench_motion.cpp)
+target_link_libraries(bench_motion PRIVATE flythrough_motion benchmark::benchmark)
+file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${bench_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package flythrough needs to build, test and render. Idempotent; run as root.
+set -euo pipefail
+packages=(
+  cmake ninja-build g++ pkg-config
+  libglm-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libtinygltf-dev libstb-dev libdraco-dev libpng-dev
+  libosmesa6-dev libegl-dev libegl1-mesa libgl-dev libglfw3-dev
+  xvfb xauth xdotool python3
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,26 @@
+#include "app/path_loading.h"
+
+#include "pathfile/path_file.h"
+
+#include <iostream>
+
+namespace flythrough {
+
+std::optional<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings) {
+  PathResult result = load_path_file(file);
+  if (const auto* error = std::get_if<PathError>(&result)) {
+    std::cerr << "flythrough: " << error->message() << "\n";
+    return std::nullopt;
+  }
+  const auto& parsed = std::get<ParsedPath>(result);
+  for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
+  try {
+    return CameraPath::build(parsed.spec, settings);
+  } catch (const std::invalid_argument& e) {
+    // The parser should have caught it; still a bad file, not a crash.
+    std::cerr << "flythrough: " << file << ": (root): " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+}  // namespace flythrough

@@ -1,0 +1,65 @@
+#include "motion/monotone_cubic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace flythrough {
+
+MonotoneCubic::MonotoneCubic(std::vector<double> xs, std::vector<double> ys)
+    : xs_(std::move(xs)), ys_(std::move(ys)) {
+  const size_t n = xs_.size();
+  if (n == 0 || ys_.size() != n) throw std::invalid_argument("MonotoneCubic: bad keys");
+  slopes_.assign(n, 0.0);
+  if (n == 1) return;
+  std::vector<double> secant(n - 1);
+  for (size_t i = 0; i + 1 < n; ++i) secant[i] = (ys_[i + 1] - ys_[i]) / (xs_[i + 1] - xs_[i]);
+  // Initial slopes: mean of the neighbouring secants, one-sided at the ends; zero where the data
+  // stops or turns (a zero secant, or secants of opposite sign), which keeps each piece monotone.
+  slopes_[0] = secant[0];
+  slopes_[n - 1] = secant[n - 2];
+  for (size_t i = 1; i + 1 < n; ++i)
+    slopes_[i] = secant[i - 1] * secant[i] <= 0 ? 0.0 : 0.5 * (secant[i - 1] + secant[i]);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if (secant[i] == 0) {
+      slopes_[i] = slopes_[i + 1] = 0;
+      continue;
+    }
+    const double alpha = slopes_[i] / secant[i], beta = slopes_[i + 1] / secant[i];
+    // Fritsch-Carlson: alpha^2 + beta^2 <= 9 is sufficient for monotonicity.
+    const double r2 = alpha * alpha + beta * beta;
+    if (r2 > 9) {
+      const double tau = 3 / std::sqrt(r2);
+      slopes_[i] = tau * alpha * secant[i];
+      slopes_[i + 1] = tau * beta * secant[i];
+    }
+  }
+}
+
+namespace {
+size_t piece(const std::vector<double>& xs, double x) {
+  const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+  return std::min<size_t>(std::max<std::ptrdiff_t>(1, it - xs.begin()), xs.size() - 1) - 1;
+}
+}  // namespace
+
+double MonotoneCubic::operator()(double x) const {
+  if (xs_.size() == 1 || x <= xs_.front()) return ys_.front();
+  if (x >= xs_.back()) return ys_.back();
+  const size_t i = piece(xs_, x);
+  const double h = xs_[i + 1] - xs_[i], s = (x - xs_[i]) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * ys_[i] + (s3 - 2 * s2 + s) * h * slopes_[i] +
+         (-2 * s3 + 3 * s2) * ys_[i + 1] + (s3 - s2) * h * slopes_[i + 1];
+}
+
+double MonotoneCubic::derivative(double x) const {
+  if (xs_.size() == 1 || x <= xs_.front() || x >= xs_.back()) return 0;
+  const size_t i = piece(xs_, x);
+  const double h = xs_[i + 1] - xs_[i], s = (x - xs_[i]) / h;
+  const double s2 = s * s;
+  return ((6 * s2 - 6 * s) * ys_[i] + (3 * s2 - 4 * s + 1) * h * slopes_[i] +
+          (-6 * s2 + 6 * s) * ys_[i + 1] + (3 * s2 - 2 * s) * h * slopes_[i + 1]) / h;
+}
+
+}  // namespace flythrough

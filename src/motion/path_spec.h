@@ -1,0 +1,82 @@
+// PathSpec: the camera path as written in a path file (format v1, docs/path-format.md), already
+// validated. The path-file parser (src/pathfile) fills it; CameraPath (camera_path.h) turns it into
+// motion. Plain data with the format's defaults, so tests can also build one by hand:
+//
+//   flythrough::PathSpec spec;
+//   spec.duration = 10;
+//   spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{10, 0, 0}, {}, {}}};
+//   auto path = flythrough::CameraPath::build(spec);
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace flythrough {
+
+using dvec3 = glm::dvec3;
+
+// A key of a scalar motion curve over time: (time in seconds, value).
+struct ScalarKey {
+  double t = 0;
+  double value = 0;
+};
+
+// How Catmull-Rom tangents are initialized: knot intervals |P[i+1]-P[i]|^alpha, alpha = 0, 0.5, 1.
+enum class TangentRule { CatmullRom, Centripetal, Chordal };
+
+// One knot of the motion curve. Tangents are dP/du along the direction of travel, in the local
+// parameter of the segment they belong to: `in` ends the segment arriving here, `out` starts the
+// one leaving. Unset tangents are initialized by the curve's TangentRule.
+struct KnotSpec {
+  dvec3 p{0};
+  std::optional<dvec3> in;
+  std::optional<dvec3> out;
+};
+
+struct CurveSpec {
+  TangentRule type = TangentRule::CatmullRom;
+  bool closed = false;  // closed needs >= 3 points, open >= 2
+  std::vector<KnotSpec> points;
+};
+
+enum class EaseKind { Linear, Sine, SineLineSine, Parabolic, Velocity };
+
+struct EaseSpec {
+  EaseKind kind = EaseKind::Linear;
+  double k1 = 0.2, k2 = 0.8;  // sine-line-sine: 0 < k1 < k2 < 1
+  double t1 = 0.2, t2 = 0.8;  // parabolic: 0 < t1 <= t2 < 1
+  // velocity: (t, v) with t strictly increasing from 0 to 1, v >= 0, not all zero.
+  std::vector<ScalarKey> velocity;
+};
+
+enum class TimingMode { ArcLength, KnotTimes };
+
+struct TimingSpec {
+  TimingMode mode = TimingMode::ArcLength;
+  EaseSpec ease;              // arc-length mode
+  std::vector<double> times;  // knot-times mode: one per knot (closed: one more), 0 .. duration
+};
+
+enum class OrientationMode { Follow, Frenet, RotationMinimizing, LookAhead, CenterOfInterest };
+
+struct OrientationSpec {
+  OrientationMode mode = OrientationMode::Follow;
+  std::optional<double> distance;  // look-ahead arc length; default: path length / 20
+  dvec3 center{0};                 // center-of-interest
+  dvec3 up{0, 1, 0};               // world up
+  std::vector<ScalarKey> roll;     // degrees about forward over time; empty: no roll
+};
+
+struct PathSpec {
+  double duration = 0;               // seconds, > 0
+  double fps = 30;                   // frame rate of the render frame grid
+  double fov = 60;                   // vertical fov in degrees when fov_keys is empty
+  std::vector<ScalarKey> fov_keys;   // animated vertical fov in degrees, monotone cubic in time
+  CurveSpec curve;
+  TimingSpec timing;
+  OrientationSpec orientation;
+};
+
+}  // namespace flythrough

@@ -1,0 +1,8 @@
+include(GoogleTest)
+# Each test folder owns its CMakeLists.txt; a folder without one is skipped.
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
