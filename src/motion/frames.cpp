@@ -37,6 +37,17 @@ dvec3 first_frame_up(const dvec3& forward, double tolerance) {
   return *perpendicular_unit(dvec3(1, 0, 0), forward, tolerance);
 }
 
+// The notes' v = w x (P' x P''), normalized; nullopt where P' and P'' are parallel or P'' = 0.
+// Unit vectors are crossed, so tiny and huge curves neither underflow nor overflow.
+std::optional<dvec3> frenet_up(const MotionCurve& curve, double param, double tolerance) {
+  const dvec3 d1 = curve.derivative(param), d2 = curve.second_derivative(param);
+  const double l1 = glm::length(d1), l2 = glm::length(d2);
+  if (!(l1 > 0) || !(l2 > 0)) return std::nullopt;
+  const dvec3 w = d1 / l1, b = glm::cross(w, d2 / l2);
+  if (!(glm::length(b) > tolerance)) return std::nullopt;
+  return glm::normalize(glm::cross(w, glm::normalize(b)));
+}
+
 // Makes (forward, up) orthonormal to rounding: the contract callers rely on.
 CameraFrame orthonormal(const dvec3& forward, const dvec3& up) {
   const dvec3 f = glm::normalize(forward);
@@ -108,12 +119,10 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
     case OrientationMode::Frenet: {
       // Raw Frenet up at each sample, or invalid on straight spans.
       for (auto& sample : table) {
-        const dvec3 d1 = c.derivative(sample.param), d2 = c.second_derivative(sample.param);
-        const dvec3 b = glm::cross(d1, d2);
-        const double scale = glm::length(d1) * glm::length(d2);
         sample.frame.forward = c.unit_tangent(sample.param);
-        sample.valid = scale > 0 && glm::length(b) > tol * scale;
-        if (sample.valid) sample.frame.up = glm::normalize(glm::cross(d1, b));
+        const auto up = frenet_up(c, sample.param, tol);
+        sample.valid = up.has_value();
+        if (up) sample.frame.up = *up;
       }
       // Sign rule: v . world_up >= 0 at the first usable sample, then continuous.
       const dvec3* previous = nullptr;
@@ -210,11 +219,8 @@ CameraFrame Orientation::frenet_frame(double s, double param, size_t k) const {
   const MotionCurve& c = *curve_;
   const double tol = settings_.parallel_tolerance;
   const dvec3 forward = c.unit_tangent(param);
-  const dvec3 d1 = c.derivative(param), d2 = c.second_derivative(param);
-  const dvec3 b = glm::cross(d1, d2);
-  const double scale = glm::length(d1) * glm::length(d2);
-  if (scale > 0 && glm::length(b) > tol * scale) {
-    dvec3 up = glm::normalize(glm::cross(d1, b));
+  if (auto frenet = frenet_up(c, param, tol)) {
+    dvec3 up = *frenet;
     // Sign from the nearest usable table frame, so the frame never flips between samples.
     const long ref = next_valid_.empty() ? -1
                      : table_[k].valid ? long(k)

@@ -48,9 +48,9 @@ double MonotoneCubic::operator()(double x) const {
   if (x >= xs_.back()) return ys_.back();
   const size_t i = piece(xs_, x);
   const double h = xs_[i + 1] - xs_[i], s = (x - xs_[i]) / h;
-  const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * ys_[i] + (s3 - 2 * s2 + s) * h * slopes_[i] +
-         (-2 * s3 + 3 * s2) * ys_[i + 1] + (s3 - s2) * h * slopes_[i + 1];
+  // Hermite form around y[i], so a flat piece (equal keys, zero slopes) is exactly flat.
+  return ys_[i] + (ys_[i + 1] - ys_[i]) * s * s * (3 - 2 * s) +
+         h * s * (1 - s) * ((1 - s) * slopes_[i] - s * slopes_[i + 1]);
 }
 
 double MonotoneCubic::derivative(double x) const {

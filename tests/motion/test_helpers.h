@@ -9,11 +9,14 @@
 #include <ostream>
 #include <vector>
 
-namespace flythrough {
-
+// In glm's namespace so that gtest finds it by argument-dependent lookup.
+namespace glm {
 inline std::ostream& operator<<(std::ostream& os, const dvec3& v) {
   return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
 }
+}  // namespace glm
+
+namespace flythrough {
 
 inline KnotSpec knot(double x, double y, double z) { return KnotSpec{{x, y, z}, {}, {}}; }
 
