@@ -6,6 +6,7 @@
 namespace flythrough {
 
 void append_number(std::string& out, double x) {
+  if (x == 0) x = 0;  // -0 reads back equal to 0 but looks like a bug in a CSV
   std::array<char, 32> buffer;
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), x);
   out.append(buffer.data(), result.ptr);
