@@ -1,0 +1,83 @@
+#include "app/cameras_json.h"
+#include "app/frame_spec.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace flythrough {
+namespace {
+
+std::vector<int> frames(std::string_view spec, int count) {
+  auto result = parse_frame_spec(spec, count);
+  if (auto* e = std::get_if<FrameSpecError>(&result)) ADD_FAILURE() << spec << ": " << e->what;
+  return std::get_if<std::vector<int>>(&result) ? std::get<std::vector<int>>(result) : std::vector<int>{};
+}
+
+bool rejected(std::string_view spec) {
+  return std::holds_alternative<FrameSpecError>(parse_frame_spec(spec, 100));
+}
+
+TEST(FrameSpec, FormsOrderAndDuplicates) {
+  EXPECT_EQ(frames("7", 100), (std::vector<int>{7}));
+  EXPECT_EQ(frames("3-6", 100), (std::vector<int>{3, 4, 5, 6}));
+  EXPECT_EQ(frames("0-10:5", 100), (std::vector<int>{0, 5, 10}));
+  EXPECT_EQ(frames("9,1-3,2,0-10:5", 100), (std::vector<int>{0, 1, 2, 3, 5, 9, 10}));
+}
+
+TEST(FrameSpec, PastTheEndIsClampedAway) {
+  EXPECT_EQ(frames("95-200", 100), (std::vector<int>{95, 96, 97, 98, 99}));
+  EXPECT_TRUE(frames("100-199", 100).empty());  // a farm's overshooting last chunk
+  EXPECT_TRUE(frames("0-999999999999", 3).size() == 3);
+}
+
+TEST(FrameSpec, MalformedIsAnError) {
+  for (const char* bad : {"", "a", "-3", "3-", "5-2", "1-4:0", "1-4:x", "1,,2", "1.5", "2-3-4", " 1", "1:2"})
+    EXPECT_TRUE(rejected(bad)) << "\"" << bad << "\"";
+}
+
+TEST(CamerasJson, NerfLayoutWithClosedFormIntrinsicsAndPoses) {
+  PathSpec spec;
+  spec.duration = 1;
+  spec.fps = 4;
+  spec.fov = 90;
+  spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{0, 0, -10}, {}, {}}};
+  const CameraPath path = CameraPath::build(spec);
+  const auto json = nlohmann::json::parse(cameras_json(path, 4, 200, 100));
+  // fov_y = 90 deg: fl_y = h/2 / tan(45 deg) = 50; fl_x = fl_y; angle_x = 2 atan(100 / 50).
+  EXPECT_NEAR(json["fl_y"].get<double>(), 50, 1e-12);
+  EXPECT_NEAR(json["fl_x"].get<double>(), 50, 1e-12);
+  EXPECT_NEAR(json["camera_angle_x"].get<double>(), 2 * std::atan(2.0), 1e-12);
+  EXPECT_EQ(json["cx"].get<double>(), 100);
+  EXPECT_EQ(json["cy"].get<double>(), 50);
+  ASSERT_EQ(json["frames"].size(), 5u);
+  EXPECT_EQ(json["frames"][2]["file_path"], "frame_00002.png");
+  // Looking down -Z (forward) with +Y up: the OpenGL camera-to-world matrix is the identity
+  // rotation, translated to the camera position (0, 0, -5 at the middle frame).
+  const auto& m = json["frames"][2]["transform_matrix"];
+  const double expected[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -5}, {0, 0, 0, 1}};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(m[r][c].get<double>(), expected[r][c], 1e-12) << r << "," << c;
+}
+
+TEST(CamerasJson, AnimatedFovGoesIntoEachFrame) {
+  PathSpec spec;
+  spec.duration = 1;
+  spec.fov_keys = {{0, 40}, {1, 80}};
+  spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{5, 0, 0}, {}, {}}};
+  const auto json = nlohmann::json::parse(cameras_json(CameraPath::build(spec), 2, 64, 64));
+  EXPECT_FALSE(json.contains("fl_x"));
+  ASSERT_EQ(json["frames"].size(), 3u);
+  EXPECT_NEAR(json["frames"][0]["fl_y"].get<double>(), 32 / std::tan(20 * M_PI / 180), 1e-9);
+  EXPECT_NEAR(json["frames"][2]["fl_y"].get<double>(), 32 / std::tan(40 * M_PI / 180), 1e-9);
+}
+
+TEST(FrameFileName, AtLeastFiveDigits) {
+  EXPECT_EQ(frame_file_name(3, 10), "frame_00003.png");
+  EXPECT_EQ(frame_file_name(123456, 200000), "frame_123456.png");
+  EXPECT_EQ(frame_file_name(42, 200000), "frame_000042.png");
+}
+
+}  // namespace
+}  // namespace flythrough
