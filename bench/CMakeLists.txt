@@ -8,3 +8,6 @@ foreach(dir ${bench_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+# Accuracy and cost tables of the arc-length methods (docs/arc-length.md); a program, not a test.
+add_executable(arc_length_accuracy arc_length_accuracy.cpp)
+target_link_libraries(arc_length_accuracy PRIVATE flythrough_motion)

@@ -110,7 +110,9 @@ class QuadratureArcLength final : public ArcLength {
         return newton(f, df, guess, a, b, rs).x;
       }
       case RootFinder::Secant: return secant(f, a, b, rs).x;
-      case RootFinder::NewtonBisection: return newton_bisection(f, df, a, b, rs).x;
+      case RootFinder::NewtonBisection:
+        // The table already knows f at both ends: -target and the entry's length - target.
+        return newton_bisection(f, df, a, b, -target, (s_[j + 1] - s_[j]) - target, rs).x;
     }
     return a;
   }
@@ -136,9 +138,10 @@ double chord(const MotionCurve& curve, double a, double b) {
   return glm::length(curve.position(b) - curve.position(a));
 }
 
-// Chord-sum length of [a, b] refined until halving an interval changes it by less than
-// tolerance * reference * width, so the errors of all intervals add up to about tolerance *
-// reference; appends interval end points to params/s.
+// Chord-sum table of [a, b], refined until halving an interval changes its length by less than
+// tolerance * reference * width (so length errors add up to about tolerance * reference) and its
+// midpoint in param is within tolerance * reference of its midpoint in length; appends interval
+// end points to params/s.
 void adaptive_chords(const MotionCurve& curve, double a, double b, double reference,
                      const ArcLengthSettings& settings, std::vector<double>& params,
                      std::vector<double>& s) {
@@ -150,8 +153,14 @@ void adaptive_chords(const MotionCurve& curve, double a, double b, double refere
     const double m = 0.5 * (p.a + p.b);
     const double whole = chord(curve, p.a, p.b);
     const double halves = chord(curve, p.a, m) + chord(curve, m, p.b);
-    // Two forced levels: an S-shaped piece can have its midpoint on the chord.
-    const bool refine = p.depth < 2 || std::abs(halves - whole) > settings.chord_tolerance * reference * (p.b - p.a);
+    // Two forced levels: an S-shaped piece can have its midpoint on the chord. The second test
+    // catches uneven speed: the table interpolates param linearly in s, which is exact only if the
+    // param midpoint is also the length midpoint (a straight piece has exact chords but may not).
+    // Length errors add up over intervals (budget per width); the interpolation error is
+    // pointwise (a fixed budget).
+    const double budget = settings.chord_tolerance * reference;
+    const bool refine = p.depth < 2 || std::abs(halves - whole) > budget * (p.b - p.a) ||
+                        std::abs(chord(curve, p.a, m) - 0.5 * halves) > budget;
     if (refine && p.depth < settings.chord_max_depth) {
       stack.push_back({m, p.b, p.depth + 1});
       stack.push_back({p.a, m, p.depth + 1});

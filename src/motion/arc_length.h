@@ -8,8 +8,9 @@
 // Methods:
 //   ChordTable     forward differencing: chord sums at `chord_samples` uniform params over the whole
 //                  curve, looked up by rounding or by linear interpolation (the notes' two lookups).
-//   AdaptiveChord  chords refined where length(a, m) + length(m, b) differs from length(a, b) by
-//                  more than chord_tolerance (relative to the segment length); linear lookups.
+//   AdaptiveChord  chords refined where length(a, m) + length(m, b) differs from length(a, b), or
+//                  where length(a, m) differs from half of it, by more than chord_tolerance
+//                  (relative to the segment length); linear lookups.
 //   Gauss          fixed-order Gauss-Legendre on `gauss_intervals` equal intervals per segment.
 //   AdaptiveGauss  error-controlled Gauss-Legendre per segment (default): intervals aligned to the
 //                  knots, refined until halving changes an interval's length by < tolerance.

@@ -57,25 +57,39 @@ Root newton(F&& f, DF&& df, double x0, double a, double b, const RootSettings& s
   return {x, settings.max_iterations, std::abs(f(x)) <= settings.f_tolerance};
 }
 
-// Secant (chord) method from the bracket ends, iterates clamped into [a, b]; no derivative needed.
+// Secant (chord) method kept inside the bracket: each step is the chord's root through the two
+// latest bracketing points (false position), with the Illinois weighting that halves a stale end's
+// value so convergence stays superlinear. No derivative needed; never leaves [a, b].
 template <class F>
 Root secant(F&& f, double a, double b, const RootSettings& settings) {
-  double x0 = a, x1 = b, f0 = f(a), f1 = f(b);
+  double fa = f(a), fb = f(b);
+  if (std::abs(fa) <= settings.f_tolerance) return {a, 0, true};
+  if (std::abs(fb) <= settings.f_tolerance) return {b, 0, true};
+  int stale_side = 0;  // -1: a kept twice in a row, +1: b kept twice
   for (int i = 1; i <= settings.max_iterations; ++i) {
-    if (std::abs(f1) <= settings.f_tolerance) return {x1, i, true};
-    if (f1 == f0) return {x1, i, false};
-    const double x2 = std::clamp(x1 - f1 * (x1 - x0) / (f1 - f0), a, b);
-    x0 = x1; f0 = f1;
-    x1 = x2; f1 = f(x2);
+    double x = (fb != fa) ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
+    if (!(x > a && x < b)) x = 0.5 * (a + b);
+    const double fx = f(x);
+    if (std::abs(fx) <= settings.f_tolerance || x == a || x == b) return {x, i, true};
+    if ((fx < 0) == (fa < 0)) {
+      a = x; fa = fx;
+      if (stale_side == 1) fb *= 0.5;
+      stale_side = 1;
+    } else {
+      b = x; fb = fx;
+      if (stale_side == -1) fa *= 0.5;
+      stale_side = -1;
+    }
   }
-  return {x1, settings.max_iterations, std::abs(f1) <= settings.f_tolerance};
+  return {0.5 * (a + b), settings.max_iterations, false};
 }
 
 // Newton inside a bisection bracket: a Newton step that leaves the bracket, or does not halve
 // |f|, is replaced by a bisection step. Never leaves [a, b].
+// fa = f(a), fb = f(b) when the caller knows them (an arc-length table does): saves two calls.
 template <class F, class DF>
-Root newton_bisection(F&& f, DF&& df, double a, double b, const RootSettings& settings) {
-  double fa = f(a), fb = f(b);
+Root newton_bisection(F&& f, DF&& df, double a, double b, double fa, double fb,
+                      const RootSettings& settings) {
   if (std::abs(fa) <= settings.f_tolerance) return {a, 0, true};
   if (std::abs(fb) <= settings.f_tolerance) return {b, 0, true};
   double x = (std::abs(fb - fa) > 0) ? std::clamp(a - fa * (b - a) / (fb - fa), a, b) : 0.5 * (a + b);
@@ -92,6 +106,11 @@ Root newton_bisection(F&& f, DF&& df, double a, double b, const RootSettings& se
     x = next;
   }
   return {x, settings.max_iterations, false};
+}
+
+template <class F, class DF>
+Root newton_bisection(F&& f, DF&& df, double a, double b, const RootSettings& settings) {
+  return newton_bisection(f, df, a, b, f(a), f(b), settings);
 }
 
 }  // namespace flythrough

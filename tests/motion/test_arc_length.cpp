@@ -213,3 +213,34 @@ TEST(ArcLength, CuspWithZeroTangentStaysFinite) {
 
 }  // namespace
 }  // namespace flythrough
+
+namespace flythrough {
+namespace {
+
+// A straight segment whose speed drops to zero at u = 1/2: s(u) = 130 (4 (u - 1/2)^3 + 1/2).
+// Chords are exact here, so only a parameterization-aware method gets the timing right, and Newton
+// has no slope at the stop.
+MotionCurve stopping_line() {
+  const dvec3 p0(1, 2, 3), chord(30, 40, 120);
+  return MotionCurve({HermiteSegment{p0, p0 + chord, 3.0 * chord, 3.0 * chord}}, false);
+}
+double stopping_s(double u) { return 130 * (4 * std::pow(u - 0.5, 3) + 0.5); }
+
+TEST(ArcLength, EveryMethodTimesAStoppingLine) {
+  const auto curve = stopping_line();
+  for (const auto& settings : all_methods()) {
+    const auto arc = make_arc_length(curve, settings);
+    // Chord tables of 20000 entries: linear interpolation of a cubic s(u), error ~ h^2 s''/8;
+    // rounding: half an entry of the fastest part; the others as asked (1e-9) or 1e-12.
+    const double tol = settings.method == ArcLengthMethod::ChordTable
+                           ? (settings.lookup == TableLookup::Round ? 130.0 * 6 / 20000 : 1e-6 * 130)
+                           : settings.method == ArcLengthMethod::AdaptiveChord ? 2e-8 * 130 : 1e-10 * 130;
+    for (int i = 0; i <= 400; ++i) {
+      const double s = 130.0 * i / 400 + (i == 200 ? -0.01 : 0);  // one just before the stop
+      EXPECT_NEAR(stopping_s(arc->param_at(s)), s, tol) << describe(settings) << " s=" << s;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace flythrough
