@@ -8,6 +8,7 @@ packages=(
   libtinygltf-dev libstb-dev libdraco-dev libpng-dev
   libosmesa6-dev libegl-dev libegl1-mesa libgl-dev libglfw3-dev
   xvfb xauth xdotool python3
+  python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do
