@@ -1,0 +1,288 @@
+#include "render/render_target.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <utility>
+
+namespace flythrough {
+
+namespace {
+
+constexpr int kDefaultReadbackSlots = 2;  // one frame in flight while the next is drawn
+constexpr int kMaxReadbackSlots = 8;
+constexpr int kMaxErrorsDrained = 32;  // glGetError queues are short; bounded in case of a lost context
+
+std::string framebuffer_status_name(GLenum status) {
+  switch (status) {
+    case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT";
+    case GL_FRAMEBUFFER_UNSUPPORTED: return "GL_FRAMEBUFFER_UNSUPPORTED";
+    case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE";
+    default: return gl_error_name(status);
+  }
+}
+
+void drain_errors(const GladGLContext& gl) {
+  for (int i = 0; i < kMaxErrorsDrained && gl.GetError() != GL_NO_ERROR; ++i) {
+  }
+}
+
+GLint get_integer(const GladGLContext& gl, GLenum name) {
+  GLint value = 0;
+  gl.GetIntegerv(name, &value);
+  return value;
+}
+
+}  // namespace
+
+RenderTarget::RenderTarget(GlContext& context, const RenderTargetDesc& desc, int slots)
+    : context_(&context), width_(desc.width), height_(desc.height), depth_(desc.depth) {
+  slots_.resize(static_cast<std::size_t>(slots));
+}
+
+GlResult<RenderTarget> RenderTarget::create(GlContext& context, const RenderTargetDesc& desc) {
+  using Result = GlResult<RenderTarget>;
+  std::string error;
+  if (!context.make_current(&error)) return Result::failure("render target: " + error);
+  const GladGLContext& gl = context.gl();
+  drain_errors(gl);  // so the check below sees only this function's errors
+
+  const GLint max_renderbuffer = get_integer(gl, GL_MAX_RENDERBUFFER_SIZE);
+  const GLint max_texture = get_integer(gl, GL_MAX_TEXTURE_SIZE);
+  GLint max_viewport[2] = {0, 0};
+  gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+  const GLint max_width = std::min({max_renderbuffer, max_texture, max_viewport[0]});
+  const GLint max_height = std::min({max_renderbuffer, max_texture, max_viewport[1]});
+  const GLint max_samples = get_integer(gl, GL_MAX_SAMPLES);
+
+  if (desc.width < 1 || desc.width > max_width) {
+    return Result::failure("render target: width " + std::to_string(desc.width) + " is outside 1.." +
+                           std::to_string(max_width) + " (this context's limit)");
+  }
+  if (desc.height < 1 || desc.height > max_height) {
+    return Result::failure("render target: height " + std::to_string(desc.height) + " is outside 1.." +
+                           std::to_string(max_height) + " (this context's limit)");
+  }
+  const int samples = desc.samples <= 1 ? 1 : desc.samples;
+  if (desc.samples < 0 || samples > max_samples) {
+    return Result::failure("render target: samples " + std::to_string(desc.samples) + " is outside 0.." +
+                           std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
+  }
+  const int slots = desc.readback_slots == 0 ? kDefaultReadbackSlots : desc.readback_slots;
+  if (slots < 1 || slots > kMaxReadbackSlots) {
+    return Result::failure("render target: readback_slots " + std::to_string(desc.readback_slots) +
+                           " is outside 1.." + std::to_string(kMaxReadbackSlots) + " (0 means " +
+                           std::to_string(kDefaultReadbackSlots) + ")");
+  }
+
+  RenderTarget t(context, desc, slots);
+  const GLenum depth_format =
+      desc.depth == DepthFormat::Depth32F ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+
+  t.color_texture_ = GlTexture(context);
+  gl.BindTexture(GL_TEXTURE_2D, t.color_texture_.id());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width_, t.height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  // One level, no mipmaps: the texture is complete only with a non-mipmap minification filter.
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+
+  t.resolved_fbo_ = GlFramebuffer(context);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.resolved_fbo_.id());
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color_texture_.id(), 0);
+
+  t.depth_rb_ = GlRenderbuffer(context);
+  if (samples > 1) {
+    t.msaa_color_ = GlRenderbuffer(context);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, t.msaa_color_.id());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, t.width_, t.height_);
+    GLint actual = 0;
+    gl.GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &actual);
+    t.samples_ = std::max(actual, 1);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth_rb_.id());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, depth_format, t.width_, t.height_);
+    t.msaa_fbo_ = GlFramebuffer(context);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.msaa_fbo_.id());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaa_color_.id());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb_.id());
+  } else {
+    gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth_rb_.id());
+    gl.RenderbufferStorage(GL_RENDERBUFFER, depth_format, t.width_, t.height_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb_.id());
+  }
+  gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+
+  for (GLuint fbo : {t.msaa_fbo_.id(), t.resolved_fbo_.id()}) {
+    if (fbo == 0) continue;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      const char* which = fbo == t.msaa_fbo_.id() ? "multisampled" : "resolved";
+      return Result::failure("render target: " + std::string(which) + " framebuffer " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
+                             " is incomplete: " + framebuffer_status_name(status));
+    }
+  }
+
+  for (Slot& slot : t.slots_) {
+    slot.pbo = GlBuffer(context);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.pbo.id());
+    gl.BufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(t.frame_bytes()), nullptr, GL_STREAM_READ);
+  }
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+
+  const GLenum gl_error = gl.GetError();
+  if (gl_error != GL_NO_ERROR) {
+    return Result::failure("render target: " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
+                           " with " + std::to_string(samples) +
+                           " samples failed: " + gl_error_name(gl_error));
+  }
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
+  return Result::success(std::move(t));
+}
+
+RenderTarget::RenderTarget(RenderTarget&& other) noexcept
+    : context_(std::exchange(other.context_, nullptr)),
+      width_(other.width_),
+      height_(other.height_),
+      samples_(other.samples_),
+      depth_(other.depth_),
+      msaa_fbo_(std::move(other.msaa_fbo_)),
+      msaa_color_(std::move(other.msaa_color_)),
+      depth_rb_(std::move(other.depth_rb_)),
+      resolved_fbo_(std::move(other.resolved_fbo_)),
+      color_texture_(std::move(other.color_texture_)),
+      slots_(std::move(other.slots_)),
+      first_pending_(std::exchange(other.first_pending_, 0)),
+      pending_(std::exchange(other.pending_, 0)) {
+  other.slots_.clear();
+}
+
+RenderTarget& RenderTarget::operator=(RenderTarget&& other) noexcept {
+  if (this != &other) {
+    delete_fences();
+    context_ = std::exchange(other.context_, nullptr);
+    width_ = other.width_;
+    height_ = other.height_;
+    samples_ = other.samples_;
+    depth_ = other.depth_;
+    msaa_fbo_ = std::move(other.msaa_fbo_);
+    msaa_color_ = std::move(other.msaa_color_);
+    depth_rb_ = std::move(other.depth_rb_);
+    resolved_fbo_ = std::move(other.resolved_fbo_);
+    color_texture_ = std::move(other.color_texture_);
+    slots_ = std::move(other.slots_);
+    other.slots_.clear();
+    first_pending_ = std::exchange(other.first_pending_, 0);
+    pending_ = std::exchange(other.pending_, 0);
+  }
+  return *this;
+}
+
+RenderTarget::~RenderTarget() { delete_fences(); }
+
+void RenderTarget::delete_fences() {
+  if (context_ == nullptr) return;
+  const bool current = context_->make_current();
+  for (Slot& slot : slots_) {
+    if (slot.fence != nullptr && current) context_->gl().DeleteSync(slot.fence);
+    slot.fence = nullptr;
+  }
+  pending_ = 0;
+}
+
+GLuint RenderTarget::framebuffer() const { return msaa_fbo_ ? msaa_fbo_.id() : resolved_fbo_.id(); }
+
+void RenderTarget::bind() {
+  if (!context_->make_current()) return;
+  const GladGLContext& gl = context_->gl();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer());
+  gl.Viewport(0, 0, width_, height_);
+}
+
+void RenderTarget::resolve() {
+  if (!context_->make_current()) return;
+  if (!msaa_fbo_) return;
+  const GladGLContext& gl = context_->gl();
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.id());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolved_fbo_.id());
+  gl.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer());
+}
+
+bool RenderTarget::start_readback() {
+  if (pending_ == readback_slots() || !context_->make_current()) return false;
+  resolve();
+  const GladGLContext& gl = context_->gl();
+  Slot& slot = slots_[static_cast<std::size_t>((first_pending_ + pending_) % readback_slots())];
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_.id());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.pbo.id());
+  // Default pack state (alignment 4) packs RGBA8 rows tightly: a row is 4 * width bytes.
+  gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  slot.fence = gl.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.Flush();  // submit now, so the copy runs while the caller draws the next frame
+  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer());
+  ++pending_;
+  return true;
+}
+
+bool RenderTarget::readback_ready() const {
+  if (pending_ == 0 || !context_->make_current()) return false;
+  const Slot& slot = slots_[static_cast<std::size_t>(first_pending_)];
+  if (slot.fence == nullptr) return true;  // FenceSync failed; mapping will wait instead
+  const GLenum r = context_->gl().ClientWaitSync(slot.fence, 0, 0);
+  return r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED;
+}
+
+bool RenderTarget::finish_readback(std::span<std::uint8_t> rgba) {
+  if (pending_ == 0 || rgba.size() != frame_bytes() || !context_->make_current()) return false;
+  const GladGLContext& gl = context_->gl();
+  Slot& slot = slots_[static_cast<std::size_t>(first_pending_)];
+  first_pending_ = (first_pending_ + 1) % readback_slots();
+  --pending_;
+  if (slot.fence != nullptr) {
+    gl.DeleteSync(slot.fence);  // mapping waits for the copy itself
+    slot.fence = nullptr;
+  }
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.pbo.id());
+  const void* mapped =
+      gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(frame_bytes()), GL_MAP_READ_BIT);
+  bool ok = mapped != nullptr;
+  if (ok) {
+    // GL rows run bottom-up; ours top-down.
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    const auto* src = static_cast<const std::uint8_t*>(mapped);
+    for (int y = 0; y < height_; ++y) {
+      std::memcpy(rgba.data() + static_cast<std::size_t>(height_ - 1 - y) * row,
+                  src + static_cast<std::size_t>(y) * row, row);
+    }
+    ok = gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER) == GL_TRUE;  // false: contents were lost while mapped
+  }
+  gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  return ok;
+}
+
+GlResult<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
+  using Result = GlResult<std::vector<std::uint8_t>>;
+  if (pending_ != 0) {
+    return Result::failure("render target: read_rgba8 with " + std::to_string(pending_) +
+                           " readbacks pending (finish them first)");
+  }
+  std::string error;
+  if (!context_->make_current(&error)) return Result::failure("render target: " + error);
+  if (!start_readback()) return Result::failure("render target: cannot start a readback");
+  std::vector<std::uint8_t> rgba(frame_bytes());
+  if (!finish_readback(rgba)) {
+    return Result::failure("render target: mapping the pixel-pack buffer failed: " +
+                           gl_error_name(context_->gl().GetError()));
+  }
+  return Result::success(std::move(rgba));
+}
+
+}  // namespace flythrough

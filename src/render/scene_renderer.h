@@ -1,0 +1,134 @@
+// SceneRenderer: draws a loaded Scene (scene/scene.h) from a ViewCamera into a RenderTarget or into
+// whatever framebuffer is bound (the GLFW viewer's window), with metallic-roughness PBR, glTF alpha
+// modes, KHR_lights_punctual, KHR_texture_transform, KHR_materials_emissive_strength and _unlit.
+// One object per scene and context, no global state; the offscreen backends and the viewer share
+// every drawing path.
+//
+//   auto renderer = flythrough::SceneRenderer::create(*context, scene, {.exposure = 1.0f});
+//   if (!renderer) { std::cerr << "flythrough: " << renderer.error << "\n"; return 1; }
+//   flythrough::ViewCamera camera{.position = {0, 1.7, 25}, .forward = {0, 0, -1}};
+//   renderer->draw(target, camera);              // target: a RenderTarget of the same context
+//   auto rgba = target.read_rgba8();             // straight-alpha RGBA8, sRGB-encoded
+//
+// How a frame is made. The scene is drawn in linear light into the renderer's own RGBA16F
+// framebuffer (premultiplied radiance, alpha = coverage) with the target's MSAA sample count: opaque
+// and MASK primitives first (sorted by program, material and mesh to avoid state changes), then
+// BLEND ones back to front by the distance of their world bounds' center to the camera, with depth
+// writes off. A fullscreen pass then tone maps each sample (exposure, tone mapper, sRGB encoding,
+// src/render/tone_map.h) and averages them into the target: so blending happens in linear light and
+// antialiased edges are resolved in display space. Depth is reversed-Z in a 32-bit float buffer
+// when GL_ARB_clip_control is there (near/far from clip_planes with kReversedZFarOverNear), else
+// 24-bit (kDepth24FarOverNear). Draws whose world bounds miss the view frustum are skipped.
+//
+// GL state: draw() sets all state it relies on and leaves the context with GL_DEPTH_TEST,
+// GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, clip control at the GL default,
+// program 0, vertex array 0, samplers and textures of units 0..5 unbound, active unit 0, and the
+// destination framebuffer bound with the viewport covering it.
+#pragma once
+
+#include "render/camera_view.h"
+#include "render/gl_context.h"
+#include "render/gl_result.h"
+#include "render/render_target.h"
+#include "render/tone_map.h"
+#include "scene/scene.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flythrough {
+
+// Light for scenes without KHR_lights_punctual lights: one directional key light (a sun). The
+// hemisphere fill (RendererOptions::ambient) lights every scene besides. Units as the extension's:
+// the key's illuminance is in lux, like a directional light's intensity.
+struct DefaultLighting {
+  bool enabled_when_scene_has_none = true;
+  // World direction the light travels (normalized on use): from high in front-left of a camera
+  // that looks down -Z, so +Y-up models get a lit top, front and left side.
+  glm::vec3 key_direction{0.35f, -0.8f, -0.5f};
+  glm::vec3 key_color{1.0f, 0.96f, 0.9f};  // linear RGB, slightly warm like daylight
+  float key_illuminance = 3.0f;             // lux; 3 gives white (albedo 0.8) surfaces facing it ~0.76
+};
+
+struct RendererOptions {
+  glm::vec3 background_srgb{0.5f, 0.5f, 0.5f};  // solid background, display (sRGB) values in [0, 1]
+  // Clear to alpha 0: output alpha is coverage (0 background, 1 opaque geometry, a BLEND surface's
+  // alpha over nothing) and color is straight (not premultiplied), as PNG stores it.
+  bool transparent = false;
+  // Linear multiplier on radiance before tone mapping (2 = one stop brighter; 2^EV for an EV offset).
+  // With the lights' units (lux, candela) and exposure 1, a white surface under 3 lux reaches ~0.76
+  // before tone mapping: glTF sample models and their lights are authored for about this.
+  float exposure = 1.0f;
+  ToneMapper tone_mapper = ToneMapper::PbrNeutral;
+  DefaultLighting default_lighting;
+  // Hemisphere fill light in every scene (there is no image-based lighting): the sky's radiance from
+  // above, `ambient * ambient_sky_color`, and the ground's from below, `ambient *
+  // ambient_ground_color`. A white Lambert surface facing up reflects ambient * sky color; occlusion
+  // textures darken only this term. 0 turns it off (then unlit sides of objects are black).
+  float ambient = 0.35f;
+  glm::vec3 ambient_sky_color{0.80f, 0.90f, 1.10f};   // linear RGB, bluish sky
+  glm::vec3 ambient_ground_color{0.40f, 0.36f, 0.32f}; // linear RGB, brownish ground bounce
+  // Largest anisotropy for textures whose samplers use mipmaps (GL_ARB/EXT_texture_filter_anisotropic
+  // when present; 1 disables): keeps a ground plane seen at a grazing angle sharp.
+  float max_anisotropy = 4.0f;
+  // Use reversed-Z depth (32-bit float depth, GL_ARB_clip_control) when the context has it.
+  bool reversed_z = true;
+  // Lights beyond this are ignored (a warning says so); the fragment shader loops over them all.
+  int max_lights = 16;
+};
+
+class SceneRenderer {
+ public:
+  // Validates the scene's indices and sizes (a scene built in memory gets the same checks as a
+  // loaded one), uploads meshes and textures (mipmaps as the samplers need, sRGB for base color and
+  // emissive, linear for the rest, images larger than GL_MAX_TEXTURE_SIZE halved until they fit),
+  // makes sampler objects and compiles the embedded shader variants the scene's materials use.
+  // Makes `context` current. Errors are one line, e.g.
+  //   scene "box.glb": primitives[0]: indices[5] = 9 is out of range (8 vertices)
+  static GlResult<SceneRenderer> create(GlContext& context, const Scene& scene,
+                                        const RendererOptions& options);
+
+  SceneRenderer(SceneRenderer&&) noexcept;
+  SceneRenderer& operator=(SceneRenderer&&) noexcept;
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+  ~SceneRenderer();
+
+  // Binds target, clears, draws opaque + MASK, then BLEND back to front, tone maps to sRGB into the
+  // target (see the header comment). False, with last_error() saying why, only when the renderer's
+  // own framebuffer for this size cannot be made or the target belongs to another context.
+  bool draw(RenderTarget& target, const ViewCamera& camera);
+  // The same into the framebuffer bound to GL_DRAW_FRAMEBUFFER now (e.g. a window's default one),
+  // `width` x `height` pixels from its lower-left corner, with that framebuffer's GL_SAMPLES.
+  bool draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
+
+  struct Stats {
+    std::size_t draw_calls = 0;  // glDrawElements calls of the scene (culled draws not counted)
+    std::size_t triangles = 0;   // triangles those calls submitted
+    std::size_t culled = 0;      // draws skipped because their bounds are outside the frustum
+  };
+  Stats last_stats() const;
+  const std::string& last_error() const;
+
+  // Exposure, tone mapper, background, lighting, anisotropy and max_lights take effect on the next
+  // draw; reversed_z too (the depth buffer is remade).
+  const RendererOptions& options() const;
+  void set_options(const RendererOptions& options);
+
+  // What the scene asked for that is not drawn as asked (more lights than max_lights, an image
+  // scaled down to fit, a normal map on a primitive without tangents), one line each.
+  const std::vector<std::string>& warnings() const;
+  // True when the frame uses reversed-Z (options().reversed_z and the context supports it).
+  bool uses_reversed_z() const;
+
+ private:
+  struct Impl;
+  explicit SceneRenderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flythrough

@@ -1,0 +1,66 @@
+#include "render/tone_map.h"
+
+#include <glm/common.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace flythrough {
+
+glm::vec3 tone_map_pbr_neutral(glm::vec3 color) {
+  const float start_compression = 0.8f - 0.04f;
+  const float desaturation = 0.15f;
+  const float x = std::min(color.r, std::min(color.g, color.b));
+  const float offset = x < 0.08f ? x - 6.25f * x * x : 0.04f;
+  color -= offset;
+  const float peak = std::max(color.r, std::max(color.g, color.b));
+  if (peak < start_compression) return color;
+  const float d = 1.0f - start_compression;
+  const float new_peak = 1.0f - d * d / (peak + d - start_compression);
+  color *= new_peak / peak;
+  const float g = 1.0f - 1.0f / (desaturation * (peak - new_peak) + 1.0f);
+  return glm::mix(color, glm::vec3(new_peak), g);
+}
+
+glm::vec3 tone_map_aces(glm::vec3 linear) {
+  // Column-major, as in GLSL: the first three numbers are the first column.
+  const glm::mat3 aces_input(0.59719f, 0.07600f, 0.02840f, 0.35458f, 0.90834f, 0.13383f, 0.04823f,
+                             0.01566f, 0.83777f);
+  const glm::mat3 aces_output(1.60475f, -0.10208f, -0.00327f, -0.53108f, 1.10813f, -0.07276f,
+                              -0.07367f, -0.00605f, 1.07602f);
+  glm::vec3 v = aces_input * (linear / 0.6f);
+  const glm::vec3 a = v * (v + 0.0245786f) - 0.000090537f;
+  const glm::vec3 b = v * (0.983729f * v + 0.4329510f) + 0.238081f;
+  v = aces_output * (a / b);
+  return glm::clamp(v, 0.0f, 1.0f);
+}
+
+glm::vec3 tone_map(ToneMapper mapper, glm::vec3 linear) {
+  switch (mapper) {
+    case ToneMapper::PbrNeutral:
+      return glm::clamp(tone_map_pbr_neutral(linear), 0.0f, 1.0f);
+    case ToneMapper::Aces:
+      return tone_map_aces(linear);
+    case ToneMapper::None:
+      break;
+  }
+  return glm::clamp(linear, 0.0f, 1.0f);
+}
+
+float srgb_encode(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgb_decode(float encoded) {
+  const float c = std::clamp(encoded, 0.0f, 1.0f);
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+glm::vec3 tone_map_to_srgb(ToneMapper mapper, glm::vec3 linear, float exposure) {
+  const glm::vec3 t = tone_map(mapper, glm::max(linear, glm::vec3(0.0f)) * exposure);
+  return {srgb_encode(t.r), srgb_encode(t.g), srgb_encode(t.b)};
+}
+
+}  // namespace flythrough
