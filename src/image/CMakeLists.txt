@@ -1,0 +1,7 @@
+# Image files for the offscreen renderer: PNG encode/decode (libpng), atomic file writes and the
+# threaded frame writer. No GL: the render layer hands it finished pixels.
+find_package(PNG REQUIRED)
+file(GLOB image_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(flythrough_image STATIC ${image_sources})
+target_include_directories(flythrough_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(flythrough_image PUBLIC Threads::Threads PRIVATE PNG::PNG)

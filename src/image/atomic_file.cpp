@@ -1,0 +1,107 @@
+#include "image/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+namespace flythrough {
+namespace {
+
+// strerror text without strerror()'s shared buffer, so encoder threads can report concurrently.
+std::string errno_text(int error) { return std::error_code(error, std::generic_category()).message(); }
+
+IoStatus failure(const std::string& path, const std::string& step, int error) {
+  return {"cannot write " + path + ": " + step + ": " + errno_text(error)};
+}
+
+// write() until everything is out: a file-size limit or a full disk first shows as a short write,
+// and only the next write() reports EFBIG/ENOSPC.
+int write_all(int fd, const uint8_t* data, size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    if (n == 0) return EIO;  // no progress and no errno: don't spin
+    data += n;
+    size -= static_cast<size_t>(n);
+  }
+  return 0;
+}
+
+std::string folder_of(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
+}
+
+}  // namespace
+
+std::string temporary_path_for(const std::string& path) {
+  const std::filesystem::path p(path);
+  // pid + tid: unique among live writers, since one thread writes one file at a time.
+  // Built by append: GCC 12 gives a false -Wrestrict for `"." + std::string` here.
+  std::string name = ".";
+  name.append(p.filename().string())
+      .append(".tmp-")
+      .append(std::to_string(::getpid()))
+      .append("-")
+      .append(std::to_string(::gettid()));
+  return (p.parent_path() / name).string();
+}
+
+IoStatus write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
+                               const FileWriteOptions& options) {
+  if (path.empty()) return {"cannot write a file with an empty path"};
+  if (std::filesystem::path(path).filename().empty())
+    return {"cannot write " + path + ": the path names a folder, not a file"};
+
+  const std::string temp = temporary_path_for(path);
+  // 0666 minus the umask: the same permissions a plain fopen() would give the file.
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666);
+  if (fd < 0) return failure(path, "cannot create temporary file " + temp, errno);
+
+  int error = write_all(fd, bytes.data(), bytes.size());
+  std::string step = "writing " + temp;
+  if (error == 0 && options.sync && ::fsync(fd) != 0) {
+    error = errno;
+    step = "fsync of " + temp;
+  }
+  // close() can be the first to report a failed delayed write (e.g. NFS quota), so it is checked.
+  if (::close(fd) != 0 && error == 0) {
+    error = errno;
+    step = "closing " + temp;
+  }
+  if (error == 0 && ::rename(temp.c_str(), path.c_str()) != 0) {
+    error = errno;
+    step = "renaming " + temp + " to the final name";
+  }
+  if (error != 0) {
+    ::unlink(temp.c_str());
+    return failure(path, step, error);
+  }
+  if (options.sync) {
+    // The rename is durable only once the folder entry is on disk.
+    const std::string folder = folder_of(path);
+    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir < 0) return failure(path, "opening folder " + folder + " to fsync it", errno);
+    const int sync_error = ::fsync(dir) != 0 ? errno : 0;
+    ::close(dir);
+    if (sync_error != 0) return failure(path, "fsync of folder " + folder, sync_error);
+  }
+  return {};
+}
+
+IoStatus write_file_atomically(const std::string& path, std::string_view text,
+                               const FileWriteOptions& options) {
+  return write_file_atomically(
+      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()),
+      options);
+}
+
+}  // namespace flythrough

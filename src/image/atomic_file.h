@@ -1,0 +1,36 @@
+// Atomic file writes: a file appears under its final name complete or not at all, never partial,
+// even if the disk fills up, a file-size limit is hit or the process is killed mid-write. The bytes
+// go to a temporary file in the same folder (".<name>.tmp-<pid>-<tid>"), which is renamed over the
+// final name only after every write and the close succeeded; on any error it is removed.
+//
+//   flythrough::IoStatus s = flythrough::write_file_atomically("out/cameras.json", json_text);
+//   if (!s.ok()) return fail(s.error);  // "cannot write out/cameras.json: <step>: <strerror>"
+#pragma once
+
+#include "image/io_status.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace flythrough {
+
+struct FileWriteOptions {
+  // fsync the file before the rename and its folder after it, so the new file also survives a
+  // power loss or kernel crash. Off by default: rename() alone already protects against crashes of
+  // this process, and a lost frame after a power cut is re-rendered, while fsync costs a disk flush
+  // per frame.
+  bool sync = false;
+};
+
+IoStatus write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
+                               const FileWriteOptions& options = {});
+IoStatus write_file_atomically(const std::string& path, std::string_view text,
+                               const FileWriteOptions& options = {});
+
+// The temporary name write_file_atomically uses for `path` from the calling thread; a name that
+// begins with "." + file name + ".tmp-" is one of ours (a killed process can leave one behind).
+std::string temporary_path_for(const std::string& path);
+
+}  // namespace flythrough

@@ -1,0 +1,108 @@
+#include "image/frame_writer.h"
+
+#include <exception>
+#include <utility>
+
+namespace flythrough {
+namespace {
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hardware = std::thread::hardware_concurrency();  // 0 when unknown
+  return hardware > 0 ? static_cast<int>(hardware) : 1;
+}
+
+}  // namespace
+
+FrameWriter::FrameWriter(const FrameWriterOptions& options)
+    : options_(options),
+      thread_count_(resolve_threads(options.threads)),
+      queue_capacity_(options.queue_capacity > 0 ? options.queue_capacity : 2 * thread_count_) {
+  workers_.reserve(static_cast<size_t>(thread_count_));
+  for (int i = 0; i < thread_count_; ++i) workers_.emplace_back([this] { run_encoder(); });
+}
+
+FrameWriter::~FrameWriter() { (void)finish(); }
+
+IoStatus FrameWriter::submit(std::string path, Image&& image) {
+  if (std::string problem = image_problem(image); !problem.empty())
+    return {"cannot write " + path + ": " + problem};
+  if (std::string problem = png_options_problem(options_.png); !problem.empty())
+    return {"cannot write " + path + ": " + problem};
+  std::unique_lock lock(mutex_);
+  has_space_.wait(lock, [&] {
+    return failed_ || closing_ || queue_.size() < static_cast<size_t>(queue_capacity_);
+  });
+  if (failed_) return {"frame " + path + " not written: an earlier frame failed: " + first_failure_};
+  if (closing_) return {"frame " + path + " not written: the frame writer was already finished"};
+  queue_.push_back(Job{counts_.submitted++, std::move(path), std::move(image)});
+  lock.unlock();
+  has_job_.notify_one();
+  return {};
+}
+
+IoStatus FrameWriter::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    if (finished_) return {first_failure_};
+    closing_ = true;
+  }
+  has_job_.notify_all();
+  has_space_.notify_all();  // a submit() blocked on another thread gives up
+  for (std::thread& worker : workers_) worker.join();
+  std::lock_guard lock(mutex_);
+  finished_ = true;
+  return {first_failure_};
+}
+
+FrameWriterCounts FrameWriter::counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
+void FrameWriter::record_failure(uint64_t sequence, std::string error) {
+  ++counts_.failed;
+  if (!failed_ || sequence < first_failure_sequence_) {
+    first_failure_sequence_ = sequence;
+    first_failure_ = std::move(error);
+  }
+  failed_ = true;
+  counts_.dropped += queue_.size();
+  queue_.clear();  // frees the queued images at once
+}
+
+void FrameWriter::run_encoder() {
+  for (;;) {
+    Job job;  // one per iteration: its image is freed before this thread takes the next
+    {
+      std::unique_lock lock(mutex_);
+      has_job_.wait(lock, [&] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) return;  // closing and drained
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    has_space_.notify_one();
+
+    IoStatus status;
+    try {
+      status = write_png(job.path, job.image, options_.png, options_.file);
+    } catch (const std::exception& e) {  // an escaped exception would terminate the program
+      status = {"cannot write " + job.path + ": " + e.what()};
+    }
+    job.image = Image{};
+
+    bool stopped = false;
+    {
+      std::lock_guard lock(mutex_);
+      if (status.ok()) {
+        ++counts_.written;
+      } else {
+        record_failure(job.sequence, std::move(status.error));
+        stopped = true;
+      }
+    }
+    if (stopped) has_space_.notify_all();  // blocked submits fail fast
+  }
+}
+
+}  // namespace flythrough

@@ -1,0 +1,155 @@
+// Atomic writes: the final name holds a complete file or nothing, a failed write leaves no
+// temporary behind, and every error names the path and the system's reason.
+#include "image/atomic_file.h"
+#include "image/png_io.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+
+namespace flythrough {
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(AtomicFile, WritesTextAndReplacesAnEarlierVersion) {
+  test::ScratchDir dir;
+  const std::string path = dir.file("cameras.json");
+  ASSERT_TRUE(write_file_atomically(path, std::string_view("{\"frames\": []}\n")).ok());
+  EXPECT_EQ(read_text(path), "{\"frames\": []}\n");
+  ASSERT_TRUE(write_file_atomically(path, std::string_view("{\"frames\": [1]}\n"), {.sync = true}).ok());
+  EXPECT_EQ(read_text(path), "{\"frames\": [1]}\n");
+  EXPECT_TRUE(write_file_atomically(dir.file("empty.txt"), std::string_view()).ok());
+  EXPECT_EQ(read_text(dir.file("empty.txt")), "");
+  EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"cameras.json", "empty.txt"}));
+}
+
+TEST(AtomicFile, NewFilesGetTheUsualPermissions) {
+  // Same mode a plain open(O_CREAT, 0666) gets: 0666 minus the umask (read here without changing it
+  // for good, which is safe because the test runs no other thread).
+  const mode_t mask = ::umask(022);
+  ::umask(mask);
+  test::ScratchDir dir;
+  ASSERT_TRUE(write_file_atomically(dir.file("a.txt"), std::string_view("x")).ok());
+  struct stat info {};
+  ASSERT_EQ(::stat(dir.file("a.txt").c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 0777, 0666u & ~mask);
+}
+
+TEST(AtomicFile, TemporaryNameIsHiddenInTheSameFolder) {
+  const std::string temp = temporary_path_for("out/frames/frame_00012.png");
+  const std::string prefix = "out/frames/.frame_00012.png.tmp-" + std::to_string(::getpid()) + "-";
+  EXPECT_TRUE(test::starts_with_text(temp, prefix)) << temp;
+  EXPECT_EQ(temporary_path_for("f.png").rfind(".f.png.tmp-", 0), 0u) << temporary_path_for("f.png");
+}
+
+TEST(AtomicFile, NonexistentFolderFailsNamingThePath) {
+  test::ScratchDir dir;
+  const std::string path = dir.file("no_such_folder/frame_00000.png");
+  const IoStatus status = write_png(path, test::noisy_gradient(8, 8, 3, 1));
+  EXPECT_EQ(status.error, "cannot write " + path + ": cannot create temporary file " +
+                              temporary_path_for(path) + ": No such file or directory");
+  EXPECT_TRUE(test::list_folder(dir.path()).empty());
+}
+
+TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
+  test::ScratchDir dir;
+  std::filesystem::create_directory(dir.path() / "taken");
+  const std::string taken = dir.file("taken");
+  const IoStatus status = write_file_atomically(taken, std::string_view("x"));
+  EXPECT_TRUE(test::starts_with_text(status.error, "cannot write " + taken + ": renaming ")) << status.error;
+  EXPECT_NE(status.error.find("Is a directory"), std::string::npos) << status.error;
+  EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{"taken"});
+
+  const std::string slash = dir.file("out/");
+  EXPECT_EQ(write_file_atomically(slash, std::string_view("x")).error,
+            "cannot write " + slash + ": the path names a folder, not a file");
+  EXPECT_EQ(write_file_atomically("", std::string_view("x")).error, "cannot write a file with an empty path");
+}
+
+TEST(AtomicFile, ReadOnlyFolderFailsNamingThePath) {
+  test::ScratchDir dir;
+  std::filesystem::permissions(dir.path(), std::filesystem::perms(0755));
+  const std::filesystem::path read_only = dir.path() / "read_only";
+  std::filesystem::create_directory(read_only);
+  std::filesystem::permissions(read_only, std::filesystem::perms(0555));
+  const std::string path = (read_only / "frame_00000.png").string();
+  // Root ignores folder permissions, so the child drops to an unprivileged user first.
+  const std::string error = test::run_in_child([&]() -> std::string {
+    if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return "cannot drop root";
+    return write_png(path, test::noisy_gradient(8, 8, 3, 1)).error;
+  });
+  EXPECT_TRUE(test::starts_with_text(error, "cannot write " + path + ": cannot create temporary file ")) << error;
+  EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
+  EXPECT_TRUE(test::list_folder(read_only).empty());
+}
+
+// Runs `body` in a child whose files may not grow beyond `limit` bytes. With SIGXFSZ ignored the
+// kernel cuts the write short at the limit and the next write() fails with EFBIG, as a full disk
+// does with ENOSPC.
+std::string with_file_size_limit(rlim_t limit, const std::function<std::string()>& body) {
+  return test::run_in_child([&]() -> std::string {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit rl{limit, limit};
+    if (::setrlimit(RLIMIT_FSIZE, &rl) != 0) return "setrlimit failed";
+    return body();
+  });
+}
+
+TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFiles) {
+  test::ScratchDir dir;
+  const rlim_t limit = 64 * 1024;
+  const Image small = test::noisy_gradient(64, 64, 3, 4);    // 12 KiB raw: fits compressed or not
+  const Image large = test::noisy_gradient(400, 400, 4, 5);  // 625 KiB raw, noise: > 64 KiB as PNG
+  ASSERT_GT(encode_png(large).bytes.size(), 2 * limit) << "the large frame must exceed the limit";
+  const std::string before = dir.file("frame_00000.png"), too_big = dir.file("frame_00001.png"),
+                    after = dir.file("frame_00002.png"), json = dir.file("cameras.json");
+  const std::string report = with_file_size_limit(limit, [&]() -> std::string {
+    std::string out;
+    out += "before:" + write_png(before, small).error + "\n";
+    out += "too_big:" + write_png(too_big, large).error + "\n";
+    out += "after:" + write_png(after, small).error + "\n";
+    out += "json:" + write_file_atomically(json, std::string(limit + 1, ' ')).error + "\n";
+    return out;
+  });
+  // One line per write; the temporaries' pid/tid are the child's, so those lines are matched up to
+  // them and from the reason on.
+  std::vector<std::string> lines;
+  for (std::istringstream in(report); std::getline(in, lines.emplace_back());) {
+  }
+  lines.pop_back();
+  ASSERT_EQ(lines.size(), 4u) << report;
+  EXPECT_EQ(lines[0], "before:");
+  const auto expect_too_large = [&](const std::string& line, const std::string& label,
+                                    const std::string& path, const std::string& temp_name) {
+    const std::string start = label + ":cannot write " + path + ": writing " + (dir.path() / temp_name).string();
+    EXPECT_TRUE(test::starts_with_text(line, start)) << line;
+    EXPECT_TRUE(test::ends_with_text(line, ": File too large")) << line;
+  };
+  expect_too_large(lines[1], "too_big", too_big, ".frame_00001.png.tmp-");
+  EXPECT_EQ(lines[2], "after:") << "a failed write must not break the next one";
+  expect_too_large(lines[3], "json", json, ".cameras.json.tmp-");
+
+  EXPECT_EQ(test::list_folder(dir.path()),
+            (std::set<std::string>{"frame_00000.png", "frame_00002.png"}));
+  for (const std::string& path : {before, after}) {
+    const ReadPngResult r = read_png(path);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.image.pixels, small.pixels) << path;
+  }
+}
+
+}  // namespace
+}  // namespace flythrough
