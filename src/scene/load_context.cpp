@@ -1,0 +1,36 @@
+#include "scene/load_context.h"
+
+namespace flythrough::detail {
+
+LoadContext::LoadContext(const SceneLoadOptions& opts, std::string file_name)
+    : options(opts), file(std::move(file_name)) {
+  const SceneLoadOptions defaults;
+  if (options.max_bytes == 0) options.max_bytes = defaults.max_bytes;
+  if (options.max_data_uri_bytes == 0) options.max_data_uri_bytes = defaults.max_data_uri_bytes;
+  if (options.max_json_depth <= 0) options.max_json_depth = defaults.max_json_depth;
+}
+
+bool LoadContext::fail(std::string where, std::string what) {
+  if (!error) error = SceneLoadError{file, std::move(where), std::move(what)};
+  return false;
+}
+
+void LoadContext::warn(std::string where, std::string what) {
+  warnings.push_back(SceneWarning{std::move(where), std::move(what)});
+}
+
+bool LoadContext::charge(std::size_t bytes, const std::string& where, const std::string& purpose) {
+  if (bytes > options.max_bytes || bytes_charged > options.max_bytes - bytes) {
+    return fail(where, purpose + " needs " + std::to_string(bytes) + " bytes, which exceeds the " +
+                           std::to_string(options.max_bytes) + "-byte load limit (" +
+                           std::to_string(bytes_charged) + " already used)");
+  }
+  bytes_charged += bytes;
+  return true;
+}
+
+std::string indexed(const char* name, std::size_t i) {
+  return std::string(name) + "[" + std::to_string(i) + "]";
+}
+
+}  // namespace flythrough::detail

@@ -1,0 +1,77 @@
+// Loading a glTF 2.0 file (.gltf with external or embedded data, or .glb) into a Scene. The input is
+// untrusted: every accessor, buffer view and index is bounds-checked, sizes are capped, URIs are kept
+// inside the file's folder, and any problem comes back as a SceneLoadError (file, where, what), never
+// as a crash, an abort or an exception. Missing or undecodable images are warnings with a visible
+// fallback texture.
+//
+//   flythrough::SceneLoadOptions opts;
+//   opts.scene_index = 1;  // the file's second scene instead of its default
+//   flythrough::SceneLoadResult r = flythrough::load_scene("model/model.gltf", opts);
+//   if (!r) { std::cerr << r.error->message() << "\n"; return 1; }
+//   for (const auto& w : r.warnings) std::cerr << "warning: " << w.message() << "\n";
+//   std::cout << flythrough::describe(*r.scene);
+#pragma once
+
+#include "scene/scene.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace flythrough {
+
+// Fields left at zero mean the documented default (so `{}` and a zeroed struct behave alike).
+struct SceneLoadOptions {
+  int scene_index = -1;                      // -1: the file's default scene (0 if none); else that one
+  std::size_t max_bytes = std::size_t(2) << 30;  // cap on file, buffer, image and decoded data, summed
+  std::size_t max_data_uri_bytes = std::size_t(256) << 20;  // cap on one decoded data: URI
+  bool allow_outside_uris = false;           // true: allow absolute paths and ../ escapes (not schemes)
+  bool load_images = true;                   // false: skip decoding, every texture gets the fallback
+  bool generate_tangents = true;             // compute tangents for normal-mapped primitives lacking them
+  int max_json_depth = 256;                  // deeper JSON nesting is refused (bounds parser recursion)
+  int image_threads = 0;                     // threads decoding images; 0 = one per hardware thread
+};
+
+// Where and why a load failed. `where` names the glTF object, e.g. "accessors[3]" or
+// "meshes[0].primitives[1].attributes.POSITION"; empty when the whole file is at fault.
+struct SceneLoadError {
+  std::string file;
+  std::string where;
+  std::string what;
+
+  std::string message() const;  // "file: where: what" in one line
+};
+
+struct SceneWarning {
+  std::string where;
+  std::string what;
+
+  std::string message() const;  // "where: what"
+};
+
+struct SceneLoadResult {
+  std::optional<Scene> scene;           // set on success
+  std::optional<SceneLoadError> error;  // set on failure
+  std::vector<SceneWarning> warnings;   // also filled on failure, up to the error
+
+  explicit operator bool() const { return scene.has_value(); }
+};
+
+// Loads `path` (.gltf or .glb, chosen by content). External URIs resolve against its folder.
+SceneLoadResult load_scene(const std::filesystem::path& path, const SceneLoadOptions& options = {});
+
+// Loads a glTF or GLB held in memory. External URIs resolve against `base_dir` (empty: any external
+// URI is an error); `name` is used as the file name in errors.
+SceneLoadResult load_scene_from_memory(std::span<const std::uint8_t> bytes,
+                                       const std::filesystem::path& base_dir,
+                                       const std::string& name,
+                                       const SceneLoadOptions& options = {});
+
+// A multi-line human-readable summary: counts, bounds, extensions, load time.
+std::string describe(const Scene& scene);
+
+}  // namespace flythrough

@@ -1,0 +1,164 @@
+#include "scene/uri.h"
+
+#include <cctype>
+#include <vector>
+
+namespace flythrough {
+namespace {
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// The URI's scheme ("http" in "http://x"), or empty when it has none. A scheme is ALPHA *(ALPHA /
+// DIGIT / "+" / "-" / ".") followed by ':' (RFC 3986 3.1).
+std::string_view scheme_of(std::string_view uri) {
+  if (uri.empty() || !std::isalpha(static_cast<unsigned char>(uri[0]))) return {};
+  for (std::size_t i = 1; i < uri.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(uri[i]);
+    if (c == ':') return uri.substr(0, i);
+    if (!std::isalnum(c) && c != '+' && c != '-' && c != '.') return {};
+  }
+  return {};
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::string quoted(std::string_view uri) {
+  constexpr std::size_t kShown = 120;  // keep error lines readable for long URIs
+  std::string s(uri.substr(0, kShown));
+  if (uri.size() > kShown) s += "...";
+  return "'" + s + "'";
+}
+
+}  // namespace
+
+std::optional<std::string> percent_decode(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '%') {
+      out += text[i];
+      continue;
+    }
+    if (i + 2 >= text.size()) return std::nullopt;
+    const int hi = hex_value(text[i + 1]);
+    const int lo = hex_value(text[i + 2]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    out += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
+  return out;
+}
+
+bool is_data_uri(std::string_view uri) { return lower(scheme_of(uri)) == "data"; }
+
+UriResolution resolve_file_uri(std::string_view uri, const std::filesystem::path& base_dir,
+                               bool allow_outside) {
+  UriResolution r;
+  if (uri.empty()) {
+    r.error = "empty URI";
+    return r;
+  }
+  std::string_view rest = uri;
+  bool absolute_file_uri = false;
+  const std::string scheme = lower(scheme_of(uri));
+  if (!scheme.empty()) {
+    if (scheme != "file") {
+      r.error = "URI " + quoted(uri) + " has scheme '" + scheme +
+                ":'; only relative file paths and data: URIs are allowed";
+      return r;
+    }
+    if (!allow_outside) {
+      r.error = "file: URI " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
+      return r;
+    }
+    rest.remove_prefix(5);  // "file:"
+    if (rest.substr(0, 11) == "//localhost") rest.remove_prefix(11);
+    else if (rest.substr(0, 2) == "//") rest.remove_prefix(2);
+    if (rest.empty() || rest[0] != '/') {
+      r.error = "file: URI " + quoted(uri) + " does not name an absolute local path";
+      return r;
+    }
+    absolute_file_uri = true;
+  }
+  std::optional<std::string> decoded = percent_decode(rest);
+  if (!decoded) {
+    r.error = "URI " + quoted(uri) + " has a malformed percent-escape";
+    return r;
+  }
+  std::string path = std::move(*decoded);
+  if (path.find('\0') != std::string::npos) {
+    r.error = "URI " + quoted(uri) + " contains a NUL byte";
+    return r;
+  }
+  for (char& c : path) {
+    if (c == '\\') c = '/';
+  }
+  if (absolute_file_uri) {
+    r.path = std::filesystem::path(path).lexically_normal();
+    return r;
+  }
+  if (path.empty()) {
+    r.error = "URI " + quoted(uri) + " decodes to an empty path";
+    return r;
+  }
+  const bool absolute = path[0] == '/' || (path.size() >= 2 && path[1] == ':');
+  if (absolute && !allow_outside) {
+    r.error = "absolute path " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
+    return r;
+  }
+  if (path[0] == '~' && !allow_outside) {
+    r.error = "home-relative path " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
+    return r;
+  }
+  if (absolute) {
+    r.path = std::filesystem::path(path).lexically_normal();
+    return r;
+  }
+  if (base_dir.empty()) {
+    r.error = "external file " + quoted(uri) + " cannot be resolved: no base folder was given";
+    return r;
+  }
+  // Walk the components: '..' that would climb above base_dir is an escape.
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    std::size_t end = path.find('/', start);
+    if (end == std::string::npos) end = path.size();
+    const std::string part = path.substr(start, end - start);
+    if (part == "..") {
+      if (parts.empty()) {
+        if (!allow_outside) {
+          r.error = "URI " + quoted(uri) + " escapes the scene folder";
+          return r;
+        }
+        parts.push_back(part);
+      } else if (parts.back() == "..") {
+        parts.push_back(part);
+      } else {
+        parts.pop_back();
+      }
+    } else if (!part.empty() && part != ".") {
+      parts.push_back(part);
+    }
+    start = end + 1;
+  }
+  if (parts.empty()) {
+    r.error = "URI " + quoted(uri) + " names the scene folder itself, not a file";
+    return r;
+  }
+  std::filesystem::path p = base_dir;
+  for (const std::string& part : parts) p /= part;
+  r.path = p.lexically_normal();
+  return r;
+}
+
+}  // namespace flythrough
