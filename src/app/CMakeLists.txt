@@ -3,8 +3,13 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(flythrough_app STATIC ${app_sources})
 target_include_directories(flythrough_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(flythrough_app PUBLIC flythrough_motion flythrough_pathfile CLI11::CLI11)
-target_compile_definitions(flythrough_app PRIVATE FLYTHROUGH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(flythrough_app PUBLIC flythrough_motion flythrough_pathfile flythrough_scene
+                      flythrough_render flythrough_image flythrough_viewer CLI11::CLI11)
+target_compile_definitions(flythrough_app PRIVATE FLYTHROUGH_VERSION="${PROJECT_VERSION}"
+                           FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The embedded default scene and path are pulled in by the assembler (.incbin).
+set_source_files_properties(default_assets.cpp PROPERTIES OBJECT_DEPENDS
+  "${PROJECT_SOURCE_DIR}/scenes/default.glb;${PROJECT_SOURCE_DIR}/scenes/default.path.json")
 
 add_executable(flythrough main.cpp)
 target_link_libraries(flythrough PRIVATE flythrough_app)

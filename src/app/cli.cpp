@@ -32,7 +32,11 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input, 130/143 interrupted.");
   Command command;
+  add_render_command(app, command);
   add_sample_command(app, command);
+  add_path_command(app, command);
+  add_compare_command(app, command);
+  add_view_command(app, command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

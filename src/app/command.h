@@ -13,5 +13,9 @@ struct Command {
 };
 
 void add_sample_command(CLI::App& app, Command& command);
+void add_render_command(CLI::App& app, Command& command);
+void add_path_command(CLI::App& app, Command& command);
+void add_compare_command(CLI::App& app, Command& command);
+void add_view_command(CLI::App& app, Command& command);
 
 }  // namespace flythrough

@@ -6,8 +6,9 @@
 
 namespace flythrough {
 
-std::optional<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings) {
-  PathResult result = load_path_file(file);
+namespace {
+
+std::optional<CameraPath> build_path(PathResult result, const std::string& file, const MotionSettings& settings) {
   if (const auto* error = std::get_if<PathError>(&result)) {
     std::cerr << "flythrough: " << error->message() << "\n";
     return std::nullopt;
@@ -21,6 +22,17 @@ std::optional<CameraPath> load_camera_path(const std::string& file, const Motion
     std::cerr << "flythrough: " << file << ": (root): " << e.what() << "\n";
     return std::nullopt;
   }
+}
+
+}  // namespace
+
+std::optional<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings) {
+  return build_path(load_path_file(file), file, settings);
+}
+
+std::optional<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
+                                                const MotionSettings& settings) {
+  return build_path(parse_path(text, name), name, settings);
 }
 
 }  // namespace flythrough

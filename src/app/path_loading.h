@@ -12,4 +12,8 @@ namespace flythrough {
 // nullopt after printing the error line: the caller exits with kExitBadInput.
 std::optional<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings = {});
 
+// The same for path text held in memory (the embedded default); `name` labels messages.
+std::optional<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
+                                                const MotionSettings& settings = {});
+
 }  // namespace flythrough

@@ -21,8 +21,10 @@ void append_row(std::string& out, int frame, const CameraSample& c, SampleFormat
   const std::array<double, 13> values = {c.t, c.s, c.param, c.position.x, c.position.y, c.position.z,
                                          c.frame.forward.x, c.frame.forward.y, c.frame.forward.z,
                                          c.frame.up.x, c.frame.up.y, c.frame.up.z, c.fov_deg};
+  std::array<char, 16> index;
+  const auto end = std::to_chars(index.data(), index.data() + index.size(), frame).ptr;
   if (format == SampleFormat::Csv) {
-    out += std::to_string(frame);
+    out.append(index.data(), end);
     for (double v : values) {
       out += ',';
       append_number(out, v);
@@ -31,7 +33,7 @@ void append_row(std::string& out, int frame, const CameraSample& c, SampleFormat
     return;
   }
   out += "  {\"frame\": ";
-  out += std::to_string(frame);
+  out.append(index.data(), end);
   for (size_t i = 0; i < values.size(); ++i) {
     out += ", \"";
     out += kKeys[i + 1];

@@ -13,3 +13,27 @@ add_library(flythrough_render STATIC
 target_include_directories(flythrough_render
   PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/glad/include)
 target_link_libraries(flythrough_render PRIVATE ${CMAKE_DL_LIBS})
+
+# The scene renderer (scene_renderer.h): draws a flythrough::Scene with the GLSL in shaders/, which is
+# embedded into the binary at build time (embed_shaders.cmake writes render/embedded_shaders.h,
+# regenerated whenever a shader changes), so the program runs from any directory.
+set(flythrough_shader_files
+  ${PROJECT_SOURCE_DIR}/shaders/pbr.vert
+  ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
+  ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
+  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
+set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
+add_custom_command(
+  OUTPUT ${flythrough_shader_header}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${flythrough_shader_header} "-DSHADERS=${flythrough_shader_files}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${flythrough_shader_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders/ into render/embedded_shaders.h"
+  VERBATIM)
+target_sources(flythrough_render PRIVATE
+  camera_view.cpp
+  tone_map.cpp
+  scene_renderer.cpp
+  ${flythrough_shader_header})
+target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(flythrough_render PUBLIC flythrough_scene glm::glm)

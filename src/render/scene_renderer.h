@@ -10,20 +10,25 @@
 //   renderer->draw(target, camera);              // target: a RenderTarget of the same context
 //   auto rgba = target.read_rgba8();             // straight-alpha RGBA8, sRGB-encoded
 //
-// How a frame is made. The scene is drawn in linear light into the renderer's own RGBA16F
-// framebuffer (premultiplied radiance, alpha = coverage) with the target's MSAA sample count: opaque
-// and MASK primitives first (sorted by program, material and mesh to avoid state changes), then
-// BLEND ones back to front by the distance of their world bounds' center to the camera, with depth
-// writes off. A fullscreen pass then tone maps each sample (exposure, tone mapper, sRGB encoding,
-// src/render/tone_map.h) and averages them into the target: so blending happens in linear light and
-// antialiased edges are resolved in display space. Depth is reversed-Z in a 32-bit float buffer
-// when GL_ARB_clip_control is there (near/far from clip_planes with kReversedZFarOverNear), else
-// 24-bit (kDepth24FarOverNear). Draws whose world bounds miss the view frustum are skipped.
+// How a frame is made, in one pass straight into the destination (so MSAA is the target's): clear
+// to the background (or to alpha 0), draw opaque and MASK primitives sorted by shader program,
+// material and mesh (fewest state changes), then BLEND primitives back to front by the distance of
+// their world bounds' center to the camera, depth writes off. Shading is in linear light; each
+// fragment then applies exposure, the tone mapper and sRGB encoding (tone_map.h has the same
+// formulas in C++) and writes premultiplied display color with alpha = coverage. So BLEND
+// composites and MSAA edges are resolved in display space: the known compromise of tone mapping in
+// the material shader, chosen because a linear RGBA16F intermediate and a fullscreen tone-mapping
+// pass cost llvmpipe about as much as the whole scene (measured: 160 ms of a 440 ms 720p 4x frame).
+// With `transparent`, a last pass resolves a copy and writes it back un-premultiplied, so the target
+// holds straight alpha as PNG wants. Draws whose world bounds miss the view frustum are skipped.
+// Depth: reversed-Z (clip_planes with kReversedZFarOverNear) when the destination's depth is float
+// (RenderTargetDesc::depth = DepthFormat::Depth32F) and the context has GL_ARB_clip_control, else
+// the standard mapping with kDepth24FarOverNear.
 //
 // GL state: draw() sets all state it relies on and leaves the context with GL_DEPTH_TEST,
-// GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, clip control at the GL default,
-// program 0, vertex array 0, samplers and textures of units 0..5 unbound, active unit 0, and the
-// destination framebuffer bound with the viewport covering it.
+// GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, depth func GL_LESS, clear depth 1,
+// clip control at the GL default, program 0, vertex array 0, textures and samplers of units 0..5
+// unbound, active unit 0, and the destination framebuffer bound with the viewport covering it.
 #pragma once
 
 #include "render/camera_view.h"
@@ -73,11 +78,14 @@ struct RendererOptions {
   glm::vec3 ambient_sky_color{0.80f, 0.90f, 1.10f};   // linear RGB, bluish sky
   glm::vec3 ambient_ground_color{0.40f, 0.36f, 0.32f}; // linear RGB, brownish ground bounce
   // Largest anisotropy for textures whose samplers use mipmaps (GL_ARB/EXT_texture_filter_anisotropic
-  // when present; 1 disables): keeps a ground plane seen at a grazing angle sharp.
-  float max_anisotropy = 4.0f;
-  // Use reversed-Z depth (32-bit float depth, GL_ARB_clip_control) when the context has it.
+  // when present), which keeps a ground plane seen at a grazing angle sharp. 1 disables it; 0 means
+  // automatic: 8 on GPUs, 1 on software rasterizers (llvmpipe, softpipe), where 4x made a 720p
+  // frame of the default scene 8 times slower (3.7 s instead of 0.44 s of CPU time).
+  float max_anisotropy = 0.0f;
+  // Use reversed-Z when the destination has float depth and the context has GL_ARB_clip_control.
   bool reversed_z = true;
-  // Lights beyond this are ignored (a warning says so); the fragment shader loops over them all.
+  // Lights beyond this are ignored (a warning says so); the fragment shader loops over the rest.
+  // Fixed at create(), 1..255 (the Lights uniform block must fit GL 3.3's 16 KiB).
   int max_lights = 16;
 };
 
@@ -98,12 +106,13 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
   ~SceneRenderer();
 
-  // Binds target, clears, draws opaque + MASK, then BLEND back to front, tone maps to sRGB into the
-  // target (see the header comment). False, with last_error() saying why, only when the renderer's
-  // own framebuffer for this size cannot be made or the target belongs to another context.
+  // Binds target, clears, draws opaque + MASK, then BLEND back to front, tone mapped to sRGB (see
+  // the header comment). False, with last_error() saying why, when the target belongs to another
+  // context or (transparent output) the staging copy for this size cannot be made.
   bool draw(RenderTarget& target, const ViewCamera& camera);
   // The same into the framebuffer bound to GL_DRAW_FRAMEBUFFER now (e.g. a window's default one),
-  // `width` x `height` pixels from its lower-left corner, with that framebuffer's GL_SAMPLES.
+  // `width` x `height` pixels from its lower-left corner. It needs a depth buffer; transparent
+  // output from a multisampled one needs RGBA8 color (the resolve blit copies into RGBA8).
   bool draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
 
   struct Stats {
@@ -114,16 +123,17 @@ class SceneRenderer {
   Stats last_stats() const;
   const std::string& last_error() const;
 
-  // Exposure, tone mapper, background, lighting, anisotropy and max_lights take effect on the next
-  // draw; reversed_z too (the depth buffer is remade).
+  // Everything but max_lights (compiled into the shaders at create()) takes effect on the next draw;
+  // reversed_z remakes the depth buffer.
   const RendererOptions& options() const;
   void set_options(const RendererOptions& options);
 
   // What the scene asked for that is not drawn as asked (more lights than max_lights, an image
   // scaled down to fit, a normal map on a primitive without tangents), one line each.
   const std::vector<std::string>& warnings() const;
-  // True when the frame uses reversed-Z (options().reversed_z and the context supports it).
-  bool uses_reversed_z() const;
+  // True when options().reversed_z and the context has GL_ARB_clip_control: then frames into a
+  // Depth32F target (or a bound framebuffer with float depth) use reversed-Z.
+  bool reversed_z_available() const;
 
  private:
   struct Impl;

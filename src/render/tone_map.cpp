@@ -11,10 +11,10 @@ namespace flythrough {
 glm::vec3 tone_map_pbr_neutral(glm::vec3 color) {
   const float start_compression = 0.8f - 0.04f;
   const float desaturation = 0.15f;
-  const float x = std::min(color.r, std::min(color.g, color.b));
+  const float x = std::min(color.x, std::min(color.y, color.z));
   const float offset = x < 0.08f ? x - 6.25f * x * x : 0.04f;
   color -= offset;
-  const float peak = std::max(color.r, std::max(color.g, color.b));
+  const float peak = std::max(color.x, std::max(color.y, color.z));
   if (peak < start_compression) return color;
   const float d = 1.0f - start_compression;
   const float new_peak = 1.0f - d * d / (peak + d - start_compression);
@@ -60,7 +60,7 @@ float srgb_decode(float encoded) {
 
 glm::vec3 tone_map_to_srgb(ToneMapper mapper, glm::vec3 linear, float exposure) {
   const glm::vec3 t = tone_map(mapper, glm::max(linear, glm::vec3(0.0f)) * exposure);
-  return {srgb_encode(t.r), srgb_encode(t.g), srgb_encode(t.b)};
+  return {srgb_encode(t.x), srgb_encode(t.y), srgb_encode(t.z)};
 }
 
 }  // namespace flythrough

@@ -3,7 +3,7 @@
 // tests compare rendered pixels against (and a way to predict a pixel without GL).
 //
 //   glm::vec3 display = flythrough::tone_map_to_srgb(flythrough::ToneMapper::PbrNeutral, {1, 0, 0}, 1.0f);
-//   // display.r == srgb_encode(0.88), the neutral curve's roll-off of a saturated 1.0
+//   // display.x == srgb_encode(0.88), the neutral curve's roll-off of a saturated 1.0
 #pragma once
 
 #include <glm/vec3.hpp>

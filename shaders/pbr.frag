@@ -1,0 +1,268 @@
+#version 330 core
+// Metallic-roughness PBR (glTF 2.0 spec, appendix B): Lambert diffuse plus GGX / height-correlated
+// Smith / Schlick specular for KHR_lights_punctual lights, a hemisphere ambient fill (diffuse and a
+// sky/ground reflection through an analytic environment-BRDF fit) standing in for image-based
+// lighting, and emission, in linear light; then exposure, tone mapping and sRGB encoding (formulas
+// as src/render/tone_map.cpp, the tests' reference), so the framebuffer holds display values and
+// MSAA resolves and BLEND happen in display space.
+// The renderer inserts #define lines after #version (scene_renderer.cpp, ProgramKey):
+//   LIGHT_COUNT n, LIGHT_TYPES t0, t1, ... (each 0 point, 1 spot, 2 directional; compile-time, so the
+//   light loop unrolls without branches on the type), HAS_UV, HAS_BASE_COLOR_TEXTURE, HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE,
+//   HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT.
+
+const float PI = 3.14159265358979;
+
+struct Light {
+  vec4 position_range;  // eye-space position (point, spot), range (0: infinite)
+  vec4 direction_type;  // eye-space unit direction the light travels (spot, directional), type
+                        // (also in LIGHT_TYPES): 0 point, 1 spot, 2 directional
+  vec4 color;           // linear rgb * intensity (candela for point/spot, lux for directional)
+  vec4 spot;            // x: angle scale 1 / (cos inner - cos outer), y: offset -cos outer * scale
+};
+
+// Shared by every program, filled once per frame (binding point 1).
+layout(std140) uniform Lights {
+  vec4 u_up;            // xyz: world up in eye space
+  vec4 u_sky;           // rgb: fill radiance from the upper hemisphere
+  vec4 u_ground;        // rgb: fill radiance from the lower hemisphere
+  ivec4 u_light_count;  // x: LIGHT_COUNT
+  Light u_lights[LIGHT_COUNT > 0 ? LIGHT_COUNT : 1];
+};
+
+// Per frame (set when a program is first used in a frame).
+uniform float u_exposure;   // linear scale on radiance before tone mapping
+uniform int u_tone_mapper;  // 0 PBR Neutral, 1 ACES, 2 none (clamp)
+
+// Per material.
+uniform vec4 u_base_color_factor;
+uniform float u_metallic_factor;
+uniform float u_roughness_factor;
+uniform float u_normal_scale;
+uniform float u_occlusion_strength;
+uniform vec3 u_emissive;  // emissiveFactor * KHR_materials_emissive_strength
+uniform float u_alpha_cutoff;
+uniform bool u_double_sided;
+// Per texture slot: 0 base color, 1 metallic-roughness, 2 normal, 3 occlusion, 4 emissive.
+uniform mat3 u_uv_transform[5];  // KHR_texture_transform (identity without one)
+uniform int u_uv_set[5];         // TEXCOORD_n to sample
+uniform sampler2D u_base_color_texture;
+uniform sampler2D u_metallic_roughness_texture;
+uniform sampler2D u_normal_texture;
+uniform sampler2D u_occlusion_texture;
+uniform sampler2D u_emissive_texture;
+
+in vec3 v_position;
+in vec3 v_normal;
+#ifdef HAS_NORMAL_TEXTURE
+in vec4 v_tangent;
+#endif
+#ifdef HAS_UV
+in vec2 v_uv0;
+in vec2 v_uv1;
+#endif
+#ifdef HAS_VERTEX_COLOR
+in vec4 v_color0;
+#endif
+
+out vec4 frag_color;  // premultiplied display (sRGB-encoded) color, alpha = coverage
+
+#ifdef HAS_UV
+vec2 slot_uv(int slot) {
+  vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv0;
+  return (u_uv_transform[slot] * vec3(uv, 1.0)).xy;
+}
+#endif
+
+vec3 fresnel_schlick(vec3 f0, float v_dot_h) {
+  float m = 1.0 - v_dot_h;
+  float m2 = m * m;
+  return f0 + (1.0 - f0) * (m2 * m2 * m);  // (1 - v.h)^5 without pow: cheaper on llvmpipe
+}
+
+// GGX / Trowbridge-Reitz normal distribution, alpha^2 = roughness^4.
+float distribution_ggx(float n_dot_h, float a2) {
+  float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+  return a2 / (PI * d * d);
+}
+
+// Height-correlated Smith visibility V = G / (4 N.L N.V).
+float visibility_smith(float n_dot_l, float n_dot_v, float a2) {
+  float gv = n_dot_l * sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2);
+  float gl = n_dot_v * sqrt(n_dot_l * n_dot_l * (1.0 - a2) + a2);
+  float s = gv + gl;
+  return s > 0.0 ? 0.5 / s : 0.0;
+}
+
+// Split-sum environment BRDF (scale, bias on F0), Karis' analytic fit for mobile.
+vec2 environment_brdf(float roughness, float n_dot_v) {
+  const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+  const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+  vec4 r = roughness * c0 + c1;
+  float a004 = min(r.x * r.x, exp2(-9.28 * n_dot_v)) * r.x + r.y;
+  return vec2(-1.04, 1.04) * a004 + r.zw;
+}
+
+// Khronos PBR Neutral.
+vec3 pbr_neutral(vec3 color) {
+  const float start_compression = 0.8 - 0.04;
+  const float desaturation = 0.15;
+  float x = min(color.r, min(color.g, color.b));
+  float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+  color -= offset;
+  float peak = max(color.r, max(color.g, color.b));
+  if (peak < start_compression) return color;
+  const float d = 1.0 - start_compression;
+  float new_peak = 1.0 - d * d / (peak + d - start_compression);
+  color *= new_peak / peak;
+  float g = 1.0 - 1.0 / (desaturation * (peak - new_peak) + 1.0);
+  return mix(color, vec3(new_peak), g);
+}
+
+// ACES filmic, Stephen Hill's fit of the RRT + ODT (input scaled by 1 / 0.6 as in his BakingLab).
+vec3 aces_fitted(vec3 color) {
+  const mat3 aces_input = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823,
+                               0.01566, 0.83777);
+  const mat3 aces_output = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276,
+                                -0.07367, -0.00605, 1.07602);
+  vec3 v = aces_input * (color / 0.6);
+  vec3 a = v * (v + 0.0245786) - 0.000090537;
+  vec3 b = v * (0.983729 * v + 0.4329510) + 0.238081;
+  return aces_output * (a / b);
+}
+
+vec3 srgb_encode(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  vec3 lo = 12.92 * c;
+  vec3 hi = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
+  return mix(hi, lo, lessThanEqual(c, vec3(0.0031308)));
+}
+
+vec3 display(vec3 linear) {
+  vec3 c = max(linear, vec3(0.0)) * u_exposure;
+  if (u_tone_mapper == 0) c = pbr_neutral(c);
+  else if (u_tone_mapper == 1) c = aces_fitted(c);
+  return srgb_encode(c);
+}
+
+// The shading normal (and the geometric one) for the face the camera sees.
+vec3 shading_normal() {
+  vec3 ng = v_normal;
+  float len = length(ng);
+  ng = len > 1e-20 ? ng / len : vec3(0.0, 0.0, 1.0);
+  // Back faces of double-sided materials are lit as their own front.
+  float side = (u_double_sided && !gl_FrontFacing) ? -1.0 : 1.0;
+#ifdef HAS_NORMAL_TEXTURE
+  vec3 t = v_tangent.xyz - ng * dot(ng, v_tangent.xyz);
+  float tlen = length(t);
+  if (tlen > 1e-20) {
+    t /= tlen;
+    vec3 b = cross(ng, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+    vec3 tn = texture(u_normal_texture, slot_uv(2)).xyz * 2.0 - 1.0;
+    tn.xy *= u_normal_scale;
+    vec3 n = mat3(t, b, ng) * tn;
+    float nlen = length(n);
+    if (nlen > 1e-20) return side * (n / nlen);
+  }
+#endif
+  return side * ng;
+}
+
+void main() {
+  vec4 base = u_base_color_factor;
+#ifdef HAS_VERTEX_COLOR
+  base *= v_color0;
+#endif
+#ifdef HAS_BASE_COLOR_TEXTURE
+  base *= texture(u_base_color_texture, slot_uv(0));
+#endif
+#ifdef ALPHA_MASK
+  if (base.a < u_alpha_cutoff) discard;
+#endif
+#ifndef ALPHA_BLEND
+  base.a = 1.0;
+#endif
+
+#ifdef UNLIT
+  vec3 color = base.rgb;
+#else
+  vec3 n = shading_normal();
+  vec3 v = normalize(-v_position);
+  float metallic = u_metallic_factor;
+  float roughness = u_roughness_factor;
+#ifdef HAS_METALLIC_ROUGHNESS_TEXTURE
+  vec4 mr = texture(u_metallic_roughness_texture, slot_uv(1));
+  roughness *= mr.g;
+  metallic *= mr.b;
+#endif
+  // 0.045: below it the highlight of a point light gets narrower than a pixel and aliases.
+  roughness = clamp(roughness, 0.045, 1.0);
+  metallic = clamp(metallic, 0.0, 1.0);
+  float a2 = roughness * roughness * roughness * roughness;
+  vec3 c_diff = base.rgb * (1.0 - metallic);
+  vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+  // Interpolated normals can face slightly away from the eye at silhouettes.
+  float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
+
+  vec3 color = vec3(0.0);
+#if LIGHT_COUNT > 0
+  const int light_types[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_TYPES);
+  for (int i = 0; i < LIGHT_COUNT; ++i) {
+    Light light = u_lights[i];
+    int type = light_types[i];
+    vec3 l;
+    float attenuation = 1.0;
+    if (type == 2) {
+      l = -light.direction_type.xyz;
+    } else {
+      vec3 d = light.position_range.xyz - v_position;
+      float dist2 = max(dot(d, d), 1e-12);
+      float dist = sqrt(dist2);
+      l = d / dist;
+      attenuation = 1.0 / dist2;
+      float range = light.position_range.w;
+      if (range > 0.0) {
+        // KHR_lights_punctual's recommended window: clamp(1 - (d / range)^4, 0, 1) / d^2.
+        float r = dist / range;
+        attenuation *= clamp(1.0 - r * r * r * r, 0.0, 1.0);
+      }
+      if (type == 1) {
+        float cd = dot(light.direction_type.xyz, -l);
+        float s = clamp(cd * light.spot.x + light.spot.y, 0.0, 1.0);
+        attenuation *= s * s;
+      }
+    }
+    float n_dot_l = dot(n, l);
+    if (n_dot_l <= 0.0 || attenuation <= 0.0) continue;
+    vec3 h = normalize(l + v);
+    float n_dot_h = max(dot(n, h), 0.0);
+    float v_dot_h = max(dot(v, h), 0.0);
+    vec3 f = fresnel_schlick(f0, v_dot_h);
+    vec3 diffuse = (1.0 - f) * c_diff * (1.0 / PI);
+    vec3 specular = f * (distribution_ggx(n_dot_h, a2) * visibility_smith(n_dot_l, n_dot_v, a2));
+    color += (diffuse + specular) * light.color.rgb * (attenuation * n_dot_l);
+  }
+#endif
+
+  // Hemisphere fill: diffuse irradiance / pi of sky above and ground below is exactly this mix;
+  // the reflection sees the horizon, sharp when smooth and spread toward the diffuse mix when rough.
+  vec3 up = u_up.xyz;
+  vec3 fill_diffuse = mix(u_ground.rgb, u_sky.rgb, 0.5 + 0.5 * dot(n, up));
+  vec3 r = reflect(-v, n);
+  float horizon_width = mix(0.05, 1.0, roughness);
+  vec3 fill_reflected = mix(u_ground.rgb, u_sky.rgb, clamp(0.5 + 0.5 * dot(r, up) / horizon_width, 0.0, 1.0));
+  vec2 env = environment_brdf(roughness, n_dot_v);
+  float occlusion = 1.0;
+#ifdef HAS_OCCLUSION_TEXTURE
+  occlusion = 1.0 + u_occlusion_strength * (texture(u_occlusion_texture, slot_uv(3)).r - 1.0);
+#endif
+  color += (c_diff * fill_diffuse + fill_reflected * (f0 * env.x + env.y)) * occlusion;
+
+  vec3 emissive = u_emissive;
+#ifdef HAS_EMISSIVE_TEXTURE
+  emissive *= texture(u_emissive_texture, slot_uv(4)).rgb;
+#endif
+  color += emissive;
+#endif  // UNLIT
+
+  frag_color = vec4(display(color) * base.a, base.a);
+}

@@ -1,0 +1,52 @@
+#version 330 core
+// Metallic-roughness PBR, vertex stage: positions, normals and tangent frames into eye space.
+// The renderer inserts #define lines after #version for the material's features (scene_renderer.cpp,
+// ProgramKey): HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_tangent;  // xyz, w = bitangent sign (glTF)
+layout(location = 3) in vec2 a_uv0;
+layout(location = 4) in vec2 a_uv1;
+layout(location = 5) in vec4 a_color0;   // linear RGBA
+
+// Shared by every program, filled once per frame (binding point 0).
+layout(std140) uniform Camera {
+  mat4 u_projection;
+};
+
+// Per draw. Model-view is world * view multiplied in double on the CPU, so large world coordinates
+// keep their precision near the camera.
+uniform mat4 u_model_view;
+uniform mat3 u_normal_matrix;  // inverse transpose of mat3(u_model_view)
+uniform float u_handedness;    // sign of det(model): a mirroring transform flips the bitangent
+
+out vec3 v_position;  // eye space
+out vec3 v_normal;    // eye space, not normalized
+#ifdef HAS_NORMAL_TEXTURE
+out vec4 v_tangent;   // eye space xyz, bitangent sign w
+#endif
+#ifdef HAS_UV
+out vec2 v_uv0;
+out vec2 v_uv1;
+#endif
+#ifdef HAS_VERTEX_COLOR
+out vec4 v_color0;
+#endif
+
+void main() {
+  vec4 p = u_model_view * vec4(a_position, 1.0);
+  v_position = p.xyz;
+  v_normal = u_normal_matrix * a_normal;
+#ifdef HAS_NORMAL_TEXTURE
+  v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w * u_handedness);
+#endif
+#ifdef HAS_UV
+  v_uv0 = a_uv0;
+  v_uv1 = a_uv1;
+#endif
+#ifdef HAS_VERTEX_COLOR
+  v_color0 = a_color0;
+#endif
+  gl_Position = u_projection * p;
+}

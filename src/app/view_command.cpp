@@ -1,0 +1,171 @@
+// `flythrough view [SCENE] [PATH]`: the interactive viewer (src/viewer/viewer.h). Inputs are read and
+// checked here exactly as `render` reads them (exit 2 on bad input, before any window opens); then
+// the window plays the fly-through. `--frame K --screenshot OUT.png` shows frame K paused, writes what
+// the window shows and exits: the frame equals `render --frames K` at the same size and samples.
+#include "app/command.h"
+#include "app/default_assets.h"
+#include "app/exit_codes.h"
+#include "app/orbit_path.h"
+#include "app/path_loading.h"
+#include "app/render_inputs.h"
+
+#include "motion/camera_path.h"
+#include "viewer/view_script.h"
+#include "viewer/viewer.h"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <variant>
+
+namespace flythrough {
+
+namespace {
+
+std::atomic<int> g_view_signal{0};  // signals are process-wide: the one piece of process state
+
+extern "C" void on_view_signal(int signal) { g_view_signal.store(signal); }
+
+struct ViewOptions {
+  std::vector<std::string> inputs;
+  std::string size = "1280x720";
+  int samples = 4;
+  std::string background = "grey";
+  float exposure = 1.0f;
+  int scene_index = -1;
+  std::optional<double> fps;
+  std::optional<int> frame;
+  std::string screenshot;
+  bool overlay = false;
+  bool hud = false;
+  std::string script;
+  std::string save_as;
+  bool no_vsync = false;
+};
+
+int run_view(const ViewOptions& options) {
+  const auto size = parse_size(options.size);
+  if (!size) {
+    std::cerr << "flythrough: --size: expected WIDTHxHEIGHT with 1..16384 each, got \"" << options.size << "\"\n";
+    return kExitBadInput;
+  }
+  const auto background = parse_background(options.background);
+  if (!background || background->transparent) {
+    std::cerr << "flythrough: --background: expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1"
+              << (background ? " (a window shows no transparency; render has --background transparent)" : "")
+              << ", got \"" << options.background << "\"\n";
+    return kExitBadInput;
+  }
+  const auto inputs = classify_inputs(options.inputs);
+  if (!inputs.error.empty()) {
+    std::cerr << "flythrough: " << inputs.error << "\n";
+    return kExitBadInput;
+  }
+  std::optional<ViewScript> script;
+  if (!options.script.empty()) {
+    auto loaded = load_view_script(options.script);
+    if (const auto* error = std::get_if<ScriptError>(&loaded)) {
+      std::cerr << "flythrough: " << error->message << "\n";
+      return kExitBadInput;
+    }
+    script = std::get<ViewScript>(std::move(loaded));
+  }
+  auto scene = load_render_scene(inputs.scene_file, options.scene_index, false);
+  if (!scene) return kExitBadInput;
+  std::optional<CameraPath> path;
+  std::string path_name;
+  if (!inputs.path_file.empty()) {
+    path = load_camera_path(inputs.path_file);
+    path_name = inputs.path_file;
+  } else if (inputs.scene_file.empty()) {
+    path = load_camera_path_text(default_path_json(), kDefaultPathName);
+    path_name = kDefaultPathName;
+  } else {
+    path = CameraPath::build(orbit_path(scene->bounds));
+    path_name = "orbit of " + inputs.scene_file;
+  }
+  if (!path) return kExitBadInput;
+  const double fps = options.fps.value_or(path->fps());
+  const int frames = frame_count(path->duration(), fps, path->closed());
+  if (options.frame && *options.frame >= frames) {
+    std::cerr << "flythrough: --frame " << *options.frame << ": the path has " << frames << " frames (0.."
+              << frames - 1 << ") at " << fps << " fps\n";
+    return kExitBadInput;
+  }
+
+  ViewerOptions viewer;
+  viewer.scene = std::move(*scene);
+  viewer.scene_name = inputs.scene_file.empty() ? kDefaultSceneName : inputs.scene_file;
+  viewer.path = path->spec();
+  viewer.path_name = path_name;
+  viewer.path_file = inputs.path_file;
+  viewer.save_file = !options.save_as.empty() ? options.save_as
+                     : !inputs.path_file.empty() ? inputs.path_file
+                                                 : "view.path.json";
+  viewer.fps = options.fps;
+  viewer.width = size->width;
+  viewer.height = size->height;
+  viewer.samples = options.samples;
+  viewer.renderer.background_srgb = background->color;
+  viewer.renderer.exposure = options.exposure;
+  viewer.start_frame = options.frame;
+  if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
+  viewer.screenshot_file = options.screenshot;
+  viewer.overlay = options.overlay;
+  viewer.hud = options.hud;
+  viewer.script = std::move(script);
+  viewer.script_name = options.script;
+  viewer.vsync = !options.no_vsync;
+  viewer.stop = &g_view_signal;
+
+  g_view_signal.store(0);
+  auto previous_int = std::signal(SIGINT, on_view_signal);
+  auto previous_term = std::signal(SIGTERM, on_view_signal);
+  const ViewerOutcome outcome = run_viewer(std::move(viewer), std::cerr);
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+
+  switch (outcome.status) {
+    case ViewerOutcome::Status::Ok: break;
+    case ViewerOutcome::Status::NoDisplay:
+      std::cerr << "flythrough: view: no display to open a window on (" << outcome.error
+                << "); `flythrough render` renders the frames offscreen without one\n";
+      return kExitRuntime;
+    case ViewerOutcome::Status::Failed:
+      std::cerr << "flythrough: view: " << outcome.error << "\n";
+      return kExitRuntime;
+  }
+  if (g_view_signal.load() == SIGINT) return kExitInterrupted;
+  if (g_view_signal.load() == SIGTERM) return kExitTerminated;
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app, Command& command) {
+  auto o = std::make_shared<ViewOptions>();
+  CLI::App* sub = app.add_subcommand("view", "Play the fly-through in a window; inspect and edit the path (H in the window lists the keys)");
+  sub->add_option("inputs", o->inputs, "[SCENE.gltf|.glb] [PATH.json]; none: the embedded default scene and path; a scene alone: an orbit around it")
+      ->expected(0, 2);
+  sub->add_option("--size", o->size, "Framebuffer size WIDTHxHEIGHT (pixels; on HiDPI the window is smaller in screen units)")
+      ->capture_default_str();
+  sub->add_option("--samples", o->samples, "MSAA samples per pixel, as render --samples (1 = off)")
+      ->check(CLI::Range(1, 16))->capture_default_str();
+  sub->add_option("--background", o->background, "grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(CLI::PositiveNumber);
+  sub->add_option("--frame", o->frame, "Start paused at frame K of the render frame grid")->check(CLI::NonNegativeNumber);
+  auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frame, default 0) to this PNG and exit");
+  sub->add_flag("--overlay", o->overlay, "Show the path overlay (P)");
+  sub->add_flag("--hud", o->hud, "Show the HUD (I)");
+  auto* script = sub->add_option("--script", o->script, "Run the viewer commands in FILE (see src/viewer/view_script.h)");
+  script->excludes(shot);
+  sub->add_option("--save-as", o->save_as, "Where Ctrl+S writes the path (default: PATH, else view.path.json)");
+  sub->add_flag("--no-vsync", o->no_vsync, "Draw as fast as possible instead of at the display's rate");
+  sub->callback([&command, o] { command.run = [o] { return run_view(*o); }; });
+}
+
+}  // namespace flythrough
