@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Writes the malformed-glTF corpus tests/data/gltf/bad/ (each file named after what it breaks) and
+tests/data/gltf/bad/expected.json (a phrase each error message must contain), plus the tiny good
+scene tests/data/gltf/quad.gltf. Deterministic. Regenerate: python3 scripts/make-bad-gltf.py"""
+import base64, copy, json, os, struct
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "gltf")
+
+def buffer_bytes():
+    # A unit quad: 4 positions (float32 x3), 6 uint16 indices.
+    pos = [(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)]
+    data = b"".join(struct.pack("<3f", *p) for p in pos)
+    data += struct.pack("<6H", 0, 1, 2, 0, 2, 3) + b"\0\0"
+    return data
+
+def quad():
+    data = buffer_bytes()
+    return {
+        "asset": {"version": "2.0", "generator": "flythrough make-bad-gltf.py"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+        "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.2, 0.2, 1]}}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+             "min": [-1, -1, 0], "max": [1, 1, 0]},
+            {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        ],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 48, "target": 34962},
+            {"buffer": 0, "byteOffset": 48, "byteLength": 12, "target": 34963},
+        ],
+        "buffers": [{"byteLength": len(data),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+    }
+
+def variant(edit):
+    doc = copy.deepcopy(quad())
+    edit(doc)
+    return doc
+
+def set_index_out_of_range(doc):
+    data = bytearray(buffer_bytes())
+    struct.pack_into("<H", data, 48 + 4, 9)  # index 9 of 4 vertices
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(bytes(data)).decode()
+
+def cycle(doc):
+    doc["nodes"] = [{"mesh": 0, "children": [1]}, {"children": [0]}]
+
+CASES = {
+    # name: (document or bytes, phrase the message must contain)
+    "index-out-of-range.gltf": (variant(set_index_out_of_range), "index"),
+    "accessor-past-end-of-buffer.gltf": (variant(lambda d: d["accessors"][0].update(count=400)), "accessors[0]"),
+    "bufferview-past-end-of-buffer.gltf": (variant(lambda d: d["bufferViews"][1].update(byteLength=4000)), "bufferViews[1]"),
+    "missing-buffer-file.gltf": (variant(lambda d: d["buffers"][0].update(uri="no-such-file.bin")), "no-such-file.bin"),
+    "absolute-uri.gltf": (variant(lambda d: d["buffers"][0].update(uri="/etc/passwd")), "/etc/passwd"),
+    "dotdot-uri.gltf": (variant(lambda d: d["buffers"][0].update(uri="../../secret.bin")), "secret.bin"),
+    "percent-encoded-dotdot-uri.gltf": (variant(lambda d: d["buffers"][0].update(uri="%2E%2E/secret.bin")), "secret.bin"),
+    "http-uri.gltf": (variant(lambda d: d["buffers"][0].update(uri="http://example.invalid/a.bin")), "http"),
+    "node-cycle.gltf": (variant(cycle), "cycle"),
+    "bad-component-type.gltf": (variant(lambda d: d["accessors"][0].update(componentType=5000)), "componentType"),
+    "scene-out-of-range.gltf": (variant(lambda d: d.update(scene=7)), "scene"),
+    "mesh-index-out-of-range.gltf": (variant(lambda d: d["nodes"][0].update(mesh=5)), "mesh"),
+    "not-json.gltf": (b"{ this is not json", "JSON"),
+    "truncated.glb": (None, "truncated"),
+}
+
+def glb(doc):
+    js = json.dumps(doc, separators=(",", ":")).encode()
+    js += b" " * (-len(js) % 4)
+    body = struct.pack("<II", len(js), 0x4E4F534A) + js
+    return struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body
+
+def main():
+    os.makedirs(os.path.join(ROOT, "bad"), exist_ok=True)
+    with open(os.path.join(ROOT, "quad.gltf"), "w") as f:
+        json.dump(quad(), f, indent=1, sort_keys=True)
+        f.write("\n")
+    expected = {}
+    for name, (content, phrase) in CASES.items():
+        path = os.path.join(ROOT, "bad", name)
+        if name == "truncated.glb":
+            content = glb(quad())[:40]
+        with open(path, "wb") as f:
+            f.write(content if isinstance(content, bytes) else (json.dumps(content, indent=1, sort_keys=True) + "\n").encode())
+        expected[name] = phrase
+    with open(os.path.join(ROOT, "bad", "expected.json"), "w") as f:
+        json.dump(expected, f, indent=1, sort_keys=True)
+        f.write("\n")
+
+if __name__ == "__main__":
+    main()

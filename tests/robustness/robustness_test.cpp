@@ -1,0 +1,96 @@
+#include "run_command.h"
+
+#include "image/png_io.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace flythrough::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kData = fs::path(FLYTHROUGH_SOURCE_DIR) / "tests" / "data";
+
+TEST(MalformedGltf, EachCorpusFileIsExit2WithAMessageNamingTheProblem) {
+  std::ifstream in(kData / "gltf" / "bad" / "expected.json");
+  const auto expected = nlohmann::json::parse(in);
+  ASSERT_GT(expected.size(), 10u);
+  const fs::path out = fs::temp_directory_path() / ("ft_bad_" + std::to_string(::getpid()));
+  for (const auto& [name, phrase] : expected.items()) {
+    const fs::path file = kData / "gltf" / "bad" / name;
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const auto r = run_flythrough("render '" + file.string() + "' -o " + out.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << name << " message must name the file:\n" << r.err;
+    EXPECT_NE(r.err.find(phrase.get<std::string>()), std::string::npos) << name << " expected \"" << phrase << "\" in\n" << r.err;
+    EXPECT_FALSE(fs::exists(out / "frame_00000.png")) << name;
+  }
+  fs::remove_all(out);
+}
+
+TEST(MalformedPath, CorpusFilesAreExit2ThroughTheRenderCommandToo) {
+  const fs::path out = fs::temp_directory_path() / ("ft_badpath_" + std::to_string(::getpid()));
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(kData / "paths" / "bad")) {
+    const auto r = run_flythrough("render '" + entry.path().string() + "' -o " + out.string() + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << entry.path() << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << entry.path() << "\n" << r.err;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+  fs::remove_all(out);
+}
+
+// Peak resident memory of one `flythrough render` of `frames` frames of a one-quad scene.
+long peak_rss_kib(int frames, const fs::path& out) {
+  const double fps = 100;  // a 10 s path: 1001 frames at 100 fps, more with a higher fps
+  const std::string path_json = R"({"duration": )" + std::to_string((frames - 1) / fps) +
+                                R"(, "fps": 100, "curve": {"points": [[0,0,4],[1,0,4],[1,1,4]]},
+      "orientation": {"mode": "center-of-interest", "center": [0,0,0]}})";
+  const auto path_file = write_temp("mem_path.json", path_json);
+  const std::string scene = (kData / "gltf" / "quad.gltf").string();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 2);
+    const std::string o = out.string();
+    ::execl(FLYTHROUGH_EXE, FLYTHROUGH_EXE, "render", scene.c_str(), path_file.c_str(), "-o", o.c_str(), "--size",
+            "16x16", "--samples", "1", "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "render of " << frames << " frames failed";
+  return usage.ru_maxrss;
+}
+
+TEST(LongRender, TenThousandFramesUseNoMoreMemoryThanAHundred) {
+  const fs::path a = fs::temp_directory_path() / ("ft_mem100_" + std::to_string(::getpid()));
+  const fs::path b = fs::temp_directory_path() / ("ft_mem10k_" + std::to_string(::getpid()));
+  const long small = peak_rss_kib(100, a);
+  const long large = peak_rss_kib(10000, b);
+  size_t written = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(b)) ++written;
+  EXPECT_EQ(written, 10001u);  // 10,000 frames and cameras.json
+  std::cout << "peak RSS: 100 frames " << small << " KiB, 10000 frames " << large << " KiB\n";
+  // Steady memory: what grows with the frame count is cameras.json (~0.5 KiB a frame, built in
+  // memory once) and the frame list; 10% of the baseline plus 8 MiB covers those and allocator
+  // noise, while a leak of one 16x16 frame (1 KiB) per frame alone would add 10 MiB.
+  EXPECT_LE(large, small + small / 10 + 8 * 1024) << "100 frames: " << small << " KiB, 10000: " << large << " KiB";
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+}  // namespace
+}  // namespace flythrough::test
