@@ -5,10 +5,10 @@
 // lighting, and emission, in linear light; then exposure, tone mapping and sRGB encoding (formulas
 // as src/render/tone_map.cpp, the tests' reference), so the framebuffer holds display values and
 // MSAA resolves and BLEND happen in display space.
-// The renderer inserts #define lines after #version (scene_renderer.cpp, ProgramKey):
+// The renderer inserts #define lines after #version (scene_renderer.cpp, build_pbr_program):
 //   LIGHT_COUNT n, LIGHT_TYPES t0, t1, ... (each 0 point, 1 spot, 2 directional; compile-time, so the
-//   light loop unrolls without branches on the type), HAS_UV, HAS_BASE_COLOR_TEXTURE, HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE,
-//   HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT.
+//   light loop unrolls without branches on the type), HAS_UV, HAS_BASE_COLOR_TEXTURE,
+//   HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE, HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT.
 
 const float PI = 3.14159265358979;
 

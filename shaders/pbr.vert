@@ -1,7 +1,7 @@
 #version 330 core
 // Metallic-roughness PBR, vertex stage: positions, normals and tangent frames into eye space.
 // The renderer inserts #define lines after #version for the material's features (scene_renderer.cpp,
-// ProgramKey): HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
+// build_pbr_program): HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <string_view>
@@ -156,7 +155,8 @@ class GlSampler {
  public:
   GlSampler() = default;
   explicit GlSampler(GlContext& context) : context_(&context) { context.gl().GenSamplers(1, &id_); }
-  GlSampler(GlSampler&& o) noexcept : context_(std::exchange(o.context_, nullptr)), id_(std::exchange(o.id_, 0)) {}
+  GlSampler(GlSampler&& o) noexcept
+      : context_(std::exchange(o.context_, nullptr)), id_(std::exchange(o.id_, 0)) {}
   GlSampler& operator=(GlSampler&& o) noexcept {
     if (this != &o) {
       reset();
@@ -637,7 +637,8 @@ GlResult<bool> SceneRenderer::Impl::upload(const Scene& scene) {
     std::size_t offset = 0;
     for (const Block& b : blocks) {
       if (b.bytes > 0) {
-        gl.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(b.bytes), b.data);
+        gl.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(b.bytes),
+                         b.data);
       }
       gl.EnableVertexAttribArray(b.location);
       gl.VertexAttribPointer(b.location, b.components, GL_FLOAT, GL_FALSE, 0,
@@ -730,11 +731,13 @@ GlResult<bool> SceneRenderer::Impl::upload(const Scene& scene) {
     world_bounds.add(item.bounds.max);
     (m.alpha_mode == AlphaMode::Blend ? blend : opaque).push_back(item);
   }
-  // Opaque before MASK (discard defeats early depth tests), then by program, material, mesh.
+  // State order (program, material, mesh): the per-frame near-to-far sort is stable, so draws at
+  // equal distances (instances of one mesh in a row) keep it.
   std::stable_sort(opaque.begin(), opaque.end(), [&](const DrawItem& a, const DrawItem& b) {
     const bool mask_a = materials[a.material].alpha_mode == AlphaMode::Mask;
     const bool mask_b = materials[b.material].alpha_mode == AlphaMode::Mask;
-    return std::tie(mask_a, a.program, a.material, a.primitive) < std::tie(mask_b, b.program, b.material, b.primitive);
+    return std::tie(mask_a, a.program, a.material, a.primitive) <
+           std::tie(mask_b, b.program, b.material, b.primitive);
   });
 
   // Frame-level objects.
@@ -815,7 +818,8 @@ bool SceneRenderer::Impl::ensure_staging(int width, int height) {
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
     last_error = "renderer: staging framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
                  " for transparent output failed: " +
-                 (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete (status " + std::to_string(status) + ")");
+                 (error != GL_NO_ERROR ? gl_error_name(error)
+                                       : "incomplete (status " + std::to_string(status) + ")");
     return false;
   }
   staging = std::move(b);
@@ -897,7 +901,9 @@ bool SceneRenderer::Impl::render(GLuint destination, int width, int height, bool
   // Reversed-Z needs float depth: fixed point would keep its precision at the near plane again.
   const bool reversed = options.reversed_z && clip_control && float_depth;
   const double aspect = double(width) / double(height);
-  tone_mapper_index = options.tone_mapper == ToneMapper::PbrNeutral ? 0 : options.tone_mapper == ToneMapper::Aces ? 1 : 2;
+  tone_mapper_index = options.tone_mapper == ToneMapper::PbrNeutral ? 0
+                      : options.tone_mapper == ToneMapper::Aces     ? 1
+                                                                    : 2;
 
   // Camera.
   Aabb bounds;
@@ -994,7 +1000,11 @@ bool SceneRenderer::Impl::render(GLuint destination, int width, int height, bool
       opaque_order.emplace_back(farthest_distance(item.bounds, camera.position), &item);
     }
   }
-  if (getenv("FT_NOSORT") == nullptr) std::stable_sort(opaque_order.begin(), opaque_order.end(), [&](const auto& a, const auto& b) {
+  // Near to far by each draw's farthest bounds corner (large enclosing draws like a ground plane go
+  // last): llvmpipe then skips shading hidden fragments (early depth test; measured 51 vs 346 ms
+  // for 10 stacked fullscreen quads at 720p without MSAA; with MSAA llvmpipe tests depth late).
+  // Opaque before MASK, whose discard defeats the early test.
+  std::stable_sort(opaque_order.begin(), opaque_order.end(), [&](const auto& a, const auto& b) {
     const bool mask_a = materials[a.second->material].alpha_mode == AlphaMode::Mask;
     const bool mask_b = materials[b.second->material].alpha_mode == AlphaMode::Mask;
     return std::tie(mask_a, a.first) < std::tie(mask_b, b.first);
@@ -1081,7 +1091,9 @@ GlResult<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& s
     return Result::failure(label + ": " + problem);
   }
   std::string error;
-  if (!context.make_current(&error)) return Result::failure("renderer: cannot make the GL context current: " + error);
+  if (!context.make_current(&error)) {
+    return Result::failure("renderer: cannot make the GL context current: " + error);
+  }
   auto impl = std::make_unique<Impl>();
   impl->context = &context;
   impl->options = options;
@@ -1133,7 +1145,8 @@ bool SceneRenderer::draw_to_bound_framebuffer(int width, int height, const ViewC
   // The default framebuffer names its depth buffer GL_DEPTH, a framebuffer object GL_DEPTH_ATTACHMENT.
   const GLenum depth = destination == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
   GLint object_type = GL_NONE, component_type = GL_NONE;
-  gl.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &object_type);
+  gl.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+                                         &object_type);
   if (object_type == GL_NONE) {
     drain_gl_errors(gl);
     r.last_error = "renderer: the bound framebuffer has no depth buffer";

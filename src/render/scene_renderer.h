@@ -11,19 +11,24 @@
 //   auto rgba = target.read_rgba8();             // straight-alpha RGBA8, sRGB-encoded
 //
 // How a frame is made, in one pass straight into the destination (so MSAA is the target's): clear
-// to the background (or to alpha 0), draw opaque and MASK primitives sorted by shader program,
-// material and mesh (fewest state changes), then BLEND primitives back to front by the distance of
-// their world bounds' center to the camera, depth writes off. Shading is in linear light; each
-// fragment then applies exposure, the tone mapper and sRGB encoding (tone_map.h has the same
-// formulas in C++) and writes premultiplied display color with alpha = coverage. So BLEND
-// composites and MSAA edges are resolved in display space: the known compromise of tone mapping in
-// the material shader, chosen because a linear RGBA16F intermediate and a fullscreen tone-mapping
-// pass cost llvmpipe about as much as the whole scene (measured: 160 ms of a 440 ms 720p 4x frame).
-// With `transparent`, a last pass resolves a copy and writes it back un-premultiplied, so the target
-// holds straight alpha as PNG wants. Draws whose world bounds miss the view frustum are skipped.
+// to the background (or to alpha 0); draw opaque, then MASK primitives near to far by their
+// farthest bounds corner (llvmpipe's early depth test then skips hidden fragments), skipping
+// redundant program, material, texture, VAO and culling changes; then BLEND primitives back to
+// front by the distance of their world bounds' center to the camera, depth writes off. Draws whose
+// world bounds miss the view frustum are skipped. Shading is in linear light; each fragment then
+// applies exposure, the tone mapper and sRGB encoding (tone_map.h has the same formulas in C++) and
+// writes premultiplied display color, alpha = coverage. So BLEND composites and MSAA edges resolve
+// in display space: the known compromise of tone mapping in the material shader, chosen because an
+// RGBA16F intermediate plus a fullscreen tone-mapping pass cost llvmpipe a third of a 720p 4x MSAA
+// frame of the default scene (160 of 440 ms CPU, measured). With `transparent`, a last pass
+// resolves a copy and writes it back un-premultiplied, so the target holds straight alpha.
 // Depth: reversed-Z (clip_planes with kReversedZFarOverNear) when the destination's depth is float
 // (RenderTargetDesc::depth = DepthFormat::Depth32F) and the context has GL_ARB_clip_control, else
-// the standard mapping with kDepth24FarOverNear.
+// the standard mapping with kDepth24FarOverNear. Light types are compiled into the shaders (the
+// light loop unrolls; twice as fast on llvmpipe), so toggling the default light recompiles them.
+//
+// Lifetime: like every GL object, destroy the renderer before its context. A moved-from renderer
+// may only be destroyed or assigned to.
 //
 // GL state: draw() sets all state it relies on and leaves the context with GL_DEPTH_TEST,
 // GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, depth func GL_LESS, clear depth 1,
@@ -52,8 +57,8 @@ namespace flythrough {
 // the key's illuminance is in lux, like a directional light's intensity.
 struct DefaultLighting {
   bool enabled_when_scene_has_none = true;
-  // World direction the light travels (normalized on use): from high in front-left of a camera
-  // that looks down -Z, so +Y-up models get a lit top, front and left side.
+  // World direction the light travels (normalized on use): from above, behind and left of a camera
+  // on +Z looking down -Z, so a +Y-up model facing +Z (glTF's front) gets a lit top, front and left.
   glm::vec3 key_direction{0.35f, -0.8f, -0.5f};
   glm::vec3 key_color{1.0f, 0.96f, 0.9f};  // linear RGB, slightly warm like daylight
   float key_illuminance = 3.0f;             // lux; 3 gives white (albedo 0.8) surfaces facing it ~0.76
@@ -74,9 +79,11 @@ struct RendererOptions {
   // above, `ambient * ambient_sky_color`, and the ground's from below, `ambient *
   // ambient_ground_color`. A white Lambert surface facing up reflects ambient * sky color; occlusion
   // textures darken only this term. 0 turns it off (then unlit sides of objects are black).
-  float ambient = 0.35f;
-  glm::vec3 ambient_sky_color{0.80f, 0.90f, 1.10f};   // linear RGB, bluish sky
-  glm::vec3 ambient_ground_color{0.40f, 0.36f, 0.32f}; // linear RGB, brownish ground bounce
+  // The defaults put the sky fill (0.25 * 0.9) at about a quarter of what the default 3-lux key gives
+  // a surface facing it (3 / pi = 0.95), like a clear day, so sides turned from the sun keep shape.
+  float ambient = 0.25f;
+  glm::vec3 ambient_sky_color{0.80f, 0.90f, 1.10f};    // linear RGB, bluish sky
+  glm::vec3 ambient_ground_color{0.50f, 0.45f, 0.40f};  // linear RGB, warm ground bounce
   // Largest anisotropy for textures whose samplers use mipmaps (GL_ARB/EXT_texture_filter_anisotropic
   // when present), which keeps a ground plane seen at a grazing angle sharp. 1 disables it; 0 means
   // automatic: 8 on GPUs, 1 on software rasterizers (llvmpipe, softpipe), where 4x made a 720p
@@ -84,8 +91,8 @@ struct RendererOptions {
   float max_anisotropy = 0.0f;
   // Use reversed-Z when the destination has float depth and the context has GL_ARB_clip_control.
   bool reversed_z = true;
-  // Lights beyond this are ignored (a warning says so); the fragment shader loops over the rest.
-  // Fixed at create(), 1..255 (the Lights uniform block must fit GL 3.3's 16 KiB).
+  // Scene lights beyond this are dropped at create() (a warning says so), 1..255: the Lights uniform
+  // block must fit GL 3.3's 16 KiB.
   int max_lights = 16;
 };
 
@@ -108,7 +115,8 @@ class SceneRenderer {
 
   // Binds target, clears, draws opaque + MASK, then BLEND back to front, tone mapped to sRGB (see
   // the header comment). False, with last_error() saying why, when the target belongs to another
-  // context or (transparent output) the staging copy for this size cannot be made.
+  // context, the shaders fail to recompile for changed default lighting, or (transparent output)
+  // the staging copy for this size cannot be made.
   bool draw(RenderTarget& target, const ViewCamera& camera);
   // The same into the framebuffer bound to GL_DRAW_FRAMEBUFFER now (e.g. a window's default one),
   // `width` x `height` pixels from its lower-left corner. It needs a depth buffer; transparent
@@ -123,8 +131,8 @@ class SceneRenderer {
   Stats last_stats() const;
   const std::string& last_error() const;
 
-  // Everything but max_lights (compiled into the shaders at create()) takes effect on the next draw;
-  // reversed_z remakes the depth buffer.
+  // Everything but max_lights (applied at create()) takes effect on the next draw; turning the
+  // default light on or off recompiles the shaders then.
   const RendererOptions& options() const;
   void set_options(const RendererOptions& options);
 
