@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa libgl-dev libglfw3-dev
   xvfb xauth xdotool python3
   python3-jsonschema
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

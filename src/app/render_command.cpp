@@ -22,6 +22,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -58,12 +59,14 @@ Image to_output_image(const std::vector<std::uint8_t>& rgba, int width, int heig
     image.pixels = rgba;
     return image;
   }
+  // Four-byte copies overlapping by one byte (the next pixel overwrites the alpha): 0.5 ms instead
+  // of 1.4 ms for byte stores at 1280x720 (docs/performance.md). The last pixel is copied by itself
+  // so nothing is written past the end.
   const size_t pixels = size_t(width) * size_t(height);
-  for (size_t i = 0; i < pixels; ++i) {
-    image.pixels[3 * i + 0] = rgba[4 * i + 0];
-    image.pixels[3 * i + 1] = rgba[4 * i + 1];
-    image.pixels[3 * i + 2] = rgba[4 * i + 2];
-  }
+  const std::uint8_t* src = rgba.data();
+  std::uint8_t* dst = image.pixels.data();
+  for (size_t i = 0; i + 1 < pixels; ++i, src += 4, dst += 3) std::memcpy(dst, src, 4);
+  if (pixels > 0) std::memcpy(dst, src, 3);
   return image;
 }
 
@@ -186,19 +189,29 @@ int run_render(const RenderOptions& options) {
   int exit_code = kExitOk;
   std::string failure;
   const auto start = std::chrono::steady_clock::now();
-  double draw_seconds = 0, readback_seconds = 0;
+  // Where the GL thread's time goes, for the summary: drawing, resolve + readback (on llvmpipe this
+  // includes waiting for its rasterizer threads), RGBA to RGB, and blocking on a full encoder queue.
+  double draw_seconds = 0, readback_seconds = 0, convert_seconds = 0, queue_seconds = 0;
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
 
   auto hand_over_oldest = [&]() -> bool {
-    const auto t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     if (!target->finish_readback(rgba)) {
       failure = "reading back frame " + std::to_string(in_flight.front()) + " failed";
       return false;
     }
-    readback_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    readback_seconds += seconds_since(t0);
     const int frame = in_flight.front();
     in_flight.erase(in_flight.begin());
-    const IoStatus submitted = writer.submit((fs::path(options.out_dir) / frame_file_name(frame, total)).string(),
-                                             to_output_image(rgba, size->width, size->height, background->transparent));
+    t0 = std::chrono::steady_clock::now();
+    Image image = to_output_image(rgba, size->width, size->height, background->transparent);
+    convert_seconds += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    const IoStatus submitted =
+        writer.submit((fs::path(options.out_dir) / frame_file_name(frame, total)).string(), std::move(image));
+    queue_seconds += seconds_since(t0);
     if (!submitted.ok()) {
       failure = submitted.error;
       return false;
@@ -210,11 +223,14 @@ int run_render(const RenderOptions& options) {
   for (int frame : todo) {
     if (g_signal.load() != 0) break;
     const CameraSample camera = path->at(frame / fps);
-    const auto t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     renderer->draw(*target, ViewCamera{camera.position, camera.frame.forward, camera.frame.up, camera.fov_deg});
-    draw_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    draw_seconds += seconds_since(t0);
     if (target->pending_readbacks() == target->readback_slots() && !hand_over_oldest()) break;
-    if (!target->start_readback()) {
+    t0 = std::chrono::steady_clock::now();
+    const bool queued = target->start_readback();
+    readback_seconds += seconds_since(t0);
+    if (!queued) {
       failure = "cannot queue the readback of frame " + std::to_string(frame);
       break;
     }
@@ -242,13 +258,15 @@ int run_render(const RenderOptions& options) {
     exit_code = kExitTerminated;
   }
   if (!options.quiet && exit_code == kExitOk) {
-    char line[256];
+    const auto per_frame = [&](double s) { return todo.empty() ? 0.0 : 1000 * s / double(todo.size()); };
+    char line[320];
     std::snprintf(line, sizeof line,
-                  "flythrough: %llu frames in %.2f s (%.1f fps); GL thread: draw %.1f ms/frame, readback %.1f ms/frame\n",
+                  "flythrough: %llu frames in %.2f s (%.1f fps); GL thread ms/frame: draw %.1f, readback %.1f, "
+                  "to RGB %.1f, waiting for encoders %.1f (%d encoder threads)\n",
                   static_cast<unsigned long long>(counts.written), seconds,
-                  seconds > 0 ? double(counts.written) / seconds : 0.0,
-                  todo.empty() ? 0.0 : 1000 * draw_seconds / double(todo.size()),
-                  todo.empty() ? 0.0 : 1000 * readback_seconds / double(todo.size()));
+                  seconds > 0 ? double(counts.written) / seconds : 0.0, per_frame(draw_seconds),
+                  per_frame(readback_seconds), per_frame(convert_seconds), per_frame(queue_seconds),
+                  writer.threads());
     std::cerr << line;
   }
   return exit_code;

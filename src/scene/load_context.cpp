@@ -1,6 +1,34 @@
 #include "scene/load_context.h"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace flythrough::detail {
+namespace {
+
+// Messages quote names and decoder reasons taken from the file (stb_image's reason copies raw PNG
+// chunk bytes); control bytes are escaped as \xNN so that every message stays on one line.
+std::string one_line(std::string text) {
+  const auto control = [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return byte < 0x20 || byte == 0x7f;
+  };
+  if (std::none_of(text.begin(), text.end(), control)) return text;
+  std::string out;
+  out.reserve(text.size() + 8);
+  for (const char c : text) {
+    if (control(c)) {
+      char escaped[5];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 LoadContext::LoadContext(const SceneLoadOptions& opts, std::string file_name)
     : options(opts), file(std::move(file_name)) {
@@ -11,12 +39,12 @@ LoadContext::LoadContext(const SceneLoadOptions& opts, std::string file_name)
 }
 
 bool LoadContext::fail(std::string where, std::string what) {
-  if (!error) error = SceneLoadError{file, std::move(where), std::move(what)};
+  if (!error) error = SceneLoadError{file, one_line(std::move(where)), one_line(std::move(what))};
   return false;
 }
 
 void LoadContext::warn(std::string where, std::string what) {
-  warnings.push_back(SceneWarning{std::move(where), std::move(what)});
+  warnings.push_back(SceneWarning{one_line(std::move(where)), one_line(std::move(what))});
 }
 
 bool LoadContext::charge(std::size_t bytes, const std::string& where, const std::string& purpose) {

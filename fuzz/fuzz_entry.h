@@ -1,0 +1,52 @@
+// The fuzzing entry points: one function per untrusted-input reader that runs a byte string through
+// it and checks what users rely on (no exception, one-line errors naming the input, finite camera
+// motion, scene indices in range). Shared by the libFuzzer targets (fuzz/*_fuzzer.cpp), which trap
+// on a problem, and by the replay test (tests/fuzzregress), which fails on one, so every crash
+// input replays through exactly the same code in the normal build.
+//
+//   const flythrough::fuzz::Verdict v = flythrough::fuzz::check_path_input(bytes);
+//   if (!v.ok()) { std::fprintf(stderr, "%s\n", v.problem.c_str()); __builtin_trap(); }
+#pragma once
+
+#include "scene/load_scene.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace flythrough::fuzz {
+
+// The outcome of one input. A rejected input (a clean error) is fine; a problem is a bug.
+struct Verdict {
+  bool accepted = false;  // the path parsed / the scene loaded
+  std::string problem;    // empty, or the first broken invariant in one line
+
+  bool ok() const { return problem.empty(); }
+};
+
+struct PathCheckSettings {
+  // CameraPath::at is sampled at this many evenly spaced times over [0, duration] (both ends), plus
+  // one time before 0 and one after the end (they must clamp). More samples cost build-free time
+  // only; the arc-length and frame tables are built once per input either way.
+  int samples = 9;
+  // Frames are documented orthonormal to 1e-12 (frames.h); 1e-9 leaves rounding headroom on paths
+  // with coordinates up to the format's 1e100 while any real failure (a zero or skewed axis) is O(1).
+  double orthonormal_tolerance = 1e-9;
+};
+
+// parse_path(text, "fuzz-input.json"); if it parses: write_path_json round trip, CameraPath::build
+// and sampling, every output number finite, frames orthonormal, fov in (0, 180).
+Verdict check_path_input(std::span<const std::uint8_t> bytes, const PathCheckSettings& settings = {});
+
+// The options the scene fuzzer loads with: no external files, caps small enough for a fuzzer's
+// 2 GiB RSS limit (64 MiB of decoded data, 16 MiB per data: URI), one image thread.
+SceneLoadOptions fuzz_scene_options();
+
+// load_scene_from_memory(bytes, no base dir, "fuzz-input", options) (.gltf or .glb by content); if
+// it loads: every index the renderer follows is in range, attribute arrays match, geometry and
+// transforms are finite; errors and warnings are one line.
+Verdict check_scene_input(std::span<const std::uint8_t> bytes,
+                          const SceneLoadOptions& options = fuzz_scene_options());
+
+}  // namespace flythrough::fuzz

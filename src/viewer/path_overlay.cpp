@@ -1,0 +1,176 @@
+#include "viewer/path_overlay.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+namespace flythrough {
+
+namespace {
+
+std::string format(const char* pattern, auto... values) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+void draw_axes(OverlayCanvas& canvas, const dvec3& p, const CameraFrame& frame, double length, double width) {
+  canvas.line3d(p, p + frame.right() * length, kAxisX, width);
+  canvas.line3d(p, p + frame.up * length, kAxisY, width);
+  canvas.line3d(p, p + frame.forward * length, kAxisZ, width);
+}
+
+}  // namespace
+
+void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera,
+                       bool show_camera, const PathOverlayStyle& style) {
+  const CameraPath& path = editor.path();
+  const MotionCurve& curve = path.curve();
+  const int per_segment = std::max(1, style.curve_samples_per_segment);
+  std::vector<dvec3> points;
+  const int total = per_segment * curve.segment_count();
+  for (int k = 0; k <= total; ++k) points.push_back(curve.position(curve.param_end() * k / total));
+  canvas.polyline3d(points, kCurveColor, style.line_width);
+
+  const int frames = std::max(0, style.frame_axes);
+  for (int k = 0; k <= frames && frames > 0; ++k) {
+    const CameraSample sample = path.at(path.duration() * k / frames);
+    draw_axes(canvas, sample.position, sample.frame, style.axes_length, 0.75 * style.line_width);
+  }
+
+  const std::optional<int> selected = editor.selection();
+  for (int i = 0; i < editor.knot_count(); ++i) {
+    const bool is_selected = selected && *selected == i;
+    if (!style.handles_for_all_knots && !is_selected) continue;
+    const dvec3 p = editor.spec().curve.points[size_t(i)].p;
+    for (TangentHandle h : {TangentHandle::In, TangentHandle::Out}) {
+      if (!editor.has_tangent(i, h)) continue;
+      const dvec3 handle = editor.handle_position(i, h);
+      const Rgba8 color = is_selected ? kHandleColor : Rgba8{kHandleColor.r, kHandleColor.g, kHandleColor.b, 130};
+      canvas.line3d(p, handle, color, 0.5 * style.line_width);
+      canvas.square3d(handle, style.handle_size * (is_selected ? 1.0 : 0.7), color);
+    }
+  }
+  for (int i = 0; i < editor.knot_count(); ++i) {
+    const dvec3 p = editor.spec().curve.points[size_t(i)].p;
+    const bool is_selected = selected && *selected == i;
+    canvas.square3d(p, style.knot_size * (is_selected ? 1.5 : 1.0), is_selected ? kSelectedColor : kKnotColor);
+    if (editor.is_broken(i)) canvas.square_outline3d(p, style.knot_size * 2.2, kHandleColor, 0.5 * style.line_width);
+  }
+
+  if (auto aim = path.orientation().aim_point(camera.s)) {
+    canvas.cross3d(*aim, 7, kAimColor, style.line_width);
+    if (show_camera) canvas.line3d(camera.position, *aim, kAimColor, 0.5 * style.line_width);
+  }
+  if (show_camera) {
+    draw_axes(canvas, camera.position, camera.frame, 2 * style.axes_length, 1.5 * style.line_width);
+    canvas.square3d(camera.position, style.knot_size * 1.2, kCameraColor);
+  }
+}
+
+std::vector<std::string> hud_lines(const HudInfo& info) {
+  std::vector<std::string> lines;
+  lines.push_back(format("t %.3f / %.3f s   frame %d%s / %d   %s  x%g%s", info.t, info.duration, info.frame,
+                         info.on_frame ? "" : "+", info.frame_count - 1, info.playing ? "playing" : "paused",
+                         info.playback_speed, info.looping ? "  loop" : ""));
+  lines.push_back(format("s %.3f / %.3f   u %.4f   speed %.3f units/s", info.s, info.length, info.param, info.speed));
+  std::string render = info.render_fps > 0 ? format("render %.1f fps (%.1f ms)", info.render_fps, info.draw_ms)
+                                           : format("render %.1f ms", info.draw_ms);
+  lines.push_back("camera " + info.camera + "   " + render);
+  std::string path_line = "path " + info.path_name + (info.modified ? " (modified)" : "") + "   " +
+                          std::to_string(info.knots) + " knots";
+  if (info.selected) path_line += ", knot " + std::to_string(*info.selected) + " selected";
+  lines.push_back(path_line);
+  lines.push_back("ease " + info.ease + "   orientation " + info.orientation + "   H: help");
+  return lines;
+}
+
+std::vector<std::string> help_lines() {
+  return {
+      "PLAYBACK",
+      "Space\tplay / pause",
+      "Left  Right\tone frame back / forward",
+      "[  ]  wheel\tscrub 1 s back / forward",
+      "+  -\tplayback speed",
+      "Home  End\tstart / end",
+      "L\tloop on / off",
+      "VIEW",
+      "C\tpath camera / free camera",
+      "O\torbit the scene center",
+      "right drag\tlook; with W A S D Q E: fly (Shift: faster)",
+      "P  I  H\toverlay, HUD, this help",
+      "S\tscreenshot (flythrough_view_NNNNN.png)",
+      "R\treload the path (the file is also watched)",
+      "EDIT (free camera)",
+      "click  Tab\tselect a knot (Shift+Tab: previous)",
+      "drag\tmove a knot or a tangent handle",
+      "Ctrl+arrows, PgUp/PgDn\tmove the knot along x, z / y (Shift: 10x)",
+      "N  Shift+N\tnew knot at the path camera / free camera",
+      "Delete\tdelete the knot",
+      "B  T\tbreak or join / reset its tangents",
+      "V  F\tnext ease / orientation mode",
+      "Ctrl+Z  Ctrl+Y  Ctrl+S\tundo, redo, save the path",
+      "Esc\tdeselect; quit",
+  };
+}
+
+namespace {
+
+// A tab splits a line into two columns; the font is proportional, so columns are placed, not padded.
+std::pair<std::string, std::string> split_columns(const std::string& line) {
+  const size_t tab = line.find('\t');
+  if (tab == std::string::npos) return {line, ""};
+  return {line.substr(0, tab), line.substr(tab + 1)};
+}
+
+struct PanelLayout {
+  double pad = 0, line = 0, first = 0, gap = 0, width = 0, height = 0;
+};
+
+PanelLayout layout_panel(const OverlayCanvas& canvas, const std::vector<std::string>& lines, double size) {
+  PanelLayout p;
+  p.pad = 6 * canvas.pixel_scale();
+  p.line = canvas.line_height(size);
+  double second = 0, whole = 0;
+  for (const auto& l : lines) {
+    const auto [a, b] = split_columns(l);
+    if (l.find('\t') == std::string::npos) {
+      whole = std::max(whole, canvas.text_width(a, size));
+    } else {
+      p.first = std::max(p.first, canvas.text_width(a, size));
+      second = std::max(second, canvas.text_width(b, size));
+    }
+  }
+  p.gap = p.first > 0 ? 9 * size * canvas.pixel_scale() : 0;  // about 1.5 characters
+  p.width = std::max(whole, p.first + p.gap + second) + 2 * p.pad;
+  p.height = p.line * double(lines.size()) + 2 * p.pad;
+  return p;
+}
+
+}  // namespace
+
+glm::dvec2 panel_size(const OverlayCanvas& canvas, const std::vector<std::string>& lines, double size) {
+  if (lines.empty()) return {0, 0};
+  const PanelLayout p = layout_panel(canvas, lines, size);
+  return {p.width, p.height};
+}
+
+double draw_panel(OverlayCanvas& canvas, double x, double y, const std::vector<std::string>& lines, Rgba8 text,
+                  Rgba8 background, double size) {
+  if (lines.empty()) return 0;
+  const PanelLayout p = layout_panel(canvas, lines, size);
+  const double left = x < 0 ? canvas.projector().width() + x - p.width : x;
+  const double top = y < 0 ? canvas.projector().height() + y - p.height : y;
+  canvas.rect(left, top, left + p.width, top + p.height, background);
+  // stb_easy_font draws capitals 2 units below the top of a 12-unit line.
+  double row = top + p.pad + 2 * size * canvas.pixel_scale();
+  for (const auto& l : lines) {
+    const auto [a, b] = split_columns(l);
+    canvas.text(left + p.pad, row, a, text, size);
+    if (!b.empty()) canvas.text(left + p.pad + p.first + p.gap, row, b, text, size);
+    row += p.line;
+  }
+  return p.height;
+}
+
+}  // namespace flythrough

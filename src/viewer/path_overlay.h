@@ -1,0 +1,79 @@
+// What the viewer's P overlay, HUD (I) and help (H) show, as OverlayCanvas drawing, free of GL: the
+// path as a curve, its knots (the selected one larger), tangent handles, camera frames as small axes
+// at even time intervals, the look-ahead point or center of interest (Orientation::aim_point), and
+// the current camera; text panels for the HUD, the help, messages and errors.
+//
+//   draw_path_overlay(canvas, editor, camera_sample, {.axes_length = 0.02 * path.length()});
+//   draw_panel(canvas, 10, 10, hud_lines(info), kHudText, kHudBackground);
+#pragma once
+
+#include "motion/camera_path.h"
+#include "viewer/overlay_canvas.h"
+#include "viewer/path_editor.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flythrough {
+
+inline constexpr Rgba8 kCurveColor{0, 220, 255, 255};
+inline constexpr Rgba8 kKnotColor{255, 255, 255, 255};
+inline constexpr Rgba8 kSelectedColor{255, 220, 0, 255};
+inline constexpr Rgba8 kHandleColor{255, 140, 0, 255};
+inline constexpr Rgba8 kAimColor{255, 0, 255, 255};
+inline constexpr Rgba8 kCameraColor{255, 60, 60, 255};
+inline constexpr Rgba8 kAxisX{235, 50, 50, 255};
+inline constexpr Rgba8 kAxisY{60, 220, 60, 255};
+inline constexpr Rgba8 kAxisZ{70, 120, 255, 255};
+inline constexpr Rgba8 kPanelBackground{0, 0, 0, 160};
+inline constexpr Rgba8 kPanelText{240, 240, 240, 255};
+inline constexpr Rgba8 kErrorBackground{150, 0, 0, 220};
+inline constexpr Rgba8 kHelpBackground{0, 0, 0, 210};
+
+struct PathOverlayStyle {
+  int curve_samples_per_segment = 32;  // polyline points per segment (even in the curve parameter)
+  int frame_axes = 24;                 // camera frames drawn at t = duration * k / frame_axes
+  double axes_length = 1;              // scene units; the current camera's axes are twice as long
+  double line_width = 2;               // pixels (times the canvas's pixel scale)
+  double knot_size = 4;                // half size of a knot's square, pixels
+  double handle_size = 3;
+  bool handles_for_all_knots = true;   // false: only the selected knot's
+};
+
+// `camera` is the path camera at the playback time; `show_camera` draws it (off while looking
+// through it, where it would sit on the eye).
+void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera,
+                       bool show_camera, const PathOverlayStyle& style);
+
+// Everything the HUD reports.
+struct HudInfo {
+  double t = 0, duration = 0;
+  int frame = 0, frame_count = 0;
+  bool on_frame = true;
+  double s = 0, length = 0, param = 0;
+  double speed = 0;           // ds/dt, scene units per second
+  double playback_speed = 1;  // x real time
+  bool playing = false, looping = false;
+  std::string camera;         // "path", "free", "orbit"
+  double render_fps = 0;      // frames drawn per second recently (0: not measured yet)
+  double draw_ms = 0;         // CPU + GPU time of the last frame's draw
+  std::string path_name;
+  bool modified = false;
+  std::string ease, orientation;
+  int knots = 0;
+  std::optional<int> selected;
+};
+
+std::vector<std::string> hud_lines(const HudInfo& info);
+std::vector<std::string> help_lines();
+
+// Lines of text on a filled rectangle with its top-left corner at (x, y) (negative x: from the right
+// edge, negative y: from the bottom edge). A tab in a line starts a second, aligned column. Returns
+// the rectangle's height.
+double draw_panel(OverlayCanvas& canvas, double x, double y, const std::vector<std::string>& lines,
+                  Rgba8 text, Rgba8 background, double size = 2);
+// The rectangle draw_panel would fill: (width, height) in pixels.
+glm::dvec2 panel_size(const OverlayCanvas& canvas, const std::vector<std::string>& lines, double size = 2);
+
+}  // namespace flythrough

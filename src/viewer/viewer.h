@@ -1,0 +1,59 @@
+// The interactive viewer behind `flythrough view`: opens a resizable, HiDPI-aware GLFW window and
+// plays the fly-through in real time. Each frame is drawn exactly as `render` draws it, by the same
+// SceneRenderer into a RenderTarget of the same size and sample count, from the same camera
+// (CameraPath::at(k / fps)), then blitted to the window; the overlay and HUD are drawn over it only
+// when shown. Keys and mouse are listed in help_lines() (path_overlay.h) and README.md.
+//
+//   ViewerOptions options;
+//   options.scene = std::move(scene);
+//   options.path = spec;                       // initial path; path_file is watched and reloaded
+//   options.path_file = "tour.json";
+//   options.start_frame = 200;                 // paused at frame 200
+//   options.screenshot_file = "shot.png";      // ... write what the window shows and exit
+//   ViewerOutcome outcome = run_viewer(std::move(options), std::cerr);
+#pragma once
+
+#include "motion/path_spec.h"
+#include "render/scene_renderer.h"
+#include "scene/scene.h"
+#include "viewer/view_script.h"
+
+#include <atomic>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace flythrough {
+
+struct ViewerOptions {
+  Scene scene;
+  std::string scene_name;       // for the title and messages
+  PathSpec path;                // valid; what the viewer starts with
+  std::string path_name;        // for the title and HUD
+  std::string path_file;        // watched (4 polls/s) and reloaded on change and on R; empty: none
+  std::string save_file;        // where Ctrl+S and `save` write (format v1)
+  std::optional<double> fps;    // the frame grid's rate; default: the path's
+  int width = 1280, height = 720;  // framebuffer pixels
+  int samples = 4;              // MSAA of the RenderTarget, as `render --samples`
+  RendererOptions renderer;
+  std::optional<int> start_frame;  // start paused at this frame of the grid (else play from 0)
+  std::string screenshot_file;     // write the first frame shown to this PNG and exit
+  bool overlay = false, hud = false;
+  std::optional<ViewScript> script;
+  std::string script_name;
+  double script_wait_timeout_s = 30;  // wait-key / wait-reload give up (exit 1) after this
+  bool vsync = true;
+  const std::atomic<int>* stop = nullptr;  // non-zero (a signal number): close the window
+};
+
+struct ViewerOutcome {
+  enum class Status { Ok, NoDisplay, Failed };
+  Status status = Status::Ok;
+  std::string error;  // one line, for Failed and NoDisplay
+};
+
+// Runs until the window closes, the script quits or fails, a screenshot run is done or *stop is set.
+// Progress and problems go to `log` as "flythrough: ..." lines.
+ViewerOutcome run_viewer(ViewerOptions options, std::ostream& log);
+
+}  // namespace flythrough

@@ -1,0 +1,91 @@
+// Every seed and every saved fuzz finding, through the same entry points the fuzzers call
+// (fuzz/fuzz_entry.h): no exception, no crash (this also runs in the sanitizer build), and the
+// invariants the entry points check. New finding files are picked up without a rebuild.
+#include "fuzz/fuzz_entry.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace flythrough::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = FLYTHROUGH_SOURCE_DIR;
+
+// Regular files in `dir` whose name ends in `suffix` (all files for ""), sorted for stable output.
+std::vector<fs::path> files_in(const fs::path& dir, const std::string& suffix = "") {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file() && name.size() >= suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 && name != "README.md") {
+      out.push_back(e.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::uint8_t> read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+enum class Expect { Accepted, Rejected, Either };
+
+template <typename Check>
+void replay(const std::vector<fs::path>& files, Expect expect, Check check) {
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    const std::vector<std::uint8_t> bytes = read_bytes(file);
+    const Verdict v = check(bytes);
+    EXPECT_TRUE(v.ok()) << v.problem;
+    if (expect == Expect::Accepted) {
+      EXPECT_TRUE(v.accepted) << "a seed meant to load was rejected";
+    } else if (expect == Expect::Rejected) {
+      EXPECT_FALSE(v.accepted) << "a bad-input file was accepted";
+    }
+  }
+}
+
+Verdict path_check(const std::vector<std::uint8_t>& b) { return check_path_input(b); }
+Verdict scene_check(const std::vector<std::uint8_t>& b) { return check_scene_input(b); }
+
+TEST(FuzzSeeds, GoodPathFilesParseAndSampleCleanly) {
+  std::vector<fs::path> files = files_in(kSource / "tests/data/paths/good", ".json");
+  for (const fs::path& f : files_in(kSource / "scenes", ".path.json")) files.push_back(f);
+  ASSERT_GE(files.size(), 2u) << "path seed corpus missing";
+  replay(files, Expect::Accepted, path_check);
+}
+
+TEST(FuzzSeeds, BadPathFilesAreCleanOneLineErrors) {
+  const std::vector<fs::path> files = files_in(kSource / "tests/data/paths/bad", ".json");
+  ASSERT_FALSE(files.empty()) << "path bad-input corpus missing";
+  replay(files, Expect::Rejected, path_check);
+}
+
+TEST(FuzzSeeds, ProjectSceneSeedsLoadCleanly) {
+  std::vector<fs::path> files = files_in(kSource / "fuzz/seeds/scene");
+  files.push_back(kSource / "scenes/default.glb");
+  ASSERT_GE(files.size(), 2u) << "scene seed corpus missing (python3 fuzz/seeds.py project fuzz/seeds/scene)";
+  replay(files, Expect::Accepted, scene_check);
+}
+
+TEST(FuzzRegressions, PathFindingsReplayCleanly) {
+  replay(files_in(kSource / "tests/data/fuzz-regressions/path_fuzzer"), Expect::Either, path_check);
+}
+
+TEST(FuzzRegressions, SceneFindingsReplayCleanly) {
+  replay(files_in(kSource / "tests/data/fuzz-regressions/scene_fuzzer"), Expect::Either, scene_check);
+}
+
+}  // namespace
+}  // namespace flythrough::fuzz

@@ -1,0 +1,324 @@
+// The viewer's editing model without a window: every operation's effect on the spec, the curve and the
+// timing, refusals that leave the path as it was, and undo/redo.
+#include "viewer/path_editor.h"
+
+#include "pathfile/path_file.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <random>
+#include <variant>
+
+namespace glm {
+inline std::ostream& operator<<(std::ostream& os, const dvec3& v) {
+  return os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+}
+}  // namespace glm
+
+namespace flythrough {
+namespace {
+
+PathSpec zigzag(bool closed = false, TimingMode timing = TimingMode::ArcLength) {
+  PathSpec spec;
+  spec.duration = 10;
+  spec.curve.type = TangentRule::Centripetal;
+  spec.curve.closed = closed;
+  for (dvec3 p : {dvec3(0, 0, 0), dvec3(4, 1, 0), dvec3(8, 0, 3), dvec3(12, 2, 3), dvec3(14, 0, -2)})
+    spec.curve.points.push_back(KnotSpec{p, {}, {}});
+  spec.timing.mode = timing;
+  if (timing == TimingMode::KnotTimes) {
+    spec.timing.times = closed ? std::vector<double>{0, 2, 3.5, 5, 8, 10} : std::vector<double>{0, 2, 3.5, 7, 10};
+  }
+  // What the parser returns: up stored normalized, everything valid.
+  auto parsed = parse_path(write_path_json(spec), "zigzag");
+  return std::get<ParsedPath>(parsed).spec;
+}
+
+// Saving is the contract: whatever the editor holds must load again as an equal path.
+void expect_loadable(const PathEditor& editor) {
+  const std::string json = write_path_json(editor.spec());
+  auto parsed = parse_path(json, "edited");
+  ASSERT_TRUE(std::holds_alternative<ParsedPath>(parsed)) << std::get<PathError>(parsed).message() << "\n" << json;
+  EXPECT_EQ(write_path_json(std::get<ParsedPath>(parsed).spec), json);
+  // The editor's CameraPath is the one a fresh load builds: timing follows the edit exactly.
+  const CameraPath fresh = CameraPath::build(std::get<ParsedPath>(parsed).spec);
+  EXPECT_EQ(fresh.length(), editor.path().length());
+  for (double t : {0.0, 1.7, 5.0, 9.99}) EXPECT_EQ(fresh.at(t).position, editor.path().at(t).position) << "t " << t;
+}
+
+TEST(PathEditor, MoveKnotPutsTheCurveThroughIt) {
+  PathEditor editor(zigzag());
+  const dvec3 target(5, 3, -1);
+  const EditResult r = editor.move_knot(1, target);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(editor.spec().curve.points[1].p, target);
+  // Knot 1 starts segment 1: the curve passes it at global parameter 1 exactly (Hermite endpoints).
+  EXPECT_EQ(editor.path().curve().position(1.0), target);
+  EXPECT_TRUE(editor.modified());
+  expect_loadable(editor);
+}
+
+TEST(PathEditor, MoveOntoNeighbourIsRefusedAndChangesNothing) {
+  PathEditor editor(zigzag());
+  const std::string before = write_path_json(editor.spec());
+  const EditResult r = editor.move_knot(2, editor.spec().curve.points[1].p);
+  EXPECT_FALSE(r.ok);
+  // The refusal says where and what, in the path file's own words.
+  EXPECT_NE(r.message.find("/curve/points/2"), std::string::npos) << r.message;
+  EXPECT_EQ(write_path_json(editor.spec()), before);
+  EXPECT_FALSE(editor.can_undo());
+  EXPECT_FALSE(editor.modified());
+}
+
+TEST(PathEditor, InsertAtParamKeepsTheCurveShape) {
+  for (bool closed : {false, true}) {
+    PathEditor editor(zigzag(closed));
+    const CameraPath before = editor.path();
+    const double split = 2.3;  // segment 2, u = 0.3
+    const EditResult r = editor.insert_at_param(split);
+    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_EQ(editor.knot_count(), 6);
+    EXPECT_EQ(editor.selection(), 3);
+    const MotionCurve& old_curve = before.curve();
+    const MotionCurve& new_curve = editor.path().curve();
+    // The new knot is the old curve's point; both halves are exact restrictions of the old cubic, so
+    // positions agree to rounding (1e-12 of the ~15-unit scale).
+    EXPECT_LT(glm::length(editor.spec().curve.points[3].p - old_curve.position(split)), 1e-12);
+    for (int k = 0; k <= 200; ++k) {
+      const double param = old_curve.param_end() * k / 200;
+      const SegmentPoint at = old_curve.locate(param);
+      double mapped = param;
+      if (at.index == 2) mapped = at.u < 0.3 ? 2 + at.u / 0.3 : 3 + (at.u - 0.3) / 0.7;
+      else if (at.index > 2) mapped = param + 1;
+      EXPECT_LT(glm::length(new_curve.position(mapped) - old_curve.position(param)), 1e-11)
+          << "closed " << closed << " param " << param;
+    }
+    // Same curve, same length (both tables are exact to ~1e-13 relative).
+    EXPECT_NEAR(editor.path().length(), before.length(), 1e-10 * before.length());
+    expect_loadable(editor);
+  }
+}
+
+TEST(PathEditor, InsertOnAKnotIsRefused) {
+  PathEditor editor(zigzag());
+  EXPECT_FALSE(editor.insert_at_param(2.0).ok);
+  EXPECT_FALSE(editor.insert_at_param(-1).ok);
+  EXPECT_EQ(editor.knot_count(), 5);
+}
+
+TEST(PathEditor, InsertInKnotTimesModeKeepsThePassingTime) {
+  PathEditor editor(zigzag(false, TimingMode::KnotTimes));
+  const CameraPath before = editor.path();
+  const double t_pass = 5.0;  // between knot 2 (3.5 s) and knot 3 (7 s)
+  const double param = before.at(t_pass).param;
+  ASSERT_TRUE(editor.insert_at_param(param).ok);
+  const auto& times = editor.spec().timing.times;
+  ASSERT_EQ(times.size(), 6u);
+  // Bisection to 1e-12 of the duration on a monotone param(t).
+  EXPECT_NEAR(times[3], t_pass, 1e-9);
+  EXPECT_EQ(times[2], 3.5);
+  EXPECT_EQ(times[4], 7.0);
+  // The camera still passes the old knots at their times.
+  EXPECT_LT(glm::length(editor.path().at(7.0).position - before.at(7.0).position), 1e-9);
+  expect_loadable(editor);
+}
+
+TEST(PathEditor, InsertAtPointGoesBetweenTheNearestKnotsOrAtAnEnd) {
+  PathEditor editor(zigzag());
+  const dvec3 near_segment_1 = editor.path().curve().position(1.5) + dvec3(0, 0.5, 0);
+  ASSERT_TRUE(editor.insert_at_point(near_segment_1).ok);
+  EXPECT_EQ(editor.spec().curve.points[2].p, near_segment_1);
+  EXPECT_EQ(editor.selection(), 2);
+
+  ASSERT_TRUE(editor.insert_at_point({-5, 0, 0}).ok);  // before the start, against the direction of travel
+  EXPECT_EQ(editor.spec().curve.points[0].p, dvec3(-5, 0, 0));
+  const dvec3 past_end = editor.spec().curve.points.back().p + dvec3(3, 0, -5);
+  ASSERT_TRUE(editor.insert_at_point(past_end).ok);
+  EXPECT_EQ(editor.spec().curve.points.back().p, past_end);
+  EXPECT_EQ(editor.knot_count(), 8);
+  expect_loadable(editor);
+}
+
+TEST(PathEditor, DeleteKeepsTheMinimumAndValidTimes) {
+  PathEditor editor(zigzag(false, TimingMode::KnotTimes));
+  ASSERT_TRUE(editor.delete_knot(0).ok);
+  EXPECT_EQ(editor.spec().timing.times.front(), 0.0);
+  ASSERT_TRUE(editor.delete_knot(editor.knot_count() - 1).ok);
+  EXPECT_EQ(editor.spec().timing.times.back(), editor.spec().duration);
+  ASSERT_TRUE(editor.delete_knot(0).ok);
+  EXPECT_EQ(editor.knot_count(), 2);
+  const EditResult r = editor.delete_knot(0);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("at least 2"), std::string::npos) << r.message;
+  expect_loadable(editor);
+
+  PathEditor closed(zigzag(true));
+  ASSERT_TRUE(closed.delete_knot(1).ok);
+  ASSERT_TRUE(closed.delete_knot(1).ok);
+  EXPECT_FALSE(closed.delete_knot(1).ok);  // a closed curve keeps 3
+}
+
+TEST(PathEditor, JoinedTangentsTurnTogetherBrokenOnesApart) {
+  PathEditor editor(zigzag());
+  ASSERT_FALSE(editor.is_broken(2));
+  const KnotTangents before = editor.tangents(2);
+  const dvec3 out(1, 3, 0);
+  ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, out).ok);
+  const KnotTangents joined = editor.tangents(2);
+  EXPECT_EQ(joined.out, out);
+  // The incoming tangent turns to the same direction and keeps its length (1e-12: one normalization).
+  EXPECT_LT(glm::length(glm::normalize(joined.in) - glm::normalize(out)), 1e-12);
+  EXPECT_NEAR(glm::length(joined.in), glm::length(before.in), 1e-12 * glm::length(before.in));
+  EXPECT_FALSE(editor.is_broken(2));
+
+  ASSERT_TRUE(editor.toggle_broken(2).ok);
+  EXPECT_TRUE(editor.is_broken(2));
+  EXPECT_EQ(editor.tangents(2).in, joined.in);  // breaking alone changes no shape
+  ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, {0, 0, 4}).ok);
+  EXPECT_EQ(editor.tangents(2).in, joined.in);
+  EXPECT_EQ(editor.tangents(2).out, dvec3(0, 0, 4));
+
+  ASSERT_TRUE(editor.toggle_broken(2).ok);  // rejoin: one direction again
+  EXPECT_FALSE(editor.is_broken(2));
+  const KnotTangents rejoined = editor.tangents(2);
+  EXPECT_LT(glm::length(glm::cross(glm::normalize(rejoined.in), glm::normalize(rejoined.out))), 1e-12);
+  expect_loadable(editor);
+}
+
+TEST(PathEditor, HandlesSitAtAThirdOfTheTangentAndDragBack) {
+  PathEditor editor(zigzag());
+  const dvec3 p = editor.spec().curve.points[1].p;
+  EXPECT_LT(glm::length(editor.handle_position(1, TangentHandle::Out) - (p + editor.tangents(1).out / 3.0)), 1e-15);
+  EXPECT_LT(glm::length(editor.handle_position(1, TangentHandle::In) - (p - editor.tangents(1).in / 3.0)), 1e-15);
+  const dvec3 where = p + dvec3(0.5, 1, 0.25);
+  ASSERT_TRUE(editor.set_handle_position(1, TangentHandle::In, where).ok);
+  EXPECT_LT(glm::length(editor.handle_position(1, TangentHandle::In) - where), 1e-12);
+  // Ends of an open curve have one tangent.
+  EXPECT_FALSE(editor.has_tangent(0, TangentHandle::In));
+  EXPECT_FALSE(editor.set_tangent(0, TangentHandle::In, {1, 0, 0}).ok);
+  EXPECT_FALSE(editor.toggle_broken(4).ok);
+  ASSERT_TRUE(editor.reset_tangents(1).ok);
+  EXPECT_FALSE(editor.spec().curve.points[1].in.has_value());
+}
+
+TEST(PathEditor, UndoAndRedoWalkTheHistory) {
+  PathEditor editor(zigzag());
+  const std::string original = write_path_json(editor.spec());
+  ASSERT_TRUE(editor.move_knot(1, {4, 2, 0}).ok);
+  const std::string after_move = write_path_json(editor.spec());
+  ASSERT_TRUE(editor.insert_at_param(0.5).ok);
+  ASSERT_TRUE(editor.delete_knot(4).ok);
+  ASSERT_TRUE(editor.undo().ok);
+  ASSERT_TRUE(editor.undo().ok);
+  EXPECT_EQ(write_path_json(editor.spec()), after_move);
+  ASSERT_TRUE(editor.undo().ok);
+  EXPECT_EQ(write_path_json(editor.spec()), original);
+  EXPECT_FALSE(editor.undo().ok);
+  ASSERT_TRUE(editor.redo().ok);
+  EXPECT_EQ(write_path_json(editor.spec()), after_move);
+  // A new edit forgets what could have been redone.
+  ASSERT_TRUE(editor.cycle_ease().ok);
+  EXPECT_FALSE(editor.can_redo());
+  expect_loadable(editor);
+}
+
+TEST(PathEditor, ADragIsOneUndoStep) {
+  PathEditor editor(zigzag());
+  const std::string original = write_path_json(editor.spec());
+  editor.begin_drag();
+  for (int i = 1; i <= 10; ++i) ASSERT_TRUE(editor.move_knot(2, {8, 0.1 * i, 3}).ok);
+  editor.end_drag();
+  EXPECT_EQ(editor.spec().curve.points[2].p, dvec3(8, 1, 3));
+  ASSERT_TRUE(editor.undo().ok);
+  EXPECT_EQ(write_path_json(editor.spec()), original);
+  EXPECT_FALSE(editor.can_undo());
+  // A drag that changed nothing leaves no step.
+  editor.begin_drag();
+  editor.end_drag();
+  EXPECT_FALSE(editor.can_undo());
+}
+
+TEST(PathEditor, EaseAndOrientationCycle) {
+  PathEditor editor(zigzag());
+  std::vector<std::string> eases;
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(editor.cycle_ease().ok);
+    eases.push_back(ease_name(editor.spec().timing.ease.kind));
+  }
+  // No velocity samples: the cycle skips "velocity".
+  EXPECT_EQ(eases, (std::vector<std::string>{"sine", "sine-line-sine", "parabolic", "linear"}));
+  const dvec3 center(7, 1, 1);
+  std::vector<std::string> modes;
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(editor.cycle_orientation(center).ok);
+    modes.push_back(orientation_name(editor.spec().orientation.mode));
+    if (editor.spec().orientation.mode == OrientationMode::CenterOfInterest) {
+      EXPECT_EQ(editor.spec().orientation.center, center);
+      EXPECT_EQ(*editor.path().orientation().aim_point(0), center);
+    }
+  }
+  EXPECT_EQ(modes, (std::vector<std::string>{"frenet", "rotation-minimizing", "look-ahead", "center-of-interest", "follow"}));
+  PathEditor timed(zigzag(false, TimingMode::KnotTimes));
+  EXPECT_FALSE(timed.cycle_ease().ok);
+}
+
+TEST(PathEditor, SelectionWrapsAndSurvivesReset) {
+  PathEditor editor(zigzag());
+  editor.select_previous();
+  EXPECT_EQ(editor.selection(), 4);
+  editor.select_next();
+  EXPECT_EQ(editor.selection(), 0);
+  editor.select(9);
+  EXPECT_FALSE(editor.selection().has_value());
+  editor.select(3);
+  ASSERT_TRUE(editor.move_knot(3, {12, 3, 3}).ok);
+  editor.reset(zigzag());
+  EXPECT_EQ(editor.selection(), 3);
+  EXPECT_FALSE(editor.modified());
+  EXPECT_FALSE(editor.can_undo());
+}
+
+// Random edits with a fixed seed: after every accepted or refused one, the document stays loadable
+// and the CameraPath is the one a fresh load builds.
+TEST(PathEditor, RandomEditsStayLoadable) {
+  std::mt19937 rng(20240613);
+  std::uniform_real_distribution<double> coord(-10, 10), unit(0, 1);
+  for (bool closed : {false, true}) {
+    for (TimingMode timing : {TimingMode::ArcLength, TimingMode::KnotTimes}) {
+      PathEditor editor(zigzag(closed, timing));
+      for (int step = 0; step < 60; ++step) {
+        const int op = int(rng() % 8);
+        const int knot = int(rng() % unsigned(editor.knot_count()));
+        EditResult r;
+        switch (op) {
+          case 0: r = editor.move_knot(knot, {coord(rng), coord(rng), coord(rng)}); break;
+          case 1: r = editor.insert_at_param(unit(rng) * editor.path().curve().param_end()); break;
+          case 2: r = editor.insert_at_point({coord(rng), coord(rng), coord(rng)}); break;
+          case 3: r = editor.delete_knot(knot); break;
+          case 4: r = editor.set_tangent(knot, rng() % 2 ? TangentHandle::In : TangentHandle::Out, {coord(rng), coord(rng), coord(rng)}); break;
+          case 5: r = editor.toggle_broken(knot); break;
+          case 6: r = editor.cycle_orientation({1, 2, 3}); break;
+          case 7: r = editor.undo(); break;
+        }
+        SCOPED_TRACE("closed " + std::to_string(closed) + " step " + std::to_string(step) + " op " +
+                     std::to_string(op) + ": " + r.message);
+        expect_loadable(editor);
+        if (testing::Test::HasFailure()) return;
+      }
+    }
+  }
+}
+
+TEST(PathEditor, NearestParamFindsTheClosestPoint) {
+  PathEditor editor(zigzag());
+  const MotionCurve& curve = editor.path().curve();
+  for (double param : {0.0, 0.37, 1.5, 2.99, 4.0}) {
+    // The point itself: golden-section search converges to 1e-12 in u, so the point to ~1e-11.
+    EXPECT_LT(glm::length(curve.position(nearest_param(curve, curve.position(param))) - curve.position(param)), 1e-9)
+        << "param " << param;
+  }
+}
+
+}  // namespace
+}  // namespace flythrough
