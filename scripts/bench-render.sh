@@ -1,19 +1,21 @@
 #!/usr/bin/env bash
-# Offscreen render speed of `flythrough render`, end to end (docs/performance.md has the results
-# and how to read them). Makes the benchmark scenes (scripts/make-bench-scenes.py) in the build
-# folder, renders each scene under each setting, and prints one row per run: wall fps, the
-# GL thread's split from the render summary, and the CPU time of each kind of thread (GL thread,
-# llvmpipe rasterizer threads, PNG encoder threads) sampled from /proc while it runs. Then the PNG
-# encode cost of a rendered 720p frame (bench_image --frame), default strategy vs Rle.
+# Offscreen render speed of `flythrough render`, end to end; docs/performance.md has the results
+# and how to read them. Makes the benchmark scenes (scripts/make-bench-scenes.py) in the build
+# folder, renders the first N frames of each scene under each setting, and prints one row per run
+# and the medians. Then it measures the PNG encode cost of a rendered 720p frame (bench_image
+# --frame), our default against Rle and libpng's defaults.
 #
-#   scripts/bench-render.sh                        # build/, 30 frames, 2 repetitions, every setting
-#   scripts/bench-render.sh --build build-perf --frames 60 --repeat 3
-#   scripts/bench-render.sh --scenes "default tri100k" --settings "base samples1"
+#   scripts/bench-render.sh                        # build/, 30 frames, 2 repetitions, everything
+#   scripts/bench-render.sh --build build-perf --frames 40 --repeat 2
+#   scripts/bench-render.sh --scenes "default tri100k" --settings "base samples1" --no-encode
 #
-# The machine may be shared: each row carries the 1-minute load average at its start, and rows
-# of one run are meant to be compared with each other (as ratios), not with another day's.
-# "cpu ms/f" is the whole process's CPU time per frame, less disturbed by other work than wall
-# time; 2000 / cpu ms is the frame rate two idle cores would reach if nothing ever waited.
+# Columns: load (1-minute load average at the start), fps e2e (flythrough's summary), fps stdy
+# (from the first PNG on to exit), the GL thread's wall ms/frame from the summary (draw, readback
+# including waiting for llvmpipe, RGBA to RGB, blocked on the encoder queue), then CPU ms/frame
+# from /proc per kind of thread (GL thread, llvmpipe-* rasterizer threads, the PNG encoders) and
+# in total. par: how many of the render's threads wanted a core on average (capped at 2). est fps
+# = 1000 * par / total CPU ms, an estimate for an idle machine. 2core fps = 2000 / total CPU ms,
+# the bound with no idle waits. The machine may be shared: compare rows of one run as ratios.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,7 +27,7 @@ settings="base samples1 lp1 threads1 threads4"
 encode=1
 
 usage() {
-  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   cat <<'EOF'
 Options:
   --build DIR        build folder with src/app/flythrough and bench/image/bench_image (default: build)
@@ -33,7 +35,7 @@ Options:
   --repeat R         runs of each scene and setting; rows show each run (default 2)
   --scenes LIST      of: default tri100k tri1m draws1k (default: all)
   --settings LIST    of (default: all):
-                       base      --samples 4 (the default), LLVMpipe's default threads, default encoders
+                       base      --samples 4 (the default), llvmpipe's default threads, default encoders
                        samples1  --samples 1
                        lp1       LP_NUM_THREADS=1 (one rasterizer thread)
                        threads1  --threads 1 (one PNG encoder thread)
