@@ -40,4 +40,11 @@ foreach(name ${viewer_gui_test_names})
     set_tests_properties(viewer.gui.${name} PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION "^$")
   endif()
   set_tests_properties(viewer.gui.${name} PROPERTIES LABELS viewer RESOURCE_LOCK xvfb TIMEOUT 180)
+  if(FLYTHROUGH_SANITIZE)
+    # glfwTerminate unloads the GLX driver, whose process-lifetime allocations then show as leaks
+    # from an "<unknown module>" that no suppression can name. Address and UB checks stay on; the
+    # viewer's own code is leak-checked by viewer_unit_tests.
+    set_tests_properties(viewer.gui.${name} PROPERTIES
+      ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 endforeach()
