@@ -145,9 +145,9 @@ int run_render(const RenderOptions& options) {
                 << " in this path; nothing to render\n";
     return kExitOk;
   }
-  std::vector<int> todo;
+  std::vector<int> frames_to_render;
   for (int k : frames)
-    if (!options.skip_existing || !fs::exists(fs::path(options.out_dir) / frame_file_name(k, total))) todo.push_back(k);
+    if (!options.skip_existing || !fs::exists(fs::path(options.out_dir) / frame_file_name(k, total))) frames_to_render.push_back(k);
 
   // --- GL: failures here are runtime (exit 1): another machine or a retry may succeed.
   OffscreenContextOptions context_options;
@@ -174,7 +174,7 @@ int run_render(const RenderOptions& options) {
   if (!options.quiet) {
     std::cerr << "flythrough: " << (*context)->renderer_string() << " via " << (*context)->backend() << ", "
               << size->width << "x" << size->height << ", " << target->samples() << "x MSAA, "
-              << todo.size() << " of " << total << " frames to render\n";
+              << frames_to_render.size() << " of " << total << " frames to render\n";
   }
 
   g_signal.store(0);
@@ -183,7 +183,7 @@ int run_render(const RenderOptions& options) {
   FrameWriterOptions writer_options;
   writer_options.threads = options.threads;
   FrameWriter writer(writer_options);
-  Progress progress(static_cast<int>(todo.size()), options.quiet);
+  Progress progress(static_cast<int>(frames_to_render.size()), options.quiet);
   std::vector<std::uint8_t> rgba(target->frame_bytes());
   std::vector<int> in_flight;  // frames whose readback is pending, oldest first
   int exit_code = kExitOk;
@@ -220,7 +220,7 @@ int run_render(const RenderOptions& options) {
     return true;
   };
 
-  for (int frame : todo) {
+  for (int frame : frames_to_render) {
     if (g_signal.load() != 0) break;
     const CameraSample camera = path->at(frame / fps);
     auto t0 = std::chrono::steady_clock::now();
@@ -258,7 +258,7 @@ int run_render(const RenderOptions& options) {
     exit_code = kExitTerminated;
   }
   if (!options.quiet && exit_code == kExitOk) {
-    const auto per_frame = [&](double s) { return todo.empty() ? 0.0 : 1000 * s / double(todo.size()); };
+    const auto per_frame = [&](double s) { return frames_to_render.empty() ? 0.0 : 1000 * s / double(frames_to_render.size()); };
     char line[320];
     std::snprintf(line, sizeof line,
                   "flythrough: %llu frames in %.2f s (%.1f fps); GL thread ms/frame: draw %.1f, readback %.1f, "
