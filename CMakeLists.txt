@@ -31,6 +31,7 @@ find_package(Threads REQUIRED)
 enable_testing()
 
 # One target per layer; each folder owns its CMakeLists.txt.
+add_subdirectory(src/base)
 add_subdirectory(src/motion)
 add_subdirectory(src/pathfile)
 if(FLYTHROUGH_FUZZ)

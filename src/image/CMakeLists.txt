@@ -3,5 +3,4 @@
 find_package(PNG REQUIRED)
 file(GLOB image_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flythrough_image STATIC ${image_sources})
-target_include_directories(flythrough_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(flythrough_image PUBLIC Threads::Threads PRIVATE PNG::PNG)
+target_link_libraries(flythrough_image PUBLIC flythrough_base Threads::Threads PRIVATE PNG::PNG)

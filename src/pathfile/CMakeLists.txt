@@ -1,4 +1,4 @@
 # The path-file layer: reads and writes camera path files (format v1, docs/path-format.md) into PathSpec.
-add_library(flythrough_pathfile STATIC path_file.cpp)
-target_include_directories(flythrough_pathfile PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(flythrough_pathfile PUBLIC flythrough_motion PRIVATE nlohmann_json::nlohmann_json)
+file(GLOB pathfile_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(flythrough_pathfile STATIC ${pathfile_sources})
+target_link_libraries(flythrough_pathfile PUBLIC flythrough_motion flythrough_base PRIVATE nlohmann_json::nlohmann_json)

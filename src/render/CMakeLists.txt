@@ -10,8 +10,7 @@ add_library(flythrough_render STATIC
   osmesa_context.cpp
   egl_context.cpp
   glad/src/gl.c)
-target_include_directories(flythrough_render
-  PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/glad/include)
+target_include_directories(flythrough_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/glad/include)
 target_link_libraries(flythrough_render PRIVATE ${CMAKE_DL_LIBS})
 
 # The scene renderer (scene_renderer.h): draws a flythrough::Scene with the GLSL in shaders/, which is
@@ -36,4 +35,4 @@ target_sources(flythrough_render PRIVATE
   scene_renderer.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(flythrough_render PUBLIC flythrough_scene glm::glm)
+target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_base)

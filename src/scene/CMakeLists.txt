@@ -6,8 +6,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flythrough_scene STATIC ${scene_sources})
-target_include_directories(flythrough_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(flythrough_scene
-  PUBLIC glm::glm
+  PUBLIC flythrough_base
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB draco::draco Threads::Threads)
-target_compile_definitions(flythrough_scene PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
