@@ -10,6 +10,7 @@ packages=(
   xvfb xauth xdotool python3
   python3-jsonschema
   clang libclang-rt-14-dev
+  libexpected-dev universal-ctags
 )
 missing=()
 for p in "${packages[@]}"; do
