@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Keeps the layer rules of docs/architecture.md: which src/ folder may include which.
+
+Reads every #include in src/ (the generated glad loader aside) and fails, naming file:line and the
+rule, when a layer reaches one it may not: src/motion includes only motion/, GLM and the standard
+library; libraries never include src/app; only src/viewer includes GLFW (src/render draws without a
+window); only src/render includes the GL loader and the GL/EGL/OSMesa headers; nlohmann-json, CLI11
+and tinygltf stay in the layers that parse files or arguments.
+
+    python3 tests/architecture/check_layers.py [SRC_DIR]
+"""
+import pathlib
+import re
+import sys
+
+# Project layers each layer may include ("layer/..." in quotes).
+ALLOWED_LAYERS = {
+    "base": {"base"},
+    "motion": {"motion"},
+    "pathfile": {"pathfile", "motion", "base"},
+    "image": {"image", "base"},
+    "scene": {"scene", "base"},
+    "render": {"render", "scene", "motion", "image", "base"},
+    "viewer": {"viewer", "render", "scene", "motion", "pathfile", "image", "base"},
+    "app": {"app", "viewer", "render", "scene", "motion", "pathfile", "image", "base"},
+}
+LAYERS = set(ALLOWED_LAYERS)
+
+# Third-party headers (<prefix/...> or <name.h>) and the only layers that may include them.
+SYSTEM_RULES = [
+    (re.compile(r"^GLFW/"), {"viewer"}, "only the viewer opens windows"),
+    (re.compile(r"^(glad/|GL/|EGL/|KHR/)"), {"render"}, "only src/render talks to GL"),
+    (re.compile(r"^CLI/"), {"app"}, "command-line parsing belongs to src/app"),
+    (re.compile(r"^tiny_gltf\.h$"), {"scene"}, "tinygltf stays inside src/scene"),
+    (re.compile(r"^draco/"), {"scene"}, "Draco stays inside src/scene"),
+    (re.compile(r"^png\.h$"), {"image"}, "libpng stays inside src/image"),
+    (re.compile(r"^nlohmann/"), {"pathfile", "scene", "app", "viewer"},
+     "JSON parsing belongs to the layers that read files"),
+    (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),
+]
+
+# What src/motion may include besides its own headers: GLM and standard headers (no extension).
+MOTION_SYSTEM = re.compile(r"^(glm/.*|[a-z_0-9]+)$")
+
+INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+
+
+def check(src: pathlib.Path) -> list[str]:
+    problems = []
+    for path in sorted(src.rglob("*")):
+        if path.suffix not in {".h", ".cpp", ".hpp"} or "glad" in path.relative_to(src).parts:
+            continue
+        layer = path.relative_to(src).parts[0]
+        if layer not in LAYERS:
+            problems.append(f"{path}: folder src/{layer} is not a known layer (add it to check_layers.py)")
+            continue
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            match = INCLUDE.match(line)
+            if not match:
+                continue
+            quote, header = match.groups()
+            where = f"{path}:{number}: {layer} includes {header}"
+            target = header.split("/")[0]
+            if quote == '"':
+                if target not in LAYERS:
+                    problems.append(f"{where}: quoted includes name their layer (\"layer/file.h\")")
+                elif target not in ALLOWED_LAYERS[layer]:
+                    problems.append(f"{where}: {layer} may include only {sorted(ALLOWED_LAYERS[layer])}")
+                continue
+            if layer == "motion" and not MOTION_SYSTEM.match(header):
+                problems.append(f"{where}: src/motion includes only motion/, glm and the standard library")
+            for pattern, layers, why in SYSTEM_RULES:
+                if pattern.match(header) and layer not in layers:
+                    problems.append(f"{where}: {why}")
+    return problems
+
+
+def main() -> int:
+    src = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parents[2] / "src")
+    problems = check(src)
+    for problem in problems:
+        print(problem)
+    print(f"check_layers: {len(problems)} problem(s) in {src}")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

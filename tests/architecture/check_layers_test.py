@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""The layer check must fail on the violations it exists for (so it is not a test that cannot fail)."""
+import pathlib
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+import check_layers  # noqa: E402
+
+
+def problems_for(layer: str, text: str) -> list[str]:
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = pathlib.Path(tmp) / layer
+        folder.mkdir()
+        (folder / "file.cpp").write_text(text)
+        return check_layers.check(pathlib.Path(tmp))
+
+
+class LayerRules(unittest.TestCase):
+    def test_motion_includes_only_motion_glm_and_std(self):
+        self.assertEqual(problems_for("motion", '#include "motion/a.h"\n#include <glm/vec3.hpp>\n#include <vector>\n'), [])
+        self.assertEqual(len(problems_for("motion", '#include "base/error.h"\n')), 1)
+        self.assertEqual(len(problems_for("motion", "#include <tl/expected.hpp>\n")), 2)
+
+    def test_libraries_never_reach_app(self):
+        for layer in ["base", "motion", "pathfile", "image", "scene", "render", "viewer"]:
+            self.assertEqual(len(problems_for(layer, '#include "app/cli.h"\n')), 1, layer)
+
+    def test_render_has_no_window(self):
+        self.assertEqual(len(problems_for("render", "#include <GLFW/glfw3.h>\n")), 1)
+        self.assertEqual(problems_for("viewer", "#include <GLFW/glfw3.h>\n"), [])
+
+    def test_gl_only_in_render(self):
+        self.assertEqual(len(problems_for("scene", "#include <glad/gl.h>\n")), 1)
+        self.assertEqual(problems_for("render", "#include <glad/gl.h>\n"), [])
+
+    def test_unknown_layer_and_unprefixed_quotes(self):
+        self.assertEqual(len(problems_for("newlayer", "")), 1)
+        self.assertEqual(len(problems_for("scene", '#include "helper.h"\n')), 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
