@@ -10,7 +10,7 @@ packages=(
   xvfb xauth xdotool python3
   python3-jsonschema
   clang libclang-rt-14-dev
-  libexpected-dev universal-ctags
+  libexpected-dev universal-ctags libxxhash-dev
 )
 missing=()
 for p in "${packages[@]}"; do

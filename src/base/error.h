@@ -47,7 +47,10 @@ inline std::string quoted(std::string_view text) {
     if (c == '"' || c == '\\') inner += '\\';
     inner += c;
   }
-  return "\"" + one_line(inner) + "\"";
+  std::string out(1, '"');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "\"" + string
+  out += one_line(inner);
+  out += '"';
+  return out;
 }
 
 struct Error {

@@ -1,0 +1,51 @@
+// OUTDIR/sequence.json: the record of one render job, written by every chunk of it with the same
+// bytes (nothing run-specific: no times, hosts or chunk numbers), so `flythrough verify` can later
+// tell whether the folder holds the whole job and whether it was made from given inputs.
+// It holds the frame set the job asked for (--frames before --chunk splits it), the frame grid,
+// the image size, format and passes, and a content hash of the scene and path files.
+//
+//   SequenceRecord record = ...;
+//   write_file_atomically(dir + "/sequence.json", sequence_json(record));
+//   Result<SequenceRecord> back = read_sequence_json(dir + "/sequence.json");
+#pragma once
+
+#include "base/error.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace flythrough {
+
+// An input file as the record names it: its file name without folders (chunks on different nodes
+// may reach it by different paths) and a hash of its bytes.
+struct InputIdentity {
+  std::string name;  // "scene.glb", or "(embedded default scene)"
+  std::string hash;  // "xxh3-128:<32 hex digits>" of the file's bytes
+};
+
+struct SequenceRecord {
+  std::string frames;       // the job's frame set as a --frames spec, e.g. "0-900" or "0-900:30"
+  long long frame_count = 0;  // frames in that set
+  int grid_frames = 0;      // frames of the path at this fps (file names have max(5, digits) digits)
+  double fps = 30;
+  int width = 0, height = 0;
+  int channels = 3;           // 3 RGB, 4 RGBA (transparent background)
+  std::string format = "png";
+  std::vector<std::string> passes{"color"};
+  InputIdentity scene, path;
+};
+
+inline constexpr int kSequenceFormatVersion = 1;
+
+// The hash InputIdentity uses: XXH3-128 (Debian libxxhash-dev) of the bytes, as text.
+std::string content_hash(std::span<const std::uint8_t> bytes);
+
+// Deterministic JSON text (sorted keys, shortest round-trip numbers, trailing newline).
+std::string sequence_json(const SequenceRecord& record);
+
+// Reads a record; errors name the file and the JSON pointer of what is wrong.
+Result<SequenceRecord> read_sequence_json(const std::string& file);
+
+}  // namespace flythrough
