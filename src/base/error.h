@@ -40,18 +40,23 @@ inline std::string one_line(std::string_view text) {
 }
 
 // `text` in double quotes for a message, with quotes and backslashes escaped and one_line applied.
-inline std::string quoted(std::string_view text) {
-  std::string inner;
-  inner.reserve(text.size() + 2);
-  for (const char c : text) {
-    if (c == '"' || c == '\\') inner += '\\';
-    inner += c;
+// A function object, not a function, so that argument-dependent lookup cannot pick std::quoted
+// for a std::string argument.
+struct Quoted {
+  std::string operator()(std::string_view text) const {
+    std::string inner;
+    inner.reserve(text.size() + 2);
+    for (const char c : text) {
+      if (c == '"' || c == '\\') inner += '\\';
+      inner += c;
+    }
+    std::string out(1, '"');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "\"" + string
+    out += one_line(inner);
+    out += '"';
+    return out;
   }
-  std::string out(1, '"');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "\"" + string
-  out += one_line(inner);
-  out += '"';
-  return out;
-}
+};
+inline constexpr Quoted quoted{};
 
 struct Error {
   std::string file;   // the file at fault, as the user named it; "" when no file is involved
