@@ -1,18 +1,11 @@
 #include "viewer/path_overlay.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <utility>
 
 namespace flythrough {
 
 namespace {
-
-std::string format(const char* pattern, auto... values) {
-  char text[256];
-  std::snprintf(text, sizeof text, pattern, values...);
-  return text;
-}
 
 void draw_axes(OverlayCanvas& canvas, const dvec3& p, const CameraFrame& frame, double length, double width) {
   canvas.line3d(p, p + frame.right() * length, kAxisX, width);
@@ -66,52 +59,6 @@ void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const Ca
     draw_axes(canvas, camera.position, camera.frame, 2 * style.axes_length, 1.5 * style.line_width);
     canvas.square3d(camera.position, style.knot_size * 1.2, kCameraColor);
   }
-}
-
-std::vector<std::string> hud_lines(const HudInfo& info) {
-  std::vector<std::string> lines;
-  lines.push_back(format("t %.3f / %.3f s   frame %d%s / %d   %s  x%g%s", info.t, info.duration, info.frame,
-                         info.on_frame ? "" : "+", info.frame_count - 1, info.playing ? "playing" : "paused",
-                         info.playback_speed, info.looping ? "  loop" : ""));
-  lines.push_back(format("s %.3f / %.3f   u %.4f   speed %.3f units/s", info.s, info.length, info.param, info.speed));
-  std::string render = info.render_fps > 0 ? format("render %.1f fps (%.1f ms)", info.render_fps, info.draw_ms)
-                                           : format("render %.1f ms", info.draw_ms);
-  lines.push_back("camera " + info.camera + "   " + render);
-  std::string path_line = "path " + info.path_name + (info.modified ? " (modified)" : "") + "   " +
-                          std::to_string(info.knots) + " knots";
-  if (info.selected) path_line += ", knot " + std::to_string(*info.selected) + " selected";
-  lines.push_back(path_line);
-  lines.push_back("ease " + info.ease + "   orientation " + info.orientation + "   H: help");
-  return lines;
-}
-
-std::vector<std::string> help_lines() {
-  return {
-      "PLAYBACK",
-      "Space\tplay / pause",
-      "Left  Right\tone frame back / forward",
-      "[  ]  wheel\tscrub 1 s back / forward",
-      "+  -\tplayback speed",
-      "Home  End\tstart / end",
-      "L\tloop on / off",
-      "VIEW",
-      "C\tpath camera / free camera",
-      "O\torbit the scene center",
-      "right drag\tlook; with W A S D Q E: fly (Shift: faster)",
-      "P  I  H\toverlay, HUD, this help",
-      "S\tscreenshot (flythrough_view_NNNNN.png)",
-      "R\treload the path (the file is also watched)",
-      "EDIT (free camera)",
-      "click  Tab\tselect a knot (Shift+Tab: previous)",
-      "drag\tmove a knot or a tangent handle",
-      "Ctrl+arrows, PgUp/PgDn\tmove the knot along x, z / y (Shift: 10x)",
-      "N  Shift+N\tnew knot at the path camera / free camera",
-      "Delete\tdelete the knot",
-      "B  T\tbreak or join / reset its tangents",
-      "V  F\tnext ease / orientation mode",
-      "Ctrl+Z  Ctrl+Y  Ctrl+S\tundo, redo, save the path",
-      "Esc\tdeselect; quit",
-  };
 }
 
 namespace {

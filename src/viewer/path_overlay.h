@@ -1,10 +1,10 @@
-// What the viewer's P overlay, HUD (I) and help (H) show, as OverlayCanvas drawing, free of GL: the
-// path as a curve, its knots (the selected one larger), tangent handles, camera frames as small axes
-// at even time intervals, the look-ahead point or center of interest (Orientation::aim_point), and
-// the current camera; text panels for the HUD, the help, messages and errors.
+// What the viewer's P overlay shows, as OverlayCanvas drawing, free of GL: the path as a curve, its
+// knots (the selected one larger), tangent handles, camera frames as small axes at even time
+// intervals, the look-ahead point or center of interest (Orientation::aim_point), and the current
+// camera; text panels for the HUD (hud.h), the help (key_bindings.h), messages and errors.
 //
 //   draw_path_overlay(canvas, editor, camera_sample, {.axes_length = 0.02 * path.length()});
-//   draw_panel(canvas, 10, 10, hud_lines(info), kHudText, kHudBackground);
+//   draw_panel(canvas, 10, 10, hud_lines(info), kPanelText, kPanelBackground);
 #pragma once
 
 #include "motion/camera_path.h"
@@ -45,28 +45,6 @@ struct PathOverlayStyle {
 // through it, where it would sit on the eye).
 void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera,
                        bool show_camera, const PathOverlayStyle& style);
-
-// Everything the HUD reports.
-struct HudInfo {
-  double t = 0, duration = 0;
-  int frame = 0, frame_count = 0;
-  bool on_frame = true;
-  double s = 0, length = 0, param = 0;
-  double speed = 0;           // ds/dt, scene units per second
-  double playback_speed = 1;  // x real time
-  bool playing = false, looping = false;
-  std::string camera;         // "path", "free", "orbit"
-  double render_fps = 0;      // frames drawn per second recently (0: not measured yet)
-  double draw_ms = 0;         // CPU + GPU time of the last frame's draw
-  std::string path_name;
-  bool modified = false;
-  std::string ease, orientation;
-  int knots = 0;
-  std::optional<int> selected;
-};
-
-std::vector<std::string> hud_lines(const HudInfo& info);
-std::vector<std::string> help_lines();
 
 // Lines of text on a filled rectangle with its top-left corner at (x, y) (negative x: from the right
 // edge, negative y: from the bottom edge). A tab in a line starts a second, aligned column. Returns

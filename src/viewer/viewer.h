@@ -2,7 +2,7 @@
 // plays the fly-through in real time. Each frame is drawn exactly as `render` draws it, by the same
 // SceneRenderer into a RenderTarget of the same size and sample count, from the same camera
 // (CameraPath::at(k / fps)), then blitted to the window; the overlay and HUD are drawn over it only
-// when shown. Keys and mouse are listed in help_lines() (path_overlay.h) and README.md.
+// when shown. Keys and mouse are listed in help_lines() (key_bindings.h) and README.md.
 //
 //   ViewerOptions options;
 //   options.scene = std::move(scene);

@@ -5,6 +5,7 @@
 #include "viewer/free_camera.h"
 #include "viewer/key_chord.h"
 #include "viewer/overlay_canvas.h"
+#include "viewer/hud.h"
 #include "viewer/path_overlay.h"
 #include "viewer/playback.h"
 #include "viewer/screen_projection.h"
