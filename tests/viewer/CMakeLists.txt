@@ -1,7 +1,9 @@
 # Tests of the viewer, label "viewer".
 # viewer_unit_tests: the GL-free parts (editing model, playback, free camera, projection, overlay
-# geometry, scripts, key names, file watch); no display needed.
-add_executable(viewer_unit_tests path_editor_test.cpp viewer_model_test.cpp)
+# geometry, scripts, key names, file watch, the key table, ViewerState and the script runner); no
+# display needed.
+add_executable(viewer_unit_tests path_editor_test.cpp viewer_model_test.cpp key_bindings_test.cpp
+               viewer_state_test.cpp)
 target_link_libraries(viewer_unit_tests PRIVATE flythrough_viewer flythrough_pathfile glfw GTest::gtest_main)
 gtest_discover_tests(viewer_unit_tests TEST_PREFIX "viewer." PROPERTIES LABELS viewer DISCOVERY_TIMEOUT 60)
 

@@ -3,6 +3,7 @@
 #include "viewer/path_editor.h"
 
 #include "pathfile/path_file.h"
+#include "zigzag_path.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -18,22 +19,6 @@ inline std::ostream& operator<<(std::ostream& os, const dvec3& v) {
 
 namespace flythrough {
 namespace {
-
-PathSpec zigzag(bool closed = false, TimingMode timing = TimingMode::ArcLength) {
-  PathSpec spec;
-  spec.duration = 10;
-  spec.curve.type = TangentRule::Centripetal;
-  spec.curve.closed = closed;
-  for (dvec3 p : {dvec3(0, 0, 0), dvec3(4, 1, 0), dvec3(8, 0, 3), dvec3(12, 2, 3), dvec3(14, 0, -2)})
-    spec.curve.points.push_back(KnotSpec{p, {}, {}});
-  spec.timing.mode = timing;
-  if (timing == TimingMode::KnotTimes) {
-    spec.timing.times = closed ? std::vector<double>{0, 2, 3.5, 5, 8, 10} : std::vector<double>{0, 2, 3.5, 7, 10};
-  }
-  // What the parser returns: up stored normalized, everything valid.
-  auto parsed = parse_path(write_path_json(spec), "zigzag");
-  return std::get<ParsedPath>(parsed).spec;
-}
 
 // Saving is the contract: whatever the editor holds must load again as an equal path.
 void expect_loadable(const PathEditor& editor) {

@@ -1,0 +1,144 @@
+// The viewer without its window: keys, the mouse and scripts run ViewerState's actions, and what
+// they change (playback, camera, selection, edits, messages, quitting) shows in its state.
+#include "viewer/script_runner.h"
+#include "viewer/viewer_state.h"
+
+#include "zigzag_path.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace flythrough {
+namespace {
+
+constexpr Viewport kViewport{1280, 720, 1};
+
+struct StateTest : ::testing::Test {
+  std::ostringstream log;
+  ViewerState state{ViewerStateOptions{.path = zigzag(), .path_name = "zigzag", .save_file = "unused.json"}, log};
+
+  void key(int k, int mods = 0, bool repeat = false) { state.press_key(k, mods, repeat); }
+  Status run(const std::string& text) {
+    auto parsed = parse_view_script(text, "s.txt");
+    EXPECT_TRUE(std::holds_alternative<ViewScript>(parsed));
+    ScriptRunner runner(std::get<ViewScript>(std::move(parsed)), "s.txt", 1);
+    while (runner.step(state, kViewport)) {
+      if (!runner.running()) return {};
+    }
+    return runner.finished() ? *runner.finished() : Status{};
+  }
+};
+
+TEST_F(StateTest, KeysDrivePlayback) {
+  key(GLFW_KEY_SPACE);
+  EXPECT_TRUE(state.playback().playing());
+  key(GLFW_KEY_SPACE, 0, true);  // a repeat of Space does nothing
+  EXPECT_TRUE(state.playback().playing());
+  key(GLFW_KEY_SPACE);
+  key(GLFW_KEY_RIGHT, 0, true);
+  key(GLFW_KEY_RIGHT);
+  EXPECT_EQ(state.playback().frame(), 2);
+  const std::string toggled = state.playback().looping() ? "loop off" : "loop on";
+  key(GLFW_KEY_L);
+  EXPECT_EQ(state.status(), toggled);
+  EXPECT_NE(log.str().find("flythrough: " + toggled + "\n"), std::string::npos);
+}
+
+TEST_F(StateTest, EditingKeysNeedTheFreeCamera) {
+  key(GLFW_KEY_TAB);
+  EXPECT_EQ(state.status(), "editing works in the free camera: press C");
+  EXPECT_FALSE(state.editor().selection());
+  key(GLFW_KEY_C);
+  EXPECT_EQ(state.mode(), CameraMode::Free);
+  EXPECT_EQ(state.status(), "camera: free");
+  key(GLFW_KEY_TAB);
+  EXPECT_EQ(state.status(), "selected knot 0");
+  key(GLFW_KEY_TAB, GLFW_MOD_SHIFT);
+  EXPECT_EQ(state.editor().selection(), 4);
+  key(GLFW_KEY_O);
+  EXPECT_EQ(state.camera_name(), "orbit");
+}
+
+TEST_F(StateTest, NudgeUndoAndEscape) {
+  key(GLFW_KEY_C);
+  key(GLFW_KEY_B);
+  EXPECT_EQ(state.status(), "no knot selected: click one or press Tab");
+  key(GLFW_KEY_TAB);
+  const dvec3 before = state.editor().spec().curve.points[0].p;
+  key(GLFW_KEY_PAGE_UP, GLFW_MOD_CONTROL, true);
+  EXPECT_GT(state.editor().spec().curve.points[0].p.y, before.y);
+  EXPECT_TRUE(state.editor().modified());
+  key(GLFW_KEY_Z, GLFW_MOD_CONTROL);
+  EXPECT_EQ(state.editor().spec().curve.points[0].p, before);
+  key(GLFW_KEY_Z, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT);  // redo: modified again
+  // Esc: first deselects, then warns about unsaved edits, then quits.
+  key(GLFW_KEY_ESCAPE);
+  EXPECT_FALSE(state.editor().selection());
+  key(GLFW_KEY_ESCAPE);
+  EXPECT_EQ(state.status(), "unsaved edits: Ctrl+S saves them, Esc again quits");
+  EXPECT_FALSE(state.close_requested());
+  key(GLFW_KEY_H);  // another key disarms
+  key(GLFW_KEY_ESCAPE);
+  EXPECT_FALSE(state.close_requested());
+  key(GLFW_KEY_ESCAPE);
+  EXPECT_TRUE(state.close_requested());
+}
+
+TEST_F(StateTest, LookingTurnsLettersIntoFlying) {
+  key(GLFW_KEY_C);
+  state.mouse_button(GLFW_MOUSE_BUTTON_RIGHT, true, {10, 10}, kViewport);
+  EXPECT_TRUE(state.looking());
+  key(GLFW_KEY_S);  // not a screenshot while looking
+  EXPECT_TRUE(state.pending_screenshots().empty());
+  const dvec3 before = state.free_camera().position();
+  state.fly({0, 0, 1}, false, 0.5);
+  EXPECT_NE(state.free_camera().position(), before);
+  state.mouse_button(GLFW_MOUSE_BUTTON_RIGHT, false, {10, 10}, kViewport);
+  key(GLFW_KEY_S);
+  EXPECT_EQ(state.pending_screenshots().size(), 1u);
+}
+
+TEST_F(StateTest, ScriptsRunTheSameActions) {
+  ASSERT_TRUE(run("frame 3\ncamera free\nselect 1\ntranslate 1 0 1 0\nhud on\nkey ctrl+z\nquit\n"));
+  EXPECT_EQ(state.playback().frame(), 3);
+  EXPECT_EQ(state.mode(), CameraMode::Free);
+  EXPECT_EQ(state.editor().selection(), 1);
+  EXPECT_TRUE(state.show_hud());
+  EXPECT_EQ(state.editor().spec().curve.points[1].p, zigzag().curve.points[1].p);  // undone by the key
+}
+
+TEST_F(StateTest, ScriptFailuresNameTheLine) {
+  const Status moved = run("pause\nmove 9 0 0 0\n");
+  ASSERT_FALSE(moved);
+  EXPECT_EQ(moved.error().message(), "s.txt:2: move 9 0 0 0: no knot 9 (the path has 5)");
+  const Status clicked = run("click 10 10\n");
+  ASSERT_FALSE(clicked);
+  EXPECT_EQ(clicked.error().message(), "s.txt:1: click 10 10: mouse editing needs the free camera (camera free, or pose ...)");
+  const Status waited = run("wait-key space\n");  // nothing sends it: times out after 1 s
+  ASSERT_FALSE(waited);
+  EXPECT_EQ(waited.error().message(), "s.txt:1: wait-key space: no such key press within 1 s");
+}
+
+TEST_F(StateTest, ScriptedDragMovesTheKnotItPicks) {
+  ASSERT_TRUE(run("pose 7 0 30 7 0 0\ndrag-knot 2 40 0\nquit\n"));
+  EXPECT_EQ(state.editor().selection(), 2);
+  EXPECT_GT(state.editor().spec().curve.points[2].p.x, zigzag().curve.points[2].p.x);
+}
+
+TEST_F(StateTest, HudReportsTheState) {
+  state.playback().go_to_frame(30);
+  const HudInfo info = state.hud_info(25, 4);
+  EXPECT_EQ(info.frame, 30);
+  EXPECT_EQ(info.camera, "path");
+  EXPECT_EQ(info.knots, 5);
+  EXPECT_EQ(info.path_name, "zigzag");
+  EXPECT_EQ(info.render_fps, 25);
+  EXPECT_GT(info.speed, 0);
+}
+
+}  // namespace
+}  // namespace flythrough
