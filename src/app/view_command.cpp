@@ -64,11 +64,11 @@ int run_view(const ViewOptions& options) {
   std::optional<ViewScript> script;
   if (!options.script.empty()) {
     auto loaded = load_view_script(options.script);
-    if (const auto* error = std::get_if<ScriptError>(&loaded)) {
-      std::cerr << "flythrough: " << error->message << "\n";
+    if (!loaded) {
+      std::cerr << "flythrough: " << loaded.error().message() << "\n";
       return kExitBadInput;
     }
-    script = std::get<ViewScript>(std::move(loaded));
+    script = std::move(*loaded);
   }
   auto scene = load_render_scene(inputs.scene_file, options.scene_index, false);
   if (!scene) return kExitBadInput;

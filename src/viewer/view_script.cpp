@@ -116,7 +116,7 @@ std::string command_list() {
 
 }  // namespace
 
-std::variant<ViewScript, ScriptError> parse_view_script(std::string_view text, const std::string& file_name) {
+Result<ViewScript> parse_view_script(std::string_view text, const std::string& file_name) {
   ViewScript script;
   int line_number = 0;
   size_t start = 0;
@@ -129,13 +129,13 @@ std::variant<ViewScript, ScriptError> parse_view_script(std::string_view text, c
     if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
     const std::vector<std::string> words = split_words(line);
     if (words.empty()) continue;
-    auto fail = [&](const std::string& what) {
-      return ScriptError{file_name + ":" + std::to_string(line_number) + ": " + what};
+    auto bad_line = [&](const std::string& what) {
+      return fail("", "", file_name + ":" + std::to_string(line_number) + ": " + what);
     };
     const CommandSpec* spec = nullptr;
     for (const auto& c : kCommands)
       if (c.name == words[0]) spec = &c;
-    if (spec == nullptr) return fail("unknown command \"" + words[0] + "\" (expected one of: " + command_list() + ")");
+    if (spec == nullptr) return bad_line("unknown command \"" + words[0] + "\" (expected one of: " + command_list() + ")");
     ScriptCommand command;
     command.op = spec->op;
     command.line = line_number;
@@ -147,32 +147,32 @@ std::variant<ViewScript, ScriptError> parse_view_script(std::string_view text, c
       const bool optional = kind == 'F';
       if (next >= words.size()) {
         if (optional) break;
-        return fail("\"" + words[0] + "\" needs more arguments (usage: " + usage(*spec) + ")");
+        return bad_line("\"" + words[0] + "\" needs more arguments (usage: " + usage(*spec) + ")");
       }
       const std::string& arg = words[next];
       switch (kind) {
         case 'k':
-          if (!parse_index(arg, &command.knot)) return fail("expected a knot index (0, 1, ...), got \"" + arg + "\"");
+          if (!parse_index(arg, &command.knot)) return bad_line("expected a knot index (0, 1, ...), got \"" + arg + "\"");
           break;
         case 'K':
           if (arg == "none") command.knot = -1;
-          else if (!parse_index(arg, &command.knot)) return fail("expected a knot index or none, got \"" + arg + "\"");
+          else if (!parse_index(arg, &command.knot)) return bad_line("expected a knot index or none, got \"" + arg + "\"");
           break;
         case 'n': {
           double value = 0;
-          if (!parse_number(arg, &value)) return fail("expected a number, got \"" + arg + "\"");
+          if (!parse_number(arg, &value)) return bad_line("expected a number, got \"" + arg + "\"");
           command.numbers.push_back(value);
           break;
         }
         case 'c': {
           const auto chord = parse_key_chord(arg);
-          if (!chord) return fail("unknown key \"" + arg + "\" (e.g. space, right, ctrl+s, shift+tab, [, plus)");
+          if (!chord) return bad_line("unknown key \"" + arg + "\" (e.g. space, right, ctrl+s, shift+tab, [, plus)");
           command.key = *chord;
           break;
         }
         case 'w':
           if (!word_allowed(spec->words, arg))
-            return fail("expected " + std::string(spec->words) + ", got \"" + arg + "\"");
+            return bad_line("expected " + std::string(spec->words) + ", got \"" + arg + "\"");
           command.word = arg;
           break;
         case 'f':
@@ -188,17 +188,17 @@ std::variant<ViewScript, ScriptError> parse_view_script(std::string_view text, c
       ++next;
     }
     if (next < words.size())
-      return fail("too many arguments for \"" + words[0] + "\" (usage: " + usage(*spec) + ")");
+      return bad_line("too many arguments for \"" + words[0] + "\" (usage: " + usage(*spec) + ")");
     if (command.op == ScriptOp::Wait && !(command.numbers[0] >= 0))
-      return fail("wait needs SECONDS >= 0");
+      return bad_line("wait needs SECONDS >= 0");
     script.push_back(std::move(command));
   }
   return script;
 }
 
-std::variant<ViewScript, ScriptError> load_view_script(const std::string& file) {
+Result<ViewScript> load_view_script(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) return ScriptError{file + ": cannot read: " + std::strerror(errno)};
+  if (!in) return fail("", "", file + ": cannot read: " + std::strerror(errno));
   std::stringstream text;
   text << in.rdbuf();
   return parse_view_script(text.str(), file);

@@ -35,17 +35,17 @@
 // A script that ends without `quit` leaves the viewer open. A command that fails (an edit refused, a
 // wait that times out) stops the viewer with exit 1 and the line that failed.
 //
-//   auto script = parse_view_script(text, "demo.txt");
-//   if (auto* error = std::get_if<ScriptError>(&script)) { std::cerr << error->message << "\n"; }
+//   Result<ViewScript> script = parse_view_script(text, "demo.txt");
+//   if (!script) { std::cerr << script.error().message() << "\n"; }   // "demo.txt:3: ..."
 #pragma once
 
+#include "base/error.h"
 #include "viewer/key_chord.h"
 
 #include <glm/vec3.hpp>
 
 #include <string>
 #include <string_view>
-#include <variant>
 #include <vector>
 
 namespace flythrough {
@@ -67,16 +67,12 @@ struct ScriptCommand {
   std::string word;           // camera mode, in|out, on|off, file name
 };
 
-struct ScriptError {
-  std::string message;  // "FILE:LINE: what is wrong"
-};
-
 using ViewScript = std::vector<ScriptCommand>;
 
-// Never throws; the first bad line is the error.
-std::variant<ViewScript, ScriptError> parse_view_script(std::string_view text, const std::string& file_name);
+// Never throws; the first bad line is the error, its message "FILE:LINE: what is wrong".
+Result<ViewScript> parse_view_script(std::string_view text, const std::string& file_name);
 
 // The same, reading the file (errors: "FILE: cannot read: ...").
-std::variant<ViewScript, ScriptError> load_view_script(const std::string& file);
+Result<ViewScript> load_view_script(const std::string& file);
 
 }  // namespace flythrough

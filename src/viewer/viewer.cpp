@@ -102,7 +102,7 @@ void Viewer::update_held_keys(double dt) {
 
 ViewerOutcome Viewer::open_window() {
   auto library = GlfwLibrary::init();
-  if (!library) return {ViewerOutcome::Status::NoDisplay, library.error};
+  if (!library) return {ViewerOutcome::Status::NoDisplay, library.error().message()};
   glfw_ = std::move(*library);
   WindowOptions window_options;
   window_options.width = options_.width;
@@ -110,13 +110,13 @@ ViewerOutcome Viewer::open_window() {
   window_options.title = "flythrough view - " + options_.scene_name + " - " + options_.path_name;
   window_options.vsync = options_.vsync;
   auto window = GlfwWindow::create(*glfw_, window_options);
-  if (!window) return {ViewerOutcome::Status::Failed, window.error};
+  if (!window) return {ViewerOutcome::Status::Failed, window.error().message()};
   window_ = std::move(*window);
   auto renderer = SceneRenderer::create(*window_, options_.scene, options_.renderer);
   if (!renderer) return {ViewerOutcome::Status::Failed, renderer.error};
   renderer_ = std::move(*renderer);
   auto overlay = OverlayRenderer::create(*window_);
-  if (!overlay) return {ViewerOutcome::Status::Failed, overlay.error};
+  if (!overlay) return {ViewerOutcome::Status::Failed, overlay.error().message()};
   overlay_ = std::move(*overlay);
   const PixelSize fb = window_->framebuffer_size();
   log_ << "flythrough: view: " << window_->renderer_string() << " (OpenGL " << window_->version_string() << ") via "

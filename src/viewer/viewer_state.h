@@ -64,12 +64,12 @@ struct Controls {
 };
 
 struct ViewerStateOptions {
-  Aabb scene_bounds;
-  PathSpec path;              // valid; what the viewer starts with
-  std::string path_name;      // for the HUD
-  std::string path_file;      // watched and reloaded; empty: none
-  std::string save_file;      // where Ctrl+S writes
-  std::optional<double> fps;  // the frame grid's rate; default: the path's
+  Aabb scene_bounds{};
+  PathSpec path{};              // valid; what the viewer starts with
+  std::string path_name{};      // for the HUD
+  std::string path_file{};      // watched and reloaded; empty: none
+  std::string save_file{};      // where Ctrl+S writes
+  std::optional<double> fps{};  // the frame grid's rate; default: the path's
 };
 
 class ViewerState {

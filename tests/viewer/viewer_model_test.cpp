@@ -247,8 +247,8 @@ TEST(ViewScript, ParsesEveryCommandKind) {
       "# comment\n\nframe 200\nkey ctrl+s   # save\nwait-key Right\nwait 0.5\nmove 3 1 2.5 -4\n"
       "tangent 2 in 1 0 0\nselect none\ncamera orbit\nscreenshot out dir/a b.png\nsave\nquit\n",
       "s.txt");
-  ASSERT_TRUE(std::holds_alternative<ViewScript>(parsed)) << std::get<ScriptError>(parsed).message;
-  const auto& script = std::get<ViewScript>(parsed);
+  ASSERT_TRUE(parsed) << parsed.error().message();
+  const ViewScript& script = *parsed;
   ASSERT_EQ(script.size(), 11u);
   EXPECT_EQ(script[0].op, ScriptOp::Frame);
   EXPECT_EQ(script[0].knot, 200);
@@ -269,7 +269,7 @@ TEST(ViewScript, ParsesEveryCommandKind) {
 TEST(ViewScript, ErrorsNameFileLineAndProblem) {
   auto error = [](const std::string& text) {
     const auto parsed = parse_view_script(text, "s.txt");
-    return std::holds_alternative<ScriptError>(parsed) ? std::get<ScriptError>(parsed).message : "(parsed)";
+    return parsed ? std::string("(parsed)") : parsed.error().message();
   };
   EXPECT_EQ(error("frame 1\nfly 3\n").substr(0, 36), "s.txt:2: unknown command \"fly\" (expe");
   EXPECT_EQ(error("move 1 2 3\n"), "s.txt:1: \"move\" needs more arguments (usage: move K NUMBER NUMBER NUMBER)");
@@ -280,8 +280,8 @@ TEST(ViewScript, ErrorsNameFileLineAndProblem) {
   EXPECT_NE(error("key hyper+q\n").find("unknown key \"hyper+q\""), std::string::npos);
   EXPECT_EQ(error("screenshot\n"), "s.txt:1: \"screenshot\" needs more arguments (usage: screenshot FILE)");
   const auto missing = load_view_script("/nonexistent/script.txt");
-  ASSERT_TRUE(std::holds_alternative<ScriptError>(missing));
-  EXPECT_EQ(std::get<ScriptError>(missing).message.rfind("/nonexistent/script.txt: cannot read: ", 0), 0u);
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().message().rfind("/nonexistent/script.txt: cannot read: ", 0), 0u);
 }
 
 TEST(KeyChord, XdotoolNamesAndModifiers) {

@@ -24,8 +24,8 @@ struct StateTest : ::testing::Test {
   void key(int k, int mods = 0, bool repeat = false) { state.press_key(k, mods, repeat); }
   Status run(const std::string& text) {
     auto parsed = parse_view_script(text, "s.txt");
-    EXPECT_TRUE(std::holds_alternative<ViewScript>(parsed));
-    ScriptRunner runner(std::get<ViewScript>(std::move(parsed)), "s.txt", 1);
+    EXPECT_TRUE(parsed) << parsed.error().message();
+    ScriptRunner runner(std::move(*parsed), "s.txt", 1);
     while (runner.step(state, kViewport)) {
       if (!runner.running()) return {};
     }
