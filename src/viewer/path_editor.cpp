@@ -14,6 +14,9 @@ namespace flythrough {
 
 namespace {
 
+// An edit not done: the message says why.
+tl::unexpected<Error> refused(std::string why) { return fail("", "", std::move(why)); }
+
 std::string knot_label(int knot) { return "knot " + std::to_string(knot); }
 
 // Unit vectors a and b point the same way within `tolerance` (sin of the angle); zero counts as any.
@@ -154,13 +157,13 @@ EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std:
   // The file format is the judge of validity: what would not load again is not accepted.
   PathResult parsed = parse_path(write_path_json(candidate), "edit");
   if (const auto* error = std::get_if<PathError>(&parsed))
-    return {false, what + " refused: " + error->where + ": " + error->what};
+    return refused(what + " refused: " + error->where + ": " + error->what);
   PathSpec spec = std::get<ParsedPath>(std::move(parsed)).spec;
   std::optional<CameraPath> path;
   try {
     path = CameraPath::build(spec, settings_.motion);
   } catch (const std::invalid_argument& e) {
-    return {false, what + " refused: " + e.what()};
+    return refused(what + " refused: " + e.what());
   }
   if (!drag_start_) {
     undo_.push_back(snapshot());
@@ -173,7 +176,7 @@ EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std:
   selection_ = selection;
   modified_ = true;
   if (drag_start_) drag_changed_ = true;
-  return {true, what};
+  return what;
 }
 
 void PathEditor::restore(Snapshot s) {
@@ -185,14 +188,14 @@ void PathEditor::restore(Snapshot s) {
 }
 
 EditResult PathEditor::move_knot(int knot, const dvec3& position) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   PathSpec candidate = spec_;
   candidate.curve.points[size_t(knot)].p = position;
   return commit(std::move(candidate), broken_, knot, "moved " + knot_label(knot) + " to " + format_point(position));
 }
 
 EditResult PathEditor::translate_knot(int knot, const dvec3& delta) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   return move_knot(knot, spec_.curve.points[size_t(knot)].p + delta);
 }
 
@@ -208,13 +211,13 @@ double PathEditor::time_at_param(double param) const {
 
 EditResult PathEditor::insert_at_param(double param) {
   const MotionCurve& curve = path_.curve();
-  if (!(param >= 0 && param <= curve.param_end())) return {false, "insert refused: curve parameter out of range"};
+  if (!(param >= 0 && param <= curve.param_end())) return refused("insert refused: curve parameter out of range");
   const SegmentPoint at = curve.locate(param);
   const double u = at.u;
   const int n = knot_count();
   const int i = at.index, j = (at.index + 1) % n;
   if (u < settings_.min_insert_u || u > 1 - settings_.min_insert_u)
-    return {false, "insert refused: u = " + std::to_string(param) + " is on " + knot_label(u < 0.5 ? i : j)};
+    return refused("insert refused: u = " + std::to_string(param) + " is on " + knot_label(u < 0.5 ? i : j));
   // The restriction of a cubic to [0, u] and [u, 1] is two cubics: the Hermite split is exact.
   const HermiteSegment& seg = curve.segment(i);
   const KnotTangents ti = tangents(i), tj = tangents(j);
@@ -254,11 +257,11 @@ EditResult PathEditor::insert_at_point(const dvec3& position) {
   candidate.curve.points.insert(candidate.curve.points.begin() + index, KnotSpec{position, {}, {}});
   if (candidate.timing.mode == TimingMode::KnotTimes) {
     if (index == 0 || index == n)
-      return {false, "insert refused: knot-times paths take new knots only between two knots (the first time is 0, the last the duration)"};
+      return refused("insert refused: knot-times paths take new knots only between two knots (the first time is 0, the last the duration)");
     auto& times = candidate.timing.times;
     const double t = time_at_param(param);
     if (!(t > times[size_t(index - 1)] && t < times[size_t(index)]))
-      return {false, "insert refused: no time between the knots' times for the new knot"};
+      return refused("insert refused: no time between the knots' times for the new knot");
     times.insert(times.begin() + index, t);
   }
   std::vector<bool> broken = broken_;
@@ -268,11 +271,11 @@ EditResult PathEditor::insert_at_point(const dvec3& position) {
 }
 
 EditResult PathEditor::delete_knot(int knot) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   const int least = spec_.curve.closed ? 3 : 2;
   if (knot_count() <= least)
-    return {false, "delete refused: a" + std::string(spec_.curve.closed ? " closed" : "n open") +
-                       " curve needs at least " + std::to_string(least) + " knots"};
+    return refused("delete refused: a" + std::string(spec_.curve.closed ? " closed" : "n open") +
+                       " curve needs at least " + std::to_string(least) + " knots");
   PathSpec candidate = spec_;
   candidate.curve.points.erase(candidate.curve.points.begin() + knot);
   if (candidate.timing.mode == TimingMode::KnotTimes) {
@@ -290,10 +293,10 @@ EditResult PathEditor::delete_knot(int knot) {
 }
 
 EditResult PathEditor::set_tangent(int knot, TangentHandle handle, const dvec3& tangent) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   const bool in = handle == TangentHandle::In;
   if (!has_tangent(knot, handle))
-    return {false, knot_label(knot) + " ends the open curve: it has no " + (in ? "incoming" : "outgoing") + " tangent"};
+    return refused(knot_label(knot) + " ends the open curve: it has no " + (in ? "incoming" : "outgoing") + " tangent");
   PathSpec candidate = spec_;
   KnotSpec& k = candidate.curve.points[size_t(knot)];
   (in ? k.in : k.out) = tangent;
@@ -311,15 +314,15 @@ EditResult PathEditor::set_tangent(int knot, TangentHandle handle, const dvec3& 
 }
 
 EditResult PathEditor::set_handle_position(int knot, TangentHandle handle, const dvec3& position) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   const dvec3 p = spec_.curve.points[size_t(knot)].p;
   return set_tangent(knot, handle, handle == TangentHandle::Out ? 3.0 * (position - p) : 3.0 * (p - position));
 }
 
 EditResult PathEditor::toggle_broken(int knot) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   if (!has_tangent(knot, TangentHandle::In) || !has_tangent(knot, TangentHandle::Out))
-    return {false, knot_label(knot) + " ends the open curve: it has one tangent, nothing to break"};
+    return refused(knot_label(knot) + " ends the open curve: it has one tangent, nothing to break");
   const KnotTangents t = tangents(knot);
   PathSpec candidate = spec_;
   KnotSpec& k = candidate.curve.points[size_t(knot)];
@@ -341,7 +344,7 @@ EditResult PathEditor::toggle_broken(int knot) {
 }
 
 EditResult PathEditor::reset_tangents(int knot) {
-  if (!valid_knot(knot)) return {false, "no " + knot_label(knot)};
+  if (!valid_knot(knot)) return refused("no " + knot_label(knot));
   PathSpec candidate = spec_;
   candidate.curve.points[size_t(knot)].in.reset();
   candidate.curve.points[size_t(knot)].out.reset();
@@ -352,7 +355,7 @@ EditResult PathEditor::reset_tangents(int knot) {
 
 EditResult PathEditor::cycle_ease() {
   if (spec_.timing.mode == TimingMode::KnotTimes)
-    return {false, "ease refused: this path times its knots (timing mode knot-times); ease applies to arc-length timing"};
+    return refused("ease refused: this path times its knots (timing mode knot-times); ease applies to arc-length timing");
   PathSpec candidate = spec_;
   EaseKind& kind = candidate.timing.ease.kind;
   switch (kind) {
@@ -401,20 +404,20 @@ void PathEditor::end_drag() {
 
 EditResult PathEditor::undo() {
   end_drag();
-  if (undo_.empty()) return {false, "nothing to undo"};
+  if (undo_.empty()) return refused("nothing to undo");
   redo_.push_back(snapshot());
   restore(std::move(undo_.back()));
   undo_.pop_back();
-  return {true, "undone (" + std::to_string(undo_.size()) + " more)"};
+  return "undone (" + std::to_string(undo_.size()) + " more)";
 }
 
 EditResult PathEditor::redo() {
   end_drag();
-  if (redo_.empty()) return {false, "nothing to redo"};
+  if (redo_.empty()) return refused("nothing to redo");
   undo_.push_back(snapshot());
   restore(std::move(redo_.back()));
   redo_.pop_back();
-  return {true, "redone (" + std::to_string(redo_.size()) + " more)"};
+  return "redone (" + std::to_string(redo_.size()) + " more)";
 }
 
 }  // namespace flythrough

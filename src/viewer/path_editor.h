@@ -7,7 +7,7 @@
 //
 //   flythrough::PathEditor editor(spec);
 //   editor.select(3);
-//   EditResult r = editor.move_knot(3, {1, 2, 0});     // r.ok, r.message "moved knot 3"
+//   EditResult r = editor.move_knot(3, {1, 2, 0});     // done: *r == "moved knot 3"
 //   editor.insert_at_param(4.5);                        // splits segment 4 without changing its shape
 //   editor.undo();                                      // back to the moved knot
 //   std::string json = write_path_json(editor.spec());  // what Ctrl+S saves
@@ -16,6 +16,7 @@
 // at P + out / 3 and the incoming one at P - in / 3 (a Hermite segment's Bezier control points).
 #pragma once
 
+#include "base/error.h"
 #include "motion/camera_path.h"
 #include "motion/curve.h"
 #include "motion/path_spec.h"
@@ -28,10 +29,11 @@ namespace flythrough {
 
 enum class TangentHandle { In, Out };
 
-struct EditResult {
-  bool ok = false;
-  std::string message;  // one line: what was done, or why the edit was refused
-};
+// What an edit did ("moved knot 3"), or why it was refused (the Error's what); one line either way.
+using EditResult = Result<std::string>;
+
+// The line to show for an edit, done or refused.
+inline std::string edit_message(const EditResult& result) { return result ? *result : result.error().message(); }
 
 struct PathEditorSettings {
   MotionSettings motion;      // arc-length and frame tables of the rebuilt CameraPath

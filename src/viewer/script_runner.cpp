@@ -25,7 +25,7 @@ Status knot_exists(const ScriptCommand& c, const ViewerState& state) {
 // The edit done, or its refusal as the error.
 Status edit(ViewerState& state, const EditResult& result) {
   if (state.apply(result)) return {};
-  return failure(result.message);
+  return fail(result.error());
 }
 
 void print_state(const ViewerState& state) {
@@ -212,7 +212,7 @@ bool ScriptRunner::step(ViewerState& state, const Viewport& viewport) {
       continue;
     }
     if (auto done = run_command(c, state, viewport); !done) {
-      fail(c, done.error().what);
+      fail(c, done.error().message());
       return false;
     }
     ++pc_;

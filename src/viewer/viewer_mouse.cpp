@@ -87,7 +87,7 @@ void ViewerState::cursor_moved(glm::dvec2 pixel, const Viewport& viewport) {
   // A position the path refuses (e.g. onto a neighbour) is skipped; the drag goes on.
   const EditResult r = drag_->handle ? editor_.set_handle_position(drag_->knot, *drag_->handle, target)
                                      : editor_.move_knot(drag_->knot, target);
-  if (r.ok) edited();
+  if (r) edited();
 }
 
 void ViewerState::scroll(double offset) {

@@ -69,9 +69,9 @@ void ViewerState::message(const std::string& text, bool error) {
 }
 
 bool ViewerState::apply(const EditResult& result) {
-  message(result.message, !result.ok);
-  if (result.ok) edited();
-  return result.ok;
+  message(edit_message(result), !result);
+  if (result) edited();
+  return result.has_value();
 }
 
 void ViewerState::edited() {

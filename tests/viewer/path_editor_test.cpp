@@ -36,7 +36,7 @@ TEST(PathEditor, MoveKnotPutsTheCurveThroughIt) {
   PathEditor editor(zigzag());
   const dvec3 target(5, 3, -1);
   const EditResult r = editor.move_knot(1, target);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.has_value()) << edit_message(r);
   EXPECT_EQ(editor.spec().curve.points[1].p, target);
   // Knot 1 starts segment 1: the curve passes it at global parameter 1 exactly (Hermite endpoints).
   EXPECT_EQ(editor.path().curve().position(1.0), target);
@@ -48,9 +48,9 @@ TEST(PathEditor, MoveOntoNeighbourIsRefusedAndChangesNothing) {
   PathEditor editor(zigzag());
   const std::string before = write_path_json(editor.spec());
   const EditResult r = editor.move_knot(2, editor.spec().curve.points[1].p);
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.has_value());
   // The refusal says where and what, in the path file's own words.
-  EXPECT_NE(r.message.find("/curve/points/2"), std::string::npos) << r.message;
+  EXPECT_NE(edit_message(r).find("/curve/points/2"), std::string::npos) << edit_message(r);
   EXPECT_EQ(write_path_json(editor.spec()), before);
   EXPECT_FALSE(editor.can_undo());
   EXPECT_FALSE(editor.modified());
@@ -62,7 +62,7 @@ TEST(PathEditor, InsertAtParamKeepsTheCurveShape) {
     const CameraPath before = editor.path();
     const double split = 2.3;  // segment 2, u = 0.3
     const EditResult r = editor.insert_at_param(split);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.has_value()) << edit_message(r);
     ASSERT_EQ(editor.knot_count(), 6);
     EXPECT_EQ(editor.selection(), 3);
     const MotionCurve& old_curve = before.curve();
@@ -87,8 +87,8 @@ TEST(PathEditor, InsertAtParamKeepsTheCurveShape) {
 
 TEST(PathEditor, InsertOnAKnotIsRefused) {
   PathEditor editor(zigzag());
-  EXPECT_FALSE(editor.insert_at_param(2.0).ok);
-  EXPECT_FALSE(editor.insert_at_param(-1).ok);
+  EXPECT_FALSE(editor.insert_at_param(2.0).has_value());
+  EXPECT_FALSE(editor.insert_at_param(-1).has_value());
   EXPECT_EQ(editor.knot_count(), 5);
 }
 
@@ -97,7 +97,7 @@ TEST(PathEditor, InsertInKnotTimesModeKeepsThePassingTime) {
   const CameraPath before = editor.path();
   const double t_pass = 5.0;  // between knot 2 (3.5 s) and knot 3 (7 s)
   const double param = before.at(t_pass).param;
-  ASSERT_TRUE(editor.insert_at_param(param).ok);
+  ASSERT_TRUE(editor.insert_at_param(param).has_value());
   const auto& times = editor.spec().timing.times;
   ASSERT_EQ(times.size(), 6u);
   // Bisection to 1e-12 of the duration on a monotone param(t).
@@ -112,14 +112,14 @@ TEST(PathEditor, InsertInKnotTimesModeKeepsThePassingTime) {
 TEST(PathEditor, InsertAtPointGoesBetweenTheNearestKnotsOrAtAnEnd) {
   PathEditor editor(zigzag());
   const dvec3 near_segment_1 = editor.path().curve().position(1.5) + dvec3(0, 0.5, 0);
-  ASSERT_TRUE(editor.insert_at_point(near_segment_1).ok);
+  ASSERT_TRUE(editor.insert_at_point(near_segment_1).has_value());
   EXPECT_EQ(editor.spec().curve.points[2].p, near_segment_1);
   EXPECT_EQ(editor.selection(), 2);
 
-  ASSERT_TRUE(editor.insert_at_point({-5, 0, 0}).ok);  // before the start, against the direction of travel
+  ASSERT_TRUE(editor.insert_at_point({-5, 0, 0}).has_value());  // before the start, against the direction of travel
   EXPECT_EQ(editor.spec().curve.points[0].p, dvec3(-5, 0, 0));
   const dvec3 past_end = editor.spec().curve.points.back().p + dvec3(3, 0, -5);
-  ASSERT_TRUE(editor.insert_at_point(past_end).ok);
+  ASSERT_TRUE(editor.insert_at_point(past_end).has_value());
   EXPECT_EQ(editor.spec().curve.points.back().p, past_end);
   EXPECT_EQ(editor.knot_count(), 8);
   expect_loadable(editor);
@@ -127,21 +127,21 @@ TEST(PathEditor, InsertAtPointGoesBetweenTheNearestKnotsOrAtAnEnd) {
 
 TEST(PathEditor, DeleteKeepsTheMinimumAndValidTimes) {
   PathEditor editor(zigzag(false, TimingMode::KnotTimes));
-  ASSERT_TRUE(editor.delete_knot(0).ok);
+  ASSERT_TRUE(editor.delete_knot(0).has_value());
   EXPECT_EQ(editor.spec().timing.times.front(), 0.0);
-  ASSERT_TRUE(editor.delete_knot(editor.knot_count() - 1).ok);
+  ASSERT_TRUE(editor.delete_knot(editor.knot_count() - 1).has_value());
   EXPECT_EQ(editor.spec().timing.times.back(), editor.spec().duration);
-  ASSERT_TRUE(editor.delete_knot(0).ok);
+  ASSERT_TRUE(editor.delete_knot(0).has_value());
   EXPECT_EQ(editor.knot_count(), 2);
   const EditResult r = editor.delete_knot(0);
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.message.find("at least 2"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.has_value());
+  EXPECT_NE(edit_message(r).find("at least 2"), std::string::npos) << edit_message(r);
   expect_loadable(editor);
 
   PathEditor closed(zigzag(true));
-  ASSERT_TRUE(closed.delete_knot(1).ok);
-  ASSERT_TRUE(closed.delete_knot(1).ok);
-  EXPECT_FALSE(closed.delete_knot(1).ok);  // a closed curve keeps 3
+  ASSERT_TRUE(closed.delete_knot(1).has_value());
+  ASSERT_TRUE(closed.delete_knot(1).has_value());
+  EXPECT_FALSE(closed.delete_knot(1).has_value());  // a closed curve keeps 3
 }
 
 TEST(PathEditor, JoinedTangentsTurnTogetherBrokenOnesApart) {
@@ -149,7 +149,7 @@ TEST(PathEditor, JoinedTangentsTurnTogetherBrokenOnesApart) {
   ASSERT_FALSE(editor.is_broken(2));
   const KnotTangents before = editor.tangents(2);
   const dvec3 out(1, 3, 0);
-  ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, out).ok);
+  ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, out).has_value());
   const KnotTangents joined = editor.tangents(2);
   EXPECT_EQ(joined.out, out);
   // The incoming tangent turns to the same direction and keeps its length (1e-12: one normalization).
@@ -157,14 +157,14 @@ TEST(PathEditor, JoinedTangentsTurnTogetherBrokenOnesApart) {
   EXPECT_NEAR(glm::length(joined.in), glm::length(before.in), 1e-12 * glm::length(before.in));
   EXPECT_FALSE(editor.is_broken(2));
 
-  ASSERT_TRUE(editor.toggle_broken(2).ok);
+  ASSERT_TRUE(editor.toggle_broken(2).has_value());
   EXPECT_TRUE(editor.is_broken(2));
   EXPECT_EQ(editor.tangents(2).in, joined.in);  // breaking alone changes no shape
-  ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, {0, 0, 4}).ok);
+  ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, {0, 0, 4}).has_value());
   EXPECT_EQ(editor.tangents(2).in, joined.in);
   EXPECT_EQ(editor.tangents(2).out, dvec3(0, 0, 4));
 
-  ASSERT_TRUE(editor.toggle_broken(2).ok);  // rejoin: one direction again
+  ASSERT_TRUE(editor.toggle_broken(2).has_value());  // rejoin: one direction again
   EXPECT_FALSE(editor.is_broken(2));
   const KnotTangents rejoined = editor.tangents(2);
   EXPECT_LT(glm::length(glm::cross(glm::normalize(rejoined.in), glm::normalize(rejoined.out))), 1e-12);
@@ -177,33 +177,33 @@ TEST(PathEditor, HandlesSitAtAThirdOfTheTangentAndDragBack) {
   EXPECT_LT(glm::length(editor.handle_position(1, TangentHandle::Out) - (p + editor.tangents(1).out / 3.0)), 1e-15);
   EXPECT_LT(glm::length(editor.handle_position(1, TangentHandle::In) - (p - editor.tangents(1).in / 3.0)), 1e-15);
   const dvec3 where = p + dvec3(0.5, 1, 0.25);
-  ASSERT_TRUE(editor.set_handle_position(1, TangentHandle::In, where).ok);
+  ASSERT_TRUE(editor.set_handle_position(1, TangentHandle::In, where).has_value());
   EXPECT_LT(glm::length(editor.handle_position(1, TangentHandle::In) - where), 1e-12);
   // Ends of an open curve have one tangent.
   EXPECT_FALSE(editor.has_tangent(0, TangentHandle::In));
-  EXPECT_FALSE(editor.set_tangent(0, TangentHandle::In, {1, 0, 0}).ok);
-  EXPECT_FALSE(editor.toggle_broken(4).ok);
-  ASSERT_TRUE(editor.reset_tangents(1).ok);
+  EXPECT_FALSE(editor.set_tangent(0, TangentHandle::In, {1, 0, 0}).has_value());
+  EXPECT_FALSE(editor.toggle_broken(4).has_value());
+  ASSERT_TRUE(editor.reset_tangents(1).has_value());
   EXPECT_FALSE(editor.spec().curve.points[1].in.has_value());
 }
 
 TEST(PathEditor, UndoAndRedoWalkTheHistory) {
   PathEditor editor(zigzag());
   const std::string original = write_path_json(editor.spec());
-  ASSERT_TRUE(editor.move_knot(1, {4, 2, 0}).ok);
+  ASSERT_TRUE(editor.move_knot(1, {4, 2, 0}).has_value());
   const std::string after_move = write_path_json(editor.spec());
-  ASSERT_TRUE(editor.insert_at_param(0.5).ok);
-  ASSERT_TRUE(editor.delete_knot(4).ok);
-  ASSERT_TRUE(editor.undo().ok);
-  ASSERT_TRUE(editor.undo().ok);
+  ASSERT_TRUE(editor.insert_at_param(0.5).has_value());
+  ASSERT_TRUE(editor.delete_knot(4).has_value());
+  ASSERT_TRUE(editor.undo().has_value());
+  ASSERT_TRUE(editor.undo().has_value());
   EXPECT_EQ(write_path_json(editor.spec()), after_move);
-  ASSERT_TRUE(editor.undo().ok);
+  ASSERT_TRUE(editor.undo().has_value());
   EXPECT_EQ(write_path_json(editor.spec()), original);
-  EXPECT_FALSE(editor.undo().ok);
-  ASSERT_TRUE(editor.redo().ok);
+  EXPECT_FALSE(editor.undo().has_value());
+  ASSERT_TRUE(editor.redo().has_value());
   EXPECT_EQ(write_path_json(editor.spec()), after_move);
   // A new edit forgets what could have been redone.
-  ASSERT_TRUE(editor.cycle_ease().ok);
+  ASSERT_TRUE(editor.cycle_ease().has_value());
   EXPECT_FALSE(editor.can_redo());
   expect_loadable(editor);
 }
@@ -212,10 +212,10 @@ TEST(PathEditor, ADragIsOneUndoStep) {
   PathEditor editor(zigzag());
   const std::string original = write_path_json(editor.spec());
   editor.begin_drag();
-  for (int i = 1; i <= 10; ++i) ASSERT_TRUE(editor.move_knot(2, {8, 0.1 * i, 3}).ok);
+  for (int i = 1; i <= 10; ++i) ASSERT_TRUE(editor.move_knot(2, {8, 0.1 * i, 3}).has_value());
   editor.end_drag();
   EXPECT_EQ(editor.spec().curve.points[2].p, dvec3(8, 1, 3));
-  ASSERT_TRUE(editor.undo().ok);
+  ASSERT_TRUE(editor.undo().has_value());
   EXPECT_EQ(write_path_json(editor.spec()), original);
   EXPECT_FALSE(editor.can_undo());
   // A drag that changed nothing leaves no step.
@@ -228,7 +228,7 @@ TEST(PathEditor, EaseAndOrientationCycle) {
   PathEditor editor(zigzag());
   std::vector<std::string> eases;
   for (int i = 0; i < 4; ++i) {
-    ASSERT_TRUE(editor.cycle_ease().ok);
+    ASSERT_TRUE(editor.cycle_ease().has_value());
     eases.push_back(ease_name(editor.spec().timing.ease.kind));
   }
   // No velocity samples: the cycle skips "velocity".
@@ -236,7 +236,7 @@ TEST(PathEditor, EaseAndOrientationCycle) {
   const dvec3 center(7, 1, 1);
   std::vector<std::string> modes;
   for (int i = 0; i < 5; ++i) {
-    ASSERT_TRUE(editor.cycle_orientation(center).ok);
+    ASSERT_TRUE(editor.cycle_orientation(center).has_value());
     modes.push_back(orientation_name(editor.spec().orientation.mode));
     if (editor.spec().orientation.mode == OrientationMode::CenterOfInterest) {
       EXPECT_EQ(editor.spec().orientation.center, center);
@@ -245,7 +245,7 @@ TEST(PathEditor, EaseAndOrientationCycle) {
   }
   EXPECT_EQ(modes, (std::vector<std::string>{"frenet", "rotation-minimizing", "look-ahead", "center-of-interest", "follow"}));
   PathEditor timed(zigzag(false, TimingMode::KnotTimes));
-  EXPECT_FALSE(timed.cycle_ease().ok);
+  EXPECT_FALSE(timed.cycle_ease().has_value());
 }
 
 TEST(PathEditor, SelectionWrapsAndSurvivesReset) {
@@ -257,7 +257,7 @@ TEST(PathEditor, SelectionWrapsAndSurvivesReset) {
   editor.select(9);
   EXPECT_FALSE(editor.selection().has_value());
   editor.select(3);
-  ASSERT_TRUE(editor.move_knot(3, {12, 3, 3}).ok);
+  ASSERT_TRUE(editor.move_knot(3, {12, 3, 3}).has_value());
   editor.reset(zigzag());
   EXPECT_EQ(editor.selection(), 3);
   EXPECT_FALSE(editor.modified());
@@ -287,7 +287,7 @@ TEST(PathEditor, RandomEditsStayLoadable) {
           case 7: r = editor.undo(); break;
         }
         SCOPED_TRACE("closed " + std::to_string(closed) + " step " + std::to_string(step) + " op " +
-                     std::to_string(op) + ": " + r.message);
+                     std::to_string(op) + ": " + edit_message(r));
         expect_loadable(editor);
         if (testing::Test::HasFailure()) return;
       }
