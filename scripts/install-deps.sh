@@ -11,6 +11,7 @@ packages=(
   python3-jsonschema
   clang libclang-rt-14-dev
   libexpected-dev universal-ctags
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do
