@@ -6,7 +6,8 @@
 #
 # Runs `flythrough verify OUTDIR [SCENE] [PATH]` (exit 0 complete, 1 incomplete: it prints the missing
 # or broken frames as one --frames spec to re-run, 2 cannot check), then, only when the sequence is
-# complete and this flythrough has an encoder (`flythrough encode --help` exits 0),
+# complete and this flythrough has an encoder (`flythrough encode --help` exits 0 and prints encode's
+# own usage: CLI11 answers `flythrough NOSUCHCOMMAND --help` with the top-level help and exit 0),
 # `flythrough encode OUTDIR -o OUTDIR.mp4`. Both logs go to OUTDIR/logs/finish.log.
 # flythrough is $FLYTHROUGH when set, else the first one on PATH. Exit status: verify's, else encode's.
 #SBATCH --job-name=flythrough-finish
@@ -33,7 +34,12 @@ if [ "$rc" -ne 0 ]; then
   echo "finish: verify exit $rc: $outdir is not complete; re-run the frames it lists" >&2
   exit "$rc"
 fi
-if "$flythrough" encode --help >/dev/null 2>&1; then
+has_encode() {
+  local help
+  help=$("$flythrough" encode --help 2>/dev/null) || return 1
+  grep -q '^Usage: .*encode' <<<"$help"
+}
+if has_encode; then
   "$flythrough" encode "$outdir" -o "$outdir.mp4" >>"$log" 2>&1 || rc=$?
   tail -n 1 "$log"
   [ "$rc" -eq 0 ] && echo "finish: wrote $outdir.mp4"
