@@ -99,6 +99,7 @@ start() {
   local begin state started=""
   begin=$(date +%s.%N)
   state=$(mktemp -d /tmp/flythrough-slurm.XXXXXX)
+  STATE=$state
   chmod 755 "$state"
   mkdir -p "$state/slurmctld" "$state/slurmd"
   echo "STATE=$state" >"$RECORD"
