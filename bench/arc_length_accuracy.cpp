@@ -1,14 +1,17 @@
 // Accuracy and cost of every arc-length method (motion/arc_length.h) on five paths, printed as the
 // markdown tables of docs/arc-length.md. Not a test: it measures, against a brute-force reference
-// arc length computed here independently of the code under test (its own Gauss-Legendre nodes and
-// its own Hermite derivative), and prints what it finds. Runs in under a minute (Release: ~35 s
+// arc length computed independently of the code under test (motion/reference_arc_length.h: its own
+// Gauss-Legendre nodes and its own Hermite derivative), and prints what it finds. The inverse and
+// frame speed measures are motion/method_comparison.h's, shared with `sample --compare-methods`. Runs in under a minute (Release: ~35 s
 // on two shared cores).
 //
 //   build/bench/arc_length_accuracy                       # the tables, markdown on stdout
 //   build/bench/arc_length_accuracy --write-path p.json   # only write path (d) as a v1 path file
 #include "motion/arc_length.h"
 #include "motion/curve.h"
+#include "motion/method_comparison.h"
 #include "motion/path_spec.h"
+#include "motion/reference_arc_length.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -28,90 +31,6 @@
 namespace {
 
 using namespace flythrough;
-
-// ---------------------------------------------------------------------------------------------
-// Reference arc length, independent of motion/quadrature.h and motion/arc_length.cpp.
-
-struct RefRule {
-  std::vector<double> nodes, weights;  // on [-1, 1]
-};
-
-// Legendre roots by Newton on the three-term recurrence, in long double.
-RefRule reference_rule(int n) {
-  RefRule rule;
-  const long double pi = 3.141592653589793238462643383279502884L;
-  for (int i = 1; i <= n; ++i) {
-    long double x = std::cos(pi * (i - 0.25L) / (n + 0.5L)), dp = 0;
-    for (int iter = 0; iter < 100; ++iter) {
-      long double p0 = 1, p1 = x;
-      for (int k = 2; k <= n; ++k) {
-        const long double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (x * p1 - p0) / (x * x - 1);
-      const long double dx = p1 / dp;
-      x -= dx;
-      if (std::abs(dx) < 1e-19L) break;
-    }
-    rule.nodes.push_back(double(x));
-    rule.weights.push_back(double(2 / ((1 - x * x) * dp * dp)));
-  }
-  return rule;
-}
-
-// |dP/du| from the Hermite basis derivatives, not HermiteSegment::derivative.
-double reference_speed(const HermiteSegment& g, double u) {
-  const double h00 = 6 * u * u - 6 * u, h10 = 3 * u * u - 4 * u + 1;
-  const double h01 = -6 * u * u + 6 * u, h11 = 3 * u * u - 2 * u;
-  const dvec3 d = h00 * g.p0 + h10 * g.m0 + h01 * g.p1 + h11 * g.m1;
-  return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-}
-
-double reference_integral(const RefRule& rule, const HermiteSegment& g, double a, double b) {
-  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
-  long double sum = 0;
-  for (size_t i = 0; i < rule.nodes.size(); ++i)
-    sum += rule.weights[i] * reference_speed(g, mid + half * rule.nodes[i]);
-  return double(half * sum);
-}
-
-// Composite Gauss-Legendre of `order` points on `pieces` equal pieces per segment; s(param) is the
-// sum of the whole pieces before param plus one more rule application on the last partial piece.
-class ReferenceArcLength {
- public:
-  ReferenceArcLength(const MotionCurve& curve, int order, int pieces)
-      : curve_(curve), rule_(reference_rule(order)), pieces_(pieces) {
-    long double total = 0;
-    cumulative_.reserve(size_t(curve.segment_count()) * size_t(pieces));
-    for (int i = 0; i < curve.segment_count(); ++i) {
-      for (int k = 0; k < pieces; ++k) {
-        cumulative_.push_back(double(total));  // s at the start of piece k of segment i
-        total += reference_integral(rule_, curve.segment(i), double(k) / pieces, double(k + 1) / pieces);
-      }
-    }
-    length_ = double(total);
-  }
-
-  double length() const { return length_; }
-
-  double s_at(double param) const {
-    param = std::clamp(param, 0.0, curve_.param_end());
-    const int i = std::min(int(std::floor(param)), curve_.segment_count() - 1);
-    const double u = param - i;
-    const int k = std::clamp(int(std::floor(u * pieces_)), 0, pieces_ - 1);
-    const double a = double(k) / pieces_;
-    const size_t index = size_t(i) * size_t(pieces_) + size_t(k);
-    return cumulative_[index] + (u > a ? reference_integral(rule_, curve_.segment(i), a, u) : 0.0);
-  }
-
- private:
-  const MotionCurve& curve_;
-  RefRule rule_;
-  int pieces_;
-  std::vector<double> cumulative_;
-  double length_ = 0;
-};
 
 // ---------------------------------------------------------------------------------------------
 // The paths.
@@ -245,9 +164,18 @@ std::vector<Config> configs() {
 
 constexpr int kSGrid = 20000;   // 20,001 evenly spaced s (and params) in [0, L]
 constexpr int kFrames = 600;    // 20 s at 30 fps
-// Reference resolution: (d) has a near-cusp (speed down to 6e-4 of its segment maximum) that 64
-// pieces resolve only to ~1e-13 L; 1024 agree with the 2048-piece check to ~1e-15.
-constexpr int kRefOrder = 16, kRefPieces = 1024, kCheckOrder = 20, kCheckPieces = 2048;
+// Reference resolution: kReferenceOrder x kReferencePieces, checked against kCheckOrder x
+// kCheckPieces (reference_arc_length.h says why those).
+
+// A camera at constant speed for 20 s at 30 fps: s_k = L k / 600 with the method's own L, as
+// CameraPath does, and every frame should travel L_ref / 600.
+FrameTargets constant_speed_frames(double L, double L_ref) {
+  FrameTargets frames;
+  for (int k = 0; k <= kFrames; ++k) frames.s.push_back(k == kFrames ? L : L * k / kFrames);
+  frames.intended.assign(kFrames, L_ref / kFrames);
+  frames.mean_step = L_ref / kFrames;
+  return frames;
+}
 
 struct Result {
   size_t table_size = 0;
@@ -299,21 +227,12 @@ Result measure(const TestPath& path, const ReferenceArcLength& ref, const ArcLen
   const double L_ref = ref.length(), L = arc->length();
   r.table_size = arc->table_size();
   r.length_error = (L - L_ref) / L_ref;
+  r.inverse_error = worst_inverse_error(*arc, ref, kSGrid);
   for (int k = 0; k <= kSGrid; ++k) {
-    const double s = k == kSGrid ? L : L * k / kSGrid;
-    r.inverse_error = std::max(r.inverse_error, std::abs(ref.s_at(arc->param_at(s)) - s) / L_ref);
     const double param = k == kSGrid ? path.curve.param_end() : path.curve.param_end() * k / kSGrid;
     r.forward_error = std::max(r.forward_error, std::abs(arc->s_at(param) - ref.s_at(param)) / L_ref);
   }
-  // A camera at constant speed: s_k = L k / 600 with the method's own L, as CameraPath does.
-  double previous = ref.s_at(arc->param_at(0.0));
-  const double step = L_ref / kFrames;
-  for (int k = 1; k <= kFrames; ++k) {
-    const double s = k == kFrames ? L : L * k / kFrames;
-    const double here = ref.s_at(arc->param_at(s));
-    r.speed_error = std::max(r.speed_error, std::abs((here - previous) - step) / step);
-    previous = here;
-  }
+  r.speed_error = worst_frame_speed_error(*arc, ref, constant_speed_frames(L, L_ref));
   const Timing build = time_per_call([&] { g_sink = g_sink + double(make_arc_length(path.curve, settings)->table_size()); }, 0.01);
   r.build_ms = 1e3 * build.cpu;
   r.build_wall_ms = 1e3 * build.wall;
@@ -387,14 +306,7 @@ MotionCurve random_uneven_curve(std::mt19937& rng, int repeats) {
 
 double frame_speed_error(const MotionCurve& curve, const ReferenceArcLength& ref, const ArcLengthSettings& settings) {
   const auto arc = make_arc_length(curve, settings);
-  const double L = arc->length(), step = ref.length() / kFrames;
-  double previous = ref.s_at(arc->param_at(0.0)), worst = 0;
-  for (int k = 1; k <= kFrames; ++k) {
-    const double here = ref.s_at(arc->param_at(k == kFrames ? L : L * k / kFrames));
-    worst = std::max(worst, std::abs((here - previous) - step) / step);
-    previous = here;
-  }
-  return worst;
+  return worst_frame_speed_error(*arc, ref, constant_speed_frames(arc->length(), ref.length()));
 }
 
 void print_sensitivity() {
@@ -417,7 +329,7 @@ void print_sensitivity() {
     double s_error = 0;
     for (int trial = 0; trial < kTrials; ++trial) {
       const MotionCurve curve = random_uneven_curve(rng, repeats);
-      const ReferenceArcLength ref(curve, kRefOrder, 256);
+      const ReferenceArcLength ref(curve, kReferenceOrder, 256);
       coarse.push_back(frame_speed_error(curve, ref, table200));
       fine.push_back(frame_speed_error(curve, ref, table10000));
       exact.push_back(frame_speed_error(curve, ref, defaults));
@@ -479,12 +391,12 @@ int main(int argc, char** argv) {
   std::vector<double> wall_over_cpu;
   const std::vector<TestPath> paths{straight_path(), helix_path(), uneven_path(), random_path(), stop_path()};
   std::vector<ReferenceArcLength> refs;
-  for (const auto& path : paths) refs.emplace_back(path.curve, kRefOrder, kRefPieces);
+  for (const auto& path : paths) refs.emplace_back(path.curve, kReferenceOrder, kReferencePieces);
 
   std::printf("### Paths and reference\n\n");
   std::printf("Reference: composite Gauss-Legendre, %d points on %d equal pieces per segment (own nodes and "
               "Hermite derivative). Checked against %d points on %d pieces, and against the closed form on (a) and (e).\n\n",
-              kRefOrder, kRefPieces, kCheckOrder, kCheckPieces);
+              kReferenceOrder, kReferencePieces, kCheckOrder, kCheckPieces);
   std::printf("| path | segments | L_ref | length vs check | max \\|s_ref - s_fine\\| / L | vs closed form |\n");
   std::printf("|---|---:|---:|---:|---:|---|\n");
   for (size_t p = 0; p < paths.size(); ++p) print_reference_check(paths[p], refs[p]);

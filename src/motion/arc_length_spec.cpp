@@ -1,0 +1,279 @@
+#include "motion/arc_length_spec.h"
+
+#include "motion/quadrature.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+namespace flythrough {
+
+namespace {
+
+constexpr std::array<std::string_view, 2> kChordTableKeys{"samples", "lookup"};
+constexpr std::array<std::string_view, 1> kAdaptiveChordKeys{"tolerance"};
+constexpr std::array<std::string_view, 3> kGaussKeys{"order", "pieces", "inverse"};
+constexpr std::array<std::string_view, 3> kAdaptiveGaussKeys{"tolerance", "order", "inverse"};
+
+constexpr std::array<ArcLengthMethod, 4> kMethods{ArcLengthMethod::ChordTable, ArcLengthMethod::AdaptiveChord,
+                                                  ArcLengthMethod::Gauss, ArcLengthMethod::AdaptiveGauss};
+constexpr std::array<RootFinder, 4> kFinders{RootFinder::Bisection, RootFinder::Newton, RootFinder::Secant,
+                                             RootFinder::NewtonBisection};
+
+// Shortest text that reads back as the same double ("1e-6", "200", "0.25").
+std::string number_text(double x) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  std::string text(buffer, ec == std::errc() ? end : buffer);
+  const size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  // to_chars writes "1e-06"; the exponent's sign "+" and leading zeros add nothing.
+  std::string mantissa = text.substr(0, e), exponent = text.substr(e + 1);
+  std::string sign;
+  if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+')) {
+    if (exponent[0] == '-') sign = "-";
+    exponent.erase(0, 1);
+  }
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  return mantissa + "e" + sign + exponent;
+}
+
+std::string quoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", byte);
+      out += escaped;
+    } else {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+template <class T, size_t N>
+std::string names_of(const std::array<T, N>& values) {
+  std::string list;
+  for (const T& value : values) list += (list.empty() ? "" : ", ") + to_string(value);
+  return list;
+}
+
+std::string got(const ArcLengthValue& value) {
+  if (const double* x = std::get_if<double>(&value)) return "got " + number_text(*x);
+  return "got " + quoted(std::get<std::string>(value));
+}
+
+// A whole number in [lo, hi] into `out`, or the reason it is not one.
+std::optional<ArcLengthSpecError> whole_number(std::string_view key, const ArcLengthValue& value, int lo, int hi,
+                                               int& out) {
+  const double* x = std::get_if<double>(&value);
+  if (!x || !(*x >= lo && *x <= hi) || std::floor(*x) != *x)
+    return ArcLengthSpecError{std::string(key), "must be a whole number from " + std::to_string(lo) + " to " +
+                                                    std::to_string(hi) + ", " + got(value)};
+  out = static_cast<int>(*x);
+  return std::nullopt;
+}
+
+std::optional<ArcLengthSpecError> tolerance(std::string_view key, const ArcLengthValue& value, double lo, double hi,
+                                            double& out) {
+  const double* x = std::get_if<double>(&value);
+  if (!x || !std::isfinite(*x) || !(*x >= lo && *x <= hi))
+    return ArcLengthSpecError{std::string(key), "must be a number from " + number_text(lo) + " to " +
+                                                    number_text(hi) + ", " + got(value)};
+  out = *x;
+  return std::nullopt;
+}
+
+template <class E, size_t N>
+std::optional<ArcLengthSpecError> name(std::string_view key, const ArcLengthValue& value,
+                                       std::optional<E> (*lookup)(std::string_view), const std::array<E, N>& all,
+                                       E& out) {
+  const std::string* text = std::get_if<std::string>(&value);
+  const std::optional<E> found = text ? lookup(*text) : std::nullopt;
+  if (!found)
+    return ArcLengthSpecError{std::string(key), (text ? "unknown value " + quoted(*text) : got(value)) +
+                                                    " (allowed: " + names_of(all) + ")"};
+  out = *found;
+  return std::nullopt;
+}
+
+bool takes_key(ArcLengthMethod method, std::string_view key) {
+  for (const std::string_view k : arc_length_keys(method))
+    if (k == key) return true;
+  return false;
+}
+
+std::string key_list(ArcLengthMethod method) {
+  std::string list;
+  for (const std::string_view k : arc_length_keys(method)) list += (list.empty() ? "" : ", ") + std::string(k);
+  return list;
+}
+
+}  // namespace
+
+std::string ArcLengthSpecError::message() const { return key.empty() ? what : key + ": " + what; }
+
+std::span<const std::string_view> arc_length_keys(ArcLengthMethod method) {
+  switch (method) {
+    case ArcLengthMethod::ChordTable: return kChordTableKeys;
+    case ArcLengthMethod::AdaptiveChord: return kAdaptiveChordKeys;
+    case ArcLengthMethod::Gauss: return kGaussKeys;
+    case ArcLengthMethod::AdaptiveGauss: return kAdaptiveGaussKeys;
+  }
+  return {};
+}
+
+std::optional<ArcLengthMethod> arc_length_method_named(std::string_view name) {
+  for (const ArcLengthMethod m : kMethods)
+    if (to_string(m) == name) return m;
+  return std::nullopt;
+}
+
+std::optional<TableLookup> table_lookup_named(std::string_view name) {
+  if (name == "round") return TableLookup::Round;
+  if (name == "linear") return TableLookup::Linear;
+  return std::nullopt;
+}
+
+std::optional<RootFinder> root_finder_named(std::string_view name) {
+  for (const RootFinder f : kFinders)
+    if (to_string(f) == name) return f;
+  return std::nullopt;
+}
+
+std::string to_string(TableLookup lookup) { return lookup == TableLookup::Round ? "round" : "linear"; }
+
+std::optional<ArcLengthSpecError> set_arc_length_field(ArcLengthSettings& s, std::string_view key,
+                                                       const ArcLengthValue& value) {
+  if (!takes_key(s.method, key)) {
+    std::string why = "unknown key " + quoted(key) + " for " + to_string(s.method) + " (allowed: " +
+                      key_list(s.method) + ")";
+    if (key == "inverse") why += "; chord tables interpolate both ways, no root finder";
+    return ArcLengthSpecError{std::string(key), why};
+  }
+  const bool adaptive = s.method == ArcLengthMethod::AdaptiveGauss;
+  if (key == "samples") return whole_number(key, value, 1, kMaxChordSamples, s.chord_samples);
+  if (key == "lookup") {
+    constexpr std::array<TableLookup, 2> kLookups{TableLookup::Round, TableLookup::Linear};
+    return name(key, value, &table_lookup_named, kLookups, s.lookup);
+  }
+  if (key == "tolerance")
+    return adaptive ? tolerance(key, value, kMinGaussTolerance, kMaxGaussTolerance, s.tolerance)
+                    : tolerance(key, value, kMinChordTolerance, kMaxChordTolerance, s.chord_tolerance);
+  if (key == "order")
+    return whole_number(key, value, adaptive ? kMinAdaptiveGaussOrder : 1, kMaxGaussOrder, s.gauss_order);
+  if (key == "pieces") return whole_number(key, value, 1, kMaxGaussPieces, s.gauss_intervals);
+  return name(key, value, &root_finder_named, kFinders, s.root_finder);  // "inverse", the last key
+}
+
+namespace {
+
+// A text value: a number where it reads fully as one, else a name; the setter checks which it wants.
+ArcLengthValue text_value(std::string_view text) {
+  double x = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (ec == std::errc() && end == text.data() + text.size() && !text.empty()) return x;
+  return std::string(text);
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  for (size_t start = 0;;) {
+    const size_t end = text.find(separator, start);
+    parts.push_back(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
+
+// "chord-table:SAMPLES:LOOKUP": the positional form of a method, for messages.
+std::string shape(ArcLengthMethod method) {
+  std::string text = to_string(method);
+  for (const std::string_view key : arc_length_keys(method)) {
+    if (key == "inverse") continue;
+    text += ':';
+    for (const char c : key) text += char(c - 'a' + 'A');
+  }
+  return text;
+}
+
+// Applies "KEY=VALUE" options after the positional part; each key at most once overall.
+std::optional<ArcLengthSpecError> apply_options(ArcLengthSettings& s, std::span<const std::string_view> options,
+                                                std::vector<std::string_view>& seen) {
+  for (const std::string_view option : options) {
+    const size_t eq = option.find('=');
+    if (eq == std::string_view::npos)
+      return ArcLengthSpecError{"", "expected KEY=VALUE after ',', got " + quoted(option)};
+    const std::string_view key = option.substr(0, eq);
+    for (const std::string_view k : seen)
+      if (k == key) return ArcLengthSpecError{std::string(key), "given twice"};
+    seen.push_back(key);
+    if (auto error = set_arc_length_field(s, key, text_value(option.substr(eq + 1)))) return error;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text) {
+  const std::vector<std::string_view> options = split(text, ',');
+  const std::vector<std::string_view> positional = split(options[0], ':');
+  ArcLengthSettings s;
+  const std::optional<ArcLengthMethod> method = arc_length_method_named(positional[0]);
+  if (!method)
+    return ArcLengthSpecError{"method", "unknown value " + quoted(positional[0]) + " (allowed: " +
+                                            names_of(kMethods) + ")"};
+  s.method = *method;
+  const auto keys = arc_length_keys(s.method);
+  const size_t slots = keys.size() - (keys.back() == "inverse" ? 1 : 0);
+  if (positional.size() - 1 > slots)
+    return ArcLengthSpecError{"", "too many values in " + quoted(options[0]) + " (the form is " + shape(s.method) + ")"};
+  std::vector<std::string_view> seen;
+  for (size_t i = 1; i < positional.size(); ++i) {
+    seen.push_back(keys[i - 1]);
+    if (auto error = set_arc_length_field(s, keys[i - 1], text_value(positional[i]))) return *error;
+  }
+  if (auto error = apply_options(s, std::span(options).subspan(1), seen)) return *error;
+  return s;
+}
+
+std::vector<ArcLengthField> arc_length_fields(const ArcLengthSettings& s) {
+  std::vector<ArcLengthField> fields{{"method", to_string(s.method)}};
+  for (const std::string_view key : arc_length_keys(s.method)) {
+    const bool adaptive = s.method == ArcLengthMethod::AdaptiveGauss;
+    if (key == "samples") fields.push_back({key, double(s.chord_samples)});
+    if (key == "lookup") fields.push_back({key, to_string(s.lookup)});
+    if (key == "tolerance") fields.push_back({key, adaptive ? s.tolerance : s.chord_tolerance});
+    if (key == "order") fields.push_back({key, double(s.gauss_order)});
+    if (key == "pieces") fields.push_back({key, double(s.gauss_intervals)});
+    if (key == "inverse" && s.root_finder != RootFinder::NewtonBisection)
+      fields.push_back({key, to_string(s.root_finder)});
+  }
+  return fields;
+}
+
+std::string describe(const ArcLengthSettings& settings) {
+  std::string text;
+  for (const ArcLengthField& field : arc_length_fields(settings)) {
+    const double* x = std::get_if<double>(&field.value);
+    const std::string value = x ? number_text(*x) : std::get<std::string>(field.value);
+    if (field.key == "method") text = value;
+    else if (field.key == "inverse") text += ",inverse=" + value;
+    else text += ":" + value;
+  }
+  return text;
+}
+
+bool is_default(const ArcLengthSettings& s) {
+  const ArcLengthSettings d;
+  return s.method == d.method && s.tolerance == d.tolerance && s.gauss_order == d.gauss_order &&
+         s.max_depth == d.max_depth && s.root_finder == d.root_finder &&
+         s.inverse_tolerance == d.inverse_tolerance && s.max_iterations == d.max_iterations;
+}
+
+}  // namespace flythrough

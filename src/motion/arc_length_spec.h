@@ -1,0 +1,91 @@
+// The arc-length method as a user writes it: a compact text form for the command line and the named
+// fields of a path file's "arc_length" object, both read into ArcLengthSettings with the same
+// validation, and written back canonically. One table of keys per method serves both forms.
+//
+//   auto parsed = parse_arc_length_spec("chord-table:200:linear");   // three.js's getPointAt scheme
+//   if (const auto* error = std::get_if<ArcLengthSpecError>(&parsed)) puts(error->message().c_str());
+//   ArcLengthSettings settings = std::get<ArcLengthSettings>(parsed);
+//   describe(settings);                                             // "chord-table:200:linear"
+//
+// Text form: METHOD[:V1[:V2]][,KEY=VALUE]...; positional values fill the method's keys in order,
+// omitted ones keep the defaults of ArcLengthSettings:
+//   chord-table:SAMPLES:LOOKUP     chord-table:200:round, chord-table:1000:linear
+//   adaptive-chord:TOLERANCE       adaptive-chord:1e-6
+//   gauss:ORDER:PIECES             gauss:8:4
+//   adaptive-gauss:TOLERANCE:ORDER adaptive-gauss:1e-13:8 (the default)
+// and for gauss and adaptive-gauss ",inverse=bisection|newton|secant|newton-bisection".
+// Path file: {"method": "gauss", "order": 8, "pieces": 4, "inverse": "newton"}, the same keys.
+#pragma once
+
+#include "motion/arc_length.h"
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace flythrough {
+
+// Ranges accepted, and why (every bound is a cost or accuracy limit the methods really have).
+// Chord samples: 1e6 entries are 16 MB and ~20 ms to build; 10,000 already reach 8e-9 L on a line.
+inline constexpr int kMaxChordSamples = 1'000'000;
+// Adaptive chords are second order: each factor 100 in tolerance costs 10 times the entries, and
+// 1e-8 already takes 7.0 million entries on 1000 knots (docs/arc-length.md), so 1e-9 (~22 million,
+// ~350 MB, estimated at that rate) is the finest accepted; above 1, the segment's own length, a
+// tolerance has no meaning.
+inline constexpr double kMinChordTolerance = 1e-9, kMaxChordTolerance = 1;
+// Adaptive Gauss halves until the halves agree to tolerance x segment length x width; below 1e-15
+// that is under the rounding of the sum itself, the test never passes and every branch descends
+// to max_depth (2^40 intervals).
+inline constexpr double kMinGaussTolerance = 1e-15, kMaxGaussTolerance = 1;
+// Order 1 (the midpoint rule) is second order: adaptive at 1e-13 it needs ~3 million intervals
+// per segment, so adaptive Gauss starts at order 2. Fixed Gauss takes any order quadrature.h has.
+inline constexpr int kMinAdaptiveGaussOrder = 2;
+// Fixed-Gauss pieces per segment: the reference (reference_arc_length.h) uses 1024 of order 16.
+inline constexpr int kMaxGaussPieces = 1024;
+
+// A value for one key: a number (samples, order, pieces, tolerance) or a name (lookup, inverse).
+using ArcLengthValue = std::variant<double, std::string>;
+
+struct ArcLengthSpecError {
+  std::string key;   // the field at fault: "method", "samples", "inverse", ...; "" for the whole text
+  std::string what;  // one line, e.g. "must be a whole number from 1 to 1000000, got 0"
+  std::string message() const;  // "KEY: WHAT", or WHAT when key is empty
+};
+
+// The keys `method` reads, in positional order of the text form ("inverse" last where it applies).
+std::span<const std::string_view> arc_length_keys(ArcLengthMethod method);
+
+// Names (as in arc_length.h's to_string): "chord-table" ..., "round" / "linear", "bisection" ...
+std::optional<ArcLengthMethod> arc_length_method_named(std::string_view name);
+std::optional<TableLookup> table_lookup_named(std::string_view name);
+std::optional<RootFinder> root_finder_named(std::string_view name);
+std::string to_string(TableLookup lookup);
+
+// Sets `key` of settings.method from value, checking its type and range. The path-file reader
+// calls this once per key after reading "method" and puts "/arc_length/" + error.key in front.
+std::optional<ArcLengthSpecError> set_arc_length_field(ArcLengthSettings& settings, std::string_view key,
+                                                       const ArcLengthValue& value);
+
+// The text form, validated; settings the text does not name keep ArcLengthSettings' defaults.
+std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text);
+
+// One field of the canonical form, for the path-file writer: numbers as double, names as text.
+struct ArcLengthField {
+  std::string_view key;
+  ArcLengthValue value;
+};
+// "method" first, then the method's keys; "inverse" only when it is not newton-bisection.
+std::vector<ArcLengthField> arc_length_fields(const ArcLengthSettings& settings);
+
+// The canonical text: parse_arc_length_spec(describe(s)) gives back every field s's method reads.
+// Numbers are shortest round-trip ("1e-6", "200").
+std::string describe(const ArcLengthSettings& settings);
+
+// True when settings behave exactly as ArcLengthSettings{} (every field the default method reads,
+// including the ones the text form does not expose, such as inverse_tolerance, equals its default).
+bool is_default(const ArcLengthSettings& settings);
+
+}  // namespace flythrough
