@@ -2,10 +2,10 @@
 
 #include "motion/quadrature.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <system_error>
 
 namespace flythrough {
@@ -22,8 +22,9 @@ constexpr std::array<ArcLengthMethod, 4> kMethods{ArcLengthMethod::ChordTable, A
 constexpr std::array<RootFinder, 4> kFinders{RootFinder::Bisection, RootFinder::Newton, RootFinder::Secant,
                                              RootFinder::NewtonBisection};
 
-// Shortest text that reads back as the same double ("1e-6", "200", "0.25").
+// Shortest text that reads back as the same double ("1e-6", "200", "0.25"); whole numbers in full.
 std::string number_text(double x) {
+  if (std::floor(x) == x && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
   char buffer[32];
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
   std::string text(buffer, ec == std::errc() ? end : buffer);
@@ -40,20 +41,18 @@ std::string number_text(double x) {
   return mantissa + "e" + sign + exponent;
 }
 
+// The user's text in quotes for a message. Text with a control byte is not echoed, so a message
+// stays one line without a second escaping scheme (the app's is one_line() in src/base, which
+// src/motion may not include).
 std::string quoted(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", byte);
-      out += escaped;
-    } else {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-  }
-  return out + "\"";
+  const auto control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
+  if (std::any_of(text.begin(), text.end(), control)) return "a text with a control character";
+  std::string out;  // appended, not "\"" + text + "\"", which GCC 12 wrongly flags (-Wrestrict)
+  out.reserve(text.size() + 2);
+  out += '"';
+  out += text;
+  out += '"';
+  return out;
 }
 
 template <class T, size_t N>
@@ -96,7 +95,7 @@ std::optional<ArcLengthSpecError> name(std::string_view key, const ArcLengthValu
   const std::string* text = std::get_if<std::string>(&value);
   const std::optional<E> found = text ? lookup(*text) : std::nullopt;
   if (!found)
-    return ArcLengthSpecError{std::string(key), (text ? "unknown value " + quoted(*text) : got(value)) +
+    return ArcLengthSpecError{std::string(key), (text ? "unknown value " + quoted(*text) : "expected a name, " + got(value)) +
                                                     " (allowed: " + names_of(all) + ")"};
   out = *found;
   return std::nullopt;

@@ -29,7 +29,8 @@
 namespace flythrough {
 
 // Ranges accepted, and why (every bound is a cost or accuracy limit the methods really have).
-// Chord samples: 1e6 entries are 16 MB and ~20 ms to build; 10,000 already reach 8e-9 L on a line.
+// Chord samples: 1e6 entries are 16 MB and took 0.15 s to build (1000 knots, loaded machine);
+// 10,000 already reach 8e-9 L on path (a) of docs/arc-length.md.
 inline constexpr int kMaxChordSamples = 1'000'000;
 // Adaptive chords are second order: each factor 100 in tolerance costs 10 times the entries, and
 // 1e-8 already takes 7.0 million entries on 1000 knots (docs/arc-length.md), so 1e-9 (~22 million,
@@ -37,11 +38,13 @@ inline constexpr int kMaxChordSamples = 1'000'000;
 // tolerance has no meaning.
 inline constexpr double kMinChordTolerance = 1e-9, kMaxChordTolerance = 1;
 // Adaptive Gauss halves until the halves agree to tolerance x segment length x width; below 1e-15
-// that is under the rounding of the sum itself, the test never passes and every branch descends
-// to max_depth (2^40 intervals).
+// that is under the rounding of the sum on some intervals, which then descend toward max_depth:
+// measured on the 1000-knot path of docs/arc-length.md, order 8 builds in 0.04 s at 1e-15 and had
+// not finished after 40 s (under a 3 GB limit) at 1e-16.
 inline constexpr double kMinGaussTolerance = 1e-15, kMaxGaussTolerance = 1;
-// Order 1 (the midpoint rule) is second order: adaptive at 1e-13 it needs ~3 million intervals
-// per segment, so adaptive Gauss starts at order 2. Fixed Gauss takes any order quadrature.h has.
+// Order 1 (the midpoint rule) is second order: adaptive at 1e-13 it took 15.7 million intervals
+// (12 s) for 9 segments, so adaptive Gauss starts at order 2 (1000 knots at 1e-15: 4.3 million
+// intervals, 3.8 s). Fixed Gauss takes any order quadrature.h has.
 inline constexpr int kMinAdaptiveGaussOrder = 2;
 // Fixed-Gauss pieces per segment: the reference (reference_arc_length.h) uses 1024 of order 16.
 inline constexpr int kMaxGaussPieces = 1024;

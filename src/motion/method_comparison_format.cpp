@@ -32,6 +32,7 @@ std::string time_text(double x) { return x == 0 ? "-" : printed(x >= 100 ? "%.0f
 
 std::string json_number(double x) {
   if (!std::isfinite(x)) return "null";
+  if (std::floor(x) == x && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
   char text[32];
   const auto [end, ec] = std::to_chars(text, text + sizeof text, x);
   return ec == std::errc() ? std::string(text, end) : "null";
@@ -85,7 +86,7 @@ std::string comparison_text(const MethodComparison& c) {
   const ReferenceSummary& r = c.reference;
   std::string out = "Reference: composite Gauss-Legendre, " + std::to_string(r.order) + " points on " +
                     std::to_string(r.pieces) + " equal pieces per segment (" + std::to_string(r.segments) +
-                    " segments), L_ref = " + printed("%.10g", r.length);
+                    (r.segments == 1 ? " segment" : " segments") + "), L_ref = " + printed("%.10g", r.length);
   if (r.check_order != 0)
     out += "; against " + std::to_string(r.check_order) + " points on " + std::to_string(r.check_pieces) +
            " pieces: length " + error_text(r.check_length) + ", max |s_ref - s_check| " + error_text(r.check_s) + " L";
