@@ -201,44 +201,43 @@ std::string shape(ArcLengthMethod method) {
   return text;
 }
 
-// Applies "KEY=VALUE" options after the positional part; each key at most once overall.
-std::optional<ArcLengthSpecError> apply_options(ArcLengthSettings& s, std::span<const std::string_view> options,
-                                                std::vector<std::string_view>& seen) {
-  for (const std::string_view option : options) {
-    const size_t eq = option.find('=');
-    if (eq == std::string_view::npos)
-      return ArcLengthSpecError{"", "expected KEY=VALUE after ',', got " + quoted(option)};
-    const std::string_view key = option.substr(0, eq);
-    for (const std::string_view k : seen)
-      if (k == key) return ArcLengthSpecError{std::string(key), "given twice"};
-    seen.push_back(key);
-    if (auto error = set_arc_length_field(s, key, text_value(option.substr(eq + 1)))) return error;
-  }
-  return std::nullopt;
-}
-
 }  // namespace
+
+std::variant<ArcLengthSettings, ArcLengthSpecError> arc_length_from_fields(std::span<const ArcLengthField> fields) {
+  const auto method = std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.key == "method"; });
+  if (method == fields.end())
+    return ArcLengthSpecError{"method", "missing required key (allowed: " + names_of(kMethods) + ")"};
+  ArcLengthSettings s;
+  if (auto error = name("method", method->value, &arc_length_method_named, kMethods, s.method)) return *error;
+  std::vector<std::string_view> seen;
+  for (const ArcLengthField& field : fields) {
+    if (std::find(seen.begin(), seen.end(), field.key) != seen.end())
+      return ArcLengthSpecError{std::string(field.key), "given twice"};
+    seen.push_back(field.key);
+    if (field.key == "method") continue;
+    if (auto error = set_arc_length_field(s, field.key, field.value)) return *error;
+  }
+  return s;
+}
 
 std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text) {
   const std::vector<std::string_view> options = split(text, ',');
   const std::vector<std::string_view> positional = split(options[0], ':');
-  ArcLengthSettings s;
-  const std::optional<ArcLengthMethod> method = arc_length_method_named(positional[0]);
-  if (!method)
-    return ArcLengthSpecError{"method", "unknown value " + quoted(positional[0]) + " (allowed: " +
-                                            names_of(kMethods) + ")"};
-  s.method = *method;
-  const auto keys = arc_length_keys(s.method);
-  const size_t slots = keys.size() - (keys.back() == "inverse" ? 1 : 0);
-  if (positional.size() - 1 > slots)
-    return ArcLengthSpecError{"", "too many values in " + quoted(options[0]) + " (the form is " + shape(s.method) + ")"};
-  std::vector<std::string_view> seen;
-  for (size_t i = 1; i < positional.size(); ++i) {
-    seen.push_back(keys[i - 1]);
-    if (auto error = set_arc_length_field(s, keys[i - 1], text_value(positional[i]))) return *error;
+  std::vector<ArcLengthField> fields{{"method", std::string(positional[0])}};
+  if (const std::optional<ArcLengthMethod> method = arc_length_method_named(positional[0])) {
+    const auto keys = arc_length_keys(*method);
+    const size_t slots = keys.size() - (keys.back() == "inverse" ? 1 : 0);
+    if (positional.size() - 1 > slots)
+      return ArcLengthSpecError{"", "too many values in " + quoted(options[0]) + " (the form is " + shape(*method) + ")"};
+    for (size_t i = 1; i < positional.size(); ++i) fields.push_back({keys[i - 1], text_value(positional[i])});
   }
-  if (auto error = apply_options(s, std::span(options).subspan(1), seen)) return *error;
-  return s;
+  for (const std::string_view option : std::span(options).subspan(1)) {
+    const size_t eq = option.find('=');
+    if (eq == std::string_view::npos)
+      return ArcLengthSpecError{"", "expected KEY=VALUE after ',', got " + quoted(option)};
+    fields.push_back({option.substr(0, eq), text_value(option.substr(eq + 1))});
+  }
+  return arc_length_from_fields(fields);  // an unknown method fails there, before any value
 }
 
 std::vector<ArcLengthField> arc_length_fields(const ArcLengthSettings& s) {

@@ -67,20 +67,27 @@ std::optional<TableLookup> table_lookup_named(std::string_view name);
 std::optional<RootFinder> root_finder_named(std::string_view name);
 std::string to_string(TableLookup lookup);
 
-// Sets `key` of settings.method from value, checking its type and range. The path-file reader
-// calls this once per key after reading "method" and puts "/arc_length/" + error.key in front.
+// Sets `key` of settings.method from value, checking its type and range (one key at a time, for
+// a reader that needs it; arc_length_from_fields calls it for every key but "method").
 std::optional<ArcLengthSpecError> set_arc_length_field(ArcLengthSettings& settings, std::string_view key,
                                                        const ArcLengthValue& value);
 
-// The text form, validated; settings the text does not name keep ArcLengthSettings' defaults.
-std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text);
-
-// One field of the canonical form, for the path-file writer: numbers as double, names as text.
+// One field of the "arc_length" object: numbers as double, names as text.
 struct ArcLengthField {
   std::string_view key;
   ArcLengthValue value;
 };
-// "method" first, then the method's keys; "inverse" only when it is not newton-bisection.
+
+// The path file's "arc_length" object, its members in any order: "method" is required, every other
+// key must be one that method reads, none twice; keys not given keep ArcLengthSettings' defaults.
+// The path-file reader turns the JSON members into fields and puts "/arc_length/" + error.key in
+// front of a failure (error.key is "" only for text-form syntax, which fields cannot have).
+std::variant<ArcLengthSettings, ArcLengthSpecError> arc_length_from_fields(std::span<const ArcLengthField> fields);
+
+// The text form, validated the same way (it is read into fields first).
+std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text);
+// The canonical object, for the path-file writer: "method" first, then every key the method reads
+// ("inverse" only when it is not newton-bisection). arc_length_from_fields reads it back.
 std::vector<ArcLengthField> arc_length_fields(const ArcLengthSettings& settings);
 
 // The canonical text: parse_arc_length_spec(describe(s)) gives back every field s's method reads.

@@ -104,7 +104,8 @@ double seconds_per_call(F&& work, double round_s) {
 }
 
 void time_method(const MotionCurve& curve, const ArcLength& arc, MethodRow& row) {
-  row.build_ms = 1e3 * seconds_per_call([&] { g_sink = g_sink + double(make_arc_length(curve, row.settings)->table_size()); }, 0.002);
+  const auto build = [&] { g_sink = g_sink + double(make_arc_length(curve, row.settings)->table_size()); };
+  row.build_ms = 1e3 * seconds_per_call(build, 0.002);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> uniform(0, arc.length());
   std::vector<double> queries(4096);

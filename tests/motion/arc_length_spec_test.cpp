@@ -154,5 +154,33 @@ TEST(ArcLengthSpec, FieldsAreThePathFileObject) {
   EXPECT_EQ(arc_length_keys(ArcLengthMethod::AdaptiveGauss).size(), 3u);
 }
 
+std::string from_fields_error(std::vector<ArcLengthField> fields) {
+  auto result = arc_length_from_fields(fields);
+  const auto* error = std::get_if<ArcLengthSpecError>(&result);
+  return error ? error->message() : "accepted";
+}
+
+TEST(ArcLengthSpec, ObjectFieldsInAnyOrderWithTheMethodRequired) {
+  // The examples, members in another order than the canonical one.
+  auto result = arc_length_from_fields(std::vector<ArcLengthField>{
+      {"inverse", std::string("newton")}, {"pieces", 4.0}, {"method", std::string("gauss")}, {"order", 8.0}});
+  ASSERT_TRUE(std::holds_alternative<ArcLengthSettings>(result));
+  EXPECT_EQ(describe(std::get<ArcLengthSettings>(result)), "gauss:8:4,inverse=newton");
+  for (const char* text : {"chord-table:200:linear", "adaptive-chord:1e-6", "gauss:8:4", "adaptive-gauss:1e-13:8",
+                           "adaptive-gauss:1e-10:4,inverse=bisection"}) {
+    const auto fields = arc_length_fields(parsed(text));  // what the writer saves reads back the same
+    auto back = arc_length_from_fields(fields);
+    ASSERT_TRUE(std::holds_alternative<ArcLengthSettings>(back)) << text;
+    EXPECT_EQ(describe(std::get<ArcLengthSettings>(back)), text);
+  }
+  EXPECT_EQ(from_fields_error({{"samples", 200.0}}),
+            "method: missing required key (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)");
+  EXPECT_EQ(from_fields_error({{"method", 2.0}}),
+            "method: expected a name, got 2 (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)");
+  EXPECT_EQ(from_fields_error({{"method", std::string("gauss")}, {"order", 8.0}, {"order", 4.0}}), "order: given twice");
+  EXPECT_EQ(from_fields_error({{"method", std::string("adaptive-chord")}, {"tolerance", std::string("1e-6")}}),
+            "tolerance: must be a number from 1e-9 to 1, got \"1e-6\"");  // JSON strings are not numbers
+}
+
 }  // namespace
 }  // namespace flythrough

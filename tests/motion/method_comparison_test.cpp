@@ -125,6 +125,27 @@ TEST(MethodComparison, DefaultAndEveryInverseMeetTheContractOnTheStop) {
   }
 }
 
+TEST(MethodComparison, ClosedLoopOnItsOwnFrameGrid) {
+  // A closed loop whose duration is not a whole number of frames: 7.3 s at 24 fps, frames 0 .. 175.
+  PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}, {10, 0, 10}, {0, 3, 10}}, 7.3, true);
+  spec.fps = 24;
+  spec.curve.type = TangentRule::Centripetal;
+  ComparisonSettings quick;
+  quick.timings = false;
+  const std::vector<ArcLengthSettings> methods{spec_of("chord-table:200:linear"), ArcLengthSettings{}};
+  const MethodComparison table = compare_methods(spec, methods, quick);
+  EXPECT_EQ(table.frames, 176);
+  EXPECT_LE(table.reference.check_s, 1e-14);  // the reference agrees with its finer check
+  const MethodRow& chords = table.rows[0];
+  const MethodRow& exact = table.rows[1];
+  EXPECT_LE(exact.inverse_error, 1e-9);  // the contract, 1e-9 L (measured ~1e-12 L)
+  EXPECT_LE(*exact.frame_speed_error, 1e-6);
+  // Not a vacuous measure: 200 chords over a curved loop are visibly off (measured 0.51% of the
+  // mean frame step against 1.7e-10 for the default), so at least 1000 times the default.
+  EXPECT_GT(*chords.frame_speed_error, 1e3 * *exact.frame_speed_error);
+  EXPECT_GT(chords.inverse_error, 1e-7);
+}
+
 TEST(MethodComparison, DefaultListCoversTheNotes) {
   const auto methods = default_comparison_methods();
   std::vector<std::string> specs;
