@@ -3,7 +3,8 @@ file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(flythrough_app STATIC ${app_sources})
 target_link_libraries(flythrough_app PUBLIC flythrough_motion flythrough_pathfile flythrough_scene
-                      flythrough_render flythrough_image flythrough_viewer CLI11::CLI11)
+                      flythrough_render flythrough_image flythrough_viewer flythrough_base CLI11::CLI11
+                      PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(flythrough_app PRIVATE FLYTHROUGH_VERSION="${PROJECT_VERSION}"
                            FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The embedded default scene and path are pulled in by the assembler (.incbin).

@@ -2,6 +2,9 @@
 
 #include "app/sample_output.h"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -16,26 +19,55 @@ std::string frame_file_name(int frame, int frame_count) {
 
 namespace {
 
-void append_intrinsics(std::string& out, double fov_deg, int width, int height, const char* indent) {
+using Json = nlohmann::ordered_json;  // keys in the order written: the file reads top-down as before
+
+void add_intrinsics(Json& out, double fov_deg, int width, int height) {
   const double fl_y = 0.5 * height / std::tan(0.5 * fov_deg * std::numbers::pi / 180);
   const double fl_x = fl_y;  // square pixels
-  const double angle_x = 2 * std::atan(0.5 * width / fl_x);
-  auto field = [&](const char* key, double v, bool comma = true) {
-    out += indent;
-    out += '"';
-    out += key;
-    out += "\": ";
-    append_number(out, v);
-    if (comma) out += ',';
-    out += '\n';
-  };
-  field("camera_angle_x", angle_x);
-  field("fl_x", fl_x);
-  field("fl_y", fl_y);
-  field("cx", width / 2.0);
-  field("cy", height / 2.0);
-  field("w", width);
-  field("h", height);
+  out["camera_angle_x"] = 2 * std::atan(0.5 * width / fl_x);
+  out["fl_x"] = fl_x;
+  out["fl_y"] = fl_y;
+  out["cx"] = width / 2.0;
+  out["cy"] = height / 2.0;
+  out["w"] = width;
+  out["h"] = height;
+}
+
+// The document is built with nlohmann-json but printed here, because dump() cannot give the bytes
+// cameras.json has always had (and tests and users diff): dump(2) puts every matrix entry on a line
+// of its own, and it prints doubles its own way (1.0 for 1, -0.0, scientific notation from other
+// magnitudes) where the file has std::to_chars' shortest form with -0 as 0 (append_number). So:
+// objects and arrays of containers one item a line, indented by two spaces a level; arrays of
+// numbers on one line as "[a, b, c]" (an empty one as "[\n<indent>]"); strings through dump() for their escaping.
+void write(std::string& out, const Json& value, const std::string& indent) {
+  if (value.is_number_float()) return append_number(out, value.get<double>());
+  if (!value.is_structured()) {
+    out += value.dump();
+    return;
+  }
+  const bool flat = value.is_array() && !value.empty() && std::none_of(value.begin(), value.end(), [](const Json& item) {
+                      return item.is_structured();
+                    });
+  if (flat) {
+    out += '[';
+    for (size_t i = 0; i < value.size(); ++i) {
+      if (i) out += ", ";
+      write(out, value[i], indent);
+    }
+    out += ']';
+    return;
+  }
+  const std::string inner = indent + "  ";
+  out += value.is_object() ? "{\n" : "[\n";
+  size_t left = value.size();
+  for (auto item = value.begin(); item != value.end(); ++item) {
+    out += inner;
+    if (value.is_object()) out += Json(item.key()).dump() + ": ";
+    write(out, item.value(), inner);
+    out += --left > 0 ? ",\n" : "\n";
+  }
+  out += indent;
+  out += value.is_object() ? '}' : ']';
 }
 
 }  // namespace
@@ -44,32 +76,25 @@ std::string cameras_json(const CameraPath& path, double fps, int width, int heig
   const bool animated_fov = !path.spec().fov_keys.empty();
   const std::vector<double> times = frame_times(path.duration(), fps, path.closed());
   const int count = static_cast<int>(times.size());
-  std::string out = "{\n";
-  if (!animated_fov) append_intrinsics(out, path.spec().fov, width, height, "  ");
-  out += "  \"frames\": [\n";
+  Json document = Json::object();
+  if (!animated_fov) add_intrinsics(document, path.spec().fov, width, height);
+  Json& frames = document["frames"] = Json::array();
   for (int k = 0; k < count; ++k) {
     const CameraSample c = path.at(times[size_t(k)]);
     const dvec3 right = c.frame.right(), up = c.frame.up, back = -c.frame.forward;
-    out += "    {\n      \"file_path\": \"" + frame_file_name(k, count) + "\",\n";
-    if (animated_fov) append_intrinsics(out, c.fov_deg, width, height, "      ");
-    out += "      \"time\": ";
-    append_number(out, c.t);
-    out += ",\n      \"transform_matrix\": [\n";
-    const double m[4][4] = {{right.x, up.x, back.x, c.position.x},
-                            {right.y, up.y, back.y, c.position.y},
-                            {right.z, up.z, back.z, c.position.z},
-                            {0, 0, 0, 1}};
-    for (int r = 0; r < 4; ++r) {
-      out += "        [";
-      for (int col = 0; col < 4; ++col) {
-        if (col) out += ", ";
-        append_number(out, m[r][col]);
-      }
-      out += r < 3 ? "],\n" : "]\n";
-    }
-    out += k + 1 < count ? "      ]\n    },\n" : "      ]\n    }\n";
+    Json frame = Json::object();
+    frame["file_path"] = frame_file_name(k, count);
+    if (animated_fov) add_intrinsics(frame, c.fov_deg, width, height);
+    frame["time"] = c.t;
+    frame["transform_matrix"] = Json::array({Json::array({right.x, up.x, back.x, c.position.x}),
+                                             Json::array({right.y, up.y, back.y, c.position.y}),
+                                             Json::array({right.z, up.z, back.z, c.position.z}),
+                                             Json::array({0.0, 0.0, 0.0, 1.0})});
+    frames.push_back(std::move(frame));
   }
-  out += "  ]\n}\n";
+  std::string out;
+  write(out, document, "");
+  out += '\n';
   return out;
 }
 

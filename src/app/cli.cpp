@@ -15,8 +15,9 @@ namespace flythrough {
 
 namespace {
 
-// CLI11 messages may span lines; argument errors must be one line.
-std::string one_line(std::string text) {
+// CLI11 messages may span lines; argument errors must be one line. Line breaks become spaces (not
+// base's one_line escapes): CLI11 breaks its own lines for layout, and a space reads as it meant.
+std::string join_lines(std::string text) {
   for (char& c : text)
     if (c == '\n' || c == '\r') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
@@ -50,13 +51,13 @@ int run_cli(int argc, char** argv) {
     return kExitOk;
   } catch (const CLI::ParseError& e) {
     // Help requested on a subcommand arrives as CallForHelp above; everything else is misuse.
-    std::cerr << "flythrough: " << one_line(e.what()) << " (see flythrough --help)\n";
+    std::cerr << "flythrough: " << join_lines(e.what()) << " (see flythrough --help)\n";
     return kExitBadInput;
   }
   try {
     return command.run ? command.run() : kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "flythrough: internal error: " << one_line(e.what()) << "\n";
+    std::cerr << "flythrough: internal error: " << join_lines(e.what()) << "\n";
     return kExitRuntime;
   }
 }

@@ -17,9 +17,9 @@ bool parse_int(std::string_view text, long long& value) {
 
 }  // namespace
 
-std::variant<std::vector<int>, FrameSpecError> parse_frame_spec(std::string_view spec, int frame_count) {
+Result<std::vector<int>> parse_frame_spec(std::string_view spec, int frame_count) {
   std::vector<int> frames;
-  if (spec.empty()) return FrameSpecError{"empty frame list"};
+  if (spec.empty()) return fail("", "", "empty frame list");
   size_t start = 0;
   while (start <= spec.size()) {
     const size_t comma = std::min(spec.find(',', start), spec.size());
@@ -30,16 +30,16 @@ std::variant<std::vector<int>, FrameSpecError> parse_frame_spec(std::string_view
     long long a = 0, b = 0, step = 1;
     const size_t dash = item.find('-');
     if (dash == std::string_view::npos) {
-      if (!parse_int(item, a)) return FrameSpecError{quoted + ": expected N, A-B or A-B:STEP with non-negative integers"};
+      if (!parse_int(item, a)) return fail("", "", quoted + ": expected N, A-B or A-B:STEP with non-negative integers");
       b = a;
     } else {
       const size_t colon = item.find(':', dash);
       const std::string_view end_text = item.substr(dash + 1, colon == std::string_view::npos ? std::string_view::npos : colon - dash - 1);
       if (!parse_int(item.substr(0, dash), a) || !parse_int(end_text, b))
-        return FrameSpecError{quoted + ": expected N, A-B or A-B:STEP with non-negative integers"};
+        return fail("", "", quoted + ": expected N, A-B or A-B:STEP with non-negative integers");
       if (colon != std::string_view::npos && (!parse_int(item.substr(colon + 1), step) || step < 1))
-        return FrameSpecError{quoted + ": STEP must be an integer >= 1"};
-      if (a > b) return FrameSpecError{quoted + ": start is after end"};
+        return fail("", "", quoted + ": STEP must be an integer >= 1");
+      if (a > b) return fail("", "", quoted + ": start is after end");
     }
     // Past the end: clamp away, so huge ranges cost nothing.
     for (long long f = a; f <= std::min<long long>(b, frame_count - 1LL); f += step) frames.push_back(int(f));

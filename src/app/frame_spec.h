@@ -6,18 +6,15 @@
 //   auto frames = parse_frame_spec("0-10:5,3", 100);   // {0, 3, 5, 10}
 #pragma once
 
-#include <string>
+#include "base/error.h"
+
 #include <string_view>
-#include <variant>
 #include <vector>
 
 namespace flythrough {
 
-struct FrameSpecError {
-  std::string what;  // e.g. `"7-3": start is after end`
-};
-
-// Sorted, unique frame numbers below frame_count, or the first problem in the spec.
-std::variant<std::vector<int>, FrameSpecError> parse_frame_spec(std::string_view spec, int frame_count);
+// Sorted, unique frame numbers below frame_count, or the first problem in the spec (its `what`,
+// e.g. `"7-3": start is after end`).
+Result<std::vector<int>> parse_frame_spec(std::string_view spec, int frame_count);
 
 }  // namespace flythrough

@@ -22,7 +22,10 @@ void add_path_command(CLI::App& app, Command& command) {
   orbit->callback([&command, scene_file, scene_index] {
     command.run = [scene_file, scene_index] {
       auto scene = load_render_scene(*scene_file, *scene_index, false);
-      if (!scene) return kExitBadInput;
+      if (!scene) {
+        std::cerr << "flythrough: " << scene.error().message() << "\n";
+        return kExitBadInput;
+      }
       std::cout << write_path_json(orbit_path(scene->bounds));
       return std::cout.flush() ? kExitOk : kExitRuntime;
     };

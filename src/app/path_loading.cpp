@@ -8,30 +8,27 @@ namespace flythrough {
 
 namespace {
 
-std::optional<CameraPath> build_path(PathResult result, const std::string& file, const MotionSettings& settings) {
-  if (const auto* error = std::get_if<PathError>(&result)) {
-    std::cerr << "flythrough: " << error->message() << "\n";
-    return std::nullopt;
-  }
+Result<CameraPath> build_path(PathResult result, const std::string& file, const MotionSettings& settings) {
+  // The path layer's message is already the whole line.
+  if (const auto* error = std::get_if<PathError>(&result)) return fail("", "", error->message());
   const auto& parsed = std::get<ParsedPath>(result);
   for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
   try {
     return CameraPath::build(parsed.spec, settings);
   } catch (const std::invalid_argument& e) {
     // The parser should have caught it; still a bad file, not a crash.
-    std::cerr << "flythrough: " << file << ": (root): " << e.what() << "\n";
-    return std::nullopt;
+    return fail(file, "(root)", e.what());
   }
 }
 
 }  // namespace
 
-std::optional<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings) {
+Result<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings) {
   return build_path(load_path_file(file), file, settings);
 }
 
-std::optional<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
-                                                const MotionSettings& settings) {
+Result<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
+                                         const MotionSettings& settings) {
   return build_path(parse_path(text, name), name, settings);
 }
 

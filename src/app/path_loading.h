@@ -1,19 +1,22 @@
-// Loads a path file into a CameraPath for a command, reporting problems the CLI way: warnings and
-// the error line on stderr (`flythrough: FILE: WHERE: WHAT`).
+// Loads a path file into a CameraPath for a command: warnings go to stderr as found (`flythrough:
+// warning: ...`); the error is returned for the command to print (`flythrough: FILE: WHERE: WHAT`).
+//
+//   auto path = load_camera_path("fly.path.json");
+//   if (!path) { std::cerr << "flythrough: " << path.error().message() << "\n"; return kExitBadInput; }
 #pragma once
 
+#include "base/error.h"
 #include "motion/camera_path.h"
 
-#include <optional>
 #include <string>
+#include <string_view>
 
 namespace flythrough {
 
-// nullopt after printing the error line: the caller exits with kExitBadInput.
-std::optional<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings = {});
+Result<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings = {});
 
 // The same for path text held in memory (the embedded default); `name` labels messages.
-std::optional<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
-                                                const MotionSettings& settings = {});
+Result<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
+                                         const MotionSettings& settings = {});
 
 }  // namespace flythrough

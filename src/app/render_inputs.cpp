@@ -1,6 +1,8 @@
 #include "app/render_inputs.h"
 
 #include "app/default_assets.h"
+#include "app/orbit_path.h"
+#include "app/path_loading.h"
 
 #include "scene/load_scene.h"
 
@@ -69,22 +71,62 @@ std::optional<Background> parse_background(const std::string& text) {
   return b;
 }
 
-RenderInputs classify_inputs(const std::vector<std::string>& inputs) {
-  RenderInputs r;
+Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs) {
+  InputFiles r;
   if (inputs.size() == 1) {
     (ends_with(inputs[0], ".json") ? r.path_file : r.scene_file) = inputs[0];
   } else if (inputs.size() == 2) {
     r.scene_file = inputs[0];
     r.path_file = inputs[1];
     if (ends_with(r.scene_file, ".json") && !ends_with(r.path_file, ".json"))
-      r.error = "expected SCENE then PATH, got the .json path first: " + r.scene_file;
+      return fail("", "", "expected SCENE then PATH, got the .json path first: " + r.scene_file);
   } else if (inputs.size() > 2) {
-    r.error = "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]";
+    return fail("", "", "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]");
   }
   return r;
 }
 
-std::optional<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet) {
+Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
+  const auto size = parse_size(arguments.size);
+  if (!size)
+    return fail("", "--size", "expected WIDTHxHEIGHT with 1..16384 each, got \"" + arguments.size + "\"");
+  const auto background = parse_background(arguments.background);
+  if (!arguments.window && !background)
+    return fail("", "--background",
+                "expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
+                    arguments.background + "\"");
+  if (arguments.window && (!background || background->transparent))
+    return fail("", "--background",
+                std::string("expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
+                    (background ? " (a window shows no transparency; render has --background transparent)" : "") +
+                    ", got \"" + arguments.background + "\"");
+  auto files = classify_inputs(arguments.inputs);
+  if (!files) return fail(files.error());
+  return CheckedArguments{*size, *background, std::move(*files)};
+}
+
+Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options) {
+  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet);
+  if (!scene) return fail(scene.error());
+  Result<CameraPath> path = fail("", "", "");
+  std::string path_name;
+  if (!files.path_file.empty()) {
+    path = load_camera_path(files.path_file);
+    path_name = files.path_file;
+  } else if (files.scene_file.empty()) {
+    path = load_camera_path_text(default_path_json(), kDefaultPathName);
+    path_name = kDefaultPathName;
+  } else {
+    path = CameraPath::build(orbit_path(scene->bounds));
+    path_name = "orbit of " + files.scene_file;
+  }
+  if (!path) return fail(path.error());
+  const double fps = options.fps.value_or(path->fps());
+  const int frames = frame_count(path->duration(), fps, path->closed());
+  return LoadedInputs{std::move(*scene), std::move(*path), std::move(path_name), fps, frames};
+}
+
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet) {
   SceneLoadOptions options;
   options.scene_index = scene_index;
   SceneLoadResult result = file.empty()
@@ -93,10 +135,8 @@ std::optional<Scene> load_render_scene(const std::string& file, int scene_index,
   if (!quiet)
     for (const auto& w : result.warnings)
       std::cerr << "flythrough: warning: " << (file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
-  if (!result) {
-    std::cerr << "flythrough: " << result.error->message() << "\n";
-    return std::nullopt;
-  }
+  // The scene layer's message is already the whole line.
+  if (!result) return fail("", "", result.error->message());
   return std::move(*result.scene);
 }
 

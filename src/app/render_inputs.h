@@ -1,7 +1,17 @@
-// Command-line inputs of `render` (and later `view`): image size, background, which positional
-// argument is the scene and which the path, and loading the scene (a file or the embedded default).
+// The inputs of `render` and `view`, resolved once for both: image size, background, which
+// positional argument is the scene and which the path, loading the scene (a file or the embedded
+// default) and choosing the path (a file, the embedded default, or an orbit around a scene given
+// alone), with the frame grid it gives. Both commands resolve in two steps so that argument
+// mistakes are reported before any file is read:
+//
+//   auto arguments = check_arguments({.inputs = {"scene.glb"}, .size = "640x360", .background = "grey"});
+//   if (!arguments) { std::cerr << "flythrough: " << arguments.error().message() << "\n"; return kExitBadInput; }
+//   auto inputs = load_inputs(arguments->files, {.scene_index = -1});
+//   if (!inputs) { ... }      // inputs->path is the orbit, inputs->frame_count its frames at 30 fps
 #pragma once
 
+#include "base/error.h"
+#include "motion/camera_path.h"
 #include "scene/scene.h"
 
 #include <glm/vec3.hpp>
@@ -25,16 +35,45 @@ struct Background {
 // "transparent", "grey"/"gray", "black", "white", "#RRGGBB", or "R,G,B" with each in 0..1.
 std::optional<Background> parse_background(const std::string& text);
 
-struct RenderInputs {
+struct InputFiles {
   std::string scene_file;  // empty: the embedded default scene
   std::string path_file;   // empty: the embedded default path, or an orbit around a given scene
-  std::string error;       // set when the arguments make no sense
 };
 // [SCENE.gltf|.glb] [PATH.json]: a lone .json argument is a path for the default scene.
-RenderInputs classify_inputs(const std::vector<std::string>& inputs);
+Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs);
 
-// Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless
-// quiet) and the error line. nullopt: exit with kExitBadInput.
-std::optional<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet);
+// The command-line arguments both commands share, as typed.
+struct InputArguments {
+  std::vector<std::string> inputs;  // the positional [SCENE] [PATH]
+  std::string size;                 // --size
+  std::string background;           // --background
+  bool window = false;              // a window cannot show --background transparent
+};
+struct CheckedArguments {
+  ImageSize size;
+  Background background;
+  InputFiles files;
+};
+// Checks --size, then --background, then the positional inputs; reads no file.
+Result<CheckedArguments> check_arguments(const InputArguments& arguments);
+
+struct LoadOptions {
+  int scene_index = -1;       // --scene; -1: the file's default scene
+  std::optional<double> fps;  // --fps; default: the path's
+  bool quiet = false;         // no scene warnings
+};
+struct LoadedInputs {
+  Scene scene;
+  CameraPath path;
+  std::string path_name;  // the path file, kDefaultPathName or "orbit of SCENE"
+  double fps = 30;        // of the frame grid
+  int frame_count = 0;    // frames in the grid
+};
+// Loads the scene, then the path; warnings go to stderr as they are found.
+Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options);
+
+// Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)
+// to stderr. The error is the scene's message line.
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet);
 
 }  // namespace flythrough

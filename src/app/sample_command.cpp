@@ -24,7 +24,10 @@ struct SampleOptions {
 
 int run_sample(const SampleOptions& options) {
   auto path = load_camera_path(options.path_file);
-  if (!path) return kExitBadInput;
+  if (!path) {
+    std::cerr << "flythrough: " << path.error().message() << "\n";
+    return kExitBadInput;
+  }
   std::vector<double> times;
   if (options.steps) {
     times = step_times(path->duration(), *options.steps);

@@ -1,19 +1,17 @@
 // `flythrough view [SCENE] [PATH]`: the interactive viewer (src/viewer/viewer.h). Inputs are read and
-// checked here exactly as `render` reads them (exit 2 on bad input, before any window opens); then
-// the window plays the fly-through. `--frame K --screenshot OUT.png` shows frame K paused, writes what
+// checked by the resolver `render` uses (render_inputs.h; exit 2 on bad input, before any window
+// opens); then the window plays the fly-through. `--frame K --screenshot OUT.png` shows frame K paused, writes what
 // the window shows and exits: the frame equals `render --frames K` at the same size and samples.
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
-#include "app/orbit_path.h"
-#include "app/path_loading.h"
 #include "app/render_inputs.h"
+#include "app/signals.h"
 
 #include "motion/camera_path.h"
 #include "viewer/view_script.h"
 #include "viewer/viewer.h"
 
-#include <atomic>
 #include <csignal>
 #include <iostream>
 #include <variant>
@@ -21,10 +19,6 @@
 namespace flythrough {
 
 namespace {
-
-std::atomic<int> g_view_signal{0};  // signals are process-wide: the one piece of process state
-
-extern "C" void on_view_signal(int signal) { g_view_signal.store(signal); }
 
 struct ViewOptions {
   std::vector<std::string> inputs;
@@ -43,22 +37,41 @@ struct ViewOptions {
   bool no_vsync = false;
 };
 
+// The viewer's settings from the resolved inputs and the options.
+ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments& arguments, LoadedInputs&& inputs,
+                             std::optional<ViewScript>&& script) {
+  const InputFiles& files = arguments.files;
+  ViewerOptions viewer;
+  viewer.scene = std::move(inputs.scene);
+  viewer.scene_name = files.scene_file.empty() ? kDefaultSceneName : files.scene_file;
+  viewer.path = inputs.path.spec();
+  viewer.path_name = inputs.path_name;
+  viewer.path_file = files.path_file;
+  viewer.save_file = !options.save_as.empty() ? options.save_as
+                     : !files.path_file.empty() ? files.path_file
+                                                : "view.path.json";
+  viewer.fps = options.fps;
+  viewer.width = arguments.size.width;
+  viewer.height = arguments.size.height;
+  viewer.samples = options.samples;
+  viewer.renderer.background_srgb = arguments.background.color;
+  viewer.renderer.exposure = options.exposure;
+  viewer.start_frame = options.frame;
+  if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
+  viewer.screenshot_file = options.screenshot;
+  viewer.overlay = options.overlay;
+  viewer.hud = options.hud;
+  viewer.script = std::move(script);
+  viewer.script_name = options.script;
+  viewer.vsync = !options.no_vsync;
+  viewer.stop = &received_signal();
+  return viewer;
+}
+
 int run_view(const ViewOptions& options) {
-  const auto size = parse_size(options.size);
-  if (!size) {
-    std::cerr << "flythrough: --size: expected WIDTHxHEIGHT with 1..16384 each, got \"" << options.size << "\"\n";
-    return kExitBadInput;
-  }
-  const auto background = parse_background(options.background);
-  if (!background || background->transparent) {
-    std::cerr << "flythrough: --background: expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1"
-              << (background ? " (a window shows no transparency; render has --background transparent)" : "")
-              << ", got \"" << options.background << "\"\n";
-    return kExitBadInput;
-  }
-  const auto inputs = classify_inputs(options.inputs);
-  if (!inputs.error.empty()) {
-    std::cerr << "flythrough: " << inputs.error << "\n";
+  const auto arguments = check_arguments({options.inputs, options.size, options.background, true});
+  if (!arguments) {
+    std::cerr << "flythrough: " << arguments.error().message() << "\n";
     return kExitBadInput;
   }
   std::optional<ViewScript> script;
@@ -70,61 +83,23 @@ int run_view(const ViewOptions& options) {
     }
     script = std::get<ViewScript>(std::move(loaded));
   }
-  auto scene = load_render_scene(inputs.scene_file, options.scene_index, false);
-  if (!scene) return kExitBadInput;
-  std::optional<CameraPath> path;
-  std::string path_name;
-  if (!inputs.path_file.empty()) {
-    path = load_camera_path(inputs.path_file);
-    path_name = inputs.path_file;
-  } else if (inputs.scene_file.empty()) {
-    path = load_camera_path_text(default_path_json(), kDefaultPathName);
-    path_name = kDefaultPathName;
-  } else {
-    path = CameraPath::build(orbit_path(scene->bounds));
-    path_name = "orbit of " + inputs.scene_file;
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false});
+  if (!inputs) {
+    std::cerr << "flythrough: " << inputs.error().message() << "\n";
+    return kExitBadInput;
   }
-  if (!path) return kExitBadInput;
-  const double fps = options.fps.value_or(path->fps());
-  const int frames = frame_count(path->duration(), fps, path->closed());
+  const int frames = inputs->frame_count;
   if (options.frame && *options.frame >= frames) {
     std::cerr << "flythrough: --frame " << *options.frame << ": the path has " << frames << " frames (0.."
-              << frames - 1 << ") at " << fps << " fps\n";
+              << frames - 1 << ") at " << inputs->fps << " fps\n";
     return kExitBadInput;
   }
 
-  ViewerOptions viewer;
-  viewer.scene = std::move(*scene);
-  viewer.scene_name = inputs.scene_file.empty() ? kDefaultSceneName : inputs.scene_file;
-  viewer.path = path->spec();
-  viewer.path_name = path_name;
-  viewer.path_file = inputs.path_file;
-  viewer.save_file = !options.save_as.empty() ? options.save_as
-                     : !inputs.path_file.empty() ? inputs.path_file
-                                                 : "view.path.json";
-  viewer.fps = options.fps;
-  viewer.width = size->width;
-  viewer.height = size->height;
-  viewer.samples = options.samples;
-  viewer.renderer.background_srgb = background->color;
-  viewer.renderer.exposure = options.exposure;
-  viewer.start_frame = options.frame;
-  if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
-  viewer.screenshot_file = options.screenshot;
-  viewer.overlay = options.overlay;
-  viewer.hud = options.hud;
-  viewer.script = std::move(script);
-  viewer.script_name = options.script;
-  viewer.vsync = !options.no_vsync;
-  viewer.stop = &g_view_signal;
-
-  g_view_signal.store(0);
-  auto previous_int = std::signal(SIGINT, on_view_signal);
-  auto previous_term = std::signal(SIGTERM, on_view_signal);
-  const ViewerOutcome outcome = run_viewer(std::move(viewer), std::cerr);
-  std::signal(SIGINT, previous_int);
-  std::signal(SIGTERM, previous_term);
-
+  ViewerOutcome outcome;
+  {
+    SignalCapture capture;
+    outcome = run_viewer(viewer_options(options, *arguments, std::move(*inputs), std::move(script)), std::cerr);
+  }
   switch (outcome.status) {
     case ViewerOutcome::Status::Ok: break;
     case ViewerOutcome::Status::NoDisplay:
@@ -135,8 +110,8 @@ int run_view(const ViewOptions& options) {
       std::cerr << "flythrough: view: " << outcome.error << "\n";
       return kExitRuntime;
   }
-  if (g_view_signal.load() == SIGINT) return kExitInterrupted;
-  if (g_view_signal.load() == SIGTERM) return kExitTerminated;
+  if (received_signal().load() == SIGINT) return kExitInterrupted;
+  if (received_signal().load() == SIGTERM) return kExitTerminated;
   return kExitOk;
 }
 

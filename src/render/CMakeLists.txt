@@ -31,8 +31,9 @@ add_custom_command(
   VERBATIM)
 target_sources(flythrough_render PRIVATE
   camera_view.cpp
+  frame_view.cpp
   tone_map.cpp
   scene_renderer.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_base)
+target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_base)

@@ -5,6 +5,7 @@
 #include "image/png_io.h"
 #include "motion/camera_path.h"
 #include "pathfile/path_file.h"
+#include "render/frame_view.h"
 #include "render/render_target.h"
 #include "viewer/file_watch.h"
 #include "viewer/free_camera.h"
@@ -38,11 +39,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// The camera `render` uses for a path sample (render_command.cpp), so frames match.
-ViewCamera path_view(const CameraSample& camera) {
-  return ViewCamera{camera.position, camera.frame.forward, camera.frame.up, camera.fov_deg};
 }
 
 enum class CameraMode { Path, Free };
@@ -89,7 +85,7 @@ class Viewer {
   glm::dvec3 scene_center() const;
   CameraSample path_camera() const { return editor_.path().at(playback_.time()); }
   ViewCamera current_view() const {
-    return mode_ == CameraMode::Path ? path_view(path_camera()) : free_camera_.view();
+    return mode_ == CameraMode::Path ? frame_view(path_camera()) : free_camera_.view();
   }
 
   bool open_window(ViewerOutcome* outcome);
@@ -608,8 +604,7 @@ void Viewer::install_callbacks() {
 bool Viewer::ensure_target(PixelSize size, std::string* error) {
   if (target_ && target_->width() == size.width && target_->height() == size.height) return true;
   target_.reset();
-  // The same description as `render` uses, so both draw through identical framebuffers.
-  auto target = RenderTarget::create(*window_, {size.width, size.height, options_.samples, DepthFormat::Depth24, 2});
+  auto target = RenderTarget::create(*window_, frame_target(size.width, size.height, options_.samples));
   if (!target) {
     *error = target.error;
     return false;

@@ -11,12 +11,12 @@ namespace {
 
 std::vector<int> frames(std::string_view spec, int count) {
   auto result = parse_frame_spec(spec, count);
-  if (auto* e = std::get_if<FrameSpecError>(&result)) ADD_FAILURE() << spec << ": " << e->what;
-  return std::get_if<std::vector<int>>(&result) ? std::get<std::vector<int>>(result) : std::vector<int>{};
+  if (!result) ADD_FAILURE() << spec << ": " << result.error().what;
+  return result ? *result : std::vector<int>{};
 }
 
 bool rejected(std::string_view spec) {
-  return std::holds_alternative<FrameSpecError>(parse_frame_spec(spec, 100));
+  return !parse_frame_spec(spec, 100).has_value();
 }
 
 TEST(FrameSpec, FormsOrderAndDuplicates) {
@@ -71,6 +71,45 @@ TEST(CamerasJson, AnimatedFovGoesIntoEachFrame) {
   ASSERT_EQ(json["frames"].size(), 3u);
   EXPECT_NEAR(json["frames"][0]["fl_y"].get<double>(), 32 / std::tan(20 * M_PI / 180), 1e-9);
   EXPECT_NEAR(json["frames"][2]["fl_y"].get<double>(), 32 / std::tan(40 * M_PI / 180), 1e-9);
+}
+
+// The exact bytes (layout and number format) cameras.json has always had; the old string-built
+// writer produced this text, and users and scripts diff it.
+TEST(CamerasJson, ExactBytes) {
+  PathSpec spec;
+  spec.duration = 1;
+  spec.fps = 4;
+  spec.fov = 90;
+  spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{0, 0, -10}, {}, {}}};
+  const std::string frame = R"(
+    {
+      "file_path": "frame_0000F.png",
+      "time": T,
+      "transform_matrix": [
+        [1, 0, 0, 0],
+        [0, 1, 0, 0],
+        [0, 0, 1, Z],
+        [0, 0, 0, 1]
+      ]
+    })";
+  auto frame_text = [&](char f, const char* t, const char* z) {
+    std::string text = frame;
+    text.replace(text.find('F'), 1, 1, f);
+    text.replace(text.find('T'), 1, t);
+    text.replace(text.find('Z'), 1, z);
+    return text;
+  };
+  const std::string expected = "{\n"
+                               "  \"camera_angle_x\": 2.214297435588181,\n"
+                               "  \"fl_x\": 50.00000000000001,\n"
+                               "  \"fl_y\": 50.00000000000001,\n"
+                               "  \"cx\": 100,\n"
+                               "  \"cy\": 50,\n"
+                               "  \"w\": 200,\n"
+                               "  \"h\": 100,\n"
+                               "  \"frames\": [" +
+                               frame_text('0', "0", "0") + "," + frame_text('1', "1", "-10") + "\n  ]\n}\n";
+  EXPECT_EQ(cameras_json(CameraPath::build(spec), 1, 200, 100), expected);
 }
 
 TEST(FrameFileName, AtLeastFiveDigits) {

@@ -1,0 +1,76 @@
+// The input resolver shared by `render` and `view` (render_inputs.h), GL-free: argument checks in
+// their order and with their messages, and the path chosen for each combination of inputs.
+#include "app/default_assets.h"
+#include "app/render_inputs.h"
+
+#include <gtest/gtest.h>
+
+namespace flythrough {
+namespace {
+
+std::string problem(const InputArguments& arguments) {
+  auto checked = check_arguments(arguments);
+  return checked ? std::string("(accepted)") : checked.error().message();
+}
+
+TEST(CheckArguments, SizeBackgroundAndInputs) {
+  auto checked = check_arguments({{"a.glb", "b.json"}, "640x360", "#ff0000", false});
+  ASSERT_TRUE(checked) << checked.error().message();
+  EXPECT_EQ(checked->size.width, 640);
+  EXPECT_EQ(checked->size.height, 360);
+  EXPECT_FLOAT_EQ(checked->background.color.x, 1.0f);
+  EXPECT_EQ(checked->files.scene_file, "a.glb");
+  EXPECT_EQ(checked->files.path_file, "b.json");
+  checked = check_arguments({{"only.path.json"}, "1x1", "grey", true});
+  ASSERT_TRUE(checked);
+  EXPECT_EQ(checked->files.scene_file, "");
+  EXPECT_EQ(checked->files.path_file, "only.path.json");
+}
+
+TEST(CheckArguments, MessagesInOrder) {
+  EXPECT_EQ(problem({{}, "0x5", "nope", false}), "--size: expected WIDTHxHEIGHT with 1..16384 each, got \"0x5\"");
+  EXPECT_EQ(problem({{}, "8x8", "nope", false}),
+            "--background: expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
+  EXPECT_EQ(problem({{}, "8x8", "nope", true}),
+            "--background: expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
+  EXPECT_EQ(problem({{}, "8x8", "transparent", true}),
+            "--background: expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1 (a window shows no "
+            "transparency; render has --background transparent), got \"transparent\"");
+  EXPECT_EQ(problem({{}, "8x8", "transparent", false}), "(accepted)");
+  EXPECT_EQ(problem({{"p.json", "s.glb"}, "8x8", "grey", false}),
+            "expected SCENE then PATH, got the .json path first: p.json");
+  EXPECT_EQ(problem({{"a", "b", "c"}, "8x8", "grey", false}),
+            "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]");
+}
+
+TEST(LoadInputs, NoInputsIsTheEmbeddedDefault) {
+  auto inputs = load_inputs({}, {});
+  ASSERT_TRUE(inputs) << inputs.error().message();
+  EXPECT_EQ(inputs->path_name, kDefaultPathName);
+  EXPECT_EQ(inputs->fps, inputs->path.fps());
+  EXPECT_EQ(inputs->frame_count, frame_count(inputs->path.duration(), inputs->fps, inputs->path.closed()));
+  EXPECT_GT(inputs->frame_count, 0);
+}
+
+TEST(LoadInputs, FpsOverridesThePath) {
+  auto inputs = load_inputs({}, {-1, 7.0, true});
+  ASSERT_TRUE(inputs);
+  EXPECT_EQ(inputs->fps, 7.0);
+  EXPECT_EQ(inputs->frame_count, frame_count(inputs->path.duration(), 7.0, inputs->path.closed()));
+}
+
+TEST(LoadInputs, ASceneAloneGetsAnOrbit) {
+  const std::string scene = std::string(FLYTHROUGH_SOURCE_DIR) + "/scenes/test/course.gltf";
+  auto inputs = load_inputs({scene, ""}, {-1, std::nullopt, true});
+  ASSERT_TRUE(inputs) << inputs.error().message();
+  EXPECT_EQ(inputs->path_name, "orbit of " + scene);
+  EXPECT_EQ(inputs->fps, 30);
+}
+
+TEST(LoadInputs, MissingFilesAreErrors) {
+  EXPECT_FALSE(load_inputs({"/nonexistent/scene.glb", ""}, {-1, std::nullopt, true}));
+  EXPECT_FALSE(load_inputs({"", "/nonexistent/path.json"}, {}));
+}
+
+}  // namespace
+}  // namespace flythrough
