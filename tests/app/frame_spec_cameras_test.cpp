@@ -37,12 +37,18 @@ TEST(FrameSpec, MalformedIsAnError) {
     EXPECT_TRUE(rejected(bad)) << "\"" << bad << "\"";
 }
 
-TEST(CamerasJson, NerfLayoutWithClosedFormIntrinsicsAndPoses) {
+// One second down -Z from the origin to (0, 0, -10), fov 90 degrees, 4 fps.
+PathSpec straight_down_minus_z() {
   PathSpec spec;
   spec.duration = 1;
   spec.fps = 4;
   spec.fov = 90;
   spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{0, 0, -10}, {}, {}}};
+  return spec;
+}
+
+TEST(CamerasJson, NerfLayoutWithClosedFormIntrinsicsAndPoses) {
+  const PathSpec spec = straight_down_minus_z();
   const CameraPath path = CameraPath::build(spec);
   const auto json = nlohmann::json::parse(cameras_json(path, 4, 200, 100));
   // fov_y = 90 deg: fl_y = h/2 / tan(45 deg) = 50; fl_x = fl_y; angle_x = 2 atan(100 / 50).
@@ -76,11 +82,7 @@ TEST(CamerasJson, AnimatedFovGoesIntoEachFrame) {
 // The exact bytes (layout and number format) cameras.json has always had; the old string-built
 // writer produced this text, and users and scripts diff it.
 TEST(CamerasJson, ExactBytes) {
-  PathSpec spec;
-  spec.duration = 1;
-  spec.fps = 4;
-  spec.fov = 90;
-  spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{0, 0, -10}, {}, {}}};
+  const PathSpec spec = straight_down_minus_z();
   const std::string frame = R"(
     {
       "file_path": "frame_0000F.png",
