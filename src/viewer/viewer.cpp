@@ -5,6 +5,7 @@
 #include "base/error.h"
 #include "image/image.h"
 #include "image/png_io.h"
+#include "render/frame_view.h"
 #include "render/render_target.h"
 #include "viewer/glfw_window.h"
 #include "viewer/hud.h"
@@ -31,11 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// The description `render` uses for its target, so both draw through identical framebuffers.
-RenderTargetDesc frame_target_description(PixelSize size, int samples) {
-  return {size.width, size.height, samples, DepthFormat::Depth24, 2};
 }
 
 ViewerStateOptions state_options(const ViewerOptions& options) {
@@ -170,7 +166,7 @@ void Viewer::install_mouse_callbacks() {
 Status Viewer::ensure_target(PixelSize size) {
   if (target_ && target_->width() == size.width && target_->height() == size.height) return {};
   target_.reset();
-  auto target = RenderTarget::create(*window_, frame_target_description(size, options_.samples));
+  auto target = RenderTarget::create(*window_, frame_target(size.width, size.height, options_.samples));
   if (!target) return failure(target.error);
   target_ = std::move(*target);
   return {};

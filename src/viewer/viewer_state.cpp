@@ -16,10 +16,6 @@
 
 namespace flythrough {
 
-ViewCamera path_view(const CameraSample& camera) {
-  return ViewCamera{camera.position, camera.frame.forward, camera.frame.up, camera.fov_deg};
-}
-
 ViewerState::ViewerState(ViewerStateOptions options, std::ostream& log)
     : options_(std::move(options)), log_(log), editor_(options_.path), playback_(timeline_for(editor_.path())) {}
 

@@ -12,6 +12,7 @@
 
 #include "motion/path_spec.h"
 #include "render/camera_view.h"
+#include "render/frame_view.h"
 #include "scene/scene.h"
 #include "viewer/file_watch.h"
 #include "viewer/free_camera.h"
@@ -30,9 +31,6 @@
 #include <vector>
 
 namespace flythrough {
-
-// The camera `render` uses for a path sample (render_command.cpp), so frames match.
-ViewCamera path_view(const CameraSample& camera);
 
 enum class CameraMode { Path, Free };
 
@@ -89,7 +87,7 @@ class ViewerState {
   std::string camera_name() const;  // "path", "free", "orbit"
   CameraSample path_camera() const { return editor_.path().at(playback_.time()); }
   ViewCamera current_view() const {
-    return mode_ == CameraMode::Path ? path_view(path_camera()) : free_camera_.view();
+    return mode_ == CameraMode::Path ? frame_view(path_camera())  // the camera `render` uses for this frame : free_camera_.view();
   }
   double scene_radius() const;
   glm::dvec3 scene_center() const;
