@@ -87,7 +87,8 @@ class ViewerState {
   std::string camera_name() const;  // "path", "free", "orbit"
   CameraSample path_camera() const { return editor_.path().at(playback_.time()); }
   ViewCamera current_view() const {
-    return mode_ == CameraMode::Path ? frame_view(path_camera())  // the camera `render` uses for this frame : free_camera_.view();
+    // frame_view: the camera `render` uses for the same frame, so the paused viewer matches it.
+    return mode_ == CameraMode::Path ? frame_view(path_camera()) : free_camera_.view();
   }
   double scene_radius() const;
   glm::dvec3 scene_center() const;
