@@ -66,8 +66,8 @@ TEST(Chunks, SpecTextRoundTripsThroughTheFrameSpecParser) {
   for (const auto& frames : lists) {
     const std::string spec = frame_spec_text(frames);
     const auto parsed = parse_frame_spec(spec, 100000);
-    ASSERT_TRUE(std::holds_alternative<std::vector<int>>(parsed)) << spec;
-    EXPECT_EQ(std::get<std::vector<int>>(parsed), frames) << spec;
+    ASSERT_TRUE(parsed) << spec;
+    EXPECT_EQ(*parsed, frames) << spec;
   }
 }
 
