@@ -249,15 +249,13 @@ Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOp
       if (!one_line(w.message())) return {bool(result), "warning is not one line: '" + w.message() + "'"};
     }
     if (!result) {
-      if (!result.error) return {false, "no scene and no error"};
-      const SceneLoadError& e = *result.error;
+      const Error& e = result.scene.error();
       if (e.file != kSceneName || e.what.empty() || !one_line(e.message())) {
         verdict.problem = "malformed error: '" + e.message() + "'";
       }
       return verdict;
     }
     verdict.accepted = true;
-    if (result.error) return {true, "a scene and an error: " + result.error->message()};
     verdict.problem = check_scene(*result.scene);
     if (verdict.problem.empty() && describe(*result.scene).empty()) verdict.problem = "describe() is empty";
   } catch (const std::exception& e) {

@@ -94,7 +94,7 @@ std::optional<Scene> load_render_scene(const std::string& file, int scene_index,
     for (const auto& w : result.warnings)
       std::cerr << "flythrough: warning: " << (file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
   if (!result) {
-    std::cerr << "flythrough: " << result.error->message() << "\n";
+    std::cerr << "flythrough: " << result.scene.error().message() << "\n";
     return std::nullopt;
   }
   return std::move(*result.scene);

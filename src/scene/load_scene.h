@@ -1,17 +1,18 @@
 // Loading a glTF 2.0 file (.gltf with external or embedded data, or .glb) into a Scene. The input is
 // untrusted: every accessor, buffer view and index is bounds-checked, sizes are capped, URIs are kept
-// inside the file's folder, and any problem comes back as a SceneLoadError (file, where, what), never
+// inside the file's folder, and any problem comes back as an Error (file, where, what), never
 // as a crash, an abort or an exception. Missing or undecodable images are warnings with a visible
 // fallback texture.
 //
 //   flythrough::SceneLoadOptions opts;
 //   opts.scene_index = 1;  // the file's second scene instead of its default
 //   flythrough::SceneLoadResult r = flythrough::load_scene("model/model.gltf", opts);
-//   if (!r) { std::cerr << r.error->message() << "\n"; return 1; }
+//   if (!r) { std::cerr << r.scene.error().message() << "\n"; return 1; }
 //   for (const auto& w : r.warnings) std::cerr << "warning: " << w.message() << "\n";
 //   std::cout << flythrough::describe(*r.scene);
 #pragma once
 
+#include "base/error.h"
 #include "scene/scene.h"
 
 #include <cstddef>
@@ -36,16 +37,6 @@ struct SceneLoadOptions {
   int image_threads = 0;                     // threads decoding images; 0 = one per hardware thread
 };
 
-// Where and why a load failed. `where` names the glTF object, e.g. "accessors[3]" or
-// "meshes[0].primitives[1].attributes.POSITION"; empty when the whole file is at fault.
-struct SceneLoadError {
-  std::string file;
-  std::string where;
-  std::string what;
-
-  std::string message() const;  // "file: where: what" in one line
-};
-
 struct SceneWarning {
   std::string where;
   std::string what;
@@ -53,10 +44,12 @@ struct SceneWarning {
   std::string message() const;  // "where: what"
 };
 
+// The scene, or where and why the load failed: the Error's `where` names the glTF object, e.g.
+// "accessors[3]" or "meshes[0].primitives[1].attributes.POSITION"; empty when the whole file is at
+// fault. The warnings sit beside the Result because they are also filled on failure, up to the error.
 struct SceneLoadResult {
-  std::optional<Scene> scene;           // set on success
-  std::optional<SceneLoadError> error;  // set on failure
-  std::vector<SceneWarning> warnings;   // also filled on failure, up to the error
+  Result<Scene> scene;
+  std::vector<SceneWarning> warnings;
 
   explicit operator bool() const { return scene.has_value(); }
 };

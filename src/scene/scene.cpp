@@ -16,13 +16,6 @@ glm::mat3 texture_transform_matrix(const TextureTransform& t) {
                    glm::vec3(t.offset.x, t.offset.y, 1.0f));
 }
 
-std::string SceneLoadError::message() const {
-  std::string m = file;
-  if (!where.empty()) m += (m.empty() ? "" : ": ") + where;
-  if (!what.empty()) m += (m.empty() ? "" : ": ") + what;
-  return m;
-}
-
 std::string SceneWarning::message() const {
   return where.empty() ? what : where + ": " + what;
 }

@@ -865,7 +865,7 @@ ViewCamera look_at(glm::dvec3 eye, glm::dvec3 target, double fov = 60) {
 
 TEST_F(SceneRenderTest, DefaultSceneIsDrawnFromSeveralPoses) {
   SceneLoadResult loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
-  ASSERT_TRUE(loaded) << loaded.error->message();
+  ASSERT_TRUE(loaded) << loaded.scene.error().message();
   const RendererOptions options;  // the defaults are what `flythrough render` uses
   auto renderer = SceneRenderer::create(*context_, *loaded.scene, options);
   ASSERT_TRUE(renderer) << renderer.error;
@@ -930,7 +930,7 @@ TEST_F(SceneRenderTest, SampleModelsFramedByTheirBoundsAreNotEmpty) {
     if (!std::filesystem::exists(path)) continue;
     SCOPED_TRACE(model);
     SceneLoadResult loaded = load_scene(path);
-    ASSERT_TRUE(loaded) << loaded.error->message();
+    ASSERT_TRUE(loaded) << loaded.scene.error().message();
     const Aabb& b = loaded.scene->bounds;
     ASSERT_FALSE(b.empty());
     // Framed: the bounding sphere fits the vertical field of view, seen from +Z and a little above.

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
 
   SceneLoadResult loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
   if (!loaded) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", loaded.error->message().c_str());
+    std::fprintf(stderr, "scene_render_timing: %s\n", loaded.scene.error().message().c_str());
     return 1;
   }
   auto renderer = SceneRenderer::create(ctx, *loaded.scene, {});

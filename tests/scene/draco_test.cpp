@@ -124,15 +124,15 @@ TEST(Draco, CorruptDataAndBadIdsAreErrors) {
   broken.bytes.resize(broken.bytes.size() / 3);
   SceneLoadResult r = load(draco_scene(broken));
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error->where, "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression");
-  EXPECT_NE(r.error->what.find("Draco decoding failed"), std::string::npos) << r.error->message();
+  EXPECT_EQ(r.scene.error().where, "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression");
+  EXPECT_NE(r.scene.error().what.find("Draco decoding failed"), std::string::npos) << r.scene.error().message();
   for (std::uint8_t& byte : broken.bytes) byte = 0xA5;  // garbage of the same length
   EXPECT_FALSE(load(draco_scene(broken)));
   Encoded bad_id = e;
   bad_id.normal_id = 42;
   r = load(draco_scene(bad_id));
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error->what.find("no attribute with id 42"), std::string::npos) << r.error->message();
+  EXPECT_NE(r.scene.error().what.find("no attribute with id 42"), std::string::npos) << r.scene.error().message();
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 //   SceneLoadResult r = load(b);  // embedded .gltf through load_scene_from_memory
 #pragma once
 
-#include "scene/glb.h"
+#include "scene/detail/glb.h"
 #include "scene/load_scene.h"
 
 #include <nlohmann/json.hpp>
@@ -186,6 +186,6 @@ inline std::string warnings_text(const SceneLoadResult& r) {
   return s;
 }
 
-inline std::string error_text(const SceneLoadResult& r) { return r.error ? r.error->message() : "(no error)"; }
+inline std::string error_text(const SceneLoadResult& r) { return r.scene ? "(no error)" : r.scene.error().message(); }
 
 }  // namespace flythrough::test

@@ -308,8 +308,8 @@ TEST(Loader, DefaultSceneAndSceneIndexOption) {
   o.scene_index = 2;
   const SceneLoadResult none = load(b, o);
   ASSERT_FALSE(none);
-  EXPECT_EQ(none.error->where, "scenes");
-  EXPECT_EQ(none.error->what, "scene 2 was requested but the file has 2 scenes");
+  EXPECT_EQ(none.scene.error().where, "scenes");
+  EXPECT_EQ(none.scene.error().what, "scene 2 was requested but the file has 2 scenes");
   // Without "scene", the first scene is the default.
   b.doc.erase("scene");
   const SceneLoadResult implicit = load(b);

@@ -27,9 +27,9 @@ GltfBuilder valid() {
 // Expects an error at `where` whose text contains `what`.
 void expect_error(const SceneLoadResult& r, const std::string& where, const std::string& what) {
   ASSERT_FALSE(r) << "loaded, but expected an error at " << where;
-  EXPECT_EQ(r.error->where, where) << r.error->message();
-  EXPECT_NE(r.error->what.find(what), std::string::npos) << r.error->message();
-  EXPECT_EQ(r.error->message().find('\n'), std::string::npos) << "one line: " << r.error->message();
+  EXPECT_EQ(r.scene.error().where, where) << r.scene.error().message();
+  EXPECT_NE(r.scene.error().what.find(what), std::string::npos) << r.scene.error().message();
+  EXPECT_EQ(r.scene.error().message().find('\n'), std::string::npos) << "one line: " << r.scene.error().message();
 }
 
 TEST(Malformed, IndexBeyondTheVertices) {
@@ -37,7 +37,7 @@ TEST(Malformed, IndexBeyondTheVertices) {
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}}, b.indices({0, 1, 5}))}})});
   const SceneLoadResult r = load(b);
   expect_error(r, "meshes[0].primitives[0]", "element 2 is 5, not below the vertex count 3");
-  EXPECT_EQ(r.error->file, "test.gltf");
+  EXPECT_EQ(r.scene.error().file, "test.gltf");
 }
 
 TEST(Malformed, AccessorPastTheEndOfItsBufferView) {
@@ -174,21 +174,21 @@ TEST(Malformed, CycleAmongManyNodesIsReportedWithoutRecursion) {
   for (int i = 0; i < kLength; ++i) nodes.push_back({{"children", {1 + (i + 1) % kLength}}});
   const SceneLoadResult r = load(b);
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error->what.find("cycle in the node hierarchy"), std::string::npos) << r.error->message();
+  EXPECT_NE(r.scene.error().what.find("cycle in the node hierarchy"), std::string::npos) << r.scene.error().message();
 }
 
 TEST(Malformed, JsonErrorsGiveLineAndColumn) {
   const SceneLoadResult r = load_text("{\n  \"asset\": {\"version\": \"2.0\"},\n  \"nodes\": [ }\n}");
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error->where, "JSON");
-  EXPECT_NE(r.error->what.find("line 3"), std::string::npos) << r.error->message();
+  EXPECT_EQ(r.scene.error().where, "JSON");
+  EXPECT_NE(r.scene.error().what.find("line 3"), std::string::npos) << r.scene.error().message();
   const SceneLoadResult empty = load_text("");
   ASSERT_FALSE(empty);
   const SceneLoadResult array = load_text("[1, 2]");
   ASSERT_FALSE(array);
   const SceneLoadResult no_asset = load_text("{\"nodes\": []}");
   ASSERT_FALSE(no_asset);
-  EXPECT_NE(no_asset.error->what.find("asset"), std::string::npos) << no_asset.error->message();
+  EXPECT_NE(no_asset.scene.error().what.find("asset"), std::string::npos) << no_asset.scene.error().message();
 }
 
 TEST(Malformed, DeeplyNestedJsonIsRefusedBeforeParsing) {
@@ -197,8 +197,8 @@ TEST(Malformed, DeeplyNestedJsonIsRefusedBeforeParsing) {
   deep += std::string(100000, '[') + std::string(100000, ']') + "}}";
   const SceneLoadResult r = load_text(deep);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error->where, "JSON");
-  EXPECT_NE(r.error->what.find("deeper than 256 levels"), std::string::npos) << r.error->message();
+  EXPECT_EQ(r.scene.error().where, "JSON");
+  EXPECT_NE(r.scene.error().what.find("deeper than 256 levels"), std::string::npos) << r.scene.error().message();
 }
 
 TEST(Malformed, UnsupportedRequiredExtension) {
@@ -219,17 +219,17 @@ TEST(Malformed, MissingAndTruncatedBufferFiles) {
   const auto missing = dir.write("missing.gltf", b.json_text("geometry.bin"));
   SceneLoadResult r = load_scene(missing);
   expect_error(r, "buffers[0]", "cannot open '" + (dir.path() / "geometry.bin").string() + "'");
-  EXPECT_EQ(r.error->file, missing.string());
+  EXPECT_EQ(r.scene.error().file, missing.string());
   std::vector<std::uint8_t> short_bin(b.bin.begin(), b.bin.begin() + 20);
   dir.write("geometry.bin", short_bin);
   r = load_scene(missing);
   expect_error(r, "buffers[0]", "has 20 bytes but byteLength is 48 (truncated file?)");
   const SceneLoadResult none = load_scene(dir.path() / "nothing-here.gltf");
   ASSERT_FALSE(none);
-  EXPECT_NE(none.error->message().find("nothing-here.gltf: cannot open"), std::string::npos) << none.error->message();
+  EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: cannot open"), std::string::npos) << none.scene.error().message();
   const SceneLoadResult folder = load_scene(dir.path());
   ASSERT_FALSE(folder);
-  EXPECT_NE(folder.error->what.find("not a regular file"), std::string::npos) << folder.error->message();
+  EXPECT_NE(folder.scene.error().what.find("not a regular file"), std::string::npos) << folder.scene.error().message();
 }
 
 TEST(Malformed, UrisOutsideTheSceneFolderAreRefused) {
@@ -277,8 +277,8 @@ TEST(Malformed, TruncatedGlb) {
     const std::vector<std::uint8_t> part(glb.begin(), glb.end() - static_cast<std::ptrdiff_t>(cut));
     const SceneLoadResult r = load_scene_from_memory(part, {}, "cut.glb");
     ASSERT_FALSE(r) << "cut " << cut;
-    EXPECT_NE(r.error->what.find("GLB truncated"), std::string::npos) << r.error->message();
-    EXPECT_EQ(r.error->file, "cut.glb");
+    EXPECT_NE(r.scene.error().what.find("GLB truncated"), std::string::npos) << r.scene.error().message();
+    EXPECT_EQ(r.scene.error().file, "cut.glb");
   }
   // The BIN chunk shorter than the buffer the JSON declares.
   GltfBuilder b = valid();
@@ -313,7 +313,7 @@ TEST(Malformed, MemoryCapRefusesAbsurdSizesBeforeAllocating) {
   z.scene({z.node({{"mesh", z.mesh({{"POSITION", huge}})}})});
   const SceneLoadResult r = load_text(z.doc.dump());
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error->what.find("load limit"), std::string::npos) << r.error->message();
+  EXPECT_NE(r.scene.error().what.find("load limit"), std::string::npos) << r.scene.error().message();
   // A document of a million tiny values: its DOM is counted before tinygltf builds it.
   std::string many = R"({"asset": {"version": "2.0", "extras": [)";
   for (int i = 0; i < 1000000; ++i) many += i ? ",0" : "0";
@@ -326,7 +326,7 @@ TEST(Malformed, MemoryCapRefusesAbsurdSizesBeforeAllocating) {
   o.max_bytes = 100;
   const SceneLoadResult capped = load(valid(), o);
   ASSERT_FALSE(capped);
-  EXPECT_NE(capped.error->what.find("exceeds the 100-byte load limit"), std::string::npos) << capped.error->message();
+  EXPECT_NE(capped.scene.error().what.find("exceeds the 100-byte load limit"), std::string::npos) << capped.scene.error().message();
 }
 
 TEST(Malformed, MissingImageIsAWarningWithAVisibleFallback) {

@@ -40,7 +40,7 @@ TEST(Samples, EveryModelLoadsWithoutError) {
     SceneLoadOptions o;
     o.load_images = false;
     const SceneLoadResult r = load_scene(entry.path(), o);
-    EXPECT_TRUE(r) << entry.path() << ": " << (r.error ? r.error->message() : "");
+    EXPECT_TRUE(r) << entry.path() << ": " << (r.scene ? "" : r.scene.error().message());
     if (r) {
       EXPECT_GT(r.scene->draws.size(), 0u) << entry.path();
       EXPECT_FALSE(r.scene->bounds.empty()) << entry.path();
@@ -56,7 +56,7 @@ TEST(Samples, BoxHasTwelveTrianglesInEveryVariant) {
   for (const auto& [variant, file] : std::vector<std::pair<std::string, std::string>>{
            {"glTF", "Box.gltf"}, {"glTF-Binary", "Box.glb"}, {"glTF-Embedded", "Box.gltf"}}) {
     const SceneLoadResult r = load_sample("Box", variant, file);
-    ASSERT_TRUE(r) << variant << ": " << r.error->message();
+    ASSERT_TRUE(r) << variant << ": " << r.scene.error().message();
     EXPECT_EQ(drawn_triangles(*r.scene), 12u) << variant;
     EXPECT_EQ(r.scene->primitives[0].vertex_count(), 24u) << variant;
     // The Box is a unit cube centred on the origin, rotated -90 degrees about X by its root node:
@@ -72,9 +72,9 @@ TEST(Samples, DracoAvocadoMatchesThePlainOne) {
   const SceneLoadResult plain = load_sample("Avocado", "glTF", "Avocado.gltf");
   const SceneLoadResult draco = load_sample("Avocado", "glTF-Draco", "Avocado.gltf");
   const SceneLoadResult quant = load_sample("Avocado", "glTF-Quantized", "Avocado.gltf");
-  ASSERT_TRUE(plain) << plain.error->message();
-  ASSERT_TRUE(draco) << draco.error->message();
-  ASSERT_TRUE(quant) << quant.error->message();
+  ASSERT_TRUE(plain) << plain.scene.error().message();
+  ASSERT_TRUE(draco) << draco.scene.error().message();
+  ASSERT_TRUE(quant) << quant.scene.error().message();
   EXPECT_EQ(drawn_triangles(*draco.scene), drawn_triangles(*plain.scene));
   EXPECT_EQ(drawn_triangles(*quant.scene), drawn_triangles(*plain.scene));
   // Draco quantizes positions (14 bits here) and KHR_mesh_quantization stores shorts: the bounds
@@ -116,7 +116,7 @@ TEST(Samples, KnownFacts) {
     o.scene_index = 2;
     const SceneLoadResult none = load_scene(kSamples / "MultipleScenes/glTF/MultipleScenes.gltf", o);
     ASSERT_FALSE(none);
-    EXPECT_NE(none.error->message().find("scene 2"), std::string::npos) << none.error->message();
+    EXPECT_NE(none.scene.error().message().find("scene 2"), std::string::npos) << none.scene.error().message();
   }
   {
     const SceneLoadResult r = load_sample("NegativeScaleTest", "glTF", "NegativeScaleTest.gltf");
@@ -164,7 +164,7 @@ TEST(Samples, TexturedModelsDecodeTheirImages) {
       if (ext != ".gltf" && ext != ".glb") continue;
       SceneLoadOptions o;
       const SceneLoadResult r = load_scene(entry.path(), o);
-      ASSERT_TRUE(r) << entry.path() << ": " << r.error->message();
+      ASSERT_TRUE(r) << entry.path() << ": " << r.scene.error().message();
       EXPECT_TRUE(r.warnings.empty()) << entry.path() << ": " << r.warnings[0].message();
       EXPECT_GT(r.scene->images.size(), 0u) << entry.path();
       for (const SceneImage& img : r.scene->images) {

@@ -2,7 +2,7 @@
 // UVs, uint32 indices), writes it to the temp folder and times load_scene on it. Prints the numbers;
 // asserts nothing. Usage: scene_load_bench [grid_cells_per_side=708] [runs=5] [flat]
 // "flat" leaves NORMAL out, so the loader un-indexes the mesh and computes flat normals.
-#include "scene/glb.h"
+#include "scene/detail/glb.h"
 #include "scene/load_scene.h"
 
 #include <nlohmann/json.hpp>
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     const flythrough::SceneLoadResult r = flythrough::load_scene(path);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r) {
-      std::fprintf(stderr, "load failed: %s\n", r.error->message().c_str());
+      std::fprintf(stderr, "load failed: %s\n", r.scene.error().message().c_str());
       std::filesystem::remove(path);
       return 1;
     }

@@ -1,4 +1,4 @@
-#include "scene/json_scan.h"
+#include "scene/detail/json_scan.h"
 
 #include <nlohmann/json.hpp>
 

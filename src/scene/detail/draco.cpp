@@ -1,6 +1,6 @@
-#include "scene/draco.h"
+#include "scene/detail/draco.h"
 
-#include "scene/accessor.h"
+#include "scene/detail/accessor.h"
 
 #include <draco/compression/decode.h>
 #include <draco/core/decoder_buffer.h>

@@ -1,4 +1,4 @@
-#include "scene/accessor.h"
+#include "scene/detail/accessor.h"
 
 #include <algorithm>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "scene/uri.h"
+#include "scene/detail/uri.h"
 
 #include <cctype>
 #include <vector>

@@ -1,34 +1,8 @@
-#include "scene/load_context.h"
+#include "scene/detail/load_context.h"
 
-#include <algorithm>
-#include <cstdio>
+#include "base/error.h"
 
 namespace flythrough::detail {
-namespace {
-
-// Messages quote names and decoder reasons taken from the file (stb_image's reason copies raw PNG
-// chunk bytes); control bytes are escaped as \xNN so that every message stays on one line.
-std::string one_line(std::string text) {
-  const auto control = [](char c) {
-    const auto byte = static_cast<unsigned char>(c);
-    return byte < 0x20 || byte == 0x7f;
-  };
-  if (std::none_of(text.begin(), text.end(), control)) return text;
-  std::string out;
-  out.reserve(text.size() + 8);
-  for (const char c : text) {
-    if (control(c)) {
-      char escaped[5];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 LoadContext::LoadContext(const SceneLoadOptions& opts, std::string file_name)
     : options(opts), file(std::move(file_name)) {
@@ -38,8 +12,10 @@ LoadContext::LoadContext(const SceneLoadOptions& opts, std::string file_name)
   if (options.max_json_depth <= 0) options.max_json_depth = defaults.max_json_depth;
 }
 
+// Messages quote names and decoder reasons taken from the file (stb_image's reason copies raw PNG
+// chunk bytes): one_line escapes control bytes so that every message stays on one line.
 bool LoadContext::fail(std::string where, std::string what) {
-  if (!error) error = SceneLoadError{file, one_line(std::move(where)), one_line(std::move(what))};
+  if (!error) error = Error{file, one_line(std::move(where)), one_line(std::move(what))};
   return false;
 }
 

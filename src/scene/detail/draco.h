@@ -7,8 +7,8 @@
 //   // g.vertex_count, g.indices (triangle list), g.attributes["POSITION"].values ...
 #pragma once
 
-#include "scene/load_context.h"
-#include "scene/tinygltf_config.h"
+#include "scene/detail/load_context.h"
+#include "scene/detail/tinygltf_config.h"
 
 #include <cstdint>
 #include <map>

@@ -7,9 +7,9 @@
 //   if (!convert_model(ctx, model, image_warned, scene)) return;  // ctx.error says why
 #pragma once
 
-#include "scene/load_context.h"
+#include "scene/detail/load_context.h"
 #include "scene/scene.h"
-#include "scene/tinygltf_config.h"
+#include "scene/detail/tinygltf_config.h"
 
 #include <vector>
 

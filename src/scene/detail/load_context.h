@@ -19,7 +19,7 @@ struct LoadContext {
   SceneLoadOptions options;  // zero fields replaced by their defaults
   std::string file;
   std::vector<SceneWarning> warnings;
-  std::optional<SceneLoadError> error;
+  std::optional<Error> error;  // the first one
   std::size_t bytes_charged = 0;
 
   // Records the first error and returns false, so callers can `return ctx.fail(...)`.

@@ -1,4 +1,4 @@
-#include "scene/glb.h"
+#include "scene/detail/glb.h"
 
 #include <cstring>
 

@@ -9,8 +9,8 @@
 //   decode_indices(model, info, idx.data());
 #pragma once
 
-#include "scene/load_context.h"
-#include "scene/tinygltf_config.h"
+#include "scene/detail/load_context.h"
+#include "scene/detail/tinygltf_config.h"
 
 #include <cstdint>
 #include <span>

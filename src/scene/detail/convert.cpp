@@ -1,0 +1,232 @@
+#include "scene/detail/convert.h"
+
+#include "scene/detail/converter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace flythrough::detail {
+namespace {
+
+const std::set<std::string>& supported_extensions() {
+  static const std::set<std::string> names = {
+      "KHR_draco_mesh_compression",      "KHR_mesh_quantization", "KHR_texture_transform",
+      "KHR_materials_emissive_strength", "KHR_lights_punctual",   "KHR_materials_unlit",
+  };
+  return names;
+}
+
+Wrap to_wrap(int v, bool& ok) {
+  ok = true;
+  switch (v) {
+    case 10497: return Wrap::Repeat;
+    case 33071: return Wrap::ClampToEdge;
+    case 33648: return Wrap::MirroredRepeat;
+    default: ok = false; return Wrap::Repeat;
+  }
+}
+
+std::optional<Filter> to_filter(int v, bool min_filter) {
+  switch (v) {
+    case 9728: return Filter::Nearest;
+    case 9729: return Filter::Linear;
+    case 9984: if (min_filter) return Filter::NearestMipmapNearest; break;
+    case 9985: if (min_filter) return Filter::LinearMipmapNearest; break;
+    case 9986: if (min_filter) return Filter::NearestMipmapLinear; break;
+    case 9987: if (min_filter) return Filter::LinearMipmapLinear; break;
+    default: break;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const tinygltf::Value* member(const tinygltf::Value& v, const char* key) {
+  if (!v.IsObject() || !v.Has(key)) return nullptr;
+  return &v.Get(key);
+}
+
+std::optional<double> number(const tinygltf::Value* v) {
+  if (v == nullptr || !v->IsNumber()) return std::nullopt;
+  return v->GetNumberAsDouble();
+}
+
+std::optional<int> integer(const tinygltf::Value* v) {
+  const std::optional<double> d = number(v);
+  if (!d || std::floor(*d) != *d || *d < std::numeric_limits<int>::min() ||
+      *d > std::numeric_limits<int>::max()) {
+    return std::nullopt;
+  }
+  return static_cast<int>(*d);
+}
+
+bool finite(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+glm::vec3 unit_or(const glm::dvec3& v, const glm::vec3& fallback) {
+  const double len = glm::length(v);
+  return len > 0 && std::isfinite(len) ? glm::vec3(v / len) : fallback;
+}
+
+bool Converter::extensions() {
+  scene_.stats.extensions_used = model_.extensionsUsed;
+  scene_.stats.extensions_required = model_.extensionsRequired;
+  for (const std::string& e : model_.extensionsRequired) {
+    if (!supported_extensions().count(e)) {
+      return ctx_.fail("extensionsRequired", "extension '" + e + "' is required but not supported");
+    }
+  }
+  std::string ignored;
+  for (const std::string& e : model_.extensionsUsed) {
+    if (!supported_extensions().count(e)) ignored += (ignored.empty() ? "" : ", ") + e;
+  }
+  if (!ignored.empty()) ctx_.warn("extensionsUsed", "not supported, ignored: " + ignored);
+  return true;
+}
+
+bool Converter::images() {
+  scene_.images.reserve(model_.images.size());
+  for (std::size_t i = 0; i < model_.images.size(); ++i) {
+    tinygltf::Image& im = model_.images[i];
+    std::string name = im.name;
+    if (name.empty() && !im.uri.empty() && im.uri.rfind("data:", 0) != 0) name = im.uri;
+    if (name.empty()) name = indexed("images", i);
+    const std::size_t expected =
+        im.width > 0 && im.height > 0 ? std::size_t(im.width) * std::size_t(im.height) * 4 : 0;
+    if (expected != 0 && im.image.size() == expected && im.component == 4 && im.bits == 8) {
+      SceneImage out;
+      out.name = std::move(name);
+      out.width = im.width;
+      out.height = im.height;
+      out.rgba8 = std::move(im.image);
+      scene_.images.push_back(std::move(out));
+    } else {
+      if (i >= image_warned_.size() || !image_warned_[i]) {
+        ctx_.warn(indexed("images", i), "'" + name + "' has no decodable pixel data; using the fallback checker");
+      }
+      scene_.images.push_back(fallback_image(std::move(name)));
+    }
+  }
+  return true;
+}
+
+int Converter::shared_fallback_image() {
+  if (fallback_index_ < 0) {
+    fallback_index_ = static_cast<int>(scene_.images.size());
+    scene_.images.push_back(fallback_image("fallback"));
+  }
+  return fallback_index_;
+}
+
+bool Converter::sampler(int index, const std::string& user, Sampler& out) {
+  if (index < 0) return true;
+  if (static_cast<std::size_t>(index) >= model_.samplers.size()) {
+    return ctx_.fail(user, "sampler " + std::to_string(index) + " does not exist (" +
+                               std::to_string(model_.samplers.size()) + " samplers)");
+  }
+  const tinygltf::Sampler& s = model_.samplers[static_cast<std::size_t>(index)];
+  const std::string where = indexed("samplers", static_cast<std::size_t>(index));
+  bool ok = true;
+  out.wrap_s = to_wrap(s.wrapS, ok);
+  if (!ok) ctx_.warn(where, "wrapS " + std::to_string(s.wrapS) + " is not a wrap mode; using REPEAT");
+  out.wrap_t = to_wrap(s.wrapT, ok);
+  if (!ok) ctx_.warn(where, "wrapT " + std::to_string(s.wrapT) + " is not a wrap mode; using REPEAT");
+  if (s.minFilter != -1) {
+    if (auto f = to_filter(s.minFilter, true)) out.min_filter = *f;
+    else ctx_.warn(where, "minFilter " + std::to_string(s.minFilter) + " is not a filter; using the default");
+  }
+  if (s.magFilter != -1) {
+    if (auto f = to_filter(s.magFilter, false)) out.mag_filter = *f;
+    else ctx_.warn(where, "magFilter " + std::to_string(s.magFilter) + " is not a filter; using the default");
+  }
+  return true;
+}
+
+bool Converter::textures() {
+  scene_.textures.reserve(model_.textures.size());
+  for (std::size_t i = 0; i < model_.textures.size(); ++i) {
+    const tinygltf::Texture& t = model_.textures[i];
+    const std::string where = indexed("textures", i);
+    Texture out;
+    out.name = t.name.empty() ? where : t.name;
+    if (t.source < 0) {
+      std::string exts;
+      for (const auto& [k, v] : t.extensions) exts += (exts.empty() ? "" : ", ") + k;
+      ctx_.warn(where, "has no image in a supported format" + (exts.empty() ? std::string() : " (only " + exts + ")") +
+                           "; using the fallback checker");
+      out.image = shared_fallback_image();
+    } else if (static_cast<std::size_t>(t.source) >= model_.images.size()) {
+      return ctx_.fail(where, "source " + std::to_string(t.source) + " does not exist (" +
+                                  std::to_string(model_.images.size()) + " images)");
+    } else {
+      out.image = t.source;
+    }
+    if (!sampler(t.sampler, where, out.sampler)) return false;
+    scene_.textures.push_back(std::move(out));
+  }
+  return true;
+}
+
+bool Converter::finish() {
+  SceneStats& s = scene_.stats;
+  for (const DrawInstance& d : scene_.draws) {
+    const Primitive& p = scene_.primitives[static_cast<std::size_t>(d.primitive)];
+    s.triangles += p.triangle_count();
+    // World box of the local box's corners: exact for translation, scale and right-angle
+    // rotations, a tight-enough superset otherwise.
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? p.bounds.max.x : p.bounds.min.x, (c & 2) ? p.bounds.max.y : p.bounds.min.y,
+                             (c & 4) ? p.bounds.max.z : p.bounds.min.z);
+      scene_.bounds.add(glm::vec3(d.world * glm::vec4(corner, 1.0f)));
+    }
+  }
+  for (const Primitive& p : scene_.primitives) {
+    s.unique_triangles += p.triangle_count();
+    s.vertices += p.vertex_count();
+  }
+  s.meshes = scene_.meshes.size();
+  s.primitives = scene_.primitives.size();
+  s.materials = scene_.materials.size();
+  s.textures = scene_.textures.size();
+  s.images = scene_.images.size();
+  s.fallback_images = static_cast<std::size_t>(
+      std::count_if(scene_.images.begin(), scene_.images.end(), [](const SceneImage& i) { return i.is_fallback; }));
+  s.draws = scene_.draws.size();
+  s.lights = scene_.lights.size();
+  s.cameras = scene_.cameras.size();
+  return true;
+}
+
+
+SceneImage fallback_image(std::string name) {
+  SceneImage img;
+  img.name = std::move(name);
+  img.width = 8;
+  img.height = 8;
+  img.is_fallback = true;
+  img.rgba8.resize(8 * 8 * 4);
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const bool magenta = ((x / 2) + (y / 2)) % 2 == 0;
+      std::uint8_t* px = &img.rgba8[static_cast<std::size_t>((y * 8 + x) * 4)];
+      px[0] = magenta ? 255 : 0;
+      px[1] = 0;
+      px[2] = magenta ? 255 : 0;
+      px[3] = 255;
+    }
+  }
+  return img;
+}
+
+bool convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
+                   Scene& scene) {
+  return Converter(ctx, model, image_warned, scene).run();
+}
+
+}  // namespace flythrough::detail

@@ -1,0 +1,109 @@
+#include "scene/detail/converter.h"
+
+namespace flythrough::detail {
+
+template <typename Info>
+bool Converter::slot(const Info& info, const std::string& where, TextureSlot& out) {
+  if (info.index < 0) return true;
+  if (static_cast<std::size_t>(info.index) >= model_.textures.size()) {
+    return ctx_.fail(where, "texture " + std::to_string(info.index) + " does not exist (" +
+                                std::to_string(model_.textures.size()) + " textures)");
+  }
+  out.texture = info.index;
+  out.texcoord = info.texCoord;
+  const auto it = info.extensions.find("KHR_texture_transform");
+  if (it != info.extensions.end()) {
+    const tinygltf::Value& x = it->second;
+    const std::string xwhere = where + ".extensions.KHR_texture_transform";
+    TextureTransform tt;
+    auto vec2 = [&](const char* key, glm::vec2& dst) {
+      const tinygltf::Value* v = member(x, key);
+      if (v == nullptr) return;
+      if (v->IsArray() && v->ArrayLen() == 2 && v->Get(0).IsNumber() && v->Get(1).IsNumber()) {
+        dst = glm::vec2(v->Get(0).GetNumberAsDouble(), v->Get(1).GetNumberAsDouble());
+      } else {
+        ctx_.warn(xwhere, std::string(key) + " must be two numbers; ignored");
+      }
+    };
+    vec2("offset", tt.offset);
+    vec2("scale", tt.scale);
+    if (const tinygltf::Value* r = member(x, "rotation")) {
+      if (auto d = number(r)) tt.rotation = static_cast<float>(*d);
+      else ctx_.warn(xwhere, "rotation must be a number; ignored");
+    }
+    if (const tinygltf::Value* tc = member(x, "texCoord")) {
+      if (auto n = integer(tc)) out.texcoord = *n;
+      else ctx_.warn(xwhere, "texCoord must be an integer; ignored");
+    }
+    out.transform = tt;
+  }
+  if (out.texcoord != 0 && out.texcoord != 1) {
+    ctx_.warn(where, "uses TEXCOORD_" + std::to_string(out.texcoord) + "; only sets 0 and 1 are supported, texture ignored");
+    out = TextureSlot{};
+  }
+  return true;
+}
+
+bool Converter::factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst) {
+  if (v.empty()) return true;  // default
+  if (v.size() != n) {
+    return ctx_.fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
+  }
+  for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<float>(v[i]);
+  return true;
+}
+
+bool Converter::materials() {
+  scene_.materials.reserve(model_.materials.size() + 1);
+  for (std::size_t i = 0; i < model_.materials.size(); ++i) {
+    const tinygltf::Material& m = model_.materials[i];
+    const std::string where = indexed("materials", i);
+    const std::string pbr = where + ".pbrMetallicRoughness";
+    Material out;
+    out.name = m.name.empty() ? where : m.name;
+    if (!factors(m.pbrMetallicRoughness.baseColorFactor, 4, pbr + ".baseColorFactor", &out.base_color_factor.x) ||
+        !factors(m.emissiveFactor, 3, where + ".emissiveFactor", &out.emissive_factor.x)) {
+      return false;
+    }
+    out.metallic_factor = static_cast<float>(m.pbrMetallicRoughness.metallicFactor);
+    out.roughness_factor = static_cast<float>(m.pbrMetallicRoughness.roughnessFactor);
+    out.normal_scale = static_cast<float>(m.normalTexture.scale);
+    out.occlusion_strength = static_cast<float>(m.occlusionTexture.strength);
+    out.alpha_cutoff = static_cast<float>(m.alphaCutoff);
+    out.double_sided = m.doubleSided;
+    if (m.alphaMode == "OPAQUE") out.alpha_mode = AlphaMode::Opaque;
+    else if (m.alphaMode == "MASK") out.alpha_mode = AlphaMode::Mask;
+    else if (m.alphaMode == "BLEND") out.alpha_mode = AlphaMode::Blend;
+    else ctx_.warn(where, "alphaMode '" + m.alphaMode + "' is not OPAQUE, MASK or BLEND; using OPAQUE");
+    if (!slot(m.pbrMetallicRoughness.baseColorTexture, pbr + ".baseColorTexture", out.base_color_texture) ||
+        !slot(m.pbrMetallicRoughness.metallicRoughnessTexture, pbr + ".metallicRoughnessTexture",
+              out.metallic_roughness_texture) ||
+        !slot(m.normalTexture, where + ".normalTexture", out.normal_texture) ||
+        !slot(m.occlusionTexture, where + ".occlusionTexture", out.occlusion_texture) ||
+        !slot(m.emissiveTexture, where + ".emissiveTexture", out.emissive_texture)) {
+      return false;
+    }
+    const auto es = m.extensions.find("KHR_materials_emissive_strength");
+    if (es != m.extensions.end()) {
+      const std::optional<double> s = number(member(es->second, "emissiveStrength"));
+      if (s && *s >= 0) out.emissive_strength = static_cast<float>(*s);
+      else if (member(es->second, "emissiveStrength") != nullptr)
+        ctx_.warn(where, "KHR_materials_emissive_strength.emissiveStrength must be a number >= 0; ignored");
+    }
+    out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
+    scene_.materials.push_back(std::move(out));
+  }
+  return true;
+}
+
+int Converter::default_material() {
+  if (default_material_ < 0) {
+    default_material_ = static_cast<int>(scene_.materials.size());
+    Material m;
+    m.name = "default";
+    m.is_default = true;
+    scene_.materials.push_back(std::move(m));
+  }
+  return default_material_;
+}
+}  // namespace flythrough::detail

@@ -1,0 +1,107 @@
+// The Converter behind convert_model (internal to src/scene): one object per load that turns a
+// tinygltf::Model into our Scene, stage by stage. Its methods live in convert.cpp (extensions, images,
+// textures, totals), convert_materials.cpp, convert_nodes.cpp (hierarchy, cameras, lights) and
+// convert_meshes.cpp (primitives). Every stage records the first error in the LoadContext and
+// returns false.
+//
+//   Converter converter(ctx, model, image_warned, scene);
+//   if (!converter.run()) return;  // ctx.error says why
+#pragma once
+
+#include "scene/detail/accessor.h"
+#include "scene/detail/draco.h"
+#include "scene/detail/load_context.h"
+#include "scene/detail/tinygltf_config.h"
+#include "scene/geometry.h"
+#include "scene/scene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flythrough::detail {
+
+// Small readers of tinygltf values shared by the stages.
+const tinygltf::Value* member(const tinygltf::Value& v, const char* key);  // null when absent
+std::optional<double> number(const tinygltf::Value* v);
+// A JSON integer that fits in int (tinygltf's own cast would overflow on huge values).
+std::optional<int> integer(const tinygltf::Value* v);
+bool finite(const glm::dmat4& m);
+glm::vec3 unit_or(const glm::dvec3& v, const glm::vec3& fallback);  // v normalized, or fallback
+
+class Converter {
+ public:
+  Converter(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned, Scene& scene)
+      : ctx_(ctx), model_(model), image_warned_(image_warned), scene_(scene) {}
+
+  bool run() {
+    return extensions() && images() && textures() && materials() && hierarchy() && finish();
+  }
+
+ private:
+  // A primitive's vertex data before its index stream is known.
+  struct PrimitiveSource {
+    std::optional<DracoGeometry> draco;
+    std::vector<std::uint32_t> raw;  // index stream in the primitive's topology (Draco faces)
+    std::size_t vertex_count = 0;
+  };
+
+  // convert.cpp
+  bool extensions();
+  bool images();
+  int shared_fallback_image();
+  bool sampler(int index, const std::string& user, Sampler& out);
+  bool textures();
+  bool finish();
+
+  // convert_materials.cpp
+  template <typename Info>
+  bool slot(const Info& info, const std::string& where, TextureSlot& out);
+  bool factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst);
+  bool materials();
+  int default_material();
+
+  // convert_nodes.cpp
+  bool local_matrix(std::size_t i, glm::dmat4& out);
+  bool link_parents(std::vector<int>& parent);
+  bool check_acyclic(const std::vector<int>& parent);
+  bool choose_roots(const std::vector<int>& parent, std::vector<int>& roots);
+  bool walk_nodes(const std::vector<int>& roots);
+  bool hierarchy();
+  bool visit(std::size_t i, const glm::dmat4& world);
+  bool camera(std::size_t i, const glm::dmat4& world);
+  bool light(std::size_t i, const tinygltf::Value& ext, const glm::dmat4& world);
+
+  // convert_meshes.cpp
+  static constexpr int kNotConverted = -2;
+  bool convert_mesh(std::size_t m, int& out);
+  template <int N>
+  bool read_attribute(const tinygltf::Primitive& tp, const char* name, AccessorUse use, std::size_t vertex_count,
+                      const std::string& where, std::vector<glm::vec<N, float>>& out,
+                      const DracoGeometry* draco);
+  bool primitive_topology(const tinygltf::Primitive& tp, const std::string& where, Topology& topology,
+                          bool& skipped);
+  bool primitive_source(const tinygltf::Primitive& tp, const std::string& where, PrimitiveSource& source,
+                        bool& skipped);
+  bool primitive_attributes(const tinygltf::Primitive& tp, const std::string& where, const PrimitiveSource& source,
+                            Primitive& prim);
+  bool primitive_indices(const tinygltf::Primitive& tp, const std::string& where, Topology topology,
+                         PrimitiveSource& source, Primitive& prim);
+  bool primitive_shading(const std::string& where, Primitive& prim);
+  bool convert_primitive(std::size_t m, std::size_t p, const std::string& mesh_name, int& out_index);
+
+  LoadContext& ctx_;
+  tinygltf::Model& model_;
+  const std::vector<bool>& image_warned_;
+  Scene& scene_;
+  std::vector<int> mesh_map_;
+  int default_material_ = -1;
+  int fallback_index_ = -1;
+  bool warned_skin_ = false;
+};
+
+}  // namespace flythrough::detail

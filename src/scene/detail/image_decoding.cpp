@@ -1,0 +1,104 @@
+#include "scene/detail/image_decoding.h"
+
+#include <stb/stb_image.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <thread>
+
+namespace flythrough::detail {
+namespace {
+
+std::string image_label(const tinygltf::Image& image, const std::string& where) {
+  return "'" + (!image.name.empty() ? image.name : !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri : where) + "'";
+}
+
+// Decodes the queued images on up to `threads` threads (stb_image keeps no shared state we use).
+void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    stbi_set_flip_vertically_on_load_thread(0);  // rows top to bottom, whatever others set globally
+    for (std::size_t i = next++; i < pending.size(); i = next++) {
+      PendingImage& p = pending[i];
+      int comp = 0;
+      stbi_uc* px = stbi_load_from_memory(p.encoded.data(), static_cast<int>(p.encoded.size()), &p.width,
+                                          &p.height, &comp, 4);
+      if (px == nullptr) {
+        const char* why = stbi_failure_reason();
+        p.failure = why ? why : "unknown error";
+        continue;
+      }
+      p.rgba.assign(px, px + std::size_t(p.width) * std::size_t(p.height) * 4);
+      stbi_image_free(px);
+      std::vector<unsigned char>().swap(p.encoded);
+    }
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(pending.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
+bool queue_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                 const unsigned char* bytes, int size, void* user) {
+  ImageDecoding& d = *static_cast<ImageDecoding*>(user);
+  const bool known = index >= 0 && static_cast<std::size_t>(index) < d.warned->size();
+  if (!d.decode) {
+    if (known) (*d.warned)[static_cast<std::size_t>(index)] = true;  // skipped on request: no warning
+    return true;
+  }
+  const std::string where = indexed("images", static_cast<std::size_t>(std::max(index, 0)));
+  auto undecodable = [&](const char* why) {
+    d.ctx->warn(where, image_label(*image, where) + " cannot be decoded (" + std::string(why ? why : "unknown format") +
+                           "); using the fallback checker");
+    if (known) (*d.warned)[static_cast<std::size_t>(index)] = true;
+    return true;
+  };
+  int w = 0, h = 0, comp = 0;
+  if (bytes == nullptr || size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
+    return undecodable(stbi_failure_reason());
+  }
+  if (w <= 0 || h <= 0) return undecodable("zero size");
+  const std::uint64_t pixels = std::uint64_t(w) * std::uint64_t(h);
+  if (pixels > std::numeric_limits<std::size_t>::max() / 8) return undecodable("absurd size");
+  if (!d.ctx->charge(static_cast<std::size_t>(pixels) * 4, where,
+                     "decoded image " + std::to_string(w) + "x" + std::to_string(h))) {
+    if (err) *err += d.ctx->error->what;
+    return false;
+  }
+  PendingImage p;
+  p.index = index;
+  p.encoded.assign(bytes, bytes + size);
+  d.pending.push_back(std::move(p));
+  return true;
+}
+
+void decode_images(LoadContext& ctx, ImageDecoding& decoding, tinygltf::Model& model,
+                   std::vector<bool>& image_warned) {
+  const unsigned threads = ctx.options.image_threads > 0 ? static_cast<unsigned>(ctx.options.image_threads)
+                                                         : std::max(1u, std::thread::hardware_concurrency());
+  decode_pending(decoding.pending, threads);
+  for (PendingImage& p : decoding.pending) {
+    tinygltf::Image& image = model.images[static_cast<std::size_t>(p.index)];
+    const std::string where = indexed("images", static_cast<std::size_t>(p.index));
+    if (!p.failure.empty()) {
+      ctx.warn(where, image_label(image, where) + " cannot be decoded (" + p.failure + "); using the fallback checker");
+      image_warned[static_cast<std::size_t>(p.index)] = true;
+      continue;
+    }
+    image.image = std::move(p.rgba);
+    image.width = p.width;
+    image.height = p.height;
+    image.component = 4;
+    image.bits = 8;
+    image.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  }
+  decoding.pending.clear();
+}
+
+}  // namespace flythrough::detail

@@ -1,0 +1,178 @@
+#include "scene/detail/prepare.h"
+
+#include "scene/detail/uri.h"
+
+#include <fstream>
+#include <limits>
+
+namespace flythrough::detail {
+namespace {
+
+std::string shortened(const std::string& s) {
+  constexpr std::size_t kShown = 80;  // data URIs can be megabytes long
+  return s.size() <= kShown ? s : s.substr(0, kShown) + "...";
+}
+
+std::string over_data_uri_limit(std::size_t decoded, std::size_t limit) {
+  return "data URI decodes to " + std::to_string(decoded) + " bytes, over the " + std::to_string(limit) +
+         "-byte data URI limit";
+}
+
+// A buffer held in a data: URI: its decoded size must match byteLength and fit the limits.
+bool prepare_data_buffer(LoadContext& ctx, const std::string& uri, std::size_t length, const std::string& where) {
+  if (!is_tinygltf_data_uri(uri)) {
+    return ctx.fail(where, "data URI '" + shortened(uri) + "' is not base64 application/octet-stream or gltf-buffer");
+  }
+  const std::size_t decoded = data_uri_decoded_size(uri);
+  if (decoded > ctx.options.max_data_uri_bytes) return ctx.fail(where, over_data_uri_limit(decoded, ctx.options.max_data_uri_bytes));
+  if (decoded != length) {
+    return ctx.fail(where, "data URI decodes to " + std::to_string(decoded) + " bytes but byteLength is " +
+                               std::to_string(length));
+  }
+  return ctx.charge(length, where, "buffer");
+}
+
+bool prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, bool binary, std::size_t bin_size,
+                    const std::filesystem::path& base_dir, ServedFiles& served) {
+  const SceneLoadOptions& opt = ctx.options;
+  const std::string where = indexed("buffers", i);
+  if (!b.byte_length.present) return ctx.fail(where, "byteLength is missing");
+  if (!b.byte_length.valid || b.byte_length.value == 0) {
+    return ctx.fail(where, "byteLength must be a positive integer");
+  }
+  if (b.byte_length.value > opt.max_bytes) {
+    return ctx.fail(where, "byteLength " + std::to_string(b.byte_length.value) + " exceeds the " +
+                               std::to_string(opt.max_bytes) + "-byte load limit");
+  }
+  const std::size_t length = static_cast<std::size_t>(b.byte_length.value);
+  if (!b.uri) {
+    if (!binary || i != 0) return ctx.fail(where, "has no uri (only the first buffer of a .glb may use the BIN chunk)");
+    if (length > bin_size) {
+      return ctx.fail(where, "byteLength " + std::to_string(length) + " exceeds the GLB BIN chunk (" +
+                                 std::to_string(bin_size) + " bytes)");
+    }
+    return ctx.charge(length, where, "buffer");
+  }
+  const std::string& uri = *b.uri;
+  if (is_data_uri(uri)) return prepare_data_buffer(ctx, uri, length, where);
+  const UriResolution r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
+  if (!r.path) return ctx.fail(where, r.error);
+  std::vector<unsigned char> bytes;
+  if (!read_file(ctx, *r.path, where, "buffer", length, bytes)) return false;
+  serve(served, uri, std::move(bytes));
+  return true;
+}
+
+bool prepare_view(LoadContext& ctx, const JsonScan& scan, std::size_t i) {
+  const ScannedView& v = scan.views[i];
+  const std::string where = indexed("bufferViews", i);
+  if (!v.buffer.present || !v.buffer.valid) return ctx.fail(where, "buffer must be a non-negative integer");
+  if (v.buffer.value >= scan.buffers.size()) {
+    return ctx.fail(where, "buffer " + std::to_string(v.buffer.value) + " does not exist (" +
+                               std::to_string(scan.buffers.size()) + " buffers)");
+  }
+  if (!v.byte_length.present || !v.byte_length.valid || v.byte_length.value == 0) {
+    return ctx.fail(where, "byteLength must be a positive integer");
+  }
+  if (v.byte_offset.present && !v.byte_offset.valid) return ctx.fail(where, "byteOffset must be a non-negative integer");
+  const std::uint64_t buffer_length = scan.buffers[v.buffer.value].byte_length.value;
+  const std::uint64_t offset = v.byte_offset.value, length = v.byte_length.value;
+  if (offset > buffer_length || length > buffer_length - offset) {
+    return ctx.fail(where, "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) +
+                               " is past the end of buffers[" + std::to_string(v.buffer.value) + "] (" +
+                               std::to_string(buffer_length) + " bytes)");
+  }
+  return true;
+}
+
+bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const std::filesystem::path& base_dir,
+                   ServedFiles& served, std::vector<bool>& image_warned) {
+  const SceneLoadOptions& opt = ctx.options;
+  const ScannedImage& im = scan.images[i];
+  const std::string where = indexed("images", i);
+  if (im.buffer_view.present) {
+    if (!im.buffer_view.valid || im.buffer_view.value >= scan.views.size()) {
+      return ctx.fail(where, "bufferView " + std::to_string(im.buffer_view.value) + " does not exist (" +
+                                 std::to_string(scan.views.size()) + " buffer views)");
+    }
+    return true;
+  }
+  if (!im.uri) return true;  // tinygltf reports an image with neither uri nor bufferView
+  const std::string& uri = *im.uri;
+  if (is_data_uri(uri)) {
+    const std::size_t decoded = data_uri_decoded_size(uri);
+    if (decoded > opt.max_data_uri_bytes) return ctx.fail(where, over_data_uri_limit(decoded, opt.max_data_uri_bytes));
+    if (!is_tinygltf_data_uri(uri)) {
+      ctx.warn(where, "data URI '" + shortened(uri) + "' is not a supported image type; using the fallback checker");
+      image_warned[i] = true;
+    }
+    return true;
+  }
+  const UriResolution r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
+  if (!r.path) return ctx.fail(where, r.error);
+  if (!opt.load_images) {
+    image_warned[i] = true;
+    return true;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(*r.path, ec)) {
+    ctx.warn(where, "image file '" + r.path->string() + "' not found; using the fallback checker");
+    image_warned[i] = true;
+    return true;
+  }
+  std::vector<unsigned char> bytes;
+  if (!read_file(ctx, *r.path, where, "image file", std::nullopt, bytes)) return false;
+  serve(served, uri, std::move(bytes));
+  return true;
+}
+
+}  // namespace
+
+bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::string& where,
+               const std::string& purpose, std::optional<std::size_t> limit,
+               std::vector<unsigned char>& out) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) {
+    return ctx.fail(where, "cannot open '" + path.string() + "': " +
+                               (ec ? ec.message() : std::string("no such file")));
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    return ctx.fail(where, "'" + path.string() + "' is not a regular file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
+  if (limit && size < *limit) {
+    return ctx.fail(where, "'" + path.string() + "' has " + std::to_string(size) + " bytes but byteLength is " +
+                               std::to_string(*limit) + " (truncated file?)");
+  }
+  const std::uintmax_t wanted = limit ? *limit : size;
+  if (wanted > std::numeric_limits<std::size_t>::max()) return ctx.fail(where, "file too large");
+  if (!ctx.charge(static_cast<std::size_t>(wanted), where, purpose)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return ctx.fail(where, "cannot open '" + path.string() + "'");
+  out.resize(static_cast<std::size_t>(wanted));
+  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(wanted));
+  if (static_cast<std::uintmax_t>(in.gcount()) != wanted) {
+    return ctx.fail(where, "could only read " + std::to_string(in.gcount()) + " of " + std::to_string(wanted) +
+                               " bytes from '" + path.string() + "'");
+  }
+  return true;
+}
+
+bool prepare(LoadContext& ctx, const JsonScan& scan, bool binary, std::size_t bin_size,
+             const std::filesystem::path& base_dir, ServedFiles& served, std::vector<bool>& image_warned) {
+  for (std::size_t i = 0; i < scan.buffers.size(); ++i) {
+    if (!prepare_buffer(ctx, scan.buffers[i], i, binary, bin_size, base_dir, served)) return false;
+  }
+  for (std::size_t i = 0; i < scan.views.size(); ++i) {
+    if (!prepare_view(ctx, scan, i)) return false;
+  }
+  image_warned.assign(scan.images.size(), false);
+  for (std::size_t i = 0; i < scan.images.size(); ++i) {
+    if (!prepare_image(ctx, scan, i, base_dir, served, image_warned)) return false;
+  }
+  return true;
+}
+
+}  // namespace flythrough::detail
