@@ -229,6 +229,82 @@ bool view_bytes(LoadContext& ctx, const tinygltf::Model& model, int view, const 
   return true;
 }
 
+namespace {
+
+// The accessor's elements inside its buffer view: sets out.data and out.stride.
+bool check_dense(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Accessor& acc,
+                 const std::string& where, const std::string& used, std::size_t elem, AccessorInfo& out) {
+  std::span<const std::uint8_t> bytes;
+  if (!view_bytes(ctx, model, acc.bufferView, where, bytes)) return false;
+  const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
+  const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : elem;
+  if (stride < elem) {
+    return ctx.fail(where, "bufferViews[" + std::to_string(acc.bufferView) + "].byteStride " +
+                               std::to_string(stride) + " is smaller than the " +
+                               std::to_string(elem) + "-byte element" + used);
+  }
+  // Bytes spanned: stride * (count - 1) + elem, computed without overflow.
+  const bool span_ok = acc.count - 1 <= (SIZE_MAX - elem) / stride;
+  const std::size_t span = span_ok ? stride * (acc.count - 1) + elem : SIZE_MAX;
+  if (!span_ok || !fits(acc.byteOffset, span, bytes.size())) {
+    return ctx.fail(where, std::to_string(acc.count) + " elements of " + std::to_string(elem) +
+                               " bytes (stride " + std::to_string(stride) + ") at byteOffset " +
+                               std::to_string(acc.byteOffset) + " run past the end of bufferViews[" +
+                               std::to_string(acc.bufferView) + "] (" +
+                               std::to_string(bytes.size()) + " bytes)" + used);
+  }
+  out.data = bytes.data() + acc.byteOffset;
+  out.stride = stride;
+  return true;
+}
+
+// The sparse indices and values: inside their buffer views, indices below the accessor's count.
+bool check_sparse(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Accessor& acc,
+                  const std::string& where, const std::string& used, std::size_t elem) {
+  const auto& sp = acc.sparse;
+  const std::string swhere = where + ".sparse";
+  if (sp.count < 1 || static_cast<std::size_t>(sp.count) > acc.count) {
+    return ctx.fail(swhere, "count " + std::to_string(sp.count) + " must be 1.." +
+                                std::to_string(acc.count) + used);
+  }
+  const std::size_t n = static_cast<std::size_t>(sp.count);
+  const int itype = sp.indices.componentType;
+  if (itype != kUByte && itype != kUShort && itype != kUInt) {
+    return ctx.fail(swhere + ".indices", "componentType " + std::to_string(itype) +
+                                             " must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT" + used);
+  }
+  const std::size_t isize = component_size(itype);
+  std::span<const std::uint8_t> ibytes, vbytes;
+  if (!view_bytes(ctx, model, sp.indices.bufferView, swhere + ".indices", ibytes)) return false;
+  if (!view_bytes(ctx, model, sp.values.bufferView, swhere + ".values", vbytes)) return false;
+  if (sp.indices.byteOffset < 0 ||
+      !fits(static_cast<std::size_t>(sp.indices.byteOffset), n * isize, ibytes.size())) {
+    return ctx.fail(swhere + ".indices", std::to_string(n) + " indices at byteOffset " +
+                                             std::to_string(sp.indices.byteOffset) +
+                                             " run past the end of their buffer view (" +
+                                             std::to_string(ibytes.size()) + " bytes)" + used);
+  }
+  if (sp.values.byteOffset < 0 ||
+      !fits(static_cast<std::size_t>(sp.values.byteOffset), n * elem, vbytes.size())) {
+    return ctx.fail(swhere + ".values", std::to_string(n) + " values at byteOffset " +
+                                            std::to_string(sp.values.byteOffset) +
+                                            " run past the end of their buffer view (" +
+                                            std::to_string(vbytes.size()) + " bytes)" + used);
+  }
+  const std::uint8_t* ip = ibytes.data() + sp.indices.byteOffset;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = load_index(ip + k * isize, itype);
+    if (i >= acc.count) {
+      return ctx.fail(swhere + ".indices", "index " + std::to_string(i) + " at position " +
+                                               std::to_string(k) + " is not below count " +
+                                               std::to_string(acc.count) + used);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, AccessorUse use,
                     const std::string& user, AccessorInfo& out) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
@@ -256,70 +332,9 @@ bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, A
   out.count = acc.count;
   out.data = nullptr;
   out.stride = elem;
-  if (acc.bufferView >= 0) {
-    std::span<const std::uint8_t> bytes;
-    if (!view_bytes(ctx, model, acc.bufferView, where, bytes)) return false;
-    const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
-    const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : elem;
-    if (stride < elem) {
-      return ctx.fail(where, "bufferViews[" + std::to_string(acc.bufferView) + "].byteStride " +
-                                 std::to_string(stride) + " is smaller than the " +
-                                 std::to_string(elem) + "-byte element" + used);
-    }
-    // Bytes spanned: stride * (count - 1) + elem, computed without overflow.
-    const bool span_ok = acc.count - 1 <= (SIZE_MAX - elem) / stride;
-    const std::size_t span = span_ok ? stride * (acc.count - 1) + elem : SIZE_MAX;
-    if (!span_ok || !fits(acc.byteOffset, span, bytes.size())) {
-      return ctx.fail(where, std::to_string(acc.count) + " elements of " + std::to_string(elem) +
-                                 " bytes (stride " + std::to_string(stride) + ") at byteOffset " +
-                                 std::to_string(acc.byteOffset) + " run past the end of bufferViews[" +
-                                 std::to_string(acc.bufferView) + "] (" +
-                                 std::to_string(bytes.size()) + " bytes)" + used);
-    }
-    out.data = bytes.data() + acc.byteOffset;
-    out.stride = stride;
-  }  // else: no buffer view, so the elements are zeros (then sparse substitution, if any)
-  if (acc.sparse.isSparse) {
-    const auto& sp = acc.sparse;
-    const std::string swhere = where + ".sparse";
-    if (sp.count < 1 || static_cast<std::size_t>(sp.count) > acc.count) {
-      return ctx.fail(swhere, "count " + std::to_string(sp.count) + " must be 1.." +
-                                  std::to_string(acc.count) + used);
-    }
-    const std::size_t n = static_cast<std::size_t>(sp.count);
-    const int itype = sp.indices.componentType;
-    if (itype != kUByte && itype != kUShort && itype != kUInt) {
-      return ctx.fail(swhere + ".indices", "componentType " + std::to_string(itype) +
-                                               " must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT" + used);
-    }
-    const std::size_t isize = component_size(itype);
-    std::span<const std::uint8_t> ibytes, vbytes;
-    if (!view_bytes(ctx, model, sp.indices.bufferView, swhere + ".indices", ibytes)) return false;
-    if (!view_bytes(ctx, model, sp.values.bufferView, swhere + ".values", vbytes)) return false;
-    if (sp.indices.byteOffset < 0 ||
-        !fits(static_cast<std::size_t>(sp.indices.byteOffset), n * isize, ibytes.size())) {
-      return ctx.fail(swhere + ".indices", std::to_string(n) + " indices at byteOffset " +
-                                               std::to_string(sp.indices.byteOffset) +
-                                               " run past the end of their buffer view (" +
-                                               std::to_string(ibytes.size()) + " bytes)" + used);
-    }
-    if (sp.values.byteOffset < 0 ||
-        !fits(static_cast<std::size_t>(sp.values.byteOffset), n * elem, vbytes.size())) {
-      return ctx.fail(swhere + ".values", std::to_string(n) + " values at byteOffset " +
-                                              std::to_string(sp.values.byteOffset) +
-                                              " run past the end of their buffer view (" +
-                                              std::to_string(vbytes.size()) + " bytes)" + used);
-    }
-    const std::uint8_t* ip = ibytes.data() + sp.indices.byteOffset;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t i = load_index(ip + k * isize, itype);
-      if (i >= acc.count) {
-        return ctx.fail(swhere + ".indices", "index " + std::to_string(i) + " at position " +
-                                                 std::to_string(k) + " is not below count " +
-                                                 std::to_string(acc.count) + used);
-      }
-    }
-  }
+  if (acc.bufferView >= 0 && !check_dense(ctx, model, acc, where, used, elem, out)) return false;
+  // Without a buffer view the elements are zeros (then sparse substitution, if any).
+  if (acc.sparse.isSparse && !check_sparse(ctx, model, acc, where, used, elem)) return false;
   return true;
 }
 

@@ -60,6 +60,71 @@ std::optional<std::string> percent_decode(std::string_view text) {
 
 bool is_data_uri(std::string_view uri) { return lower(scheme_of(uri)) == "data"; }
 
+namespace {
+
+// For a URI with a scheme: only file: with `allow_outside`, naming an absolute local path; `rest`
+// becomes that path. False with r.error set otherwise.
+bool strip_file_scheme(std::string_view uri, const std::string& scheme, bool allow_outside, std::string_view& rest,
+                       UriResolution& r) {
+  if (scheme != "file") {
+    r.error = "URI " + quoted(uri) + " has scheme '" + scheme +
+              ":'; only relative file paths and data: URIs are allowed";
+    return false;
+  }
+  if (!allow_outside) {
+    r.error = "file: URI " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
+    return false;
+  }
+  rest.remove_prefix(5);  // "file:"
+  if (rest.substr(0, 11) == "//localhost") rest.remove_prefix(11);
+  else if (rest.substr(0, 2) == "//") rest.remove_prefix(2);
+  if (rest.empty() || rest[0] != '/') {
+    r.error = "file: URI " + quoted(uri) + " does not name an absolute local path";
+    return false;
+  }
+  return true;
+}
+
+// The relative `path` joined to base_dir, its '..' components resolved lexically; a '..' that would
+// climb above base_dir is an escape (refused unless `allow_outside`).
+UriResolution join_relative(std::string_view uri, const std::string& path, const std::filesystem::path& base_dir,
+                            bool allow_outside) {
+  UriResolution r;
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    std::size_t end = path.find('/', start);
+    if (end == std::string::npos) end = path.size();
+    const std::string part = path.substr(start, end - start);
+    if (part == "..") {
+      if (parts.empty()) {
+        if (!allow_outside) {
+          r.error = "URI " + quoted(uri) + " escapes the scene folder";
+          return r;
+        }
+        parts.push_back(part);
+      } else if (parts.back() == "..") {
+        parts.push_back(part);
+      } else {
+        parts.pop_back();
+      }
+    } else if (!part.empty() && part != ".") {
+      parts.push_back(part);
+    }
+    start = end + 1;
+  }
+  if (parts.empty()) {
+    r.error = "URI " + quoted(uri) + " names the scene folder itself, not a file";
+    return r;
+  }
+  std::filesystem::path p = base_dir;
+  for (const std::string& part : parts) p /= part;
+  r.path = p.lexically_normal();
+  return r;
+}
+
+}  // namespace
+
 UriResolution resolve_file_uri(std::string_view uri, const std::filesystem::path& base_dir,
                                bool allow_outside) {
   UriResolution r;
@@ -68,27 +133,9 @@ UriResolution resolve_file_uri(std::string_view uri, const std::filesystem::path
     return r;
   }
   std::string_view rest = uri;
-  bool absolute_file_uri = false;
   const std::string scheme = lower(scheme_of(uri));
-  if (!scheme.empty()) {
-    if (scheme != "file") {
-      r.error = "URI " + quoted(uri) + " has scheme '" + scheme +
-                ":'; only relative file paths and data: URIs are allowed";
-      return r;
-    }
-    if (!allow_outside) {
-      r.error = "file: URI " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
-      return r;
-    }
-    rest.remove_prefix(5);  // "file:"
-    if (rest.substr(0, 11) == "//localhost") rest.remove_prefix(11);
-    else if (rest.substr(0, 2) == "//") rest.remove_prefix(2);
-    if (rest.empty() || rest[0] != '/') {
-      r.error = "file: URI " + quoted(uri) + " does not name an absolute local path";
-      return r;
-    }
-    absolute_file_uri = true;
-  }
+  const bool absolute_file_uri = !scheme.empty();
+  if (absolute_file_uri && !strip_file_scheme(uri, scheme, allow_outside, rest, r)) return r;
   std::optional<std::string> decoded = percent_decode(rest);
   if (!decoded) {
     r.error = "URI " + quoted(uri) + " has a malformed percent-escape";
@@ -127,38 +174,7 @@ UriResolution resolve_file_uri(std::string_view uri, const std::filesystem::path
     r.error = "external file " + quoted(uri) + " cannot be resolved: no base folder was given";
     return r;
   }
-  // Walk the components: '..' that would climb above base_dir is an escape.
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    std::size_t end = path.find('/', start);
-    if (end == std::string::npos) end = path.size();
-    const std::string part = path.substr(start, end - start);
-    if (part == "..") {
-      if (parts.empty()) {
-        if (!allow_outside) {
-          r.error = "URI " + quoted(uri) + " escapes the scene folder";
-          return r;
-        }
-        parts.push_back(part);
-      } else if (parts.back() == "..") {
-        parts.push_back(part);
-      } else {
-        parts.pop_back();
-      }
-    } else if (!part.empty() && part != ".") {
-      parts.push_back(part);
-    }
-    start = end + 1;
-  }
-  if (parts.empty()) {
-    r.error = "URI " + quoted(uri) + " names the scene folder itself, not a file";
-    return r;
-  }
-  std::filesystem::path p = base_dir;
-  for (const std::string& part : parts) p /= part;
-  r.path = p.lexically_normal();
-  return r;
+  return join_relative(uri, path, base_dir, allow_outside);
 }
 
 }  // namespace flythrough
