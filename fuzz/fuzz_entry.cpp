@@ -77,11 +77,11 @@ std::string check_sample(const CameraPath& path, const CameraSample& c, double t
 std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& settings) {
   // The writer promises a text the parser reads back to an equal spec: compare the re-written text.
   const std::string written = write_path_json(spec);
-  PathResult again = parse_path(written, "round-trip.json");
-  if (const auto* e = std::get_if<PathError>(&again)) {
+  Result<ParsedPath> again = parse_path(written, "round-trip.json");
+  if (const Error* e = again ? nullptr : &again.error()) {
     return "write_path_json output does not parse back: " + e->message();
   }
-  if (write_path_json(std::get<ParsedPath>(again).spec) != written) {
+  if (write_path_json(again->spec) != written) {
     return "write_path_json -> parse_path -> write_path_json changed the text";
   }
 
@@ -212,15 +212,15 @@ Verdict check_path_input(std::span<const std::uint8_t> bytes, const PathCheckSet
   Verdict verdict;
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   try {
-    const PathResult result = parse_path(text, kPathName);
-    if (const auto* e = std::get_if<PathError>(&result)) {
+    const Result<ParsedPath> result = parse_path(text, kPathName);
+    if (const Error* e = result ? nullptr : &result.error()) {
       if (e->file != kPathName || e->where.empty() || e->what.empty() || !one_line(e->message())) {
         verdict.problem = "malformed error: '" + e->message() + "'";
       }
       return verdict;
     }
     verdict.accepted = true;
-    const ParsedPath& parsed = std::get<ParsedPath>(result);
+    const ParsedPath& parsed = *result;
     for (const std::string& w : parsed.warnings) {
       if (!one_line(w)) return {true, "warning is not one line: '" + w + "'"};
     }

@@ -8,12 +8,12 @@ namespace flythrough {
 
 namespace {
 
-std::optional<CameraPath> build_path(PathResult result, const std::string& file, const MotionSettings& settings) {
-  if (const auto* error = std::get_if<PathError>(&result)) {
+std::optional<CameraPath> build_path(Result<ParsedPath> result, const std::string& file, const MotionSettings& settings) {
+  if (const Error* error = result ? nullptr : &result.error()) {
     std::cerr << "flythrough: " << error->message() << "\n";
     return std::nullopt;
   }
-  const auto& parsed = std::get<ParsedPath>(result);
+  const auto& parsed = *result;
   for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
   try {
     return CameraPath::build(parsed.spec, settings);

@@ -152,10 +152,10 @@ void PathEditor::select_previous() {
 EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std::optional<int> selection,
                               std::string what) {
   // The file format is the judge of validity: what would not load again is not accepted.
-  PathResult parsed = parse_path(write_path_json(candidate), "edit");
-  if (const auto* error = std::get_if<PathError>(&parsed))
+  Result<ParsedPath> parsed = parse_path(write_path_json(candidate), "edit");
+  if (const Error* error = parsed ? nullptr : &parsed.error())
     return {false, what + " refused: " + error->where + ": " + error->what};
-  PathSpec spec = std::get<ParsedPath>(std::move(parsed)).spec;
+  PathSpec spec = std::move(*parsed).spec;
   std::optional<CameraPath> path;
   try {
     path = CameraPath::build(spec, settings_.motion);

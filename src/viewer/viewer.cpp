@@ -267,14 +267,14 @@ void Viewer::reload(const char* why) {
     message("nothing to reload: the path is not from a file (save it with Ctrl+S first)");
     return;
   }
-  PathResult result = load_path_file(options_.path_file);
-  if (const auto* error = std::get_if<PathError>(&result)) {
+  Result<ParsedPath> result = load_path_file(options_.path_file);
+  if (const Error* error = result ? nullptr : &result.error()) {
     path_error_ = error->message();
     log_ << "flythrough: " << path_error_ << " (keeping the last good path)\n" << std::flush;
     dirty_ = true;
     return;
   }
-  const auto& parsed = std::get<ParsedPath>(result);
+  const auto& parsed = *result;
   for (const auto& w : parsed.warnings) log_ << "flythrough: warning: " << w << "\n";
   try {
     const bool discarded = editor_.modified();

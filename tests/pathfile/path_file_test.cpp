@@ -34,29 +34,28 @@ const fs::path kSourceDir = FLYTHROUGH_SOURCE_DIR;
 const fs::path kGoodDir = kSourceDir / "tests/data/paths/good";
 const fs::path kBadDir = kSourceDir / "tests/data/paths/bad";
 
-const PathError& error_of(const PathResult& result) {
-  static const PathError none{"", "", "(parsed without error)"};
-  const auto* error = std::get_if<PathError>(&result);
-  return error ? *error : none;
+const Error& error_of(const Result<ParsedPath>& result) {
+  static const Error none{"", "", "(parsed without error)"};
+  return result ? none : result.error();
 }
 
 // Parses `text` and fails the test (with the message) unless it is accepted.
 ParsedPath parse_ok(const std::string& text, const std::string& name = "test.json") {
-  PathResult result = parse_path(text, name);
-  if (const auto* error = std::get_if<PathError>(&result)) {
+  Result<ParsedPath> result = parse_path(text, name);
+  if (const Error* error = result ? nullptr : &result.error()) {
     ADD_FAILURE() << "unexpected error: " << error->message() << "\ninput:\n" << text;
     return {};
   }
-  return std::get<ParsedPath>(std::move(result));
+  return std::move(*result);
 }
 
 ParsedPath load_ok(const fs::path& file) {
-  PathResult result = load_path_file(file);
-  if (const auto* error = std::get_if<PathError>(&result)) {
+  Result<ParsedPath> result = load_path_file(file);
+  if (const Error* error = result ? nullptr : &result.error()) {
     ADD_FAILURE() << "unexpected error: " << error->message();
     return {};
   }
-  return std::get<ParsedPath>(std::move(result));
+  return std::move(*result);
 }
 
 std::vector<fs::path> json_files(const fs::path& dir) {
@@ -223,9 +222,9 @@ class BadFile : public testing::TestWithParam<BadCase> {};
 TEST_P(BadFile, ReportsWhereAndWhat) {
   const BadCase& c = GetParam();
   const fs::path file = kBadDir / (std::string(c.name) + ".json");
-  const PathResult result = load_path_file(file);
-  ASSERT_TRUE(std::holds_alternative<PathError>(result)) << file << " was accepted";
-  const PathError& error = std::get<PathError>(result);
+  const Result<ParsedPath> result = load_path_file(file);
+  ASSERT_FALSE(result) << file << " was accepted";
+  const Error& error = result.error();
   EXPECT_EQ(error.file, file.string());
   EXPECT_EQ(error.where, c.where) << error.message();
   EXPECT_NE(error.what.find(c.phrase), std::string::npos) << "expected \"" << c.phrase << "\" in: " << error.message();
@@ -373,7 +372,7 @@ TEST(Values, KnotTimesLastSnapsToDuration) {
   const PathSpec closed = load_ok(kGoodDir / "knot-times-closed.json").spec;
   EXPECT_EQ(closed.timing.times, (std::vector<double>{0, 2, 5.5, 9}));
   // Just outside the tolerance is an error.
-  const PathError error = error_of(parse_path(
+  const Error error = error_of(parse_path(
       doc_with(R"("timing": {"mode": "knot-times", "times": [0, 9.9999999]})"), "t.json"));
   EXPECT_EQ(error.where, "/timing/times/1");
 }
@@ -464,7 +463,7 @@ TEST(Warnings, IgnoredValuesAreNotRangeChecked) {
 // ---- messages: WHERE conventions and one-line output ----
 
 TEST(Messages, FormatIsFileWhereWhat) {
-  const PathError error = error_of(parse_path(doc_with(R"("fps": -1)"), "dir/cam.json"));
+  const Error error = error_of(parse_path(doc_with(R"("fps": -1)"), "dir/cam.json"));
   EXPECT_EQ(error.message(), "dir/cam.json: /fps: must be > 0, got -1");
 }
 
@@ -476,7 +475,7 @@ TEST(Messages, SyntaxErrorLineAndColumn) {
 }
 
 TEST(Messages, KeysArePrintedSafely) {
-  const PathError error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
+  const Error error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
   EXPECT_EQ(error.where, "/a~1b~0c\\u000a\"") << "RFC 6901 escapes, control characters as \\u";
   EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation)");
   EXPECT_EQ(error.message().find('\n'), std::string::npos);
@@ -488,7 +487,7 @@ TEST(Messages, FileNameWithNewlineStaysOneLine) {
 
 TEST(Messages, FirstErrorInDocumentOrderOfChecks) {
   // Unknown keys are checked before values at each level; only the first problem is reported.
-  const PathError error = error_of(parse_path(R"({"duration": -1, "speed": 1, "fps": 0})", "o.json"));
+  const Error error = error_of(parse_path(R"({"duration": -1, "speed": 1, "fps": 0})", "o.json"));
   EXPECT_EQ(error.where, "/speed");
 }
 
@@ -504,7 +503,7 @@ TEST(Robustness, DeepNestingIsAnErrorNotACrash) {
 }
 
 TEST(Robustness, HugeIntegerLiteralOverflows) {
-  const PathError error = error_of(parse_path(R"({"duration": 1)" + std::string(400, '0') + "}", "h.json"));
+  const Error error = error_of(parse_path(R"({"duration": 1)" + std::string(400, '0') + "}", "h.json"));
   EXPECT_EQ(error.where, "1:414") << "nlohmann stops at the end of the number token";
   EXPECT_NE(error.what.find("number overflow"), std::string::npos) << error.what;
 }
@@ -514,27 +513,27 @@ TEST(Robustness, ByteOrderMarkIsAccepted) {
 }
 
 TEST(Robustness, InvalidUtf8IsASyntaxError) {
-  const PathError error = error_of(parse_path(doc_with("\"\xff\": 1"), "u.json"));
+  const Error error = error_of(parse_path(doc_with("\"\xff\": 1"), "u.json"));
   EXPECT_NE(error.what.find("UTF-8"), std::string::npos) << error.message();
 }
 
 // ---- files ----
 
 TEST(Files, MissingFile) {
-  const PathError error = error_of(load_path_file(kBadDir / "no-such-file.json"));
+  const Error error = error_of(load_path_file(kBadDir / "no-such-file.json"));
   EXPECT_EQ(error.where, "file");
   EXPECT_NE(error.what.find("no such file"), std::string::npos) << error.message();
 }
 
 TEST(Files, DirectoryAndDevice) {
   EXPECT_NE(error_of(load_path_file(kBadDir)).what.find("is a directory"), std::string::npos);
-  const PathError device = error_of(load_path_file("/dev/zero"));
+  const Error device = error_of(load_path_file("/dev/zero"));
   EXPECT_EQ(device.where, "file");
   EXPECT_EQ(device.what, "not a regular file") << "must not read /dev/zero forever";
 }
 
 TEST(Files, TooLarge) {
-  const PathError error = error_of(load_path_file(kGoodDir / "minimal.json", 16));
+  const Error error = error_of(load_path_file(kGoodDir / "minimal.json", 16));
   EXPECT_EQ(error.where, "file");
   EXPECT_NE(error.what.find("too large"), std::string::npos) << error.message();
 }
@@ -544,7 +543,7 @@ TEST(Files, Unreadable) {
   const fs::path file = fs::temp_directory_path() / ("flythrough-unreadable-" + std::to_string(getpid()) + ".json");
   std::ofstream(file) << doc_with("");
   fs::permissions(file, fs::perms::none);
-  const PathError error = error_of(load_path_file(file));
+  const Error error = error_of(load_path_file(file));
   fs::remove(file);
   EXPECT_EQ(error.where, "file");
   EXPECT_NE(error.what.find("cannot open"), std::string::npos) << error.message();
@@ -697,12 +696,12 @@ TEST(Contract, MutatedExamplesAreRejectedOrUsable) {
       picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
       std::string mutated = text;
       for (const auto& [offset, length] : picked) mutated.replace(offset, length, replacements[rng() % std::size(replacements)]);
-      const PathResult result = parse_path(mutated, file.filename().string());
-      if (const auto* parsed = std::get_if<ParsedPath>(&result)) {
+      const Result<ParsedPath> result = parse_path(mutated, file.filename().string());
+      if (const ParsedPath* parsed = result ? &*result : nullptr) {
         ++accepted;
         EXPECT_EQ(camera_path_problem(parsed->spec), "") << "accepted input:\n" << mutated;
       } else {
-        EXPECT_EQ(std::get<PathError>(result).message().find('\n'), std::string::npos);
+        EXPECT_EQ(result.error().message().find('\n'), std::string::npos);
       }
     }
   }

@@ -1,4 +1,4 @@
-// Malformed and hostile glTF input: each case must come back as a SceneLoadError that names the
+// Malformed and hostile glTF input: each case must come back as an Error that names the
 // file, the glTF object and the problem (or as a warning with a fallback, for missing images),
 // never as a crash, hang, abort or exception.
 #include "gltf_builder.h"

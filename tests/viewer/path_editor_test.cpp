@@ -32,17 +32,17 @@ PathSpec zigzag(bool closed = false, TimingMode timing = TimingMode::ArcLength) 
   }
   // What the parser returns: up stored normalized, everything valid.
   auto parsed = parse_path(write_path_json(spec), "zigzag");
-  return std::get<ParsedPath>(parsed).spec;
+  return parsed->spec;
 }
 
 // Saving is the contract: whatever the editor holds must load again as an equal path.
 void expect_loadable(const PathEditor& editor) {
   const std::string json = write_path_json(editor.spec());
   auto parsed = parse_path(json, "edited");
-  ASSERT_TRUE(std::holds_alternative<ParsedPath>(parsed)) << std::get<PathError>(parsed).message() << "\n" << json;
-  EXPECT_EQ(write_path_json(std::get<ParsedPath>(parsed).spec), json);
+  ASSERT_TRUE(parsed) << parsed.error().message() << "\n" << json;
+  EXPECT_EQ(write_path_json(parsed->spec), json);
   // The editor's CameraPath is the one a fresh load builds: timing follows the edit exactly.
-  const CameraPath fresh = CameraPath::build(std::get<ParsedPath>(parsed).spec);
+  const CameraPath fresh = CameraPath::build(parsed->spec);
   EXPECT_EQ(fresh.length(), editor.path().length());
   for (double t : {0.0, 1.7, 5.0, 9.99}) EXPECT_EQ(fresh.at(t).position, editor.path().at(t).position) << "t " << t;
 }

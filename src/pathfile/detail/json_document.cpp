@@ -1,0 +1,142 @@
+#include "pathfile/detail/json_document.h"
+
+#include "base/error.h"
+
+#include <algorithm>
+#include <unordered_set>
+#include <utility>
+#include <vector>
+
+namespace flythrough::pathfile {
+namespace {
+
+// "L:C" of the byte nlohmann stopped at; `position` counts bytes read, so the offending byte is
+// position - 1 (or the end of the text for "unexpected end of input").
+std::string line_column(std::string_view text, std::size_t position) {
+  const std::size_t at = std::min(position == 0 ? 0 : position - 1, text.size());
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return std::to_string(line) + ":" + std::to_string(at - line_start + 1);
+}
+
+// nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
+// without the id and position, which the caller reports as WHERE.
+std::string syntax_message(std::string_view what) {
+  if (const auto close = what.find("] "); what.starts_with("[json.exception.") && close != what.npos) {
+    what.remove_prefix(close + 2);
+  }
+  if (what.starts_with("parse error")) {
+    if (const auto colon = what.find(": "); colon != what.npos) what.remove_prefix(colon + 2);
+  }
+  return one_line(what);
+}
+
+// nlohmann SAX consumer: builds the document like nlohmann's own DOM parser, but also rejects
+// duplicate keys (which nlohmann silently overwrites) and records the first error.
+class DocumentBuilder {
+ public:
+  explicit DocumentBuilder(std::string_view text) : text_(text) {}
+
+  bool null() { return add(Json(nullptr)); }
+  bool boolean(bool value) { return add(Json(value)); }
+  bool number_integer(Json::number_integer_t value) { return add(Json(value)); }
+  bool number_unsigned(Json::number_unsigned_t value) { return add(Json(value)); }
+  bool number_float(Json::number_float_t value, const Json::string_t&) { return add(Json(value)); }
+  bool string(Json::string_t& value) { return add(Json(std::move(value))); }
+  bool binary(Json::binary_t& value) { return add(Json(std::move(value))); }
+
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool key(Json::string_t& key) {
+    Frame& frame = frames_.back();
+    if (!frame.keys.insert(key).second) {
+      failure_ = Failure{where_of(child(pointer(), key)), "duplicate key " + flythrough::quoted(key)};
+      return false;
+    }
+    frame.pending_key = std::move(key);
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    failure_ = Failure{line_column(text_, position), syntax_message(e.what())};
+    return false;
+  }
+
+  Json& document() { return root_; }
+  const std::optional<Failure>& failure() const { return failure_; }
+
+ private:
+  struct Frame {
+    Json* value;                           // the open object or array
+    std::string token;                     // its key or index in the enclosing container
+    std::unordered_set<std::string> keys;  // keys seen so far, for duplicate detection
+    std::string pending_key;               // key of the next member value
+  };
+
+  // Puts `value` into the open container; returns where it now lives and its pointer token.
+  // Pointers into a container stay valid while it is open: only its last element is ever filled.
+  std::pair<Json*, std::string> insert(Json&& value) {
+    if (frames_.empty()) {
+      root_ = std::move(value);
+      return {&root_, ""};
+    }
+    Frame& frame = frames_.back();
+    if (frame.value->is_array()) {
+      std::string token = std::to_string(frame.value->size());
+      frame.value->push_back(std::move(value));
+      return {&frame.value->back(), std::move(token)};
+    }
+    // The key is known to be new, so append without ordered_map's linear search.
+    auto& members = frame.value->get_ref<Json::object_t&>();
+    members.emplace_back(frame.pending_key, std::move(value));
+    return {&members.back().second, frame.pending_key};
+  }
+
+  bool add(Json&& value) {
+    insert(std::move(value));
+    return true;
+  }
+
+  bool open(Json&& container) {
+    auto [slot, token] = insert(std::move(container));
+    frames_.push_back(Frame{slot, std::move(token), {}, {}});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  std::string pointer() const {
+    std::string result;
+    for (std::size_t i = 1; i < frames_.size(); ++i) result = child(result, frames_[i].token);
+    return result;
+  }
+
+  std::string_view text_;
+  Json root_;
+  std::vector<Frame> frames_;
+  std::optional<Failure> failure_;
+};
+
+}  // namespace
+
+std::optional<Failure> parse_document(std::string_view text, Json& doc) {
+  DocumentBuilder builder(text);
+  const bool parsed = Json::sax_parse(text, &builder);
+  if (!parsed || builder.failure()) return builder.failure().value_or(Failure{"(root)", "invalid JSON"});
+  doc = std::move(builder.document());
+  return std::nullopt;
+}
+
+}  // namespace flythrough::pathfile
