@@ -47,11 +47,15 @@ struct TinygltfRun {
 };
 
 // tinygltf as the loader drives it: files only from `served`, images not decoded.
+void drive_like_the_loader(tinygltf::TinyGLTF& loader, ServedFiles& served) {
+  loader.SetImageLoader(&no_image_decoding, nullptr);
+  loader.SetFsCallbacks(served_file_callbacks(served));
+}
+
 TinygltfRun run_text(const std::string& json, ServedFiles& served) {
   TinygltfRun run;
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&no_image_decoding, nullptr);
-  loader.SetFsCallbacks(served_file_callbacks(served));
+  drive_like_the_loader(loader, served);
   run.ok = loader.LoadASCIIFromString(&run.model, &run.err, &run.warn, json.data(),
                                       static_cast<unsigned int>(json.size()), "");
   return run;
@@ -61,8 +65,7 @@ TinygltfRun run_binary(std::span<const std::uint8_t> glb) {
   ServedFiles served;
   TinygltfRun run;
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&no_image_decoding, nullptr);
-  loader.SetFsCallbacks(served_file_callbacks(served));
+  drive_like_the_loader(loader, served);
   run.ok = loader.LoadBinaryFromMemory(&run.model, &run.err, &run.warn, glb.data(),
                                        static_cast<unsigned int>(glb.size()), "");
   return run;
