@@ -19,16 +19,16 @@ TEST(PercentDecode, DecodesAndRejectsMalformedEscapes) {
 }
 
 TEST(ResolveUri, RelativePathsStayInTheFolder) {
-  EXPECT_EQ(resolve_file_uri("tex/wood%20oak.png", kBase, false).path, kBase / "tex/wood oak.png");
-  EXPECT_EQ(resolve_file_uri("./a/../b.bin", kBase, false).path, kBase / "b.bin");
-  EXPECT_EQ(resolve_file_uri("a\\b.bin", kBase, false).path, kBase / "a/b.bin");
+  EXPECT_EQ(resolve_file_uri("tex/wood%20oak.png", kBase, false), kBase / "tex/wood oak.png");
+  EXPECT_EQ(resolve_file_uri("./a/../b.bin", kBase, false), kBase / "b.bin");
+  EXPECT_EQ(resolve_file_uri("a\\b.bin", kBase, false), kBase / "a/b.bin");
 }
 
 TEST(ResolveUri, EscapesAreRefused) {
   for (const char* uri : {"../x.bin", "%2E%2E/x.bin", "%2e%2e%2fx.bin", "a/../../x.bin", "..\\x.bin", "a/%2E%2E/%2E%2E/x"}) {
-    const UriResolution r = resolve_file_uri(uri, kBase, false);
-    EXPECT_FALSE(r.path) << uri;
-    EXPECT_NE(r.error.find("escapes the scene folder"), std::string::npos) << uri << ": " << r.error;
+    const Result<std::filesystem::path> r = resolve_file_uri(uri, kBase, false);
+    EXPECT_FALSE(r) << uri;
+    EXPECT_NE(r.error().what.find("escapes the scene folder"), std::string::npos) << uri << ": " << r.error().what;
   }
 }
 
@@ -41,23 +41,23 @@ TEST(ResolveUri, AbsoluteHomeAndSchemesAreRefused) {
                         Case{"~/x.bin", "home-relative"}, Case{"http://example.com/x.bin", "scheme 'http:'"},
                         Case{"HTTPS://example.com/x.bin", "scheme 'https:'"}, Case{"file:///etc/passwd", "file: URI"},
                         Case{"a%00b.bin", "NUL"}, Case{"", "empty"}, Case{"x%4", "percent"}}) {
-    const UriResolution r = resolve_file_uri(c.uri, kBase, false);
-    EXPECT_FALSE(r.path) << c.uri;
-    EXPECT_NE(r.error.find(c.reason), std::string::npos) << c.uri << ": " << r.error;
+    const Result<std::filesystem::path> r = resolve_file_uri(c.uri, kBase, false);
+    EXPECT_FALSE(r) << c.uri;
+    EXPECT_NE(r.error().what.find(c.reason), std::string::npos) << c.uri << ": " << r.error().what;
   }
 }
 
 TEST(ResolveUri, AllowOutsideAllowsPathsButNotNetworkSchemes) {
-  EXPECT_EQ(resolve_file_uri("../x.bin", kBase, true).path, std::filesystem::path("/scenes/x.bin"));
-  EXPECT_EQ(resolve_file_uri("/etc/x.bin", kBase, true).path, std::filesystem::path("/etc/x.bin"));
-  EXPECT_EQ(resolve_file_uri("file:///etc/x%20y.bin", kBase, true).path, std::filesystem::path("/etc/x y.bin"));
-  EXPECT_FALSE(resolve_file_uri("http://example.com/x.bin", kBase, true).path);
+  EXPECT_EQ(resolve_file_uri("../x.bin", kBase, true), std::filesystem::path("/scenes/x.bin"));
+  EXPECT_EQ(resolve_file_uri("/etc/x.bin", kBase, true), std::filesystem::path("/etc/x.bin"));
+  EXPECT_EQ(resolve_file_uri("file:///etc/x%20y.bin", kBase, true), std::filesystem::path("/etc/x y.bin"));
+  EXPECT_FALSE(resolve_file_uri("http://example.com/x.bin", kBase, true));
 }
 
 TEST(ResolveUri, NoBaseFolderMeansNoExternalFiles) {
-  const UriResolution r = resolve_file_uri("x.bin", {}, false);
-  EXPECT_FALSE(r.path);
-  EXPECT_NE(r.error.find("no base folder"), std::string::npos) << r.error;
+  const Result<std::filesystem::path> r = resolve_file_uri("x.bin", {}, false);
+  EXPECT_FALSE(r);
+  EXPECT_NE(r.error().what.find("no base folder"), std::string::npos) << r.error().what;
 }
 
 TEST(DataUri, RecognizedCaseInsensitively) {

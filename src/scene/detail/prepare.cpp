@@ -55,10 +55,10 @@ bool prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, boo
   }
   const std::string& uri = *b.uri;
   if (is_data_uri(uri)) return prepare_data_buffer(ctx, uri, length, where);
-  const UriResolution r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
-  if (!r.path) return ctx.fail(where, r.error);
+  const Result<std::filesystem::path> r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
+  if (!r) return ctx.fail(where, r.error().what);
   std::vector<unsigned char> bytes;
-  if (!read_file(ctx, *r.path, where, "buffer", length, bytes)) return false;
+  if (!read_file(ctx, *r, where, "buffer", length, bytes)) return false;
   serve(served, uri, std::move(bytes));
   return true;
 }
@@ -108,20 +108,20 @@ bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const 
     }
     return true;
   }
-  const UriResolution r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
-  if (!r.path) return ctx.fail(where, r.error);
+  const Result<std::filesystem::path> r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
+  if (!r) return ctx.fail(where, r.error().what);
   if (!opt.load_images) {
     image_warned[i] = true;
     return true;
   }
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(*r.path, ec)) {
-    ctx.warn(where, "image file '" + r.path->string() + "' not found; using the fallback checker");
+  if (!std::filesystem::is_regular_file(*r, ec)) {
+    ctx.warn(where, "image file '" + r->string() + "' not found; using the fallback checker");
     image_warned[i] = true;
     return true;
   }
   std::vector<unsigned char> bytes;
-  if (!read_file(ctx, *r.path, where, "image file", std::nullopt, bytes)) return false;
+  if (!read_file(ctx, *r, where, "image file", std::nullopt, bytes)) return false;
   serve(served, uri, std::move(bytes));
   return true;
 }

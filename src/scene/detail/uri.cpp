@@ -31,7 +31,7 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-std::string quoted(std::string_view uri) {
+std::string quoted_uri(std::string_view uri) {
   constexpr std::size_t kShown = 120;  // keep error lines readable for long URIs
   std::string s(uri.substr(0, kShown));
   if (uri.size() > kShown) s += "...";
@@ -63,33 +63,28 @@ bool is_data_uri(std::string_view uri) { return lower(scheme_of(uri)) == "data";
 namespace {
 
 // For a URI with a scheme: only file: with `allow_outside`, naming an absolute local path; `rest`
-// becomes that path. False with r.error set otherwise.
-bool strip_file_scheme(std::string_view uri, const std::string& scheme, bool allow_outside, std::string_view& rest,
-                       UriResolution& r) {
+// becomes that path.
+Status strip_file_scheme(std::string_view uri, const std::string& scheme, bool allow_outside, std::string_view& rest) {
   if (scheme != "file") {
-    r.error = "URI " + quoted(uri) + " has scheme '" + scheme +
-              ":'; only relative file paths and data: URIs are allowed";
-    return false;
+    return fail("", "", "URI " + quoted_uri(uri) + " has scheme '" + scheme +
+              ":'; only relative file paths and data: URIs are allowed");
   }
   if (!allow_outside) {
-    r.error = "file: URI " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
-    return false;
+    return fail("", "", "file: URI " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
   }
   rest.remove_prefix(5);  // "file:"
   if (rest.substr(0, 11) == "//localhost") rest.remove_prefix(11);
   else if (rest.substr(0, 2) == "//") rest.remove_prefix(2);
   if (rest.empty() || rest[0] != '/') {
-    r.error = "file: URI " + quoted(uri) + " does not name an absolute local path";
-    return false;
+    return fail("", "", "file: URI " + quoted_uri(uri) + " does not name an absolute local path");
   }
-  return true;
+  return {};
 }
 
 // The relative `path` joined to base_dir, its '..' components resolved lexically; a '..' that would
 // climb above base_dir is an escape (refused unless `allow_outside`).
-UriResolution join_relative(std::string_view uri, const std::string& path, const std::filesystem::path& base_dir,
-                            bool allow_outside) {
-  UriResolution r;
+Result<std::filesystem::path> join_relative(std::string_view uri, const std::string& path,
+                                            const std::filesystem::path& base_dir, bool allow_outside) {
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (start <= path.size()) {
@@ -99,8 +94,7 @@ UriResolution join_relative(std::string_view uri, const std::string& path, const
     if (part == "..") {
       if (parts.empty()) {
         if (!allow_outside) {
-          r.error = "URI " + quoted(uri) + " escapes the scene folder";
-          return r;
+          return fail("", "", "URI " + quoted_uri(uri) + " escapes the scene folder");
         }
         parts.push_back(part);
       } else if (parts.back() == "..") {
@@ -114,65 +108,55 @@ UriResolution join_relative(std::string_view uri, const std::string& path, const
     start = end + 1;
   }
   if (parts.empty()) {
-    r.error = "URI " + quoted(uri) + " names the scene folder itself, not a file";
-    return r;
+    return fail("", "", "URI " + quoted_uri(uri) + " names the scene folder itself, not a file");
   }
   std::filesystem::path p = base_dir;
   for (const std::string& part : parts) p /= part;
-  r.path = p.lexically_normal();
-  return r;
+  return p.lexically_normal();
 }
 
 }  // namespace
 
-UriResolution resolve_file_uri(std::string_view uri, const std::filesystem::path& base_dir,
-                               bool allow_outside) {
-  UriResolution r;
+Result<std::filesystem::path> resolve_file_uri(std::string_view uri, const std::filesystem::path& base_dir,
+                                               bool allow_outside) {
   if (uri.empty()) {
-    r.error = "empty URI";
-    return r;
+    return fail("", "", "empty URI");
   }
   std::string_view rest = uri;
   const std::string scheme = lower(scheme_of(uri));
   const bool absolute_file_uri = !scheme.empty();
-  if (absolute_file_uri && !strip_file_scheme(uri, scheme, allow_outside, rest, r)) return r;
+  if (absolute_file_uri) {
+    if (Status stripped = strip_file_scheme(uri, scheme, allow_outside, rest); !stripped) return fail(stripped.error());
+  }
   std::optional<std::string> decoded = percent_decode(rest);
   if (!decoded) {
-    r.error = "URI " + quoted(uri) + " has a malformed percent-escape";
-    return r;
+    return fail("", "", "URI " + quoted_uri(uri) + " has a malformed percent-escape");
   }
   std::string path = std::move(*decoded);
   if (path.find('\0') != std::string::npos) {
-    r.error = "URI " + quoted(uri) + " contains a NUL byte";
-    return r;
+    return fail("", "", "URI " + quoted_uri(uri) + " contains a NUL byte");
   }
   for (char& c : path) {
     if (c == '\\') c = '/';
   }
   if (absolute_file_uri) {
-    r.path = std::filesystem::path(path).lexically_normal();
-    return r;
+    return std::filesystem::path(path).lexically_normal();
   }
   if (path.empty()) {
-    r.error = "URI " + quoted(uri) + " decodes to an empty path";
-    return r;
+    return fail("", "", "URI " + quoted_uri(uri) + " decodes to an empty path");
   }
   const bool absolute = path[0] == '/' || (path.size() >= 2 && path[1] == ':');
   if (absolute && !allow_outside) {
-    r.error = "absolute path " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
-    return r;
+    return fail("", "", "absolute path " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
   }
   if (path[0] == '~' && !allow_outside) {
-    r.error = "home-relative path " + quoted(uri) + " is not allowed (files must be inside the scene folder)";
-    return r;
+    return fail("", "", "home-relative path " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
   }
   if (absolute) {
-    r.path = std::filesystem::path(path).lexically_normal();
-    return r;
+    return std::filesystem::path(path).lexically_normal();
   }
   if (base_dir.empty()) {
-    r.error = "external file " + quoted(uri) + " cannot be resolved: no base folder was given";
-    return r;
+    return fail("", "", "external file " + quoted_uri(uri) + " cannot be resolved: no base folder was given");
   }
   return join_relative(uri, path, base_dir, allow_outside);
 }

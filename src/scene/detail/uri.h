@@ -3,8 +3,10 @@
 // "%2E%2E/" is caught like "../".
 //
 //   auto r = flythrough::resolve_file_uri("textures/wood%20oak.png", "/scenes/house", false);
-//   if (!r.path) fail(r.error);  // else *r.path == "/scenes/house/textures/wood oak.png"
+//   if (!r) fail(r.error().what);  // else *r == "/scenes/house/textures/wood oak.png"
 #pragma once
+
+#include "base/error.h"
 
 #include <filesystem>
 #include <optional>
@@ -19,17 +21,13 @@ std::optional<std::string> percent_decode(std::string_view text);
 // True for "data:..." URIs (case-insensitive scheme), which never touch the file system.
 bool is_data_uri(std::string_view uri);
 
-struct UriResolution {
-  std::optional<std::filesystem::path> path;  // set when allowed
-  std::string error;                          // why not, one line, when path is unset
-};
-
 // Resolves a non-data URI against `base_dir`. Refused (unless `allow_outside`): absolute paths, a
 // leading '~', and relative paths whose '..' components leave base_dir. Always refused: URI schemes
 // other than file: (file: only with allow_outside), NUL bytes, an empty URI, bad percent-encoding, and
 // any external URI when base_dir is empty. Backslashes count as separators. The check is lexical:
-// symbolic links inside base_dir are followed.
-UriResolution resolve_file_uri(std::string_view uri, const std::filesystem::path& base_dir,
-                               bool allow_outside);
+// symbolic links inside base_dir are followed. The Error says why not in `what` (one line; file and
+// where are left for the caller, which knows them).
+Result<std::filesystem::path> resolve_file_uri(std::string_view uri, const std::filesystem::path& base_dir,
+                                               bool allow_outside);
 
 }  // namespace flythrough
