@@ -24,14 +24,16 @@ bool scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binar
                std::span<const std::uint8_t>& json, detail::JsonScan& scan) {
   json = bytes;
   if (binary) {
-    glb = parse_glb(bytes);
-    if (!glb.error.empty()) return ctx.fail("", glb.error);
+    Result<GlbLayout> layout = parse_glb(bytes);
+    if (!layout) return ctx.fail("", layout.error().what);
+    glb = *layout;
     if (!glb.warning.empty()) ctx.warn("GLB", glb.warning);
     json = glb.json;
   }
   if (json.size() > std::numeric_limits<unsigned int>::max()) return ctx.fail("", "JSON is larger than 4 GiB");
-  scan = detail::scan_gltf_json(json, ctx.options.max_json_depth);
-  if (!scan.error.empty()) return ctx.fail("JSON", scan.error);
+  Result<detail::JsonScan> scanned = detail::scan_gltf_json(json, ctx.options.max_json_depth);
+  if (!scanned) return ctx.fail("JSON", scanned.error().what);
+  scan = std::move(*scanned);
   // tinygltf holds the whole document as a DOM while it converts it: about 128 bytes per JSON value
   // (a 16-byte nlohmann node plus its share of object-member map nodes and key strings), counted so
   // that a file of millions of tiny values cannot exhaust memory under the limit.

@@ -184,9 +184,9 @@ TEST(TinygltfShims, TinygltfRejectsAGlbWhoseBinChunkIsNotFourByteAligned) {
   EXPECT_FALSE(as_is.ok);
   EXPECT_NE(as_is.err.find("BIN Chunk end does not aligned"), std::string::npos) << as_is.err;
 
-  const GlbLayout layout = parse_glb(unaligned);
-  ASSERT_EQ(layout.error, "");
-  const std::vector<std::uint8_t> rebuilt = glb_for_tinygltf(layout, layout.json, false);
+  const Result<GlbLayout> layout = parse_glb(unaligned);
+  ASSERT_TRUE(layout) << layout.error().what;
+  const std::vector<std::uint8_t> rebuilt = glb_for_tinygltf(*layout, layout->json, false);
   ASSERT_FALSE(rebuilt.empty());
   const TinygltfRun fixed = run_binary(rebuilt);
   ASSERT_TRUE(fixed.ok) << fixed.err;
@@ -195,7 +195,7 @@ TEST(TinygltfShims, TinygltfRejectsAGlbWhoseBinChunkIsNotFourByteAligned) {
   // A GLB already in tinygltf's shape is passed as it is.
   const std::string json4 = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4}]})";
   const std::vector<std::uint8_t> exact = write_glb(json4, bytes_of("1234"));
-  EXPECT_TRUE(glb_for_tinygltf(parse_glb(exact), parse_glb(exact).json, false).empty());
+  EXPECT_TRUE(glb_for_tinygltf(*parse_glb(exact), parse_glb(exact)->json, false).empty());
   const TinygltfRun exact_run = run_binary(exact);
   EXPECT_TRUE(exact_run.ok) << exact_run.err;
 }

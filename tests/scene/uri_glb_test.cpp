@@ -76,8 +76,9 @@ TEST(Glb, RoundTripsJsonAndBin) {
   const std::vector<std::uint8_t> glb = sample_glb();
   ASSERT_TRUE(is_glb(glb));
   EXPECT_EQ(glb.size() % 4, 0u);
-  const GlbLayout g = parse_glb(glb);
-  ASSERT_EQ(g.error, "");
+  const Result<GlbLayout> parsed = parse_glb(glb);
+  ASSERT_TRUE(parsed) << parsed.error().what;
+  const GlbLayout& g = *parsed;
   const std::string json(g.json.begin(), g.json.end());
   EXPECT_EQ(json.substr(0, 27), R"({"asset":{"version":"2.0"}})");
   ASSERT_EQ(g.bin.size(), 8u);  // padded to 4 bytes with zeros
@@ -89,34 +90,34 @@ TEST(Glb, RoundTripsJsonAndBin) {
 TEST(Glb, TruncationAnywhereIsAnError) {
   const std::vector<std::uint8_t> glb = sample_glb();
   for (std::size_t keep = 0; keep < glb.size(); ++keep) {
-    const GlbLayout g = parse_glb(std::span<const std::uint8_t>(glb.data(), keep));
-    EXPECT_NE(g.error, "") << "kept " << keep << " of " << glb.size();
-    EXPECT_NE(g.error.find("truncated"), std::string::npos) << g.error;
+    const Result<GlbLayout> g = parse_glb(std::span<const std::uint8_t>(glb.data(), keep));
+    ASSERT_FALSE(g) << "kept " << keep << " of " << glb.size();
+    EXPECT_NE(g.error().what.find("truncated"), std::string::npos) << g.error().what;
   }
 }
 
 TEST(Glb, BadVersionAndChunkTypes) {
   std::vector<std::uint8_t> glb = sample_glb();
   glb[4] = 1;
-  EXPECT_NE(parse_glb(glb).error.find("version 1"), std::string::npos);
+  EXPECT_NE(parse_glb(glb).error().what.find("version 1"), std::string::npos);
   glb = sample_glb();
   glb[16] = 'X';  // JSON chunk type
-  EXPECT_NE(parse_glb(glb).error.find("not JSON"), std::string::npos);
+  EXPECT_NE(parse_glb(glb).error().what.find("not JSON"), std::string::npos);
 }
 
 TEST(Glb, TrailingBytesWarnAndUnknownChunksAreSkipped) {
   std::vector<std::uint8_t> glb = sample_glb();
   glb.push_back(0);
-  const GlbLayout g = parse_glb(glb);
-  EXPECT_EQ(g.error, "");
-  EXPECT_NE(g.warning, "");
+  const Result<GlbLayout> g = parse_glb(glb);
+  ASSERT_TRUE(g) << g.error().what;
+  EXPECT_NE(g->warning, "");
   // Rename the BIN chunk to an unknown type: skipped, so no BIN.
   std::vector<std::uint8_t> odd = sample_glb();
   const std::size_t bin_header = 20 + ((27 + 3) & ~std::size_t(3));
   odd[bin_header + 4] = 'Z';
-  const GlbLayout h = parse_glb(odd);
-  EXPECT_EQ(h.error, "");
-  EXPECT_TRUE(h.bin.empty());
+  const Result<GlbLayout> h = parse_glb(odd);
+  ASSERT_TRUE(h) << h.error().what;
+  EXPECT_TRUE(h->bin.empty());
 }
 
 }  // namespace

@@ -22,27 +22,23 @@ bool is_glb(std::span<const std::uint8_t> bytes) {
   return bytes.size() >= 4 && read_u32(bytes.data()) == kMagic;
 }
 
-GlbLayout parse_glb(std::span<const std::uint8_t> bytes) {
+Result<GlbLayout> parse_glb(std::span<const std::uint8_t> bytes) {
   GlbLayout g;
   const std::size_t size = bytes.size();
   if (size < 12) {
-    g.error = "GLB truncated: " + std::to_string(size) + " bytes, the header alone needs 12";
-    return g;
+    return fail("", "", "GLB truncated: " + std::to_string(size) + " bytes, the header alone needs 12");
   }
   if (read_u32(bytes.data()) != kMagic) {
-    g.error = "not a GLB file (bad magic)";
-    return g;
+    return fail("", "", "not a GLB file (bad magic)");
   }
   const std::uint32_t version = read_u32(bytes.data() + 4);
   if (version != 2) {
-    g.error = "GLB version " + std::to_string(version) + " is not supported (only 2)";
-    return g;
+    return fail("", "", "GLB version " + std::to_string(version) + " is not supported (only 2)");
   }
   const std::uint32_t length = read_u32(bytes.data() + 8);
   if (length > size) {
-    g.error = "GLB truncated: header declares " + std::to_string(length) + " bytes, file has " +
-              std::to_string(size);
-    return g;
+    return fail("", "", "GLB truncated: header declares " + std::to_string(length) + " bytes, file has " +
+              std::to_string(size));
   }
   if (length < size) {
     g.warning = "GLB has " + std::to_string(size - length) +
@@ -53,34 +49,29 @@ GlbLayout parse_glb(std::span<const std::uint8_t> bytes) {
   int chunk = 0;
   while (pos < length) {
     if (length - pos < 8) {
-      g.error = "GLB truncated: chunk " + std::to_string(chunk) + " header at byte " +
-                std::to_string(pos) + " needs 8 bytes, " + std::to_string(length - pos) + " left";
-      return g;
+      return fail("", "", "GLB truncated: chunk " + std::to_string(chunk) + " header at byte " +
+                std::to_string(pos) + " needs 8 bytes, " + std::to_string(length - pos) + " left");
     }
     const std::uint32_t chunk_length = read_u32(bytes.data() + pos);
     const std::uint32_t chunk_type = read_u32(bytes.data() + pos + 4);
     pos += 8;
     if (chunk_length > length - pos) {
-      g.error = "GLB truncated: chunk " + std::to_string(chunk) + " declares " +
-                std::to_string(chunk_length) + " bytes, " + std::to_string(length - pos) + " left";
-      return g;
+      return fail("", "", "GLB truncated: chunk " + std::to_string(chunk) + " declares " +
+                std::to_string(chunk_length) + " bytes, " + std::to_string(length - pos) + " left");
     }
     const std::span<const std::uint8_t> payload = bytes.subspan(pos, chunk_length);
     if (chunk == 0) {
       if (chunk_type != kChunkJson) {
-        g.error = "GLB chunk 0 is not JSON";
-        return g;
+        return fail("", "", "GLB chunk 0 is not JSON");
       }
       if (chunk_length == 0) {
-        g.error = "GLB JSON chunk is empty";
-        return g;
+        return fail("", "", "GLB JSON chunk is empty");
       }
       g.json = payload;
     } else if (chunk_type == kChunkBin) {
       if (chunk != 1) {
-        g.error = "GLB BIN chunk must directly follow the JSON chunk (found as chunk " +
-                  std::to_string(chunk) + ")";
-        return g;
+        return fail("", "", "GLB BIN chunk must directly follow the JSON chunk (found as chunk " +
+                  std::to_string(chunk) + ")");
       }
       g.bin = payload;
       g.bin_follows_json = true;
@@ -92,8 +83,7 @@ GlbLayout parse_glb(std::span<const std::uint8_t> bytes) {
     ++chunk;
   }
   if (chunk == 0) {
-    g.error = "GLB has no JSON chunk";
-    return g;
+    return fail("", "", "GLB has no JSON chunk");
   }
   return g;
 }

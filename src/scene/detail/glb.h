@@ -2,11 +2,13 @@
 // Validates the layout of untrusted bytes and returns views into them.
 //
 //   if (flythrough::is_glb(bytes)) {
-//     flythrough::GlbLayout glb = flythrough::parse_glb(bytes);
-//     if (!glb.error.empty()) fail(glb.error);
-//     parse_json(glb.json);  // glb.bin is empty when the file has no BIN chunk
+//     flythrough::Result<flythrough::GlbLayout> glb = flythrough::parse_glb(bytes);
+//     if (!glb) fail(glb.error().what);
+//     parse_json(glb->json);  // glb->bin is empty when the file has no BIN chunk
 //   }
 #pragma once
+
+#include "base/error.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -25,11 +27,11 @@ struct GlbLayout {
   std::span<const std::uint8_t> bin;   // the BIN chunk payload; empty when absent
   std::size_t length = 0;              // total length from the header (<= bytes.size())
   bool bin_follows_json = false;       // BIN is chunk 1 (the only place tinygltf looks for it)
-  std::string error;                   // one line; empty when the layout is valid
   std::string warning;                 // e.g. trailing bytes after the declared length
 };
 
-GlbLayout parse_glb(std::span<const std::uint8_t> bytes);
+// The layout, or an Error whose `what` says (in one line) why it is not a valid GLB.
+Result<GlbLayout> parse_glb(std::span<const std::uint8_t> bytes);
 
 // Builds a GLB from JSON text and a BIN payload (no BIN chunk when `bin` is empty), padding the JSON
 // with spaces and the BIN with zeros to 4-byte boundaries as the spec requires.

@@ -13,6 +13,7 @@ using json = nlohmann::json;
 class ScanHandler : public nlohmann::json_sax<json> {
  public:
   ScanHandler(JsonScan& out, int max_depth) : out_(out), max_depth_(max_depth) {}
+  const std::string& error() const { return error_; }
 
   bool null() override { return scalar(); }
   bool boolean(bool) override { return scalar(); }
@@ -65,7 +66,7 @@ class ScanHandler : public nlohmann::json_sax<json> {
     return true;
   }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
-    out_.error = ex.what();
+    error_ = ex.what();
     return false;
   }
 
@@ -90,7 +91,7 @@ class ScanHandler : public nlohmann::json_sax<json> {
   bool open(bool is_array) {
     before_value();
     if (static_cast<int>(stack_.size()) >= max_depth_) {
-      out_.error = "JSON nesting is deeper than " + std::to_string(max_depth_) + " levels";
+      error_ = "JSON nesting is deeper than " + std::to_string(max_depth_) + " levels";
       return false;
     }
     // Elements of the top-level arrays we care about: make room for them.
@@ -155,17 +156,18 @@ class ScanHandler : public nlohmann::json_sax<json> {
   }
 
   JsonScan& out_;
+  std::string error_;  // why the scan stopped: parse error (with line and column) or depth violation
   int max_depth_;
   std::vector<Frame> stack_;
 };
 
 }  // namespace
 
-JsonScan scan_gltf_json(std::span<const std::uint8_t> text, int max_depth) {
+Result<JsonScan> scan_gltf_json(std::span<const std::uint8_t> text, int max_depth) {
   JsonScan out;
   ScanHandler handler(out, max_depth);
   const bool ok = json::sax_parse(text.begin(), text.end(), &handler);
-  if (!ok && out.error.empty()) out.error = "JSON could not be parsed";
+  if (!ok) return fail("", "", handler.error().empty() ? "JSON could not be parsed" : handler.error());
   return out;
 }
 

@@ -4,9 +4,11 @@
 // allocated: buffers[].uri/byteLength, bufferViews[].buffer/byteOffset/byteLength, images[].uri/
 // bufferView/name. No DOM is built.
 //
-//   JsonScan scan = scan_gltf_json(json_text, 256);
-//   if (!scan.error.empty()) fail("JSON", scan.error);
+//   Result<JsonScan> scan = scan_gltf_json(json_text, 256);
+//   if (!scan) fail("JSON", scan.error().what);
 #pragma once
+
+#include "base/error.h"
 
 #include <cstdint>
 #include <optional>
@@ -45,9 +47,9 @@ struct JsonScan {
   int max_depth = 0;
   std::size_t values = 0;       // JSON values of any kind (scalars and containers)
   bool mentions_draco = false;  // some object has a "KHR_draco_mesh_compression" key
-  std::string error;  // parse error (with line and column) or depth violation; empty when fine
 };
 
-JsonScan scan_gltf_json(std::span<const std::uint8_t> json, int max_depth);
+// The scan, or an Error whose `what` is the parse error (with line and column) or the depth violation.
+Result<JsonScan> scan_gltf_json(std::span<const std::uint8_t> json, int max_depth);
 
 }  // namespace flythrough::detail
