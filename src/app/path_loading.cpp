@@ -8,10 +8,9 @@ namespace flythrough {
 
 namespace {
 
-Result<CameraPath> build_path(PathResult result, const std::string& file, const MotionSettings& settings) {
-  // The path layer's message is already the whole line.
-  if (const auto* error = std::get_if<PathError>(&result)) return fail("", "", error->message());
-  const auto& parsed = std::get<ParsedPath>(result);
+Result<CameraPath> build_path(Result<ParsedPath> result, const std::string& file, const MotionSettings& settings) {
+  if (!result) return fail(result.error());
+  const auto& parsed = *result;
   for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
   try {
     return CameraPath::build(parsed.spec, settings);

@@ -135,8 +135,7 @@ Result<Scene> load_render_scene(const std::string& file, int scene_index, bool q
   if (!quiet)
     for (const auto& w : result.warnings)
       std::cerr << "flythrough: warning: " << (file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
-  // The scene layer's message is already the whole line.
-  if (!result) return fail("", "", result.error->message());
+  if (!result.scene) return fail(result.scene.error());
   return std::move(*result.scene);
 }
 

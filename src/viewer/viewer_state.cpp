@@ -165,14 +165,14 @@ void ViewerState::reload(const char* why) {
     message("nothing to reload: the path is not from a file (save it with Ctrl+S first)");
     return;
   }
-  PathResult result = load_path_file(options_.path_file);
-  if (const auto* error = std::get_if<PathError>(&result)) {
-    path_error_ = error->message();
+  Result<ParsedPath> result = load_path_file(options_.path_file);
+  if (!result) {
+    path_error_ = result.error().message();
     log_ << "flythrough: " << path_error_ << " (keeping the last good path)\n" << std::flush;
     dirty_ = true;
     return;
   }
-  const auto& parsed = std::get<ParsedPath>(result);
+  const auto& parsed = *result;
   for (const auto& w : parsed.warnings) log_ << "flythrough: warning: " << w << "\n";
   try {
     const bool discarded = editor_.modified();

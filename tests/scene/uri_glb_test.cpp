@@ -1,6 +1,6 @@
 // URI resolution policy and the GLB container parser.
-#include "scene/glb.h"
-#include "scene/uri.h"
+#include "scene/detail/glb.h"
+#include "scene/detail/uri.h"
 
 #include <gtest/gtest.h>
 
@@ -19,16 +19,16 @@ TEST(PercentDecode, DecodesAndRejectsMalformedEscapes) {
 }
 
 TEST(ResolveUri, RelativePathsStayInTheFolder) {
-  EXPECT_EQ(resolve_file_uri("tex/wood%20oak.png", kBase, false).path, kBase / "tex/wood oak.png");
-  EXPECT_EQ(resolve_file_uri("./a/../b.bin", kBase, false).path, kBase / "b.bin");
-  EXPECT_EQ(resolve_file_uri("a\\b.bin", kBase, false).path, kBase / "a/b.bin");
+  EXPECT_EQ(resolve_file_uri("tex/wood%20oak.png", kBase, false), kBase / "tex/wood oak.png");
+  EXPECT_EQ(resolve_file_uri("./a/../b.bin", kBase, false), kBase / "b.bin");
+  EXPECT_EQ(resolve_file_uri("a\\b.bin", kBase, false), kBase / "a/b.bin");
 }
 
 TEST(ResolveUri, EscapesAreRefused) {
   for (const char* uri : {"../x.bin", "%2E%2E/x.bin", "%2e%2e%2fx.bin", "a/../../x.bin", "..\\x.bin", "a/%2E%2E/%2E%2E/x"}) {
-    const UriResolution r = resolve_file_uri(uri, kBase, false);
-    EXPECT_FALSE(r.path) << uri;
-    EXPECT_NE(r.error.find("escapes the scene folder"), std::string::npos) << uri << ": " << r.error;
+    const Result<std::filesystem::path> r = resolve_file_uri(uri, kBase, false);
+    EXPECT_FALSE(r) << uri;
+    EXPECT_NE(r.error().what.find("escapes the scene folder"), std::string::npos) << uri << ": " << r.error().what;
   }
 }
 
@@ -41,23 +41,23 @@ TEST(ResolveUri, AbsoluteHomeAndSchemesAreRefused) {
                         Case{"~/x.bin", "home-relative"}, Case{"http://example.com/x.bin", "scheme 'http:'"},
                         Case{"HTTPS://example.com/x.bin", "scheme 'https:'"}, Case{"file:///etc/passwd", "file: URI"},
                         Case{"a%00b.bin", "NUL"}, Case{"", "empty"}, Case{"x%4", "percent"}}) {
-    const UriResolution r = resolve_file_uri(c.uri, kBase, false);
-    EXPECT_FALSE(r.path) << c.uri;
-    EXPECT_NE(r.error.find(c.reason), std::string::npos) << c.uri << ": " << r.error;
+    const Result<std::filesystem::path> r = resolve_file_uri(c.uri, kBase, false);
+    EXPECT_FALSE(r) << c.uri;
+    EXPECT_NE(r.error().what.find(c.reason), std::string::npos) << c.uri << ": " << r.error().what;
   }
 }
 
 TEST(ResolveUri, AllowOutsideAllowsPathsButNotNetworkSchemes) {
-  EXPECT_EQ(resolve_file_uri("../x.bin", kBase, true).path, std::filesystem::path("/scenes/x.bin"));
-  EXPECT_EQ(resolve_file_uri("/etc/x.bin", kBase, true).path, std::filesystem::path("/etc/x.bin"));
-  EXPECT_EQ(resolve_file_uri("file:///etc/x%20y.bin", kBase, true).path, std::filesystem::path("/etc/x y.bin"));
-  EXPECT_FALSE(resolve_file_uri("http://example.com/x.bin", kBase, true).path);
+  EXPECT_EQ(resolve_file_uri("../x.bin", kBase, true), std::filesystem::path("/scenes/x.bin"));
+  EXPECT_EQ(resolve_file_uri("/etc/x.bin", kBase, true), std::filesystem::path("/etc/x.bin"));
+  EXPECT_EQ(resolve_file_uri("file:///etc/x%20y.bin", kBase, true), std::filesystem::path("/etc/x y.bin"));
+  EXPECT_FALSE(resolve_file_uri("http://example.com/x.bin", kBase, true));
 }
 
 TEST(ResolveUri, NoBaseFolderMeansNoExternalFiles) {
-  const UriResolution r = resolve_file_uri("x.bin", {}, false);
-  EXPECT_FALSE(r.path);
-  EXPECT_NE(r.error.find("no base folder"), std::string::npos) << r.error;
+  const Result<std::filesystem::path> r = resolve_file_uri("x.bin", {}, false);
+  EXPECT_FALSE(r);
+  EXPECT_NE(r.error().what.find("no base folder"), std::string::npos) << r.error().what;
 }
 
 TEST(DataUri, RecognizedCaseInsensitively) {
@@ -76,8 +76,9 @@ TEST(Glb, RoundTripsJsonAndBin) {
   const std::vector<std::uint8_t> glb = sample_glb();
   ASSERT_TRUE(is_glb(glb));
   EXPECT_EQ(glb.size() % 4, 0u);
-  const GlbLayout g = parse_glb(glb);
-  ASSERT_EQ(g.error, "");
+  const Result<GlbLayout> parsed = parse_glb(glb);
+  ASSERT_TRUE(parsed) << parsed.error().what;
+  const GlbLayout& g = *parsed;
   const std::string json(g.json.begin(), g.json.end());
   EXPECT_EQ(json.substr(0, 27), R"({"asset":{"version":"2.0"}})");
   ASSERT_EQ(g.bin.size(), 8u);  // padded to 4 bytes with zeros
@@ -89,34 +90,34 @@ TEST(Glb, RoundTripsJsonAndBin) {
 TEST(Glb, TruncationAnywhereIsAnError) {
   const std::vector<std::uint8_t> glb = sample_glb();
   for (std::size_t keep = 0; keep < glb.size(); ++keep) {
-    const GlbLayout g = parse_glb(std::span<const std::uint8_t>(glb.data(), keep));
-    EXPECT_NE(g.error, "") << "kept " << keep << " of " << glb.size();
-    EXPECT_NE(g.error.find("truncated"), std::string::npos) << g.error;
+    const Result<GlbLayout> g = parse_glb(std::span<const std::uint8_t>(glb.data(), keep));
+    ASSERT_FALSE(g) << "kept " << keep << " of " << glb.size();
+    EXPECT_NE(g.error().what.find("truncated"), std::string::npos) << g.error().what;
   }
 }
 
 TEST(Glb, BadVersionAndChunkTypes) {
   std::vector<std::uint8_t> glb = sample_glb();
   glb[4] = 1;
-  EXPECT_NE(parse_glb(glb).error.find("version 1"), std::string::npos);
+  EXPECT_NE(parse_glb(glb).error().what.find("version 1"), std::string::npos);
   glb = sample_glb();
   glb[16] = 'X';  // JSON chunk type
-  EXPECT_NE(parse_glb(glb).error.find("not JSON"), std::string::npos);
+  EXPECT_NE(parse_glb(glb).error().what.find("not JSON"), std::string::npos);
 }
 
 TEST(Glb, TrailingBytesWarnAndUnknownChunksAreSkipped) {
   std::vector<std::uint8_t> glb = sample_glb();
   glb.push_back(0);
-  const GlbLayout g = parse_glb(glb);
-  EXPECT_EQ(g.error, "");
-  EXPECT_NE(g.warning, "");
+  const Result<GlbLayout> g = parse_glb(glb);
+  ASSERT_TRUE(g) << g.error().what;
+  EXPECT_NE(g->warning, "");
   // Rename the BIN chunk to an unknown type: skipped, so no BIN.
   std::vector<std::uint8_t> odd = sample_glb();
   const std::size_t bin_header = 20 + ((27 + 3) & ~std::size_t(3));
   odd[bin_header + 4] = 'Z';
-  const GlbLayout h = parse_glb(odd);
-  EXPECT_EQ(h.error, "");
-  EXPECT_TRUE(h.bin.empty());
+  const Result<GlbLayout> h = parse_glb(odd);
+  ASSERT_TRUE(h) << h.error().what;
+  EXPECT_TRUE(h->bin.empty());
 }
 
 }  // namespace

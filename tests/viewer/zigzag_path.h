@@ -26,7 +26,7 @@ inline PathSpec zigzag(bool closed = false, TimingMode timing = TimingMode::ArcL
   }
   // What the parser returns: up stored normalized, everything valid.
   auto parsed = parse_path(write_path_json(spec), "zigzag");
-  return std::get<ParsedPath>(parsed).spec;
+  return parsed->spec;
 }
 
 }  // namespace flythrough
