@@ -1,5 +1,6 @@
 #include "motion/arc_length.h"
 
+#include "motion/interval_search.h"
 #include "motion/quadrature.h"
 
 #include <glm/geometric.hpp>
@@ -35,13 +36,6 @@ std::string to_string(RootFinder finder) {
 
 namespace {
 
-// Index j of the table interval [xs[j], xs[j+1]] holding x (pbrt's FindInterval).
-size_t find_interval(const std::vector<double>& xs, double x) {
-  const auto it = std::upper_bound(xs.begin(), xs.end(), x);
-  const size_t j = static_cast<size_t>(std::max<std::ptrdiff_t>(0, it - xs.begin() - 1));
-  return std::min(j, xs.size() - 2);
-}
-
 // A table of (param, s) breakpoints read by linear interpolation, or by rounding to the nearest
 // entry: the chord methods.
 class ChordArcLength final : public ArcLength {
@@ -54,7 +48,7 @@ class ChordArcLength final : public ArcLength {
 
   double s_at(double param) const override {
     param = std::clamp(param, params_.front(), params_.back());
-    const size_t j = find_interval(params_, param);
+    const size_t j = interval_index(params_, param);
     const double f = (param - params_[j]) / (params_[j + 1] - params_[j]);
     if (lookup_ == TableLookup::Round) return f < 0.5 ? s_[j] : s_[j + 1];
     return s_[j] + f * (s_[j + 1] - s_[j]);
@@ -62,7 +56,7 @@ class ChordArcLength final : public ArcLength {
 
   double param_at(double s) const override {
     s = std::clamp(s, 0.0, length());
-    const size_t j = find_interval(s_, s);
+    const size_t j = interval_index(s_, s);
     const double ds = s_[j + 1] - s_[j];
     const double f = ds > 0 ? (s - s_[j]) / ds : 0.0;
     if (lookup_ == TableLookup::Round) return f < 0.5 ? params_[j] : params_[j + 1];
@@ -88,13 +82,13 @@ class QuadratureArcLength final : public ArcLength {
 
   double s_at(double param) const override {
     param = std::clamp(param, 0.0, curve_.param_end());
-    const size_t j = find_interval(params_, param);
+    const size_t j = interval_index(params_, param);
     return s_[j] + partial(j, param);
   }
 
   double param_at(double s) const override {
     s = std::clamp(s, 0.0, length());
-    const size_t j = find_interval(s_, s);
+    const size_t j = interval_index(s_, s);
     const double a = params_[j], b = params_[j + 1];
     const double target = s - s_[j];
     const int index = curve_.locate(0.5 * (a + b)).index;  // intervals never straddle a knot

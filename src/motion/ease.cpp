@@ -1,5 +1,7 @@
 #include "motion/ease.h"
 
+#include "motion/interval_search.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -25,6 +27,10 @@ double ease_parabolic(double t, double t1, double t2) {
   return v0 * t1 / 2 + v0 * (t2 - t1) + (v0 - v0 * (t - t2) / (2 * (1 - t2))) * (t - t2);
 }
 
+namespace {
+constexpr auto key_time = [](const ScalarKey& key) { return key.t; };
+}  // namespace
+
 VelocityEase::VelocityEase(std::vector<ScalarKey> samples) : samples_(std::move(samples)) {
   if (samples_.size() < 2) throw std::invalid_argument("VelocityEase: needs two samples");
   cumulative_.push_back(0);
@@ -38,9 +44,7 @@ VelocityEase::VelocityEase(std::vector<ScalarKey> samples) : samples_(std::move(
 
 double VelocityEase::speed(double t) const {
   t = std::clamp(t, samples_.front().t, samples_.back().t);
-  const auto it = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                   [](double x, const ScalarKey& k) { return x < k.t; });
-  const size_t j = std::min<size_t>(std::max<std::ptrdiff_t>(1, it - samples_.begin()), samples_.size() - 1) - 1;
+  const size_t j = interval_index(samples_, t, key_time);
   const auto& a = samples_[j];
   const auto& b = samples_[j + 1];
   const double v = a.value + (b.value - a.value) * (t - a.t) / (b.t - a.t);
@@ -49,9 +53,7 @@ double VelocityEase::speed(double t) const {
 
 double VelocityEase::operator()(double t) const {
   t = std::clamp(t, samples_.front().t, samples_.back().t);
-  const auto it = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                   [](double x, const ScalarKey& k) { return x < k.t; });
-  const size_t j = std::min<size_t>(std::max<std::ptrdiff_t>(1, it - samples_.begin()), samples_.size() - 1) - 1;
+  const size_t j = interval_index(samples_, t, key_time);
   const auto& a = samples_[j];
   const auto& b = samples_[j + 1];
   const double dt = t - a.t;

@@ -1,5 +1,7 @@
 #include "motion/frames.h"
 
+#include "motion/interval_search.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -57,6 +59,17 @@ CameraFrame orthonormal(const dvec3& forward, const dvec3& up) {
   return {f, u};
 }
 
+// Roll keys in degrees over time as a curve in radians; nullopt when the path has no roll.
+std::optional<MonotoneCubic> roll_curve(const std::vector<ScalarKey>& keys) {
+  if (keys.empty()) return std::nullopt;
+  std::vector<double> ts, angles;
+  for (const auto& key : keys) {
+    ts.push_back(key.t);
+    angles.push_back(key.value * std::numbers::pi / 180);
+  }
+  return MonotoneCubic(std::move(ts), std::move(angles));
+}
+
 }  // namespace
 
 Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
@@ -71,109 +84,121 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
   o.length_ = o.arc_->length();
   o.distance_ = spec.distance.value_or(o.length_ / 20);
   o.settings_ = settings;
-  if (!spec.roll.empty()) {
-    std::vector<double> ts, angles;
-    for (const auto& key : spec.roll) {
-      ts.push_back(key.t);
-      angles.push_back(key.value * std::numbers::pi / 180);
-    }
-    o.roll_.emplace(std::move(ts), std::move(angles));
-  }
-
-  // The table: samples equally spaced in arc length within each segment, both ends included.
-  const int per_segment = std::max(1, settings.samples_per_segment);
-  const MotionCurve& c = *o.curve_;
-  for (int i = 0; i < c.segment_count(); ++i) {
-    const double s0 = o.arc_->s_at(i), s1 = o.arc_->s_at(i + 1);
-    for (int k = (i == 0 ? 0 : 1); k <= per_segment; ++k) {
-      Sample sample;
-      sample.s = k == per_segment ? s1 : s0 + (s1 - s0) * k / per_segment;
-      sample.param = k == 0 ? i : k == per_segment ? i + 1 : o.arc_->param_at(sample.s);
-      o.table_.push_back(sample);
-    }
-  }
-  for (const auto& sample : o.table_) o.table_s_.push_back(sample.s);
-
-  const double tol = settings.parallel_tolerance;
-  auto& table = o.table_;
+  o.roll_ = roll_curve(spec.roll);
+  o.build_table();
   switch (o.mode_) {
     case OrientationMode::Follow:
     case OrientationMode::LookAhead:
-    case OrientationMode::CenterOfInterest:
-      for (size_t k = 0; k < table.size(); ++k) {
-        if (k == 0) {
-          // No frame before the first: its fallbacks are the tangent and the fixed axes.
-          const dvec3 t = c.unit_tangent(0);
-          dvec3 forward = t;
-          if (o.mode_ != OrientationMode::Follow) {
-            const dvec3 w = o.aim_point(0).value() - c.position(0);
-            if (glm::length(w) > 1e-12 * c.scale()) forward = glm::normalize(w);
-          }
-          const auto up = perpendicular_unit(o.world_up_, forward, tol);
-          table[0].frame = orthonormal(forward, up ? *up : first_frame_up(forward, tol));
-        } else {
-          table[k].frame = o.direct_or_fallback(table[k].s, table[k].param, k - 1);
-        }
-      }
-      break;
-    case OrientationMode::Frenet: {
-      // Raw Frenet up at each sample, or invalid on straight spans.
-      for (auto& sample : table) {
-        sample.frame.forward = c.unit_tangent(sample.param);
-        const auto up = frenet_up(c, sample.param, tol);
-        sample.valid = up.has_value();
-        if (up) sample.frame.up = *up;
-      }
-      // Sign rule: v . world_up >= 0 at the first usable sample, then continuous.
-      const dvec3* previous = nullptr;
-      for (auto& sample : table) {
-        if (!sample.valid) continue;
-        const dvec3 reference = previous ? *previous : o.world_up_;
-        if (glm::dot(sample.frame.up, reference) < 0) sample.frame.up = -sample.frame.up;
-        previous = &sample.frame.up;
-      }
-      const long n = static_cast<long>(table.size());
-      o.prev_valid_.assign(table.size(), -1);
-      o.next_valid_.assign(table.size(), -1);
-      for (long k = 0, last = -1; k < n; ++k) {
-        if (table[size_t(k)].valid) last = k;
-        o.prev_valid_[size_t(k)] = last;
-      }
-      for (long k = n - 1, next = -1; k >= 0; --k) {
-        if (table[size_t(k)].valid) next = k;
-        o.next_valid_[size_t(k)] = next;
-      }
-      if (o.prev_valid_.back() < 0) {
+    case OrientationMode::CenterOfInterest: o.fill_direct_frames(); break;
+    case OrientationMode::Frenet:
+      if (!o.fill_frenet_frames()) {
         // Straight everywhere: the notes' frame does not exist, so frenet is follow.
         OrientationSpec follow = spec;
         follow.mode = OrientationMode::Follow;
         return build(o.curve_, o.arc_, follow, settings);
       }
-      for (size_t k = 0; k < table.size(); ++k)
-        if (!table[k].valid) table[k].frame = o.frenet_frame(table[k].s, table[k].param, k);
       break;
-    }
-    case OrientationMode::RotationMinimizing: {
-      const dvec3 t0 = c.unit_tangent(0);
-      const auto up0 = perpendicular_unit(o.world_up_, t0, tol);
-      table[0].frame = orthonormal(t0, up0 ? *up0 : first_frame_up(t0, tol));
-      for (size_t k = 1; k < table.size(); ++k)
-        table[k].frame = o.rmf_frame(table[k].s, table[k].param, k - 1);
-      if (c.closed()) {
-        // The transported frame comes back twisted by some angle; undo it gradually.
-        const CameraFrame& end = table.back().frame;
-        const auto start_up = perpendicular_unit(table.front().frame.up, end.forward, tol);
-        if (start_up) o.seam_twist_ = signed_angle(end.up, *start_up, end.forward);
-      }
-      break;
-    }
+    case OrientationMode::RotationMinimizing: o.fill_rotation_minimizing_frames(); break;
   }
   return o;
 }
 
+// The table: samples equally spaced in arc length within each segment, both ends included.
+void Orientation::build_table() {
+  const int per_segment = std::max(1, settings_.samples_per_segment);
+  const MotionCurve& c = *curve_;
+  for (int i = 0; i < c.segment_count(); ++i) {
+    const double s0 = arc_->s_at(i), s1 = arc_->s_at(i + 1);
+    for (int k = (i == 0 ? 0 : 1); k <= per_segment; ++k) {
+      Sample sample;
+      sample.s = k == per_segment ? s1 : s0 + (s1 - s0) * k / per_segment;
+      sample.param = k == 0 ? i : k == per_segment ? i + 1 : arc_->param_at(sample.s);
+      table_.push_back(sample);
+    }
+  }
+  for (const auto& sample : table_) table_s_.push_back(sample.s);
+}
+
+// follow, look-ahead and center-of-interest: each frame by the direct rule, falling back to the one
+// before it.
+void Orientation::fill_direct_frames() {
+  const double tol = settings_.parallel_tolerance;
+  const MotionCurve& c = *curve_;
+  auto& table = table_;
+  for (size_t k = 0; k < table.size(); ++k) {
+    if (k == 0) {
+      // No frame before the first: its fallbacks are the tangent and the fixed axes.
+      const dvec3 t = c.unit_tangent(0);
+      dvec3 forward = t;
+      if (mode_ != OrientationMode::Follow) {
+        const dvec3 w = aim_point(0).value() - c.position(0);
+        if (glm::length(w) > 1e-12 * c.scale()) forward = glm::normalize(w);
+      }
+      const auto up = perpendicular_unit(world_up_, forward, tol);
+      table[0].frame = orthonormal(forward, up ? *up : first_frame_up(forward, tol));
+    } else {
+      table[k].frame = direct_or_fallback(table[k].s, table[k].param, k - 1);
+    }
+  }
+}
+
+// Raw Frenet up at each sample (invalid on straight spans), its sign made continuous, the nearest
+// usable samples indexed, then the straight spans filled in. false: straight everywhere.
+bool Orientation::fill_frenet_frames() {
+  const double tol = settings_.parallel_tolerance;
+  const MotionCurve& c = *curve_;
+  auto& table = table_;
+  for (auto& sample : table) {
+    sample.frame.forward = c.unit_tangent(sample.param);
+    const auto up = frenet_up(c, sample.param, tol);
+    sample.valid = up.has_value();
+    if (up) sample.frame.up = *up;
+  }
+  // Sign rule: v . world_up >= 0 at the first usable sample, then continuous.
+  const dvec3* previous = nullptr;
+  for (auto& sample : table) {
+    if (!sample.valid) continue;
+    const dvec3 reference = previous ? *previous : world_up_;
+    if (glm::dot(sample.frame.up, reference) < 0) sample.frame.up = -sample.frame.up;
+    previous = &sample.frame.up;
+  }
+  const long n = static_cast<long>(table.size());
+  prev_valid_.assign(table.size(), -1);
+  next_valid_.assign(table.size(), -1);
+  for (long k = 0, last = -1; k < n; ++k) {
+    if (table[size_t(k)].valid) last = k;
+    prev_valid_[size_t(k)] = last;
+  }
+  for (long k = n - 1, next = -1; k >= 0; --k) {
+    if (table[size_t(k)].valid) next = k;
+    next_valid_[size_t(k)] = next;
+  }
+  if (prev_valid_.back() < 0) return false;
+  for (size_t k = 0; k < table.size(); ++k)
+    if (!table[k].valid) table[k].frame = frenet_frame(table[k].s, table[k].param, k);
+  return true;
+}
+
+// Up carried from the first frame by double reflection; a closed path's seam twist measured.
+void Orientation::fill_rotation_minimizing_frames() {
+  const double tol = settings_.parallel_tolerance;
+  const MotionCurve& c = *curve_;
+  auto& table = table_;
+  const dvec3 t0 = c.unit_tangent(0);
+  const auto up0 = perpendicular_unit(world_up_, t0, tol);
+  table[0].frame = orthonormal(t0, up0 ? *up0 : first_frame_up(t0, tol));
+  for (size_t k = 1; k < table.size(); ++k)
+    table[k].frame = rmf_frame(table[k].s, table[k].param, k - 1);
+  if (c.closed()) {
+    // The transported frame comes back twisted by some angle; undo it gradually.
+    const CameraFrame& end = table.back().frame;
+    const auto start_up = perpendicular_unit(table.front().frame.up, end.forward, tol);
+    if (start_up) seam_twist_ = signed_angle(end.up, *start_up, end.forward);
+  }
+}
+
 size_t Orientation::sample_before(double s) const {
-  const auto it = std::upper_bound(table_s_.begin(), table_s_.end(), s);
-  return static_cast<size_t>(std::max<std::ptrdiff_t>(0, it - table_s_.begin() - 1));
+  return last_break_at_or_before(table_s_, s);
 }
 
 dvec3 Orientation::point_at(double s) const {

@@ -65,6 +65,10 @@ class Orientation {
     bool valid = true;  // frenet: P' x P'' usable here
   };
 
+  void build_table();
+  void fill_direct_frames();
+  bool fill_frenet_frames();
+  void fill_rotation_minimizing_frames();
   CameraFrame unrolled_frame(double s, double param) const;
   CameraFrame direct_or_fallback(double s, double param, size_t k) const;
   CameraFrame frenet_frame(double s, double param, size_t k) const;

@@ -1,6 +1,7 @@
 #include "motion/monotone_cubic.h"
 
-#include <algorithm>
+#include "motion/interval_search.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -36,17 +37,10 @@ MonotoneCubic::MonotoneCubic(std::vector<double> xs, std::vector<double> ys)
   }
 }
 
-namespace {
-size_t piece(const std::vector<double>& xs, double x) {
-  const auto it = std::upper_bound(xs.begin(), xs.end(), x);
-  return std::min<size_t>(std::max<std::ptrdiff_t>(1, it - xs.begin()), xs.size() - 1) - 1;
-}
-}  // namespace
-
 double MonotoneCubic::operator()(double x) const {
   if (xs_.size() == 1 || x <= xs_.front()) return ys_.front();
   if (x >= xs_.back()) return ys_.back();
-  const size_t i = piece(xs_, x);
+  const size_t i = interval_index(xs_, x);
   const double h = xs_[i + 1] - xs_[i], s = (x - xs_[i]) / h;
   // Hermite form around y[i], so a flat piece (equal keys, zero slopes) is exactly flat.
   return ys_[i] + (ys_[i + 1] - ys_[i]) * s * s * (3 - 2 * s) +
@@ -55,7 +49,7 @@ double MonotoneCubic::operator()(double x) const {
 
 double MonotoneCubic::derivative(double x) const {
   if (xs_.size() == 1 || x <= xs_.front() || x >= xs_.back()) return 0;
-  const size_t i = piece(xs_, x);
+  const size_t i = interval_index(xs_, x);
   const double h = xs_[i + 1] - xs_[i], s = (x - xs_[i]) / h;
   const double s2 = s * s;
   return ((6 * s2 - 6 * s) * ys_[i] + (3 * s2 - 4 * s + 1) * h * slopes_[i] +
