@@ -181,11 +181,11 @@ void BM_FrameWriter(benchmark::State& state) {
       Image copy = image;  // the renderer hands over a new frame each time
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", i);
-      if (!writer.submit((dir / name).string(), std::move(copy)).ok()) break;
+      if (!writer.submit((dir / name).string(), std::move(copy))) break;
     }
-    const flythrough::IoStatus done = writer.finish();
-    if (!done.ok()) {
-      state.SkipWithError(done.error.c_str());
+    const flythrough::Status done = writer.finish();
+    if (!done) {
+      state.SkipWithError(done.error().message().c_str());
       break;
     }
   }
@@ -200,9 +200,9 @@ void BM_WriteFileAtomically(benchmark::State& state) {
   const std::vector<uint8_t> bytes(900 * 1024, 0x5a);
   const std::string path = (std::filesystem::temp_directory_path() / "flythrough-bench-sync.bin").string();
   for (auto _ : state) {
-    const flythrough::IoStatus s = flythrough::write_file_atomically(path, bytes, {.sync = state.range(0) != 0});
-    if (!s.ok()) {
-      state.SkipWithError(s.error.c_str());
+    const flythrough::Status s = flythrough::write_file_atomically(path, bytes, {.sync = state.range(0) != 0});
+    if (!s) {
+      state.SkipWithError(s.error().message().c_str());
       break;
     }
   }

@@ -35,9 +35,9 @@ int run_compare(const CompareOptions& o) {
     return kExitBadInput;
   }
   if (!o.diff.empty()) {
-    const IoStatus written = write_png(o.diff, difference_image(expected.image, actual.image, o.limits.pixel_threshold));
-    if (!written.ok()) {
-      std::cerr << "flythrough: " << written.error << "\n";
+    const Status written = write_png(o.diff, difference_image(expected.image, actual.image, o.limits.pixel_threshold));
+    if (!written) {
+      std::cerr << "flythrough: " << written.error().message() << "\n";
       return kExitBadInput;
     }
   }

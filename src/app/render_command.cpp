@@ -79,9 +79,9 @@ bool prepare_output_folder(const std::string& dir) {
               << (ec ? ec.message() : "not a directory") << "\n";
     return false;
   }
-  const IoStatus probe = write_file_atomically((fs::path(dir) / ".flythrough-write-test").string(), "");
-  if (!probe.ok()) {
-    std::cerr << "flythrough: " << dir << ": output folder: not writable: " << probe.error << "\n";
+  const Status probe = write_file_atomically((fs::path(dir) / ".flythrough-write-test").string(), "");
+  if (!probe) {
+    std::cerr << "flythrough: " << dir << ": output folder: not writable: " << probe.error().message() << "\n";
     return false;
   }
   fs::remove(fs::path(dir) / ".flythrough-write-test", ec);
@@ -133,10 +133,10 @@ int run_render(const RenderOptions& options) {
   if (!prepare_output_folder(options.out_dir)) return kExitBadInput;
 
   // cameras.json lists every frame whatever --frames says, so all ranges write identical bytes.
-  const IoStatus cameras = write_file_atomically((fs::path(options.out_dir) / "cameras.json").string(),
+  const Status cameras = write_file_atomically((fs::path(options.out_dir) / "cameras.json").string(),
                                                  cameras_json(*path, fps, size->width, size->height));
-  if (!cameras.ok()) {
-    std::cerr << "flythrough: " << cameras.error << "\n";
+  if (!cameras) {
+    std::cerr << "flythrough: " << cameras.error().message() << "\n";
     return kExitRuntime;
   }
   if (frames.empty()) {
@@ -209,11 +209,11 @@ int run_render(const RenderOptions& options) {
     Image image = to_output_image(rgba, size->width, size->height, background->transparent);
     convert_seconds += seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    const IoStatus submitted =
+    const Status submitted =
         writer.submit((fs::path(options.out_dir) / frame_file_name(frame, total)).string(), std::move(image));
     queue_seconds += seconds_since(t0);
-    if (!submitted.ok()) {
-      failure = submitted.error;
+    if (!submitted) {
+      failure = submitted.error().message();
       return false;
     }
     progress.frame_done();
@@ -239,8 +239,8 @@ int run_render(const RenderOptions& options) {
   // Frames already drawn are finished even when interrupted: only complete frames are left.
   while (failure.empty() && !in_flight.empty() && hand_over_oldest()) {
   }
-  const IoStatus written = writer.finish();
-  if (failure.empty() && !written.ok()) failure = written.error;
+  const Status written = writer.finish();
+  if (failure.empty() && !written) failure = written.error().message();
   progress.finish();
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);

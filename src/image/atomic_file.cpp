@@ -15,8 +15,8 @@ namespace {
 // strerror text without strerror()'s shared buffer, so encoder threads can report concurrently.
 std::string errno_text(int error) { return std::error_code(error, std::generic_category()).message(); }
 
-IoStatus failure(const std::string& path, const std::string& step, int error) {
-  return {"cannot write " + path + ": " + step + ": " + errno_text(error)};
+tl::unexpected<Error> failure(const std::string& path, const std::string& step, int error) {
+  return cannot_write(path, step + ": " + errno_text(error));
 }
 
 // write() until everything is out: a file-size limit or a full disk first shows as a short write,
@@ -55,11 +55,11 @@ std::string temporary_path_for(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
-IoStatus write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
-                               const FileWriteOptions& options) {
-  if (path.empty()) return {"cannot write a file with an empty path"};
+Status write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
+                             const FileWriteOptions& options) {
+  if (path.empty()) return fail("", "", "cannot write a file with an empty path");
   if (std::filesystem::path(path).filename().empty())
-    return {"cannot write " + path + ": the path names a folder, not a file"};
+    return cannot_write(path, "the path names a folder, not a file");
 
   const std::string temp = temporary_path_for(path);
   // 0666 minus the umask: the same permissions a plain fopen() would give the file.
@@ -97,8 +97,8 @@ IoStatus write_file_atomically(const std::string& path, std::span<const uint8_t>
   return {};
 }
 
-IoStatus write_file_atomically(const std::string& path, std::string_view text,
-                               const FileWriteOptions& options) {
+Status write_file_atomically(const std::string& path, std::string_view text,
+                             const FileWriteOptions& options) {
   return write_file_atomically(
       path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()),
       options);

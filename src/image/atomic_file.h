@@ -3,11 +3,13 @@
 // go to a temporary file in the same folder (".<name>.tmp-<pid>-<tid>"), which is renamed over the
 // final name only after every write and the close succeeded; on any error it is removed.
 //
-//   flythrough::IoStatus s = flythrough::write_file_atomically("out/cameras.json", json_text);
-//   if (!s.ok()) return fail(s.error);  // "cannot write out/cameras.json: <step>: <strerror>"
+// Failures are one line in Error::what (file and where left empty, so message() is that line):
+//
+//   flythrough::Status s = flythrough::write_file_atomically("out/cameras.json", json_text);
+//   if (!s) return fail(s.error());  // "cannot write out/cameras.json: <step>: <strerror>"
 #pragma once
 
-#include "image/io_status.h"
+#include "base/error.h"
 
 #include <cstdint>
 #include <span>
@@ -24,10 +26,15 @@ struct FileWriteOptions {
   bool sync = false;
 };
 
-IoStatus write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
-                               const FileWriteOptions& options = {});
-IoStatus write_file_atomically(const std::string& path, std::string_view text,
-                               const FileWriteOptions& options = {});
+[[nodiscard]] Status write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
+                                           const FileWriteOptions& options = {});
+[[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view text,
+                                           const FileWriteOptions& options = {});
+
+// The image layer's failure for `path`: the one line "cannot write PATH: WHY" in Error::what.
+inline tl::unexpected<Error> cannot_write(const std::string& path, const std::string& why) {
+  return fail("", "", "cannot write " + path + ": " + why);
+}
 
 // The temporary name write_file_atomically uses for `path` from the calling thread; a name that
 // begins with "." + file name + ".tmp-" is one of ours (a killed process can leave one behind).

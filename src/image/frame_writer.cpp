@@ -24,27 +24,26 @@ FrameWriter::FrameWriter(const FrameWriterOptions& options)
 
 FrameWriter::~FrameWriter() { (void)finish(); }
 
-IoStatus FrameWriter::submit(std::string path, Image&& image) {
-  if (std::string problem = image_problem(image); !problem.empty())
-    return {"cannot write " + path + ": " + problem};
+Status FrameWriter::submit(std::string path, Image&& image) {
+  if (std::string problem = image_problem(image); !problem.empty()) return cannot_write(path, problem);
   if (std::string problem = png_options_problem(options_.png); !problem.empty())
-    return {"cannot write " + path + ": " + problem};
+    return cannot_write(path, problem);
   std::unique_lock lock(mutex_);
   has_space_.wait(lock, [&] {
     return failed_ || closing_ || queue_.size() < static_cast<size_t>(queue_capacity_);
   });
-  if (failed_) return {"frame " + path + " not written: an earlier frame failed: " + first_failure_};
-  if (closing_) return {"frame " + path + " not written: the frame writer was already finished"};
+  if (failed_) return fail("", "", "frame " + path + " not written: an earlier frame failed: " + first_failure_);
+  if (closing_) return fail("", "", "frame " + path + " not written: the frame writer was already finished");
   queue_.push_back(Job{counts_.submitted++, std::move(path), std::move(image)});
   lock.unlock();
   has_job_.notify_one();
   return {};
 }
 
-IoStatus FrameWriter::finish() {
+Status FrameWriter::finish() {
   {
     std::lock_guard lock(mutex_);
-    if (finished_) return {first_failure_};
+    if (finished_) return finish_status();
     closing_ = true;
   }
   has_job_.notify_all();
@@ -52,7 +51,12 @@ IoStatus FrameWriter::finish() {
   for (std::thread& worker : workers_) worker.join();
   std::lock_guard lock(mutex_);
   finished_ = true;
-  return {first_failure_};
+  return finish_status();
+}
+
+Status FrameWriter::finish_status() const {
+  if (first_failure_.empty()) return {};
+  return fail("", "", first_failure_);
 }
 
 FrameWriterCounts FrameWriter::counts() const {
@@ -83,21 +87,21 @@ void FrameWriter::run_encoder() {
     }
     has_space_.notify_one();
 
-    IoStatus status;
+    Status status;
     try {
       status = write_png(job.path, job.image, options_.png, options_.file);
     } catch (const std::exception& e) {  // an escaped exception would terminate the program
-      status = {"cannot write " + job.path + ": " + e.what()};
+      status = cannot_write(job.path, e.what());
     }
     job.image = Image{};
 
     bool stopped = false;
     {
       std::lock_guard lock(mutex_);
-      if (status.ok()) {
+      if (status) {
         ++counts_.written;
       } else {
-        record_failure(job.sequence, std::move(status.error));
+        record_failure(job.sequence, status.error().message());
         stopped = true;
       }
     }

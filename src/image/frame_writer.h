@@ -7,15 +7,14 @@
 //
 //   flythrough::FrameWriter writer({.threads = 2});
 //   for (int i = 0; i < frames; ++i) {
-//     flythrough::IoStatus s = writer.submit(frame_path(i), render(i));
-//     if (!s.ok()) break;  // a frame failed earlier (disk full, ...): stop rendering
+//     flythrough::Status s = writer.submit(frame_path(i), render(i));
+//     if (!s) break;  // a frame failed earlier (disk full, ...): stop rendering
 //   }
-//   flythrough::IoStatus done = writer.finish();  // waits for the last frames
+//   flythrough::Status done = writer.finish();  // waits for the last frames
 #pragma once
 
 #include "image/atomic_file.h"
 #include "image/image.h"
-#include "image/io_status.h"
 #include "image/png_io.h"
 
 #include <condition_variable>
@@ -54,12 +53,12 @@ class FrameWriter {
   // once, without taking the image, if the image or the PNG options are malformed (the writer goes
   // on), finish() was called, or an earlier frame failed (the error then quotes that failure).
   // Safe to call from several threads.
-  IoStatus submit(std::string path, Image&& image);
+  [[nodiscard]] Status submit(std::string path, Image&& image);
 
   // Waits until every queued frame is written or dropped and stops the threads. Returns the first
   // failure in submission order among the frames attempted, or ok. Calling it again returns the
   // same status. Call it from one thread (the owner), not concurrently with itself.
-  IoStatus finish();
+  [[nodiscard]] Status finish();
 
   FrameWriterCounts counts() const;
   int threads() const { return thread_count_; }
@@ -74,6 +73,7 @@ class FrameWriter {
 
   void run_encoder();
   void record_failure(uint64_t sequence, std::string error);  // needs mutex_ held
+  Status finish_status() const;  // first_failure_ as a Status; needs mutex_ held
 
   const FrameWriterOptions options_;
   const int thread_count_;
@@ -87,7 +87,7 @@ class FrameWriter {
   bool finished_ = false;
   bool failed_ = false;
   uint64_t first_failure_sequence_ = 0;
-  std::string first_failure_;
+  std::string first_failure_;  // the failed frame's one-line message; "" while none failed
   FrameWriterCounts counts_;
   std::vector<std::thread> workers_;
 };

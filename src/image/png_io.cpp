@@ -228,10 +228,10 @@ EncodePngResult encode_png(const Image& image, const PngOptions& options) {
   }
 }
 
-IoStatus write_png(const std::string& path, const Image& image, const PngOptions& options,
-                   const FileWriteOptions& file_options) {
+Status write_png(const std::string& path, const Image& image, const PngOptions& options,
+                 const FileWriteOptions& file_options) {
   const EncodePngResult encoded = encode_png(image, options);
-  if (!encoded.ok()) return {"cannot write " + path + ": " + encoded.error};
+  if (!encoded.ok()) return cannot_write(path, encoded.error);
   return write_file_atomically(path, encoded.bytes, file_options);
 }
 

@@ -10,14 +10,13 @@
 // I/O: encode_png/decode_png work on bytes in memory, write_png/read_png add the files.
 //
 //   flythrough::Image frame = flythrough::make_image(1280, 720, 3);
-//   flythrough::IoStatus s = flythrough::write_png("out/frame_00000.png", frame);
+//   flythrough::Status s = flythrough::write_png("out/frame_00000.png", frame);
 //   flythrough::ReadPngResult golden = flythrough::read_png("goldens/box.png");
 //   if (!golden.ok()) std::fprintf(stderr, "%s\n", golden.error.c_str());
 #pragma once
 
 #include "image/atomic_file.h"
 #include "image/image.h"
-#include "image/io_status.h"
 
 #include <cstdint>
 #include <span>
@@ -80,8 +79,9 @@ EncodePngResult encode_png(const Image& image, const PngOptions& options = {});
 // Encodes and writes atomically (see atomic_file.h): the file is complete or absent. Errors name
 // `path` and say what failed, e.g. "cannot write out/f.png: writing out/.f.png.tmp-12-12: File too
 // large".
-IoStatus write_png(const std::string& path, const Image& image, const PngOptions& options = {},
-                   const FileWriteOptions& file_options = {});
+[[nodiscard]] Status write_png(const std::string& path, const Image& image,
+                               const PngOptions& options = {},
+                               const FileWriteOptions& file_options = {});
 
 // Decodes any valid PNG. 8-bit RGB stays RGB8 (3 channels) and 8-bit RGBA stays RGBA8; every other
 // kind (palette, gray, gray+alpha, 16-bit, 1/2/4-bit, or RGB with a tRNS colour key) becomes RGBA8,

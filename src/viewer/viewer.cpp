@@ -243,9 +243,9 @@ void Viewer::toggle_orbit() {
 }
 
 bool Viewer::save(const std::string& file) {
-  const IoStatus written = write_file_atomically(file, write_path_json(editor_.spec()));
-  if (!written.ok()) {
-    message("save failed: " + written.error, true);
+  const Status written = write_file_atomically(file, write_path_json(editor_.spec()));
+  if (!written) {
+    message("save failed: " + written.error().message(), true);
     return false;
   }
   editor_.mark_saved();
@@ -690,9 +690,9 @@ bool Viewer::write_screenshot(const std::string& file, PixelSize size, std::stri
   for (int y = 0; y < size.height; ++y)  // GL rows start at the bottom, PNG rows at the top
     std::copy_n(rows.data() + size_t(size.height - 1 - y) * stride, stride, image.pixels.data() + size_t(y) * stride);
   // One image, not a sequence: the smallest file is worth the encoder's extra ~0.3 s.
-  const IoStatus written = write_png(file, image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
-  if (!written.ok()) {
-    *error = "screenshot: " + written.error;
+  const Status written = write_png(file, image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
+  if (!written) {
+    *error = "screenshot: " + written.error().message();
     return false;
   }
   log_ << "flythrough: screenshot " << file << " (" << size.width << "x" << size.height << ", frame "

@@ -27,11 +27,11 @@ std::string read_text(const std::string& path) {
 TEST(AtomicFile, WritesTextAndReplacesAnEarlierVersion) {
   test::ScratchDir dir;
   const std::string path = dir.file("cameras.json");
-  ASSERT_TRUE(write_file_atomically(path, std::string_view("{\"frames\": []}\n")).ok());
+  ASSERT_TRUE(write_file_atomically(path, std::string_view("{\"frames\": []}\n")).has_value());
   EXPECT_EQ(read_text(path), "{\"frames\": []}\n");
-  ASSERT_TRUE(write_file_atomically(path, std::string_view("{\"frames\": [1]}\n"), {.sync = true}).ok());
+  ASSERT_TRUE(write_file_atomically(path, std::string_view("{\"frames\": [1]}\n"), {.sync = true}).has_value());
   EXPECT_EQ(read_text(path), "{\"frames\": [1]}\n");
-  EXPECT_TRUE(write_file_atomically(dir.file("empty.txt"), std::string_view()).ok());
+  EXPECT_TRUE(write_file_atomically(dir.file("empty.txt"), std::string_view()).has_value());
   EXPECT_EQ(read_text(dir.file("empty.txt")), "");
   EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"cameras.json", "empty.txt"}));
 }
@@ -42,7 +42,7 @@ TEST(AtomicFile, NewFilesGetTheUsualPermissions) {
   const mode_t mask = ::umask(022);
   ::umask(mask);
   test::ScratchDir dir;
-  ASSERT_TRUE(write_file_atomically(dir.file("a.txt"), std::string_view("x")).ok());
+  ASSERT_TRUE(write_file_atomically(dir.file("a.txt"), std::string_view("x")).has_value());
   struct stat info {};
   ASSERT_EQ(::stat(dir.file("a.txt").c_str(), &info), 0);
   EXPECT_EQ(info.st_mode & 0777, 0666u & ~mask);
@@ -58,8 +58,8 @@ TEST(AtomicFile, TemporaryNameIsHiddenInTheSameFolder) {
 TEST(AtomicFile, NonexistentFolderFailsNamingThePath) {
   test::ScratchDir dir;
   const std::string path = dir.file("no_such_folder/frame_00000.png");
-  const IoStatus status = write_png(path, test::noisy_gradient(8, 8, 3, 1));
-  EXPECT_EQ(status.error, "cannot write " + path + ": cannot create temporary file " +
+  const Status status = write_png(path, test::noisy_gradient(8, 8, 3, 1));
+  EXPECT_EQ(test::error_text(status), "cannot write " + path + ": cannot create temporary file " +
                               temporary_path_for(path) + ": No such file or directory");
   EXPECT_TRUE(test::list_folder(dir.path()).empty());
 }
@@ -68,15 +68,15 @@ TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
   test::ScratchDir dir;
   std::filesystem::create_directory(dir.path() / "taken");
   const std::string taken = dir.file("taken");
-  const IoStatus status = write_file_atomically(taken, std::string_view("x"));
-  EXPECT_TRUE(test::starts_with_text(status.error, "cannot write " + taken + ": renaming ")) << status.error;
-  EXPECT_NE(status.error.find("Is a directory"), std::string::npos) << status.error;
+  const Status status = write_file_atomically(taken, std::string_view("x"));
+  EXPECT_TRUE(test::starts_with_text(test::error_text(status), "cannot write " + taken + ": renaming ")) << test::error_text(status);
+  EXPECT_NE(test::error_text(status).find("Is a directory"), std::string::npos) << test::error_text(status);
   EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{"taken"});
 
   const std::string slash = dir.file("out/");
-  EXPECT_EQ(write_file_atomically(slash, std::string_view("x")).error,
+  EXPECT_EQ(test::error_text(write_file_atomically(slash, std::string_view("x"))),
             "cannot write " + slash + ": the path names a folder, not a file");
-  EXPECT_EQ(write_file_atomically("", std::string_view("x")).error, "cannot write a file with an empty path");
+  EXPECT_EQ(test::error_text(write_file_atomically("", std::string_view("x"))), "cannot write a file with an empty path");
 }
 
 TEST(AtomicFile, ReadOnlyFolderFailsNamingThePath) {
@@ -89,7 +89,7 @@ TEST(AtomicFile, ReadOnlyFolderFailsNamingThePath) {
   // Root ignores folder permissions, so the child drops to an unprivileged user first.
   const std::string error = test::run_in_child([&]() -> std::string {
     if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return "cannot drop root";
-    return write_png(path, test::noisy_gradient(8, 8, 3, 1)).error;
+    return test::error_text(write_png(path, test::noisy_gradient(8, 8, 3, 1)));
   });
   EXPECT_TRUE(test::starts_with_text(error, "cannot write " + path + ": cannot create temporary file ")) << error;
   EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
@@ -118,10 +118,10 @@ TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFil
                     after = dir.file("frame_00002.png"), json = dir.file("cameras.json");
   const std::string report = with_file_size_limit(limit, [&]() -> std::string {
     std::string out;
-    out += "before:" + write_png(before, small).error + "\n";
-    out += "too_big:" + write_png(too_big, large).error + "\n";
-    out += "after:" + write_png(after, small).error + "\n";
-    out += "json:" + write_file_atomically(json, std::string(limit + 1, ' ')).error + "\n";
+    out += "before:" + test::error_text(write_png(before, small)) + "\n";
+    out += "too_big:" + test::error_text(write_png(too_big, large)) + "\n";
+    out += "after:" + test::error_text(write_png(after, small)) + "\n";
+    out += "json:" + test::error_text(write_file_atomically(json, std::string(limit + 1, ' '))) + "\n";
     return out;
   });
   // One line per write; the temporaries' pid/tid are the child's, so those lines are matched up to

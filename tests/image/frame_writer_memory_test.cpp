@@ -68,9 +68,9 @@ TEST(FrameWriterMemory, ImagesAliveNeverExceedQueueCapacityPlusThreads) {
       image.pixels[static_cast<size_t>(i) % image.pixels.size()] = 7;  // frames differ
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", i);
-      ASSERT_TRUE(writer.submit(dir.file(name), std::move(image)).ok());
+      ASSERT_TRUE(writer.submit(dir.file(name), std::move(image)).has_value());
     }
-    ASSERT_TRUE(writer.finish().ok());
+    ASSERT_TRUE(writer.finish().has_value());
     EXPECT_EQ(writer.counts().written, static_cast<uint64_t>(frames));
   }
   EXPECT_EQ(live_frames.load(), 0) << "every frame freed";

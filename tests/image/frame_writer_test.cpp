@@ -43,11 +43,11 @@ TEST(FrameWriter, TwoHundredFramesOnFourThreadsAllExistDecodeAndLeaveNoTemporari
     EXPECT_EQ(writer.threads(), 4);
     EXPECT_EQ(writer.queue_capacity(), 8);
     for (int i = 0; i < frames; ++i) {
-      ASSERT_TRUE(writer.submit(dir.file(frame_name(i)), frame_content(i, i % 2 ? 4 : 3)).ok());
+      ASSERT_TRUE(writer.submit(dir.file(frame_name(i)), frame_content(i, i % 2 ? 4 : 3)).has_value());
       expected_names.insert(frame_name(i));
     }
-    const IoStatus done = writer.finish();
-    EXPECT_TRUE(done.ok()) << done.error;
+    const Status done = writer.finish();
+    EXPECT_TRUE(done.has_value()) << test::error_text(done);
     const FrameWriterCounts counts = writer.counts();
     EXPECT_EQ(counts.submitted, 200u);
     EXPECT_EQ(counts.written, 200u);
@@ -68,29 +68,29 @@ TEST(FrameWriter, DefaultsFollowTheHardware) {
   const int hardware = static_cast<int>(std::thread::hardware_concurrency());
   EXPECT_EQ(writer.threads(), std::max(1, hardware));
   EXPECT_EQ(writer.queue_capacity(), 2 * writer.threads());
-  EXPECT_TRUE(writer.finish().ok());
+  EXPECT_TRUE(writer.finish().has_value());
 }
 
 TEST(FrameWriter, FirstFailureStopsLaterSubmitsAndIsWhatFinishReturns) {
   test::ScratchDir dir;
   FrameWriter writer({.threads = 2});
-  ASSERT_TRUE(writer.submit(dir.file(frame_name(0)), frame_content(0)).ok());
+  ASSERT_TRUE(writer.submit(dir.file(frame_name(0)), frame_content(0)).has_value());
   const std::string bad = dir.file("missing_folder/" + frame_name(1));
-  ASSERT_TRUE(writer.submit(bad, frame_content(1)).ok());  // fails later, on an encoder thread
+  ASSERT_TRUE(writer.submit(bad, frame_content(1)).has_value());  // fails later, on an encoder thread
   ASSERT_TRUE(eventually([&] { return writer.counts().failed == 1; }));
 
   Image next = frame_content(2);
-  const IoStatus refused = writer.submit(dir.file(frame_name(2)), std::move(next));
-  EXPECT_TRUE(test::starts_with_text(refused.error, "frame " + dir.file(frame_name(2)) +
+  const Status refused = writer.submit(dir.file(frame_name(2)), std::move(next));
+  EXPECT_TRUE(test::starts_with_text(test::error_text(refused), "frame " + dir.file(frame_name(2)) +
                                               " not written: an earlier frame failed: cannot write " + bad))
-      << refused.error;
+      << test::error_text(refused);
   EXPECT_FALSE(next.pixels.empty()) << "a refused frame stays with the caller";
 
-  const IoStatus done = writer.finish();
-  EXPECT_TRUE(test::starts_with_text(done.error, "cannot write " + bad + ": cannot create temporary file "))
-      << done.error;
-  EXPECT_NE(done.error.find("No such file or directory"), std::string::npos) << done.error;
-  EXPECT_EQ(writer.finish().error, done.error) << "finish() is idempotent";
+  const Status done = writer.finish();
+  EXPECT_TRUE(test::starts_with_text(test::error_text(done), "cannot write " + bad + ": cannot create temporary file "))
+      << test::error_text(done);
+  EXPECT_NE(test::error_text(done).find("No such file or directory"), std::string::npos) << test::error_text(done);
+  EXPECT_EQ(test::error_text(writer.finish()), test::error_text(done)) << "finish() is idempotent";
   EXPECT_EQ(writer.counts().written, 1u);
   EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{frame_name(0)});
 }
@@ -99,14 +99,14 @@ TEST(FrameWriter, SubmitAfterFinishAndMalformedImagesOrOptionsAreRefusedAtOnce) 
   test::ScratchDir dir;
   FrameWriter writer({.threads = 1});
   const std::string path = dir.file("bad.png");
-  EXPECT_EQ(writer.submit(path, make_image(4, 4, 1)).error,
+  EXPECT_EQ(test::error_text(writer.submit(path, make_image(4, 4, 1))),
             "cannot write " + path + ": image has 1 channels, expected 3 (RGB) or 4 (RGBA)");
-  ASSERT_TRUE(writer.submit(dir.file(frame_name(0)), frame_content(0)).ok()) << "the writer goes on";
+  ASSERT_TRUE(writer.submit(dir.file(frame_name(0)), frame_content(0)).has_value()) << "the writer goes on";
   FrameWriter bad_options({.threads = 1, .png = {.compression_level = 12}});
-  EXPECT_EQ(bad_options.submit(path, frame_content(0)).error,
+  EXPECT_EQ(test::error_text(bad_options.submit(path, frame_content(0))),
             "cannot write " + path + ": PNG compression level 12 is outside 0..9");
-  ASSERT_TRUE(writer.finish().ok());
-  EXPECT_EQ(writer.submit(dir.file(frame_name(1)), frame_content(1)).error,
+  ASSERT_TRUE(writer.finish().has_value());
+  EXPECT_EQ(test::error_text(writer.submit(dir.file(frame_name(1)), frame_content(1))),
             "frame " + dir.file(frame_name(1)) + " not written: the frame writer was already finished");
   EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{frame_name(0)});
 }
@@ -115,7 +115,7 @@ TEST(FrameWriter, DestructorWritesWhatWasQueued) {
   test::ScratchDir dir;
   {
     FrameWriter writer({.threads = 2, .queue_capacity = 30});
-    for (int i = 0; i < 20; ++i) ASSERT_TRUE(writer.submit(dir.file(frame_name(i)), frame_content(i)).ok());
+    for (int i = 0; i < 20; ++i) ASSERT_TRUE(writer.submit(dir.file(frame_name(i)), frame_content(i)).has_value());
   }
   EXPECT_EQ(test::list_folder(dir.path()).size(), 20u);
   for (int i = 0; i < 20; ++i) EXPECT_TRUE(read_png(dir.file(frame_name(i))).ok()) << i;
@@ -135,12 +135,12 @@ TEST(FrameWriter, FileSizeLimitFailsTheRenderCleanly) {
     int refused = 0;
     for (int i = 0; i < 40; ++i) {
       Image image = i == big_index ? test::noisy_gradient(400, 400, 4, 5) : frame_content(i);
-      if (!writer.submit(dir.file(frame_name(i)), std::move(image)).ok()) ++refused;
+      if (!writer.submit(dir.file(frame_name(i)), std::move(image)).has_value()) ++refused;
       if (i == big_index && !eventually([&] { return writer.counts().failed > 0; })) return "no failure";
     }
-    const IoStatus done = writer.finish();
+    const Status done = writer.finish();
     const FrameWriterCounts c = writer.counts();
-    return done.error + "\nrefused " + std::to_string(refused) + " submitted " + std::to_string(c.submitted) +
+    return test::error_text(done) + "\nrefused " + std::to_string(refused) + " submitted " + std::to_string(c.submitted) +
            " written " + std::to_string(c.written) + " failed " + std::to_string(c.failed) + " dropped " +
            std::to_string(c.dropped);
   });

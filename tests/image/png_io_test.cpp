@@ -77,7 +77,7 @@ TEST(PngRoundTrip, FileRoundTripForRgbAndRgbaAndOverwrite) {
   const std::string path = dir.file("frame_00000.png");
   for (int channels : {3, 4}) {
     const Image image = test::noisy_gradient(320, 180, channels, 5u + channels);
-    ASSERT_TRUE(write_png(path, image).ok());  // the second pass replaces the first file
+    ASSERT_TRUE(write_png(path, image).has_value());  // the second pass replaces the first file
     const ReadPngResult read = read_png(path);
     ASSERT_TRUE(read.ok()) << read.error;
     expect_same_image(read.image, image, "channels " + std::to_string(channels));
@@ -164,8 +164,8 @@ TEST(PngEncode, RejectsMalformedImagesAndOptionsWithoutWritingAFile) {
   };
   for (const auto& [image, message] : cases) {
     const std::string path = dir.file("bad.png");
-    const IoStatus status = write_png(path, image);
-    EXPECT_EQ(status.error, "cannot write " + path + ": " + message);
+    const Status status = write_png(path, image);
+    EXPECT_EQ(test::error_text(status), "cannot write " + path + ": " + message);
   }
   EXPECT_EQ(encode_png(make_image(2, 2, 3), {10, PngFilter::Sub}).error,
             "PNG compression level 10 is outside 0..9");

@@ -2,6 +2,7 @@
 // test images, and running a check in a forked child (for per-process limits like RLIMIT_FSIZE).
 #pragma once
 
+#include "base/error.h"
 #include "image/image.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,9 @@
 #include <string>
 
 namespace flythrough::test {
+
+// The one-line message of a failed Status, "" for success.
+inline std::string error_text(const Status& status) { return status ? "" : status.error().message(); }
 
 // A fresh folder under the test temp dir, removed with everything in it at scope exit.
 class ScratchDir {

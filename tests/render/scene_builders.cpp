@@ -116,8 +116,8 @@ void maybe_save(const Frame& frame, const std::string& name) {
   if (dir == nullptr || *dir == '\0' || name.empty() || frame.rgba.empty()) return;
   Image image{frame.width, frame.height, 4, frame.rgba};
   const std::string path = std::string(dir) + "/" + name + ".png";
-  const IoStatus status = write_png(path, image);
-  if (!status.ok()) std::fprintf(stderr, "%s\n", status.error.c_str());
+  const Status status = write_png(path, image);
+  if (!status) std::fprintf(stderr, "%s\n", status.error().message().c_str());
 }
 
 Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions& options,
