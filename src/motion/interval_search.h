@@ -1,5 +1,6 @@
-// The one "which table interval holds x" search of src/motion (pbrt's FindInterval): used by the
-// arc-length tables, the velocity ease, the monotone cubic and the frame table. breaks is sorted
+// The one "which table interval holds x" search of src/motion (pbrt's FindInterval). The arc-length
+// tables, the velocity ease and the monotone cubic use interval_index; the frame table uses
+// last_break_at_or_before (its last sample has no interval after it). breaks is sorted
 // non-decreasing; both functions return the index of the LAST breakpoint <= x, so at a breakpoint
 // x itself opens the interval that starts there. They differ only beyond the last breakpoint:
 //
@@ -8,7 +9,7 @@
 //   last_break_at_or_before(breaks, x)   floored at 0, NOT capped: n - 1 when x >= breaks.back()
 //                                        (needs n >= 1)
 //
-// Exact contract (n = breaks.size(), u = number of breakpoints <= x, i.e. std::upper_bound):
+// Exact contract (n = breaks.size(); one std::upper_bound, O(log n)):
 //   x < breaks[0]                     both give 0
 //   breaks[i] <= x < breaks[i + 1]    both give i
 //   x == breaks[n - 1]                interval_index n - 2, last_break_at_or_before n - 1
@@ -17,7 +18,7 @@
 //                                     last of the run, so the interval [breaks[k], breaks[k + 1]]
 //                                     has width > 0 unless the run ends the table (interval_index
 //                                     then gives n - 2, a zero-width interval the caller guards)
-//   x NaN                             no breakpoint compares >= x: treated as beyond the end
+//   x NaN                             x < b is false for every b: treated as beyond the end
 // key projects an element to its breakpoint, for tables of structs:
 //
 //   std::vector<double> xs{0, 1, 1, 3};
