@@ -79,6 +79,16 @@ TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
   EXPECT_EQ(test::error_text(write_file_atomically("", std::string_view("x"))), "cannot write a file with an empty path");
 }
 
+// The CLI prints "flythrough: " + message(): the whole line sits in what, so it prints unchanged
+// (a file field would go through one_line and be put first).
+TEST(AtomicFile, FailureIsOneLineInWhatWithNoFileOrWhere) {
+  const Status status = write_file_atomically("", std::string_view("x"));
+  ASSERT_FALSE(status.has_value());
+  EXPECT_EQ(status.error().file, "");
+  EXPECT_EQ(status.error().where, "");
+  EXPECT_EQ(status.error().message(), status.error().what);
+}
+
 TEST(AtomicFile, ReadOnlyFolderFailsNamingThePath) {
   test::ScratchDir dir;
   std::filesystem::permissions(dir.path(), std::filesystem::perms(0755));
