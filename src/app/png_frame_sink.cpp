@@ -38,11 +38,11 @@ Status PngFrameSink::take(const FramePixels& pixels) {
   Image image = to_output_image(pixels.rgba, pixels.width, pixels.height, keep_alpha_);
   convert_seconds_ += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const IoStatus submitted = writer_.submit(
+  const Status submitted = writer_.submit(
       (std::filesystem::path(out_dir_) / frame_file_name(pixels.frame, frame_count_)).string(), std::move(image));
   queue_seconds_ += seconds_since(t0);
   // The image layer's message is already the whole line.
-  if (!submitted.ok()) return fail("", "", submitted.error);
+  if (!submitted) return fail(submitted.error());
   progress_.frame_done();
   return {};
 }

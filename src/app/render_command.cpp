@@ -52,8 +52,8 @@ Status prepare_output_folder(const std::string& dir) {
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     return fail("", "", dir + ": output folder: cannot create: " + (ec ? ec.message() : "not a directory"));
-  const IoStatus probe = write_file_atomically((fs::path(dir) / ".flythrough-write-test").string(), "");
-  if (!probe.ok()) return fail("", "", dir + ": output folder: not writable: " + probe.error);
+  const Status probe = write_file_atomically((fs::path(dir) / ".flythrough-write-test").string(), "");
+  if (!probe) return fail("", "", dir + ": output folder: not writable: " + probe.error().message());
   fs::remove(fs::path(dir) / ".flythrough-write-test", ec);
   return {};
 }
@@ -146,9 +146,9 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   {
     SignalCapture capture;
     auto times = run_frame_loop(*renderer, *target, {plan.inputs.path, plan.inputs.fps, frames, &received_signal()}, sink);
-    const IoStatus written = writer.finish();
+    const Status written = writer.finish();
     if (!times) outcome = fail(times.error());
-    else if (!written.ok()) outcome = fail("", "", written.error);
+    else if (!written) outcome = fail(written.error());
     else loop_times = *times;
     progress.finish();
   }
@@ -167,10 +167,10 @@ int run_render(const RenderOptions& options) {
   }
   // cameras.json lists every frame whatever --frames says, so all ranges write identical bytes.
   const ImageSize size = plan->arguments.size;
-  const IoStatus cameras = write_file_atomically((fs::path(options.out_dir) / "cameras.json").string(),
+  const Status cameras = write_file_atomically((fs::path(options.out_dir) / "cameras.json").string(),
                                                  cameras_json(plan->inputs.path, plan->inputs.fps, size.width, size.height));
-  if (!cameras.ok()) {
-    std::cerr << "flythrough: " << cameras.error << "\n";
+  if (!cameras) {
+    std::cerr << "flythrough: " << cameras.error().message() << "\n";
     return kExitRuntime;
   }
   const int total = plan->inputs.frame_count;

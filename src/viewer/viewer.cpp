@@ -220,8 +220,8 @@ Status Viewer::write_screenshot(const std::string& file, PixelSize size) {
   for (int y = 0; y < size.height; ++y)  // GL rows start at the bottom, PNG rows at the top
     std::copy_n(rows.data() + size_t(size.height - 1 - y) * stride, stride, image.pixels.data() + size_t(y) * stride);
   // One image, not a sequence: the smallest file is worth the encoder's extra ~0.3 s.
-  const IoStatus written = write_png(file, image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
-  if (!written.ok()) return failure("screenshot: " + written.error);
+  const Status written = write_png(file, image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
+  if (!written) return failure("screenshot: " + written.error().message());
   log_ << "flythrough: screenshot " << file << " (" << size.width << "x" << size.height << ", frame "
        << state_.playback().frame() << ", t " << state_.playback().time() << " s)\n" << std::flush;
   return {};

@@ -141,9 +141,9 @@ void ViewerState::set_pose(const glm::dvec3& eye, const glm::dvec3& target) {
 }
 
 bool ViewerState::save(const std::string& file) {
-  const IoStatus written = write_file_atomically(file, write_path_json(editor_.spec()));
-  if (!written.ok()) {
-    message("save failed: " + written.error, true);
+  const Status written = write_file_atomically(file, write_path_json(editor_.spec()));
+  if (!written) {
+    message("save failed: " + written.error().message(), true);
     return false;
   }
   editor_.mark_saved();
