@@ -12,6 +12,3 @@ target_compile_definitions(scene_tests PRIVATE
   FLYTHROUGH_GLTF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf-samples")
 gtest_discover_tests(scene_tests PROPERTIES LABELS scene DISCOVERY_TIMEOUT 60)
 
-# Load-time benchmark for a generated ~1M-triangle GLB (not a test: it prints timings).
-add_executable(scene_load_bench scene_load_bench.cpp)
-target_link_libraries(scene_load_bench PRIVATE flythrough_scene nlohmann_json::nlohmann_json)
