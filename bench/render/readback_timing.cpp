@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   }
   auto context = create_offscreen_context(options);
   if (!context) {
-    std::fprintf(stderr, "render_readback_timing: %s\n", context.error.c_str());
+    std::fprintf(stderr, "render_readback_timing: %s\n", context.error().message().c_str());
     return 1;
   }
   GlContext& ctx = **context;
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   for (int samples : {1, 4}) {
     auto target = RenderTarget::create(ctx, {.width = 1280, .height = 720, .samples = samples});
     if (!target) {
-      std::fprintf(stderr, "render_readback_timing: %s\n", target.error.c_str());
+      std::fprintf(stderr, "render_readback_timing: %s\n", target.error().message().c_str());
       return 1;
     }
     std::vector<std::uint8_t> rgba(target->frame_bytes());

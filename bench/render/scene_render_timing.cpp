@@ -80,14 +80,14 @@ int main(int argc, char** argv) {
   }
   auto context = create_offscreen_context(options);
   if (!context) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", context.error.c_str());
+    std::fprintf(stderr, "scene_render_timing: %s\n", context.error().message().c_str());
     return 1;
   }
   GlContext& ctx = **context;
   std::printf("%s, %s\n", ctx.description().c_str(), ctx.renderer_string().c_str());
   auto target = RenderTarget::create(ctx, {.width = width, .height = height, .samples = samples});
   if (!target) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", target.error.c_str());
+    std::fprintf(stderr, "scene_render_timing: %s\n", target.error().message().c_str());
     return 1;
   }
 
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   }
   auto renderer = SceneRenderer::create(ctx, *loaded.scene, {});
   if (!renderer) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", renderer.error.c_str());
+    std::fprintf(stderr, "scene_render_timing: %s\n", renderer.error().message().c_str());
     return 1;
   }
   // Eye height along the course, from the start (z = 27) north to z = -27, looking ahead.
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   }
   auto grid_renderer = SceneRenderer::create(ctx, grid, {});
   if (!grid_renderer) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", grid_renderer.error.c_str());
+    std::fprintf(stderr, "scene_render_timing: %s\n", grid_renderer.error().message().c_str());
     return 1;
   }
   auto still = [](int) { return ViewCamera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60}; };

@@ -154,7 +154,7 @@ int run_render(const RenderOptions& options) {
   context_options.backend = options.backend;
   auto context = create_offscreen_context(context_options);
   if (!context) {
-    std::cerr << "flythrough: " << context.error << "\n";
+    std::cerr << "flythrough: " << context.error().message() << "\n";
     return kExitRuntime;
   }
   RendererOptions renderer_options;
@@ -163,12 +163,12 @@ int run_render(const RenderOptions& options) {
   renderer_options.exposure = options.exposure;
   auto renderer = SceneRenderer::create(**context, *scene, renderer_options);
   if (!renderer) {
-    std::cerr << "flythrough: " << renderer.error << "\n";
+    std::cerr << "flythrough: " << renderer.error().message() << "\n";
     return kExitRuntime;
   }
   auto target = RenderTarget::create(**context, {size->width, size->height, options.samples, DepthFormat::Depth24, 2});
   if (!target) {
-    std::cerr << "flythrough: " << target.error << "\n";
+    std::cerr << "flythrough: " << target.error().message() << "\n";
     return kExitRuntime;
   }
   if (!options.quiet) {

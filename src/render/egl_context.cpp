@@ -173,121 +173,151 @@ EGLContext create_on(const EglApi& api, const Candidate& c, EGLDisplay* display_
   return context;
 }
 
-}  // namespace
-
-GlResult<std::unique_ptr<GlContext>> create_egl_context(const OffscreenContextOptions& options) {
-  using Result = GlResult<std::unique_ptr<GlContext>>;
-  const std::string file = options.egl_library.empty() ? kDefaultLibrary : options.egl_library;
-  GlResult<SharedLibrary> library = SharedLibrary::open(file);
-  if (!library) return Result::failure("egl: " + library.error + " (Debian package libegl1)");
-
+// The core EGL 1.4 entry points of `library` (named `file` in messages).
+Result<EglApi> load_core_api(const SharedLibrary& library, const std::string& file) {
   EglApi api;
-  api.get_proc_address = library->symbol<PFNEGLGETPROCADDRESSPROC>("eglGetProcAddress");
-  api.get_error = library->symbol<PFNEGLGETERRORPROC>("eglGetError");
-  api.query_string = library->symbol<PFNEGLQUERYSTRINGPROC>("eglQueryString");
-  api.initialize = library->symbol<PFNEGLINITIALIZEPROC>("eglInitialize");
-  api.bind_api = library->symbol<PFNEGLBINDAPIPROC>("eglBindAPI");
-  api.choose_config = library->symbol<PFNEGLCHOOSECONFIGPROC>("eglChooseConfig");
-  api.create_context = library->symbol<PFNEGLCREATECONTEXTPROC>("eglCreateContext");
-  api.destroy_context = library->symbol<PFNEGLDESTROYCONTEXTPROC>("eglDestroyContext");
-  api.make_current = library->symbol<PFNEGLMAKECURRENTPROC>("eglMakeCurrent");
+  api.get_proc_address = library.symbol<PFNEGLGETPROCADDRESSPROC>("eglGetProcAddress");
+  api.get_error = library.symbol<PFNEGLGETERRORPROC>("eglGetError");
+  api.query_string = library.symbol<PFNEGLQUERYSTRINGPROC>("eglQueryString");
+  api.initialize = library.symbol<PFNEGLINITIALIZEPROC>("eglInitialize");
+  api.bind_api = library.symbol<PFNEGLBINDAPIPROC>("eglBindAPI");
+  api.choose_config = library.symbol<PFNEGLCHOOSECONFIGPROC>("eglChooseConfig");
+  api.create_context = library.symbol<PFNEGLCREATECONTEXTPROC>("eglCreateContext");
+  api.destroy_context = library.symbol<PFNEGLDESTROYCONTEXTPROC>("eglDestroyContext");
+  api.make_current = library.symbol<PFNEGLMAKECURRENTPROC>("eglMakeCurrent");
   if (api.get_proc_address == nullptr || api.get_error == nullptr || api.query_string == nullptr ||
       api.initialize == nullptr || api.bind_api == nullptr || api.choose_config == nullptr ||
       api.create_context == nullptr || api.destroy_context == nullptr || api.make_current == nullptr) {
-    return Result::failure("egl: " + file + " lacks core EGL 1.4 functions");
+    return fail("", "", "egl: " + file + " lacks core EGL 1.4 functions");
   }
+  return api;
+}
 
-  // Client extensions (EGL_NO_DISPLAY): what can be asked before any display exists.
+// What the client extensions (asked of EGL_NO_DISPLAY, before any display exists) offer.
+struct ClientPlatforms {
+  bool surfaceless = false;  // EGL_MESA_platform_surfaceless
+  bool devices = false;      // EGL device enumeration, platform and query
+};
+
+// Checks the client extensions a windowless context needs and loads the extension entry points.
+Result<ClientPlatforms> load_client_extensions(EglApi& api, const std::string& file) {
   const char* client = api.query_string(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!has_extension(client, "EGL_EXT_platform_base")) {
-    return Result::failure("egl: " + file +
-                           " has no EGL_EXT_platform_base, so no display without a window system");
+    return fail("", "", "egl: " + file + " has no EGL_EXT_platform_base, so no display without a window system");
   }
   if (!has_extension(client, "EGL_KHR_client_get_all_proc_addresses")) {
-    return Result::failure("egl: " + file +
-                           " has no EGL_KHR_client_get_all_proc_addresses, so eglGetProcAddress "
-                           "cannot load core OpenGL");
+    return fail("", "", "egl: " + file +
+                            " has no EGL_KHR_client_get_all_proc_addresses, so eglGetProcAddress "
+                            "cannot load core OpenGL");
   }
   api.get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(api.get_proc_address("eglGetPlatformDisplayEXT"));
-  const bool surfaceless = has_extension(client, "EGL_MESA_platform_surfaceless");
-  const bool devices = has_extension(client, "EGL_EXT_device_enumeration") &&
-                       has_extension(client, "EGL_EXT_platform_device") &&
-                       has_extension(client, "EGL_EXT_device_query");
-  if (devices) {
-    api.query_devices =
-        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(api.get_proc_address("eglQueryDevicesEXT"));
+  ClientPlatforms platforms;
+  platforms.surfaceless = has_extension(client, "EGL_MESA_platform_surfaceless");
+  platforms.devices = has_extension(client, "EGL_EXT_device_enumeration") &&
+                      has_extension(client, "EGL_EXT_platform_device") &&
+                      has_extension(client, "EGL_EXT_device_query");
+  if (platforms.devices) {
+    api.query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(api.get_proc_address("eglQueryDevicesEXT"));
     api.query_device_string =
         reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(api.get_proc_address("eglQueryDeviceStringEXT"));
   }
   if (api.get_platform_display == nullptr) {
-    return Result::failure("egl: " + file +
-                           " lists EGL_EXT_platform_base but has no eglGetPlatformDisplayEXT");
+    return fail("", "", "egl: " + file + " lists EGL_EXT_platform_base but has no eglGetPlatformDisplayEXT");
   }
+  return platforms;
+}
 
-  // Devices split into GPUs and software rasterizers (Mesa marks llvmpipe EGL_MESA_device_software).
+// The EGL devices, split into GPUs and software rasterizers (Mesa marks llvmpipe
+// EGL_MESA_device_software).
+struct DeviceCandidates {
   std::vector<Candidate> gpus, software;
-  if (devices && api.query_devices != nullptr && api.query_device_string != nullptr) {
-    std::array<EGLDeviceEXT, kMaxDevices> list{};
-    EGLint count = 0;
-    if (api.query_devices(kMaxDevices, list.data(), &count) == EGL_TRUE) {
-      for (EGLint i = 0; i < count; ++i) {
-        const char* ext = api.query_device_string(list[i], EGL_EXTENSIONS);
-        const bool is_software = has_extension(ext, "EGL_MESA_device_software");
-        const std::string label = std::string("EGL_EXT_platform_device ") + std::to_string(i) +
-                                  (is_software ? " (software)" : "");
-        (is_software ? software : gpus).push_back({EGL_PLATFORM_DEVICE_EXT, list[i], label});
-      }
-    }
+};
+
+DeviceCandidates enumerate_devices(const EglApi& api, bool devices) {
+  DeviceCandidates out;
+  if (!devices || api.query_devices == nullptr || api.query_device_string == nullptr) return out;
+  std::array<EGLDeviceEXT, kMaxDevices> list{};
+  EGLint count = 0;
+  if (api.query_devices(kMaxDevices, list.data(), &count) != EGL_TRUE) return out;
+  for (EGLint i = 0; i < count; ++i) {
+    const char* ext = api.query_device_string(list[i], EGL_EXTENSIONS);
+    const bool is_software = has_extension(ext, "EGL_MESA_device_software");
+    const std::string label =
+        std::string("EGL_EXT_platform_device ") + std::to_string(i) + (is_software ? " (software)" : "");
+    (is_software ? out.software : out.gpus).push_back({EGL_PLATFORM_DEVICE_EXT, list[i], label});
   }
+  return out;
+}
+
+// The displays to try, in order, for the platform the options ask for.
+Result<std::vector<Candidate>> choose_candidates(EglPlatform platform, const ClientPlatforms& client,
+                                                 const DeviceCandidates& found, const std::string& file) {
   std::vector<Candidate> candidates;
   const Candidate surfaceless_candidate{EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
                                         "EGL_MESA_platform_surfaceless"};
-  switch (options.egl_platform) {
+  switch (platform) {
     case EglPlatform::Auto:
-      candidates = gpus;
-      if (surfaceless) candidates.push_back(surfaceless_candidate);
-      candidates.insert(candidates.end(), software.begin(), software.end());
+      candidates = found.gpus;
+      if (client.surfaceless) candidates.push_back(surfaceless_candidate);
+      candidates.insert(candidates.end(), found.software.begin(), found.software.end());
       break;
     case EglPlatform::Device:
-      candidates = gpus;
-      candidates.insert(candidates.end(), software.begin(), software.end());
+      candidates = found.gpus;
+      candidates.insert(candidates.end(), found.software.begin(), found.software.end());
       if (candidates.empty()) {
-        return Result::failure(
-            "egl: no EGL device (" + file +
-            (devices ? " enumerates none)" : " lacks EGL_EXT_device_enumeration/EGL_EXT_platform_device)"));
+        return fail("", "",
+                    "egl: no EGL device (" + file +
+                        (client.devices ? " enumerates none)"
+                                        : " lacks EGL_EXT_device_enumeration/EGL_EXT_platform_device)"));
       }
       break;
     case EglPlatform::Surfaceless:
-      if (!surfaceless) return Result::failure("egl: " + file + " has no EGL_MESA_platform_surfaceless");
+      if (!client.surfaceless) return fail("", "", "egl: " + file + " has no EGL_MESA_platform_surfaceless");
       candidates.push_back(surfaceless_candidate);
       break;
   }
   if (candidates.empty()) {
-    return Result::failure("egl: " + file + " offers neither EGL devices nor EGL_MESA_platform_surfaceless");
+    return fail("", "", "egl: " + file + " offers neither EGL devices nor EGL_MESA_platform_surfaceless");
   }
+  return candidates;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GlContext>> create_egl_context(const OffscreenContextOptions& options) {
+  const std::string file = options.egl_library.empty() ? kDefaultLibrary : options.egl_library;
+  Result<SharedLibrary> library = SharedLibrary::open(file);
+  if (!library) return fail("", "", "egl: " + library.error().message() + " (Debian package libegl1)");
+  Result<EglApi> api = load_core_api(*library, file);
+  if (!api) return fail(api.error());
+  Result<ClientPlatforms> client = load_client_extensions(*api, file);
+  if (!client) return fail(client.error());
+  Result<std::vector<Candidate>> candidates =
+      choose_candidates(options.egl_platform, *client, enumerate_devices(*api, client->devices), file);
+  if (!candidates) return fail(candidates.error());
 
   std::string reasons;
-  for (const Candidate& c : candidates) {
+  for (const Candidate& c : *candidates) {
     EGLDisplay display = EGL_NO_DISPLAY;
     std::string how, why;
-    EGLContext raw = create_on(api, c, &display, &how, &why);
+    EGLContext raw = create_on(*api, c, &display, &how, &why);
     if (raw == EGL_NO_CONTEXT) {
       reasons += (reasons.empty() ? "" : "; ") + why;
       continue;
     }
     // Each context holds its own reference to the library (dlopen counts them).
-    GlResult<SharedLibrary> reference = SharedLibrary::open(file);
+    Result<SharedLibrary> reference = SharedLibrary::open(file);
     if (!reference) {
-      api.destroy_context(display, raw);
-      return Result::failure("egl: " + reference.error);
+      api->destroy_context(display, raw);
+      return fail("", "", "egl: " + reference.error().message());
     }
-    auto context = std::make_unique<EglContext>(std::move(*reference), api, display, raw, how);
+    auto context = std::make_unique<EglContext>(std::move(*reference), *api, display, raw, how);
     std::string error;
-    if (context->init(&error)) return Result::success(std::move(context));
+    if (context->init(&error)) return context;
     reasons += (reasons.empty() ? "" : "; ") + c.label + ": " + error;
   }
-  return Result::failure("egl: no OpenGL context: " + reasons);
+  return fail("", "", "egl: no OpenGL context: " + reasons);
 }
 
 }  // namespace flythrough

@@ -22,21 +22,21 @@ std::string gl_string(const GladGLContext& gl, GLenum name) {
 
 }  // namespace
 
-GlResult<GlVersion> load_gl(GladGLContext& gl, GLADloadfunc get_proc_address) {
+Result<GlVersion> load_gl(GladGLContext& gl, GLADloadfunc get_proc_address) {
   gl = GladGLContext{};
   const int loaded = gladLoadGLContext(&gl, get_proc_address);
   if (loaded == 0 || gl.GetString == nullptr) {
-    return GlResult<GlVersion>::failure(
+    return fail("", "", 
         "cannot load OpenGL functions (no current context, or glGetString/GL_VERSION failed)");
   }
   const GlVersion version{GLAD_VERSION_MAJOR(loaded), GLAD_VERSION_MINOR(loaded)};
   if (version < kMinGlVersion) {
-    return GlResult<GlVersion>::failure(
+    return fail("", "", 
         "OpenGL " + std::to_string(version.major) + "." + std::to_string(version.minor) + " (\"" +
         gl_string(gl, GL_VERSION) + "\") is too old: need " + std::to_string(kMinGlVersion.major) +
         "." + std::to_string(kMinGlVersion.minor) + " core or newer");
   }
-  return GlResult<GlVersion>::success(version);
+  return Result<GlVersion>(version);
 }
 
 GlContext::~GlContext() {
@@ -74,9 +74,9 @@ bool GlContext::is_current() const { return t_current == this; }
 
 bool GlContext::load(GLADloadfunc get_proc_address, std::string* error) {
   if (!make_current(error)) return false;
-  GlResult<GlVersion> v = load_gl(gl_, get_proc_address);
+  Result<GlVersion> v = load_gl(gl_, get_proc_address);
   if (!v) {
-    if (error != nullptr) *error = v.error;
+    if (error != nullptr) *error = v.error().message();
     return false;
   }
   version_ = *v;
@@ -92,18 +92,18 @@ void GlContext::destroy_released(const std::function<void()>& destroy) {
 
 std::span<const std::string_view> offscreen_backend_names() { return kBackendNames; }
 
-GlResult<std::unique_ptr<GlContext>> create_offscreen_context(const OffscreenContextOptions& options) {
+Result<std::unique_ptr<GlContext>> create_offscreen_context(const OffscreenContextOptions& options) {
   const std::string_view backend = options.backend.empty() ? kBackendNames[0] : options.backend;
   if (backend != "osmesa" && backend != "egl") {
     std::string names;
     for (std::string_view n : kBackendNames) names += (names.empty() ? "" : ", ") + std::string(n);
-    return GlResult<std::unique_ptr<GlContext>>::failure("unknown GL backend \"" + std::string(backend) +
+    return fail("", "", "unknown GL backend \"" + std::string(backend) +
                                                          "\" (expected one of: " + names + ")");
   }
   // A library creating a context may look at the current one, which may belong to another library.
   GlContext* previous = t_current;
   if (previous != nullptr) previous->release_current();
-  GlResult<std::unique_ptr<GlContext>> r =
+  Result<std::unique_ptr<GlContext>> r =
       backend == "osmesa" ? create_osmesa_context(options) : create_egl_context(options);
   if (!r && previous != nullptr) (void)previous->make_current();
   return r;

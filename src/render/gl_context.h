@@ -7,7 +7,7 @@
 //   flythrough::OffscreenContextOptions opts;
 //   opts.backend = "egl";  // or "osmesa", the default
 //   auto r = flythrough::create_offscreen_context(opts);
-//   if (!r) { std::cerr << "flythrough: " << r.error << "\n"; return 1; }
+//   if (!r) { std::cerr << "flythrough: " << r.error().message() << "\n"; return 1; }
 //   std::unique_ptr<flythrough::GlContext> ctx = std::move(*r);  // current on this thread
 //   const GladGLContext& gl = ctx->gl();
 //   gl.ClearColor(0, 0, 0, 1);
@@ -23,7 +23,7 @@
 // members make it current themselves.
 #pragma once
 
-#include "render/gl_result.h"
+#include "base/error.h"
 
 #include <glad/gl.h>
 
@@ -47,7 +47,7 @@ inline constexpr GlVersion kMinGlVersion{3, 3};
 
 // Fills `gl` through `get_proc_address` for the context current on this thread, for any backend.
 // Returns the context's version, or an error if nothing loads or the version is below kMinGlVersion.
-GlResult<GlVersion> load_gl(GladGLContext& gl, GLADloadfunc get_proc_address);
+Result<GlVersion> load_gl(GladGLContext& gl, GLADloadfunc get_proc_address);
 
 class GlContext {
  public:
@@ -115,6 +115,6 @@ std::span<const std::string_view> offscreen_backend_names();
 // what failed, e.g.
 //   unknown GL backend "vulkan" (expected one of: osmesa, egl)
 //   osmesa: cannot load libOSMesa.so.8: ...: cannot open shared object file (Debian package libosmesa6)
-GlResult<std::unique_ptr<GlContext>> create_offscreen_context(const OffscreenContextOptions& options);
+Result<std::unique_ptr<GlContext>> create_offscreen_context(const OffscreenContextOptions& options);
 
 }  // namespace flythrough

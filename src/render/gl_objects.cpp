@@ -38,7 +38,7 @@ const char* stage_name(GLenum type) {
 }
 
 // A driver log as one line: trailing blanks and NULs dropped, line breaks replaced by " | ".
-std::string one_line(std::string log) {
+std::string join_log_lines(std::string log) {
   while (!log.empty() && (log.back() == '\0' || log.back() == '\n' || log.back() == '\r' ||
                           log.back() == ' ')) {
     log.pop_back();
@@ -60,7 +60,7 @@ std::string shader_log(const GladGLContext& gl, GLuint shader) {
   gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(length > 0 ? length : 0), '\0');
   if (length > 0) gl.GetShaderInfoLog(shader, length, nullptr, log.data());
-  return one_line(std::move(log));
+  return join_log_lines(std::move(log));
 }
 
 std::string program_log(const GladGLContext& gl, GLuint program) {
@@ -68,7 +68,7 @@ std::string program_log(const GladGLContext& gl, GLuint program) {
   gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(length > 0 ? length : 0), '\0');
   if (length > 0) gl.GetProgramInfoLog(program, length, nullptr, log.data());
-  return one_line(std::move(log));
+  return join_log_lines(std::move(log));
 }
 
 }  // namespace
@@ -139,21 +139,20 @@ GLint GlProgram::attrib_location(const char* name) const {
   return context_->gl().GetAttribLocation(id_, name);
 }
 
-GlResult<GlProgram> build_program(GlContext& context, std::string_view name,
+Result<GlProgram> build_program(GlContext& context, std::string_view name,
                                   std::span<const ShaderStage> stages) {
-  using Result = GlResult<GlProgram>;
   const std::string label = "program \"" + std::string(name) + "\"";
   std::string error;
-  if (!context.make_current(&error)) return Result::failure(label + ": " + error);
-  if (stages.empty()) return Result::failure(label + ": no shader stages");
+  if (!context.make_current(&error)) return fail("", "", label + ": " + error);
+  if (stages.empty()) return fail("", "", label + ": no shader stages");
   const GladGLContext& gl = context.gl();
 
   GlProgram program(context, gl.CreateProgram());
-  if (program.id() == 0) return Result::failure(label + ": glCreateProgram failed");
+  if (program.id() == 0) return fail("", "", label + ": glCreateProgram failed");
   for (const ShaderStage& stage : stages) {
     const GLuint shader = gl.CreateShader(stage.type);
     if (shader == 0) {
-      return Result::failure(label + ": " + stage_name(stage.type) + ": glCreateShader failed (" +
+      return fail("", "", label + ": " + stage_name(stage.type) + ": glCreateShader failed (" +
                              gl_error_name(gl.GetError()) + ")");
     }
     const GLchar* text = stage.source.data();
@@ -165,7 +164,7 @@ GlResult<GlProgram> build_program(GlContext& context, std::string_view name,
     if (compiled != GL_TRUE) {
       std::string log = shader_log(gl, shader);
       gl.DeleteShader(shader);
-      return Result::failure(label + ": " + stage_name(stage.type) + ": compile failed: " + log);
+      return fail("", "", label + ": " + stage_name(stage.type) + ": compile failed: " + log);
     }
     gl.AttachShader(program.id(), shader);
     gl.DeleteShader(shader);  // flagged; freed with the program
@@ -173,8 +172,8 @@ GlResult<GlProgram> build_program(GlContext& context, std::string_view name,
   gl.LinkProgram(program.id());
   GLint linked = GL_FALSE;
   gl.GetProgramiv(program.id(), GL_LINK_STATUS, &linked);
-  if (linked != GL_TRUE) return Result::failure(label + ": link failed: " + program_log(gl, program.id()));
-  return Result::success(std::move(program));
+  if (linked != GL_TRUE) return fail("", "", label + ": link failed: " + program_log(gl, program.id()));
+  return program;
 }
 
 std::string gl_error_name(GLenum code) {

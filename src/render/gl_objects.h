@@ -6,13 +6,13 @@
 //   ctx.gl().BindBuffer(GL_ARRAY_BUFFER, vbo.id());
 //   const flythrough::ShaderStage stages[] = {{GL_VERTEX_SHADER, vs_text}, {GL_FRAGMENT_SHADER, fs_text}};
 //   auto program = flythrough::build_program(ctx, "pbr", stages);
-//   if (!program) { std::cerr << "flythrough: " << program.error << "\n"; return 1; }
+//   if (!program) { std::cerr << "flythrough: " << program.error().message() << "\n"; return 1; }
 //   ctx.gl().UseProgram(program->id());
 //   ctx.gl().Uniform1i(program->uniform_location("base_color"), 0);
 #pragma once
 
 #include "render/gl_context.h"
-#include "render/gl_result.h"
+#include "base/error.h"
 
 #include <glad/gl.h>
 
@@ -83,7 +83,7 @@ class GlProgram {
   GLint attrib_location(const char* name) const;
 
  private:
-  friend GlResult<GlProgram> build_program(GlContext&, std::string_view, std::span<const ShaderStage>);
+  friend Result<GlProgram> build_program(GlContext&, std::string_view, std::span<const ShaderStage>);
   GlProgram(GlContext& context, GLuint id) : context_(&context), id_(id) {}
   void reset();
 
@@ -94,7 +94,7 @@ class GlProgram {
 // Compiles every stage and links them on `context` (made current first). `name` labels errors:
 //   program "pbr": fragment shader: compile failed: 0:12(3): error: `colr' undeclared
 // The driver's log is kept whole, its lines joined with " | " so the message stays one line.
-GlResult<GlProgram> build_program(GlContext& context, std::string_view name,
+Result<GlProgram> build_program(GlContext& context, std::string_view name,
                                   std::span<const ShaderStage> stages);
 
 // The name of a glGetError code ("GL_INVALID_OPERATION"), or "GL error 0x...." for others.

@@ -9,9 +9,9 @@
 namespace flythrough {
 
 // OSMesa (Mesa's llvmpipe, no window system): OSMesaCreateContextAttribs, core profile.
-GlResult<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextOptions& options);
+Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextOptions& options);
 // EGL without a display: a device (EGL_EXT_platform_device) or EGL_MESA_platform_surfaceless, no
 // surface (EGL_KHR_surfaceless_context).
-GlResult<std::unique_ptr<GlContext>> create_egl_context(const OffscreenContextOptions& options);
+Result<std::unique_ptr<GlContext>> create_egl_context(const OffscreenContextOptions& options);
 
 }  // namespace flythrough

@@ -61,11 +61,10 @@ class OsMesaContext final : public GlContext {
 
 }  // namespace
 
-GlResult<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextOptions& options) {
-  using Result = GlResult<std::unique_ptr<GlContext>>;
+Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextOptions& options) {
   const std::string file = options.osmesa_library.empty() ? kDefaultLibrary : options.osmesa_library;
-  GlResult<SharedLibrary> library = SharedLibrary::open(file);
-  if (!library) return Result::failure("osmesa: " + library.error + " (Debian package libosmesa6)");
+  Result<SharedLibrary> library = SharedLibrary::open(file);
+  if (!library) return fail("", "", "osmesa: " + library.error().message() + " (Debian package libosmesa6)");
 
   OsMesaApi api;
   api.create_context_attribs =
@@ -75,7 +74,7 @@ GlResult<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContex
   api.get_proc_address = library->symbol<decltype(api.get_proc_address)>("OSMesaGetProcAddress");
   if (api.create_context_attribs == nullptr || api.destroy_context == nullptr ||
       api.make_current == nullptr || api.get_proc_address == nullptr) {
-    return Result::failure("osmesa: " + file +
+    return fail("", "", "osmesa: " + file +
                            " lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress "
                            "(need Mesa 12 or newer)");
   }
@@ -97,16 +96,16 @@ GlResult<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContex
                                     0};
   OSMesaContext raw = api.create_context_attribs(attribs.data(), nullptr);
   if (raw == nullptr) {
-    return Result::failure("osmesa: OSMesaCreateContextAttribs refused an OpenGL " +
+    return fail("", "", "osmesa: OSMesaCreateContextAttribs refused an OpenGL " +
                            std::to_string(kMinGlVersion.major) + "." +
                            std::to_string(kMinGlVersion.minor) + " core-profile context");
   }
   auto context = std::make_unique<OsMesaContext>(std::move(*library), api, raw);
   std::string error;
   if (!context->init(&error)) {
-    return Result::failure(error.rfind("osmesa:", 0) == 0 ? error : "osmesa: " + error);
+    return fail("", "", error.rfind("osmesa:", 0) == 0 ? error : "osmesa: " + error);
   }
-  return Result::success(std::move(context));
+  return context;
 }
 
 }  // namespace flythrough

@@ -42,13 +42,16 @@ RenderTarget::RenderTarget(GlContext& context, const RenderTargetDesc& desc, int
   slots_.resize(static_cast<std::size_t>(slots));
 }
 
-GlResult<RenderTarget> RenderTarget::create(GlContext& context, const RenderTargetDesc& desc) {
-  using Result = GlResult<RenderTarget>;
-  std::string error;
-  if (!context.make_current(&error)) return Result::failure("render target: " + error);
-  const GladGLContext& gl = context.gl();
-  drain_errors(gl);  // so the check below sees only this function's errors
+namespace {
 
+// The sample count to allocate: 0 and 1 both mean no MSAA.
+int requested_samples(const RenderTargetDesc& desc) { return desc.samples <= 1 ? 1 : desc.samples; }
+int requested_slots(const RenderTargetDesc& desc) {
+  return desc.readback_slots == 0 ? kDefaultReadbackSlots : desc.readback_slots;
+}
+
+// `desc` against the current context's size, sample and slot limits.
+Status check_limits(const GladGLContext& gl, const RenderTargetDesc& desc) {
   const GLint max_renderbuffer = get_integer(gl, GL_MAX_RENDERBUFFER_SIZE);
   const GLint max_texture = get_integer(gl, GL_MAX_TEXTURE_SIZE);
   GLint max_viewport[2] = {0, 0};
@@ -58,32 +61,58 @@ GlResult<RenderTarget> RenderTarget::create(GlContext& context, const RenderTarg
   const GLint max_samples = get_integer(gl, GL_MAX_SAMPLES);
 
   if (desc.width < 1 || desc.width > max_width) {
-    return Result::failure("render target: width " + std::to_string(desc.width) + " is outside 1.." +
-                           std::to_string(max_width) + " (this context's limit)");
+    return fail("", "", "render target: width " + std::to_string(desc.width) + " is outside 1.." +
+                            std::to_string(max_width) + " (this context's limit)");
   }
   if (desc.height < 1 || desc.height > max_height) {
-    return Result::failure("render target: height " + std::to_string(desc.height) + " is outside 1.." +
-                           std::to_string(max_height) + " (this context's limit)");
+    return fail("", "", "render target: height " + std::to_string(desc.height) + " is outside 1.." +
+                            std::to_string(max_height) + " (this context's limit)");
   }
-  const int samples = desc.samples <= 1 ? 1 : desc.samples;
-  if (desc.samples < 0 || samples > max_samples) {
-    return Result::failure("render target: samples " + std::to_string(desc.samples) + " is outside 0.." +
-                           std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
+  if (desc.samples < 0 || requested_samples(desc) > max_samples) {
+    return fail("", "", "render target: samples " + std::to_string(desc.samples) + " is outside 0.." +
+                            std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
   }
-  const int slots = desc.readback_slots == 0 ? kDefaultReadbackSlots : desc.readback_slots;
+  const int slots = requested_slots(desc);
   if (slots < 1 || slots > kMaxReadbackSlots) {
-    return Result::failure("render target: readback_slots " + std::to_string(desc.readback_slots) +
-                           " is outside 1.." + std::to_string(kMaxReadbackSlots) + " (0 means " +
-                           std::to_string(kDefaultReadbackSlots) + ")");
+    return fail("", "", "render target: readback_slots " + std::to_string(desc.readback_slots) +
+                            " is outside 1.." + std::to_string(kMaxReadbackSlots) + " (0 means " +
+                            std::to_string(kDefaultReadbackSlots) + ")");
   }
+  return {};
+}
 
-  RenderTarget t(context, desc, slots);
-  const GLenum depth_format =
-      desc.depth == DepthFormat::Depth32F ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+}  // namespace
 
-  t.color_texture_ = GlTexture(context);
-  gl.BindTexture(GL_TEXTURE_2D, t.color_texture_.id());
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.width_, t.height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+Result<RenderTarget> RenderTarget::create(GlContext& context, const RenderTargetDesc& desc) {
+  std::string error;
+  if (!context.make_current(&error)) return fail("", "", "render target: " + error);
+  const GladGLContext& gl = context.gl();
+  drain_errors(gl);  // so the check below sees only this function's errors
+  if (Status limits = check_limits(gl, desc); !limits) return fail(limits.error());
+
+  const int samples = requested_samples(desc);
+  RenderTarget t(context, desc, requested_slots(desc));
+  t.create_color_and_depth(samples);
+  if (Status complete = t.check_complete(); !complete) return fail(complete.error());
+  t.create_readback_buffers();
+
+  const GLenum gl_error = gl.GetError();
+  if (gl_error != GL_NO_ERROR) {
+    return fail("", "", "render target: " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
+                            " with " + std::to_string(samples) + " samples failed: " + gl_error_name(gl_error));
+  }
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
+  return t;
+}
+
+void RenderTarget::create_color_and_depth(int samples) {
+  GlContext& context = *context_;
+  const GladGLContext& gl = context.gl();
+  const GLenum depth_format = depth_ == DepthFormat::Depth32F ? GL_DEPTH_COMPONENT32F : GL_DEPTH_COMPONENT24;
+
+  color_texture_ = GlTexture(context);
+  gl.BindTexture(GL_TEXTURE_2D, color_texture_.id());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   // One level, no mipmaps: the texture is complete only with a non-mipmap minification filter.
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -91,58 +120,56 @@ GlResult<RenderTarget> RenderTarget::create(GlContext& context, const RenderTarg
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl.BindTexture(GL_TEXTURE_2D, 0);
 
-  t.resolved_fbo_ = GlFramebuffer(context);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, t.resolved_fbo_.id());
-  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color_texture_.id(), 0);
+  resolved_fbo_ = GlFramebuffer(context);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, resolved_fbo_.id());
+  gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture_.id(), 0);
 
-  t.depth_rb_ = GlRenderbuffer(context);
+  depth_rb_ = GlRenderbuffer(context);
   if (samples > 1) {
-    t.msaa_color_ = GlRenderbuffer(context);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, t.msaa_color_.id());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, t.width_, t.height_);
+    msaa_color_ = GlRenderbuffer(context);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color_.id());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
     GLint actual = 0;
     gl.GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &actual);
-    t.samples_ = std::max(actual, 1);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth_rb_.id());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, depth_format, t.width_, t.height_);
-    t.msaa_fbo_ = GlFramebuffer(context);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, t.msaa_fbo_.id());
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaa_color_.id());
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb_.id());
+    samples_ = std::max(actual, 1);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_.id());
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, depth_format, width_, height_);
+    msaa_fbo_ = GlFramebuffer(context);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.id());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_.id());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_.id());
   } else {
-    gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth_rb_.id());
-    gl.RenderbufferStorage(GL_RENDERBUFFER, depth_format, t.width_, t.height_);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth_rb_.id());
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth_rb_.id());
+    gl.RenderbufferStorage(GL_RENDERBUFFER, depth_format, width_, height_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_.id());
   }
   gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+}
 
-  for (GLuint fbo : {t.msaa_fbo_.id(), t.resolved_fbo_.id()}) {
+Status RenderTarget::check_complete() const {
+  const GladGLContext& gl = context_->gl();
+  for (GLuint fbo : {msaa_fbo_.id(), resolved_fbo_.id()}) {
     if (fbo == 0) continue;
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-      const char* which = fbo == t.msaa_fbo_.id() ? "multisampled" : "resolved";
-      return Result::failure("render target: " + std::string(which) + " framebuffer " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
-                             " is incomplete: " + framebuffer_status_name(status));
+      const char* which = fbo == msaa_fbo_.id() ? "multisampled" : "resolved";
+      return fail("", "", "render target: " + std::string(which) + " framebuffer " + std::to_string(width_) +
+                              "x" + std::to_string(height_) + " is incomplete: " + framebuffer_status_name(status));
     }
   }
+  return {};
+}
 
-  for (Slot& slot : t.slots_) {
-    slot.pbo = GlBuffer(context);
+void RenderTarget::create_readback_buffers() {
+  const GladGLContext& gl = context_->gl();
+  for (Slot& slot : slots_) {
+    slot.pbo = GlBuffer(*context_);
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, slot.pbo.id());
-    gl.BufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(t.frame_bytes()), nullptr, GL_STREAM_READ);
+    gl.BufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(frame_bytes()), nullptr, GL_STREAM_READ);
   }
   gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-
-  const GLenum gl_error = gl.GetError();
-  if (gl_error != GL_NO_ERROR) {
-    return Result::failure("render target: " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
-                           " with " + std::to_string(samples) +
-                           " samples failed: " + gl_error_name(gl_error));
-  }
-  gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
-  return Result::success(std::move(t));
 }
 
 RenderTarget::RenderTarget(RenderTarget&& other) noexcept
@@ -268,21 +295,20 @@ bool RenderTarget::finish_readback(std::span<std::uint8_t> rgba) {
   return ok;
 }
 
-GlResult<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
-  using Result = GlResult<std::vector<std::uint8_t>>;
+Result<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
   if (pending_ != 0) {
-    return Result::failure("render target: read_rgba8 with " + std::to_string(pending_) +
+    return fail("", "", "render target: read_rgba8 with " + std::to_string(pending_) +
                            " readbacks pending (finish them first)");
   }
   std::string error;
-  if (!context_->make_current(&error)) return Result::failure("render target: " + error);
-  if (!start_readback()) return Result::failure("render target: cannot start a readback");
+  if (!context_->make_current(&error)) return fail("", "", "render target: " + error);
+  if (!start_readback()) return fail("", "", "render target: cannot start a readback");
   std::vector<std::uint8_t> rgba(frame_bytes());
   if (!finish_readback(rgba)) {
-    return Result::failure("render target: mapping the pixel-pack buffer failed: " +
+    return fail("", "", "render target: mapping the pixel-pack buffer failed: " +
                            gl_error_name(context_->gl().GetError()));
   }
-  return Result::success(std::move(rgba));
+  return rgba;
 }
 
 }  // namespace flythrough

@@ -7,7 +7,7 @@
 // the default two slots the offscreen loop draws frame N+1 while frame N's copy completes:
 //
 //   auto r = flythrough::RenderTarget::create(ctx, {.width = 1280, .height = 720, .samples = 4});
-//   if (!r) { std::cerr << "flythrough: " << r.error << "\n"; return 1; }
+//   if (!r) { std::cerr << "flythrough: " << r.error().message() << "\n"; return 1; }
 //   flythrough::RenderTarget target = std::move(*r);
 //   std::vector<std::uint8_t> rgba(target.frame_bytes());
 //   for (int frame = 0; frame < frames; ++frame) {
@@ -24,7 +24,7 @@
 //     write_png(rgba);
 //   }
 //
-// Or simply: GlResult<std::vector<std::uint8_t>> image = target.read_rgba8();
+// Or simply: Result<std::vector<std::uint8_t>> image = target.read_rgba8();
 //
 // Every member makes the target's context current first. Bindings it leaves: GL_FRAMEBUFFER (draw
 // and read) = framebuffer(), GL_PIXEL_PACK_BUFFER = 0, and after create() also GL_RENDERBUFFER = 0
@@ -33,7 +33,7 @@
 
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
-#include "render/gl_result.h"
+#include "base/error.h"
 
 #include <glad/gl.h>
 
@@ -62,7 +62,7 @@ class RenderTarget {
  public:
   // Validates `desc` against the context's limits and builds the framebuffers; the error names
   // the offending field and the limit, or the GL error / incomplete-framebuffer status.
-  static GlResult<RenderTarget> create(GlContext& context, const RenderTargetDesc& desc);
+  static Result<RenderTarget> create(GlContext& context, const RenderTargetDesc& desc);
 
   RenderTarget(RenderTarget&& other) noexcept;
   RenderTarget& operator=(RenderTarget&& other) noexcept;
@@ -102,7 +102,7 @@ class RenderTarget {
   // wrong size (nothing is consumed then), or the driver fails to map the buffer (the slot is freed).
   [[nodiscard]] bool finish_readback(std::span<std::uint8_t> rgba);
   // start_readback + finish_readback of the current image; fails if readbacks are pending.
-  GlResult<std::vector<std::uint8_t>> read_rgba8();
+  Result<std::vector<std::uint8_t>> read_rgba8();
 
  private:
   struct Slot {
@@ -111,6 +111,10 @@ class RenderTarget {
   };
 
   RenderTarget(GlContext& context, const RenderTargetDesc& desc, int slots);
+  // The steps of create(), in order: storage and framebuffers, their completeness, the PBOs.
+  void create_color_and_depth(int samples);
+  Status check_complete() const;
+  void create_readback_buffers();
   void delete_fences();
 
   GlContext* context_ = nullptr;

@@ -274,7 +274,7 @@ int light_type_index(Light::Type type) {
   return type == Light::Type::Point ? 0 : type == Light::Type::Spot ? 1 : 2;
 }
 
-GlResult<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
+Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
                                        const std::vector<int>& light_types) {
   std::string defines = "#define LIGHT_COUNT " + std::to_string(light_types.size()) + "\n";
   if (!light_types.empty()) {
@@ -296,8 +296,8 @@ GlResult<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t feature
   const std::string vs = with_defines(shaders::kPbrVert, defines);
   const std::string fs = with_defines(shaders::kPbrFrag, defines);
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}};
-  GlResult<GlProgram> built = build_program(context, name, stages);
-  if (!built) return GlResult<PbrProgram>::failure(built.error);
+  Result<GlProgram> built = build_program(context, name, stages);
+  if (!built) return fail(built.error());
 
   const GladGLContext& gl = context.gl();
   PbrProgram p;
@@ -333,14 +333,14 @@ GlResult<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t feature
     if (loc >= 0) gl.Uniform1i(loc, unit);
   }
   gl.UseProgram(0);
-  return GlResult<PbrProgram>::success(std::move(p));
+  return Result<PbrProgram>(std::move(p));
 }
 
 // The transparent-output pass (shaders/unpremultiply.frag).
-GlResult<GlProgram> build_unpremultiply_program(GlContext& context) {
+Result<GlProgram> build_unpremultiply_program(GlContext& context) {
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, shaders::kFullscreenVert},
                                 {GL_FRAGMENT_SHADER, shaders::kUnpremultiplyFrag}};
-  GlResult<GlProgram> built = build_program(context, "unpremultiply", stages);
+  Result<GlProgram> built = build_program(context, "unpremultiply", stages);
   if (!built) return built;
   const GladGLContext& gl = context.gl();
   gl.UseProgram(built->id());
@@ -483,7 +483,7 @@ struct SceneRenderer::Impl {
   std::vector<std::pair<double, const DrawItem*>> opaque_order;
   std::vector<LightStd140> light_data;
 
-  GlResult<bool> upload(const Scene& scene);
+  Result<bool> upload(const Scene& scene);
   void apply_sampler_anisotropy();
   bool ensure_staging(int width, int height);
   // The lights a frame draws with the current options: the scene's, else the default key light.
@@ -494,7 +494,7 @@ struct SceneRenderer::Impl {
   void draw_items(const std::vector<const DrawItem*>& items, const glm::dmat4& view);
 };
 
-GlResult<bool> SceneRenderer::Impl::upload(const Scene& scene) {
+Result<bool> SceneRenderer::Impl::upload(const Scene& scene) {
   const GladGLContext& gl = context->gl();
   drain_gl_errors(gl);
 
@@ -708,8 +708,8 @@ GlResult<bool> SceneRenderer::Impl::upload(const Scene& scene) {
     if (m.alpha_mode == AlphaMode::Blend) features |= kAlphaBlend;
     auto [it, inserted] = program_index.try_emplace(features, static_cast<int>(programs.size()));
     if (inserted) {
-      GlResult<PbrProgram> built = build_pbr_program(*context, features, program_light_types);
-      if (!built) return GlResult<bool>::failure(built.error);
+      Result<PbrProgram> built = build_pbr_program(*context, features, program_light_types);
+      if (!built) return fail(built.error());
       programs.push_back(std::move(*built));
     }
     DrawItem item;
@@ -745,16 +745,16 @@ GlResult<bool> SceneRenderer::Impl::upload(const Scene& scene) {
   camera_ubo = GlBuffer(*context);
   lights_ubo = GlBuffer(*context);
   {
-    GlResult<GlProgram> built = build_unpremultiply_program(*context);
-    if (!built) return GlResult<bool>::failure(built.error);
+    Result<GlProgram> built = build_unpremultiply_program(*context);
+    if (!built) return fail(built.error());
     unpremultiply = std::move(*built);
   }
 
   const GLenum error = gl.GetError();
   if (error != GL_NO_ERROR) {
-    return GlResult<bool>::failure(source_label + ": uploading to the GPU failed: " + gl_error_name(error));
+    return fail("", "", source_label + ": uploading to the GPU failed: " + gl_error_name(error));
   }
-  return GlResult<bool>::success(true);
+  return Result<bool>(true);
 }
 
 void SceneRenderer::Impl::apply_sampler_anisotropy() {
@@ -785,9 +785,9 @@ bool SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {
   for (const Light& l : frame) types.push_back(light_type_index(l.type));
   if (types == program_light_types) return true;
   for (PbrProgram& program : programs) {
-    GlResult<PbrProgram> built = build_pbr_program(*context, program.features, types);
+    Result<PbrProgram> built = build_pbr_program(*context, program.features, types);
     if (!built) {
-      last_error = built.error;
+      last_error = built.error().message();
       return false;
     }
     program = std::move(*built);
@@ -1083,16 +1083,15 @@ SceneRenderer::~SceneRenderer() {
   // GL objects are deleted by their handles, each making the context current first.
 }
 
-GlResult<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& scene,
+Result<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& scene,
                                               const RendererOptions& options) {
-  using Result = GlResult<SceneRenderer>;
   const std::string label = scene_label(scene);
   if (const std::string problem = validate_scene(scene); !problem.empty()) {
-    return Result::failure(label + ": " + problem);
+    return fail("", "", label + ": " + problem);
   }
   std::string error;
   if (!context.make_current(&error)) {
-    return Result::failure("renderer: cannot make the GL context current: " + error);
+    return fail("", "", "renderer: cannot make the GL context current: " + error);
   }
   auto impl = std::make_unique<Impl>();
   impl->context = &context;
@@ -1111,9 +1110,9 @@ GlResult<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& s
   const std::string renderer_name = context.renderer_string();
   impl->software_rasterizer = renderer_name.find("llvmpipe") != std::string::npos ||
                               renderer_name.find("softpipe") != std::string::npos;
-  GlResult<bool> uploaded = impl->upload(scene);
-  if (!uploaded) return Result::failure(label + ": " + uploaded.error);
-  return Result::success(SceneRenderer(std::move(impl)));
+  Result<bool> uploaded = impl->upload(scene);
+  if (!uploaded) return fail("", "", label + ": " + uploaded.error().message());
+  return SceneRenderer(std::move(impl));
 }
 
 bool SceneRenderer::draw(RenderTarget& target, const ViewCamera& camera) {

@@ -5,7 +5,7 @@
 // every drawing path.
 //
 //   auto renderer = flythrough::SceneRenderer::create(*context, scene, {.exposure = 1.0f});
-//   if (!renderer) { std::cerr << "flythrough: " << renderer.error << "\n"; return 1; }
+//   if (!renderer) { std::cerr << "flythrough: " << renderer.error().message() << "\n"; return 1; }
 //   flythrough::ViewCamera camera{.position = {0, 1.7, 25}, .forward = {0, 0, -1}};
 //   renderer->draw(target, camera);              // target: a RenderTarget of the same context
 //   auto rgba = target.read_rgba8();             // straight-alpha RGBA8, sRGB-encoded
@@ -38,7 +38,7 @@
 
 #include "render/camera_view.h"
 #include "render/gl_context.h"
-#include "render/gl_result.h"
+#include "base/error.h"
 #include "render/render_target.h"
 #include "render/tone_map.h"
 #include "scene/scene.h"
@@ -104,7 +104,7 @@ class SceneRenderer {
   // makes sampler objects and compiles the embedded shader variants the scene's materials use.
   // Makes `context` current. Errors are one line, e.g.
   //   scene "box.glb": primitives[0]: indices[5] = 9 is out of range (8 vertices)
-  static GlResult<SceneRenderer> create(GlContext& context, const Scene& scene,
+  static Result<SceneRenderer> create(GlContext& context, const Scene& scene,
                                         const RendererOptions& options);
 
   SceneRenderer(SceneRenderer&&) noexcept;

@@ -6,15 +6,15 @@
 
 namespace flythrough {
 
-GlResult<SharedLibrary> SharedLibrary::open(const std::string& file_name) {
+Result<SharedLibrary> SharedLibrary::open(const std::string& file_name) {
   dlerror();  // clear a stale message
   void* handle = dlopen(file_name.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (handle == nullptr) {
     const char* why = dlerror();
-    return GlResult<SharedLibrary>::failure("cannot load " + file_name + ": " +
+    return fail("", "", "cannot load " + file_name + ": " +
                                             (why != nullptr ? why : "unknown dlopen error"));
   }
-  return GlResult<SharedLibrary>::success(SharedLibrary(handle, file_name));
+  return Result<SharedLibrary>(SharedLibrary(handle, file_name));
 }
 
 SharedLibrary::SharedLibrary(SharedLibrary&& other) noexcept

@@ -3,11 +3,11 @@
 // Internal to src/render.
 //
 //   auto lib = flythrough::SharedLibrary::open("libEGL.so.1");
-//   if (!lib) return failure(lib.error);
+//   if (!lib) return failure(lib.error());
 //   auto get_proc = lib->symbol<PFNEGLGETPROCADDRESSPROC>("eglGetProcAddress");
 #pragma once
 
-#include "render/gl_result.h"
+#include "base/error.h"
 
 #include <string>
 
@@ -17,7 +17,7 @@ class SharedLibrary {
  public:
   // RTLD_LOCAL keeps the library's gl* exports out of the global namespace; RTLD_NODELETE keeps
   // GL drivers mapped after the last close, since Mesa and LLVM are not safe to unload.
-  static GlResult<SharedLibrary> open(const std::string& file_name);
+  static Result<SharedLibrary> open(const std::string& file_name);
 
   SharedLibrary(SharedLibrary&& other) noexcept;
   SharedLibrary& operator=(SharedLibrary&& other) noexcept;

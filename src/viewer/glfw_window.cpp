@@ -14,19 +14,19 @@ std::string glfw_last_error() {
   return description;
 }
 
-GlResult<std::unique_ptr<GlfwLibrary>> GlfwLibrary::init() {
+Result<std::unique_ptr<GlfwLibrary>> GlfwLibrary::init() {
   // Only glfwGetError reports failures: no process-wide error callback is installed.
   if (glfwInit() != GLFW_TRUE) {
     const std::string why = glfw_last_error();
     glfwTerminate();
-    return GlResult<std::unique_ptr<GlfwLibrary>>::failure("glfw: " + why);
+    return fail("", "", "glfw: " + why);
   }
-  return GlResult<std::unique_ptr<GlfwLibrary>>::success(std::unique_ptr<GlfwLibrary>(new GlfwLibrary()));
+  return Result<std::unique_ptr<GlfwLibrary>>(std::unique_ptr<GlfwLibrary>(new GlfwLibrary()));
 }
 
 GlfwLibrary::~GlfwLibrary() { glfwTerminate(); }
 
-GlResult<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const WindowOptions& options) {
+Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const WindowOptions& options) {
   glfwDefaultWindowHints();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kMinGlVersion.major);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kMinGlVersion.minor);
@@ -42,18 +42,18 @@ GlResult<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const Win
   glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
   GLFWwindow* handle = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (handle == nullptr) {
-    return GlResult<std::unique_ptr<GlfwWindow>>::failure(
+    return fail("", "", 
         "glfw: cannot create a window with an OpenGL " + std::to_string(kMinGlVersion.major) + "." +
         std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
   }
   std::unique_ptr<GlfwWindow> window(new GlfwWindow(handle));
   std::string error;
   if (!window->load(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress), &error))
-    return GlResult<std::unique_ptr<GlfwWindow>>::failure("glfw: " + error);
+    return fail("", "", "glfw: " + error);
   glfwSwapInterval(options.vsync ? 1 : 0);
   // HiDPI: ask for the framebuffer size, not the screen-unit size.
   window->set_framebuffer_size({options.width, options.height});
-  return GlResult<std::unique_ptr<GlfwWindow>>::success(std::move(window));
+  return Result<std::unique_ptr<GlfwWindow>>(std::move(window));
 }
 
 GlfwWindow::~GlfwWindow() {

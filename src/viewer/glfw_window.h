@@ -12,7 +12,7 @@
 #pragma once
 
 #include "render/gl_context.h"
-#include "render/gl_result.h"
+#include "base/error.h"
 
 #include <memory>
 #include <string>
@@ -24,7 +24,7 @@ namespace flythrough {
 class GlfwLibrary {
  public:
   // Fails (one line, GLFW's own reason) when there is no display to connect to.
-  static GlResult<std::unique_ptr<GlfwLibrary>> init();
+  static Result<std::unique_ptr<GlfwLibrary>> init();
   GlfwLibrary(const GlfwLibrary&) = delete;
   GlfwLibrary& operator=(const GlfwLibrary&) = delete;
   ~GlfwLibrary();
@@ -49,7 +49,7 @@ class GlfwWindow final : public GlContext {
  public:
   // Creates the window, makes its context current and loads GL. Errors name what failed, e.g.
   //   glfw: cannot create a window with an OpenGL 3.3 core context: GLX: Failed to create context: ...
-  static GlResult<std::unique_ptr<GlfwWindow>> create(GlfwLibrary& library, const WindowOptions& options);
+  static Result<std::unique_ptr<GlfwWindow>> create(GlfwLibrary& library, const WindowOptions& options);
   ~GlfwWindow() override;
 
   std::string_view backend() const override { return "glfw"; }

@@ -29,10 +29,10 @@ OverlayRenderer::OverlayRenderer(GlContext& context, GlProgram program, GlVertex
     : context_(&context), program_(std::move(program)), vao_(std::move(vao)), vbo_(std::move(vbo)),
       viewport_location_(program_.uniform_location("viewport")) {}
 
-GlResult<OverlayRenderer> OverlayRenderer::create(GlContext& context) {
+Result<OverlayRenderer> OverlayRenderer::create(GlContext& context) {
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, kVertexShader}, {GL_FRAGMENT_SHADER, kFragmentShader}};
   auto program = build_program(context, "overlay", stages);
-  if (!program) return GlResult<OverlayRenderer>::failure(program.error);
+  if (!program) return fail(program.error());
   GlVertexArray vao(context);
   GlBuffer vbo(context);
   const GladGLContext& gl = context.gl();
@@ -48,8 +48,8 @@ GlResult<OverlayRenderer> OverlayRenderer::create(GlContext& context) {
   gl.BindBuffer(GL_ARRAY_BUFFER, 0);
   const GLenum status = gl.GetError();
   if (status != GL_NO_ERROR)
-    return GlResult<OverlayRenderer>::failure("overlay: vertex setup failed: " + gl_error_name(status));
-  return GlResult<OverlayRenderer>::success(OverlayRenderer(context, std::move(*program), std::move(vao), std::move(vbo)));
+    return fail("", "", "overlay: vertex setup failed: " + gl_error_name(status));
+  return Result<OverlayRenderer>(OverlayRenderer(context, std::move(*program), std::move(vao), std::move(vbo)));
 }
 
 void OverlayRenderer::draw(std::span<const OverlayVertex> triangles, int width, int height) {

@@ -9,7 +9,7 @@
 
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
-#include "render/gl_result.h"
+#include "base/error.h"
 #include "viewer/overlay_canvas.h"
 
 #include <span>
@@ -18,7 +18,7 @@ namespace flythrough {
 
 class OverlayRenderer {
  public:
-  static GlResult<OverlayRenderer> create(GlContext& context);
+  static Result<OverlayRenderer> create(GlContext& context);
 
   // Sets the viewport to width x height and draws; leaves blending off, program 0 and vertex
   // array 0 bound, as SceneRenderer leaves them.

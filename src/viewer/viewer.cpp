@@ -534,7 +534,7 @@ void Viewer::update_held_keys(double dt) {
 bool Viewer::open_window(ViewerOutcome* outcome) {
   auto library = GlfwLibrary::init();
   if (!library) {
-    *outcome = {ViewerOutcome::Status::NoDisplay, library.error};
+    *outcome = {ViewerOutcome::Status::NoDisplay, library.error().message()};
     return false;
   }
   glfw_ = std::move(*library);
@@ -545,19 +545,19 @@ bool Viewer::open_window(ViewerOutcome* outcome) {
   window_options.vsync = options_.vsync;
   auto window = GlfwWindow::create(*glfw_, window_options);
   if (!window) {
-    *outcome = {ViewerOutcome::Status::Failed, window.error};
+    *outcome = {ViewerOutcome::Status::Failed, window.error().message()};
     return false;
   }
   window_ = std::move(*window);
   auto renderer = SceneRenderer::create(*window_, options_.scene, options_.renderer);
   if (!renderer) {
-    *outcome = {ViewerOutcome::Status::Failed, renderer.error};
+    *outcome = {ViewerOutcome::Status::Failed, renderer.error().message()};
     return false;
   }
   renderer_ = std::move(*renderer);
   auto overlay = OverlayRenderer::create(*window_);
   if (!overlay) {
-    *outcome = {ViewerOutcome::Status::Failed, overlay.error};
+    *outcome = {ViewerOutcome::Status::Failed, overlay.error().message()};
     return false;
   }
   overlay_ = std::move(*overlay);
@@ -611,7 +611,7 @@ bool Viewer::ensure_target(PixelSize size, std::string* error) {
   // The same description as `render` uses, so both draw through identical framebuffers.
   auto target = RenderTarget::create(*window_, {size.width, size.height, options_.samples, DepthFormat::Depth24, 2});
   if (!target) {
-    *error = target.error;
+    *error = target.error().message();
     return false;
   }
   target_ = std::move(*target);

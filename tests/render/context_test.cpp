@@ -29,8 +29,8 @@ std::unique_ptr<GlContext> make_context(const std::string& backend,
   OffscreenContextOptions options;
   options.backend = backend;
   options.egl_platform = platform;
-  GlResult<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
-  EXPECT_TRUE(r) << backend << ": " << r.error;
+  Result<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
+  EXPECT_TRUE(r) << backend << ": " << r.error().message();
   return r ? std::move(*r) : nullptr;
 }
 
@@ -38,14 +38,14 @@ std::unique_ptr<GlContext> make_context(const std::string& backend,
 std::vector<std::uint8_t> draw_triangle(GlContext& context, int samples,
                                         const std::array<float, 4>& color = kTriangleColor) {
   auto target = RenderTarget::create(context, {.width = kWidth, .height = kHeight, .samples = samples});
-  EXPECT_TRUE(target) << target.error;
+  EXPECT_TRUE(target) << target.error().message();
   if (!target) return {};
   TriangleScene scene = TriangleScene::create(context);
   EXPECT_TRUE(scene.ok()) << scene.error;
   target->bind();
   scene.draw(color);
   auto image = target->read_rgba8();
-  EXPECT_TRUE(image) << image.error;
+  EXPECT_TRUE(image) << image.error().message();
   return image ? std::move(*image) : std::vector<std::uint8_t>{};
 }
 
@@ -81,9 +81,9 @@ void expect_triangle_image(const std::vector<std::uint8_t>& image, const std::st
 TEST(OffscreenContext, UnknownBackendIsAClearError) {
   OffscreenContextOptions options;
   options.backend = "vulkan";
-  GlResult<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
+  Result<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error, "unknown GL backend \"vulkan\" (expected one of: osmesa, egl)");
+  EXPECT_EQ(r.error().message(), "unknown GL backend \"vulkan\" (expected one of: osmesa, egl)");
 }
 
 TEST(OffscreenContext, BackendNamesAreTheAcceptedOnes) {
@@ -95,36 +95,36 @@ TEST(OffscreenContext, BackendNamesAreTheAcceptedOnes) {
 TEST(OffscreenContext, MissingLibraryIsAClearError) {
   OffscreenContextOptions options;
   options.osmesa_library = "libflythrough-no-such-library.so";
-  GlResult<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
+  Result<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error.rfind("osmesa: cannot load libflythrough-no-such-library.so: ", 0), 0u) << r.error;
-  EXPECT_NE(r.error.find("(Debian package libosmesa6)"), std::string::npos) << r.error;
+  EXPECT_EQ(r.error().message().rfind("osmesa: cannot load libflythrough-no-such-library.so: ", 0), 0u) << r.error().message();
+  EXPECT_NE(r.error().message().find("(Debian package libosmesa6)"), std::string::npos) << r.error().message();
 
   options.backend = "egl";
   options.egl_library = "libflythrough-no-such-library.so";
   r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error.rfind("egl: cannot load libflythrough-no-such-library.so: ", 0), 0u) << r.error;
-  EXPECT_NE(r.error.find("(Debian package libegl1)"), std::string::npos) << r.error;
+  EXPECT_EQ(r.error().message().rfind("egl: cannot load libflythrough-no-such-library.so: ", 0), 0u) << r.error().message();
+  EXPECT_NE(r.error().message().find("(Debian package libegl1)"), std::string::npos) << r.error().message();
 }
 
 TEST(OffscreenContext, LibraryWithoutTheApiIsAClearError) {
   OffscreenContextOptions options;
   options.osmesa_library = "libm.so.6";  // loads fine, exports no OSMesa functions
-  GlResult<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
+  Result<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error.rfind("osmesa: libm.so.6 lacks OSMesaCreateContextAttribs", 0), 0u) << r.error;
+  EXPECT_EQ(r.error().message().rfind("osmesa: libm.so.6 lacks OSMesaCreateContextAttribs", 0), 0u) << r.error().message();
 
   options.backend = "egl";
   options.egl_library = "libm.so.6";
   r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error, "egl: libm.so.6 lacks core EGL 1.4 functions");
+  EXPECT_EQ(r.error().message(), "egl: libm.so.6 lacks core EGL 1.4 functions");
 }
 
 TEST(OffscreenContext, DefaultBackendIsOsMesa) {
-  GlResult<std::unique_ptr<GlContext>> r = create_offscreen_context({});
-  ASSERT_TRUE(r) << r.error;
+  Result<std::unique_ptr<GlContext>> r = create_offscreen_context({});
+  ASSERT_TRUE(r) << r.error().message();
   EXPECT_EQ((*r)->backend(), "osmesa");
 }
 
@@ -207,8 +207,8 @@ TEST(OffscreenContext, MakeCurrentSwitchesBetweenLibraries) {
   // Objects on both contexts, used alternately: each call must reach its own context.
   auto target_a = RenderTarget::create(*osmesa, {.width = kWidth, .height = kHeight, .samples = 4});
   auto target_b = RenderTarget::create(*egl, {.width = kWidth, .height = kHeight, .samples = 4});
-  ASSERT_TRUE(target_a) << target_a.error;
-  ASSERT_TRUE(target_b) << target_b.error;
+  ASSERT_TRUE(target_a) << target_a.error().message();
+  ASSERT_TRUE(target_b) << target_b.error().message();
   TriangleScene scene_a = TriangleScene::create(*osmesa);
   TriangleScene scene_b = TriangleScene::create(*egl);
   ASSERT_TRUE(scene_a.ok() && scene_b.ok()) << scene_a.error << scene_b.error;
@@ -224,7 +224,7 @@ TEST(OffscreenContext, MakeCurrentSwitchesBetweenLibraries) {
     auto a = target_a->read_rgba8();  // makes osmesa current again
     EXPECT_TRUE(osmesa->is_current());
     auto b = target_b->read_rgba8();
-    ASSERT_TRUE(a && b) << a.error << b.error;
+    ASSERT_TRUE(a && b) << a.error().message() << b.error().message();
     expect_triangle_image(*a, "osmesa round " + std::to_string(round));
     expect_triangle_image(*b, "egl round " + std::to_string(round), green);
   }

@@ -19,7 +19,7 @@ class ProgramTest : public ::testing::Test {
  protected:
   void SetUp() override {
     auto r = create_offscreen_context({});
-    ASSERT_TRUE(r) << r.error;
+    ASSERT_TRUE(r) << r.error().message();
     context_ = std::move(*r);
   }
   std::unique_ptr<GlContext> context_;
@@ -33,7 +33,7 @@ void main() { color = tint; }
 )";
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, kVertex}, {GL_FRAGMENT_SHADER, fragment}};
   auto program = build_program(*context_, "tint", stages);
-  ASSERT_TRUE(program) << program.error;
+  ASSERT_TRUE(program) << program.error().message();
   EXPECT_NE(program->id(), 0u);
   EXPECT_GE(program->uniform_location("tint"), 0);
   EXPECT_EQ(program->uniform_location("no_such_uniform"), -1);
@@ -50,13 +50,13 @@ void main() {
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, kVertex}, {GL_FRAGMENT_SHADER, fragment}};
   auto program = build_program(*context_, "broken", stages);
   ASSERT_FALSE(program);
-  EXPECT_EQ(program.error.rfind("program \"broken\": fragment shader: compile failed: ", 0), 0u)
-      << program.error;
-  EXPECT_NE(program.error.find("colr"), std::string::npos)
-      << "the driver's log names the culprit: " << program.error;
+  EXPECT_EQ(program.error().message().rfind("program \"broken\": fragment shader: compile failed: ", 0), 0u)
+      << program.error().message();
+  EXPECT_NE(program.error().message().find("colr"), std::string::npos)
+      << "the driver's log names the culprit: " << program.error().message();
   // Mesa writes "0:4(10): error: ..." (source string 0, line 4, column 10).
-  EXPECT_NE(program.error.find(":4("), std::string::npos) << "and its line (4): " << program.error;
-  EXPECT_EQ(program.error.find('\n'), std::string::npos) << "one line: " << program.error;
+  EXPECT_NE(program.error().message().find(":4("), std::string::npos) << "and its line (4): " << program.error().message();
+  EXPECT_EQ(program.error().message().find('\n'), std::string::npos) << "one line: " << program.error().message();
 }
 
 TEST_F(ProgramTest, LinkErrorIsReported) {
@@ -71,14 +71,14 @@ void main() { color = vec4(1.0); }
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, vertex}, {GL_FRAGMENT_SHADER, fragment}};
   auto program = build_program(*context_, "no-main", stages);
   ASSERT_FALSE(program);
-  EXPECT_EQ(program.error.rfind("program \"no-main\": link failed: ", 0), 0u) << program.error;
-  EXPECT_EQ(program.error.find('\n'), std::string::npos) << program.error;
+  EXPECT_EQ(program.error().message().rfind("program \"no-main\": link failed: ", 0), 0u) << program.error().message();
+  EXPECT_EQ(program.error().message().find('\n'), std::string::npos) << program.error().message();
 }
 
 TEST_F(ProgramTest, NoStagesIsAnError) {
   auto program = build_program(*context_, "empty", {});
   ASSERT_FALSE(program);
-  EXPECT_EQ(program.error, "program \"empty\": no shader stages");
+  EXPECT_EQ(program.error().message(), "program \"empty\": no shader stages");
 }
 
 TEST_F(ProgramTest, ObjectHandlesOwnTheirNames) {

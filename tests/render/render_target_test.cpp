@@ -26,7 +26,7 @@ class RenderTargetTest : public ::testing::Test {
  protected:
   void SetUp() override {
     auto r = create_offscreen_context({});
-    ASSERT_TRUE(r) << r.error;
+    ASSERT_TRUE(r) << r.error().message();
     context_ = std::move(*r);
   }
   std::unique_ptr<GlContext> context_;
@@ -53,14 +53,14 @@ TEST_F(RenderTargetTest, RejectsSizesSamplesAndSlotsOutsideTheLimits) {
   for (const Case& c : cases) {
     auto r = RenderTarget::create(*context_, c.desc);
     ASSERT_FALSE(r) << c.error_start;
-    EXPECT_EQ(r.error.rfind(c.error_start, 0), 0u) << r.error;
+    EXPECT_EQ(r.error().message().rfind(c.error_start, 0), 0u) << r.error().message();
   }
 }
 
 TEST_F(RenderTargetTest, ReportsWhatItBuilt) {
   for (DepthFormat depth : {DepthFormat::Depth24, DepthFormat::Depth32F}) {
     auto r = RenderTarget::create(*context_, {.width = 33, .height = 17, .samples = 4, .depth = depth});
-    ASSERT_TRUE(r) << r.error;
+    ASSERT_TRUE(r) << r.error().message();
     EXPECT_EQ(r->width(), 33);
     EXPECT_EQ(r->height(), 17);
     EXPECT_GE(r->samples(), 4);
@@ -71,7 +71,7 @@ TEST_F(RenderTargetTest, ReportsWhatItBuilt) {
     EXPECT_NE(r->color_texture(), 0u);
   }
   auto single = RenderTarget::create(*context_, {.width = 5, .height = 3, .samples = 1});
-  ASSERT_TRUE(single) << single.error;
+  ASSERT_TRUE(single) << single.error().message();
   EXPECT_EQ(single->samples(), 1);
   EXPECT_EQ(single->framebuffer(), single->resolved_framebuffer());
 }
@@ -79,7 +79,7 @@ TEST_F(RenderTargetTest, ReportsWhatItBuilt) {
 // A scissored clear of the top rows only: with rows returned top first, they come first.
 TEST_F(RenderTargetTest, ReadbackIsTopRowFirst) {
   auto target = RenderTarget::create(*context_, {.width = kWidth, .height = kHeight});
-  ASSERT_TRUE(target) << target.error;
+  ASSERT_TRUE(target) << target.error().message();
   const GladGLContext& gl = context_->gl();
   target->bind();
   gl.ClearColor(1, 0, 0, 1);
@@ -90,7 +90,7 @@ TEST_F(RenderTargetTest, ReadbackIsTopRowFirst) {
   gl.Clear(GL_COLOR_BUFFER_BIT);
   gl.Disable(GL_SCISSOR_TEST);
   auto image = target->read_rgba8();
-  ASSERT_TRUE(image) << image.error;
+  ASSERT_TRUE(image) << image.error().message();
   for (int y = 0; y < kHeight; ++y) {
     const Rgba8 want = y < 5 ? Rgba8{0, 255, 0, 255} : Rgba8{255, 0, 0, 255};
     for (int x : {0, kWidth / 2, kWidth - 1}) {
@@ -107,12 +107,12 @@ TEST_F(RenderTargetTest, MsaaBlendsEdgePixelsInQuarters) {
   ASSERT_TRUE(scene.ok()) << scene.error;
   for (int samples : {1, 4}) {
     auto target = RenderTarget::create(*context_, {.width = kWidth, .height = kHeight, .samples = samples});
-    ASSERT_TRUE(target) << target.error;
+    ASSERT_TRUE(target) << target.error().message();
     ASSERT_EQ(target->samples(), samples) << "llvmpipe gives exactly what is asked";
     target->bind();
     scene.draw(red);
     auto image = target->read_rgba8();
-    ASSERT_TRUE(image) << image.error;
+    ASSERT_TRUE(image) << image.error().message();
     std::set<int> partial;  // red values strictly between clear (0) and triangle (255)
     for (int y = 0; y < kHeight; ++y) {
       for (int x = 0; x < kWidth; ++x) {
@@ -145,14 +145,14 @@ TEST_F(RenderTargetTest, DepthAttachmentDepthTests) {
     for (int samples : {1, 4}) {
       auto target = RenderTarget::create(
           *context_, {.width = kWidth, .height = kHeight, .samples = samples, .depth = depth});
-      ASSERT_TRUE(target) << target.error;
+      ASSERT_TRUE(target) << target.error().message();
       for (bool near_first : {true, false}) {
         target->bind();
         scene.clear();
         scene.draw_only(near_first ? near_color : far_color, near_first ? -0.5f : 0.5f);
         scene.draw_only(near_first ? far_color : near_color, near_first ? 0.5f : -0.5f);
         auto image = target->read_rgba8();
-        ASSERT_TRUE(image) << image.error;
+        ASSERT_TRUE(image) << image.error().message();
         const Rgba8 got = test::pixel_at_ndc(*image, kWidth, kHeight, -0.6, -0.6);
         EXPECT_EQ(got, (Rgba8{0, 255, 0, 255}))
             << "depth " << static_cast<int>(depth) << " samples " << samples << " near first " << near_first
@@ -165,7 +165,7 @@ TEST_F(RenderTargetTest, DepthAttachmentDepthTests) {
 // Frames queue in order: two pending, a third refused until one is finished.
 TEST_F(RenderTargetTest, QueuedReadbacksComeBackInOrder) {
   auto target = RenderTarget::create(*context_, {.width = kWidth, .height = kHeight, .samples = 4});
-  ASSERT_TRUE(target) << target.error;
+  ASSERT_TRUE(target) << target.error().message();
   const GladGLContext& gl = context_->gl();
   auto clear = [&](float r, float g, float b) {
     target->bind();
@@ -200,7 +200,7 @@ TEST_F(RenderTargetTest, QueuedReadbacksComeBackInOrder) {
 
 TEST_F(RenderTargetTest, ReadbackReadyOnceTheCopyIsDone) {
   auto target = RenderTarget::create(*context_, {.width = kWidth, .height = kHeight});
-  ASSERT_TRUE(target) << target.error;
+  ASSERT_TRUE(target) << target.error().message();
   EXPECT_FALSE(target->readback_ready()) << "nothing pending";
   target->bind();
   ASSERT_TRUE(target->start_readback());
@@ -212,10 +212,10 @@ TEST_F(RenderTargetTest, ReadbackReadyOnceTheCopyIsDone) {
 
 TEST_F(RenderTargetTest, MovedTargetKeepsWorking) {
   auto r = RenderTarget::create(*context_, {.width = kWidth, .height = kHeight, .samples = 4});
-  ASSERT_TRUE(r) << r.error;
+  ASSERT_TRUE(r) << r.error().message();
   RenderTarget moved = std::move(*r);
   auto other = RenderTarget::create(*context_, {.width = 8, .height = 8});
-  ASSERT_TRUE(other) << other.error;
+  ASSERT_TRUE(other) << other.error().message();
   RenderTarget assigned = std::move(*other);
   assigned = std::move(moved);  // frees the 8x8 target's objects
   EXPECT_EQ(assigned.width(), kWidth);
@@ -223,7 +223,7 @@ TEST_F(RenderTargetTest, MovedTargetKeepsWorking) {
   context_->gl().ClearColor(0, 1, 0, 1);
   context_->gl().Clear(GL_COLOR_BUFFER_BIT);
   auto image = assigned.read_rgba8();
-  ASSERT_TRUE(image) << image.error;
+  ASSERT_TRUE(image) << image.error().message();
   EXPECT_EQ(test::pixel(*image, kWidth, kWidth - 1, kHeight - 1), (Rgba8{0, 255, 0, 255}));
 }
 

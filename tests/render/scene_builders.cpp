@@ -127,7 +127,7 @@ Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions
   frame.height = height;
   auto renderer = SceneRenderer::create(context, scene, options);
   if (!renderer) {
-    frame.error = "create: " + renderer.error;
+    frame.error = "create: " + renderer.error().message();
     return frame;
   }
   RenderTargetDesc desc;
@@ -136,7 +136,7 @@ Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions
   desc.samples = samples;
   auto target = RenderTarget::create(context, desc);
   if (!target) {
-    frame.error = "target: " + target.error;
+    frame.error = "target: " + target.error().message();
     return frame;
   }
   if (!renderer->draw(*target, camera)) {
@@ -146,7 +146,7 @@ Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions
   frame.stats = renderer->last_stats();
   auto pixels = target->read_rgba8();
   if (!pixels) {
-    frame.error = "readback: " + pixels.error;
+    frame.error = "readback: " + pixels.error().message();
     return frame;
   }
   frame.rgba = std::move(*pixels);

@@ -38,7 +38,7 @@ class SceneRenderTest : public ::testing::Test {
  protected:
   void SetUp() override {
     auto r = create_offscreen_context({});  // OSMesa
-    ASSERT_TRUE(r) << r.error;
+    ASSERT_TRUE(r) << r.error().message();
     context_ = std::move(*r);
   }
   std::unique_ptr<GlContext> context_;
@@ -777,19 +777,19 @@ TEST_F(SceneRenderTest, BadSceneIndicesAreOneLineErrors) {
   scene.draws.push_back(d);
   auto r = SceneRenderer::create(*context_, scene, {});
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error, "scene \"broken.glb\": draws[0]: primitive 3 is out of range (1 primitives)");
+  EXPECT_EQ(r.error().message(), "scene \"broken.glb\": draws[0]: primitive 3 is out of range (1 primitives)");
 
   scene.draws[0].primitive = 0;
   scene.primitives[0].indices[4] = 9;
   r = SceneRenderer::create(*context_, scene, {});
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error, "scene \"broken.glb\": primitives[0]: indices[4] = 9 is out of range (4 vertices)");
+  EXPECT_EQ(r.error().message(), "scene \"broken.glb\": primitives[0]: indices[4] = 9 is out of range (4 vertices)");
 
   scene.primitives[0].indices[4] = 1;
   scene.primitives[0].normals.pop_back();
   r = SceneRenderer::create(*context_, scene, {});
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error, "scene \"broken.glb\": primitives[0]: normals has 3 entries, expected 4 (one per position)");
+  EXPECT_EQ(r.error().message(), "scene \"broken.glb\": primitives[0]: normals has 3 entries, expected 4 (one per position)");
 }
 
 TEST_F(SceneRenderTest, DrawsOutsideTheFrustumAreCulledAndCounted) {
@@ -811,7 +811,7 @@ TEST_F(SceneRenderTest, DrawToBoundFramebufferMatchesDrawToTarget) {
            glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.7f, glm::vec3(1, 1, 0)));
   const ViewCamera camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 50};
   auto renderer = SceneRenderer::create(*context_, scene, {});
-  ASSERT_TRUE(renderer) << renderer.error;
+  ASSERT_TRUE(renderer) << renderer.error().message();
   auto a = RenderTarget::create(*context_, {.width = 48, .height = 40});
   auto b = RenderTarget::create(*context_, {.width = 48, .height = 40});
   ASSERT_TRUE(a && b);
@@ -868,10 +868,10 @@ TEST_F(SceneRenderTest, DefaultSceneIsDrawnFromSeveralPoses) {
   ASSERT_TRUE(loaded) << loaded.error->message();
   const RendererOptions options;  // the defaults are what `flythrough render` uses
   auto renderer = SceneRenderer::create(*context_, *loaded.scene, options);
-  ASSERT_TRUE(renderer) << renderer.error;
+  ASSERT_TRUE(renderer) << renderer.error().message();
   EXPECT_TRUE(renderer->warnings().empty()) << renderer->warnings().front();
   auto target = RenderTarget::create(*context_, {.width = 160, .height = 90, .samples = 4});
-  ASSERT_TRUE(target) << target.error;
+  ASSERT_TRUE(target) << target.error().message();
   struct Pose {
     const char* name;
     ViewCamera camera;
@@ -898,7 +898,7 @@ TEST_F(SceneRenderTest, DefaultSceneIsDrawnFromSeveralPoses) {
     frame.width = 160;
     frame.height = 90;
     auto pixels = target->read_rgba8();
-    ASSERT_TRUE(pixels) << pixels.error;
+    ASSERT_TRUE(pixels) << pixels.error().message();
     frame.rgba = std::move(*pixels);
     maybe_save(frame, pose.name);
     const ImageSummary s = summarize(frame, background);

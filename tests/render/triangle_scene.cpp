@@ -42,9 +42,9 @@ TriangleScene TriangleScene::create(GlContext& context) {
   TriangleScene scene;
   scene.context_ = &context;
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, kVertexShader}, {GL_FRAGMENT_SHADER, kFragmentShader}};
-  GlResult<GlProgram> program = build_program(context, "triangle", stages);
+  Result<GlProgram> program = build_program(context, "triangle", stages);
   if (!program) {
-    scene.error = program.error;
+    scene.error = program.error().message();
     return scene;
   }
   scene.program_ = std::move(*program);
