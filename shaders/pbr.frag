@@ -5,7 +5,8 @@
 // lighting, and emission, in linear light; then exposure, tone mapping and sRGB encoding (formulas
 // as src/render/tone_map.cpp, the tests' reference), so the framebuffer holds display values and
 // MSAA resolves and BLEND happen in display space.
-// The renderer inserts #define lines after #version (scene_renderer.cpp, build_pbr_program):
+// The renderer inserts #define lines after #version (pbr_program.cpp, build_pbr_program):
+//   MATERIAL_SLOT_COUNT (src/render/pbr_shader_interface.h, its one definition),
 //   LIGHT_COUNT n, LIGHT_TYPES t0, t1, ... (each 0 point, 1 spot, 2 directional; compile-time, so the
 //   light loop unrolls without branches on the type), HAS_UV, HAS_BASE_COLOR_TEXTURE,
 //   HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE, HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT.
@@ -20,7 +21,7 @@ struct Light {
   vec4 spot;            // x: angle scale 1 / (cos inner - cos outer), y: offset -cos outer * scale
 };
 
-// Shared by every program, filled once per frame (binding point 1).
+// Shared by every program, filled once per frame (binding point pbr::kLightsBlockBinding).
 layout(std140) uniform Lights {
   vec4 u_up;            // xyz: world up in eye space
   vec4 u_sky;           // rgb: fill radiance from the upper hemisphere
@@ -43,8 +44,8 @@ uniform vec3 u_emissive;  // emissiveFactor * KHR_materials_emissive_strength
 uniform float u_alpha_cutoff;
 uniform bool u_double_sided;
 // Per texture slot: 0 base color, 1 metallic-roughness, 2 normal, 3 occlusion, 4 emissive.
-uniform mat3 u_uv_transform[5];  // KHR_texture_transform (identity without one)
-uniform int u_uv_set[5];         // TEXCOORD_n to sample
+uniform mat3 u_uv_transform[MATERIAL_SLOT_COUNT];  // KHR_texture_transform (identity without one)
+uniform int u_uv_set[MATERIAL_SLOT_COUNT];         // TEXCOORD_n to sample
 uniform sampler2D u_base_color_texture;
 uniform sampler2D u_metallic_roughness_texture;
 uniform sampler2D u_normal_texture;

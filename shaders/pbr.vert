@@ -1,16 +1,17 @@
 #version 330 core
 // Metallic-roughness PBR, vertex stage: positions, normals and tangent frames into eye space.
-// The renderer inserts #define lines after #version for the material's features (scene_renderer.cpp,
-// build_pbr_program): HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
+// The renderer inserts #define lines after #version (pbr_program.cpp, build_pbr_program): the
+// attribute locations ATTRIB_* (src/render/pbr_shader_interface.h, their one definition) and the
+// material's features HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
 
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_tangent;  // xyz, w = bitangent sign (glTF)
-layout(location = 3) in vec2 a_uv0;
-layout(location = 4) in vec2 a_uv1;
-layout(location = 5) in vec4 a_color0;   // linear RGBA
+layout(location = ATTRIB_POSITION) in vec3 a_position;
+layout(location = ATTRIB_NORMAL) in vec3 a_normal;
+layout(location = ATTRIB_TANGENT) in vec4 a_tangent;  // xyz, w = bitangent sign (glTF)
+layout(location = ATTRIB_TEXCOORD0) in vec2 a_uv0;
+layout(location = ATTRIB_TEXCOORD1) in vec2 a_uv1;
+layout(location = ATTRIB_COLOR0) in vec4 a_color0;    // linear RGBA
 
-// Shared by every program, filled once per frame (binding point 0).
+// Shared by every program, filled once per frame (binding point pbr::kCameraBlockBinding).
 layout(std140) uniform Camera {
   mat4 u_projection;
 };

@@ -32,7 +32,11 @@ add_custom_command(
 target_sources(flythrough_render PRIVATE
   camera_view.cpp
   tone_map.cpp
+  frame_lights.cpp
+  gpu_scene.cpp
+  pbr_program.cpp
   scene_renderer.cpp
+  scene_pass.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_base)

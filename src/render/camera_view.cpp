@@ -118,4 +118,29 @@ glm::dmat4 projection_matrix_reversed_z(double fov_y_deg, double aspect, ClipPla
   return p;
 }
 
+void DoubleAabb::add(const glm::dvec3& p) {
+  min = glm::min(min, p);
+  max = glm::max(max, p);
+}
+
+FrustumPlanes frustum_planes(const glm::dmat4& clip) {
+  auto row = [&](int r) { return glm::dvec4(clip[0][r], clip[1][r], clip[2][r], clip[3][r]); };
+  const glm::dvec4 r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
+  return {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2};
+}
+
+bool box_outside_frustum(const FrustumPlanes& planes, const DoubleAabb& box) {
+  for (const glm::dvec4& p : planes) {
+    const glm::dvec3 far_corner(p.x >= 0 ? box.max.x : box.min.x, p.y >= 0 ? box.max.y : box.min.y,
+                                p.z >= 0 ? box.max.z : box.min.z);
+    if (p.x * far_corner.x + p.y * far_corner.y + p.z * far_corner.z + p.w < 0.0) return true;
+  }
+  return false;
+}
+
+double farthest_corner_distance(const DoubleAabb& box, const glm::dvec3& p) {
+  const glm::dvec3 d = glm::max(glm::abs(box.min - p), glm::abs(box.max - p));
+  return glm::length(d);
+}
+
 }  // namespace flythrough

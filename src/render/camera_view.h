@@ -1,17 +1,24 @@
-// Camera math for drawing a scene: the view matrix of a camera pose, perspective projections, and
+// Camera math for drawing a scene: the view matrix of a camera pose, perspective projections,
 // near/far clip planes chosen from the scene's bounds so that neither a large terrain nor a small
-// model clips or z-fights. Pure math in double precision, no GL.
+// model clips or z-fights, and the view frustum's planes for culling boxes. Pure math in double
+// precision, no GL.
 //
 //   flythrough::ViewCamera camera{.position = {0, 2, 10}, .forward = {0, 0, -1}, .fov_y_deg = 50};
 //   flythrough::ClipPlanes clip = flythrough::clip_planes(scene.bounds, camera, {.aspect = 16.0 / 9});
 //   glm::dmat4 view_projection =
 //       flythrough::projection_matrix(camera.fov_y_deg, 16.0 / 9, clip) * flythrough::view_matrix(camera);
+//   flythrough::FrustumPlanes frustum = flythrough::frustum_planes(view_projection);
+//   if (flythrough::box_outside_frustum(frustum, draw_bounds)) { /* skip the draw */ }
 #pragma once
 
 #include "scene/scene.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <array>
+#include <limits>
 
 namespace flythrough {
 
@@ -83,5 +90,26 @@ glm::dmat4 projection_matrix(double fov_y_deg, double aspect, ClipPlanes clip);
 // Reversed-Z projection for glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE): depth 1 at near, 0 at far,
 // third row [0 0 n/(f_-n) f_ n/(f_-n)]; draw with a GL_GREATER depth test and clear depth to 0.
 glm::dmat4 projection_matrix_reversed_z(double fov_y_deg, double aspect, ClipPlanes clip);
+
+// An axis-aligned box in double precision (world bounds of draws far from the origin keep their
+// precision); default-made it is empty and add() grows it.
+struct DoubleAabb {
+  glm::dvec3 min{std::numeric_limits<double>::max()};
+  glm::dvec3 max{-std::numeric_limits<double>::max()};
+  bool empty() const { return min.x > max.x; }
+  void add(const glm::dvec3& p);
+};
+
+// The six planes (a, b, c, d), with a x + b y + c z + d >= 0 inside, of the frustum of a clip matrix
+// (projection * view): left, right, bottom, top, near, far (Gribb and Hartmann's row sums).
+using FrustumPlanes = std::array<glm::dvec4, 6>;
+FrustumPlanes frustum_planes(const glm::dmat4& clip);
+
+// True when `box` lies wholly outside one of the planes (tested at the corner farthest inside it):
+// conservative, a box near a frustum corner may be kept although it is outside.
+bool box_outside_frustum(const FrustumPlanes& planes, const DoubleAabb& box);
+
+// Distance from `p` to the box corner farthest from it.
+double farthest_corner_distance(const DoubleAabb& box, const glm::dvec3& p);
 
 }  // namespace flythrough

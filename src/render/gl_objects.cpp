@@ -14,6 +14,7 @@ GLuint generate(const GladGLContext& gl) {
   if constexpr (type == GlObjectType::Buffer) gl.GenBuffers(1, &id);
   if constexpr (type == GlObjectType::VertexArray) gl.GenVertexArrays(1, &id);
   if constexpr (type == GlObjectType::Texture) gl.GenTextures(1, &id);
+  if constexpr (type == GlObjectType::Sampler) gl.GenSamplers(1, &id);
   if constexpr (type == GlObjectType::Framebuffer) gl.GenFramebuffers(1, &id);
   if constexpr (type == GlObjectType::Renderbuffer) gl.GenRenderbuffers(1, &id);
   return id;
@@ -24,6 +25,7 @@ void destroy(const GladGLContext& gl, GLuint id) {
   if constexpr (type == GlObjectType::Buffer) gl.DeleteBuffers(1, &id);
   if constexpr (type == GlObjectType::VertexArray) gl.DeleteVertexArrays(1, &id);
   if constexpr (type == GlObjectType::Texture) gl.DeleteTextures(1, &id);
+  if constexpr (type == GlObjectType::Sampler) gl.DeleteSamplers(1, &id);
   if constexpr (type == GlObjectType::Framebuffer) gl.DeleteFramebuffers(1, &id);
   if constexpr (type == GlObjectType::Renderbuffer) gl.DeleteRenderbuffers(1, &id);
 }
@@ -107,6 +109,7 @@ void GlObject<type>::reset() {
 template class GlObject<GlObjectType::Buffer>;
 template class GlObject<GlObjectType::VertexArray>;
 template class GlObject<GlObjectType::Texture>;
+template class GlObject<GlObjectType::Sampler>;
 template class GlObject<GlObjectType::Framebuffer>;
 template class GlObject<GlObjectType::Renderbuffer>;
 
@@ -174,6 +177,17 @@ Result<GlProgram> build_program(GlContext& context, std::string_view name,
   gl.GetProgramiv(program.id(), GL_LINK_STATUS, &linked);
   if (linked != GL_TRUE) return fail("", "", label + ": link failed: " + program_log(gl, program.id()));
   return program;
+}
+
+GLint gl_get_integer(const GladGLContext& gl, GLenum name) {
+  GLint value = 0;
+  gl.GetIntegerv(name, &value);
+  return value;
+}
+
+void drain_gl_errors(const GladGLContext& gl, int max_errors) {
+  for (int i = 0; i < max_errors && gl.GetError() != GL_NO_ERROR; ++i) {
+  }
 }
 
 std::string gl_error_name(GLenum code) {

@@ -1,5 +1,5 @@
-// Owning handles for GL objects (buffers, vertex arrays, textures, framebuffers, renderbuffers,
-// programs) and shader compile/link with the driver's log in the error. Each handle remembers its
+// Owning handles for GL objects (buffers, vertex arrays, textures, samplers, framebuffers,
+// renderbuffers, programs) and shader compile/link with the driver's log in the error. Each handle remembers its
 // GlContext; create and destroy it while that context is alive (its destructor makes it current).
 //
 //   flythrough::GlBuffer vbo(ctx);                     // glGenBuffers
@@ -11,8 +11,8 @@
 //   ctx.gl().Uniform1i(program->uniform_location("base_color"), 0);
 #pragma once
 
-#include "render/gl_context.h"
 #include "base/error.h"
+#include "render/gl_context.h"
 
 #include <glad/gl.h>
 
@@ -22,7 +22,7 @@
 
 namespace flythrough {
 
-enum class GlObjectType { Buffer, VertexArray, Texture, Framebuffer, Renderbuffer };
+enum class GlObjectType { Buffer, VertexArray, Texture, Sampler, Framebuffer, Renderbuffer };
 
 // One GL object name of `type`, deleted with the handle. Movable, not copyable; a default-made or
 // moved-from handle holds name 0 and deletes nothing.
@@ -52,12 +52,14 @@ class GlObject {
 using GlBuffer = GlObject<GlObjectType::Buffer>;
 using GlVertexArray = GlObject<GlObjectType::VertexArray>;
 using GlTexture = GlObject<GlObjectType::Texture>;
+using GlSampler = GlObject<GlObjectType::Sampler>;  // glGenSamplers: sampling state apart from a texture
 using GlFramebuffer = GlObject<GlObjectType::Framebuffer>;
 using GlRenderbuffer = GlObject<GlObjectType::Renderbuffer>;
 
 extern template class GlObject<GlObjectType::Buffer>;
 extern template class GlObject<GlObjectType::VertexArray>;
 extern template class GlObject<GlObjectType::Texture>;
+extern template class GlObject<GlObjectType::Sampler>;
 extern template class GlObject<GlObjectType::Framebuffer>;
 extern template class GlObject<GlObjectType::Renderbuffer>;
 
@@ -93,9 +95,17 @@ class GlProgram {
 
 // Compiles every stage and links them on `context` (made current first). `name` labels errors:
 //   program "pbr": fragment shader: compile failed: 0:12(3): error: `colr' undeclared
-// The driver's log is kept whole, its lines joined with " | " so the message stays one line.
+// The driver's log is kept whole, its lines joined with " | " (join_log_lines) so the message stays
+// one line.
 Result<GlProgram> build_program(GlContext& context, std::string_view name,
                                   std::span<const ShaderStage> stages);
+
+// glGetIntegerv of one value.
+GLint gl_get_integer(const GladGLContext& gl, GLenum name);
+
+// Reads and drops up to `max_errors` queued glGetError codes, so a later check sees only its own
+// (bounded in case of a lost context, whose queue never empties).
+void drain_gl_errors(const GladGLContext& gl, int max_errors);
 
 // The name of a glGetError code ("GL_INVALID_OPERATION"), or "GL error 0x...." for others.
 std::string gl_error_name(GLenum code);

@@ -24,17 +24,6 @@ std::string framebuffer_status_name(GLenum status) {
   }
 }
 
-void drain_errors(const GladGLContext& gl) {
-  for (int i = 0; i < kMaxErrorsDrained && gl.GetError() != GL_NO_ERROR; ++i) {
-  }
-}
-
-GLint get_integer(const GladGLContext& gl, GLenum name) {
-  GLint value = 0;
-  gl.GetIntegerv(name, &value);
-  return value;
-}
-
 }  // namespace
 
 RenderTarget::RenderTarget(GlContext& context, const RenderTargetDesc& desc, int slots)
@@ -52,13 +41,13 @@ int requested_slots(const RenderTargetDesc& desc) {
 
 // `desc` against the current context's size, sample and slot limits.
 Status check_limits(const GladGLContext& gl, const RenderTargetDesc& desc) {
-  const GLint max_renderbuffer = get_integer(gl, GL_MAX_RENDERBUFFER_SIZE);
-  const GLint max_texture = get_integer(gl, GL_MAX_TEXTURE_SIZE);
+  const GLint max_renderbuffer = gl_get_integer(gl, GL_MAX_RENDERBUFFER_SIZE);
+  const GLint max_texture = gl_get_integer(gl, GL_MAX_TEXTURE_SIZE);
   GLint max_viewport[2] = {0, 0};
   gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
   const GLint max_width = std::min({max_renderbuffer, max_texture, max_viewport[0]});
   const GLint max_height = std::min({max_renderbuffer, max_texture, max_viewport[1]});
-  const GLint max_samples = get_integer(gl, GL_MAX_SAMPLES);
+  const GLint max_samples = gl_get_integer(gl, GL_MAX_SAMPLES);
 
   if (desc.width < 1 || desc.width > max_width) {
     return fail("", "", "render target: width " + std::to_string(desc.width) + " is outside 1.." +
@@ -87,7 +76,7 @@ Result<RenderTarget> RenderTarget::create(GlContext& context, const RenderTarget
   std::string error;
   if (!context.make_current(&error)) return fail("", "", "render target: " + error);
   const GladGLContext& gl = context.gl();
-  drain_errors(gl);  // so the check below sees only this function's errors
+  drain_gl_errors(gl, kMaxErrorsDrained);  // so the check below sees only this function's errors
   if (Status limits = check_limits(gl, desc); !limits) return fail(limits.error());
 
   const int samples = requested_samples(desc);

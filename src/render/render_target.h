@@ -31,9 +31,9 @@
 // and GL_TEXTURE_2D = 0 on the active texture unit.
 #pragma once
 
+#include "base/error.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
-#include "base/error.h"
 
 #include <glad/gl.h>
 

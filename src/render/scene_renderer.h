@@ -30,15 +30,29 @@
 // Lifetime: like every GL object, destroy the renderer before its context. A moved-from renderer
 // may only be destroyed or assigned to.
 //
+// Parts (each its own file, so a feature adds a part rather than growing this one):
+//   scene/validate_scene.h   the index and size checks create() runs first
+//   gpu_scene.h              the GPU copy of the scene: textures, samplers, materials, meshes, draws
+//   pbr_program.h            shader variants and uniform locations; pbr_shader_interface.h holds the
+//                            attribute locations, block bindings and texture units the GLSL shares
+//   frame_lights.h           the lights of a frame and their uniform block
+//   scene_renderer.cpp       create(): the parts put together; options
+//   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
+// Lighting (environment maps, shadow maps) adds a part next to frame_lights.h whose passes render()
+// runs before the scene pass, and binds its textures after the material units; animation
+// (skinning, morph targets) adds a part next to gpu_scene.h that uploads joint matrices and morph
+// weights per frame, before render().
+//
 // GL state: draw() sets all state it relies on and leaves the context with GL_DEPTH_TEST,
 // GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, depth func GL_LESS, clear depth 1,
 // clip control at the GL default, program 0, vertex array 0, textures and samplers of units 0..5
 // unbound, active unit 0, and the destination framebuffer bound with the viewport covering it.
 #pragma once
 
-#include "render/camera_view.h"
-#include "render/gl_context.h"
 #include "base/error.h"
+#include "render/camera_view.h"
+#include "render/frame_lights.h"
+#include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/tone_map.h"
 #include "scene/scene.h"
@@ -51,18 +65,6 @@
 #include <vector>
 
 namespace flythrough {
-
-// Light for scenes without KHR_lights_punctual lights: one directional key light (a sun). The
-// hemisphere fill (RendererOptions::ambient) lights every scene besides. Units as the extension's:
-// the key's illuminance is in lux, like a directional light's intensity.
-struct DefaultLighting {
-  bool enabled_when_scene_has_none = true;
-  // World direction the light travels (normalized on use): from above, behind and left of a camera
-  // on +Z looking down -Z, so a +Y-up model facing +Z (glTF's front) gets a lit top, front and left.
-  glm::vec3 key_direction{0.35f, -0.8f, -0.5f};
-  glm::vec3 key_color{1.0f, 0.96f, 0.9f};  // linear RGB, slightly warm like daylight
-  float key_illuminance = 3.0f;             // lux; 3 gives white (albedo 0.8) surfaces facing it ~0.76
-};
 
 struct RendererOptions {
   glm::vec3 background_srgb{0.5f, 0.5f, 0.5f};  // solid background, display (sRGB) values in [0, 1]

@@ -11,8 +11,8 @@
 //   (*window)->swap_buffers();
 #pragma once
 
-#include "render/gl_context.h"
 #include "base/error.h"
+#include "render/gl_context.h"
 
 #include <memory>
 #include <string>

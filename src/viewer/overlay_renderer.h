@@ -7,9 +7,9 @@
 //   overlay->draw(canvas.triangles(), target.width(), target.height());
 #pragma once
 
+#include "base/error.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
-#include "base/error.h"
 #include "viewer/overlay_canvas.h"
 
 #include <span>

@@ -1,0 +1,80 @@
+// The PBR shader program and its variants: which features a draw needs (textures present, vertex
+// colors, alpha mode, unlit), the GLSL #defines that select them, and the compiled program with its
+// uniform locations. Every number shared with the shaders comes from pbr_shader_interface.h.
+//
+//   flythrough::PbrVariant variant = flythrough::pbr_variant(material, primitive);
+//   auto program = flythrough::build_pbr_program(ctx, variant.features, {2});  // one directional light
+//   if (!program) { std::cerr << "flythrough: " << program.error().message() << "\n"; return 1; }
+//   ctx.gl().UseProgram(program->program.id());
+//   ctx.gl().Uniform1f(program->exposure, 1.0f);
+#pragma once
+
+#include "base/error.h"
+#include "render/gl_context.h"
+#include "render/gl_objects.h"
+#include "scene/scene.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flythrough {
+
+// Features of a program variant, one bit each; each is a #define in the shaders.
+enum PbrFeature : std::uint32_t {
+  kBaseColorTexture = 1u << 0,
+  kMetallicRoughnessTexture = 1u << 1,
+  kNormalTexture = 1u << 2,
+  kOcclusionTexture = 1u << 3,
+  kEmissiveTexture = 1u << 4,
+  kVertexColor = 1u << 5,
+  kAlphaMask = 1u << 6,
+  kAlphaBlend = 1u << 7,
+  kUnlit = 1u << 8,
+};
+inline constexpr std::uint32_t kAnyTexture =
+    kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;
+
+struct PbrVariant {
+  std::uint32_t features = 0;
+  // The material has a normal map but the primitive no tangents: the variant leaves the map out.
+  bool normal_map_dropped = false;
+};
+
+// The variant that draws `primitive` with `material` (unlit materials use only base color).
+PbrVariant pbr_variant(const Material& material, const Primitive& primitive);
+
+// The #define lines of a variant compiled for lights of `light_types` (light_type_index values of
+// frame_lights.h),
+// after the interface's: LIGHT_COUNT, LIGHT_TYPES, HAS_UV and one per feature bit, e.g.
+//   #define LIGHT_COUNT 1 / #define LIGHT_TYPES 2 / #define HAS_UV / #define HAS_BASE_COLOR_TEXTURE
+std::string pbr_variant_defines(std::uint32_t features, const std::vector<int>& light_types);
+// The variant's name in error messages: "pbr" or e.g. "pbr[HAS_BASE_COLOR_TEXTURE,ALPHA_MASK]".
+std::string pbr_variant_name(std::uint32_t features);
+
+// `source` with `defines` inserted after its first (#version) line and a `#line 2` after them, so
+// driver logs keep the file's own line numbers.
+std::string with_defines(std::string_view source, const std::string& defines);
+
+// A compiled variant and its uniform locations (-1 where the variant does not use one).
+struct PbrProgram {
+  std::uint32_t features = 0;
+  GlProgram program;
+  GLint model_view = -1, normal_matrix = -1, handedness = -1;
+  GLint base_color_factor = -1, metallic_factor = -1, roughness_factor = -1, normal_scale = -1;
+  GLint occlusion_strength = -1, emissive = -1, alpha_cutoff = -1, double_sided = -1;
+  GLint uv_transform = -1, uv_set = -1;
+  GLint exposure = -1, tone_mapper = -1;
+};
+
+// Compiles shaders/pbr.vert + pbr.frag (embedded) for `features` and `light_types`, binds the
+// uniform blocks and the material samplers to pbr_shader_interface.h's binding points and units.
+Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
+                                     const std::vector<int>& light_types);
+
+// The transparent-output pass (shaders/fullscreen.vert + unpremultiply.frag), reading the frame
+// from texture unit pbr::kStagingTextureUnit.
+Result<GlProgram> build_unpremultiply_program(GlContext& context);
+
+}  // namespace flythrough

@@ -1,0 +1,46 @@
+// The numbers the PBR shaders (shaders/pbr.vert, pbr.frag) and the C++ that feeds them must agree
+// on: vertex attribute locations, uniform block binding points, texture units. They exist only
+// here: build_pbr_program (pbr_program.h) puts pbr_interface_defines() into the GLSL as #define
+// lines, and the shaders use those names (`layout(location = ATTRIB_POSITION) in vec3 a_position;`).
+//
+//   gl.EnableVertexAttribArray(flythrough::pbr::kPositionAttribute);
+//   gl.BindBufferBase(GL_UNIFORM_BUFFER, flythrough::pbr::kCameraBlockBinding, camera_ubo.id());
+//   std::string defines = flythrough::pbr::pbr_interface_defines();  // "#define ATTRIB_POSITION 0\n..."
+#pragma once
+
+#include <glad/gl.h>
+
+#include <string>
+
+namespace flythrough::pbr {
+
+// Vertex attributes (layout locations), one per Primitive array.
+inline constexpr GLuint kPositionAttribute = 0;   // vec3
+inline constexpr GLuint kNormalAttribute = 1;     // vec3
+inline constexpr GLuint kTangentAttribute = 2;    // vec4, w = bitangent sign
+inline constexpr GLuint kTexcoord0Attribute = 3;  // vec2
+inline constexpr GLuint kTexcoord1Attribute = 4;  // vec2
+inline constexpr GLuint kColor0Attribute = 5;     // vec4, linear RGBA
+
+// Uniform block binding points (GLSL 330 has no layout(binding), so the program is told at build).
+inline constexpr GLuint kCameraBlockBinding = 0;  // block Camera: the projection
+inline constexpr GLuint kLightsBlockBinding = 1;  // block Lights: fill light and punctual lights
+
+// Material texture slots, in TextureSlot order (base color, metallic-roughness, normal, occlusion,
+// emissive): slot k samples texture unit k, and u_uv_transform / u_uv_set have one entry per slot.
+inline constexpr int kMaterialSlotCount = 5;
+// The texture unit the transparent-output pass reads the resolved frame from (after the slots).
+inline constexpr GLuint kStagingTextureUnit = 5;
+
+// The constants above as GLSL #define lines, for the shaders' use.
+inline std::string pbr_interface_defines() {
+  const auto define = [](const char* name, unsigned value) {
+    return std::string("#define ") + name + " " + std::to_string(value) + "\n";
+  };
+  return define("ATTRIB_POSITION", kPositionAttribute) + define("ATTRIB_NORMAL", kNormalAttribute) +
+         define("ATTRIB_TANGENT", kTangentAttribute) + define("ATTRIB_TEXCOORD0", kTexcoord0Attribute) +
+         define("ATTRIB_TEXCOORD1", kTexcoord1Attribute) + define("ATTRIB_COLOR0", kColor0Attribute) +
+         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount);
+}
+
+}  // namespace flythrough::pbr
