@@ -207,8 +207,8 @@ Result<ClientPlatforms> load_client_extensions(EglApi& api, const std::string& f
   }
   if (!has_extension(client, "EGL_KHR_client_get_all_proc_addresses")) {
     return fail("", "", "egl: " + file +
-                            " has no EGL_KHR_client_get_all_proc_addresses, so eglGetProcAddress "
-                            "cannot load core OpenGL");
+                        " has no EGL_KHR_client_get_all_proc_addresses, so eglGetProcAddress "
+                        "cannot load core OpenGL");
   }
   api.get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(api.get_proc_address("eglGetPlatformDisplayEXT"));

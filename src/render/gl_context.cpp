@@ -26,17 +26,17 @@ Result<GlVersion> load_gl(GladGLContext& gl, GLADloadfunc get_proc_address) {
   gl = GladGLContext{};
   const int loaded = gladLoadGLContext(&gl, get_proc_address);
   if (loaded == 0 || gl.GetString == nullptr) {
-    return fail("", "", 
+    return fail("", "",
         "cannot load OpenGL functions (no current context, or glGetString/GL_VERSION failed)");
   }
   const GlVersion version{GLAD_VERSION_MAJOR(loaded), GLAD_VERSION_MINOR(loaded)};
   if (version < kMinGlVersion) {
-    return fail("", "", 
+    return fail("", "",
         "OpenGL " + std::to_string(version.major) + "." + std::to_string(version.minor) + " (\"" +
         gl_string(gl, GL_VERSION) + "\") is too old: need " + std::to_string(kMinGlVersion.major) +
         "." + std::to_string(kMinGlVersion.minor) + " core or newer");
   }
-  return Result<GlVersion>(version);
+  return version;
 }
 
 GlContext::~GlContext() {
@@ -98,7 +98,7 @@ Result<std::unique_ptr<GlContext>> create_offscreen_context(const OffscreenConte
     std::string names;
     for (std::string_view n : kBackendNames) names += (names.empty() ? "" : ", ") + std::string(n);
     return fail("", "", "unknown GL backend \"" + std::string(backend) +
-                                                         "\" (expected one of: " + names + ")");
+                        "\" (expected one of: " + names + ")");
   }
   // A library creating a context may look at the current one, which may belong to another library.
   GlContext* previous = t_current;

@@ -156,7 +156,7 @@ Result<GlProgram> build_program(GlContext& context, std::string_view name,
     const GLuint shader = gl.CreateShader(stage.type);
     if (shader == 0) {
       return fail("", "", label + ": " + stage_name(stage.type) + ": glCreateShader failed (" +
-                             gl_error_name(gl.GetError()) + ")");
+                          gl_error_name(gl.GetError()) + ")");
     }
     const GLchar* text = stage.source.data();
     const auto length = static_cast<GLint>(stage.source.size());

@@ -75,8 +75,8 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextO
   if (api.create_context_attribs == nullptr || api.destroy_context == nullptr ||
       api.make_current == nullptr || api.get_proc_address == nullptr) {
     return fail("", "", "osmesa: " + file +
-                           " lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress "
-                           "(need Mesa 12 or newer)");
+                        " lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress "
+                        "(need Mesa 12 or newer)");
   }
 
   // No depth or stencil in the 1x1 default buffer: RenderTarget attachments carry them. Asking for
@@ -97,8 +97,8 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextO
   OSMesaContext raw = api.create_context_attribs(attribs.data(), nullptr);
   if (raw == nullptr) {
     return fail("", "", "osmesa: OSMesaCreateContextAttribs refused an OpenGL " +
-                           std::to_string(kMinGlVersion.major) + "." +
-                           std::to_string(kMinGlVersion.minor) + " core-profile context");
+                        std::to_string(kMinGlVersion.major) + "." +
+                        std::to_string(kMinGlVersion.minor) + " core-profile context");
   }
   auto context = std::make_unique<OsMesaContext>(std::move(*library), api, raw);
   std::string error;

@@ -51,21 +51,21 @@ Status check_limits(const GladGLContext& gl, const RenderTargetDesc& desc) {
 
   if (desc.width < 1 || desc.width > max_width) {
     return fail("", "", "render target: width " + std::to_string(desc.width) + " is outside 1.." +
-                            std::to_string(max_width) + " (this context's limit)");
+                        std::to_string(max_width) + " (this context's limit)");
   }
   if (desc.height < 1 || desc.height > max_height) {
     return fail("", "", "render target: height " + std::to_string(desc.height) + " is outside 1.." +
-                            std::to_string(max_height) + " (this context's limit)");
+                        std::to_string(max_height) + " (this context's limit)");
   }
   if (desc.samples < 0 || requested_samples(desc) > max_samples) {
     return fail("", "", "render target: samples " + std::to_string(desc.samples) + " is outside 0.." +
-                            std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
+                        std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
   }
   const int slots = requested_slots(desc);
   if (slots < 1 || slots > kMaxReadbackSlots) {
     return fail("", "", "render target: readback_slots " + std::to_string(desc.readback_slots) +
-                            " is outside 1.." + std::to_string(kMaxReadbackSlots) + " (0 means " +
-                            std::to_string(kDefaultReadbackSlots) + ")");
+                        " is outside 1.." + std::to_string(kMaxReadbackSlots) + " (0 means " +
+                        std::to_string(kDefaultReadbackSlots) + ")");
   }
   return {};
 }
@@ -88,7 +88,7 @@ Result<RenderTarget> RenderTarget::create(GlContext& context, const RenderTarget
   const GLenum gl_error = gl.GetError();
   if (gl_error != GL_NO_ERROR) {
     return fail("", "", "render target: " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
-                            " with " + std::to_string(samples) + " samples failed: " + gl_error_name(gl_error));
+                        " with " + std::to_string(samples) + " samples failed: " + gl_error_name(gl_error));
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
   return t;
@@ -145,7 +145,7 @@ Status RenderTarget::check_complete() const {
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
       const char* which = fbo == msaa_fbo_.id() ? "multisampled" : "resolved";
       return fail("", "", "render target: " + std::string(which) + " framebuffer " + std::to_string(width_) +
-                              "x" + std::to_string(height_) + " is incomplete: " + framebuffer_status_name(status));
+                          "x" + std::to_string(height_) + " is incomplete: " + framebuffer_status_name(status));
     }
   }
   return {};
@@ -287,7 +287,7 @@ bool RenderTarget::finish_readback(std::span<std::uint8_t> rgba) {
 Result<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
   if (pending_ != 0) {
     return fail("", "", "render target: read_rgba8 with " + std::to_string(pending_) +
-                           " readbacks pending (finish them first)");
+                        " readbacks pending (finish them first)");
   }
   std::string error;
   if (!context_->make_current(&error)) return fail("", "", "render target: " + error);
@@ -295,7 +295,7 @@ Result<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
   std::vector<std::uint8_t> rgba(frame_bytes());
   if (!finish_readback(rgba)) {
     return fail("", "", "render target: mapping the pixel-pack buffer failed: " +
-                           gl_error_name(context_->gl().GetError()));
+                        gl_error_name(context_->gl().GetError()));
   }
   return rgba;
 }

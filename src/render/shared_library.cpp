@@ -12,9 +12,9 @@ Result<SharedLibrary> SharedLibrary::open(const std::string& file_name) {
   if (handle == nullptr) {
     const char* why = dlerror();
     return fail("", "", "cannot load " + file_name + ": " +
-                                            (why != nullptr ? why : "unknown dlopen error"));
+                        (why != nullptr ? why : "unknown dlopen error"));
   }
-  return Result<SharedLibrary>(SharedLibrary(handle, file_name));
+  return SharedLibrary(handle, file_name);
 }
 
 SharedLibrary::SharedLibrary(SharedLibrary&& other) noexcept

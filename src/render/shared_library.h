@@ -3,7 +3,7 @@
 // Internal to src/render.
 //
 //   auto lib = flythrough::SharedLibrary::open("libEGL.so.1");
-//   if (!lib) return failure(lib.error());
+//   if (!lib) return fail(lib.error());
 //   auto get_proc = lib->symbol<PFNEGLGETPROCADDRESSPROC>("eglGetProcAddress");
 #pragma once
 

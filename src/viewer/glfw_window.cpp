@@ -42,9 +42,9 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const Windo
   glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
   GLFWwindow* handle = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (handle == nullptr) {
-    return fail("", "", 
+    return fail("", "",
         "glfw: cannot create a window with an OpenGL " + std::to_string(kMinGlVersion.major) + "." +
-        std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
+            std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
   }
   std::unique_ptr<GlfwWindow> window(new GlfwWindow(handle));
   std::string error;
