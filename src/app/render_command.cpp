@@ -110,7 +110,7 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   context_options.backend = options.backend;
   auto context = create_offscreen_context(context_options);
   if (!context) {
-    std::cerr << "flythrough: " << context.error << "\n";
+    std::cerr << "flythrough: " << context.error().message() << "\n";
     return kExitRuntime;
   }
   RendererOptions renderer_options;
@@ -119,13 +119,13 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   renderer_options.exposure = options.exposure;
   auto renderer = SceneRenderer::create(**context, plan.inputs.scene, renderer_options);
   if (!renderer) {
-    std::cerr << "flythrough: " << renderer.error << "\n";
+    std::cerr << "flythrough: " << renderer.error().message() << "\n";
     return kExitRuntime;
   }
   const ImageSize size = plan.arguments.size;
   auto target = RenderTarget::create(**context, frame_target(size.width, size.height, options.samples));
   if (!target) {
-    std::cerr << "flythrough: " << target.error << "\n";
+    std::cerr << "flythrough: " << target.error().message() << "\n";
     return kExitRuntime;
   }
   const int total = plan.inputs.frame_count;

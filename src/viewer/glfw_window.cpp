@@ -44,7 +44,7 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const Windo
   if (handle == nullptr) {
     return fail("", "",
         "glfw: cannot create a window with an OpenGL " + std::to_string(kMinGlVersion.major) + "." +
-        std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
+            std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
   }
   std::unique_ptr<GlfwWindow> window(new GlfwWindow(handle));
   std::string error;

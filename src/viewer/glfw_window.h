@@ -11,6 +11,7 @@
 //   (*window)->swap_buffers();
 #pragma once
 
+#include "base/error.h"
 #include "render/gl_context.h"
 #include "base/error.h"
 

@@ -32,7 +32,7 @@ OverlayRenderer::OverlayRenderer(GlContext& context, GlProgram program, GlVertex
 Result<OverlayRenderer> OverlayRenderer::create(GlContext& context) {
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, kVertexShader}, {GL_FRAGMENT_SHADER, kFragmentShader}};
   auto program = build_program(context, "overlay", stages);
-  if (!program) return fail("", "", program.error);
+  if (!program) return fail(program.error());
   GlVertexArray vao(context);
   GlBuffer vbo(context);
   const GladGLContext& gl = context.gl();

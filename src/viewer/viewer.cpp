@@ -109,7 +109,7 @@ ViewerOutcome Viewer::open_window() {
   if (!window) return {ViewerOutcome::Status::Failed, window.error().message()};
   window_ = std::move(*window);
   auto renderer = SceneRenderer::create(*window_, options_.scene, options_.renderer);
-  if (!renderer) return {ViewerOutcome::Status::Failed, renderer.error};
+  if (!renderer) return {ViewerOutcome::Status::Failed, renderer.error().message()};
   renderer_ = std::move(*renderer);
   auto overlay = OverlayRenderer::create(*window_);
   if (!overlay) return {ViewerOutcome::Status::Failed, overlay.error().message()};
@@ -167,7 +167,7 @@ Status Viewer::ensure_target(PixelSize size) {
   if (target_ && target_->width() == size.width && target_->height() == size.height) return {};
   target_.reset();
   auto target = RenderTarget::create(*window_, frame_target(size.width, size.height, options_.samples));
-  if (!target) return failure(target.error);
+  if (!target) return fail(target.error());
   target_ = std::move(*target);
   return {};
 }
