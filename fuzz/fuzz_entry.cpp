@@ -45,7 +45,9 @@ std::string str(double x) {
   return buf;
 }
 
-std::string str(const dvec3& v) { return "(" + str(v.x) + ", " + str(v.y) + ", " + str(v.z) + ")"; }
+std::string str(const dvec3& v) {
+  return std::string(1, '(').append(str(v.x)).append(", ").append(str(v.y)).append(", ").append(str(v.z)).append(")");
+}
 
 // The first broken invariant of one camera sample, or "".
 std::string check_sample(const CameraPath& path, const CameraSample& c, double tol) {

@@ -138,7 +138,7 @@ bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::s
                                (ec ? ec.message() : std::string("no such file")));
   }
   if (!std::filesystem::is_regular_file(status)) {
-    return ctx.fail(where, "'" + path.string() + "' is not a regular file");
+    return ctx.fail(where, std::string(1, '\'').append(path.string()).append("' is not a regular file"));
   }
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
