@@ -124,13 +124,13 @@ void BM_EncodePng(benchmark::State& state) {
                            static_cast<PngStrategy>(state.range(4))};
   size_t bytes = 0;
   for (auto _ : state) {
-    const flythrough::EncodePngResult encoded = flythrough::encode_png(image, options);
-    if (!encoded.ok()) {
-      state.SkipWithError(encoded.error.c_str());
+    const flythrough::Result<std::vector<uint8_t>> encoded = flythrough::encode_png(image, options);
+    if (!encoded.has_value()) {
+      state.SkipWithError(encoded.error().message().c_str());
       return;
     }
-    bytes = encoded.bytes.size();
-    benchmark::DoNotOptimize(encoded.bytes.data());
+    bytes = encoded->size();
+    benchmark::DoNotOptimize(encoded->data());
   }
   state.counters["file_KiB"] = static_cast<double>(bytes) / 1024.0;
   state.counters["ratio"] = static_cast<double>(image.pixels.size()) / static_cast<double>(bytes);
@@ -218,12 +218,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.rfind("--frame=", 0) == 0) {
-      const flythrough::ReadPngResult read = flythrough::read_png(arg.substr(8));
-      if (!read.ok()) {
-        std::fprintf(stderr, "bench_image: %s\n", read.error.c_str());
+      const flythrough::Result<flythrough::Image> read = flythrough::read_png(arg.substr(8));
+      if (!read.has_value()) {
+        std::fprintf(stderr, "bench_image: %s\n", read.error().message().c_str());
         return 2;
       }
-      given_frame = fit_to_720p(read.image);
+      given_frame = fit_to_720p(*read);
       kinds.push_back(2);
     } else {
       std::fprintf(stderr, "bench_image: unknown argument %s (expected --frame=<png> or --benchmark_*)\n", arg.c_str());

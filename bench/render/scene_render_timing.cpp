@@ -39,19 +39,19 @@ struct Timing {
 
 // Draws `frames` frames, the camera moving along poses(i), and times each (draw + glFinish).
 template <class PoseFn>
-bool time_frames(flythrough::GlContext& context, flythrough::SceneRenderer& renderer,
+flythrough::Status time_frames(flythrough::GlContext& context, flythrough::SceneRenderer& renderer,
                  flythrough::RenderTarget& target, int frames, PoseFn pose, Timing& out) {
   const GladGLContext& gl = context.gl();
   // Warm-up over the whole path: llvmpipe compiles a shader variant for each new state on first use.
   for (int i = 0; i < frames; ++i) {
-    if (!renderer.draw(target, pose(i))) return false;
+    if (flythrough::Status drawn = renderer.draw(target, pose(i)); !drawn) return drawn;
   }
   gl.Finish();
   std::vector<double> ms;
   const double cpu_start = process_cpu_ms();
   for (int i = 0; i < frames; ++i) {
     const Clock::time_point start = Clock::now();
-    if (!renderer.draw(target, pose(i))) return false;
+    if (flythrough::Status drawn = renderer.draw(target, pose(i)); !drawn) return drawn;
     gl.Finish();
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
   }
@@ -61,7 +61,7 @@ bool time_frames(flythrough::GlContext& context, flythrough::SceneRenderer& rend
   out.max_ms = *std::max_element(ms.begin(), ms.end());
   for (double m : ms) out.mean_ms += m / ms.size();
   out.stats = renderer.last_stats();
-  return true;
+  return {};
 }
 
 }  // namespace
@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
     return ViewCamera{{0.0, 1.7, z}, {0.0, -0.05, -1.0}, {0.0, 1.0, 0.0}, 60.0};
   };
   Timing t;
-  if (!time_frames(ctx, *renderer, *target, frames, course, t)) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", renderer->last_error().c_str());
+  if (flythrough::Status timed = time_frames(ctx, *renderer, *target, frames, course, t); !timed) {
+    std::fprintf(stderr, "scene_render_timing: %s\n", timed.error().message().c_str());
     return 1;
   }
   std::printf("default scene %dx%d, %d samples: %.1f ms mean (min %.1f, max %.1f), %.1f ms CPU; last frame %zu draws, "
@@ -133,8 +133,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto still = [](int) { return ViewCamera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60}; };
-  if (!time_frames(ctx, *grid_renderer, *target, frames, still, t)) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", grid_renderer->last_error().c_str());
+  if (flythrough::Status timed = time_frames(ctx, *grid_renderer, *target, frames, still, t); !timed) {
+    std::fprintf(stderr, "scene_render_timing: %s\n", timed.error().message().c_str());
     return 1;
   }
   std::printf("2000-draw grid %dx%d: %.1f ms mean (min %.1f), %.1f ms CPU, %zu draws, %zu triangles\n", width,

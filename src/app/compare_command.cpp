@@ -19,23 +19,23 @@ struct CompareOptions {
 };
 
 int run_compare(const CompareOptions& o) {
-  const ReadPngResult expected = read_png(o.expected);
-  if (!expected.ok()) {
-    std::cerr << "flythrough: " << expected.error << "\n";
+  const Result<Image> expected = read_png(o.expected);
+  if (!expected) {
+    std::cerr << "flythrough: " << expected.error().message() << "\n";
     return kExitBadInput;
   }
-  const ReadPngResult actual = read_png(o.actual);
-  if (!actual.ok()) {
-    std::cerr << "flythrough: " << actual.error << "\n";
+  const Result<Image> actual = read_png(o.actual);
+  if (!actual) {
+    std::cerr << "flythrough: " << actual.error().message() << "\n";
     return kExitBadInput;
   }
-  const CompareReport report = compare_images(expected.image, actual.image, o.limits);
+  const CompareReport report = compare_images(*expected, *actual, o.limits);
   if (!report.comparable) {
     std::cerr << "flythrough: " << o.actual << ": cannot compare with " << o.expected << ": " << report.problem << "\n";
     return kExitBadInput;
   }
   if (!o.diff.empty()) {
-    const Status written = write_png(o.diff, difference_image(expected.image, actual.image, o.limits.pixel_threshold));
+    const Status written = write_png(o.diff, difference_image(*expected, *actual, o.limits.pixel_threshold));
     if (!written) {
       std::cerr << "flythrough: " << written.error().message() << "\n";
       return kExitBadInput;

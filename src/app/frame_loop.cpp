@@ -86,7 +86,8 @@ Result<FrameLoopTimes> run_frame_loop(SceneRenderer& renderer, RenderTarget& tar
   for (int frame : job.frames) {
     if (job.stop != nullptr && job.stop->load() != 0) break;
     const auto t0 = std::chrono::steady_clock::now();
-    renderer.draw(target, frame_view(job.path.at(frame / job.fps)));
+    if (Status drawn = renderer.draw(target, frame_view(job.path.at(frame / job.fps))); !drawn)
+      return fail(drawn.error());
     loop.times.draw_seconds += seconds_since(t0);
     if (Status queued = loop.queue(frame); !queued) return fail(queued.error());
   }

@@ -36,8 +36,8 @@ int run_sample(const SampleOptions& options) {
     times = frame_times(path->duration(), fps, path->closed());
   }
   const SampleFormat format = options.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
-  if (!write_samples(*path, times, format, stdout)) {
-    std::cerr << "flythrough: sample: cannot write to standard output\n";
+  if (Status written = write_samples(*path, times, format, stdout); !written) {
+    std::cerr << "flythrough: " << written.error().message() << "\n";
     return kExitRuntime;
   }
   return kExitOk;

@@ -48,8 +48,9 @@ void append_row(std::string& out, int frame, const CameraSample& c, SampleFormat
 
 }  // namespace
 
-bool write_samples(const CameraPath& path, const std::vector<double>& times, SampleFormat format,
-                   std::FILE* out) {
+Status write_samples(const CameraPath& path, const std::vector<double>& times, SampleFormat format,
+                     std::FILE* out) {
+  const auto failed = [] { return fail("", "sample", "cannot write to standard output"); };
   // Rows are independent (CameraPath::at is a pure const function), so blocks of rows are sampled
   // and formatted on all cores and written in order: a million rows take about half the time.
   constexpr size_t kBlock = 4096;
@@ -63,7 +64,7 @@ bool write_samples(const CameraPath& path, const std::vector<double>& times, Sam
     }
   };
   std::string header = format == SampleFormat::Csv ? std::string(kSampleCsvHeader) + "\n" : std::string("[\n");
-  if (std::fwrite(header.data(), 1, header.size(), out) != header.size()) return false;
+  if (std::fwrite(header.data(), 1, header.size(), out) != header.size()) return failed();
   std::vector<std::string> texts(threads);
   for (size_t base = 0; base < times.size(); base += threads * kBlock) {
     std::vector<std::thread> workers;
@@ -72,11 +73,12 @@ bool write_samples(const CameraPath& path, const std::vector<double>& times, Sam
     format_block(base, texts[0]);
     for (auto& w : workers) w.join();
     for (size_t i = 0; i < threads && base + i * kBlock < times.size(); ++i)
-      if (std::fwrite(texts[i].data(), 1, texts[i].size(), out) != texts[i].size()) return false;
+      if (std::fwrite(texts[i].data(), 1, texts[i].size(), out) != texts[i].size()) return failed();
   }
   const std::string tail = format == SampleFormat::Json ? (times.empty() ? "]\n" : "\n]\n") : "";
-  if (std::fwrite(tail.data(), 1, tail.size(), out) != tail.size()) return false;
-  return std::fflush(out) == 0;
+  if (std::fwrite(tail.data(), 1, tail.size(), out) != tail.size()) return failed();
+  if (std::fflush(out) != 0) return failed();
+  return {};
 }
 
 }  // namespace flythrough

@@ -3,6 +3,7 @@
 // double (std::to_chars).
 #pragma once
 
+#include "base/error.h"
 #include "motion/camera_path.h"
 
 #include <cstdio>
@@ -18,8 +19,8 @@ inline constexpr const char* kSampleCsvHeader = "frame,time,s,param,px,py,pz,fx,
 // Appends the shortest round-trip form of x.
 void append_number(std::string& out, double x);
 
-// False when the stream reports a write error.
-bool write_samples(const CameraPath& path, const std::vector<double>& times, SampleFormat format,
-                   std::FILE* out);
+// Fails with "sample: cannot write to standard output" when the stream reports a write error.
+[[nodiscard]] Status write_samples(const CameraPath& path, const std::vector<double>& times, SampleFormat format,
+                                   std::FILE* out);
 
 }  // namespace flythrough

@@ -103,11 +103,11 @@ int run_view(const ViewOptions& options) {
   switch (outcome.status) {
     case ViewerOutcome::Status::Ok: break;
     case ViewerOutcome::Status::NoDisplay:
-      std::cerr << "flythrough: view: no display to open a window on (" << outcome.error
+      std::cerr << "flythrough: view: no display to open a window on (" << outcome.error.message()
                 << "); `flythrough render` renders the frames offscreen without one\n";
       return kExitRuntime;
     case ViewerOutcome::Status::Failed:
-      std::cerr << "flythrough: view: " << outcome.error << "\n";
+      std::cerr << "flythrough: view: " << outcome.error.message() << "\n";
       return kExitRuntime;
   }
   if (received_signal().load() == SIGINT) return kExitInterrupted;

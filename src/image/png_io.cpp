@@ -172,17 +172,11 @@ struct PngReadStructs {
   ~PngReadStructs() { png_destroy_read_struct(&png, &info, nullptr); }
 };
 
-ReadPngResult read_failure(const std::string& name, std::string what) {
-  ReadPngResult result;
-  result.error = name + ": " + std::move(what);
-  return result;
+tl::unexpected<Error> read_failure(const std::string& name, std::string what) {
+  return fail(name, "", std::move(what));
 }
 
-EncodePngResult encode_failure(std::string what) {
-  EncodePngResult result;
-  result.error = std::move(what);
-  return result;
-}
+tl::unexpected<Error> encode_failure(std::string what) { return fail("", "", std::move(what)); }
 
 }  // namespace
 
@@ -196,7 +190,7 @@ std::string png_options_problem(const PngOptions& options) {
   return {};
 }
 
-EncodePngResult encode_png(const Image& image, const PngOptions& options) {
+Result<std::vector<uint8_t>> encode_png(const Image& image, const PngOptions& options) {
   if (std::string problem = image_problem(image); !problem.empty()) return encode_failure(problem);
   if (std::string problem = png_options_problem(options); !problem.empty()) return encode_failure(problem);
   const int filter_mask = libpng_filter_mask(options.filter);
@@ -204,9 +198,9 @@ EncodePngResult encode_png(const Image& image, const PngOptions& options) {
 
   try {
     PngContext context;
-    EncodePngResult result;
-    context.output = &result.bytes;
-    result.bytes.reserve(image.pixels.size() / 4);  // a typical frame compresses 3-6x
+    std::vector<uint8_t> bytes;
+    context.output = &bytes;
+    bytes.reserve(image.pixels.size() / 4);  // a typical frame compresses 3-6x
     const size_t stride = static_cast<size_t>(image.width) * static_cast<size_t>(image.channels);
     std::vector<png_bytep> rows(static_cast<size_t>(image.height));
     // libpng's row type is non-const, but writing only reads through it.
@@ -221,7 +215,7 @@ EncodePngResult encode_png(const Image& image, const PngOptions& options) {
     if (!run_png_encoder(structs.png, structs.info, &context, &image, rows.data(),
                          options.compression_level, filter_mask, strategy))
       return encode_failure(std::string("PNG encoder failed: ") + context.message);
-    return result;
+    return bytes;
   } catch (const std::bad_alloc&) {
     return encode_failure("out of memory encoding a " + std::to_string(image.width) + "x" +
                           std::to_string(image.height) + " PNG");
@@ -230,12 +224,12 @@ EncodePngResult encode_png(const Image& image, const PngOptions& options) {
 
 Status write_png(const std::string& path, const Image& image, const PngOptions& options,
                  const FileWriteOptions& file_options) {
-  const EncodePngResult encoded = encode_png(image, options);
-  if (!encoded.ok()) return cannot_write(path, encoded.error);
-  return write_file_atomically(path, encoded.bytes, file_options);
+  const Result<std::vector<uint8_t>> encoded = encode_png(image, options);
+  if (!encoded) return cannot_write(path, encoded.error().what);
+  return write_file_atomically(path, *encoded, file_options);
 }
 
-ReadPngResult decode_png(std::span<const uint8_t> bytes, const std::string& name,
+Result<Image> decode_png(std::span<const uint8_t> bytes, const std::string& name,
                          const PngReadLimits& limits) {
   if (bytes.empty()) return read_failure(name, "empty file, expected a PNG");
   if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0)
@@ -271,21 +265,21 @@ ReadPngResult decode_png(std::span<const uint8_t> bytes, const std::string& name
                                     " channels, " + std::to_string(layout.row_bytes) +
                                     " bytes per row after conversion)");
 
-    ReadPngResult result;
-    result.image.width = static_cast<int>(layout.width);
-    result.image.height = static_cast<int>(layout.height);
-    result.image.channels = layout.channels;
-    result.image.pixels.resize(layout.row_bytes * layout.height);
+    Image image;
+    image.width = static_cast<int>(layout.width);
+    image.height = static_cast<int>(layout.height);
+    image.channels = layout.channels;
+    image.pixels.resize(layout.row_bytes * layout.height);
     std::vector<png_bytep> rows(layout.height);
-    for (size_t y = 0; y < rows.size(); ++y) rows[y] = result.image.pixels.data() + y * layout.row_bytes;
+    for (size_t y = 0; y < rows.size(); ++y) rows[y] = image.pixels.data() + y * layout.row_bytes;
     if (!run_png_pixel_reader(structs.png, rows.data())) return corrupt();
-    return result;
+    return image;
   } catch (const std::bad_alloc&) {
     return read_failure(name, "out of memory decoding the PNG");
   }
 }
 
-ReadPngResult read_png(const std::string& path, const PngReadLimits& limits) {
+Result<Image> read_png(const std::string& path, const PngReadLimits& limits) {
   const auto io_failure = [&](const char* step, int error) {
     return read_failure(path, std::string(step) + ": " +
                                   std::error_code(error, std::generic_category()).message());

@@ -11,8 +11,8 @@
 //
 //   flythrough::Image frame = flythrough::make_image(1280, 720, 3);
 //   flythrough::Status s = flythrough::write_png("out/frame_00000.png", frame);
-//   flythrough::ReadPngResult golden = flythrough::read_png("goldens/box.png");
-//   if (!golden.ok()) std::fprintf(stderr, "%s\n", golden.error.c_str());
+//   flythrough::Result<flythrough::Image> golden = flythrough::read_png("goldens/box.png");
+//   if (!golden) std::fprintf(stderr, "%s\n", golden.error().message().c_str());
 #pragma once
 
 #include "image/atomic_file.h"
@@ -55,26 +55,13 @@ struct PngReadLimits {
   uint64_t max_pixels = 1u << 27;  // 128 Mpixel = 512 MiB as RGBA8 (8K UHD is 33 Mpixel)
 };
 
-struct [[nodiscard]] ReadPngResult {
-  Image image;        // valid only when ok()
-  std::string error;  // "<name>: <what is wrong>", empty when ok
-
-  bool ok() const { return error.empty(); }
-};
-
-struct [[nodiscard]] EncodePngResult {
-  std::vector<uint8_t> bytes;  // a complete PNG file, valid only when ok()
-  std::string error;           // what is wrong with the image or options, empty when ok
-
-  bool ok() const { return error.empty(); }
-};
-
 // Why `options` cannot be used (e.g. "PNG compression level 12 is outside 0..9"), or "" if valid.
 std::string png_options_problem(const PngOptions& options);
 
 // Encodes an RGB8 image as PNG colour type 2 and an RGBA8 image as type 6 (straight alpha), 8 bits
-// per channel, not interlaced, no ancillary chunks. Deterministic: same input, same bytes.
-EncodePngResult encode_png(const Image& image, const PngOptions& options = {});
+// per channel, not interlaced, no ancillary chunks. Deterministic: same input, same bytes. The bytes
+// are a complete PNG file; an Error has only `what` (the image or options at fault).
+[[nodiscard]] Result<std::vector<uint8_t>> encode_png(const Image& image, const PngOptions& options = {});
 
 // Encodes and writes atomically (see atomic_file.h): the file is complete or absent. Errors name
 // `path` and say what failed, e.g. "cannot write out/f.png: writing out/.f.png.tmp-12-12: File too
@@ -87,11 +74,11 @@ EncodePngResult encode_png(const Image& image, const PngOptions& options = {});
 // kind (palette, gray, gray+alpha, 16-bit, 1/2/4-bit, or RGB with a tRNS colour key) becomes RGBA8,
 // with alpha 255 where the file has none, 16-bit samples rounded to 8 bits, interlacing undone and
 // no gamma correction (the stored values, as a golden comparison needs). `name` is used in errors:
-// "<name>: corrupt PNG near byte 1234: IDAT: CRC error".
-ReadPngResult decode_png(std::span<const uint8_t> bytes, const std::string& name,
+// "<name>: corrupt PNG near byte 1234: IDAT: CRC error" (Error{name, "", what}).
+[[nodiscard]] Result<Image> decode_png(std::span<const uint8_t> bytes, const std::string& name,
                          const PngReadLimits& limits = {});
 
 // Reads the file and decodes it as decode_png does; errors begin with `path`.
-ReadPngResult read_png(const std::string& path, const PngReadLimits& limits = {});
+[[nodiscard]] Result<Image> read_png(const std::string& path, const PngReadLimits& limits = {});
 
 }  // namespace flythrough

@@ -82,19 +82,18 @@ class EglContext final : public GlContext {
     // the contexts of every other EglContext on the same device. The display lives until exit.
   }
 
-  bool init(std::string* error) {
+  Status init() {
     // eglGetProcAddress returns core GL functions too (EGL_KHR_get_all_proc_addresses, checked).
-    return load(reinterpret_cast<GLADloadfunc>(api_.get_proc_address), error);
+    return load(reinterpret_cast<GLADloadfunc>(api_.get_proc_address));
   }
 
   std::string_view backend() const override { return "egl"; }
   std::string description() const override { return "egl (" + how_ + ")"; }
 
  protected:
-  bool bind_current(std::string* error) override {
-    if (api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE) return true;
-    if (error != nullptr) *error = "egl: eglMakeCurrent failed: " + egl_error_name(api_.get_error());
-    return false;
+  Status bind_current() override {
+    if (api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE) return {};
+    return fail("", "", "egl: eglMakeCurrent failed: " + egl_error_name(api_.get_error()));
   }
   void unbind_current() override {
     api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
@@ -313,9 +312,9 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const OffscreenContextOpti
       return fail("", "", "egl: " + reference.error().message());
     }
     auto context = std::make_unique<EglContext>(std::move(*reference), *api, display, raw, how);
-    std::string error;
-    if (context->init(&error)) return context;
-    reasons += (reasons.empty() ? "" : "; ") + c.label + ": " + error;
+    Status loaded = context->init();
+    if (loaded) return context;
+    reasons += (reasons.empty() ? "" : "; ") + c.label + ": " + loaded.error().message();
   }
   return fail("", "", "egl: no OpenGL context: " + reasons);
 }

@@ -56,12 +56,12 @@ std::string GlContext::vendor_string() {
   return make_current() ? gl_string(gl_, GL_VENDOR) : std::string();
 }
 
-bool GlContext::make_current(std::string* error) {
-  if (t_current == this) return true;
+Status GlContext::make_current() {
+  if (t_current == this) return {};
   if (t_current != nullptr) t_current->release_current();
-  if (!bind_current(error)) return false;
+  if (Status bound = bind_current(); !bound) return bound;
   t_current = this;
-  return true;
+  return {};
 }
 
 void GlContext::release_current() {
@@ -72,15 +72,12 @@ void GlContext::release_current() {
 
 bool GlContext::is_current() const { return t_current == this; }
 
-bool GlContext::load(GLADloadfunc get_proc_address, std::string* error) {
-  if (!make_current(error)) return false;
+Status GlContext::load(GLADloadfunc get_proc_address) {
+  if (Status current = make_current(); !current) return current;
   Result<GlVersion> v = load_gl(gl_, get_proc_address);
-  if (!v) {
-    if (error != nullptr) *error = v.error().message();
-    return false;
-  }
+  if (!v) return fail("", "", v.error().message());
   version_ = *v;
-  return true;
+  return {};
 }
 
 void GlContext::destroy_released(const std::function<void()>& destroy) {

@@ -70,8 +70,8 @@ class GlContext {
   std::string vendor_string();
 
   // Makes this the calling thread's current context, releasing the GlContext current there before.
-  // Cheap when it already is. False (and `error`, if given, says why) when the backend refuses.
-  [[nodiscard]] bool make_current(std::string* error = nullptr);
+  // Cheap when it already is. Fails (the Error's what says why) when the backend refuses.
+  [[nodiscard]] Status make_current();
   // Leaves the calling thread with no current context if this one is current; otherwise no-op.
   void release_current();
   bool is_current() const;
@@ -79,9 +79,9 @@ class GlContext {
  protected:
   GlContext() = default;
   // For backends: makes this context current and fills gl() and version() through `get_proc_address`.
-  [[nodiscard]] bool load(GLADloadfunc get_proc_address, std::string* error);
+  [[nodiscard]] Status load(GLADloadfunc get_proc_address);
   // For backends: bind and unbind the backend's context on the calling thread.
-  virtual bool bind_current(std::string* error) = 0;
+  virtual Status bind_current() = 0;
   virtual void unbind_current() = 0;
   // For backend destructors: runs `destroy` (which frees the backend's context) with no context
   // current on the thread, since destroying makes a Mesa library touch the current one, which may

@@ -145,8 +145,8 @@ GLint GlProgram::attrib_location(const char* name) const {
 Result<GlProgram> build_program(GlContext& context, std::string_view name,
                                   std::span<const ShaderStage> stages) {
   const std::string label = "program \"" + std::string(name) + "\"";
-  std::string error;
-  if (!context.make_current(&error)) return fail("", "", label + ": " + error);
+  if (Status current = context.make_current(); !current)
+    return fail("", "", label + ": " + current.error().message());
   if (stages.empty()) return fail("", "", label + ": no shader stages");
   const GladGLContext& gl = context.gl();
 

@@ -34,21 +34,20 @@ class OsMesaContext final : public GlContext {
     destroy_released([this] { api_.destroy_context(context_); });
   }
 
-  bool init(std::string* error) {
+  Status init() {
     // OSMESAproc and GLADapiproc are both `void (*)(void)` taking a name: the same signature.
-    return load(reinterpret_cast<GLADloadfunc>(api_.get_proc_address), error);
+    return load(reinterpret_cast<GLADloadfunc>(api_.get_proc_address));
   }
 
   std::string_view backend() const override { return "osmesa"; }
   std::string description() const override { return "osmesa (" + library_.file_name() + ", core profile)"; }
 
  protected:
-  bool bind_current(std::string* error) override {
+  Status bind_current() override {
     // The context must be bound to some color buffer; 1x1 is enough since every frame is drawn
     // into a RenderTarget's framebuffer object, exactly as with the other backends.
-    if (api_.make_current(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE) return true;
-    if (error != nullptr) *error = "osmesa: OSMesaMakeCurrent failed";
-    return false;
+    if (api_.make_current(context_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE) return {};
+    return fail("", "", "osmesa: OSMesaMakeCurrent failed");
   }
   void unbind_current() override { api_.make_current(nullptr, nullptr, 0, 0, 0); }
 
@@ -101,8 +100,8 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextO
                         std::to_string(kMinGlVersion.minor) + " core-profile context");
   }
   auto context = std::make_unique<OsMesaContext>(std::move(*library), api, raw);
-  std::string error;
-  if (!context->init(&error)) {
+  if (Status loaded = context->init(); !loaded) {
+    const std::string error = loaded.error().message();
     return fail("", "", error.rfind("osmesa:", 0) == 0 ? error : "osmesa: " + error);
   }
   return context;

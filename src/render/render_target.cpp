@@ -73,8 +73,8 @@ Status check_limits(const GladGLContext& gl, const RenderTargetDesc& desc) {
 }  // namespace
 
 Result<RenderTarget> RenderTarget::create(GlContext& context, const RenderTargetDesc& desc) {
-  std::string error;
-  if (!context.make_current(&error)) return fail("", "", "render target: " + error);
+  if (Status current = context.make_current(); !current)
+    return fail("", "", "render target: " + current.error().message());
   const GladGLContext& gl = context.gl();
   drain_gl_errors(gl, kMaxErrorsDrained);  // so the check below sees only this function's errors
   if (Status limits = check_limits(gl, desc); !limits) return fail(limits.error());
@@ -203,7 +203,7 @@ RenderTarget::~RenderTarget() { delete_fences(); }
 
 void RenderTarget::delete_fences() {
   if (context_ == nullptr) return;
-  const bool current = context_->make_current();
+  const bool current = context_->make_current().has_value();
   for (Slot& slot : slots_) {
     if (slot.fence != nullptr && current) context_->gl().DeleteSync(slot.fence);
     slot.fence = nullptr;
@@ -289,8 +289,8 @@ Result<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
     return fail("", "", "render target: read_rgba8 with " + std::to_string(pending_) +
                         " readbacks pending (finish them first)");
   }
-  std::string error;
-  if (!context_->make_current(&error)) return fail("", "", "render target: " + error);
+  if (Status current = context_->make_current(); !current)
+    return fail("", "", "render target: " + current.error().message());
   if (!start_readback()) return fail("", "", "render target: cannot start a readback");
   std::vector<std::uint8_t> rgba(frame_bytes());
   if (!finish_readback(rgba)) {

@@ -102,13 +102,13 @@ FrameCamera SceneRenderer::Impl::frame_camera(const ViewCamera& camera, int widt
   return frame;
 }
 
-// The Camera and Lights uniform blocks; false when the programs fail to recompile for the lights.
-bool SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
+// The Camera and Lights uniform blocks; fails when the programs fail to recompile for the lights.
+Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
   const GladGLContext& gl = context->gl();
   gl.BindBuffer(GL_UNIFORM_BUFFER, camera_ubo.id());
   gl.BufferData(GL_UNIFORM_BUFFER, sizeof(glm::mat4), &frame.projection[0][0], GL_STREAM_DRAW);
   const std::vector<Light> lit_by = frame_lights(lights, options.default_lighting);
-  if (!ensure_programs(lit_by)) return false;
+  if (Status compiled = ensure_programs(lit_by); !compiled) return compiled;
   const HemisphereFill fill{options.ambient * options.ambient_sky_color,
                             options.ambient * options.ambient_ground_color};
   pack_light_block(lit_by, frame.view, fill, light_data);
@@ -118,7 +118,7 @@ bool SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
   gl.BindBuffer(GL_UNIFORM_BUFFER, 0);
   gl.BindBufferBase(GL_UNIFORM_BUFFER, pbr::kCameraBlockBinding, camera_ubo.id());
   gl.BindBufferBase(GL_UNIFORM_BUFFER, pbr::kLightsBlockBinding, lights_ubo.id());
-  return true;
+  return {};
 }
 
 // Everything the scene pass relies on, set here; then the clear.
@@ -224,8 +224,8 @@ void SceneRenderer::Impl::end_scene_pass(bool reversed_z) {
 }
 
 // Transparent output: resolve a copy, then write it back un-premultiplied (straight alpha).
-bool SceneRenderer::Impl::unpremultiply_pass(GLuint destination, int width, int height) {
-  if (!ensure_staging(width, height)) return false;
+Status SceneRenderer::Impl::unpremultiply_pass(GLuint destination, int width, int height) {
+  if (Status staged = ensure_staging(width, height); !staged) return staged;
   const GladGLContext& gl = context->gl();
   gl.BindFramebuffer(GL_READ_FRAMEBUFFER, destination);
   gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, staging.fbo.id());
@@ -239,10 +239,10 @@ bool SceneRenderer::Impl::unpremultiply_pass(GLuint destination, int width, int 
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   gl.BindTexture(GL_TEXTURE_2D, 0);
   gl.ActiveTexture(GL_TEXTURE0);
-  return true;
+  return {};
 }
 
-bool SceneRenderer::Impl::render(GLuint destination, int width, int height, bool float_depth,
+Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bool float_depth,
                                  const ViewCamera& camera) {
   const GladGLContext& gl = context->gl();
   stats = {};
@@ -250,12 +250,12 @@ bool SceneRenderer::Impl::render(GLuint destination, int width, int height, bool
                       : options.tone_mapper == ToneMapper::Aces     ? 1
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
-  if (!upload_frame_uniforms(frame)) return false;
+  if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
   begin_scene_pass(destination, width, height, frame.reversed_z);
   draw_opaque(frame);
   draw_blend(frame);
   end_scene_pass(frame.reversed_z);
-  const bool ok = !options.transparent || unpremultiply_pass(destination, width, height);
+  const Status ok = options.transparent ? unpremultiply_pass(destination, width, height) : Status();
   gl.BindFramebuffer(GL_FRAMEBUFFER, destination);
   gl.Viewport(0, 0, width, height);
   gl.BindVertexArray(0);

@@ -84,24 +84,21 @@ void SceneRenderer::Impl::apply_sampler_anisotropy() {
   gpu.set_max_anisotropy(context->gl(), std::clamp(wanted, 1.0f, max_anisotropy_supported));
 }
 
-bool SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {
+Status SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {
   std::vector<int> types;
   for (const Light& l : frame) types.push_back(light_type_index(l.type));
-  if (types == program_light_types) return true;
+  if (types == program_light_types) return {};
   for (PbrProgram& program : programs) {
     Result<PbrProgram> built = build_pbr_program(*context, program.features, types);
-    if (!built) {
-      last_error = built.error().message();
-      return false;
-    }
+    if (!built) return fail("", "", built.error().message());
     program = std::move(*built);
   }
   program_light_types = std::move(types);
-  return true;
+  return {};
 }
 
-bool SceneRenderer::Impl::ensure_staging(int width, int height) {
-  if (staging.fbo && staging.width == width && staging.height == height) return true;
+Status SceneRenderer::Impl::ensure_staging(int width, int height) {
+  if (staging.fbo && staging.width == width && staging.height == height) return {};
   const GladGLContext& gl = context->gl();
   drain_gl_errors(gl, kRendererMaxErrorsDrained);
   StagingBuffer b;
@@ -120,13 +117,13 @@ bool SceneRenderer::Impl::ensure_staging(int width, int height) {
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   const GLenum error = gl.GetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
-    last_error = "renderer: staging framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                 " for transparent output failed: " +
-                 (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete (status " + std::to_string(status) + ")");
-    return false;
+    return fail("", "", "renderer: staging framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+                            " for transparent output failed: " +
+                            (error != GL_NO_ERROR ? gl_error_name(error)
+                                                  : "incomplete (status " + std::to_string(status) + ")"));
   }
   staging = std::move(b);
-  return true;
+  return {};
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -141,8 +138,8 @@ SceneRenderer::~SceneRenderer() {
 Result<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& scene, const RendererOptions& options) {
   const std::string label = scene_label(scene);
   if (Status valid = validate_scene(scene); !valid) return fail("", "", label + ": " + valid.error().message());
-  std::string error;
-  if (!context.make_current(&error)) return fail("", "", "renderer: cannot make the GL context current: " + error);
+  if (Status current = context.make_current(); !current)
+    return fail("", "", "renderer: cannot make the GL context current: " + current.error().message());
   auto impl = std::make_unique<Impl>();
   impl->context = &context;
   impl->options = options;
@@ -166,30 +163,25 @@ Result<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& sce
   return SceneRenderer(std::move(impl));
 }
 
-bool SceneRenderer::draw(RenderTarget& target, const ViewCamera& camera) {
+Status SceneRenderer::draw(RenderTarget& target, const ViewCamera& camera) {
   Impl& r = *impl_;
-  r.last_error.clear();
-  if (&target.context() != r.context) {
-    r.last_error = "renderer: the render target belongs to another GL context than the renderer";
-    return false;
-  }
-  if (!r.context->make_current(&r.last_error)) return false;
+  if (&target.context() != r.context)
+    return fail("", "", "renderer: the render target belongs to another GL context than the renderer");
+  if (Status current = r.context->make_current(); !current) return current;
   target.bind();
-  const bool ok = r.render(target.framebuffer(), target.width(), target.height(),
+  const Status ok = r.render(target.framebuffer(), target.width(), target.height(),
                            target.depth() == DepthFormat::Depth32F, camera);
   target.bind();
   return ok;
 }
 
-bool SceneRenderer::draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera) {
+Status SceneRenderer::draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera) {
   Impl& r = *impl_;
-  r.last_error.clear();
   if (width <= 0 || height <= 0) {
-    r.last_error = "renderer: framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
-                   " is not positive";
-    return false;
+    return fail("", "", "renderer: framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
+                            " is not positive");
   }
-  if (!r.context->make_current(&r.last_error)) return false;
+  if (Status current = r.context->make_current(); !current) return current;
   const GladGLContext& gl = r.context->gl();
   const GLuint destination = static_cast<GLuint>(gl_get_integer(gl, GL_DRAW_FRAMEBUFFER_BINDING));
   // The default framebuffer names its depth buffer GL_DEPTH, a framebuffer object GL_DEPTH_ATTACHMENT.
@@ -199,8 +191,7 @@ bool SceneRenderer::draw_to_bound_framebuffer(int width, int height, const ViewC
                                          &object_type);
   if (object_type == GL_NONE) {
     drain_gl_errors(gl, kRendererMaxErrorsDrained);
-    r.last_error = "renderer: the bound framebuffer has no depth buffer";
-    return false;
+    return fail("", "", "renderer: the bound framebuffer has no depth buffer");
   }
   gl.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, depth, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE,
                                          &component_type);
@@ -209,7 +200,6 @@ bool SceneRenderer::draw_to_bound_framebuffer(int width, int height, const ViewC
 }
 
 SceneRenderer::Stats SceneRenderer::last_stats() const { return impl_->stats; }
-const std::string& SceneRenderer::last_error() const { return impl_->last_error; }
 const RendererOptions& SceneRenderer::options() const { return impl_->options; }
 
 void SceneRenderer::set_options(const RendererOptions& options) {

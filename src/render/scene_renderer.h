@@ -116,14 +116,14 @@ class SceneRenderer {
   ~SceneRenderer();
 
   // Binds target, clears, draws opaque + MASK, then BLEND back to front, tone mapped to sRGB (see
-  // the header comment). False, with last_error() saying why, when the target belongs to another
+  // the header comment). Fails, the Error's what saying why, when the target belongs to another
   // context, the shaders fail to recompile for changed default lighting, or (transparent output)
   // the staging copy for this size cannot be made.
-  bool draw(RenderTarget& target, const ViewCamera& camera);
+  [[nodiscard]] Status draw(RenderTarget& target, const ViewCamera& camera);
   // The same into the framebuffer bound to GL_DRAW_FRAMEBUFFER now (e.g. a window's default one),
   // `width` x `height` pixels from its lower-left corner. It needs a depth buffer; transparent
   // output from a multisampled one needs RGBA8 color (the resolve blit copies into RGBA8).
-  bool draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
+  [[nodiscard]] Status draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
 
   struct Stats {
     std::size_t draw_calls = 0;  // glDrawElements calls of the scene (culled draws not counted)
@@ -131,7 +131,6 @@ class SceneRenderer {
     std::size_t culled = 0;      // draws skipped because their bounds are outside the frustum
   };
   Stats last_stats() const;
-  const std::string& last_error() const;
 
   // Everything but max_lights (applied at create()) takes effect on the next draw; turning the
   // default light on or off recompiles the shaders then.

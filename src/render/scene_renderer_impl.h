@@ -2,7 +2,7 @@
 // (create: upload, program variants, options) and scene_pass.cpp (a frame: uniforms, GL state,
 // culling, sorting, draws). Private to src/render.
 //
-//   bool SceneRenderer::Impl::render(...) { ... begin_scene_pass(...); draw_opaque(frame); ... }
+//   Status SceneRenderer::Impl::render(...) { ... begin_scene_pass(...); draw_opaque(frame); ... }
 #pragma once
 
 #include "render/camera_view.h"
@@ -60,7 +60,6 @@ struct SceneRenderer::Impl {
   float max_anisotropy_supported = 1.0f;
   bool software_rasterizer = false;  // llvmpipe / softpipe: anisotropic filtering is very slow there
   std::vector<std::string> warnings;
-  std::string last_error;
   Stats stats;
 
   GpuScene gpu;
@@ -86,18 +85,18 @@ struct SceneRenderer::Impl {
   Status upload(const Scene& scene);
   Status build_programs(const Scene& scene);
   void apply_sampler_anisotropy();
-  bool ensure_staging(int width, int height);
+  Status ensure_staging(int width, int height);
   // Recompiles every program when the frame's light types differ from the compiled ones.
-  bool ensure_programs(const std::vector<Light>& frame);
+  Status ensure_programs(const std::vector<Light>& frame);
 
-  bool render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);
+  Status render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);
   FrameCamera frame_camera(const ViewCamera& camera, int width, int height, bool float_depth) const;
-  bool upload_frame_uniforms(const FrameCamera& frame);
+  Status upload_frame_uniforms(const FrameCamera& frame);
   void begin_scene_pass(GLuint destination, int width, int height, bool reversed_z);
   void draw_opaque(const FrameCamera& frame);
   void draw_blend(const FrameCamera& frame);
   void end_scene_pass(bool reversed_z);
-  bool unpremultiply_pass(GLuint destination, int width, int height);
+  Status unpremultiply_pass(GLuint destination, int width, int height);
   void draw_items(const std::vector<const DrawItem*>& items, const glm::dmat4& view);
   void bind_material(const PbrProgram& program, const GpuMaterial& m, DrawState& state);
 };

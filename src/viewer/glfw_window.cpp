@@ -47,9 +47,8 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const Windo
             std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
   }
   std::unique_ptr<GlfwWindow> window(new GlfwWindow(handle));
-  std::string error;
-  if (!window->load(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress), &error))
-    return fail("", "", "glfw: " + error);
+  if (Status loaded = window->load(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress)); !loaded)
+    return fail("", "", "glfw: " + loaded.error().message());
   glfwSwapInterval(options.vsync ? 1 : 0);
   // HiDPI: ask for the framebuffer size, not the screen-unit size.
   window->set_framebuffer_size({options.width, options.height});
@@ -64,11 +63,10 @@ std::string GlfwWindow::description() const {
   return std::string("glfw (GLFW ") + glfwGetVersionString() + ")";
 }
 
-bool GlfwWindow::bind_current(std::string* error) {
+Status GlfwWindow::bind_current() {
   glfwMakeContextCurrent(window_);
-  if (glfwGetCurrentContext() == window_) return true;
-  if (error != nullptr) *error = "glfw: cannot make the window's context current: " + glfw_last_error();
-  return false;
+  if (glfwGetCurrentContext() == window_) return {};
+  return fail("", "", "glfw: cannot make the window's context current: " + glfw_last_error());
 }
 
 void GlfwWindow::unbind_current() { glfwMakeContextCurrent(nullptr); }

@@ -68,7 +68,7 @@ class GlfwWindow final : public GlContext {
   void swap_buffers();
 
  protected:
-  bool bind_current(std::string* error) override;
+  Status bind_current() override;
   void unbind_current() override;
 
  private:

@@ -98,7 +98,7 @@ void Viewer::update_held_keys(double dt) {
 
 ViewerOutcome Viewer::open_window() {
   auto library = GlfwLibrary::init();
-  if (!library) return {ViewerOutcome::Status::NoDisplay, library.error().message()};
+  if (!library) return {ViewerOutcome::Status::NoDisplay, library.error()};
   glfw_ = std::move(*library);
   WindowOptions window_options;
   window_options.width = options_.width;
@@ -106,13 +106,13 @@ ViewerOutcome Viewer::open_window() {
   window_options.title = "flythrough view - " + options_.scene_name + " - " + options_.path_name;
   window_options.vsync = options_.vsync;
   auto window = GlfwWindow::create(*glfw_, window_options);
-  if (!window) return {ViewerOutcome::Status::Failed, window.error().message()};
+  if (!window) return {ViewerOutcome::Status::Failed, window.error()};
   window_ = std::move(*window);
   auto renderer = SceneRenderer::create(*window_, options_.scene, options_.renderer);
-  if (!renderer) return {ViewerOutcome::Status::Failed, renderer.error().message()};
+  if (!renderer) return {ViewerOutcome::Status::Failed, renderer.error()};
   renderer_ = std::move(*renderer);
   auto overlay = OverlayRenderer::create(*window_);
-  if (!overlay) return {ViewerOutcome::Status::Failed, overlay.error().message()};
+  if (!overlay) return {ViewerOutcome::Status::Failed, overlay.error()};
   overlay_ = std::move(*overlay);
   const PixelSize fb = window_->framebuffer_size();
   log_ << "flythrough: view: " << window_->renderer_string() << " (OpenGL " << window_->version_string() << ") via "
@@ -244,10 +244,10 @@ Status Viewer::write_pending_screenshots(PixelSize size) {
 Status Viewer::draw_frame() {
   const PixelSize size = window_->framebuffer_size();
   if (size.width <= 0 || size.height <= 0) return {};  // minimized
-  if (std::string error; !window_->make_current(&error)) return failure(error);
+  if (Status current = window_->make_current(); !current) return current;
   if (auto made = ensure_target(size); !made) return made;
   const auto start = Clock::now();
-  if (!renderer_->draw(*target_, state_.current_view())) return failure(renderer_->last_error());
+  if (Status drawn = renderer_->draw(*target_, state_.current_view()); !drawn) return drawn;
   OverlayCanvas canvas(ScreenProjector(state_.current_view(), size.width, size.height, state_.overlay_near()),
                        window_->content_scale());
   build_overlay(canvas, size);
@@ -273,7 +273,7 @@ Status Viewer::draw_frame() {
 // first for it to have real ones (the first includes compiling the shaders).
 ViewerOutcome Viewer::screenshot_warmup() {
   for (int i = 0; i < 2 && state_.show_hud(); ++i)
-    if (auto drawn = draw_frame(); !drawn) return {ViewerOutcome::Status::Failed, drawn.error().message()};
+    if (auto drawn = draw_frame(); !drawn) return {ViewerOutcome::Status::Failed, drawn.error()};
   state_.pending_screenshots().push_back(options_.screenshot_file);
   const PixelSize size = window_->framebuffer_size();
   if (size.width != options_.width || size.height != options_.height)
@@ -320,13 +320,13 @@ ViewerOutcome Viewer::run() {
     state_.expire_status(now);
     if (script_ && !script_->step(state_, viewport())) break;
     if (state_.take_dirty() || !state_.pending_screenshots().empty()) {
-      if (auto drawn = draw_frame(); !drawn) return {ViewerOutcome::Status::Failed, drawn.error().message()};
+      if (auto drawn = draw_frame(); !drawn) return {ViewerOutcome::Status::Failed, drawn.error()};
       if (screenshot_run) break;
     }
   }
   if (finished()) {
     const Status& end = *script_->finished();
-    return end ? ViewerOutcome{} : ViewerOutcome{ViewerOutcome::Status::Failed, end.error().message()};
+    return end ? ViewerOutcome{} : ViewerOutcome{ViewerOutcome::Status::Failed, end.error()};
   }
   if (state_.editor().modified()) log_ << "flythrough: note: unsaved edits of the path were not saved\n";
   return {};

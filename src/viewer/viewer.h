@@ -13,6 +13,7 @@
 //   ViewerOutcome outcome = run_viewer(std::move(options), std::cerr);
 #pragma once
 
+#include "base/error.h"
 #include "motion/path_spec.h"
 #include "render/scene_renderer.h"
 #include "scene/scene.h"
@@ -49,7 +50,7 @@ struct ViewerOptions {
 struct ViewerOutcome {
   enum class Status { Ok, NoDisplay, Failed };
   Status status = Status::Ok;
-  std::string error;  // one line, for Failed and NoDisplay
+  Error error;  // for Failed and NoDisplay: its message() is one line
 };
 
 // Runs until the window closes, the script quits or fails, a screenshot run is done or *stop is set.

@@ -49,15 +49,15 @@ TEST(RenderCommand, RangesRenderedApartEqualOneRunByteForByte) {
 TEST(RenderCommand, FramesAreValidPngsOfTheRequestedSize) {
   const fs::path dir = fresh_dir("png");
   ASSERT_EQ(run_flythrough("render -o " + dir.string() + kSmall + " --frames 10").exit_code, 0);
-  const ReadPngResult frame = read_png((dir / "frame_00010.png").string());
-  ASSERT_TRUE(frame.ok()) << frame.error;
-  EXPECT_EQ(frame.image.width, 48);
-  EXPECT_EQ(frame.image.height, 27);
-  EXPECT_EQ(frame.image.channels, 3);
+  const Result<Image> frame = read_png((dir / "frame_00010.png").string());
+  ASSERT_TRUE(frame.has_value()) << frame.error().message();
+  EXPECT_EQ(frame->width, 48);
+  EXPECT_EQ(frame->height, 27);
+  EXPECT_EQ(frame->channels, 3);
   // Not a blank image: the default scene has many colors.
   std::set<int> colors;
-  for (size_t i = 0; i + 2 < frame.image.pixels.size(); i += 3)
-    colors.insert(frame.image.pixels[i] << 16 | frame.image.pixels[i + 1] << 8 | frame.image.pixels[i + 2]);
+  for (size_t i = 0; i + 2 < frame->pixels.size(); i += 3)
+    colors.insert(frame->pixels[i] << 16 | frame->pixels[i + 1] << 8 | frame->pixels[i + 2]);
   EXPECT_GT(colors.size(), 50u);
   fs::remove_all(dir);
 }
@@ -65,12 +65,12 @@ TEST(RenderCommand, FramesAreValidPngsOfTheRequestedSize) {
 TEST(RenderCommand, TransparentBackgroundWritesStraightAlpha) {
   const fs::path dir = fresh_dir("alpha");
   ASSERT_EQ(run_flythrough("render -o " + dir.string() + kSmall + " --frames 0 --background transparent").exit_code, 0);
-  const ReadPngResult frame = read_png((dir / "frame_00000.png").string());
-  ASSERT_TRUE(frame.ok()) << frame.error;
-  ASSERT_EQ(frame.image.channels, 4);
+  const Result<Image> frame = read_png((dir / "frame_00000.png").string());
+  ASSERT_TRUE(frame.has_value()) << frame.error().message();
+  ASSERT_EQ(frame->channels, 4);
   // The ground covers the lower half; the sky (top row) is empty: alpha 0 there, 255 below.
-  EXPECT_EQ(frame.image.pixels[3], 0);
-  EXPECT_EQ(frame.image.pixels[(size_t(26) * 48 + 24) * 4 + 3], 255);
+  EXPECT_EQ(frame->pixels[3], 0);
+  EXPECT_EQ(frame->pixels[(size_t(26) * 48 + 24) * 4 + 3], 255);
   fs::remove_all(dir);
 }
 
@@ -123,7 +123,7 @@ TEST(RenderCommand, InterruptKeepsCompleteFramesAndResumeMatchesAFullRun) {
   for (const auto& name : files_in(cut)) {
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary file left: " << name;
     if (name.rfind("frame_", 0) == 0) {
-      EXPECT_TRUE(read_png((cut / name).string()).ok()) << name;
+      EXPECT_TRUE(read_png((cut / name).string()).has_value()) << name;
     }
   }
   if (code == 130) {
@@ -152,7 +152,7 @@ TEST(RenderCommand, FullDiskStopsWithExit1AndNoPartialFile) {
   for (const auto& name : files_in(dir)) {
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
     if (name.rfind("frame_", 0) == 0) {
-      EXPECT_TRUE(read_png((dir / name).string()).ok()) << name;
+      EXPECT_TRUE(read_png((dir / name).string()).has_value()) << name;
     }
   }
   fs::remove_all(dir);

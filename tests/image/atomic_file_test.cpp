@@ -123,7 +123,7 @@ TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFil
   const rlim_t limit = 64 * 1024;
   const Image small = test::noisy_gradient(64, 64, 3, 4);    // 12 KiB raw: fits compressed or not
   const Image large = test::noisy_gradient(400, 400, 4, 5);  // 625 KiB raw, noise: > 64 KiB as PNG
-  ASSERT_GT(encode_png(large).bytes.size(), 2 * limit) << "the large frame must exceed the limit";
+  ASSERT_GT(encode_png(large)->size(), 2 * limit) << "the large frame must exceed the limit";
   const std::string before = dir.file("frame_00000.png"), too_big = dir.file("frame_00001.png"),
                     after = dir.file("frame_00002.png"), json = dir.file("cameras.json");
   const std::string report = with_file_size_limit(limit, [&]() -> std::string {
@@ -155,9 +155,9 @@ TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFil
   EXPECT_EQ(test::list_folder(dir.path()),
             (std::set<std::string>{"frame_00000.png", "frame_00002.png"}));
   for (const std::string& path : {before, after}) {
-    const ReadPngResult r = read_png(path);
-    ASSERT_TRUE(r.ok()) << r.error;
-    EXPECT_EQ(r.image.pixels, small.pixels) << path;
+    const Result<Image> r = read_png(path);
+    ASSERT_TRUE(r.has_value()) << r.error().message();
+    EXPECT_EQ(r->pixels, small.pixels) << path;
   }
 }
 

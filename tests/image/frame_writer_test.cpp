@@ -55,11 +55,11 @@ TEST(FrameWriter, TwoHundredFramesOnFourThreadsAllExistDecodeAndLeaveNoTemporari
   }
   EXPECT_EQ(test::list_folder(dir.path()), expected_names);
   for (int i = 0; i < frames; ++i) {
-    const ReadPngResult r = read_png(dir.file(frame_name(i)));
-    ASSERT_TRUE(r.ok()) << r.error;
+    const Result<Image> r = read_png(dir.file(frame_name(i)));
+    ASSERT_TRUE(r.has_value()) << r.error().message();
     const Image expected = frame_content(i, i % 2 ? 4 : 3);
-    ASSERT_EQ(r.image.channels, expected.channels) << frame_name(i);
-    ASSERT_EQ(r.image.pixels, expected.pixels) << frame_name(i);
+    ASSERT_EQ(r->channels, expected.channels) << frame_name(i);
+    ASSERT_EQ(r->pixels, expected.pixels) << frame_name(i);
   }
 }
 
@@ -118,7 +118,7 @@ TEST(FrameWriter, DestructorWritesWhatWasQueued) {
     for (int i = 0; i < 20; ++i) ASSERT_TRUE(writer.submit(dir.file(frame_name(i)), frame_content(i)).has_value());
   }
   EXPECT_EQ(test::list_folder(dir.path()).size(), 20u);
-  for (int i = 0; i < 20; ++i) EXPECT_TRUE(read_png(dir.file(frame_name(i))).ok()) << i;
+  for (int i = 0; i < 20; ++i) EXPECT_TRUE(read_png(dir.file(frame_name(i))).has_value()) << i;
 }
 
 TEST(FrameWriter, FileSizeLimitFailsTheRenderCleanly) {
@@ -156,9 +156,9 @@ TEST(FrameWriter, FileSizeLimitFailsTheRenderCleanly) {
   for (int i = 0; i < big_index; ++i) expected_names.insert(frame_name(i));
   EXPECT_EQ(test::list_folder(dir.path()), expected_names);
   for (int i = 0; i < big_index; ++i) {
-    const ReadPngResult r = read_png(dir.file(frame_name(i)));
-    ASSERT_TRUE(r.ok()) << r.error;
-    EXPECT_EQ(r.image.pixels, frame_content(i).pixels) << frame_name(i);
+    const Result<Image> r = read_png(dir.file(frame_name(i)));
+    ASSERT_TRUE(r.has_value()) << r.error().message();
+    EXPECT_EQ(r->pixels, frame_content(i).pixels) << frame_name(i);
   }
 }
 

@@ -64,11 +64,11 @@ TEST(PngRoundTrip, EveryLevelFilterStrategySizeAndChannelCountDecodesToTheSamePi
                                    std::to_string(channels) + " level " + std::to_string(level) +
                                    " filter " + filter_name(filter) + " strategy " +
                                    std::to_string(static_cast<int>(strategy));
-          const EncodePngResult encoded = encode_png(image, {level, filter, strategy});
-          ASSERT_TRUE(encoded.ok()) << what << ": " << encoded.error;
-          const ReadPngResult decoded = decode_png(encoded.bytes, "memory");
-          ASSERT_TRUE(decoded.ok()) << what << ": " << decoded.error;
-          expect_same_image(decoded.image, image, what);
+          const Result<std::vector<uint8_t>> encoded = encode_png(image, {level, filter, strategy});
+          ASSERT_TRUE(encoded.has_value()) << what << ": " << encoded.error().message();
+          const Result<Image> decoded = decode_png(*encoded, "memory");
+          ASSERT_TRUE(decoded.has_value()) << what << ": " << decoded.error().message();
+          expect_same_image(*decoded, image, what);
         }
 }
 
@@ -78,9 +78,9 @@ TEST(PngRoundTrip, FileRoundTripForRgbAndRgbaAndOverwrite) {
   for (int channels : {3, 4}) {
     const Image image = test::noisy_gradient(320, 180, channels, 5u + channels);
     ASSERT_TRUE(write_png(path, image).has_value());  // the second pass replaces the first file
-    const ReadPngResult read = read_png(path);
-    ASSERT_TRUE(read.ok()) << read.error;
-    expect_same_image(read.image, image, "channels " + std::to_string(channels));
+    const Result<Image> read = read_png(path);
+    ASSERT_TRUE(read.has_value()) << read.error().message();
+    expect_same_image(*read, image, "channels " + std::to_string(channels));
   }
   EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{"frame_00000.png"});
 }
@@ -88,19 +88,19 @@ TEST(PngRoundTrip, FileRoundTripForRgbAndRgbaAndOverwrite) {
 TEST(PngEncode, HeaderSaysRgb8OrRgba8AndOutputIsDeterministic) {
   for (int channels : {3, 4}) {
     const Image image = test::noisy_gradient(33, 9, channels, 3);
-    const EncodePngResult a = encode_png(image);
-    const EncodePngResult b = encode_png(image);
-    ASSERT_TRUE(a.ok()) << a.error;
-    EXPECT_EQ(a.bytes, b.bytes);
-    const auto chunks = test::list_chunks(a.bytes);
+    const Result<std::vector<uint8_t>> a = encode_png(image);
+    const Result<std::vector<uint8_t>> b = encode_png(image);
+    ASSERT_TRUE(a.has_value()) << a.error().message();
+    EXPECT_EQ(*a, *b);
+    const auto chunks = test::list_chunks(*a);
     ASSERT_FALSE(chunks.empty());
     ASSERT_EQ(chunks.front().type, "IHDR");
     const size_t ihdr = chunks.front().data_at;
-    EXPECT_EQ(test::get_u32(a.bytes, ihdr), 33u);
-    EXPECT_EQ(test::get_u32(a.bytes, ihdr + 4), 9u);
-    EXPECT_EQ(a.bytes[ihdr + 8], 8) << "bit depth";
-    EXPECT_EQ(a.bytes[ihdr + 9], channels == 4 ? 6 : 2) << "colour type: 6 = RGBA, 2 = RGB";
-    EXPECT_EQ(a.bytes[ihdr + 12], 0) << "not interlaced";
+    EXPECT_EQ(test::get_u32(*a, ihdr), 33u);
+    EXPECT_EQ(test::get_u32(*a, ihdr + 4), 9u);
+    EXPECT_EQ((*a)[ihdr + 8], 8) << "bit depth";
+    EXPECT_EQ((*a)[ihdr + 9], channels == 4 ? 6 : 2) << "colour type: 6 = RGBA, 2 = RGB";
+    EXPECT_EQ((*a)[ihdr + 12], 0) << "not interlaced";
     EXPECT_EQ(chunks.back().type, "IEND");
   }
 }
@@ -113,10 +113,10 @@ TEST(PngEncode, TheChosenFilterIsOnEveryRow) {
   const int width = 40, height = 12, channels = 3;
   const Image image = test::noisy_gradient(width, height, channels, 11);
   for (auto [filter, type_byte] : cases) {
-    const EncodePngResult encoded = encode_png(image, {1, filter});
-    ASSERT_TRUE(encoded.ok()) << encoded.error;
+    const Result<std::vector<uint8_t>> encoded = encode_png(image, {1, filter});
+    ASSERT_TRUE(encoded.has_value()) << encoded.error().message();
     const size_t row = 1 + width * channels;
-    const Bytes raw = test::inflate_idat(encoded.bytes, row * height);
+    const Bytes raw = test::inflate_idat(*encoded, row * height);
     ASSERT_EQ(raw.size(), row * height) << filter_name(filter);
     for (int y = 0; y < height; ++y)
       EXPECT_EQ(int{raw[y * row]}, type_byte) << filter_name(filter) << " row " << y;
@@ -128,14 +128,14 @@ TEST(PngEncode, TheCompressionLevelReachesZlib) {
   const Image image = test::noisy_gradient(64, 64, 3, 2);
   const std::pair<int, int> cases[] = {{1, 0}, {3, 1}, {6, 2}, {9, 3}};
   for (auto [level, flevel] : cases) {
-    const EncodePngResult encoded = encode_png(image, {level, PngFilter::Sub});
-    ASSERT_TRUE(encoded.ok()) << encoded.error;
-    const Bytes stream = test::idat_stream(encoded.bytes);
+    const Result<std::vector<uint8_t>> encoded = encode_png(image, {level, PngFilter::Sub});
+    ASSERT_TRUE(encoded.has_value()) << encoded.error().message();
+    const Bytes stream = test::idat_stream(*encoded);
     ASSERT_GE(stream.size(), 2u);
     EXPECT_EQ(stream[1] >> 6, flevel) << "level " << level;
   }
   // Level 0 stores: the file is larger than the raw pixels; level 9 beats level 1 on this image.
-  const auto size_at = [&](int level) { return encode_png(image, {level, PngFilter::Sub}).bytes.size(); };
+  const auto size_at = [&](int level) { return encode_png(image, {level, PngFilter::Sub})->size(); };
   EXPECT_GT(size_at(0), image.pixels.size());
   EXPECT_LT(size_at(9), size_at(1));
 }
@@ -147,7 +147,7 @@ TEST(PngEncode, TheStrategyReachesZlib) {
   // the factor 2 below leaves margin for another zlib version).
   Image image = make_image(210, 100, 3);
   for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = static_cast<uint8_t>((i % 21) * 37 + i / 630);
-  const auto size_with = [&](PngStrategy s) { return encode_png(image, {1, PngFilter::Sub, s}).bytes.size(); };
+  const auto size_with = [&](PngStrategy s) { return encode_png(image, {1, PngFilter::Sub, s})->size(); };
   EXPECT_LT(2 * size_with(PngStrategy::Default), size_with(PngStrategy::Rle));
   EXPECT_LT(2 * size_with(PngStrategy::Rle), size_with(PngStrategy::HuffmanOnly));
 }
@@ -167,9 +167,9 @@ TEST(PngEncode, RejectsMalformedImagesAndOptionsWithoutWritingAFile) {
     const Status status = write_png(path, image);
     EXPECT_EQ(test::error_text(status), "cannot write " + path + ": " + message);
   }
-  EXPECT_EQ(encode_png(make_image(2, 2, 3), {10, PngFilter::Sub}).error,
+  EXPECT_EQ(encode_png(make_image(2, 2, 3), {10, PngFilter::Sub}).error().message(),
             "PNG compression level 10 is outside 0..9");
-  EXPECT_EQ(encode_png(make_image(2, 2, 3), {-1, PngFilter::Sub}).error,
+  EXPECT_EQ(encode_png(make_image(2, 2, 3), {-1, PngFilter::Sub}).error().message(),
             "PNG compression level -1 is outside 0..9");
   EXPECT_TRUE(test::list_folder(dir.path()).empty());
 }
@@ -217,45 +217,45 @@ TEST(PngDecode, ConvertsEveryOtherKindToRgba8) {
        image_from(2, 2, 3, {10, 11, 12, 20, 21, 22, 30, 31, 32, 40, 41, 42})},
   };
   for (const DecodeCase& c : cases) {
-    const ReadPngResult decoded = decode_png(build_png(c.spec), c.name);
-    ASSERT_TRUE(decoded.ok()) << c.name << ": " << decoded.error;
-    expect_same_image(decoded.image, c.expected, c.name);
+    const Result<Image> decoded = decode_png(build_png(c.spec), c.name);
+    ASSERT_TRUE(decoded.has_value()) << c.name << ": " << decoded.error().message();
+    expect_same_image(*decoded, c.expected, c.name);
   }
 }
 
 // --- Broken files: one-line errors naming the file, where, and what ---
 
 Bytes valid_png() {
-  const EncodePngResult encoded = encode_png(test::noisy_gradient(64, 64, 3, 9));
-  EXPECT_TRUE(encoded.ok());
-  return encoded.bytes;
+  const Result<std::vector<uint8_t>> encoded = encode_png(test::noisy_gradient(64, 64, 3, 9));
+  EXPECT_TRUE(encoded.has_value());
+  return *encoded;
 }
 
 TEST(PngDecode, EmptyAndNonPngInputsAreRejected) {
-  EXPECT_EQ(decode_png({}, "a.png").error, "a.png: empty file, expected a PNG");
+  EXPECT_EQ(decode_png({}, "a.png").error().message(), "a.png: empty file, expected a PNG");
   const std::string gif = "GIF89a\x01\x00\x01\x00";
-  EXPECT_EQ(decode_png(Bytes(gif.begin(), gif.end()), "b.png").error,
+  EXPECT_EQ(decode_png(Bytes(gif.begin(), gif.end()), "b.png").error().message(),
             "b.png: not a PNG file (it does not start with the PNG signature)");
-  EXPECT_EQ(decode_png(Bytes(test::kPngSignature.begin(), test::kPngSignature.begin() + 5), "c.png").error,
+  EXPECT_EQ(decode_png(Bytes(test::kPngSignature.begin(), test::kPngSignature.begin() + 5), "c.png").error().message(),
             "c.png: not a PNG file (it does not start with the PNG signature)");
 }
 
 TEST(PngDecode, TruncatedFileSaysWhereItEnds) {
   Bytes png = valid_png();
   png.resize(png.size() / 2);
-  const ReadPngResult r = decode_png(png, "half.png");
+  const Result<Image> r = decode_png(png, "half.png");
   // "near byte" is where the read that ran out started (inside IDAT), so only its form is fixed.
-  EXPECT_TRUE(test::starts_with_text(r.error, "half.png: corrupt PNG near byte ")) << r.error;
-  EXPECT_TRUE(test::ends_with_text(r.error, ": file is truncated: it ends at byte " + std::to_string(png.size())))
-      << r.error;
+  EXPECT_TRUE(test::starts_with_text(r.error().message(), "half.png: corrupt PNG near byte ")) << r.error().message();
+  EXPECT_TRUE(test::ends_with_text(r.error().message(), ": file is truncated: it ends at byte " + std::to_string(png.size())))
+      << r.error().message();
 }
 
 TEST(PngDecode, MissingIendIsAnError) {
   PngSpec spec{2, 1, 8, 2, 0, {0, 1, 2, 3, 4, 5, 6}, {}};
   spec.with_iend = false;
-  const ReadPngResult r = decode_png(build_png(spec), "no_iend.png");
-  EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.error.find("no_iend.png: corrupt PNG near byte"), std::string::npos) << r.error;
+  const Result<Image> r = decode_png(build_png(spec), "no_iend.png");
+  EXPECT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message().find("no_iend.png: corrupt PNG near byte"), std::string::npos) << r.error().message();
 }
 
 TEST(PngDecode, FlippedByteInImageDataIsACrcError) {
@@ -265,42 +265,42 @@ TEST(PngDecode, FlippedByteInImageDataIsACrcError) {
       png[chunk.data_at + chunk.length / 2] ^= 0x40;
       break;
     }
-  const ReadPngResult r = decode_png(png, "flipped.png");
-  EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.error.find("flipped.png: corrupt PNG near byte"), std::string::npos) << r.error;
-  EXPECT_NE(r.error.find("IDAT: CRC error"), std::string::npos) << r.error;
+  const Result<Image> r = decode_png(png, "flipped.png");
+  EXPECT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message().find("flipped.png: corrupt PNG near byte"), std::string::npos) << r.error().message();
+  EXPECT_NE(r.error().message().find("IDAT: CRC error"), std::string::npos) << r.error().message();
 }
 
 TEST(PngDecode, BadHeaderFieldsAreNamed) {
-  const ReadPngResult depth = decode_png(build_png({1, 1, 3, 2, 0, {0, 1, 2, 3}, {}}), "depth.png");
-  EXPECT_NE(depth.error.find("depth.png: corrupt PNG near byte 33: "), std::string::npos) << depth.error;
-  EXPECT_NE(depth.error.find("bit depth"), std::string::npos) << depth.error;
-  const ReadPngResult zero = decode_png(build_png({0, 1, 8, 2, 0, {0}, {}}), "zero.png");
-  EXPECT_NE(zero.error.find("zero.png: corrupt PNG near byte 33: "), std::string::npos) << zero.error;
-  EXPECT_NE(zero.error.find("width is zero"), std::string::npos) << zero.error;
+  const Result<Image> depth = decode_png(build_png({1, 1, 3, 2, 0, {0, 1, 2, 3}, {}}), "depth.png");
+  EXPECT_NE(depth.error().message().find("depth.png: corrupt PNG near byte 33: "), std::string::npos) << depth.error().message();
+  EXPECT_NE(depth.error().message().find("bit depth"), std::string::npos) << depth.error().message();
+  const Result<Image> zero = decode_png(build_png({0, 1, 8, 2, 0, {0}, {}}), "zero.png");
+  EXPECT_NE(zero.error().message().find("zero.png: corrupt PNG near byte 33: "), std::string::npos) << zero.error().message();
+  EXPECT_NE(zero.error().message().find("width is zero"), std::string::npos) << zero.error().message();
 }
 
 TEST(PngDecode, HostileDimensionsAreRefusedBeforeAllocating) {
   // Headers only: the decoder must refuse before it tries to allocate or inflate anything.
-  const ReadPngResult wide = decode_png(build_png({100000, 1, 8, 2, 0, {0}, {}}), "wide.png");
-  EXPECT_NE(wide.error.find("wide.png: corrupt PNG near byte 33: "), std::string::npos) << wide.error;
-  EXPECT_NE(wide.error.find("exceeds user limit"), std::string::npos) << wide.error;
-  const ReadPngResult big = decode_png(build_png({60000, 60000, 8, 6, 0, {0}, {}}), "big.png");
-  EXPECT_EQ(big.error, "big.png: image is 60000x60000, more than the limit of 134217728 pixels");
+  const Result<Image> wide = decode_png(build_png({100000, 1, 8, 2, 0, {0}, {}}), "wide.png");
+  EXPECT_NE(wide.error().message().find("wide.png: corrupt PNG near byte 33: "), std::string::npos) << wide.error().message();
+  EXPECT_NE(wide.error().message().find("exceeds user limit"), std::string::npos) << wide.error().message();
+  const Result<Image> big = decode_png(build_png({60000, 60000, 8, 6, 0, {0}, {}}), "big.png");
+  EXPECT_EQ(big.error().message(), "big.png: image is 60000x60000, more than the limit of 134217728 pixels");
   PngReadLimits tight;
   tight.max_pixels = 15;
-  EXPECT_EQ(decode_png(build_png({4, 4, 8, 2, 0, {0}, {}}), "tight.png", tight).error,
+  EXPECT_EQ(decode_png(build_png({4, 4, 8, 2, 0, {0}, {}}), "tight.png", tight).error().message(),
             "tight.png: image is 4x4, more than the limit of 15 pixels");
 }
 
 TEST(PngRead, FileErrorsNameThePath) {
   test::ScratchDir dir;
   const std::string missing = dir.file("missing.png");
-  EXPECT_EQ(read_png(missing).error, missing + ": cannot open: No such file or directory");
-  EXPECT_EQ(read_png(dir.path().string()).error, dir.path().string() + ": is a folder, expected a PNG file");
+  EXPECT_EQ(read_png(missing).error().message(), missing + ": cannot open: No such file or directory");
+  EXPECT_EQ(read_png(dir.path().string()).error().message(), dir.path().string() + ": is a folder, expected a PNG file");
   const std::string text = dir.file("notes.png");
   std::ofstream(text) << "hello";
-  EXPECT_EQ(read_png(text).error, text + ": not a PNG file (it does not start with the PNG signature)");
+  EXPECT_EQ(read_png(text).error().message(), text + ": not a PNG file (it does not start with the PNG signature)");
 }
 
 }  // namespace

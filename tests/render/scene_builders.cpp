@@ -139,8 +139,8 @@ Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions
     frame.error = "target: " + target.error().message();
     return frame;
   }
-  if (!renderer->draw(*target, camera)) {
-    frame.error = "draw: " + renderer->last_error();
+  if (Status drawn = renderer->draw(*target, camera); !drawn) {
+    frame.error = "draw: " + drawn.error().message();
     return frame;
   }
   frame.stats = renderer->last_stats();

@@ -815,15 +815,18 @@ TEST_F(SceneRenderTest, DrawToBoundFramebufferMatchesDrawToTarget) {
   auto a = RenderTarget::create(*context_, {.width = 48, .height = 40});
   auto b = RenderTarget::create(*context_, {.width = 48, .height = 40});
   ASSERT_TRUE(a && b);
-  ASSERT_TRUE(renderer->draw(*a, camera)) << renderer->last_error();
+  const Status drawn = renderer->draw(*a, camera);
+  ASSERT_TRUE(drawn) << drawn.error().message();
   b->bind();
-  ASSERT_TRUE(renderer->draw_to_bound_framebuffer(48, 40, camera)) << renderer->last_error();
+  const Status bound = renderer->draw_to_bound_framebuffer(48, 40, camera);
+  ASSERT_TRUE(bound) << bound.error().message();
   auto pa = a->read_rgba8();
   auto pb = b->read_rgba8();
   ASSERT_TRUE(pa && pb);
   EXPECT_TRUE(*pa == *pb) << "one drawing path for targets and bound framebuffers";
-  EXPECT_FALSE(renderer->draw_to_bound_framebuffer(0, 40, camera));
-  EXPECT_EQ(renderer->last_error(), "renderer: framebuffer size 0x40 is not positive");
+  const Status empty = renderer->draw_to_bound_framebuffer(0, 40, camera);
+  ASSERT_FALSE(empty);
+  EXPECT_EQ(empty.error().message(), "renderer: framebuffer size 0x40 is not positive");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -893,7 +896,8 @@ TEST_F(SceneRenderTest, DefaultSceneIsDrawnFromSeveralPoses) {
                          static_cast<std::uint8_t>(to_byte(bg.z)), 255};
   for (const Pose& pose : poses) {
     SCOPED_TRACE(pose.name);
-    ASSERT_TRUE(renderer->draw(*target, pose.camera)) << renderer->last_error();
+    const Status drawn = renderer->draw(*target, pose.camera);
+    ASSERT_TRUE(drawn) << drawn.error().message();
     Frame frame;
     frame.width = 160;
     frame.height = 90;

@@ -181,9 +181,9 @@ ScreenshotLine screenshot_line(const std::string& log, const std::string& name) 
 }
 
 Image load(const fs::path& file) {
-  ReadPngResult r = read_png(file.string());
-  EXPECT_TRUE(r.ok()) << r.error;
-  return r.image;
+  Result<Image> r = read_png(file.string());
+  EXPECT_TRUE(r.has_value()) << r.error().message();
+  return *r;
 }
 
 // Viewer against render: both are llvmpipe running the same shaders into the same RenderTarget setup
