@@ -1,5 +1,7 @@
 #include "app/path_loading.h"
 
+#include "app/arc_length_option.h"
+
 #include "pathfile/path_file.h"
 
 #include <iostream>
@@ -8,12 +10,14 @@ namespace flythrough {
 
 namespace {
 
-Result<CameraPath> build_path(Result<ParsedPath> result, const std::string& file, const MotionSettings& settings) {
+Result<CameraPath> build_path(Result<ParsedPath> result, const std::string& file,
+                              const std::optional<ArcLengthSettings>& arc_length) {
   if (!result) return fail(result.error());
-  const auto& parsed = *result;
+  auto& parsed = *result;
+  apply_arc_length(parsed.spec, arc_length);
   for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
   try {
-    return CameraPath::build(parsed.spec, settings);
+    return CameraPath::build(parsed.spec);
   } catch (const std::invalid_argument& e) {
     // The parser should have caught it; still a bad file, not a crash.
     return fail(file, "(root)", e.what());
@@ -22,13 +26,13 @@ Result<CameraPath> build_path(Result<ParsedPath> result, const std::string& file
 
 }  // namespace
 
-Result<CameraPath> load_camera_path(const std::string& file, const MotionSettings& settings) {
-  return build_path(load_path_file(file), file, settings);
+Result<CameraPath> load_camera_path(const std::string& file, const std::optional<ArcLengthSettings>& arc_length) {
+  return build_path(load_path_file(file), file, arc_length);
 }
 
 Result<CameraPath> load_camera_path_text(std::string_view text, const std::string& name,
-                                         const MotionSettings& settings) {
-  return build_path(parse_path(text, name), name, settings);
+                                         const std::optional<ArcLengthSettings>& arc_length) {
+  return build_path(parse_path(text, name), name, arc_length);
 }
 
 }  // namespace flythrough

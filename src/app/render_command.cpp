@@ -2,6 +2,7 @@
 // to OUTDIR/frame_NNNNN.png plus OUTDIR/cameras.json: inputs are resolved as `view` resolves them
 // (render_inputs.h), then the offscreen frame loop (frame_loop.h) draws and reads back while encoder
 // threads compress earlier frames (png_frame_sink.h), fed through a bounded queue.
+#include "app/arc_length_option.h"
 #include "app/cameras_json.h"
 #include "app/command.h"
 #include "app/exit_codes.h"
@@ -38,6 +39,7 @@ struct RenderOptions {
   std::string frames;
   int samples = 4;
   std::string background = "grey";
+  std::string arc_length;
   std::string backend = "osmesa";
   int scene_index = -1;
   float exposure = 1.0f;
@@ -66,9 +68,9 @@ struct RenderPlan {
 };
 
 Result<RenderPlan> plan_render(const RenderOptions& options) {
-  auto arguments = check_arguments({options.inputs, options.size, options.background, false});
+  auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length});
   if (!inputs) return fail(inputs.error());
   auto frames = select_frames(options.frames, inputs->frame_count);
   if (!frames) return fail(frames.error());
@@ -199,6 +201,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--frames", o->frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)");
   sub->add_option("--samples", o->samples, "MSAA samples per pixel (1 = off)")->check(CLI::Range(1, 16))->capture_default_str();
   sub->add_option("--background", o->background, "transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(CLI::NonNegativeNumber);
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(CLI::PositiveNumber)->capture_default_str();

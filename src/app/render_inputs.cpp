@@ -1,5 +1,6 @@
 #include "app/render_inputs.h"
 
+#include "app/arc_length_option.h"
 #include "app/default_assets.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
@@ -100,9 +101,11 @@ Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
                 std::string("expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
                     (background ? " (a window shows no transparency; render has --background transparent)" : "") +
                     ", got \"" + arguments.background + "\"");
+  auto arc_length = parse_arc_length_option(arguments.arc_length);
+  if (!arc_length) return fail(arc_length.error());
   auto files = classify_inputs(arguments.inputs);
   if (!files) return fail(files.error());
-  return CheckedArguments{*size, *background, std::move(*files)};
+  return CheckedArguments{*size, *background, std::move(*files), *arc_length};
 }
 
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options) {
@@ -111,13 +114,15 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
   if (!files.path_file.empty()) {
-    path = load_camera_path(files.path_file);
+    path = load_camera_path(files.path_file, options.arc_length);
     path_name = files.path_file;
   } else if (files.scene_file.empty()) {
-    path = load_camera_path_text(default_path_json(), kDefaultPathName);
+    path = load_camera_path_text(default_path_json(), kDefaultPathName, options.arc_length);
     path_name = kDefaultPathName;
   } else {
-    path = CameraPath::build(orbit_path(scene->bounds));
+    PathSpec orbit = orbit_path(scene->bounds);
+    apply_arc_length(orbit, options.arc_length);
+    path = CameraPath::build(orbit);
     path_name = "orbit of " + files.scene_file;
   }
   if (!path) return fail(path.error());

@@ -48,19 +48,22 @@ struct InputArguments {
   std::string size;                 // --size
   std::string background;           // --background
   bool window = false;              // a window cannot show --background transparent
+  std::string arc_length;           // --arc-length; empty: the path file's method
 };
 struct CheckedArguments {
   ImageSize size;
   Background background;
   InputFiles files;
+  std::optional<ArcLengthSettings> arc_length;  // --arc-length, parsed
 };
-// Checks --size, then --background, then the positional inputs; reads no file.
+// Checks --size, then --background, then --arc-length, then the positional inputs; reads no file.
 Result<CheckedArguments> check_arguments(const InputArguments& arguments);
 
 struct LoadOptions {
   int scene_index = -1;       // --scene; -1: the file's default scene
   std::optional<double> fps;  // --fps; default: the path's
   bool quiet = false;         // no scene warnings
+  std::optional<ArcLengthSettings> arc_length;  // --arc-length; replaces the path's (orbit included)
 };
 struct LoadedInputs {
   Scene scene;

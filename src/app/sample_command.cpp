@@ -1,12 +1,19 @@
-// `flythrough sample PATH.json [--steps N | --fps F] [--format csv|json]`: prints the camera at the
-// render frame grid or at N + 1 evenly spaced times, one row per time.
+// `flythrough sample PATH.json [--steps N | --fps F] [--format csv|json] [--arc-length SPEC]`: prints
+// the camera at the render frame grid or at N + 1 evenly spaced times, one row per time.
+// `--compare-methods` prints instead the arc-length methods measured on this path
+// (motion/method_comparison.h), the path's own method among them.
+#include "app/arc_length_option.h"
 #include "app/command.h"
 #include "app/exit_codes.h"
 #include "app/path_loading.h"
 #include "app/sample_output.h"
 
+#include "motion/arc_length_spec.h"
 #include "motion/camera_path.h"
+#include "motion/method_comparison.h"
+#include "motion/method_comparison_format.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -20,14 +27,37 @@ struct SampleOptions {
   std::optional<int> steps;
   std::optional<double> fps;
   std::string format = "csv";
+  std::string arc_length;
+  bool compare_methods = false;
 };
 
+// The notes' list, with the path's own method added where it is not one of them.
+int run_comparison(const PathSpec& spec, bool json) {
+  std::vector<ArcLengthSettings> methods = default_comparison_methods();
+  const std::string own = describe(spec.arc_length);
+  if (std::none_of(methods.begin(), methods.end(), [&](const auto& m) { return describe(m) == own; }))
+    methods.push_back(spec.arc_length);
+  const MethodComparison table = compare_methods(spec, methods);
+  const std::string text = json ? comparison_json(table) : comparison_text(table);
+  if (std::fputs(text.c_str(), stdout) < 0 || std::fflush(stdout) != 0) {
+    std::cerr << "flythrough: sample: cannot write to standard output\n";
+    return kExitRuntime;
+  }
+  return kExitOk;
+}
+
 int run_sample(const SampleOptions& options) {
-  auto path = load_camera_path(options.path_file);
+  const auto arc_length = parse_arc_length_option(options.arc_length);
+  if (!arc_length) {
+    std::cerr << "flythrough: " << arc_length.error().message() << "\n";
+    return kExitBadInput;
+  }
+  auto path = load_camera_path(options.path_file, *arc_length);
   if (!path) {
     std::cerr << "flythrough: " << path.error().message() << "\n";
     return kExitBadInput;
   }
+  if (options.compare_methods) return run_comparison(path->spec(), options.format == "json");
   std::vector<double> times;
   if (options.steps) {
     times = step_times(path->duration(), *options.steps);
@@ -56,6 +86,12 @@ void add_sample_command(CLI::App& app, Command& command) {
   steps->excludes(fps);
   sub->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"csv", "json"}));
+  sub->add_option("--arc-length", options->arc_length, kArcLengthOptionHelp);
+  auto* compare = sub->add_flag("--compare-methods", options->compare_methods,
+                                "Instead of samples, measure every arc-length method on this path and its frame grid "
+                                "(table or --format json)");
+  compare->excludes(steps);
+  compare->excludes(fps);
   sub->callback([&command, options] { command.run = [options] { return run_sample(*options); }; });
 }
 

@@ -2,6 +2,7 @@
 // checked by the resolver `render` uses (render_inputs.h; exit 2 on bad input, before any window
 // opens); then the window plays the fly-through. `--frame K --screenshot OUT.png` shows frame K paused, writes what
 // the window shows and exits: the frame equals `render --frames K` at the same size and samples.
+#include "app/arc_length_option.h"
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
@@ -25,6 +26,7 @@ struct ViewOptions {
   std::string size = "1280x720";
   int samples = 4;
   std::string background = "grey";
+  std::string arc_length;
   float exposure = 1.0f;
   int scene_index = -1;
   std::optional<double> fps;
@@ -69,7 +71,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
 }
 
 int run_view(const ViewOptions& options) {
-  const auto arguments = check_arguments({options.inputs, options.size, options.background, true});
+  const auto arguments = check_arguments({options.inputs, options.size, options.background, true, options.arc_length});
   if (!arguments) {
     std::cerr << "flythrough: " << arguments.error().message() << "\n";
     return kExitBadInput;
@@ -83,7 +85,7 @@ int run_view(const ViewOptions& options) {
     }
     script = std::move(*loaded);
   }
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false, arguments->arc_length});
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
@@ -127,6 +129,7 @@ void add_view_command(CLI::App& app, Command& command) {
   sub->add_option("--samples", o->samples, "MSAA samples per pixel, as render --samples (1 = off)")
       ->check(CLI::Range(1, 16))->capture_default_str();
   sub->add_option("--background", o->background, "grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
       ->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")

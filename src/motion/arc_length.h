@@ -18,6 +18,7 @@
 // to |s(param(s)) - s| <= inverse_tolerance * L. The chord tables interpolate both ways.
 #pragma once
 
+#include "motion/arc_length_settings.h"
 #include "motion/curve.h"
 #include "motion/root_finding.h"
 
@@ -26,27 +27,6 @@
 #include <vector>
 
 namespace flythrough {
-
-enum class ArcLengthMethod { ChordTable, AdaptiveChord, Gauss, AdaptiveGauss };
-enum class TableLookup { Round, Linear };
-
-struct ArcLengthSettings {
-  ArcLengthMethod method = ArcLengthMethod::AdaptiveGauss;
-  // ChordTable
-  int chord_samples = 200;  // table intervals over the whole curve (the peers' typical 200)
-  TableLookup lookup = TableLookup::Linear;
-  // AdaptiveChord
-  double chord_tolerance = 1e-6;  // allowed chord-sum change on halving, relative to the segment
-  int chord_max_depth = 24;
-  // Gauss, AdaptiveGauss
-  int gauss_order = 8;             // points per interval (exact for degree-15 polynomials)
-  int gauss_intervals = 1;         // Gauss: equal intervals per segment
-  double tolerance = 1e-13;        // AdaptiveGauss: relative error per segment
-  int max_depth = 40;              // AdaptiveGauss: halvings of a segment
-  RootFinder root_finder = RootFinder::NewtonBisection;
-  double inverse_tolerance = 1e-12;  // |s(param(s)) - s| <= this * L
-  int max_iterations = 100;          // root-finder iterations per inverse
-};
 
 class ArcLength {
  public:

@@ -12,7 +12,7 @@ CameraPath CameraPath::build(const PathSpec& spec, const MotionSettings& setting
   path.spec_ = spec;
   path.curve_ = std::make_shared<const MotionCurve>(
       MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed));
-  path.arc_ = make_arc_length(*path.curve_, settings.arc_length);
+  path.arc_ = make_arc_length(*path.curve_, spec.arc_length);
   if (!(path.arc_->length() > 0) || !std::isfinite(path.arc_->length()))
     throw std::invalid_argument("CameraPath: curve has no length");
   path.orientation_ = Orientation::build(path.curve_, path.arc_, spec.orientation, settings.frames);

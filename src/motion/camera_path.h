@@ -29,8 +29,8 @@ struct CameraSample {
   double fov_deg = 60;  // vertical
 };
 
+// The arc-length method is the spec's own (PathSpec::arc_length); these are the other tables.
 struct MotionSettings {
-  ArcLengthSettings arc_length;
   FrameSettings frames;
 };
 

@@ -8,6 +8,8 @@
 //   auto path = flythrough::CameraPath::build(spec);
 #pragma once
 
+#include "motion/arc_length_settings.h"
+
 #include <glm/vec3.hpp>
 
 #include <optional>
@@ -77,6 +79,7 @@ struct PathSpec {
   CurveSpec curve;
   TimingSpec timing;
   OrientationSpec orientation;
+  ArcLengthSettings arc_length;      // the file's "arc_length" object; default when absent
 };
 
 }  // namespace flythrough

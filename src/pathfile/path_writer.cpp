@@ -2,8 +2,10 @@
 // an equal spec, laid out for people (short values on one line).
 #include "pathfile/path_file.h"
 
+#include "pathfile/detail/arc_length_json.h"
 #include "pathfile/detail/path_json.h"
 
+#include <optional>
 #include <string>
 
 namespace flythrough {
@@ -90,6 +92,7 @@ Json document_json(const PathSpec& spec) {
   orientation["up"] = vec_json(o.up);
   if (!o.roll.empty()) orientation["roll"] = keys_json(o.roll);
   doc["orientation"] = std::move(orientation);
+  if (std::optional<Json> arc_length = pathfile::arc_length_json(spec.arc_length)) doc["arc_length"] = *arc_length;
   return doc;
 }
 

@@ -27,7 +27,9 @@ std::vector<std::string> hud_lines(const HudInfo& info) {
                           std::to_string(info.knots) + " knots";
   if (info.selected) path_line += ", knot " + std::to_string(*info.selected) + " selected";
   lines.push_back(path_line);
-  lines.push_back("ease " + info.ease + "   orientation " + info.orientation + "   H: help");
+  // The default is exact to the eye; any other method changes the motion, so it is named.
+  const std::string arc = info.arc_length.empty() ? "" : "   arc length " + info.arc_length;
+  lines.push_back("ease " + info.ease + "   orientation " + info.orientation + arc + "   H: help");
   return lines;
 }
 

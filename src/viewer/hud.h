@@ -28,6 +28,7 @@ struct HudInfo {
   std::string path_name;
   bool modified = false;
   std::string ease, orientation;
+  std::string arc_length;  // describe() of the method; "" for the default, which the HUD does not name
   int knots = 0;
   std::optional<int> selected;
 };

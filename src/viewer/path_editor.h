@@ -36,7 +36,7 @@ using EditResult = Result<std::string>;
 inline std::string edit_message(const EditResult& result) { return result ? *result : result.error().message(); }
 
 struct PathEditorSettings {
-  MotionSettings motion;      // arc-length and frame tables of the rebuilt CameraPath
+  MotionSettings motion;      // frame tables of the rebuilt CameraPath (its arc length is the spec's)
   int undo_limit = 200;       // snapshots kept; the oldest are dropped beyond this
   // An insertion closer than this (in local u) to an existing knot is refused: it would duplicate it.
   double min_insert_u = 1e-6;

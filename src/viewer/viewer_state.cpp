@@ -1,6 +1,7 @@
 #include "viewer/viewer_state.h"
 
 #include "image/atomic_file.h"
+#include "motion/arc_length_spec.h"
 #include "pathfile/path_file.h"
 
 #define GLFW_INCLUDE_NONE
@@ -217,6 +218,7 @@ HudInfo ViewerState::hud_info(double render_fps, double draw_ms) const {
   info.modified = editor_.modified();
   info.ease = editor_.spec().timing.mode == TimingMode::KnotTimes ? "(knot-times)" : ease_name(editor_.spec().timing.ease.kind);
   info.orientation = orientation_name(editor_.spec().orientation.mode);
+  if (!is_default(editor_.spec().arc_length)) info.arc_length = describe(editor_.spec().arc_length);
   info.knots = editor_.knot_count();
   info.selected = editor_.selection();
   return info;

@@ -3,6 +3,7 @@
 // write_path_json round-trips exactly.
 #include "pathfile/path_file.h"
 
+#include "motion/arc_length_spec.h"
 #include "motion/camera_path.h"
 
 #include <gtest/gtest.h>
@@ -109,6 +110,9 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   EXPECT_EQ(a.orientation.center, b.orientation.center);
   EXPECT_EQ(a.orientation.up, b.orientation.up);
   expect_keys_eq(a.orientation.roll, b.orientation.roll, "roll");
+  // describe() prints every field the method reads, shortest round-trip, so equal text is equal settings.
+  EXPECT_EQ(describe(a.arc_length), describe(b.arc_length));
+  EXPECT_EQ(is_default(a.arc_length), is_default(b.arc_length));
 }
 
 // ---- the bad-input corpus: tests/data/paths/bad/<what-it-breaks>.json ----
@@ -131,7 +135,7 @@ const BadCase kBadCases[] = {
     {"top-level-number", "(root)", "got number"},
     {"duplicate-key", "/duration", "duplicate key \"duration\""},
     {"duplicate-key-in-point", "/curve/points/1/p", "duplicate key \"p\""},
-    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation)"},
+    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length)"},
     {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
     {"unknown-key-timing", "/timing/speed", "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
@@ -213,6 +217,22 @@ const BadCase kBadCases[] = {
     {"up-not-array", "/orientation/up", "expected an array of 3 numbers [x, y, z], got string"},
     {"roll-not-increasing", "/orientation/roll/2/0", "must be strictly increasing: got 1 after 2"},
     {"roll-string-degrees", "/orientation/roll/0/1", "expected a number, got string"},
+    {"arc-length-not-object", "/arc_length", "expected an object such as {\"method\": \"chord-table\""},
+    {"arc-length-method-missing", "/arc_length/method", "missing required key (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)"},
+    {"arc-length-method-unknown", "/arc_length/method", "unknown value \"simpson\" (allowed: chord-table"},
+    {"arc-length-samples-zero", "/arc_length/samples", "must be a whole number from 1 to 1000000, got 0"},
+    {"arc-length-samples-fraction", "/arc_length/samples", "must be a whole number from 1 to 1000000, got 200.5"},
+    {"arc-length-samples-string", "/arc_length/samples", "must be a whole number from 1 to 1000000, got \"200\""},
+    {"arc-length-lookup-unknown", "/arc_length/lookup", "unknown value \"cubic\" (allowed: round, linear)"},
+    {"arc-length-inverse-for-chord-table", "/arc_length/inverse", "unknown key \"inverse\" for chord-table (allowed: samples, lookup)"},
+    {"arc-length-key-of-other-method", "/arc_length/samples", "unknown key \"samples\" for adaptive-chord (allowed: tolerance)"},
+    {"arc-length-chord-tolerance-too-small", "/arc_length/tolerance", "must be a number from 1e-9 to 1, got 1e-12"},
+    {"arc-length-gauss-order-out-of-range", "/arc_length/order", "must be a whole number from 1 to 64, got 65"},
+    {"arc-length-gauss-pieces-zero", "/arc_length/pieces", "must be a whole number from 1 to 1024, got 0"},
+    {"arc-length-adaptive-gauss-tolerance-too-small", "/arc_length/tolerance", "must be a number from 1e-15 to 1, got 1e-16"},
+    {"arc-length-adaptive-gauss-order-1", "/arc_length/order", "must be a whole number from 2 to 64, got 1"},
+    {"arc-length-inverse-unknown", "/arc_length/inverse", "unknown value \"regula-falsi\" (allowed: bisection, newton, secant, newton-bisection)"},
+    {"arc-length-value-boolean", "/arc_length/order", "expected a number or a name, got boolean"},
 };
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
@@ -477,7 +497,7 @@ TEST(Messages, SyntaxErrorLineAndColumn) {
 TEST(Messages, KeysArePrintedSafely) {
   const Error error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
   EXPECT_EQ(error.where, "/a~1b~0c\\u000a\"") << "RFC 6901 escapes, control characters as \\u";
-  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation)");
+  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length)");
   EXPECT_EQ(error.message().find('\n'), std::string::npos);
 }
 
@@ -617,6 +637,27 @@ TEST(RoundTrip, HandBuiltSpecsOfEveryKind) {
     if (!spec.fov_keys.empty()) expected.fov = PathSpec{}.fov;  // unused with keys, not written
     expect_spec_eq(expected, parsed.spec);
   }
+}
+
+// Every method with non-default values comes back as written; the default writes no "arc_length"
+// key at all, so files without one are written exactly as before.
+TEST(RoundTrip, ArcLengthObject) {
+  for (const char* text : {"chord-table:200:linear", "chord-table:1000:round", "adaptive-chord:1e-7",
+                           "gauss:16:4,inverse=newton", "gauss:4:1", "adaptive-gauss:1e-10:4,inverse=bisection",
+                           "adaptive-gauss:1e-13:8,inverse=secant"}) {
+    SCOPED_TRACE(text);
+    PathSpec spec = parse_ok(doc_with("")).spec;
+    spec.arc_length = std::get<ArcLengthSettings>(parse_arc_length_spec(text));
+    const std::string written = write_path_json(spec);
+    EXPECT_NE(written.find("\"arc_length\""), std::string::npos) << written;
+    const PathSpec again = parse_ok(written, "written.json").spec;
+    EXPECT_EQ(describe(again.arc_length), text);
+    expect_spec_eq(spec, again);
+  }
+  PathSpec plain = parse_ok(doc_with(R"("arc_length": {"method": "adaptive-gauss"})")).spec;
+  EXPECT_TRUE(is_default(plain.arc_length));
+  EXPECT_EQ(write_path_json(plain).find("arc_length"), std::string::npos);
+  EXPECT_EQ(write_path_json(plain), write_path_json(parse_ok(doc_with("")).spec));
 }
 
 TEST(RoundTrip, OutputIsReadable) {

@@ -44,6 +44,23 @@ TEST(PathEditor, MoveKnotPutsTheCurveThroughIt) {
   expect_loadable(editor);
 }
 
+// The save (write_path_json) keeps the path's arc-length method through an edit, and the editor's
+// CameraPath uses it: a 200-chord table is ~1e-5 L off the exact length on this zigzag, not 1e-13.
+TEST(PathEditor, ArcLengthMethodSurvivesAnEditAndSave) {
+  PathSpec spec = zigzag();
+  spec.arc_length.method = ArcLengthMethod::ChordTable;  // three.js's scheme: 200 samples, linear
+  PathEditor editor(spec);
+  ASSERT_TRUE(editor.move_knot(1, dvec3(5, 3, -1)).has_value());
+  const std::string json = write_path_json(editor.spec());
+  EXPECT_NE(json.find(R"("arc_length": {"method": "chord-table", "samples": 200, "lookup": "linear"})"),
+            std::string::npos) << json;
+  auto parsed = parse_path(json, "edited");
+  ASSERT_TRUE(parsed) << parsed.error().message();
+  EXPECT_EQ(parsed->spec.arc_length.method, ArcLengthMethod::ChordTable);
+  EXPECT_EQ(editor.path().arc_length().table_size(), 201u);
+  expect_loadable(editor);
+}
+
 TEST(PathEditor, MoveOntoNeighbourIsRefusedAndChangesNothing) {
   PathEditor editor(zigzag());
   const std::string before = write_path_json(editor.spec());

@@ -225,6 +225,16 @@ TEST(PathOverlay, HudSaysWhereThePlaybackIs) {
   EXPECT_EQ(hud_lines(info)[0], "t 6.667 / 30.000 s   frame 200+ / 900   playing  x1  loop");
 }
 
+// The default arc-length method is not named (it is exact to the eye); any other one is, by its CLI text.
+TEST(Hud, NamesTheArcLengthMethodWhenNotTheDefault) {
+  HudInfo info;
+  info.ease = "linear";
+  info.orientation = "follow";
+  EXPECT_EQ(hud_lines(info).back(), "ease linear   orientation follow   H: help");
+  info.arc_length = "chord-table:200:linear";
+  EXPECT_EQ(hud_lines(info).back(), "ease linear   orientation follow   arc length chord-table:200:linear   H: help");
+}
+
 TEST(PathOverlay, PanelsAnchorToTheirCorner) {
   const ScreenProjector projector({{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90}, 400, 300);
   OverlayCanvas canvas(projector);

@@ -1,6 +1,7 @@
 #include "pathfile/detail/path_reader.h"
 
 #include "base/error.h"
+#include "pathfile/detail/arc_length_json.h"
 
 #include <glm/geometric.hpp>
 
@@ -142,7 +143,8 @@ class Reader {
 
   PathSpec read(const Json& doc) {
     if (!doc.is_object()) fail("", "expected a JSON object at the top level, " + got(doc));
-    check_keys(doc, "", {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation"});
+    check_keys(doc, "", {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation",
+                     "arc_length"});
     if (const Json* schema = member(doc, "$schema")) string_at(*schema, "/$schema");
     if (const Json* version = member(doc, "version")) {
       const double v = number_at(*version, "/version");
@@ -159,6 +161,7 @@ class Reader {
     spec.curve = read_curve(*curve);
     if (const Json* timing = member(doc, "timing")) spec.timing = read_timing(*timing, spec);
     if (const Json* orientation = member(doc, "orientation")) spec.orientation = read_orientation(*orientation);
+    if (const Json* arc_length = member(doc, "arc_length")) spec.arc_length = read_arc_length(*arc_length, "/arc_length");
     return spec;
   }
 
