@@ -161,7 +161,9 @@ class Reader {
     spec.curve = read_curve(*curve);
     if (const Json* timing = member(doc, "timing")) spec.timing = read_timing(*timing, spec);
     if (const Json* orientation = member(doc, "orientation")) spec.orientation = read_orientation(*orientation);
-    if (const Json* arc_length = member(doc, "arc_length")) spec.arc_length = read_arc_length(*arc_length, "/arc_length");
+    if (const Json* arc_length = member(doc, "arc_length")) {
+      spec.arc_length = read_arc_length(*arc_length, "/arc_length");
+    }
     return spec;
   }
 
