@@ -140,5 +140,19 @@ TEST_F(StateTest, HudReportsTheState) {
   EXPECT_GT(info.speed, 0);
 }
 
+// The HUD names the path's arc-length method only when it is not the default (zigzag uses the default).
+TEST(StateHud, NamesANonDefaultArcLengthMethod) {
+  std::ostringstream log;
+  PathSpec spec = zigzag();
+  EXPECT_EQ(ViewerState(ViewerStateOptions{.path = spec, .path_name = "z", .save_file = "unused.json"}, log)
+                .hud_info(0, 0)
+                .arc_length,
+            "");
+  spec.arc_length.method = ArcLengthMethod::Gauss;
+  spec.arc_length.gauss_intervals = 4;
+  const ViewerState state(ViewerStateOptions{.path = spec, .path_name = "z", .save_file = "unused.json"}, log);
+  EXPECT_EQ(state.hud_info(0, 0).arc_length, "gauss:8:4");
+}
+
 }  // namespace
 }  // namespace flythrough
