@@ -72,15 +72,14 @@ void write(std::string& out, const Json& value, const std::string& indent) {
 
 }  // namespace
 
-std::string cameras_json(const CameraPath& path, double fps, int width, int height) {
+std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> selected,
+                         int count) {
   const bool animated_fov = !path.spec().fov_keys.empty();
-  const std::vector<double> times = frame_times(path.duration(), fps, path.closed());
-  const int count = static_cast<int>(times.size());
   Json document = Json::object();
   if (!animated_fov) add_intrinsics(document, path.spec().fov, width, height);
   Json& frames = document["frames"] = Json::array();
-  for (int k = 0; k < count; ++k) {
-    const CameraSample c = path.at(times[size_t(k)]);
+  for (const int k : selected) {
+    const CameraSample c = path.at(k / fps);
     const dvec3 right = c.frame.right(), up = c.frame.up, back = -c.frame.forward;
     Json frame = Json::object();
     frame["file_path"] = frame_file_name(k, count);

@@ -38,6 +38,8 @@ int run_cli(int argc, char** argv) {
   add_path_command(app, command);
   add_compare_command(app, command);
   add_view_command(app, command);
+  add_verify_command(app, command);
+  add_frames_command(app, command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

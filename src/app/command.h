@@ -17,5 +17,7 @@ void add_render_command(CLI::App& app, Command& command);
 void add_path_command(CLI::App& app, Command& command);
 void add_compare_command(CLI::App& app, Command& command);
 void add_view_command(CLI::App& app, Command& command);
+void add_verify_command(CLI::App& app, Command& command);
+void add_frames_command(CLI::App& app, Command& command);
 
 }  // namespace flythrough

@@ -9,6 +9,7 @@
 #include "app/png_frame_sink.h"
 #include "app/progress.h"
 #include "app/render_inputs.h"
+#include "app/render_job.h"
 #include "app/signals.h"
 
 #include "image/atomic_file.h"
@@ -44,6 +45,9 @@ struct RenderOptions {
   int threads = 0;
   bool skip_existing = false;
   bool quiet = false;
+  std::string chunk;
+  std::optional<int> chunks;
+  bool deterministic = false;
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -62,7 +66,8 @@ Status prepare_output_folder(const std::string& dir) {
 struct RenderPlan {
   CheckedArguments arguments;
   LoadedInputs inputs;
-  std::vector<int> frames;  // selected by --frames, before --skip-existing
+  std::vector<int> job;     // the job's frame set: --frames, or every frame
+  std::vector<int> frames;  // this run's part of it (--chunk), before --skip-existing
 };
 
 Result<RenderPlan> plan_render(const RenderOptions& options) {
@@ -70,10 +75,12 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   if (!arguments) return fail(arguments.error());
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet});
   if (!inputs) return fail(inputs.error());
-  auto frames = select_frames(options.frames, inputs->frame_count);
+  auto job = select_frames(options.frames, inputs->frame_count);
+  if (!job) return fail(job.error());
+  auto frames = frames_of_chunk(*job, {options.chunk, options.chunks, options.quiet});
   if (!frames) return fail(frames.error());
   if (Status folder = prepare_output_folder(options.out_dir); !folder) return fail(folder.error());
-  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*frames)};
+  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames)};
 }
 
 // The last line of a successful render; scripts read its first part, `N frames in T s (F fps)`.
@@ -106,6 +113,7 @@ int finish_code(const Status& outcome, int signal, unsigned long long written) {
 // Draws `frames` offscreen into OUTDIR; GL failures are runtime (exit 1): another machine or a retry
 // may succeed.
 int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const std::vector<int>& frames) {
+  if (options.deterministic) pin_llvmpipe_cpu();  // llvmpipe reads these once, as the context starts
   OffscreenContextOptions context_options;
   context_options.backend = options.backend;
   auto context = create_offscreen_context(context_options);
@@ -158,6 +166,20 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   return code;
 }
 
+// sequence.json and cameras.json describe the whole job, not this chunk: every chunk writes the
+// same bytes, atomically, so any of them may finish last.
+Status write_job_files(const std::string& out_dir, const RenderPlan& plan) {
+  const ImageSize size = plan.arguments.size;
+  const SequenceRecord record = recorded_job(out_dir, job_record(plan.inputs, plan.job, plan.arguments));
+  const Status sequence = write_file_atomically((fs::path(out_dir) / "sequence.json").string(), sequence_json(record));
+  if (!sequence) return sequence;
+  auto job = record_frames(record);
+  if (!job) return fail(job.error());
+  return write_file_atomically((fs::path(out_dir) / "cameras.json").string(),
+                               cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job,
+                                            plan.inputs.frame_count));
+}
+
 int run_render(const RenderOptions& options) {
   // Every check that can fail with exit 2 happens before any GL work.
   auto plan = plan_render(options);
@@ -165,19 +187,15 @@ int run_render(const RenderOptions& options) {
     std::cerr << "flythrough: " << plan.error().message() << "\n";
     return kExitBadInput;
   }
-  // cameras.json lists every frame whatever --frames says, so all ranges write identical bytes.
-  const ImageSize size = plan->arguments.size;
-  const Status cameras = write_file_atomically((fs::path(options.out_dir) / "cameras.json").string(),
-                                                 cameras_json(plan->inputs.path, plan->inputs.fps, size.width, size.height));
-  if (!cameras) {
-    std::cerr << "flythrough: " << cameras.error().message() << "\n";
+  if (Status written = write_job_files(options.out_dir, *plan); !written) {
+    std::cerr << "flythrough: " << written.error().message() << "\n";
     return kExitRuntime;
   }
   const int total = plan->inputs.frame_count;
   if (plan->frames.empty()) {
     if (!options.quiet)
-      std::cerr << "flythrough: note: --frames " << options.frames << " selects no frame of the " << total
-                << " in this path; nothing to render\n";
+      std::cerr << "flythrough: note: " << (plan->job.empty() ? "--frames " + options.frames : "this chunk")
+                << " selects no frame of the " << total << " in this path; nothing to render\n";
     return kExitOk;
   }
   const std::vector<int> frames = drop_frames(plan->frames, [&](int k) {
@@ -203,6 +221,9 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(CLI::NonNegativeNumber);
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(CLI::PositiveNumber)->capture_default_str();
   sub->add_option("--threads", o->threads, "PNG encoder threads (default: one per core)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--chunk", o->chunk, "Render part I of N (0-based) of the frame set, or auto: from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX");
+  sub->add_option("--chunks", o->chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")->check(CLI::Range(1, 1000000));
+  sub->add_flag("--deterministic", o->deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
   sub->add_flag("--skip-existing", o->skip_existing, "Keep frames already in OUTDIR (resume an interrupted render)");
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });

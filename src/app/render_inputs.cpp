@@ -3,10 +3,14 @@
 #include "app/default_assets.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
+#include "pathfile/path_file.h"
 
 #include "scene/load_scene.h"
 
 #include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 namespace flythrough {
@@ -105,6 +109,54 @@ Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
   return CheckedArguments{*size, *background, std::move(*files)};
 }
 
+Result<int> checked_frame_count(const CameraPath& path, double fps, const std::string& name) {
+  const double wanted = std::floor(path.duration() * fps + 1e-9) + 1;
+  if (!(wanted <= double(kMaxFrames))) {
+    char what[200];
+    std::snprintf(what, sizeof what, "duration %g s at %g fps is %.4g frames; at most %lld frames are supported",
+                  path.duration(), fps, wanted, kMaxFrames);
+    return fail(name, "frames", what);
+  }
+  return frame_count(path.duration(), fps, path.closed());
+}
+
+namespace {
+
+// A file's identity for sequence.json; the file was read successfully just before.
+Result<InputIdentity> file_identity(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) return fail(file, "", "cannot read it again to hash it");
+  return InputIdentity{std::filesystem::path(file).filename().string(), content_hash(bytes)};
+}
+
+InputIdentity text_identity(std::string name, std::string_view text) {
+  return {std::move(name), content_hash({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()})};
+}
+
+// Hashes what the inputs were made from: the files' bytes, the embedded assets, or the orbit's JSON.
+Status identify_inputs(const InputFiles& files, const Scene& scene, LoadedInputs& out) {
+  if (files.scene_file.empty()) {
+    out.scene_identity = {"(embedded default scene)", content_hash(default_scene_glb())};
+  } else {
+    auto id = file_identity(files.scene_file);
+    if (!id) return fail(id.error());
+    out.scene_identity = *id;
+  }
+  if (!files.path_file.empty()) {
+    auto id = file_identity(files.path_file);
+    if (!id) return fail(id.error());
+    out.path_identity = *id;
+  } else if (files.scene_file.empty()) {
+    out.path_identity = text_identity("(embedded default path)", default_path_json());
+  } else {
+    out.path_identity = text_identity("(orbit of " + out.scene_identity.name + ")", write_path_json(orbit_path(scene.bounds)));
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options) {
   auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet);
   if (!scene) return fail(scene.error());
@@ -122,8 +174,11 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
   }
   if (!path) return fail(path.error());
   const double fps = options.fps.value_or(path->fps());
-  const int frames = frame_count(path->duration(), fps, path->closed());
-  return LoadedInputs{std::move(*scene), std::move(*path), std::move(path_name), fps, frames};
+  const Result<int> frames = checked_frame_count(*path, fps, path_name);
+  if (!frames) return fail(frames.error());
+  LoadedInputs loaded{std::move(*scene), std::move(*path), std::move(path_name), fps, *frames, {}, {}};
+  if (Status identified = identify_inputs(files, loaded.scene, loaded); !identified) return fail(identified.error());
+  return loaded;
 }
 
 Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet) {

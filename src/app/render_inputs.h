@@ -10,6 +10,7 @@
 //   if (!inputs) { ... }      // inputs->path is the orbit, inputs->frame_count its frames at 30 fps
 #pragma once
 
+#include "app/sequence.h"
 #include "base/error.h"
 #include "motion/camera_path.h"
 #include "scene/scene.h"
@@ -68,7 +69,17 @@ struct LoadedInputs {
   std::string path_name;  // the path file, kDefaultPathName or "orbit of SCENE"
   double fps = 30;        // of the frame grid
   int frame_count = 0;    // frames in the grid
+  // What sequence.json records of the inputs: names without folders and hashes of the bytes.
+  InputIdentity scene_identity, path_identity;
 };
+
+// The most frames one path may have at one fps: frame numbers stay far from INT_MAX (2^31 - 1) and
+// file names at nine digits. A larger grid is bad input (exit 2), named by duration, fps and count.
+inline constexpr long long kMaxFrames = 1'000'000'000;
+
+// The frame grid of `path` at `fps`, or an error naming `name`, the duration, fps and frame count
+// when it has more than kMaxFrames frames (or fps times duration is not finite).
+Result<int> checked_frame_count(const CameraPath& path, double fps, const std::string& name);
 // Loads the scene, then the path; warnings go to stderr as they are found.
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options);
 

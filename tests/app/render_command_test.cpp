@@ -30,18 +30,20 @@ std::vector<std::string> files_in(const fs::path& dir) {
   return names;
 }
 
-TEST(RenderCommand, RangesRenderedApartEqualOneRunByteForByte) {
+TEST(RenderCommand, ChunksRenderedApartEqualOneRunByteForByte) {
   const fs::path whole = fresh_dir("whole"), parts = fresh_dir("parts");
   ASSERT_EQ(run_flythrough("render -o " + whole.string() + kSmall + " --frames 0-5").exit_code, 0);
-  // Two "machines" rendering different ranges, in any order, into one folder.
-  ASSERT_EQ(run_flythrough("render -o " + parts.string() + kSmall + " --frames 4-5,3").exit_code, 0);
-  ASSERT_EQ(run_flythrough("render -o " + parts.string() + kSmall + " --frames 0-2").exit_code, 0);
+  // Two "machines" rendering the chunks of one job, in any order, into one folder.
+  ASSERT_EQ(run_flythrough("render -o " + parts.string() + kSmall + " --frames 0-5 --chunk 1/2").exit_code, 0);
+  ASSERT_EQ(run_flythrough("render -o " + parts.string() + kSmall + " --frames 0-5 --chunk 0/2").exit_code, 0);
   const auto names = files_in(whole);
-  ASSERT_EQ(names.size(), 7u);  // six frames and cameras.json
+  ASSERT_EQ(names.size(), 8u);  // six frames, cameras.json and sequence.json
   EXPECT_EQ(names, files_in(parts));
   for (const auto& name : names) EXPECT_EQ(slurp(whole / name), slurp(parts / name)) << name;
-  // cameras.json lists every frame of the path, whatever --frames said.
-  EXPECT_NE(slurp(whole / "cameras.json").find("frame_00030.png"), std::string::npos);
+  // cameras.json lists the job's frames (--frames 0-5), so every file_path in it exists.
+  const std::string cameras = slurp(whole / "cameras.json");
+  EXPECT_NE(cameras.find("frame_00005.png"), std::string::npos);
+  EXPECT_EQ(cameras.find("frame_00006.png"), std::string::npos);
   fs::remove_all(whole);
   fs::remove_all(parts);
 }
@@ -79,7 +81,7 @@ TEST(RenderCommand, FramesPastTheEndRenderNothingAndSucceed) {
   const auto r = run_flythrough("render -o " + dir.string() + " --size 48x27 --fps 1 --frames 100-199");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("nothing to render"), std::string::npos) << r.err;
-  EXPECT_EQ(files_in(dir), std::vector<std::string>{"cameras.json"});
+  EXPECT_EQ(files_in(dir), (std::vector<std::string>{"cameras.json", "sequence.json"}));
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,146 @@
+// `flythrough verify OUTDIR [SCENE] [PATH]`: is OUTDIR the whole render job its sequence.json
+// records? Every frame of the job must exist, decode, and have the recorded size and channels;
+// given SCENE and PATH (the positional rules of `render`), their hashes and cameras.json must match
+// too. The frames to re-render are printed as one --frames spec on stdout. Exit 0 complete,
+// 1 incomplete or made from other inputs, 2 cannot check (no or unreadable sequence.json, bad inputs).
+#include "app/cameras_json.h"
+#include "app/chunks.h"
+#include "app/command.h"
+#include "app/exit_codes.h"
+#include "app/render_job.h"
+#include "app/render_inputs.h"
+#include "app/sequence.h"
+
+#include "image/png_io.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace flythrough {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct VerifyOptions {
+  std::string out_dir;
+  std::vector<std::string> inputs;
+  int scene_index = -1;
+};
+
+// Problem lines past this many are counted, not printed: the --frames spec names them all.
+constexpr int kMaxListed = 20;
+
+// Why frame `file` is not a finished frame of the record, or "" when it is.
+std::string frame_problem(const fs::path& file, const SequenceRecord& record) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return "missing";
+  const ReadPngResult png = read_png(file.string());
+  if (!png.ok()) return "does not decode: " + png.error;
+  if (png.image.width != record.width || png.image.height != record.height || png.image.channels != record.channels)
+    return "is " + std::to_string(png.image.width) + "x" + std::to_string(png.image.height) + " with " +
+           std::to_string(png.image.channels) + " channels, the job is " + std::to_string(record.width) + "x" +
+           std::to_string(record.height) + " with " + std::to_string(record.channels);
+  return "";
+}
+
+// The frames of the job that are not finished, each reported on stderr (up to kMaxListed).
+std::vector<int> unfinished_frames(const std::string& out_dir, const SequenceRecord& record, const std::vector<int>& job) {
+  std::vector<int> bad;
+  for (const int k : job) {
+    const fs::path file = fs::path(out_dir) / frame_file_name(k, record.grid_frames);
+    const std::string problem = frame_problem(file, record);
+    if (problem.empty()) continue;
+    if (static_cast<int>(bad.size()) < kMaxListed) std::cerr << "flythrough: " << file.string() << ": " << problem << "\n";
+    bad.push_back(k);
+  }
+  if (static_cast<int>(bad.size()) > kMaxListed)
+    std::cerr << "flythrough: ... and " << bad.size() - kMaxListed << " more frames missing or broken\n";
+  return bad;
+}
+
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Given inputs: do their hashes and the cameras.json they give match the folder? Exit code.
+int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std::vector<int>& job) {
+  const std::string size = std::to_string(record.width) + "x" + std::to_string(record.height);
+  auto arguments = check_arguments({o.inputs, size, "grey", false});
+  auto inputs = arguments ? load_inputs(arguments->files, {o.scene_index, record.fps, true})
+                          : Result<LoadedInputs>(fail(arguments.error()));
+  if (!inputs) {
+    std::cerr << "flythrough: " << inputs.error().message() << "\n";
+    return kExitBadInput;
+  }
+  int code = kExitOk;
+  const auto same = [&](const InputIdentity& given, const InputIdentity& recorded, const char* what) {
+    if (given.hash == recorded.hash) return;
+    std::cerr << "flythrough: " << o.out_dir << ": rendered from " << what << " " << quoted(recorded.name) << " ("
+              << recorded.hash << "), not " << quoted(given.name) << " (" << given.hash << ")\n";
+    code = kExitRuntime;
+  };
+  same(inputs->scene_identity, record.scene, "scene");
+  same(inputs->path_identity, record.path, "path");
+  if (code != kExitOk) return code;
+  if (inputs->frame_count != record.grid_frames ||
+      slurp(fs::path(o.out_dir) / "cameras.json") !=
+          cameras_json(inputs->path, record.fps, record.width, record.height, job, record.grid_frames)) {
+    std::cerr << "flythrough: " << (fs::path(o.out_dir) / "cameras.json").string()
+              << ": does not match what these inputs give\n";
+    return kExitRuntime;
+  }
+  return kExitOk;
+}
+
+int run_verify(const VerifyOptions& o) {
+  const std::string record_file = (fs::path(o.out_dir) / "sequence.json").string();
+  auto record = read_sequence_json(record_file);
+  if (!record) {
+    std::cerr << "flythrough: " << record.error().message() << "\n";
+    return kExitBadInput;
+  }
+  auto job = record_frames(*record);
+  if (!job || static_cast<long long>(job->size()) != record->frame_count) {
+    std::cerr << "flythrough: " << record_file << ": /frames: " << (job ? "does not hold frame_count frames" : job.error().what) << "\n";
+    return kExitBadInput;
+  }
+  if (record->format != "png" || record->passes != std::vector<std::string>{"color"}) {
+    std::cerr << "flythrough: " << record_file << ": /passes: this flythrough checks only png color frames\n";
+    return kExitBadInput;
+  }
+  const std::vector<int> bad = unfinished_frames(o.out_dir, *record, *job);
+  if (!bad.empty()) {
+    std::cerr << "flythrough: " << o.out_dir << ": " << bad.size() << " of " << job->size()
+              << " frames missing or broken; re-render them with:\n";
+    std::cout << "--frames " << frame_spec_text(bad) << "\n";
+    return kExitRuntime;
+  }
+  if (!o.inputs.empty()) {
+    if (const int code = check_inputs(o, *record, *job); code != kExitOk) return code;
+  } else if (!fs::exists(fs::path(o.out_dir) / "cameras.json")) {
+    std::cerr << "flythrough: " << o.out_dir << ": cameras.json missing\n";
+    return kExitRuntime;
+  }
+  std::cout << "flythrough: " << o.out_dir << ": complete: " << job->size() << " frames, " << record->width << "x"
+            << record->height << (o.inputs.empty() ? "" : ", from the given scene and path") << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, Command& command) {
+  auto o = std::make_shared<VerifyOptions>();
+  CLI::App* sub = app.add_subcommand("verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print a --frames spec of what to re-render");
+  sub->add_option("outdir", o->out_dir, "The render's output folder")->required();
+  sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")->expected(0, 2);
+  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")->check(CLI::NonNegativeNumber);
+  sub->callback([&command, o] { command.run = [o] { return run_verify(*o); }; });
+}
+
+}  // namespace flythrough
