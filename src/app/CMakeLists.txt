@@ -16,3 +16,9 @@ set_source_files_properties(default_assets.cpp PROPERTIES OBJECT_DEPENDS
 
 add_executable(flythrough main.cpp)
 target_link_libraries(flythrough PRIVATE flythrough_app)
+
+# `cmake --install build --prefix P` gives P/bin/flythrough, which needs nothing from the source or
+# build tree (shaders and the default scene and path are compiled in; the rest are Debian's shared
+# libraries). tests/app/install_test.sh renders with the installed copy.
+include(GNUInstallDirs)
+install(TARGETS flythrough RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
