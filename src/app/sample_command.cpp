@@ -3,6 +3,7 @@
 #include "app/command.h"
 #include "app/exit_codes.h"
 #include "app/path_loading.h"
+#include "app/render_inputs.h"
 #include "app/sample_output.h"
 
 #include "motion/camera_path.h"
@@ -33,6 +34,11 @@ int run_sample(const SampleOptions& options) {
     times = step_times(path->duration(), *options.steps);
   } else {
     const double fps = options.fps.value_or(path->fps());
+    // The render grid's limit (kMaxFrames) holds here too: a clear exit 2, not an allocation failure.
+    if (const Result<int> count = checked_frame_count(*path, fps, options.path_file); !count) {
+      std::cerr << "flythrough: " << count.error().message() << "\n";
+      return kExitBadInput;
+    }
     times = frame_times(path->duration(), fps, path->closed());
   }
   const SampleFormat format = options.format == "json" ? SampleFormat::Json : SampleFormat::Csv;

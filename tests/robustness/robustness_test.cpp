@@ -82,7 +82,7 @@ TEST(LongRender, TenThousandFramesUseNoMoreMemoryThanAHundred) {
   const long large = peak_rss_kib(10000, b);
   size_t written = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(b)) ++written;
-  EXPECT_EQ(written, 10001u);  // 10,000 frames and cameras.json
+  EXPECT_EQ(written, 10002u);  // 10,000 frames, cameras.json and sequence.json
   std::cout << "peak RSS: 100 frames " << small << " KiB, 10000 frames " << large << " KiB\n";
   // Steady memory: what grows with the frame count is cameras.json (~0.5 KiB a frame, built in
   // memory once) and the frame list; 10% of the baseline plus 8 MiB covers those and allocator
