@@ -129,7 +129,9 @@ TEST(RenderCommand, InterruptKeepsCompleteFramesAndResumeMatchesAFullRun) {
     }
   }
   if (code == 130) {
-    EXPECT_LT(files_in(cut).size(), 17u);
+    // Fewer than the 16 frames (cameras.json and sequence.json are written before any frame).
+    const auto names = files_in(cut);
+    EXPECT_LT(std::count_if(names.begin(), names.end(), [](const std::string& n) { return n.rfind("frame_", 0) == 0; }), 16);
   }
   ASSERT_EQ(run_flythrough("render -o " + cut.string() + kSmall + " --frames 0-15 --skip-existing").exit_code, 0);
   EXPECT_EQ(files_in(full), files_in(cut));
