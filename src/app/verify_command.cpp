@@ -37,11 +37,11 @@ constexpr int kMaxListed = 20;
 std::string frame_problem(const fs::path& file, const SequenceRecord& record) {
   std::error_code ec;
   if (!fs::exists(file, ec)) return "missing";
-  const ReadPngResult png = read_png(file.string());
-  if (!png.ok()) return "does not decode: " + png.error;
-  if (png.image.width != record.width || png.image.height != record.height || png.image.channels != record.channels)
-    return "is " + std::to_string(png.image.width) + "x" + std::to_string(png.image.height) + " with " +
-           std::to_string(png.image.channels) + " channels, the job is " + std::to_string(record.width) + "x" +
+  const Result<Image> png = read_png(file.string());
+  if (!png) return "does not decode: " + png.error().message();
+  if (png->width != record.width || png->height != record.height || png->channels != record.channels)
+    return "is " + std::to_string(png->width) + "x" + std::to_string(png->height) + " with " +
+           std::to_string(png->channels) + " channels, the job is " + std::to_string(record.width) + "x" +
            std::to_string(record.height) + " with " + std::to_string(record.channels);
   return "";
 }
