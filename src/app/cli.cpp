@@ -3,7 +3,12 @@
 #include "app/command.h"
 #include "app/exit_codes.h"
 
+#include "base/error.h"
+
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <exception>
 #include <iostream>
 
@@ -24,7 +29,45 @@ std::string join_lines(std::string text) {
   return text;
 }
 
+// Levenshtein distance, for "did you mean".
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The first argument when it is no option and no command: CLI11 would say "A subcommand is
+// required" (or treat it as an extra positional); name it and suggest the closest command.
+std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return std::nullopt;
+  const std::string word = argv[1];
+  std::string best;
+  size_t best_distance = SIZE_MAX;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == word) return std::nullopt;
+    const size_t d = edit_distance(word, sub->get_name());
+    if (d < best_distance) best_distance = d, best = sub->get_name();
+  }
+  std::string message = "unknown command " + quoted(word);
+  // Two edits catch one typo or a swap; further off, a suggestion is more noise than help.
+  if (best_distance <= 2) message += " (did you mean " + quoted(best) + "?)";
+  return message + "; commands: render, view, sample, path, compare (see flythrough --help)";
+}
+
 }  // namespace
+
+UsageLine::UsageLine(std::string usage) : usage_(std::move(usage)) {}
+
+std::string UsageLine::make_usage(const CLI::App*, std::string) const { return "Usage: " + usage_ + "\n"; }
 
 int run_cli(int argc, char** argv) {
   CLI::App app{"flythrough: camera fly-throughs of glTF scenes along exact arc-length paths",
@@ -38,6 +81,10 @@ int run_cli(int argc, char** argv) {
   add_path_command(app, command);
   add_compare_command(app, command);
   add_view_command(app, command);
+  if (const auto unknown = unknown_command(app, argc, argv)) {
+    std::cerr << "flythrough: " << *unknown << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -5,11 +5,23 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace flythrough {
 
 struct Command {
   std::function<int()> run;  // returns the exit code
+};
+
+// The usage line of a subcommand's help, written out ("flythrough render [SCENE] [PATH] -o OUTDIR
+// [OPTIONS]") instead of CLI11's "[inputs...]":  sub->formatter(std::make_shared<UsageLine>("..."));
+class UsageLine : public CLI::Formatter {
+ public:
+  explicit UsageLine(std::string usage);
+  std::string make_usage(const CLI::App* app, std::string name) const override;
+
+ private:
+  std::string usage_;
 };
 
 void add_sample_command(CLI::App& app, Command& command);

@@ -2,6 +2,7 @@
 // the limits, 1 different, 2 cannot compare (unreadable, different sizes).
 #include "app/command.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 
 #include "image/compare.h"
 #include "image/png_io.h"
@@ -31,7 +32,8 @@ int run_compare(const CompareOptions& o) {
   }
   const CompareReport report = compare_images(expected.image, actual.image, o.limits);
   if (!report.comparable) {
-    std::cerr << "flythrough: " << o.actual << ": cannot compare with " << o.expected << ": " << report.problem << "\n";
+    std::cerr << "flythrough: " << one_line(o.actual) << ": cannot compare with " << one_line(o.expected) << ": "
+              << report.problem << "\n";
     return kExitBadInput;
   }
   if (!o.diff.empty()) {
@@ -41,7 +43,7 @@ int run_compare(const CompareOptions& o) {
       return kExitBadInput;
     }
   }
-  if (!o.quiet) std::cout << o.actual << ": " << describe(report) << "\n";
+  if (!o.quiet) std::cout << one_line(o.actual) << ": " << describe(report) << "\n";
   return report.passed ? kExitOk : 1;
 }
 
@@ -54,15 +56,15 @@ void add_compare_command(CLI::App& app, Command& command) {
   sub->add_option("actual", o->actual, "Actual image")->required();
   sub->add_option("--diff", o->diff, "Write a difference image here");
   sub->add_option("--pixel-threshold", o->limits.pixel_threshold, "A pixel differs when a channel differs by more than this (0-255)")
-      ->check(CLI::Range(0, 255))->capture_default_str();
+      ->check(integer_in(0, 255))->capture_default_str();
   sub->add_option("--max-difference", o->limits.max_difference, "Fail above this largest per-pixel difference (0-255)")
-      ->check(CLI::Range(0, 255))->capture_default_str();
+      ->check(integer_in(0, 255))->capture_default_str();
   sub->add_option("--max-mean", o->limits.max_mean, "Fail above this mean per-channel difference (0-255 units)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(number_in(0, 255))->capture_default_str();
   sub->add_option("--max-percent", o->limits.max_percent_over, "Fail when more than this percentage of pixels differ")
-      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
+      ->check(number_in(0, 100))->capture_default_str();
   sub->add_option("--min-psnr", o->limits.min_psnr, "Fail below this PSNR in dB (0: no limit)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(non_negative_number())->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "Print nothing; the exit code says it");
   sub->callback([&command, o] { command.run = [o] { return run_compare(*o); }; });
 }

@@ -92,6 +92,15 @@ InputProbe probe_bytes(std::string_view bytes) {
                                 : InputProbe{InputKind::Other, "a binary file that is not GLB"};
 }
 
+Status expect_input(const std::string& file, const InputProbe& probe, const Expected& expected) {
+  if (probe.kind == InputKind::Missing) {
+    return fail(file, "file", "cannot open: " + probe.found);
+  }
+  const bool fits = (expected.scene && is_scene(probe.kind)) || (expected.path && probe.kind == InputKind::Path);
+  if (fits) return {};
+  return fail(file, "file", "expected " + expected.text + ", found " + probe.found);
+}
+
 InputProbe probe_input(const std::string& file) {
   std::error_code ec;
   const auto status = fs::status(file, ec);
@@ -99,7 +108,7 @@ InputProbe probe_input(const std::string& file) {
   if (fs::is_directory(status)) return {InputKind::NotRegular, "a directory"};
   if (!fs::is_regular_file(status)) return {InputKind::NotRegular, "not a regular file (a FIFO, socket or device)"};
   std::ifstream in(file, std::ios::binary);
-  if (!in) return {InputKind::Missing, "a file that cannot be opened"};
+  if (!in) return {InputKind::Missing, "not readable"};
   std::string head(kProbeBytes, '\0');
   in.read(head.data(), std::streamsize(head.size()));
   head.resize(size_t(in.gcount()));

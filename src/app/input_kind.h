@@ -9,6 +9,8 @@
 //   if (probe.kind != InputKind::Path) error(file, "", "expected a camera path file, found " + probe.found);
 #pragma once
 
+#include "base/error.h"
+
 #include <string>
 #include <string_view>
 
@@ -29,5 +31,20 @@ InputProbe probe_input(const std::string& file);
 InputProbe probe_bytes(std::string_view bytes);
 
 bool is_scene(InputKind kind);  // Glb or GltfJson
+
+// What an argument accepts, for expect_input.
+struct Expected {
+  bool scene = false, path = false;
+  std::string text;  // "a glTF scene (.gltf or .glb)", "a camera path file", ...
+};
+inline const Expected kExpectScene{true, false, "a glTF scene (.gltf or .glb)"};
+inline const Expected kExpectPath{false, true, "a camera path file"};
+inline const Expected kExpectSceneOrPath{true, true, "a glTF scene (.gltf or .glb) or a camera path file"};
+
+// The one-line error for an input whose content is not what the argument accepts, or success. WHERE
+// is "file" for every problem of the file as a whole, as the path reader says it:
+//   "a.json: file: expected a glTF scene (.gltf or .glb), found a camera path file"
+//   "X.glb: file: cannot open: no such file"
+Status expect_input(const std::string& file, const InputProbe& probe, const Expected& expected);
 
 }  // namespace flythrough

@@ -63,4 +63,12 @@ CLI::Validator integer_in(long long min, long long max) {
       "INTEGER in " + range);
 }
 
+CLI::Validator non_empty(std::string leave_out_means) {
+  return CLI::Validator(
+      [leave_out_means](std::string& text) -> std::string {
+        return text.empty() ? "must not be empty (" + leave_out_means + ")" : "";
+      },
+      "TEXT");
+}
+
 }  // namespace flythrough

@@ -17,6 +17,8 @@ CLI::Validator positive_number();               // finite, > 0
 CLI::Validator non_negative_number();           // finite, >= 0
 CLI::Validator number_in(double min, double max);  // finite, min <= x <= max
 CLI::Validator integer_in(long long min, long long max);  // a whole decimal number in min..max
+// Any text but "": an empty value would otherwise read as the option left out.
+CLI::Validator non_empty(std::string leave_out_means);  // e.g. "leave --frames out for every frame"
 
 // The shortest decimal text of x ("0.25", "1e+30"), for messages.
 std::string number_text(double x);

@@ -2,6 +2,7 @@
 // (format v1) to start editing from.
 #include "app/command.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 #include "app/orbit_path.h"
 #include "app/render_inputs.h"
 
@@ -15,10 +16,11 @@ void add_path_command(CLI::App& app, Command& command) {
   CLI::App* sub = app.add_subcommand("path", "Make camera path files");
   sub->require_subcommand(1);
   CLI::App* orbit = sub->add_subcommand("orbit", "Print the orbit path framed to a scene's bounds (the path render uses for a scene alone)");
+  orbit->formatter(std::make_shared<UsageLine>("flythrough path orbit [SCENE] [--scene N]"));
   auto scene_file = std::make_shared<std::string>();
   auto scene_index = std::make_shared<int>(-1);
   orbit->add_option("scene", *scene_file, "Scene file (.gltf or .glb); default: the embedded default scene");
-  orbit->add_option("--scene", *scene_index, "Which scene of the glTF file")->check(CLI::NonNegativeNumber);
+  orbit->add_option("--scene", *scene_index, "Which scene of the glTF file")->check(integer_in(0, 1 << 30));
   orbit->callback([&command, scene_file, scene_index] {
     command.run = [scene_file, scene_index] {
       auto scene = load_render_scene(*scene_file, *scene_index, false);

@@ -5,7 +5,9 @@
 #include "app/cameras_json.h"
 #include "app/command.h"
 #include "app/exit_codes.h"
+#include "app/frame_files.h"
 #include "app/frame_loop.h"
+#include "app/option_checks.h"
 #include "app/png_frame_sink.h"
 #include "app/progress.h"
 #include "app/render_inputs.h"
@@ -13,6 +15,7 @@
 
 #include "image/atomic_file.h"
 #include "image/frame_writer.h"
+#include "image/png_check.h"
 #include "render/frame_view.h"
 #include "render/gl_context.h"
 #include "render/render_target.h"
@@ -20,6 +23,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -43,6 +47,7 @@ struct RenderOptions {
   float exposure = 1.0f;
   int threads = 0;
   bool skip_existing = false;
+  bool clean = false;
   bool quiet = false;
 };
 
@@ -51,9 +56,9 @@ Status prepare_output_folder(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    return fail("", "", dir + ": output folder: cannot create: " + (ec ? ec.message() : "not a directory"));
+    return fail(dir, "output folder", "cannot create: " + (ec ? ec.message() : "not a directory"));
   const Status probe = write_file_atomically((fs::path(dir) / ".flythrough-write-test").string(), "");
-  if (!probe) return fail("", "", dir + ": output folder: not writable: " + probe.error().message());
+  if (!probe) return fail(dir, "output folder", "not writable: " + probe.error().what);
   fs::remove(fs::path(dir) / ".flythrough-write-test", ec);
   return {};
 }
@@ -144,7 +149,6 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   Status outcome;
   FrameLoopTimes loop_times;
   {
-    SignalCapture capture;
     auto times = run_frame_loop(*renderer, *target, {plan.inputs.path, plan.inputs.fps, frames, &received_signal()}, sink);
     const Status written = writer.finish();
     if (!times) outcome = fail(times.error());
@@ -158,13 +162,47 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   return code;
 }
 
+// Frames past this path's grid, left by an earlier render of a longer path: --clean removes them,
+// otherwise a warning names them (a dataset loader would pick them up with the new ones).
+void report_stale_frames(const RenderOptions& options, int total) {
+  if (options.clean) {
+    const int removed = remove_frames_past_the_grid(options.out_dir, total);
+    if (removed > 0 && !options.quiet)
+      std::cerr << "flythrough: " << one_line(options.out_dir) << ": removed " << removed
+                << " frames left from an earlier render (--clean)\n";
+    return;
+  }
+  const auto stale = frames_past_the_grid(options.out_dir, total);
+  if (!stale.empty() && !options.quiet)
+    std::cerr << "flythrough: warning: " << one_line(options.out_dir) << ": frames " << frame_ranges(stale)
+              << " are left from an earlier render (this path has " << total << " frames; --clean removes them)\n";
+}
+
+// A signal that arrived during start-up (loading, cameras.json): the handlers let the step in
+// progress finish, so no partial temporary is left, and the render stops before the next one.
+std::optional<int> stopped_during_startup() {
+  const int signal = received_signal().load();
+  if (signal != SIGINT && signal != SIGTERM) return std::nullopt;
+  return finish_code({}, signal, 0);
+}
+
+// FLYTHROUGH_TEST_SIGNAL_AT_STARTUP=15 raises that signal just before cameras.json is written: the
+// tests' deterministic stand-in for a SIGTERM that arrives during a slow start-up.
+void raise_test_signal() {
+  if (const char* number = std::getenv("FLYTHROUGH_TEST_SIGNAL_AT_STARTUP")) std::raise(std::atoi(number));
+}
+
 int run_render(const RenderOptions& options) {
+  // The handlers go in before anything is written (the probe file, cameras.json, frames).
+  SignalCapture capture;
   // Every check that can fail with exit 2 happens before any GL work.
   auto plan = plan_render(options);
   if (!plan) {
     std::cerr << "flythrough: " << plan.error().message() << "\n";
     return kExitBadInput;
   }
+  raise_test_signal();
+  if (const auto code = stopped_during_startup()) return *code;
   // cameras.json lists every frame whatever --frames says, so all ranges write identical bytes.
   const ImageSize size = plan->arguments.size;
   const Status cameras = write_file_atomically((fs::path(options.out_dir) / "cameras.json").string(),
@@ -173,6 +211,7 @@ int run_render(const RenderOptions& options) {
     std::cerr << "flythrough: " << cameras.error().message() << "\n";
     return kExitRuntime;
   }
+  if (const auto code = stopped_during_startup()) return *code;
   const int total = plan->inputs.frame_count;
   if (plan->frames.empty()) {
     if (!options.quiet)
@@ -180,8 +219,12 @@ int run_render(const RenderOptions& options) {
                 << " in this path; nothing to render\n";
     return kExitOk;
   }
+  report_stale_frames(options, total);
+  // A frame counts as done only if it is whole and of this render's size and layout (png_check.h).
+  const PngShape shape{size.width, size.height, plan->arguments.background.transparent ? 4 : 3};
   const std::vector<int> frames = drop_frames(plan->frames, [&](int k) {
-    return options.skip_existing && fs::exists(fs::path(options.out_dir) / frame_file_name(k, total));
+    return options.skip_existing &&
+           png_file_is_complete((fs::path(options.out_dir) / frame_file_name(k, total)).string(), shape);
   });
   return render_offscreen(options, *plan, frames);
 }
@@ -191,19 +234,24 @@ int run_render(const RenderOptions& options) {
 void add_render_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* sub = app.add_subcommand("render", "Render the fly-through offscreen to OUTDIR/frame_NNNNN.png and cameras.json");
+  sub->formatter(std::make_shared<UsageLine>("flythrough render [SCENE] [PATH] -o OUTDIR [OPTIONS]"));
   sub->add_option("inputs", o->inputs, "[SCENE.gltf|.glb] [PATH.json]; none: the embedded default scene and path; a scene alone: an orbit around it")
       ->expected(0, 2);
   sub->add_option("-o,--output", o->out_dir, "Output folder (created if missing)")->required();
   sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  sub->add_option("--fps", o->fps, "Frame rate (default: the path's fps, else 30)")->check(CLI::PositiveNumber);
-  sub->add_option("--frames", o->frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)");
-  sub->add_option("--samples", o->samples, "MSAA samples per pixel (1 = off)")->check(CLI::Range(1, 16))->capture_default_str();
+  sub->add_option("--fps", o->fps, "Frame rate (default: the path's fps, else 30)")->check(positive_number());
+  sub->add_option("--frames", o->frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)")
+      ->check(non_empty("leave --frames out to render every frame"));
+  sub->add_option("--samples", o->samples, "MSAA samples per pixel (1 = off)")->check(integer_in(1, 16))->capture_default_str();
   sub->add_option("--background", o->background, "transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
-  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(CLI::PositiveNumber)->capture_default_str();
-  sub->add_option("--threads", o->threads, "PNG encoder threads (default: one per core)")->check(CLI::NonNegativeNumber);
-  sub->add_flag("--skip-existing", o->skip_existing, "Keep frames already in OUTDIR (resume an interrupted render)");
+  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(integer_in(0, 1 << 30));
+  sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(positive_number())->capture_default_str();
+  // 256: past the cores of any machine this runs on; each thread holds a frame in flight (1280x720:
+  // ~3.6 MB), and a thousand threads exhaust the process's thread limit on a default system.
+  sub->add_option("--threads", o->threads, "PNG encoder threads, 0..256 (0, the default: one per core)")->check(integer_in(0, 256));
+  sub->add_flag("--skip-existing", o->skip_existing, "Keep frames already in OUTDIR that are whole PNGs of this size (resume an interrupted render)");
+  sub->add_flag("--clean", o->clean, "Remove frame_NNNNN.png files past this path's last frame, left by an earlier longer render (nothing else)");
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });
 }

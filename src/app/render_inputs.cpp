@@ -1,11 +1,14 @@
 #include "app/render_inputs.h"
 
 #include "app/default_assets.h"
+#include "app/input_kind.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
 
 #include "scene/load_scene.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <iostream>
 
@@ -53,7 +56,9 @@ std::optional<Background> parse_background(const std::string& text) {
   if (text == "grey" || text == "gray") return b;
   if (text == "black") return Background{glm::vec3(0), false};
   if (text == "white") return Background{glm::vec3(1), false};
-  if (text.size() == 7 && text[0] == '#') {
+  // from_chars alone would take "#-1-1-1" (a sign is no hex digit): every digit is checked.
+  if (text.size() == 7 && text[0] == '#' &&
+      std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; })) {
     for (int i = 0; i < 3; ++i) {
       int v = 0;
       const auto [ptr, ec] = std::from_chars(text.data() + 1 + 2 * i, text.data() + 3 + 2 * i, v, 16);
@@ -76,10 +81,9 @@ Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs) {
   if (inputs.size() == 1) {
     (ends_with(inputs[0], ".json") ? r.path_file : r.scene_file) = inputs[0];
   } else if (inputs.size() == 2) {
+    // Which is which is checked from the content when they are loaded (resolve_kinds).
     r.scene_file = inputs[0];
     r.path_file = inputs[1];
-    if (ends_with(r.scene_file, ".json") && !ends_with(r.path_file, ".json"))
-      return fail("", "", "expected SCENE then PATH, got the .json path first: " + r.scene_file);
   } else if (inputs.size() > 2) {
     return fail("", "", "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]");
   }
@@ -105,7 +109,26 @@ Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
   return CheckedArguments{*size, *background, std::move(*files)};
 }
 
-Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options) {
+Result<InputFiles> resolve_kinds(const InputFiles& files) {
+  if (!files.scene_file.empty() && !files.path_file.empty()) {
+    if (Status s = expect_input(files.scene_file, probe_input(files.scene_file), kExpectScene); !s) return fail(s.error());
+    if (Status p = expect_input(files.path_file, probe_input(files.path_file), kExpectPath); !p) return fail(p.error());
+    return files;
+  }
+  // One input: the content decides whether it is the scene or the path, whatever its name.
+  const std::string& file = files.scene_file.empty() ? files.path_file : files.scene_file;
+  if (file.empty()) return files;
+  const InputProbe probe = probe_input(file);
+  if (Status s = expect_input(file, probe, kExpectSceneOrPath); !s) return fail(s.error());
+  InputFiles resolved;
+  (probe.kind == InputKind::Path ? resolved.path_file : resolved.scene_file) = file;
+  return resolved;
+}
+
+Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& options) {
+  auto resolved = resolve_kinds(given);
+  if (!resolved) return fail(resolved.error());
+  const InputFiles& files = *resolved;
   auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet);
   if (!scene) return fail(scene.error());
   Result<CameraPath> path = fail("", "", "");
@@ -129,12 +152,14 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
 Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet) {
   SceneLoadOptions options;
   options.scene_index = scene_index;
+  if (!file.empty())
+    if (Status kind = expect_input(file, probe_input(file), kExpectScene); !kind) return fail(kind.error());
   SceneLoadResult result = file.empty()
                                ? load_scene_from_memory(default_scene_glb(), {}, kDefaultSceneName, options)
                                : load_scene(file, options);
   if (!quiet)
     for (const auto& w : result.warnings)
-      std::cerr << "flythrough: warning: " << (file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
+      std::cerr << "flythrough: warning: " << one_line(file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
   if (!result.scene) return fail(result.scene.error());
   return std::move(*result.scene);
 }

@@ -39,7 +39,8 @@ struct InputFiles {
   std::string scene_file;  // empty: the embedded default scene
   std::string path_file;   // empty: the embedded default path, or an orbit around a given scene
 };
-// [SCENE.gltf|.glb] [PATH.json]: a lone .json argument is a path for the default scene.
+// [SCENE.gltf|.glb] [PATH.json] by position (a lone .json argument is a first guess at a path for
+// the default scene); load_inputs then checks each from its content (input_kind.h).
 Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs);
 
 // The command-line arguments both commands share, as typed.
@@ -69,11 +70,13 @@ struct LoadedInputs {
   double fps = 30;        // of the frame grid
   int frame_count = 0;    // frames in the grid
 };
-// Loads the scene, then the path; warnings go to stderr as they are found.
+// Checks the content of each input (a scene, then a path; a lone input is whichever it is) and
+// loads the scene, then the path; warnings go to stderr as they are found.
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options);
 
 // Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)
-// to stderr. The error is the scene's message line.
+// to stderr. The error is the scene's message line; a file that is not a glTF scene is refused
+// first, from its content ("README.md: file: expected a glTF scene (.gltf or .glb), found ...").
 Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet);
 
 }  // namespace flythrough

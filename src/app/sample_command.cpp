@@ -2,6 +2,8 @@
 // render frame grid or at N + 1 evenly spaced times, one row per time.
 #include "app/command.h"
 #include "app/exit_codes.h"
+#include "app/input_kind.h"
+#include "app/option_checks.h"
 #include "app/path_loading.h"
 #include "app/sample_output.h"
 
@@ -23,6 +25,10 @@ struct SampleOptions {
 };
 
 int run_sample(const SampleOptions& options) {
+  if (Status kind = expect_input(options.path_file, probe_input(options.path_file), kExpectPath); !kind) {
+    std::cerr << "flythrough: " << kind.error().message() << "\n";
+    return kExitBadInput;
+  }
   auto path = load_camera_path(options.path_file);
   if (!path) {
     std::cerr << "flythrough: " << path.error().message() << "\n";
@@ -48,11 +54,12 @@ int run_sample(const SampleOptions& options) {
 void add_sample_command(CLI::App& app, Command& command) {
   auto options = std::make_shared<SampleOptions>();
   CLI::App* sub = app.add_subcommand("sample", "Print the camera (time, arc length, position, frame, fov) along a path");
+  sub->formatter(std::make_shared<UsageLine>("flythrough sample PATH [--steps N | --fps F] [--format csv|json]"));
   sub->add_option("path", options->path_file, "Camera path file (format v1)")->required();
   auto* steps = sub->add_option("--steps", options->steps, "N + 1 rows at t = duration * k / N")
-                    ->check(CLI::Range(1, 1 << 30));
+                    ->check(integer_in(1, 1 << 30));
   auto* fps = sub->add_option("--fps", options->fps, "Frame rate of the render frame grid (default: the path's fps)")
-                  ->check(CLI::PositiveNumber);
+                  ->check(positive_number());
   steps->excludes(fps);
   sub->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"csv", "json"}));

@@ -5,6 +5,7 @@
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 #include "app/render_inputs.h"
 #include "app/signals.h"
 
@@ -120,19 +121,20 @@ int run_view(const ViewOptions& options) {
 void add_view_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* sub = app.add_subcommand("view", "Play the fly-through in a window; inspect and edit the path (H in the window lists the keys)");
+  sub->formatter(std::make_shared<UsageLine>("flythrough view [SCENE] [PATH] [OPTIONS]"));
   sub->add_option("inputs", o->inputs, "[SCENE.gltf|.glb] [PATH.json]; none: the embedded default scene and path; a scene alone: an orbit around it")
       ->expected(0, 2);
   sub->add_option("--size", o->size, "Framebuffer size WIDTHxHEIGHT (pixels; on HiDPI the window is smaller in screen units)")
       ->capture_default_str();
   sub->add_option("--samples", o->samples, "MSAA samples per pixel, as render --samples (1 = off)")
-      ->check(CLI::Range(1, 16))->capture_default_str();
+      ->check(integer_in(1, 16))->capture_default_str();
   sub->add_option("--background", o->background, "grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(positive_number())->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(CLI::PositiveNumber);
-  sub->add_option("--frame", o->frame, "Start paused at frame K of the render frame grid")->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, 1 << 30));
+  sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(positive_number());
+  sub->add_option("--frame", o->frame, "Start paused at frame K of the render frame grid")->check(integer_in(0, 1 << 30));
   auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frame, default 0) to this PNG and exit");
   sub->add_flag("--overlay", o->overlay, "Show the path overlay (P)");
   sub->add_flag("--hud", o->hud, "Show the HUD (I)");

@@ -35,6 +35,30 @@ int write_all(int fd, const uint8_t* data, size_t size) {
   return 0;
 }
 
+// What stands at the final name, when it is something a write must not replace: rename() would
+// put our file in place of a device node, a FIFO, a folder's entry or a symbolic link (the link, not
+// its target; refused too, so an output never changes what a planted link was set up to point at).
+std::string not_replaceable(const std::string& path) {
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode)) return "";
+  if (S_ISLNK(info.st_mode)) return "a symbolic link is in the way (only a regular file is replaced)";
+  if (S_ISDIR(info.st_mode)) return "a folder is in the way";
+  if (S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) return "a device is in the way (only a regular file is replaced)";
+  if (S_ISFIFO(info.st_mode)) return "a FIFO is in the way (only a regular file is replaced)";
+  return "something other than a regular file is in the way";
+}
+
+// Creates the temporary with O_EXCL, so a planted hard link or symlink under its name is never
+// written through: a name already there (a planted link, or a file left by a killed process with
+// the same pid and tid) is unlinked, which removes only that folder entry, and the create retried.
+int create_temporary(const std::string& temp) {
+  const int flags = O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW;
+  // 0666 minus the umask: the same permissions a plain fopen() would give the file.
+  int fd = ::open(temp.c_str(), flags, 0666);
+  if (fd < 0 && errno == EEXIST && ::unlink(temp.c_str()) == 0) fd = ::open(temp.c_str(), flags, 0666);
+  return fd;
+}
+
 std::string folder_of(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   return parent.empty() ? std::string(".") : parent.string();
@@ -61,9 +85,10 @@ Status write_file_atomically(const std::string& path, std::span<const uint8_t> b
   if (std::filesystem::path(path).filename().empty())
     return cannot_write(path, "the path names a folder, not a file");
 
+  if (const std::string blocked = not_replaceable(path); !blocked.empty()) return cannot_write(path, blocked);
+
   const std::string temp = temporary_path_for(path);
-  // 0666 minus the umask: the same permissions a plain fopen() would give the file.
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0666);
+  const int fd = create_temporary(temp);
   if (fd < 0) return failure(path, "cannot create temporary file " + temp, errno);
 
   int error = write_all(fd, bytes.data(), bytes.size());

@@ -1,12 +1,15 @@
 // Atomic file writes: a file appears under its final name complete or not at all, never partial,
 // even if the disk fills up, a file-size limit is hit or the process is killed mid-write. The bytes
 // go to a temporary file in the same folder (".<name>.tmp-<pid>-<tid>"), which is renamed over the
-// final name only after every write and the close succeeded; on any error it is removed.
+// final name only after every write and the close succeeded; on any error it is removed. The
+// temporary is created with O_EXCL | O_NOFOLLOW (a link planted under its name is removed, never
+// written through), and only a missing name or a regular file is replaced: a device, FIFO, folder or
+// symbolic link at the final name is refused ("a device is in the way"), checked just before the write.
 //
-// Failures are one line in Error::what (file and where left empty, so message() is that line):
+// Failures name the file, WHERE "file", and what failed (cannot_write below):
 //
 //   flythrough::Status s = flythrough::write_file_atomically("out/cameras.json", json_text);
-//   if (!s) return fail(s.error());  // "cannot write out/cameras.json: <step>: <strerror>"
+//   if (!s) return fail(s.error());  // "out/cameras.json: file: cannot write: <step>: <strerror>"
 #pragma once
 
 #include "base/error.h"
@@ -31,9 +34,10 @@ struct FileWriteOptions {
 [[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view text,
                                            const FileWriteOptions& options = {});
 
-// The image layer's failure for `path`: the one line "cannot write PATH: WHY" in Error::what.
+// The image layer's failure for `path`, in the shape of every I/O message ("FILE: file: WHAT", as
+// the path reader says it): "out/f.png: file: cannot write: WHY".
 inline tl::unexpected<Error> cannot_write(const std::string& path, const std::string& why) {
-  return fail("", "", "cannot write " + path + ": " + why);
+  return fail(path, "file", "cannot write: " + why);
 }
 
 // The temporary name write_file_atomically uses for `path` from the calling thread; a name that

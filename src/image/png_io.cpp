@@ -174,7 +174,7 @@ struct PngReadStructs {
 
 ReadPngResult read_failure(const std::string& name, std::string what) {
   ReadPngResult result;
-  result.error = name + ": " + std::move(what);
+  result.error = one_line(name) + ": " + std::move(what);
   return result;
 }
 
@@ -285,18 +285,33 @@ ReadPngResult decode_png(std::span<const uint8_t> bytes, const std::string& name
   }
 }
 
+// What a non-regular file is, for the message (reading a FIFO would hang, a device never end).
+static std::string not_a_png_file(mode_t mode) {
+  if (S_ISDIR(mode)) return "is a folder, expected a PNG file";
+  if (S_ISFIFO(mode)) return "is a FIFO, expected a regular PNG file";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device, expected a regular PNG file";
+  return "is not a regular file, expected a PNG file";
+}
+
 ReadPngResult read_png(const std::string& path, const PngReadLimits& limits) {
+  // I/O failures are about the file as a whole: WHERE is "file", as the path reader says it.
   const auto io_failure = [&](const char* step, int error) {
-    return read_failure(path, std::string(step) + ": " +
+    return read_failure(path, "file: " + std::string(step) + ": " +
                                   std::error_code(error, std::generic_category()).message());
   };
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused just below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) return io_failure("cannot open", errno);
   std::vector<uint8_t> bytes;
   struct stat info {};
-  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
     ::close(fd);
-    return read_failure(path, "is a folder, expected a PNG file");
+    return read_failure(path, "file: " + not_a_png_file(info.st_mode));
+  }
+  if (static_cast<uint64_t>(info.st_size) > limits.max_file_bytes) {
+    ::close(fd);
+    return read_failure(path, "file: too large (" + std::to_string(info.st_size) + " bytes; the limit is " +
+                                  std::to_string(limits.max_file_bytes) + ")");
   }
   try {
     if (info.st_size > 0) bytes.reserve(static_cast<size_t>(info.st_size));
@@ -311,6 +326,10 @@ ReadPngResult read_png(const std::string& path, const PngReadLimits& limits) {
       }
       if (n == 0) break;
       bytes.insert(bytes.end(), chunk, chunk + n);
+      if (bytes.size() > limits.max_file_bytes) {  // a file that grows while we read it
+        ::close(fd);
+        return read_failure(path, "file: too large (more than " + std::to_string(limits.max_file_bytes) + " bytes)");
+      }
     }
   } catch (const std::bad_alloc&) {
     ::close(fd);

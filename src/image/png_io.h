@@ -53,6 +53,9 @@ struct PngReadLimits {
   uint32_t max_width = 1u << 16;   // PNG allows 2^31-1; nothing we render or compare is wider
   uint32_t max_height = 1u << 16;
   uint64_t max_pixels = 1u << 27;  // 128 Mpixel = 512 MiB as RGBA8 (8K UHD is 33 Mpixel)
+  // read_png: bigger files are refused before reading. The largest PNG within max_pixels, stored
+  // uncompressed, is ~512 MiB plus filter bytes and chunk overhead.
+  uint64_t max_file_bytes = 600ull << 20;
 };
 
 struct [[nodiscard]] ReadPngResult {
@@ -77,7 +80,7 @@ std::string png_options_problem(const PngOptions& options);
 EncodePngResult encode_png(const Image& image, const PngOptions& options = {});
 
 // Encodes and writes atomically (see atomic_file.h): the file is complete or absent. Errors name
-// `path` and say what failed, e.g. "cannot write out/f.png: writing out/.f.png.tmp-12-12: File too
+// `path` and say what failed, e.g. "out/f.png: file: cannot write: writing out/.f.png.tmp-12-12: File too
 // large".
 [[nodiscard]] Status write_png(const std::string& path, const Image& image,
                                const PngOptions& options = {},

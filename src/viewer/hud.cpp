@@ -20,8 +20,11 @@ std::vector<std::string> hud_lines(const HudInfo& info) {
                          info.on_frame ? "" : "+", info.frame_count - 1, info.playing ? "playing" : "paused",
                          info.playback_speed, info.looping ? "  loop" : ""));
   lines.push_back(format("s %.3f / %.3f   u %.4f   speed %.3f units/s", info.s, info.length, info.param, info.speed));
-  std::string render = info.render_fps > 0 ? format("render %.1f fps (%.1f ms)", info.render_fps, info.draw_ms)
-                                           : format("render %.1f ms", info.draw_ms);
+  // No frame drawn yet (the first HUD after a camera switch or at start-up): say so rather than
+  // "render 0.0 ms", which reads as a measurement.
+  std::string render = info.draw_ms <= 0     ? std::string("render -- ms (not measured yet)")
+                       : info.render_fps > 0 ? format("render %.1f fps (%.1f ms)", info.render_fps, info.draw_ms)
+                                             : format("render %.1f ms", info.draw_ms);
   lines.push_back("camera " + info.camera + "   " + render);
   std::string path_line = "path " + info.path_name + (info.modified ? " (modified)" : "") + "   " +
                           std::to_string(info.knots) + " knots";

@@ -37,8 +37,11 @@ TEST(CheckArguments, MessagesInOrder) {
             "--background: expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1 (a window shows no "
             "transparency; render has --background transparent), got \"transparent\"");
   EXPECT_EQ(problem({{}, "8x8", "transparent", false}), "(accepted)");
-  EXPECT_EQ(problem({{"p.json", "s.glb"}, "8x8", "grey", false}),
-            "expected SCENE then PATH, got the .json path first: p.json");
+  // Which input is which is checked from the content when loading (InputKinds below), not by name.
+  EXPECT_EQ(problem({{"p.json", "s.glb"}, "8x8", "grey", false}), "(accepted)");
+  EXPECT_EQ(problem({{}, "8x8", "#-1-1-1", false}),
+            "--background: expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+  EXPECT_EQ(problem({{}, "8x8", "nan,0,0", false}).substr(0, 13), "--background:");
   EXPECT_EQ(problem({{"a", "b", "c"}, "8x8", "grey", false}),
             "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]");
 }
@@ -68,8 +71,31 @@ TEST(LoadInputs, ASceneAloneGetsAnOrbit) {
 }
 
 TEST(LoadInputs, MissingFilesAreErrors) {
-  EXPECT_FALSE(load_inputs({"/nonexistent/scene.glb", ""}, {-1, std::nullopt, true}));
-  EXPECT_FALSE(load_inputs({"", "/nonexistent/path.json"}, {}));
+  // The same shape as the path reader's I/O errors: FILE, "file", what failed; the name once.
+  const auto scene = load_inputs({"/nonexistent/scene.glb", ""}, {-1, std::nullopt, true});
+  ASSERT_FALSE(scene);
+  EXPECT_EQ(scene.error().message(), "/nonexistent/scene.glb: file: cannot open: no such file");
+  const auto path = load_inputs({"", "/nonexistent/path.json"}, {});
+  ASSERT_FALSE(path);
+  EXPECT_EQ(path.error().message(), "/nonexistent/path.json: file: cannot open: no such file");
+}
+
+// Each input's kind comes from its content; the message says what was expected and what was found.
+TEST(LoadInputs, InputKindsFromContent) {
+  const std::string dir = std::string(FLYTHROUGH_SOURCE_DIR);
+  const std::string scene = dir + "/scenes/test/course.gltf", readme = dir + "/README.md";
+  const std::string path = dir + "/tests/robustness/corpus/kinds/path.json";
+  const auto message = [](const Result<LoadedInputs>& r) { return r ? std::string("(loaded)") : r.error().message(); };
+  EXPECT_EQ(message(load_inputs({path, path}, {-1, std::nullopt, true})),
+            path + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
+  EXPECT_EQ(message(load_inputs({scene, scene}, {-1, std::nullopt, true})),
+            scene + ": file: expected a camera path file, found a glTF scene");
+  EXPECT_EQ(message(load_inputs({readme, ""}, {-1, std::nullopt, true})),
+            readme + ": file: expected a glTF scene (.gltf or .glb) or a camera path file, found a text file that is not JSON");
+  // A lone path file named like a scene is still the path, for the default scene.
+  const auto lone = load_inputs({path, ""}, {-1, std::nullopt, true});
+  ASSERT_TRUE(lone) << lone.error().message();
+  EXPECT_EQ(lone->path_name, path);
 }
 
 }  // namespace

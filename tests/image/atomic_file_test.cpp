@@ -59,9 +59,48 @@ TEST(AtomicFile, NonexistentFolderFailsNamingThePath) {
   test::ScratchDir dir;
   const std::string path = dir.file("no_such_folder/frame_00000.png");
   const Status status = write_png(path, test::noisy_gradient(8, 8, 3, 1));
-  EXPECT_EQ(test::error_text(status), "cannot write " + path + ": cannot create temporary file " +
+  EXPECT_EQ(test::error_text(status), path + ": file: cannot write: cannot create temporary file " +
                               temporary_path_for(path) + ": No such file or directory");
   EXPECT_TRUE(test::list_folder(dir.path()).empty());
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A link planted under our temporary name is removed, never written through (O_EXCL | O_NOFOLLOW):
+// the file it points at keeps its bytes, and the output is a new file.
+TEST(AtomicFile, PlantedLinksAtTheTemporaryNameAreNotWrittenThrough) {
+  test::ScratchDir dir, outside;
+  const std::string victim = outside.file("victim.txt");
+  std::ofstream(victim) << "keep";
+  const std::string out = dir.file("cameras.json");
+  ASSERT_EQ(::link(victim.c_str(), temporary_path_for(out).c_str()), 0);
+  ASSERT_TRUE(write_file_atomically(out, std::string_view("new")));
+  EXPECT_EQ(file_text(victim), "keep") << "the hard link was written through";
+  EXPECT_EQ(file_text(out), "new");
+  ASSERT_EQ(::symlink(victim.c_str(), temporary_path_for(out).c_str()), 0);
+  ASSERT_TRUE(write_file_atomically(out, std::string_view("newer")));
+  EXPECT_EQ(file_text(victim), "keep") << "the symlink was followed";
+  EXPECT_EQ(file_text(out), "newer");
+  EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{"cameras.json"});
+}
+
+// Only a regular file (or nothing) at the final name is replaced: a FIFO (standing in for a device
+// node, which needs root to make) or a symbolic link stays, and nothing is left beside it.
+TEST(AtomicFile, OnlyARegularFileIsReplaced) {
+  test::ScratchDir dir;
+  const std::string fifo = dir.file("diff.png"), link = dir.file("link.png");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(test::error_text(write_file_atomically(fifo, std::string_view("x"))),
+            fifo + ": file: cannot write: a FIFO is in the way (only a regular file is replaced)");
+  ASSERT_EQ(::symlink("/dev/null", link.c_str()), 0);
+  EXPECT_EQ(test::error_text(write_file_atomically(link, std::string_view("x"))),
+            link + ": file: cannot write: a symbolic link is in the way (only a regular file is replaced)");
+  EXPECT_EQ(test::error_text(write_file_atomically("/dev/null", std::string_view("x"))),
+            "/dev/null: file: cannot write: a device is in the way (only a regular file is replaced)");
+  EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"diff.png", "link.png"}));
 }
 
 TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
@@ -69,24 +108,28 @@ TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
   std::filesystem::create_directory(dir.path() / "taken");
   const std::string taken = dir.file("taken");
   const Status status = write_file_atomically(taken, std::string_view("x"));
-  EXPECT_TRUE(test::starts_with_text(test::error_text(status), "cannot write " + taken + ": renaming ")) << test::error_text(status);
-  EXPECT_NE(test::error_text(status).find("Is a directory"), std::string::npos) << test::error_text(status);
+  // Refused before anything is written (it used to fail only at the rename, with EISDIR).
+  EXPECT_EQ(test::error_text(status), taken + ": file: cannot write: a folder is in the way");
   EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{"taken"});
 
   const std::string slash = dir.file("out/");
   EXPECT_EQ(test::error_text(write_file_atomically(slash, std::string_view("x"))),
-            "cannot write " + slash + ": the path names a folder, not a file");
+            slash + ": file: cannot write: the path names a folder, not a file");
   EXPECT_EQ(test::error_text(write_file_atomically("", std::string_view("x"))), "cannot write a file with an empty path");
 }
 
 // The CLI prints "flythrough: " + message(): the whole line sits in what, so it prints unchanged
 // (a file field would go through one_line and be put first).
-TEST(AtomicFile, FailureIsOneLineInWhatWithNoFileOrWhere) {
-  const Status status = write_file_atomically("", std::string_view("x"));
+// The shape of every I/O message: FILE, WHERE "file", what failed (the name is not repeated in it).
+TEST(AtomicFile, FailureNamesTheFileWithWhereFile) {
+  const Status status = write_file_atomically("/nonexistent-folder/x.png", std::string_view("x"));
   ASSERT_FALSE(status.has_value());
-  EXPECT_EQ(status.error().file, "");
-  EXPECT_EQ(status.error().where, "");
-  EXPECT_EQ(status.error().message(), status.error().what);
+  EXPECT_EQ(status.error().file, "/nonexistent-folder/x.png");
+  EXPECT_EQ(status.error().where, "file");
+  EXPECT_EQ(status.error().what.rfind("cannot write: cannot create temporary file ", 0), 0u) << status.error().what;
+  const Status empty = write_file_atomically("", std::string_view("x"));
+  ASSERT_FALSE(empty.has_value());
+  EXPECT_EQ(empty.error().message(), "cannot write a file with an empty path");
 }
 
 TEST(AtomicFile, ReadOnlyFolderFailsNamingThePath) {
@@ -101,7 +144,7 @@ TEST(AtomicFile, ReadOnlyFolderFailsNamingThePath) {
     if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) return "cannot drop root";
     return test::error_text(write_png(path, test::noisy_gradient(8, 8, 3, 1)));
   });
-  EXPECT_TRUE(test::starts_with_text(error, "cannot write " + path + ": cannot create temporary file ")) << error;
+  EXPECT_TRUE(test::starts_with_text(error, path + ": file: cannot write: cannot create temporary file ")) << error;
   EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
   EXPECT_TRUE(test::list_folder(read_only).empty());
 }
@@ -144,7 +187,7 @@ TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFil
   EXPECT_EQ(lines[0], "before:");
   const auto expect_too_large = [&](const std::string& line, const std::string& label,
                                     const std::string& path, const std::string& temp_name) {
-    const std::string start = label + ":cannot write " + path + ": writing " + (dir.path() / temp_name).string();
+    const std::string start = label + ":" + path + ": file: cannot write: writing " + (dir.path() / temp_name).string();
     EXPECT_TRUE(test::starts_with_text(line, start)) << line;
     EXPECT_TRUE(test::ends_with_text(line, ": File too large")) << line;
   };

@@ -82,12 +82,12 @@ TEST(FrameWriter, FirstFailureStopsLaterSubmitsAndIsWhatFinishReturns) {
   Image next = frame_content(2);
   const Status refused = writer.submit(dir.file(frame_name(2)), std::move(next));
   EXPECT_TRUE(test::starts_with_text(test::error_text(refused), "frame " + dir.file(frame_name(2)) +
-                                              " not written: an earlier frame failed: cannot write " + bad))
+                                              " not written: an earlier frame failed: " + bad + ": file: cannot write"))
       << test::error_text(refused);
   EXPECT_FALSE(next.pixels.empty()) << "a refused frame stays with the caller";
 
   const Status done = writer.finish();
-  EXPECT_TRUE(test::starts_with_text(test::error_text(done), "cannot write " + bad + ": cannot create temporary file "))
+  EXPECT_TRUE(test::starts_with_text(test::error_text(done), bad + ": file: cannot write: cannot create temporary file "))
       << test::error_text(done);
   EXPECT_NE(test::error_text(done).find("No such file or directory"), std::string::npos) << test::error_text(done);
   EXPECT_EQ(test::error_text(writer.finish()), test::error_text(done)) << "finish() is idempotent";
@@ -100,11 +100,11 @@ TEST(FrameWriter, SubmitAfterFinishAndMalformedImagesOrOptionsAreRefusedAtOnce) 
   FrameWriter writer({.threads = 1});
   const std::string path = dir.file("bad.png");
   EXPECT_EQ(test::error_text(writer.submit(path, make_image(4, 4, 1))),
-            "cannot write " + path + ": image has 1 channels, expected 3 (RGB) or 4 (RGBA)");
+            path + ": file: cannot write: image has 1 channels, expected 3 (RGB) or 4 (RGBA)");
   ASSERT_TRUE(writer.submit(dir.file(frame_name(0)), frame_content(0)).has_value()) << "the writer goes on";
   FrameWriter bad_options({.threads = 1, .png = {.compression_level = 12}});
   EXPECT_EQ(test::error_text(bad_options.submit(path, frame_content(0))),
-            "cannot write " + path + ": PNG compression level 12 is outside 0..9");
+            path + ": file: cannot write: PNG compression level 12 is outside 0..9");
   ASSERT_TRUE(writer.finish().has_value());
   EXPECT_EQ(test::error_text(writer.submit(dir.file(frame_name(1)), frame_content(1))),
             "frame " + dir.file(frame_name(1)) + " not written: the frame writer was already finished");
@@ -145,7 +145,7 @@ TEST(FrameWriter, FileSizeLimitFailsTheRenderCleanly) {
            std::to_string(c.dropped);
   });
   const std::string big = dir.file(frame_name(big_index));
-  EXPECT_TRUE(test::starts_with_text(report, "cannot write " + big + ": writing ")) << report;
+  EXPECT_TRUE(test::starts_with_text(report, big + ": file: cannot write: writing ")) << report;
   // Frames before the large one left the FIFO queue before it, so they are all written; the 27
   // after it (submitted once the failure was recorded) are refused.
   EXPECT_NE(report.find(": File too large\nrefused 27 submitted 13 written 12 failed 1 dropped 0"),

@@ -165,7 +165,7 @@ TEST(PngEncode, RejectsMalformedImagesAndOptionsWithoutWritingAFile) {
   for (const auto& [image, message] : cases) {
     const std::string path = dir.file("bad.png");
     const Status status = write_png(path, image);
-    EXPECT_EQ(test::error_text(status), "cannot write " + path + ": " + message);
+    EXPECT_EQ(test::error_text(status), path + ": file: cannot write: " + message);
   }
   EXPECT_EQ(encode_png(make_image(2, 2, 3), {10, PngFilter::Sub}).error,
             "PNG compression level 10 is outside 0..9");
@@ -296,8 +296,8 @@ TEST(PngDecode, HostileDimensionsAreRefusedBeforeAllocating) {
 TEST(PngRead, FileErrorsNameThePath) {
   test::ScratchDir dir;
   const std::string missing = dir.file("missing.png");
-  EXPECT_EQ(read_png(missing).error, missing + ": cannot open: No such file or directory");
-  EXPECT_EQ(read_png(dir.path().string()).error, dir.path().string() + ": is a folder, expected a PNG file");
+  EXPECT_EQ(read_png(missing).error, missing + ": file: cannot open: No such file or directory");
+  EXPECT_EQ(read_png(dir.path().string()).error, dir.path().string() + ": file: is a folder, expected a PNG file");
   const std::string text = dir.file("notes.png");
   std::ofstream(text) << "hello";
   EXPECT_EQ(read_png(text).error, text + ": not a PNG file (it does not start with the PNG signature)");

@@ -226,7 +226,7 @@ TEST(Malformed, MissingAndTruncatedBufferFiles) {
   expect_error(r, "buffers[0]", "has 20 bytes but byteLength is 48 (truncated file?)");
   const SceneLoadResult none = load_scene(dir.path() / "nothing-here.gltf");
   ASSERT_FALSE(none);
-  EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: cannot open"), std::string::npos) << none.scene.error().message();
+  EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: file: cannot open: "), std::string::npos) << none.scene.error().message();
   const SceneLoadResult folder = load_scene(dir.path());
   ASSERT_FALSE(folder);
   EXPECT_NE(folder.scene.error().what.find("not a regular file"), std::string::npos) << folder.scene.error().message();

@@ -225,6 +225,18 @@ TEST(PathOverlay, HudSaysWhereThePlaybackIs) {
   EXPECT_EQ(hud_lines(info)[0], "t 6.667 / 30.000 s   frame 200+ / 900   playing  x1  loop");
 }
 
+// Before the first frame is drawn (e.g. the first HUD after switching to the free camera) there is
+// no draw time: the HUD says so instead of "render 0.0 ms".
+TEST(PathOverlay, HudSaysWhenTheDrawTimeIsNotMeasuredYet) {
+  HudInfo info;
+  info.camera = "free";
+  EXPECT_EQ(hud_lines(info)[2], "camera free   render -- ms (not measured yet)");
+  info.draw_ms = 4.25;
+  EXPECT_EQ(hud_lines(info)[2], "camera free   render 4.2 ms");
+  info.render_fps = 60;
+  EXPECT_EQ(hud_lines(info)[2], "camera free   render 60.0 fps (4.2 ms)");
+}
+
 TEST(PathOverlay, PanelsAnchorToTheirCorner) {
   const ScreenProjector projector({{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90}, 400, 300);
   OverlayCanvas canvas(projector);

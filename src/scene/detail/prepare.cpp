@@ -131,31 +131,33 @@ bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const 
 bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::string& where,
                const std::string& purpose, std::optional<std::size_t> limit,
                std::vector<unsigned char>& out) {
+  // The scene file itself is the message's FILE, so its I/O errors say "file" for WHERE (as path
+  // files do) and leave the name out; a buffer or image names its own path, made one line.
+  const bool itself = where.empty();
+  const std::string at = itself ? "file" : where;
+  const std::string named = itself ? "" : " '" + one_line(path.string()) + "'";
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) {
-    return ctx.fail(where, "cannot open '" + path.string() + "': " +
-                               (ec ? ec.message() : std::string("no such file")));
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return ctx.fail(where, std::string(1, '\'').append(path.string()).append("' is not a regular file"));
-  }
+  if (ec || !std::filesystem::exists(status))
+    return ctx.fail(at, "cannot open" + named + ": " + (ec ? ec.message() : std::string("no such file")));
+  if (!std::filesystem::is_regular_file(status))
+    return ctx.fail(at, (itself ? std::string("not") : named.substr(1) + " is not") + " a regular file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
   if (limit && size < *limit) {
-    return ctx.fail(where, "'" + path.string() + "' has " + std::to_string(size) + " bytes but byteLength is " +
+    return ctx.fail(where, "'" + one_line(path.string()) + "' has " + std::to_string(size) + " bytes but byteLength is " +
                                std::to_string(*limit) + " (truncated file?)");
   }
   const std::uintmax_t wanted = limit ? *limit : size;
   if (wanted > std::numeric_limits<std::size_t>::max()) return ctx.fail(where, "file too large");
   if (!ctx.charge(static_cast<std::size_t>(wanted), where, purpose)) return false;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return ctx.fail(where, "cannot open '" + path.string() + "'");
+  if (!in) return ctx.fail(at, "cannot open" + named);
   out.resize(static_cast<std::size_t>(wanted));
   in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(wanted));
   if (static_cast<std::uintmax_t>(in.gcount()) != wanted) {
     return ctx.fail(where, "could only read " + std::to_string(in.gcount()) + " of " + std::to_string(wanted) +
-                               " bytes from '" + path.string() + "'");
+                               " bytes from '" + one_line(path.string()) + "'");
   }
   return true;
 }

@@ -1,0 +1,60 @@
+#include "app/frame_files.h"
+
+#include "app/cameras_json.h"
+
+#include <algorithm>
+#include <climits>
+#include <filesystem>
+
+namespace flythrough {
+
+namespace fs = std::filesystem;
+
+std::optional<long long> frame_index(std::string_view name, int frame_count) {
+  // The shape is taken from frame_file_name itself, so the two cannot drift apart.
+  const std::string sample = frame_file_name(0, frame_count);
+  if (name.size() != sample.size() || name.substr(0, 6) != "frame_" || name.substr(name.size() - 4) != ".png")
+    return std::nullopt;
+  long long index = 0;
+  for (const char c : name.substr(6, name.size() - 10)) {
+    if (c < '0' || c > '9') return std::nullopt;
+    index = index * 10 + (c - '0');
+  }
+  return index;
+}
+
+std::vector<long long> frames_past_the_grid(const std::string& dir, int frame_count) {
+  std::vector<long long> frames;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto index = frame_index(it->path().filename().string(), frame_count);
+    if (index && *index >= frame_count && *index <= INT_MAX && it->is_regular_file(ec)) frames.push_back(*index);
+  }
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+std::string frame_ranges(const std::vector<long long>& frames) {
+  std::string text;
+  for (size_t i = 0; i < frames.size();) {
+    size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(frames[i]);
+    if (j > i) text += "-" + std::to_string(frames[j]);
+    i = j + 1;
+  }
+  return text;
+}
+
+int remove_frames_past_the_grid(const std::string& dir, int frame_count) {
+  int removed = 0;
+  for (const long long k : frames_past_the_grid(dir, frame_count)) {
+    // Rebuilt from the index, so only a name of our shape is ever passed to remove().
+    std::error_code ec;
+    if (fs::remove(fs::path(dir) / frame_file_name(int(k), frame_count), ec)) ++removed;
+  }
+  return removed;
+}
+
+}  // namespace flythrough

@@ -1,0 +1,86 @@
+// The messages of misuse and hostile input through the built binary (issue 13): each is one line
+// "flythrough: FILE: WHERE: WHAT" (or "--option: WHAT"), exit 2, and writes nothing. Exact text
+// where the text is the point; no tolerance applies.
+#include "run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace flythrough::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = FLYTHROUGH_SOURCE_DIR;
+const std::string kScene = kSource + "/scenes/test/course.gltf";
+const std::string kPath = kSource + "/tests/robustness/corpus/kinds/path.json";
+
+// The one line on stderr of a run that must fail with exit 2.
+std::string refusal(const std::string& args) {
+  const auto r = run_flythrough(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << args << "\n" << r.err;
+  return r.err.empty() ? r.err : r.err.substr(0, r.err.size() - 1);
+}
+
+TEST(Messages, UnknownCommandSuggestsTheClosest) {
+  EXPECT_EQ(refusal("rendr"), "flythrough: unknown command \"rendr\" (did you mean \"render\"?); commands: render, "
+                              "view, sample, path, compare (see flythrough --help)");
+  EXPECT_EQ(refusal("frobnicate"),
+            "flythrough: unknown command \"frobnicate\"; commands: render, view, sample, path, compare (see flythrough --help)");
+}
+
+TEST(Messages, UsageLinesNameTheInputs) {
+  EXPECT_NE(run_flythrough("render --help").out.find("Usage: flythrough render [SCENE] [PATH] -o OUTDIR [OPTIONS]"),
+            std::string::npos);
+  EXPECT_NE(run_flythrough("view --help").out.find("Usage: flythrough view [SCENE] [PATH] [OPTIONS]"), std::string::npos);
+  EXPECT_NE(run_flythrough("sample --help").out.find("Usage: flythrough sample PATH"), std::string::npos);
+}
+
+TEST(Messages, InputsOfTheWrongKindSayWhatWasExpectedAndFound) {
+  const std::string out = " -o " + (fs::temp_directory_path() / "ft_kinds_unused").string();
+  EXPECT_EQ(refusal("render " + kPath + " " + kPath + out),
+            "flythrough: " + kPath + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
+  EXPECT_EQ(refusal("sample " + kScene), "flythrough: " + kScene + ": file: expected a camera path file, found a glTF scene");
+  EXPECT_EQ(refusal("path orbit " + kPath),
+            "flythrough: " + kPath + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
+  const auto bin = write_temp("scene.bin", std::string("\x01\x02\xff junk", 8));
+  EXPECT_EQ(refusal("render " + bin.string() + out), "flythrough: " + bin.string() +
+                                                         ": file: expected a glTF scene (.gltf or .glb) or a camera path "
+                                                         "file, found a binary file that is not GLB");
+  EXPECT_EQ(refusal("render /nonexistent/X.glb" + out), "flythrough: /nonexistent/X.glb: file: cannot open: no such file");
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_kinds_unused"));
+}
+
+// A name with a newline stays on one line (\u000a), for scene and compare inputs alike.
+TEST(Messages, FileNamesWithNewlinesStayOnOneLine) {
+  EXPECT_EQ(refusal("render \"$(printf 'a\\nb.glb')\" -o /nonexistent/out"), "flythrough: a\\u000ab.glb: file: cannot open: no such file");
+  EXPECT_EQ(refusal("compare \"$(printf 'a\\nb.png')\" x.png"), "flythrough: a\\u000ab.png: file: cannot open: No such file or directory");
+}
+
+TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
+  const std::string out = " -o " + (fs::temp_directory_path() / "ft_numbers_unused").string();
+  EXPECT_EQ(refusal("render --fps 0" + out), "flythrough: --fps: must be a finite number > 0, got \"0\" (see flythrough --help)");
+  EXPECT_EQ(refusal("render --fps nan" + out), "flythrough: --fps: must be a finite number > 0, got \"nan\" (see flythrough --help)");
+  EXPECT_EQ(refusal("render --exposure nan" + out),
+            "flythrough: --exposure: must be a finite number > 0, got \"nan\" (see flythrough --help)");
+  EXPECT_EQ(refusal("render --exposure inf" + out),
+            "flythrough: --exposure: must be a finite number > 0, got \"inf\" (see flythrough --help)");
+  EXPECT_EQ(refusal("render --threads 1000" + out),
+            "flythrough: --threads: must be an integer in 0..256, got \"1000\" (see flythrough --help)");
+  EXPECT_EQ(refusal("render --samples 2x" + out),
+            "flythrough: --samples: must be an integer in 1..16, got \"2x\" (see flythrough --help)");
+  EXPECT_EQ(refusal("render --frames ''" + out),
+            "flythrough: --frames: must not be empty (leave --frames out to render every frame) (see flythrough --help)");
+  EXPECT_EQ(refusal("render --background '#-1-1-1'" + out),
+            "flythrough: --background: expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+  EXPECT_EQ(refusal("sample " + kPath + " --steps 0"),
+            "flythrough: --steps: must be an integer in 1..1073741824, got \"0\" (see flythrough --help)");
+  EXPECT_EQ(refusal("compare a.png b.png --max-mean nan"),
+            "flythrough: --max-mean: must be a number in 0..255, got \"nan\" (see flythrough --help)");
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_numbers_unused"));
+}
+
+}  // namespace
+}  // namespace flythrough::test
