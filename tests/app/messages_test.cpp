@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <vector>
 
 namespace flythrough::test {
 namespace {
@@ -61,24 +62,23 @@ TEST(Messages, FileNamesWithNewlinesStayOnOneLine) {
 
 TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
   const std::string out = " -o " + (fs::temp_directory_path() / "ft_numbers_unused").string();
-  EXPECT_EQ(refusal("render --fps 0" + out), "flythrough: --fps: must be a finite number > 0, got \"0\" (see flythrough --help)");
-  EXPECT_EQ(refusal("render --fps nan" + out), "flythrough: --fps: must be a finite number > 0, got \"nan\" (see flythrough --help)");
-  EXPECT_EQ(refusal("render --exposure nan" + out),
-            "flythrough: --exposure: must be a finite number > 0, got \"nan\" (see flythrough --help)");
-  EXPECT_EQ(refusal("render --exposure inf" + out),
-            "flythrough: --exposure: must be a finite number > 0, got \"inf\" (see flythrough --help)");
-  EXPECT_EQ(refusal("render --threads 1000" + out),
-            "flythrough: --threads: must be an integer in 0..256, got \"1000\" (see flythrough --help)");
-  EXPECT_EQ(refusal("render --samples 2x" + out),
-            "flythrough: --samples: must be an integer in 1..16, got \"2x\" (see flythrough --help)");
-  EXPECT_EQ(refusal("render --frames ''" + out),
-            "flythrough: --frames: must not be empty (leave --frames out to render every frame) (see flythrough --help)");
+  struct Case { std::string args, message; };  // message: what follows "flythrough: "
+  const std::vector<Case> cases = {
+      {"render --fps 0" + out, "--fps: must be a finite number > 0, got \"0\""},
+      {"render --fps nan" + out, "--fps: must be a finite number > 0, got \"nan\""},
+      {"render --exposure nan" + out, "--exposure: must be a finite number > 0, got \"nan\""},
+      {"render --exposure inf" + out, "--exposure: must be a finite number > 0, got \"inf\""},
+      {"render --threads 1000" + out, "--threads: must be an integer in 0..256, got \"1000\""},
+      {"render --samples 2x" + out, "--samples: must be an integer in 1..16, got \"2x\""},
+      {"render --frames ''" + out, "--frames: must not be empty (leave --frames out to render every frame)"},
+      {"sample " + kPath + " --steps 0", "--steps: must be an integer in 1..1073741824, got \"0\""},
+      {"compare a.png b.png --max-mean nan", "--max-mean: must be a number in 0..255, got \"nan\""},
+      {"view --fps -1", "--fps: must be a finite number > 0, got \"-1\""},
+  };
+  for (const auto& c : cases) EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
+  // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".
   EXPECT_EQ(refusal("render --background '#-1-1-1'" + out),
             "flythrough: --background: expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
-  EXPECT_EQ(refusal("sample " + kPath + " --steps 0"),
-            "flythrough: --steps: must be an integer in 1..1073741824, got \"0\" (see flythrough --help)");
-  EXPECT_EQ(refusal("compare a.png b.png --max-mean nan"),
-            "flythrough: --max-mean: must be a number in 0..255, got \"nan\" (see flythrough --help)");
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_numbers_unused"));
 }
 

@@ -29,13 +29,6 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 void touch(const fs::path& file, const std::string& text = "x") { std::ofstream(file) << text; }
 
 TEST(OutputFolder, StaleFramesAreNamedAndCleanRemovesOnlyThem) {

@@ -23,13 +23,6 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 TEST(RenderCommand, RangesRenderedApartEqualOneRunByteForByte) {
   const fs::path whole = fresh_dir("whole"), parts = fresh_dir("parts");
   ASSERT_EQ(run_flythrough("render -o " + whole.string() + kSmall + " --frames 0-5").exit_code, 0);

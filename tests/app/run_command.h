@@ -3,11 +3,13 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 namespace flythrough::test {
@@ -44,6 +46,14 @@ inline std::filesystem::path write_temp(const std::string& name, const std::stri
   const auto file = std::filesystem::temp_directory_path() / ("ft_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(file, std::ios::binary) << text;
   return file;
+}
+
+// The names in `dir`, sorted.
+inline std::vector<std::string> files_in(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 inline int count_lines(const std::string& text) {
