@@ -51,6 +51,35 @@ TEST(MalformedPath, CorpusFilesAreExit2ThroughTheRenderCommandToo) {
   fs::remove_all(out);
 }
 
+// Inputs of the wrong kind (tests/robustness/corpus/kinds): each, given where a scene or a path
+// belongs, is one line naming the file, what was expected and what was found, exit 2, no output.
+TEST(WrongKinds, EachCorpusFileIsExit2NamingWhatWasExpected) {
+  const fs::path corpus = fs::path(FLYTHROUGH_SOURCE_DIR) / "tests" / "robustness" / "corpus" / "kinds";
+  const fs::path out = fs::temp_directory_path() / ("ft_kinds_" + std::to_string(::getpid()));
+  const std::string path = (corpus / "path.json").string(), scene = (corpus / "scene-named.json").string();
+  std::vector<std::string> commands = {"render " + path + " " + path, "render " + scene + " " + scene,
+                                       "sample " + scene, "path orbit " + path};
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "path.json" || name == "scene-named.json") continue;
+    for (const char* command : {"render ", "sample ", "path orbit "}) commands.push_back(command + entry.path().string());
+    ++files;
+  }
+  EXPECT_GE(files, 6);
+  for (const auto& command : commands) {
+    const auto r = run_flythrough(command + (command.rfind("render", 0) == 0 ? " -o " + out.string() : ""));
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find(": file: expected "), std::string::npos) << command << "\n" << r.err;
+    EXPECT_NE(r.err.find(", found "), std::string::npos) << command << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written for a refused input";
+  // Kinds come from content, not names: a glTF scene named .json is a scene.
+  EXPECT_EQ(run_flythrough("path orbit " + scene).exit_code, 0);
+  EXPECT_EQ(run_flythrough("sample " + path + " --steps 2").exit_code, 0);
+}
+
 // Peak resident memory of one `flythrough render` of `frames` frames of a one-quad scene.
 long peak_rss_kib(int frames, const fs::path& out) {
   const double fps = 100;  // a 10 s path: 1001 frames at 100 fps, more with a higher fps
