@@ -43,6 +43,10 @@ seed_corpus() {
       fi
       ;;
   esac
+  # Both parsers also get files of the other kinds (a scene named .json, a path, a README, a PNG
+  # header, junk): the wrong-kind family of tests/robustness/corpus/kinds, prefixed against clashes.
+  local kind
+  for kind in "$repo"/tests/robustness/corpus/kinds/*; do cp "$kind" "$dir/kind-$(basename "$kind")"; done
   local regressions=$repo/tests/data/fuzz-regressions/$target
   [ -d "$regressions" ] && find "$regressions" -type f ! -name README.md -exec cp {} "$dir"/ \;
   return 0
