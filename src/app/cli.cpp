@@ -45,22 +45,36 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-// The first argument when it is no option and no command: CLI11 would say "A subcommand is
-// required" (or treat it as an extra positional); name it and suggest the closest command.
+// The first word that should name a command (after any command names before it: `path orbt`)
+// when it names none: CLI11 would say "A subcommand is required" or treat it as an extra
+// positional; name it and suggest the closest command.
 std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
-  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return std::nullopt;
-  const std::string word = argv[1];
-  std::string best;
-  size_t best_distance = SIZE_MAX;
-  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-    if (sub->get_name() == word) return std::nullopt;
-    const size_t d = edit_distance(word, sub->get_name());
-    if (d < best_distance) best_distance = d, best = sub->get_name();
+  const CLI::App* level = &app;
+  std::string prefix;
+  for (int i = 1; i < argc && argv[i][0] != '-' && argv[i][0] != '\0'; ++i) {
+    const auto commands = level->get_subcommands([](const CLI::App*) { return true; });
+    if (commands.empty()) return std::nullopt;  // a positional argument of a command
+    const std::string word = argv[i];
+    std::string best, names;
+    size_t best_distance = SIZE_MAX;
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : commands) {
+      if (sub->get_name() == word) next = sub;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      const size_t d = edit_distance(word, sub->get_name());
+      if (d < best_distance) best_distance = d, best = sub->get_name();
+    }
+    if (next != nullptr) {
+      level = next;
+      prefix += word + " ";
+      continue;
+    }
+    std::string message = "unknown command " + quoted(prefix + word);
+    // Two edits catch one typo or a swap; further off, a suggestion is more noise than help.
+    if (best_distance <= 2) message += " (did you mean " + quoted(prefix + best) + "?)";
+    return message + "; commands: " + names + " (see flythrough " + prefix + "--help)";
   }
-  std::string message = "unknown command " + quoted(word);
-  // Two edits catch one typo or a swap; further off, a suggestion is more noise than help.
-  if (best_distance <= 2) message += " (did you mean " + quoted(best) + "?)";
-  return message + "; commands: render, view, sample, path, compare (see flythrough --help)";
+  return std::nullopt;
 }
 
 }  // namespace
