@@ -40,7 +40,8 @@ struct InputFiles {
   std::string scene_file;  // empty: the embedded default scene
   std::string path_file;   // empty: the embedded default path, or an orbit around a given scene
 };
-// [SCENE.gltf|.glb] [PATH.json]: a lone .json argument is a path for the default scene.
+// [SCENE.gltf|.glb] [PATH.json] by position (a lone .json argument is a first guess at a path for
+// the default scene); load_inputs then checks each from its content (input_kind.h).
 Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs);
 
 // The command-line arguments both commands share, as typed.
@@ -83,11 +84,13 @@ inline constexpr long long kMaxFrames = 1'000'000'000;
 // The frame grid of `path` at `fps`, or an error naming `name`, the duration, fps and frame count
 // when it has more than kMaxFrames frames (or fps times duration is not finite).
 Result<int> checked_frame_count(const CameraPath& path, double fps, const std::string& name);
-// Loads the scene, then the path; warnings go to stderr as they are found.
+// Checks the content of each input (a scene, then a path; a lone input is whichever it is) and
+// loads the scene, then the path; warnings go to stderr as they are found.
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options);
 
 // Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)
-// to stderr. The error is the scene's message line.
+// to stderr. The error is the scene's message line; a file that is not a glTF scene is refused
+// first, from its content ("README.md: file: expected a glTF scene (.gltf or .glb), found ...").
 Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet);
 
 }  // namespace flythrough
