@@ -184,6 +184,8 @@ Status write_job_files(const std::string& out_dir, const RenderPlan& plan) {
   return write_file_atomically((fs::path(out_dir) / "cameras.json").string(),
                                cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job,
                                             plan.inputs.frame_count));
+}
+
 // Frames past this path's grid, left by an earlier render of a longer path: --clean removes them,
 // otherwise a warning names them (a dataset loader would pick them up with the new ones).
 void report_stale_frames(const RenderOptions& options, int total) {
@@ -239,6 +241,7 @@ int run_render(const RenderOptions& options) {
   }
   report_stale_frames(options, total);
   // A frame counts as done only if it is whole and of this render's size and layout (png_check.h).
+  const ImageSize size = plan->arguments.size;
   const PngShape shape{size.width, size.height, plan->arguments.background.transparent ? 4 : 3};
   const std::vector<int> frames = drop_frames(plan->frames, [&](int k) {
     return options.skip_existing &&

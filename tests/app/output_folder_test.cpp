@@ -63,9 +63,9 @@ TEST(OutputFolder, SkipExistingRerendersTruncatedEmptyAndWrongSizedFrames) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("3 of 31 frames to render"), std::string::npos) << r.err;
   for (const char* name : {"frame_00000.png", "frame_00001.png", "frame_00002.png", "frame_00003.png"}) {
-    const ReadPngResult frame = read_png((dir / name).string());
-    ASSERT_TRUE(frame.ok()) << frame.error;
-    EXPECT_EQ(frame.image.width, 48) << name;
+    const Result<Image> frame = read_png((dir / name).string());
+    ASSERT_TRUE(frame) << frame.error().message();
+    EXPECT_EQ(frame->width, 48) << name;
   }
   EXPECT_EQ(fs::file_size(dir / "frame_00000.png"), whole);
   fs::remove_all(dir);
