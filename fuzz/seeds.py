@@ -2,6 +2,7 @@
 """Seed inputs for the scene fuzzer (docs/robustness.md, "Fuzzing and sanitizers").
 
     python3 fuzz/seeds.py project fuzz/seeds/scene     # the project-made seeds kept in the repository
+    python3 fuzz/seeds.py hostile fuzz/seeds/scene-hostile  # seeds the loader must refuse (huge values)
     python3 fuzz/seeds.py pack IN.gltf OUT.glb         # one self-contained GLB from a .gltf and its files
 
 `project` writes small glTF / GLB files, each reaching a different part of the loader: data URIs and
@@ -263,6 +264,35 @@ def empty_scene():
     return b
 
 
+def jpeg_header(width, height):
+    """A baseline JPEG that declares width x height and holds no scan (the decoder must not trust it)."""
+    sof = b"\xff\xc0" + struct.pack(">HBHHB", 17, 8, height, width, 3) + b"\x01\x22\x00\x02\x11\x01\x03\x11\x01"
+    return b"\xff\xd8" + sof + b"\xff\xd9"
+
+
+def hostile_values():
+    """Values past what float rendering holds: a node scale of 1e300, a base color of 1e300, a
+    texture-transform scale of 1e308 and a JPEG declaring 16000x16000 (docs/robustness.md, "Limits")."""
+    b = Builder()
+    pos = b.accessor(QUAD, FLOAT, "VEC3", minmax=True)
+    uv0 = b.accessor(QUAD_UV, FLOAT, "VEC2")
+    img = b.add("images", {"bufferView": b.view(jpeg_header(16000, 16000)), "mimeType": "image/jpeg"})
+    tex = b.add("textures", {"source": img})
+    transform = {"KHR_texture_transform": {"scale": [1e308, 1], "offset": [0, 1e300]}}
+    mat = b.add("materials", {"pbrMetallicRoughness": {"baseColorTexture": {"index": tex, "extensions": transform},
+                                                       "baseColorFactor": [1e300, 1, 1, 1]}})
+    b.doc["extensionsUsed"] = ["KHR_texture_transform"]
+    mesh = b.mesh([{"attributes": {"POSITION": pos, "TEXCOORD_0": uv0}, "material": mat}])
+    b.scene([b.node(mesh=mesh, scale=[1e300, 1, 1]), b.node(mesh=mesh, translation=[0, 3e38, 0])])
+    return b
+
+
+def version_one():
+    b = triangle()
+    b.doc["asset"] = {"version": "1.0", "minVersion": "2.1"}
+    return b
+
+
 SEEDS = {
     "triangle.gltf": lambda: triangle().gltf_embedded(),
     "triangle.glb": lambda: triangle().glb(),
@@ -276,13 +306,19 @@ SEEDS = {
     "empty.gltf": lambda: empty_scene().gltf_embedded(),
 }
 
+# Seeds the loader must refuse with a one-line error (tests/fuzzregress checks that they are).
+HOSTILE_SEEDS = {
+    "hostile-values.glb": lambda: hostile_values().glb(),
+    "version-one.gltf": lambda: version_one().gltf_embedded(),
+}
 
-def write_project_seeds(out):
+
+def write_project_seeds(out, seeds):
     os.makedirs(out, exist_ok=True)
-    for name, make in SEEDS.items():
+    for name, make in seeds.items():
         with open(os.path.join(out, name), "wb") as f:
             f.write(make())
-    print("seeds: wrote %d files to %s" % (len(SEEDS), out))
+    print("seeds: wrote %d files to %s" % (len(seeds), out))
 
 
 def read_glb(data):
@@ -356,13 +392,15 @@ def main():
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("project", help="write the project-made scene seeds")
     p.add_argument("out")
+    h = sub.add_parser("hostile", help="write the scene seeds the loader must refuse")
+    h.add_argument("out")
     k = sub.add_parser("pack", help="pack a .gltf and its files into one .glb")
     k.add_argument("src")
     k.add_argument("dst")
     k.add_argument("--max-image-bytes", type=int, default=64 << 10)
     args = parser.parse_args()
-    if args.command == "project":
-        write_project_seeds(args.out)
+    if args.command in ("project", "hostile"):
+        write_project_seeds(args.out, SEEDS if args.command == "project" else HOSTILE_SEEDS)
     else:
         try:
             pack(args.src, args.dst, args.max_image_bytes)

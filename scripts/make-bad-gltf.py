@@ -2,7 +2,7 @@
 """Writes the malformed-glTF corpus tests/data/gltf/bad/ (each file named after what it breaks) and
 tests/data/gltf/bad/expected.json (a phrase each error message must contain), plus the tiny good
 scene tests/data/gltf/quad.gltf. Deterministic. Regenerate: python3 scripts/make-bad-gltf.py"""
-import base64, copy, json, os, struct
+import base64, copy, json, os, struct, zlib
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "gltf")
 
@@ -48,6 +48,28 @@ def set_index_out_of_range(doc):
 def cycle(doc):
     doc["nodes"] = [{"mesh": 0, "children": [1]}, {"children": [0]}]
 
+def huge_coordinates(doc):
+    # Corners at +-3e38 (finite floats): their box's size and center overflow float.
+    pos = [(-3e38, -3e38, 0), (3e38, -3e38, 0), (3e38, 3e38, 0), (-3e38, 3e38, 0)]
+    data = b"".join(struct.pack("<3f", *p) for p in pos) + struct.pack("<6H", 0, 1, 2, 0, 2, 3) + b"\0\0"
+    doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(data).decode()
+    doc["accessors"][0].update(min=[-3e38, -3e38, 0], max=[3e38, 3e38, 0])
+
+def jpeg_header(width, height):
+    """A baseline JPEG that declares width x height and holds no scan: 23 bytes."""
+    sof = b"\xff\xc0" + struct.pack(">HBHHB", 17, 8, height, width, 3) + b"\x01\x22\x00\x02\x11\x01\x03\x11\x01"
+    return b"\xff\xd8" + sof + b"\xff\xd9"
+
+def png_header(width, height):
+    """A PNG signature and IHDR declaring width x height RGBA8, nothing else."""
+    ihdr = b"IHDR" + struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + ihdr + struct.pack(">I", zlib.crc32(ihdr))
+
+def with_images(doc, blobs, mime):
+    doc["images"] = [{"uri": "data:%s;base64,%s" % (mime, base64.b64encode(b).decode())} for b in blobs]
+    doc["textures"] = [{"source": i} for i in range(len(blobs))]
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
+
 CASES = {
     # name: (document or bytes, phrase the message must contain)
     "index-out-of-range.gltf": (variant(set_index_out_of_range), "index"),
@@ -63,6 +85,12 @@ CASES = {
     "scene-out-of-range.gltf": (variant(lambda d: d.update(scene=7)), "scene"),
     "mesh-index-out-of-range.gltf": (variant(lambda d: d["nodes"][0].update(mesh=5)), "mesh"),
     "not-json.gltf": (b"{ this is not json", "JSON"),
+    # Hostile values (docs/robustness.md, "Limits"): each must fail with exit 2, naming the problem.
+    "asset-version-1.gltf": (variant(lambda d: d["asset"].update(version="1.0")), "glTF 1.0 is not supported"),
+    "asset-min-version-2-1.gltf": (variant(lambda d: d["asset"].update(minVersion="2.1")), "needs glTF 2.1"),
+    "node-scale-1e300.gltf": (variant(lambda d: d["nodes"][0].update(scale=[1e300, 1e300, 1e300])), "limit is 1e15"),
+    "huge-coordinates.gltf": (variant(huge_coordinates), "beyond the +-1e18"),
+    "jpeg-declares-16000x16000.gltf": (variant(lambda d: with_images(d, [jpeg_header(16000, 16000)] * 2, "image/jpeg")), "decoding image 16000x16000"),
     "truncated.glb": (None, "truncated"),
 }
 

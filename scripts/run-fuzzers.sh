@@ -32,7 +32,8 @@ seed_corpus() {
       cp "$repo"/scenes/*.path*.json "$dir"/
       ;;
     scene_fuzzer)
-      cp "$repo"/fuzz/seeds/scene/* "$repo"/scenes/default.glb "$dir"/
+      cp "$repo"/fuzz/seeds/scene/* "$repo"/fuzz/seeds/scene-hostile/* "$repo"/scenes/default.glb "$dir"/
+      find "$repo"/tests/data/gltf/bad -name '*.gl*' -exec cp {} "$dir"/ \;
       if [ -d "$samples" ]; then
         # Packed samples over 128 KiB load slowly enough (~0.1 s to 4 s here) to starve the mutator.
         local n=0 f

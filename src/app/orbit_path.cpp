@@ -10,8 +10,13 @@ namespace flythrough {
 
 PathSpec orbit_path(const Aabb& bounds, const OrbitSettings& settings) {
   using std::numbers::pi;
-  const dvec3 center = bounds.empty() ? dvec3(0) : dvec3(bounds.center());
-  const double radius = bounds.empty() ? 1.0 : std::max(0.5 * glm::length(dvec3(bounds.size())), 1e-6);
+  // Float center and size as always, redone in double where float overflows (corners near +-3e38).
+  const auto finite = [](const dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  const dvec3 lo(bounds.min), hi(bounds.max);
+  const dvec3 float_center(bounds.center()), float_size(bounds.size());
+  const dvec3 center = bounds.empty() ? dvec3(0) : finite(float_center) ? float_center : 0.5 * (lo + hi);
+  const dvec3 size = finite(float_size) ? float_size : hi - lo;
+  const double radius = bounds.empty() ? 1.0 : std::max(0.5 * glm::length(size), 1e-6);
   // The bounding sphere fits the vertical fov at radius / sin(fov / 2).
   const double fit = radius / std::sin(0.5 * settings.fov_deg * pi / 180) * settings.margin;
   const double height = settings.elevation * radius;

@@ -19,9 +19,11 @@ void add_path_command(CLI::App& app, Command& command) {
   auto scene_index = std::make_shared<int>(-1);
   orbit->add_option("scene", *scene_file, "Scene file (.gltf or .glb); default: the embedded default scene");
   orbit->add_option("--scene", *scene_index, "Which scene of the glTF file")->check(CLI::NonNegativeNumber);
-  orbit->callback([&command, scene_file, scene_index] {
-    command.run = [scene_file, scene_index] {
-      auto scene = load_render_scene(*scene_file, *scene_index, false);
+  auto outside_links = std::make_shared<bool>(false);
+  orbit->add_flag("--allow-outside-links", *outside_links, "Follow symbolic links in the scene folder that lead out of it");
+  orbit->callback([&command, scene_file, scene_index, outside_links] {
+    command.run = [scene_file, scene_index, outside_links] {
+      auto scene = load_render_scene(*scene_file, *scene_index, false, *outside_links);
       if (!scene) {
         std::cerr << "flythrough: " << scene.error().message() << "\n";
         return kExitBadInput;

@@ -44,6 +44,7 @@ struct RenderOptions {
   int threads = 0;
   bool skip_existing = false;
   bool quiet = false;
+  bool allow_outside_links = false;
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -68,7 +69,7 @@ struct RenderPlan {
 Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false});
   if (!arguments) return fail(arguments.error());
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, options.allow_outside_links});
   if (!inputs) return fail(inputs.error());
   auto frames = select_frames(options.frames, inputs->frame_count);
   if (!frames) return fail(frames.error());
@@ -205,6 +206,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--threads", o->threads, "PNG encoder threads (default: one per core)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--skip-existing", o->skip_existing, "Keep frames already in OUTDIR (resume an interrupted render)");
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
+  sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });
 }
 

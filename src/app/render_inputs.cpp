@@ -106,7 +106,7 @@ Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
 }
 
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options) {
-  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet);
+  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet, options.allow_outside_links);
   if (!scene) return fail(scene.error());
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
@@ -126,9 +126,10 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
   return LoadedInputs{std::move(*scene), std::move(*path), std::move(path_name), fps, frames};
 }
 
-Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet) {
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet, bool allow_outside_links) {
   SceneLoadOptions options;
   options.scene_index = scene_index;
+  options.allow_outside_links = allow_outside_links;
   SceneLoadResult result = file.empty()
                                ? load_scene_from_memory(default_scene_glb(), {}, kDefaultSceneName, options)
                                : load_scene(file, options);

@@ -61,6 +61,7 @@ struct LoadOptions {
   int scene_index = -1;       // --scene; -1: the file's default scene
   std::optional<double> fps;  // --fps; default: the path's
   bool quiet = false;         // no scene warnings
+  bool allow_outside_links = false;  // --allow-outside-links: follow links out of the scene folder
 };
 struct LoadedInputs {
   Scene scene;
@@ -74,6 +75,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
 
 // Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)
 // to stderr. The error is the scene's message line.
-Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet);
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet,
+                                bool allow_outside_links = false);
 
 }  // namespace flythrough

@@ -31,6 +31,7 @@ struct ViewOptions {
   std::optional<int> frame;
   std::string screenshot;
   bool overlay = false;
+  bool allow_outside_links = false;
   bool hud = false;
   std::string script;
   std::string save_as;
@@ -83,7 +84,7 @@ int run_view(const ViewOptions& options) {
     }
     script = std::move(*loaded);
   }
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false, options.allow_outside_links});
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
@@ -135,6 +136,7 @@ void add_view_command(CLI::App& app, Command& command) {
   sub->add_option("--frame", o->frame, "Start paused at frame K of the render frame grid")->check(CLI::NonNegativeNumber);
   auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frame, default 0) to this PNG and exit");
   sub->add_flag("--overlay", o->overlay, "Show the path overlay (P)");
+  sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
   sub->add_flag("--hud", o->hud, "Show the HUD (I)");
   auto* script = sub->add_option("--script", o->script, "Run the viewer commands in FILE (see src/viewer/view_script.h)");
   script->excludes(shot);

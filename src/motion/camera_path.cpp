@@ -8,6 +8,12 @@ namespace flythrough {
 
 CameraPath CameraPath::build(const PathSpec& spec, const MotionSettings& settings) {
   if (!(spec.duration > 0) || !(spec.fps > 0)) throw std::invalid_argument("CameraPath: bad duration or fps");
+  // A NaN or infinite knot (an orbit of an overflowing box) would make every tolerance NaN.
+  const auto finite = [](const dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  for (const KnotSpec& k : spec.curve.points) {
+    if (!finite(k.p) || (k.in && !finite(*k.in)) || (k.out && !finite(*k.out)))
+      throw std::invalid_argument("CameraPath: a knot or tangent is not finite");
+  }
   CameraPath path;
   path.spec_ = spec;
   path.curve_ = std::make_shared<const MotionCurve>(

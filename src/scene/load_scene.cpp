@@ -66,6 +66,21 @@ bool run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool bi
   return true;
 }
 
+template <typename T>
+std::size_t bytes_of(const std::vector<T>& v) { return v.size() * sizeof(T); }
+
+// The renderer copies every vertex array and image to the GPU (with llvmpipe, to more host memory),
+// images with a mip chain of 1/3 more: counted now, before anything is uploaded.
+bool charge_gpu_upload(LoadContext& ctx, const Scene& scene) {
+  std::size_t vertices = 0, images = 0;
+  for (const Primitive& p : scene.primitives) {
+    vertices += bytes_of(p.positions) + bytes_of(p.normals) + bytes_of(p.tangents) + bytes_of(p.texcoords0) +
+                bytes_of(p.texcoords1) + bytes_of(p.colors0) + bytes_of(p.indices);
+  }
+  for (const SceneImage& image : scene.images) images += bytes_of(image.rgba8) / 3 * 4;
+  return ctx.charge(vertices, "", "the GPU copy of the meshes") && ctx.charge(images, "", "the GPU copy of the images");
+}
+
 void load_bytes(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
                 Scene& scene) {
   const bool binary = is_glb(bytes);
@@ -85,7 +100,7 @@ void load_bytes(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std
   tinygltf::Model model;
   if (!run_tinygltf(ctx, bytes, binary, glb, json, scan.mentions_draco, served, decoding, model)) return;
   detail::decode_images(ctx, decoding, model, image_warned);
-  detail::convert_model(ctx, model, image_warned, scene);
+  if (detail::convert_model(ctx, model, image_warned, scene)) charge_gpu_upload(ctx, scene);
 }
 
 // Runs `body` so that no exception leaves the API, and packages the result.

@@ -1,7 +1,7 @@
 // Loading a glTF 2.0 file (.gltf with external or embedded data, or .glb) into a Scene. The input is
 // untrusted: every accessor, buffer view and index is bounds-checked, sizes are capped, URIs are kept
-// inside the file's folder, and any problem comes back as an Error (file, where, what), never
-// as a crash, an abort or an exception. Missing or undecodable images are warnings with a visible
+// inside the file's folder (symbolic links that lead out of it are refused too), and any problem
+// comes back as an Error (file, where, what), never as a crash, an abort or an exception. Missing or undecodable images are warnings with a visible
 // fallback texture.
 //
 //   flythrough::SceneLoadOptions opts;
@@ -31,6 +31,7 @@ struct SceneLoadOptions {
   std::size_t max_bytes = std::size_t(2) << 30;  // cap on file, buffer, image and decoded data, summed
   std::size_t max_data_uri_bytes = std::size_t(256) << 20;  // cap on one decoded data: URI
   bool allow_outside_uris = false;           // true: allow absolute paths and ../ escapes (not schemes)
+  bool allow_outside_links = false;          // true: follow symlinks in the scene folder that lead out of it
   bool load_images = true;                   // false: skip decoding, every texture gets the fallback
   bool generate_tangents = true;             // compute tangents for normal-mapped primitives lacking them
   int max_json_depth = 256;                  // deeper JSON nesting is refused (bounds parser recursion)

@@ -79,6 +79,12 @@ TEST(FuzzSeeds, ProjectSceneSeedsLoadCleanly) {
   replay(files, Expect::Accepted, scene_check);
 }
 
+TEST(FuzzSeeds, HostileSceneSeedsAreCleanOneLineErrors) {
+  const std::vector<fs::path> files = files_in(kSource / "fuzz/seeds/scene-hostile");
+  ASSERT_GE(files.size(), 2u) << "python3 fuzz/seeds.py hostile fuzz/seeds/scene-hostile";
+  replay(files, Expect::Rejected, scene_check);
+}
+
 TEST(FuzzRegressions, PathFindingsReplayCleanly) {
   replay(files_in(kSource / "tests/data/fuzz-regressions/path_fuzzer"), Expect::Either, path_check);
 }

@@ -213,6 +213,7 @@ const BadCase kBadCases[] = {
     {"up-not-array", "/orientation/up", "expected an array of 3 numbers [x, y, z], got string"},
     {"roll-not-increasing", "/orientation/roll/2/0", "must be strictly increasing: got 1 after 2"},
     {"roll-string-degrees", "/orientation/roll/0/1", "expected a number, got string"},
+    {"nested-too-deep", "/curve", "nested deeper than 64 levels"},
 };
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
@@ -499,7 +500,12 @@ TEST(Robustness, DeepNestingIsAnErrorNotACrash) {
   const std::string nested = std::string(depth, '[') + std::string(depth, ']');
   EXPECT_EQ(error_of(parse_path(doc_with(R"("deep": )" + nested), "d.json")).where, "/deep");
   EXPECT_EQ(error_of(parse_path(nested, "d.json")).where, "(root)");
-  EXPECT_EQ(error_of(parse_path(std::string(depth, '['), "d.json")).where, "1:" + std::to_string(depth + 1));
+  // Refused at 64 levels, before the missing closing brackets are reached.
+  EXPECT_EQ(error_of(parse_path(std::string(depth, '['), "d.json")).what, "nested deeper than 64 levels");
+  // Under a key the reader copies and checks (a point), where a recursive copy used to overflow.
+  const Error point = error_of(parse_path(R"({"duration": 10, "curve": {"points": [[0, 0, 0], )" + nested + "]}}", "d.json"));
+  EXPECT_EQ(point.where, "/curve");
+  EXPECT_EQ(point.what, "nested deeper than 64 levels");
 }
 
 TEST(Robustness, HugeIntegerLiteralOverflows) {

@@ -229,7 +229,7 @@ TEST(Malformed, MissingAndTruncatedBufferFiles) {
   EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: cannot open"), std::string::npos) << none.scene.error().message();
   const SceneLoadResult folder = load_scene(dir.path());
   ASSERT_FALSE(folder);
-  EXPECT_NE(folder.scene.error().what.find("not a regular file"), std::string::npos) << folder.scene.error().message();
+  EXPECT_NE(folder.scene.error().what.find("is a directory"), std::string::npos) << folder.scene.error().message();
 }
 
 TEST(Malformed, UrisOutsideTheSceneFolderAreRefused) {

@@ -107,6 +107,15 @@ class DocumentBuilder {
   }
 
   bool open(Json&& container) {
+    // A path file nests 4 levels at most (/fov/keys/0, /curve/points/0/p); anything far deeper is
+    // hostile, and copying or checking a deep value would recurse once per level. WHERE is the
+    // top-level member that holds the nest (its own pointer would be thousands of "/0").
+    if (frames_.size() >= kMaxDepth) {
+      const bool in_member = frames_.front().value->is_object() && frames_.size() > 1;
+      failure_ = Failure{in_member ? child("", frames_[1].token) : "(root)",
+                         "nested deeper than " + std::to_string(kMaxDepth) + " levels"};
+      return false;
+    }
     auto [slot, token] = insert(std::move(container));
     frames_.push_back(Frame{slot, std::move(token), {}, {}});
     return true;
@@ -122,6 +131,8 @@ class DocumentBuilder {
     for (std::size_t i = 1; i < frames_.size(); ++i) result = child(result, frames_[i].token);
     return result;
   }
+
+  static constexpr std::size_t kMaxDepth = 64;
 
   std::string_view text_;
   Json root_;

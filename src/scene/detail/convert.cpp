@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -62,6 +63,12 @@ std::optional<int> integer(const tinygltf::Value* v) {
   return static_cast<int>(*d);
 }
 
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 bool finite(const glm::dmat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
@@ -72,6 +79,36 @@ bool finite(const glm::dmat4& m) {
 glm::vec3 unit_or(const glm::dvec3& v, const glm::vec3& fallback) {
   const double len = glm::length(v);
   return len > 0 && std::isfinite(len) ? glm::vec3(v / len) : fallback;
+}
+
+// "2.0" -> 2, 0; nullopt unless the text is MAJOR.MINOR (the glTF spec's pattern ^[0-9]+\.[0-9]+$).
+static std::optional<std::pair<long, long>> version_numbers(const std::string& text) {
+  const std::size_t dot = text.find('.');
+  auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() < 9 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (dot == std::string::npos || !digits(text.substr(0, dot)) || !digits(text.substr(dot + 1))) return std::nullopt;
+  return std::pair<long, long>(std::stol(text.substr(0, dot)), std::stol(text.substr(dot + 1)));
+}
+
+// glTF 2.0 only: a 1.0 file has another layout that tinygltf would half-read; a minVersion above 2.0
+// says the file needs features of a later 2.x that we do not know.
+bool Converter::asset() {
+  const auto version = version_numbers(model_.asset.version);
+  if (!version) return ctx_.fail("asset.version", "must be MAJOR.MINOR, got " + quoted(model_.asset.version));
+  if (version->first != 2) {
+    return ctx_.fail("asset.version", "glTF " + model_.asset.version + " is not supported (only 2.x)");
+  }
+  if (model_.asset.minVersion.empty()) return true;
+  const auto min = version_numbers(model_.asset.minVersion);
+  if (!min) return ctx_.fail("asset.minVersion", "must be MAJOR.MINOR, got " + quoted(model_.asset.minVersion));
+  if (*min > std::pair<long, long>(2, 0)) {
+    return ctx_.fail("asset.minVersion", "the file needs glTF " + model_.asset.minVersion + "; only 2.0 is supported");
+  }
+  if (*min > *version) {
+    return ctx_.fail("asset.minVersion", model_.asset.minVersion + " is above asset.version " + model_.asset.version);
+  }
+  return true;
 }
 
 bool Converter::extensions() {
@@ -180,9 +217,17 @@ bool Converter::finish() {
     s.triangles += p.triangle_count();
     // World box of the local box's corners: exact for translation, scale and right-angle
     // rotations, a tight-enough superset otherwise.
-    for (int c = 0; c < 8; ++c) {
+    for (int c = 0; c < 8 && !p.bounds.empty(); ++c) {
       const glm::vec3 corner((c & 1) ? p.bounds.max.x : p.bounds.min.x, (c & 2) ? p.bounds.max.y : p.bounds.min.y,
                              (c & 4) ? p.bounds.max.z : p.bounds.min.z);
+      // Checked in double (float would already be inf); the bounds keep their float arithmetic.
+      const glm::dvec4 exact = glm::dmat4(d.world) * glm::dvec4(glm::dvec3(corner), 1.0);
+      for (int k = 0; k < 3; ++k) {
+        if (!(std::abs(exact[k]) <= kMaxWorldCoordinate)) {
+          return ctx_.fail(indexed("nodes", static_cast<std::size_t>(std::max(d.node, 0))),
+                           "places a vertex at " + short_number(exact[k]) + ", beyond the +-1e18 we can draw");
+        }
+      }
       scene_.bounds.add(glm::vec3(d.world * glm::vec4(corner, 1.0f)));
     }
   }

@@ -1,6 +1,15 @@
 #include "scene/detail/converter.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace flythrough::detail {
+namespace {
+
+// Texture transforms past this (a scale of 1e308) leave float texture coordinates meaningless.
+constexpr double kMaxTextureTransform = 1e6;
+
+}  // namespace
 
 template <typename Info>
 bool Converter::slot(const Info& info, const std::string& where, TextureSlot& out) {
@@ -20,7 +29,12 @@ bool Converter::slot(const Info& info, const std::string& where, TextureSlot& ou
       const tinygltf::Value* v = member(x, key);
       if (v == nullptr) return;
       if (v->IsArray() && v->ArrayLen() == 2 && v->Get(0).IsNumber() && v->Get(1).IsNumber()) {
-        dst = glm::vec2(v->Get(0).GetNumberAsDouble(), v->Get(1).GetNumberAsDouble());
+        const glm::dvec2 value(v->Get(0).GetNumberAsDouble(), v->Get(1).GetNumberAsDouble());
+        if (std::abs(value.x) <= kMaxTextureTransform && std::abs(value.y) <= kMaxTextureTransform) {
+          dst = glm::vec2(value);
+        } else {
+          ctx_.warn(xwhere, std::string(key) + " beyond +-1e6 would make texture coordinates garbage; ignored");
+        }
       } else {
         ctx_.warn(xwhere, std::string(key) + " must be two numbers; ignored");
       }
@@ -28,7 +42,7 @@ bool Converter::slot(const Info& info, const std::string& where, TextureSlot& ou
     vec2("offset", tt.offset);
     vec2("scale", tt.scale);
     if (const tinygltf::Value* r = member(x, "rotation")) {
-      if (auto d = number(r)) tt.rotation = static_cast<float>(*d);
+      if (auto d = number(r); d && std::abs(*d) <= kMaxTextureTransform) tt.rotation = static_cast<float>(*d);
       else ctx_.warn(xwhere, "rotation must be a number; ignored");
     }
     if (const tinygltf::Value* tc = member(x, "texCoord")) {
@@ -49,7 +63,14 @@ bool Converter::factors(const std::vector<double>& v, std::size_t n, const std::
   if (v.size() != n) {
     return ctx_.fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
   }
-  for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<float>(v[i]);
+  // The spec's range is [0, 1]; a value outside it (1e300 overflows float) is clamped, with a warning.
+  bool clamped = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = std::clamp(v[i], 0.0, 1.0);
+    clamped = clamped || c != v[i];
+    dst[i] = static_cast<float>(c);
+  }
+  if (clamped) ctx_.warn(where, "values outside [0, 1] clamped to that range");
   return true;
 }
 

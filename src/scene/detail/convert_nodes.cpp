@@ -180,6 +180,15 @@ bool Converter::hierarchy() {
 bool Converter::visit(std::size_t i, const glm::dmat4& world) {
   const tinygltf::Node& node = model_.nodes[i];
   const std::string where = indexed("nodes", i);
+  // Entries past 1e15 (a scale of 1e300) overflow float or leave no precision for the vertices.
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!(std::abs(world[c][r]) <= 1e15)) {
+        return ctx_.fail(where, "world transform has an entry of " + short_number(world[c][r]) +
+                                    " (translation, scale or matrix too large: the limit is 1e15)");
+      }
+    }
+  }
   if (node.mesh >= 0) {
     if (static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) {
       return ctx_.fail(where + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist (" +

@@ -31,6 +31,10 @@ std::optional<double> number(const tinygltf::Value* v);
 // A JSON integer that fits in int (tinygltf's own cast would overflow on huge values).
 std::optional<int> integer(const tinygltf::Value* v);
 bool finite(const glm::dmat4& m);
+std::string short_number(double v);  // "1e+300": %g, for messages about out-of-range values
+// Largest |coordinate| of a world-space vertex we draw: the camera math squares coordinates in float
+// (max 3.4e38), so 1e18 leaves room; a larger scene is refused rather than drawn as NaN.
+inline constexpr double kMaxWorldCoordinate = 1e18;
 glm::vec3 unit_or(const glm::dvec3& v, const glm::vec3& fallback);  // v normalized, or fallback
 
 class Converter {
@@ -39,7 +43,7 @@ class Converter {
       : ctx_(ctx), model_(model), image_warned_(image_warned), scene_(scene) {}
 
   bool run() {
-    return extensions() && images() && textures() && materials() && hierarchy() && finish();
+    return asset() && extensions() && images() && textures() && materials() && hierarchy() && finish();
   }
 
  private:
@@ -51,6 +55,7 @@ class Converter {
   };
 
   // convert.cpp
+  bool asset();
   bool extensions();
   bool images();
   int shared_fallback_image();

@@ -6,10 +6,14 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <new>
+#include <string>
 #include <thread>
 
 namespace flythrough::detail {
 namespace {
+
+constexpr std::size_t kDecodePeakFactor = 3;
 
 std::string image_label(const tinygltf::Image& image, const std::string& where) {
   return "'" + (!image.name.empty() ? image.name : !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri : where) + "'";
@@ -30,7 +34,12 @@ void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
         p.failure = why ? why : "unknown error";
         continue;
       }
-      p.rgba.assign(px, px + std::size_t(p.width) * std::size_t(p.height) * 4);
+      // An exception must not leave a worker thread (std::terminate): the budget makes this rare.
+      try {
+        p.rgba.assign(px, px + std::size_t(p.width) * std::size_t(p.height) * 4);
+      } catch (const std::bad_alloc&) {
+        p.failure = "out of memory";
+      }
       stbi_image_free(px);
       std::vector<unsigned char>().swap(p.encoded);
     }
@@ -40,6 +49,23 @@ void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
   for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+}
+
+// stb_image's "unknown image type" for a PNG whose header it refused: the declared size, when that
+// is why (stb refuses more than 2^30 bytes of pixels).
+std::string refusal_reason(const unsigned char* bytes, int size) {
+  const char* why = stbi_failure_reason();
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes != nullptr && size >= 24 && std::equal(kPng, kPng + 8, bytes)) {
+    auto be32 = [&](int at) {
+      return std::uint64_t(bytes[at]) << 24 | std::uint64_t(bytes[at + 1]) << 16 | std::uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
+    };
+    const std::uint64_t w = be32(16), h = be32(20);
+    if (w * h * 4 > (std::uint64_t(1) << 30)) {
+      return "PNG declares " + std::to_string(w) + "x" + std::to_string(h) + " pixels, too large to decode";
+    }
+  }
+  return why ? why : "unknown format";
 }
 
 }  // namespace
@@ -53,21 +79,24 @@ bool queue_image(tinygltf::Image* image, const int index, std::string* err, std:
     return true;
   }
   const std::string where = indexed("images", static_cast<std::size_t>(std::max(index, 0)));
-  auto undecodable = [&](const char* why) {
-    d.ctx->warn(where, image_label(*image, where) + " cannot be decoded (" + std::string(why ? why : "unknown format") +
+  auto undecodable = [&](const std::string& why) {
+    d.ctx->warn(where, image_label(*image, where) + " cannot be decoded (" + why +
                            "); using the fallback checker");
     if (known) (*d.warned)[static_cast<std::size_t>(index)] = true;
     return true;
   };
   int w = 0, h = 0, comp = 0;
   if (bytes == nullptr || size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
-    return undecodable(stbi_failure_reason());
+    return undecodable(refusal_reason(bytes, size));
   }
   if (w <= 0 || h <= 0) return undecodable("zero size");
   const std::uint64_t pixels = std::uint64_t(w) * std::uint64_t(h);
-  if (pixels > std::numeric_limits<std::size_t>::max() / 8) return undecodable("absurd size");
-  if (!d.ctx->charge(static_cast<std::size_t>(pixels) * 4, where,
-                     "decoded image " + std::to_string(w) + "x" + std::to_string(h))) {
+  if (pixels > std::numeric_limits<std::size_t>::max() / 16) return undecodable("absurd size");
+  // Counted three times before decoding: stb_image's working buffers (a JPEG's component planes, a
+  // PNG's inflated rows) and its output are alive while we copy the output into the kept pixels,
+  // and images decode in parallel, so the transient peak is charged as if it lasted.
+  if (!d.ctx->charge(static_cast<std::size_t>(pixels) * 4 * kDecodePeakFactor, where,
+                     "decoding image " + std::to_string(w) + "x" + std::to_string(h))) {
     if (err) *err += d.ctx->error->what;
     return false;
   }

@@ -2,6 +2,7 @@
 
 #include "scene/detail/uri.h"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 
@@ -32,6 +33,36 @@ bool prepare_data_buffer(LoadContext& ctx, const std::string& uri, std::size_t l
   return ctx.charge(length, where, "buffer");
 }
 
+// What a path that is not a regular file is, for messages ("a directory", "a FIFO").
+std::string kind_of(std::filesystem::file_type type) {
+  using std::filesystem::file_type;
+  switch (type) {
+    case file_type::directory: return "a directory";
+    case file_type::fifo: return "a FIFO";
+    case file_type::character: return "a character device";
+    case file_type::block: return "a block device";
+    case file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+// Symlinks (of the file or of a folder on the way) are resolved, and the real file must lie inside
+// the real scene folder, so that a link cannot serve a file from anywhere; the options opt out.
+bool inside_scene_folder(LoadContext& ctx, const std::filesystem::path& file, const std::filesystem::path& base_dir,
+                         const std::string& where) {
+  if (ctx.options.allow_outside_uris || ctx.options.allow_outside_links) return true;
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::weakly_canonical(file, ec);
+  if (ec) return true;  // cannot be resolved: reading it reports why
+  const std::filesystem::path root = std::filesystem::canonical(base_dir, ec);
+  if (ec) return true;
+  const auto [root_end, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
+  if (root_end == root.end()) return true;
+  std::string what(1, '\'');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "x" + string
+  what.append(file.string()).append("' resolves (through a symbolic link) to '").append(real.string());
+  return ctx.fail(where, what.append("', outside the scene folder; --allow-outside-links follows such links"));
+}
+
 bool prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, bool binary, std::size_t bin_size,
                     const std::filesystem::path& base_dir, ServedFiles& served) {
   const SceneLoadOptions& opt = ctx.options;
@@ -57,6 +88,7 @@ bool prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, boo
   if (is_data_uri(uri)) return prepare_data_buffer(ctx, uri, length, where);
   const Result<std::filesystem::path> r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
   if (!r) return ctx.fail(where, r.error().what);
+  if (!inside_scene_folder(ctx, *r, base_dir, where)) return false;
   std::vector<unsigned char> bytes;
   if (!read_file(ctx, *r, where, "buffer", length, bytes)) return false;
   serve(served, uri, std::move(bytes));
@@ -114,9 +146,12 @@ bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const 
     image_warned[i] = true;
     return true;
   }
+  if (!inside_scene_folder(ctx, *r, base_dir, where)) return false;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(*r, ec)) {
-    ctx.warn(where, "image file '" + r->string() + "' not found; using the fallback checker");
+  const std::filesystem::file_status status = std::filesystem::status(*r, ec);
+  if (!std::filesystem::is_regular_file(status)) {
+    const std::string what = std::filesystem::exists(status) ? "is " + kind_of(status.type()) : "not found";
+    ctx.warn(where, "image file '" + r->string() + "' " + what + "; using the fallback checker");
     image_warned[i] = true;
     return true;
   }
@@ -138,7 +173,7 @@ bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::s
                                (ec ? ec.message() : std::string("no such file")));
   }
   if (!std::filesystem::is_regular_file(status)) {
-    return ctx.fail(where, std::string(1, '\'').append(path.string()).append("' is not a regular file"));
+    return ctx.fail(where, std::string(1, '\'').append(path.string()).append("' is ").append(kind_of(status.type())));
   }
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
