@@ -107,6 +107,10 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
 void Orientation::build_table() {
   const int per_segment = std::max(1, settings_.samples_per_segment);
   const MotionCurve& c = *curve_;
+  // Exact sizes up front: growing by doubling would hold up to 3x the table while it copies.
+  const std::size_t samples = std::size_t(c.segment_count()) * std::size_t(per_segment) + 1;
+  table_.reserve(samples);
+  table_s_.reserve(samples);
   for (int i = 0; i < c.segment_count(); ++i) {
     const double s0 = arc_->s_at(i), s1 = arc_->s_at(i + 1);
     for (int k = (i == 0 ? 0 : 1); k <= per_segment; ++k) {
