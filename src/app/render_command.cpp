@@ -55,6 +55,7 @@ struct RenderOptions {
   std::string chunk;
   std::optional<int> chunks;
   bool deterministic = false;
+  bool allow_outside_links = false;
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -80,7 +81,8 @@ struct RenderPlan {
 Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
+                                               options.allow_outside_links});
   if (!inputs) return fail(inputs.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
@@ -278,6 +280,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--chunks", o->chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")->check(integer_in(1, 1000000));
   sub->add_flag("--deterministic", o->deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
+  sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });
 }
 

@@ -184,7 +184,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   auto resolved = resolve_kinds(given);
   if (!resolved) return fail(resolved.error());
   const InputFiles& files = *resolved;
-  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet);
+  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet, options.allow_outside_links);
   if (!scene) return fail(scene.error());
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
@@ -209,11 +209,12 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   return loaded;
 }
 
-Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet) {
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet, bool allow_outside_links) {
   SceneLoadOptions options;
   options.scene_index = scene_index;
   if (!file.empty())
     if (Status kind = expect_input(file, probe_input(file), kExpectScene); !kind) return fail(kind.error());
+  options.allow_outside_links = allow_outside_links;
   SceneLoadResult result = file.empty()
                                ? load_scene_from_memory(default_scene_glb(), {}, kDefaultSceneName, options)
                                : load_scene(file, options);

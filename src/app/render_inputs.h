@@ -66,6 +66,7 @@ struct LoadOptions {
   std::optional<double> fps;  // --fps; default: the path's
   bool quiet = false;         // no scene warnings
   std::optional<ArcLengthSettings> arc_length;  // --arc-length; replaces the path's (orbit included)
+  bool allow_outside_links = false;  // --allow-outside-links: follow links out of the scene folder
 };
 struct LoadedInputs {
   Scene scene;
@@ -91,6 +92,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
 // Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)
 // to stderr. The error is the scene's message line; a file that is not a glTF scene is refused
 // first, from its content ("README.md: file: expected a glTF scene (.gltf or .glb), found ...").
-Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet);
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet,
+                                bool allow_outside_links = false);
 
 }  // namespace flythrough
