@@ -3,19 +3,80 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace flythrough {
+namespace {
+
+using std::numbers::pi;
+
+// The largest |NDC x| or |NDC y| of the box's corners seen from eye looking at center (world up y):
+// 1 is the frame's edge; infinity when a corner is at or behind the eye.
+double corner_reach(const std::array<dvec3, 8>& corners, const dvec3& eye, const dvec3& center,
+                    double tan_half_fov, double aspect) {
+  const dvec3 forward = glm::normalize(center - eye);
+  const dvec3 right = glm::normalize(glm::cross(forward, dvec3(0, 1, 0)));
+  const dvec3 up = glm::cross(right, forward);
+  double reach = 0;
+  for (const dvec3& corner : corners) {
+    const dvec3 d = corner - eye;
+    const double z = glm::dot(d, forward);
+    if (z <= 1e-9 * glm::length(d)) return std::numeric_limits<double>::infinity();
+    reach = std::max(reach, std::abs(glm::dot(d, up)) / (z * tan_half_fov));
+    reach = std::max(reach, std::abs(glm::dot(d, right)) / (z * tan_half_fov * aspect));
+  }
+  return reach;
+}
+
+// The orbit radius scale s (eye at center + s * (horizontal, height) per angle) at which the box's
+// corners reach settings.fill of the half-frame on the orbit's worst angle. Bisection: the reach
+// only shrinks as the eye backs away along its ray.
+double fitted_scale(const Aabb& bounds, const dvec3& center, double horizontal, double height,
+                    const OrbitSettings& settings) {
+  std::array<dvec3, 8> corners;
+  for (int i = 0; i < 8; ++i)
+    corners[i] = dvec3(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
+                       i & 4 ? bounds.max.z : bounds.min.z);
+  const double tan_half_fov = std::tan(0.5 * settings.fov_deg * pi / 180);
+  const int angles = 72;  // every 5 degrees; the reach varies smoothly between them
+  auto worst_reach = [&](double scale) {
+    double reach = 0;
+    for (int i = 0; i < angles; ++i) {
+      const double a = 2 * pi * i / angles;
+      const dvec3 eye = center + scale * dvec3(horizontal * std::sin(a), height, horizontal * std::cos(a));
+      reach = std::max(reach, corner_reach(corners, eye, center, tan_half_fov, settings.aspect));
+    }
+    return reach;
+  };
+  if (worst_reach(1) == 0) return 1;  // a point: any distance fits; keep the sphere's
+  double low = 0, high = 1;
+  for (int i = 0; i < 60 && worst_reach(high) > settings.fill; ++i) high *= 2;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (low + high);
+    (worst_reach(mid) > settings.fill ? low : high) = mid;
+  }
+  return high;
+}
+
+}  // namespace
 
 PathSpec orbit_path(const Aabb& bounds, const OrbitSettings& settings) {
-  using std::numbers::pi;
   const dvec3 center = bounds.empty() ? dvec3(0) : dvec3(bounds.center());
   const double radius = bounds.empty() ? 1.0 : std::max(0.5 * glm::length(dvec3(bounds.size())), 1e-6);
-  // The bounding sphere fits the vertical fov at radius / sin(fov / 2).
-  const double fit = radius / std::sin(0.5 * settings.fov_deg * pi / 180) * settings.margin;
-  const double height = settings.elevation * radius;
-  const double horizontal = std::sqrt(std::max(fit * fit - height * height, 0.25 * fit * fit));
+  // The bounding sphere fits the vertical fov at radius / sin(fov / 2): that sets the direction of
+  // the eye (its elevation); the distance along it comes from the box's projected corners.
+  const double fit = radius / std::sin(0.5 * settings.fov_deg * pi / 180);
+  double height = settings.elevation * radius;
+  double horizontal = std::sqrt(std::max(fit * fit - height * height, 0.25 * fit * fit));
+  if (!bounds.empty()) {
+    // Never nearer than a tenth of the sphere fit (a nearly flat-to-a-point model).
+    const double scale = std::max(fitted_scale(bounds, center, horizontal, height, settings), 0.1);
+    height *= scale;
+    horizontal *= scale;
+  }
   const int n = std::max(3, settings.knots);
   // A cubic Hermite arc of angle a through two circle points is closest to the circle with
   // tangents of length 4 r tan(a / 4).

@@ -1,5 +1,7 @@
 // The automatic path for a scene given without one: a level orbit around the center of its
-// bounds, a full turn, looking at the center, far enough that the bounds fill the view.
+// bounds, a full turn, looking at the center, at the distance where the bounding box's projected
+// corners reach `fill` of the half-frame on the orbit's worst angle (so the model never clips and
+// fills ~60-85% of the limiting image dimension; tests/app/orbit_fill_test.cpp, orbit_coverage.py).
 //
 //   PathSpec spec = orbit_path(scene.bounds);   // `flythrough path orbit SCENE` prints it
 #pragma once
@@ -14,8 +16,9 @@ struct OrbitSettings {
   double fps = 30;
   double fov_deg = 50;
   int knots = 8;            // Hermite knots on the circle; tangents make it round to ~1e-4
-  double elevation = 0.35;  // camera height above the center, in bounding-sphere radii
-  double margin = 1.15;     // distance beyond the one that exactly fits the bounding sphere
+  double elevation = 0.35;  // camera height above the center, in bounding-sphere radii at sphere fit
+  double fill = 0.88;       // largest |NDC| of a box corner on the worst angle (1 = frame edge)
+  double aspect = 16.0 / 9; // image width / height it is framed for (render's default 1280x720)
 };
 
 PathSpec orbit_path(const Aabb& bounds, const OrbitSettings& settings = {});

@@ -68,7 +68,8 @@ struct RenderPlan {
 Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false});
   if (!arguments) return fail(arguments.error());
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet,
+                                                  double(arguments->size.width) / arguments->size.height});
   if (!inputs) return fail(inputs.error());
   auto frames = select_frames(options.frames, inputs->frame_count);
   if (!frames) return fail(frames.error());

@@ -2,6 +2,7 @@
 
 #include "app/default_assets.h"
 #include "app/orbit_path.h"
+#include "scene/lighting_notes.h"
 #include "app/path_loading.h"
 
 #include "scene/load_scene.h"
@@ -117,7 +118,9 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
     path = load_camera_path_text(default_path_json(), kDefaultPathName);
     path_name = kDefaultPathName;
   } else {
-    path = CameraPath::build(orbit_path(scene->bounds));
+    OrbitSettings orbit;
+    orbit.aspect = options.aspect;
+    path = CameraPath::build(orbit_path(scene->bounds, orbit));
     path_name = "orbit of " + files.scene_file;
   }
   if (!path) return fail(path.error());
@@ -136,6 +139,8 @@ Result<Scene> load_render_scene(const std::string& file, int scene_index, bool q
     for (const auto& w : result.warnings)
       std::cerr << "flythrough: warning: " << (file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
   if (!result.scene) return fail(result.scene.error());
+  if (auto note = metal_without_environment_note(*result.scene); note && !quiet)
+    std::cerr << "flythrough: note: " << (file.empty() ? kDefaultSceneName : file) << ": " << *note << "\n";
   return std::move(*result.scene);
 }
 

@@ -61,6 +61,7 @@ struct LoadOptions {
   int scene_index = -1;       // --scene; -1: the file's default scene
   std::optional<double> fps;  // --fps; default: the path's
   bool quiet = false;         // no scene warnings
+  double aspect = 16.0 / 9;   // image width / height: what the orbit of a scene alone is framed for
 };
 struct LoadedInputs {
   Scene scene;

@@ -83,7 +83,8 @@ int run_view(const ViewOptions& options) {
     }
     script = std::move(*loaded);
   }
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false});
+  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false,
+                                                  double(arguments->size.width) / arguments->size.height});
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;

@@ -184,8 +184,10 @@ bool ScriptRunner::start_wait(const ScriptCommand& c, ViewerState& state) {
       return true;
     case ScriptOp::WaitKey: wait_ = Wait::Key; return true;
     case ScriptOp::WaitReload:
+      // Counted from the start of the command before: a change made once that command is seen to
+      // be done (a screenshot on disk) may be reloaded before this wait starts, and still counts.
       wait_ = Wait::Reload;
-      wait_reloads_ = state.reloads();
+      wait_reloads_ = reloads_at_previous_command_;
       return true;
     case ScriptOp::Screenshot:
       state.pending_screenshots().push_back(c.word);
@@ -206,7 +208,10 @@ bool ScriptRunner::step(ViewerState& state, const Viewport& viewport) {
       continue;
     }
     wait_start_ = Clock::now();
-    if (start_wait(c, state)) {
+    const int reloads_now = state.reloads();
+    const bool waits = start_wait(c, state);
+    reloads_at_previous_command_ = reloads_now;
+    if (waits) {
       // The frame about to be drawn is the one a screenshot writes.
       if (c.op == ScriptOp::Screenshot) return true;
       continue;

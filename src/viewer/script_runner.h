@@ -52,6 +52,7 @@ class ScriptRunner {
   Clock::time_point wait_start_ = Clock::now();
   double wait_seconds_ = 0;
   int wait_reloads_ = 0;
+  int reloads_at_previous_command_ = 0;  // state.reloads() when the command before this one started
   std::vector<KeyChord> received_keys_;  // window-system key presses not yet consumed by wait-key
   std::optional<Status> finished_;
 };

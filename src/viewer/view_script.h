@@ -27,6 +27,7 @@
 //   save [FILE]            write the path (format v1); default: where Ctrl+S writes
 //   reload                 reload the path file
 //   wait-reload            wait until the watched path file changes and is reloaded (or fails to)
+//                          (a reload since the previous command started counts: no race with it)
 //   screenshot FILE        write the next frame the window shows to FILE (PNG)
 //   print                  one line of state on stdout: t=, frame=, s=, u=, speed= (playback), camera=,
 //                          position=, knots=, selected=, playing=, overlay=, modified=

@@ -7,3 +7,16 @@ target_compile_definitions(test_app PRIVATE
   FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_app flythrough)
 gtest_discover_tests(test_app PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60)
+
+# The orbit's framing measured on rendered frames (tests/app/orbit_coverage.py states the band and
+# why): the project's test scenes always; the Khronos samples when ../shared/gltf-samples exists.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+file(GLOB orbit_test_scenes ${PROJECT_SOURCE_DIR}/scenes/test/*.gltf)
+add_test(NAME app.orbit_coverage_scenes
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/orbit_coverage.py $<TARGET_FILE:flythrough>
+                 ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_scenes ${orbit_test_scenes} ${PROJECT_SOURCE_DIR}/scenes/default.glb)
+add_test(NAME app.orbit_coverage_samples
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/orbit_coverage.py $<TARGET_FILE:flythrough>
+                 ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_samples --samples ${PROJECT_SOURCE_DIR}/../shared/gltf-samples)
+set_tests_properties(app.orbit_coverage_scenes app.orbit_coverage_samples PROPERTIES
+                     LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -43,3 +43,10 @@ set_tests_properties(
   defaultscene.validator defaultscene.validator_rejects_broken defaultscene.reproducible
   defaultscene.features defaultscene.path_clearance_suggested defaultscene.path_clearance_default
   PROPERTIES LABELS scene SKIP_RETURN_CODE ${skip_code} TIMEOUT 300)
+
+# Something worth looking at until the last frame: every 30th frame of the default path (and the
+# last) shows the scene's objects on at least 8% of the image (check_path_coverage.py says why 8%).
+add_test(NAME defaultscene.path_coverage_default
+         COMMAND Python3::Interpreter ${here}/check_path_coverage.py $<TARGET_FILE:flythrough> ${scene}
+                 ${PROJECT_SOURCE_DIR}/scenes/default.path.json ${CMAKE_CURRENT_BINARY_DIR}/coverage)
+set_tests_properties(defaultscene.path_coverage_default PROPERTIES LABELS "scene;render" TIMEOUT 600)

@@ -18,11 +18,11 @@ target_compile_definitions(viewer_gui_tests PRIVATE
   FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_gui_tests flythrough)
 
-# WatchedPathReloadsKeepsTimeAndSurvivesABadFile (view_gui_test.cpp) is not registered: its
-# scripted wait-reload races the file watcher under load (the reload lands before the wait starts);
-# the watcher itself is covered by viewer_unit_tests' file-watch tests.
+# WatchedPathReloadsKeepsTimeAndSurvivesABadFile waits on reload events (wait-reload counts from
+# the command before it, so a reload that lands first is not missed), never on time.
 set(viewer_gui_test_names
   FrameMatchesRender
+  WatchedPathReloadsKeepsTimeAndSurvivesABadFile
   KeysThroughTheXServerChangeWhatIsShown
   ScriptedDragSavedMovesTheKnotOnTheSampledCurve
   MouseThroughTheXServerSelectsAndDragsAKnot

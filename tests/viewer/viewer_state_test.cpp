@@ -123,6 +123,24 @@ TEST_F(StateTest, ScriptFailuresNameTheLine) {
   EXPECT_EQ(waited.error().message(), "s.txt:1: wait-key space: no such key press within 1 s");
 }
 
+// The GUI test's order of events, without its timing: the screenshot lands, the file is changed
+// and reloaded before the runner steps again, and only then does wait-reload start. It must not
+// wait for a second reload (that was the race that kept the watched-path GUI test out of the suite).
+TEST_F(StateTest, WaitReloadCountsAReloadThatCameBeforeItStarted) {
+  auto parsed = parse_view_script("screenshot a.png\nwait-reload\nquit\n", "s.txt");
+  ASSERT_TRUE(parsed) << parsed.error().message();
+  ScriptRunner runner(std::move(*parsed), "s.txt", 1);
+  ASSERT_TRUE(runner.step(state, kViewport));  // holds for the screenshot's frame
+  ASSERT_EQ(state.pending_screenshots().size(), 1u);
+  state.pending_screenshots().clear();  // the frame was drawn and written
+  state.reload("file changed");         // the watch fired before the next step
+  runner.step(state, kViewport);
+  ASSERT_TRUE(runner.finished().has_value());
+  EXPECT_TRUE(*runner.finished()) << runner.finished()->error().message();
+  // A wait-reload with no reload since the command before it still waits, and times out (1 s).
+  EXPECT_FALSE(run("pause\nwait-reload\n"));
+}
+
 TEST_F(StateTest, ScriptedDragMovesTheKnotItPicks) {
   ASSERT_TRUE(run("pose 7 0 30 7 0 0\ndrag-knot 2 40 0\nquit\n"));
   EXPECT_EQ(state.editor().selection(), 2);
