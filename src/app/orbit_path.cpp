@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace flythrough {
 namespace {
@@ -31,21 +32,15 @@ double corner_reach(const std::array<dvec3, 8>& corners, const dvec3& eye, const
   return reach;
 }
 
-// The orbit radius scale s (eye at center + s * (horizontal, height) per angle) at which the box's
-// corners reach settings.fill of the half-frame on the orbit's worst angle. Bisection: the reach
-// only shrinks as the eye backs away along its ray.
-double fitted_scale(const Aabb& bounds, const dvec3& center, double horizontal, double height,
-                    const OrbitSettings& settings) {
-  std::array<dvec3, 8> corners;
-  for (int i = 0; i < 8; ++i)
-    corners[i] = dvec3(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
-                       i & 4 ? bounds.max.z : bounds.min.z);
+// The scale s of the orbit offset (eye at center + s * (horizontal sin a, height, horizontal cos a))
+// at which the box's corners reach settings.fill of the half-frame at the worst of `angles`.
+// Bisection: the reach only shrinks as the eye backs away along its ray.
+double fitted_scale(const std::array<dvec3, 8>& corners, const dvec3& center, double horizontal, double height,
+                    const std::vector<double>& angles, const OrbitSettings& settings) {
   const double tan_half_fov = std::tan(0.5 * settings.fov_deg * pi / 180);
-  const int angles = 72;  // every 5 degrees; the reach varies smoothly between them
   auto worst_reach = [&](double scale) {
     double reach = 0;
-    for (int i = 0; i < angles; ++i) {
-      const double a = 2 * pi * i / angles;
+    for (const double a : angles) {
       const dvec3 eye = center + scale * dvec3(horizontal * std::sin(a), height, horizontal * std::cos(a));
       reach = std::max(reach, corner_reach(corners, eye, center, tan_half_fov, settings.aspect));
     }
@@ -58,7 +53,26 @@ double fitted_scale(const Aabb& bounds, const dvec3& center, double horizontal, 
     const double mid = 0.5 * (low + high);
     (worst_reach(mid) > settings.fill ? low : high) = mid;
   }
-  return high;
+  // Never nearer than a tenth of the sphere fit (a model flat to nearly a point).
+  return std::max(high, 0.1);
+}
+
+// Per knot, the scale that fits every view from the knot before to the knot after (9 angles): the
+// distance follows the model's outline round the orbit, and the views between knots fit too.
+std::vector<double> knot_scales(const Aabb& bounds, const dvec3& center, double horizontal, double height, int n,
+                                const OrbitSettings& settings) {
+  std::array<dvec3, 8> corners;
+  for (int i = 0; i < 8; ++i)
+    corners[i] = dvec3(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
+                       i & 4 ? bounds.max.z : bounds.min.z);
+  const double step = 2 * pi / n;
+  std::vector<double> scales;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> angles;
+    for (int j = -4; j <= 4; ++j) angles.push_back(step * (i + j / 4.0));
+    scales.push_back(bounds.empty() ? 1.0 : fitted_scale(corners, center, horizontal, height, angles, settings));
+  }
+  return scales;
 }
 
 }  // namespace
@@ -69,28 +83,27 @@ PathSpec orbit_path(const Aabb& bounds, const OrbitSettings& settings) {
   // The bounding sphere fits the vertical fov at radius / sin(fov / 2): that sets the direction of
   // the eye (its elevation); the distance along it comes from the box's projected corners.
   const double fit = radius / std::sin(0.5 * settings.fov_deg * pi / 180);
-  double height = settings.elevation * radius;
-  double horizontal = std::sqrt(std::max(fit * fit - height * height, 0.25 * fit * fit));
-  if (!bounds.empty()) {
-    // Never nearer than a tenth of the sphere fit (a nearly flat-to-a-point model).
-    const double scale = std::max(fitted_scale(bounds, center, horizontal, height, settings), 0.1);
-    height *= scale;
-    horizontal *= scale;
-  }
+  const double height = settings.elevation * radius;
+  const double horizontal = std::sqrt(std::max(fit * fit - height * height, 0.25 * fit * fit));
   const int n = std::max(3, settings.knots);
-  // A cubic Hermite arc of angle a through two circle points is closest to the circle with
-  // tangents of length 4 r tan(a / 4).
-  const double tangent_length = 4 * horizontal * std::tan(2 * pi / n / 4);
+  const std::vector<double> scales = knot_scales(bounds, center, horizontal, height, n, settings);
+  const double step = 2 * pi / n;
+  auto knot_point = [&](int i) {
+    const double a = step * i, s = scales[(i % n + n) % n];
+    return center + s * dvec3(horizontal * std::sin(a), height, horizontal * std::cos(a));
+  };
+  // Central differences, scaled so that a constant distance gives the Hermite arc closest to the
+  // circle (tangents of length 4 r tan(a / 4) for an arc of angle a; the difference is 2 r sin a).
+  const double tangent_scale = 4 * std::tan(step / 4) / (2 * std::sin(step));
   PathSpec spec;
   spec.duration = settings.duration;
   spec.fps = settings.fps;
   spec.fov = settings.fov_deg;
   spec.curve.closed = true;
   for (int i = 0; i < n; ++i) {
-    const double a = 2 * pi * i / n;
     KnotSpec knot;
-    knot.p = center + dvec3(horizontal * std::sin(a), height, horizontal * std::cos(a));
-    const dvec3 tangent = dvec3(std::cos(a), 0, -std::sin(a)) * tangent_length;
+    knot.p = knot_point(i);
+    const dvec3 tangent = (knot_point(i + 1) - knot_point(i - 1)) * tangent_scale;
     knot.in = tangent;
     knot.out = tangent;
     spec.curve.points.push_back(knot);

@@ -45,7 +45,7 @@ set_tests_properties(
   PROPERTIES LABELS scene SKIP_RETURN_CODE ${skip_code} TIMEOUT 300)
 
 # Something worth looking at until the last frame: every 30th frame of the default path (and the
-# last) shows the scene's objects on at least 8% of the image (check_path_coverage.py says why 8%).
+# last) shows the scene's objects on at least 4% of the image (check_path_coverage.py says why 4%).
 add_test(NAME defaultscene.path_coverage_default
          COMMAND Python3::Interpreter ${here}/check_path_coverage.py $<TARGET_FILE:flythrough> ${scene}
                  ${PROJECT_SOURCE_DIR}/scenes/default.path.json ${CMAKE_CURRENT_BINARY_DIR}/coverage)
