@@ -4,6 +4,7 @@
 // threads compress earlier frames (png_frame_sink.h), fed through a bounded queue.
 #include "app/cameras_json.h"
 #include "app/command.h"
+#include "app/default_assets.h"
 #include "app/exit_codes.h"
 #include "app/frame_loop.h"
 #include "app/png_frame_sink.h"
@@ -17,6 +18,7 @@
 #include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
+#include "scene/lighting_notes.h"
 
 #include <chrono>
 #include <csignal>
@@ -134,6 +136,10 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
     std::cerr << "flythrough: " << (*context)->renderer_string() << " via " << (*context)->backend() << ", "
               << size.width << "x" << size.height << ", " << target->samples() << "x MSAA, "
               << frames.size() << " of " << total << " frames to render\n";
+    // Once per run, where the frames are about to be drawn: why metals may come out black.
+    const std::string& scene_file = plan.arguments.files.scene_file;
+    if (auto note = metal_without_environment_note(plan.inputs.scene))
+      std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
   }
 
   FrameWriterOptions writer_options;

@@ -2,7 +2,6 @@
 
 #include "app/default_assets.h"
 #include "app/orbit_path.h"
-#include "scene/lighting_notes.h"
 #include "app/path_loading.h"
 
 #include "scene/load_scene.h"
@@ -139,8 +138,6 @@ Result<Scene> load_render_scene(const std::string& file, int scene_index, bool q
     for (const auto& w : result.warnings)
       std::cerr << "flythrough: warning: " << (file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
   if (!result.scene) return fail(result.scene.error());
-  if (auto note = metal_without_environment_note(*result.scene); note && !quiet)
-    std::cerr << "flythrough: note: " << (file.empty() ? kDefaultSceneName : file) << ": " << *note << "\n";
   return std::move(*result.scene);
 }
 

@@ -158,6 +158,21 @@ TEST(RenderCommand, FullDiskStopsWithExit1AndNoPartialFile) {
   fs::remove_all(dir);
 }
 
+// The default scene has fully metallic materials: a render says once why they may look black
+// (no environment lighting), however many frames it draws; --quiet says nothing.
+TEST(RenderCommand, NotesMetalsWithoutEnvironmentOncePerRun) {
+  const fs::path dir = fs::temp_directory_path() / ("ft_metal_" + std::to_string(::getpid()));
+  const auto r = run_flythrough("render -o " + dir.string() + " --frames 0-2 --size 32x18");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string note = "flythrough: note: <embedded>/default.glb: 4 of 17 materials are fully metallic";
+  const size_t at = r.err.find(note);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(note, at + 1), std::string::npos) << r.err;
+  const auto quiet = run_flythrough("render -o " + dir.string() + " --frames 0 --size 32x18 --quiet");
+  EXPECT_EQ(quiet.err.find("note:"), std::string::npos) << quiet.err;
+  fs::remove_all(dir);
+}
+
 TEST(PathCommand, OrbitPathIsAValidClosedPathAroundTheScene) {
   const auto r = run_flythrough("path orbit");
   ASSERT_EQ(r.exit_code, 0) << r.err;
