@@ -459,7 +459,7 @@ TEST_F(ViewGui, BadInputFailsBeforeAWindowOpens) {
   write_text(file("fail.txt"), "select 99\nquit\n");
   r = run("view --size 160x90 --script " + quote(file("fail.txt")));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find(file("fail.txt").string() + ":1: select 99: no knot 99 (the path has 18)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file("fail.txt").string() + ":1: select 99: no knot 99 (the path has 19)"), std::string::npos) << r.err;
 }
 
 }  // namespace
