@@ -5,6 +5,7 @@
 #include "app/arc_length_option.h"
 #include "app/cameras_json.h"
 #include "app/command.h"
+#include "app/default_assets.h"
 #include "app/exit_codes.h"
 #include "app/frame_files.h"
 #include "app/frame_loop.h"
@@ -22,6 +23,7 @@
 #include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
+#include "scene/lighting_notes.h"
 
 #include <chrono>
 #include <csignal>
@@ -82,7 +84,8 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
-                                               options.allow_outside_links});
+                                               options.allow_outside_links,
+                                               double(arguments->size.width) / arguments->size.height});
   if (!inputs) return fail(inputs.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
@@ -150,6 +153,10 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
     std::cerr << "flythrough: " << (*context)->renderer_string() << " via " << (*context)->backend() << ", "
               << size.width << "x" << size.height << ", " << target->samples() << "x MSAA, "
               << frames.size() << " of " << total << " frames to render\n";
+    // Once per run, where the frames are about to be drawn: why metals may come out black.
+    const std::string& scene_file = plan.arguments.files.scene_file;
+    if (auto note = metal_without_environment_note(plan.inputs.scene))
+      std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
   }
 
   FrameWriterOptions writer_options;

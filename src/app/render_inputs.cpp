@@ -142,7 +142,7 @@ InputIdentity text_identity(std::string name, std::string_view text) {
 }
 
 // Hashes what the inputs were made from: the files' bytes, the embedded assets, or the orbit's JSON.
-Status identify_inputs(const InputFiles& files, const Scene& scene, LoadedInputs& out) {
+Status identify_inputs(const InputFiles& files, const std::string& orbit_json, LoadedInputs& out) {
   if (files.scene_file.empty()) {
     out.scene_identity = {"(embedded default scene)", content_hash(default_scene_glb())};
   } else {
@@ -157,7 +157,7 @@ Status identify_inputs(const InputFiles& files, const Scene& scene, LoadedInputs
   } else if (files.scene_file.empty()) {
     out.path_identity = text_identity("(embedded default path)", default_path_json());
   } else {
-    out.path_identity = text_identity("(orbit of " + out.scene_identity.name + ")", write_path_json(orbit_path(scene.bounds)));
+    out.path_identity = text_identity("(orbit of " + out.scene_identity.name + ")", orbit_json);
   }
   return {};
 }
@@ -188,6 +188,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   if (!scene) return fail(scene.error());
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
+  std::string orbit_json;  // the generated orbit as a path file: what sequence.json hashes
   if (!files.path_file.empty()) {
     path = load_camera_path(files.path_file, options.arc_length);
     path_name = files.path_file;
@@ -195,8 +196,11 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
     path = load_camera_path_text(default_path_json(), kDefaultPathName, options.arc_length);
     path_name = kDefaultPathName;
   } else {
-    PathSpec orbit = orbit_path(scene->bounds);
+    OrbitSettings settings;
+    settings.aspect = options.aspect;
+    PathSpec orbit = orbit_path(scene->bounds, settings);
     apply_arc_length(orbit, options.arc_length);
+    orbit_json = write_path_json(orbit);
     path = CameraPath::build(orbit);
     path_name = "orbit of " + files.scene_file;
   }
@@ -205,7 +209,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   const Result<int> frames = checked_frame_count(*path, fps, path_name);
   if (!frames) return fail(frames.error());
   LoadedInputs loaded{std::move(*scene), std::move(*path), std::move(path_name), fps, *frames, {}, {}};
-  if (Status identified = identify_inputs(files, loaded.scene, loaded); !identified) return fail(identified.error());
+  if (Status identified = identify_inputs(files, orbit_json, loaded); !identified) return fail(identified.error());
   return loaded;
 }
 

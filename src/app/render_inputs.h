@@ -67,6 +67,7 @@ struct LoadOptions {
   bool quiet = false;         // no scene warnings
   std::optional<ArcLengthSettings> arc_length;  // --arc-length; replaces the path's (orbit included)
   bool allow_outside_links = false;  // --allow-outside-links: follow links out of the scene folder
+  double aspect = 16.0 / 9;   // image width / height: what the orbit of a scene alone is framed for
 };
 struct LoadedInputs {
   Scene scene;

@@ -88,7 +88,8 @@ int run_view(const ViewOptions& options) {
     script = std::move(*loaded);
   }
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false, arguments->arc_length,
-                                               options.allow_outside_links});
+                                               options.allow_outside_links,
+                                               double(arguments->size.width) / arguments->size.height});
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;

@@ -12,3 +12,15 @@ gtest_discover_tests(test_app PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60)
 add_test(NAME install_renders_one_frame
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
 set_tests_properties(install_renders_one_frame PROPERTIES LABELS app TIMEOUT 120)
+# The orbit's framing measured on rendered frames (tests/app/orbit_coverage.py states the band and
+# why): the project's test scenes always; the Khronos samples when ../shared/gltf-samples exists.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+file(GLOB orbit_test_scenes ${PROJECT_SOURCE_DIR}/scenes/test/*.gltf)
+add_test(NAME app.orbit_coverage_scenes
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/orbit_coverage.py $<TARGET_FILE:flythrough>
+                 ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_scenes ${orbit_test_scenes} ${PROJECT_SOURCE_DIR}/scenes/default.glb)
+add_test(NAME app.orbit_coverage_samples
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/orbit_coverage.py $<TARGET_FILE:flythrough>
+                 ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_samples --low 0.35 --samples ${PROJECT_SOURCE_DIR}/../shared/gltf-samples)
+set_tests_properties(app.orbit_coverage_scenes app.orbit_coverage_samples PROPERTIES
+                     LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900)
