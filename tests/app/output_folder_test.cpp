@@ -48,7 +48,7 @@ TEST(OutputFolder, StaleFramesAreNamedAndCleanRemovesOnlyThem) {
   ASSERT_EQ(cleaned.exit_code, 0) << cleaned.err;
   EXPECT_NE(cleaned.err.find("removed 4 frames left from an earlier render"), std::string::npos) << cleaned.err;
   EXPECT_EQ(files_in(dir), (std::vector<std::string>{"cameras.json", "frame_00000.png", "frame_00041.jpg", "frame_0041.png",
-                                                     "notes.txt", "xframe_00041.png"}));
+                                                     "notes.txt", "sequence.json", "xframe_00041.png"}));
   fs::remove_all(dir);
 }
 
