@@ -242,7 +242,7 @@ TEST_F(ViewGui, KeysThroughTheXServerChangeWhatIsShown) {
              "wait-key space\nscreenshot c.png\nwait 0.3\nscreenshot d.png\n"  // paused
              "wait-key right\nscreenshot e.png\n"              // one frame on
              "wait-key p\nscreenshot f.png\n"                  // overlay
-             "wait-key plus\nprint\nquit\n");
+             "wait-key plus\nprint\nwait 1\nquit\n");  // wait: see the mouse test
   fs::current_path(dir_);  // the script's screenshots land here
   BackgroundViewer viewer(dir_, "view --size 320x180 --script keys.txt");
   ASSERT_TRUE(wait_for_file(file("a.png"), viewer)) << viewer.err();
@@ -362,8 +362,10 @@ TEST_F(ViewGui, MouseThroughTheXServerSelectsAndDragsAKnot) {
   const fs::path original = fs::path(FLYTHROUGH_SOURCE_DIR) / "scenes" / "default.path.json";
   fs::copy_file(original, file("path.json"));
   const glm::dvec3 eye(12, 14, 20), look_at(0, 2, -5);
+  // "wait 1" before quit: xdotool sends a key's release after its press, and a viewer that has
+  // already quit makes that request fail (BadWindow), failing the send rather than the viewer.
   write_text(file("mouse.txt"), "pose 12 14 20 0 2 -5\noverlay on\nscreenshot shown.png\nwait-key f12\nprint\n"
-                                "save " + file("edited.json").string() + "\nquit\n");
+                                "save " + file("edited.json").string() + "\nwait 1\nquit\n");
   fs::current_path(dir_);
   BackgroundViewer viewer(dir_, "view path.json --size 640x360 --script mouse.txt");
   ASSERT_TRUE(wait_for_file(file("shown.png"), viewer)) << viewer.err();
