@@ -41,7 +41,7 @@ std::string frame_ranges(const std::vector<long long>& frames) {
     while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
     if (!text.empty()) text += ", ";
     text += std::to_string(frames[i]);
-    if (j > i) text += "-" + std::to_string(frames[j]);
+    if (j > i) text.append("-").append(std::to_string(frames[j]));
     i = j + 1;
   }
   return text;
