@@ -14,7 +14,13 @@ trap 'rm -rf "$prefix"' EXIT
 ft=$prefix/bin/flythrough
 [ -x "$ft" ] || { echo "install_test: FAIL: no $ft after cmake --install" >&2; exit 1; }
 cd /
-env -i PATH=/usr/bin:/bin "$ft" render -o "$prefix/out" --size 32x18 --frames 0 --samples 1 --quiet
-env -i PATH=/usr/bin:/bin "$ft" verify "$prefix/out" >/dev/null
+# A bare environment, but the sanitizer settings of a sanitizer build pass through (its leak
+# suppressions for Mesa live in LSAN_OPTIONS).
+bare=(env -i PATH=/usr/bin:/bin)
+for name in ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS; do
+  [ -n "${!name:-}" ] && bare+=("$name=${!name}")
+done
+"${bare[@]}" "$ft" render -o "$prefix/out" --size 32x18 --frames 0 --samples 1 --quiet
+"${bare[@]}" "$ft" verify "$prefix/out" >/dev/null
 [ -s "$prefix/out/frame_00000.png" ] || { echo "install_test: FAIL: no frame rendered" >&2; exit 1; }
 echo "install_test: PASS: $ft rendered and verified one frame"
