@@ -5,9 +5,9 @@
 // and a video encoder with its own sink. Which frames to draw is chosen before, GL-free:
 //
 //   auto frames = select_frames(options.frames, inputs.frame_count);          // --frames, or all
-//   std::vector<int> todo = drop_frames(*frames, [&](int k) { return done(k); });
+//   std::vector<int> to_render = drop_frames(*frames, [&](int k) { return done(k); });
 //   PngFrameSink sink(out_dir, inputs.frame_count, transparent, writer, progress);
-//   auto times = run_frame_loop(renderer, target, {inputs.path, inputs.fps, todo, &received_signal()}, sink);
+//   auto times = run_frame_loop(renderer, target, {inputs.path, inputs.fps, to_render, &received_signal()}, sink);
 //   if (!times) std::cerr << "flythrough: " << times.error().message() << "\n";
 #pragma once
 

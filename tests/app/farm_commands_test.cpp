@@ -17,11 +17,7 @@ namespace fs = std::filesystem;
 
 const std::string kSmall = " --size 48x27 --fps 1 --samples 1 --quiet";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ft_farm_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("ft_farm", name); }
 
 TEST(Verify, ReportsExactlyTheMissingTruncatedAndWrongSizeFrames) {
   const fs::path dir = fresh_dir("verify");

@@ -23,8 +23,7 @@ namespace fs = std::filesystem;
 const std::string kSmall = " --size 48x27 --fps 1 --samples 1";
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ft_outdir_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = test::fresh_dir("ft_outdir", name);
   fs::create_directories(dir);
   return dir;
 }

@@ -17,18 +17,7 @@ namespace fs = std::filesystem;
 
 const std::string kSmall = " --size 48x27 --fps 1 --samples 2 --quiet";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ft_render_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("ft_render", name); }
 
 TEST(RenderCommand, ChunksRenderedApartEqualOneRunByteForByte) {
   const fs::path whole = fresh_dir("whole"), parts = fresh_dir("parts");

@@ -48,6 +48,14 @@ inline std::filesystem::path write_temp(const std::string& name, const std::stri
   return file;
 }
 
+// An empty folder for one test: TMPDIR/PREFIX_PID_NAME (removed first if a killed run left it).
+inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
 // The names in `dir`, sorted.
 inline std::vector<std::string> files_in(const std::filesystem::path& dir) {
   std::vector<std::string> names;
