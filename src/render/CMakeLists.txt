@@ -19,6 +19,7 @@ target_link_libraries(flythrough_render PRIVATE ${CMAKE_DL_LIBS})
 set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/pbr.vert
   ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
+  ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)

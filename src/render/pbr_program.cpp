@@ -115,11 +115,78 @@ std::string with_defines(std::string_view source, const std::string& defines) {
   return out;
 }
 
+namespace {
+
+// The embedded file named `name`, with its source-string number for #line; nullptr when unknown.
+const shaders::ShaderFile* find_shader_file(std::string_view name, int* number) {
+  int index = 0;
+  for (const shaders::ShaderFile& file : shaders::kShaderFiles) {
+    ++index;
+    if (name == file.name) {
+      *number = index;
+      return &file;
+    }
+  }
+  return nullptr;
+}
+
+// NAME when `line` is `#include "NAME"` (spaces allowed after '#' and before the quote), else empty.
+std::string_view include_name(std::string_view line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string_view::npos || line[i] != '#') return {};
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string_view::npos || line.substr(i, 7) != "include") return {};
+  const std::size_t open = line.find('"', i + 7);
+  const std::size_t close = open == std::string_view::npos ? open : line.find('"', open + 1);
+  if (close == std::string_view::npos) return {};
+  return line.substr(open + 1, close - open - 1);
+}
+
+std::string piece_text(std::string_view name, bool nested) {
+  int number = 0;
+  const shaders::ShaderFile* file = nested ? nullptr : find_shader_file(name, &number);
+  if (!file) {
+    return std::string("#error ") + (nested ? "nested #include of " : "unknown #include ") +
+           std::string(name) + "\n";
+  }
+  std::string text = "#line 1 " + std::to_string(number) + "\n";
+  for (std::string_view rest = file->text; !rest.empty();) {
+    const std::size_t eol = rest.find('\n');
+    const std::string_view line = rest.substr(0, eol);
+    const std::string_view nested_name = include_name(line);
+    text += nested_name.empty() ? std::string(line) + "\n" : piece_text(nested_name, true);
+    rest = eol == std::string_view::npos ? std::string_view{} : rest.substr(eol + 1);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string expand_includes(std::string_view source) {
+  std::string out;
+  int line_number = 0;
+  for (std::string_view rest = source; !rest.empty();) {
+    const std::size_t eol = rest.find('\n');
+    const std::string_view line = rest.substr(0, eol);
+    ++line_number;
+    const std::string_view name = include_name(line);
+    if (name.empty()) {
+      out += line;
+      if (eol != std::string_view::npos) out += '\n';
+    } else {
+      out += piece_text(name, false);
+      out += "#line " + std::to_string(line_number + 1) + " 0\n";
+    }
+    rest = eol == std::string_view::npos ? std::string_view{} : rest.substr(eol + 1);
+  }
+  return out;
+}
+
 Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
                                      const std::vector<int>& light_types) {
   const std::string defines = pbr_variant_defines(features, light_types);
-  const std::string vs = with_defines(shaders::kPbrVert, defines);
-  const std::string fs = with_defines(shaders::kPbrFrag, defines);
+  const std::string vs = with_defines(expand_includes(shaders::kPbrVert), defines);
+  const std::string fs = with_defines(expand_includes(shaders::kPbrFrag), defines);
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}};
   Result<GlProgram> built = build_program(context, pbr_variant_name(features), stages);
   if (!built) return fail(built.error());

@@ -57,6 +57,14 @@ std::string pbr_variant_name(std::uint32_t features);
 // driver logs keep the file's own line numbers.
 std::string with_defines(std::string_view source, const std::string& defines);
 
+// `source` with each line `#include "NAME"` replaced by the embedded shaders/NAME (kShaderFiles of
+// render/embedded_shaders.h), so each lighting or material feature keeps its GLSL in its own file.
+// The piece is framed by `#line 1 K` (K = its index in kShaderFiles + 1, the "source string" number
+// in driver logs) and `#line N 0` (N = the number of the line after the #include), so logs name
+// both files' own lines. One level: a piece's own #include lines become `#error` lines, as does an
+// unknown NAME, so the compile fails naming it.
+std::string expand_includes(std::string_view source);
+
 // A compiled variant and its uniform locations (-1 where the variant does not use one).
 struct PbrProgram {
   std::uint32_t features = 0;

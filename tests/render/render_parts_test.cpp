@@ -125,9 +125,30 @@ TEST(PbrVariant, DefinesAndNames) {
             "#version 330 core\n#define A\n#line 2\nvoid main() {}\n");
 }
 
+TEST(ExpandIncludes, ReplacesAnIncludeWithThePieceAndKeepsLineNumbers) {
+  const std::string out = expand_includes("#version 330 core\n#include \"tone_map.glsl\"\nvoid main() {}\n");
+  EXPECT_EQ(out.rfind("#version 330 core\n#line 1 ", 0), 0u) << out;
+  EXPECT_NE(out.find("vec3 pbr_neutral(vec3 color)"), std::string::npos) << out;
+  // The line after the #include is line 3 of source string 0, the including file.
+  EXPECT_NE(out.find("#line 3 0\nvoid main() {}\n"), std::string::npos) << out;
+  EXPECT_EQ(out.find("#include"), std::string::npos) << out;
+}
+
+TEST(ExpandIncludes, AnUnknownPieceBecomesAnErrorLineNamingIt) {
+  EXPECT_EQ(expand_includes("  #  include \"missing.glsl\"\nx\n"),
+            "#error unknown #include missing.glsl\n#line 2 0\nx\n");
+  EXPECT_EQ(expand_includes("no includes\nhere"), "no includes\nhere");
+}
+
+TEST(ExpandIncludes, EveryStageShaderExpandsWithoutErrors) {
+  for (const shaders::ShaderFile& file : shaders::kShaderFiles) {
+    EXPECT_EQ(expand_includes(file.text).find("#error"), std::string::npos) << file.name;
+  }
+}
+
 TEST(PbrShaderInterface, ShadersNameEveryLocationAndNoBareNumbers) {
   const std::string vert = shaders::kPbrVert;
-  const std::string frag = shaders::kPbrFrag;
+  const std::string frag = expand_includes(shaders::kPbrFrag);
   EXPECT_FALSE(std::regex_search(vert, std::regex(R"(location\s*=\s*[0-9])")))
       << "attribute locations come from pbr_shader_interface.h";
   for (const char* name : {"ATTRIB_POSITION", "ATTRIB_NORMAL", "ATTRIB_TANGENT", "ATTRIB_TEXCOORD0",
