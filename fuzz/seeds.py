@@ -293,6 +293,28 @@ def version_one():
     return b
 
 
+def draco_huge_counts():
+    """A Draco stream (bitstream 2.2, sequential) whose header declares 2^28 faces: the loader must
+    refuse it from the header, before libdraco allocates for them (docs/robustness.md)."""
+    def varint(n):
+        out = b""
+        while True:
+            low, n = n & 0x7F, n >> 7
+            if not n:
+                return out + bytes([low])
+            out += bytes([low | 0x80])
+    stream = b"DRACO" + bytes([2, 2, 1, 0, 0, 0]) + varint(1 << 28) + varint(3) + bytes([1])
+    b = Builder()
+    view = b.view(stream)
+    pos = b.add("accessors", {"componentType": FLOAT, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]})
+    idx = b.add("accessors", {"componentType": 5125, "count": 3, "type": "SCALAR"})
+    b.doc["extensionsUsed"] = b.doc["extensionsRequired"] = ["KHR_draco_mesh_compression"]
+    draco = {"KHR_draco_mesh_compression": {"bufferView": view, "attributes": {"POSITION": 0}}}
+    mesh = b.mesh([{"attributes": {"POSITION": pos}, "indices": idx, "extensions": draco}])
+    b.scene([b.node(mesh=mesh)])
+    return b
+
+
 SEEDS = {
     "triangle.gltf": lambda: triangle().gltf_embedded(),
     "triangle.glb": lambda: triangle().glb(),
@@ -310,6 +332,7 @@ SEEDS = {
 HOSTILE_SEEDS = {
     "hostile-values.glb": lambda: hostile_values().glb(),
     "version-one.gltf": lambda: version_one().gltf_embedded(),
+    "draco-huge-counts.glb": lambda: draco_huge_counts().glb(),
 }
 
 

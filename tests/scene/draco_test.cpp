@@ -1,6 +1,7 @@
 // KHR_draco_mesh_compression: a mesh compressed here with libdraco's encoder decodes to the same
 // triangles, within the quantization the encoder was asked for.
 #include "gltf_builder.h"
+#include "scene/detail/draco_header.h"
 
 #include <draco/compression/encode.h>
 #include <draco/mesh/triangle_soup_mesh_builder.h>
@@ -22,7 +23,8 @@ struct Encoded {
   int position_id = 0, normal_id = 0, uv_id = 0;
 };
 
-Encoded encode_grid() {
+// method: draco::MESH_SEQUENTIAL_ENCODING, MESH_EDGEBREAKER_ENCODING, or -1 for the encoder's choice.
+Encoded encode_grid(int method = -1) {
   draco::TriangleSoupMeshBuilder builder;
   builder.Start(kCells * kCells * 2);
   const int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
@@ -45,6 +47,7 @@ Encoded encode_grid() {
   }
   std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
   draco::Encoder encoder;
+  if (method >= 0) encoder.SetEncodingMethod(method);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, 16);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, 10);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::TEX_COORD, 12);
@@ -133,6 +136,56 @@ TEST(Draco, CorruptDataAndBadIdsAreErrors) {
   r = load(draco_scene(bad_id));
   ASSERT_FALSE(r);
   EXPECT_NE(r.scene.error().what.find("no attribute with id 42"), std::string::npos) << r.scene.error().message();
+}
+
+TEST(DracoHeader, DeclaredCountsAreTheDecodedOnes) {
+  for (const int method : {draco::MESH_SEQUENTIAL_ENCODING, draco::MESH_EDGEBREAKER_ENCODING}) {
+    const Encoded e = encode_grid(method);
+    const Result<detail::DracoCounts> counts = detail::read_draco_counts(e.bytes);
+    ASSERT_TRUE(counts) << "method " << method << ": " << counts.error().what;
+    EXPECT_EQ(counts->edgebreaker, method == draco::MESH_EDGEBREAKER_ENCODING);
+    EXPECT_EQ(counts->faces, e.faces) << "method " << method;
+    // Sequential streams store the points; edgebreaker its connectivity's vertices (at least the
+    // grid's 121 corners) plus one per split symbol (at most one per face).
+    const std::uint64_t corners = (kCells + 1) * (kCells + 1);
+    if (method == draco::MESH_SEQUENTIAL_ENCODING) {
+      EXPECT_EQ(counts->vertices, e.points);
+    } else {
+      EXPECT_GE(counts->vertices, corners);
+      EXPECT_LE(counts->vertices, corners + e.faces);
+    }
+  }
+}
+
+TEST(DracoHeader, NotDracoTruncatedOrContradictoryHeadersAreErrors) {
+  const Encoded e = encode_grid(draco::MESH_EDGEBREAKER_ENCODING);
+  std::vector<std::uint8_t> bytes = e.bytes;
+  bytes[0] = 'X';
+  EXPECT_EQ(detail::read_draco_counts(bytes).error().what, "not a Draco stream (no DRACO header)");
+  bytes = e.bytes;
+  bytes[7] = 0;  // encoder type 0: a point cloud
+  EXPECT_EQ(detail::read_draco_counts(bytes).error().what, "Draco stream is not a triangle mesh (encoder type 0)");
+  bytes.assign(e.bytes.begin(), e.bytes.begin() + 13);
+  EXPECT_EQ(detail::read_draco_counts(bytes).error().what, "Draco stream ends inside its header");
+}
+
+// A stream whose header declares 2^28 faces (the rest unchanged, so the file stays ~1 KB) is
+// refused from its header, before libdraco allocates ~13 GB for them.
+TEST(Draco, HugeDeclaredCountsAreRefusedBeforeDecoding) {
+  Encoded e = encode_grid(draco::MESH_SEQUENTIAL_ENCODING);
+  // Bitstream 2.2, no metadata: the face count is the varint right after the 11-byte header.
+  ASSERT_EQ(e.bytes[5], 2);
+  ASSERT_EQ(e.bytes[6], 2);
+  ASSERT_EQ(e.bytes[11], 0x80 | (200 & 0x7f));  // 200 faces: two varint bytes
+  ASSERT_EQ(e.bytes[12], 200 >> 7);
+  const std::uint8_t huge[] = {0x80, 0x80, 0x80, 0x80, 0x01};  // 2^28
+  e.bytes.erase(e.bytes.begin() + 11, e.bytes.begin() + 13);
+  e.bytes.insert(e.bytes.begin() + 11, std::begin(huge), std::end(huge));
+  const SceneLoadResult r = load(draco_scene(e));
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.scene.error().where, "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression");
+  EXPECT_NE(r.scene.error().what.find("Draco decoder (268435456 faces, 121 vertices declared) needs"),
+            std::string::npos) << r.scene.error().message();
 }
 
 }  // namespace

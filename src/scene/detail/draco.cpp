@@ -1,6 +1,7 @@
 #include "scene/detail/draco.h"
 
 #include "scene/detail/accessor.h"
+#include "scene/detail/draco_header.h"
 
 #include <draco/compression/decode.h>
 #include <draco/core/decoder_buffer.h>
@@ -26,6 +27,25 @@ bool is_integer_type(draco::DataType t) {
   return t != draco::DT_FLOAT32 && t != draco::DT_FLOAT64 && t != draco::DT_BOOL && t != draco::DT_INVALID;
 }
 
+// What libdraco allocates for its own work before we see the mesh, per declared face and vertex:
+// the corner table's corner-to-vertex and opposite-corner arrays (3 x 4 B each per face), the
+// mesh's faces (12 B), the decoder's per-face bookkeeping (4-8 B), and per vertex its corner
+// (4 B), valence and hole flags and point map (about 12 B). Decoded attribute values are charged
+// separately, once known.
+constexpr std::size_t kDracoBytesPerFace = 48;
+constexpr std::size_t kDracoBytesPerVertex = 16;
+
+// Charges what the stream's declared counts make libdraco allocate, before it runs: a 1 KB stream
+// may declare 2^28 faces.
+bool charge_declared_counts(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::string& where) {
+  const Result<DracoCounts> counts = read_draco_counts(bytes);
+  if (!counts) return ctx.fail(where, counts.error().what);
+  const std::uint64_t declared = counts->faces * kDracoBytesPerFace + counts->vertices * kDracoBytesPerVertex;
+  return ctx.charge(static_cast<std::size_t>(declared), where,
+                    "Draco decoder (" + std::to_string(counts->faces) + " faces, " +
+                        std::to_string(counts->vertices) + " vertices declared)");
+}
+
 }  // namespace
 
 bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
@@ -42,6 +62,7 @@ bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
   std::span<const std::uint8_t> bytes;
   if (!view_bytes(ctx, model, ext.Get("bufferView").GetNumberAsInt(), ewhere, bytes)) return false;
 
+  if (!charge_declared_counts(ctx, bytes, ewhere)) return false;
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   draco::Decoder decoder;
