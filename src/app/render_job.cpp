@@ -1,6 +1,7 @@
 #include "app/render_job.h"
 
 #include "app/frame_spec.h"
+#include "motion/arc_length_spec.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -42,6 +43,7 @@ SequenceRecord job_record(const LoadedInputs& inputs, const std::vector<int>& jo
   record.channels = arguments.background.transparent ? 4 : 3;
   record.scene = inputs.scene_identity;
   record.path = inputs.path_identity;
+  if (arguments.arc_length) record.arc_length = describe(*arguments.arc_length);
   return record;
 }
 

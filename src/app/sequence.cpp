@@ -66,7 +66,9 @@ std::string sequence_json(const SequenceRecord& r) {
       {"scene", identity_json(r.scene)},
       {"path", identity_json(r.path)},
   };
-  return json.dump(2) + "\n";
+  Json out = json;
+  if (!r.arc_length.empty()) out["arc_length"] = r.arc_length;
+  return out.dump(2) + "\n";
 }
 
 Result<SequenceRecord> read_sequence_json(const std::string& file) {
@@ -94,6 +96,7 @@ Result<SequenceRecord> read_sequence_json(const std::string& file) {
   r.passes = read.get<std::vector<std::string>>("/passes");
   r.scene = {read.get<std::string>("/scene/name"), read.get<std::string>("/scene/hash")};
   r.path = {read.get<std::string>("/path/name"), read.get<std::string>("/path/hash")};
+  if (root.contains("arc_length")) r.arc_length = read.get<std::string>("/arc_length");
   if (read.error) return fail(*read.error);
   if (r.width < 1 || r.height < 1 || (r.channels != 3 && r.channels != 4) || r.grid_frames < 0)
     return fail(file, "(root)", "w, h, channels or grid_frames out of range");

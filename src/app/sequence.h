@@ -35,6 +35,10 @@ struct SequenceRecord {
   std::string format = "png";
   std::vector<std::string> passes{"color"};
   InputIdentity scene, path;
+  // --arc-length as canonical text (motion/arc_length_spec.h describe), "" when the path's own
+  // method was used: the frames depend on it, so `verify` rebuilds the path with it. Written
+  // only when set, so records of jobs without it read as before.
+  std::string arc_length;
 };
 
 inline constexpr int kSequenceFormatVersion = 1;

@@ -71,10 +71,11 @@ std::string slurp(const fs::path& file) {
 // Given inputs: do their hashes and the cameras.json they give match the folder? Exit code.
 int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std::vector<int>& job) {
   const std::string size = std::to_string(record.width) + "x" + std::to_string(record.height);
-  auto arguments = check_arguments({o.inputs, size, "grey", false, ""});
+  // The job's --arc-length, if it had one: the cameras depend on it.
+  auto arguments = check_arguments({o.inputs, size, "grey", false, record.arc_length});
   // The job's aspect: an orbit of a scene alone is framed for the size it was rendered at.
   const double aspect = double(record.width) / record.height;
-  auto inputs = arguments ? load_inputs(arguments->files, {o.scene_index, record.fps, true, std::nullopt, false, aspect})
+  auto inputs = arguments ? load_inputs(arguments->files, {o.scene_index, record.fps, true, arguments->arc_length, false, aspect})
                           : Result<LoadedInputs>(fail(arguments.error()));
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";

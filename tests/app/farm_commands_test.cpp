@@ -62,6 +62,31 @@ TEST(Verify, ChecksGivenInputsAndCannotCheckWithoutARecord) {
   fs::remove_all(dir);
 }
 
+// A job rendered with --arc-length records it, and verify rebuilds the path with it: its cameras
+// (the default path's, through a coarse table) differ from the path's own method's in the last digits.
+TEST(Verify, UsesTheArcLengthMethodTheJobRecords) {
+  const fs::path dir = fresh_dir("arc-length");
+  const std::string method = "chord-table:8:linear";
+  ASSERT_EQ(run_flythrough("render -o " + dir.string() + kSmall + " --frames 0-3 --arc-length " + method).exit_code, 0);
+  const Result<SequenceRecord> record = read_sequence_json((dir / "sequence.json").string());
+  ASSERT_TRUE(record) << record.error().message();
+  EXPECT_NE(record->arc_length.find("chord-table"), std::string::npos) << record->arc_length;
+  const fs::path path = fs::path(FLYTHROUGH_SOURCE_DIR) / "scenes" / "default.path.json";
+  const fs::path scene = fs::path(FLYTHROUGH_SOURCE_DIR) / "scenes" / "default.glb";
+  const auto same = run_flythrough("verify " + dir.string() + " " + scene.string() + " " + path.string());
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  // The record is what verify goes by: without it, the path's own method gives other cameras.
+  std::string text = slurp(dir / "sequence.json");
+  const std::size_t line = text.find("  \"arc_length\"");  // keys are sorted: it comes first
+  ASSERT_NE(line, std::string::npos) << text;
+  text.erase(line, text.find('\n', line) + 1 - line);
+  std::ofstream(dir / "sequence.json", std::ios::binary) << text;
+  const auto without = run_flythrough("verify " + dir.string() + " " + scene.string() + " " + path.string());
+  EXPECT_EQ(without.exit_code, 1) << without.err;
+  EXPECT_NE(without.err.find("cameras.json: does not match"), std::string::npos) << without.err;
+  fs::remove_all(dir);
+}
+
 TEST(Chunks, SequenceJsonRecordsTheJobNotTheChunk) {
   const fs::path dir = fresh_dir("record");
   ASSERT_EQ(run_flythrough("render -o " + dir.string() + kSmall + " --frames 0-20:2 --chunk 2/3").exit_code, 0);
