@@ -85,11 +85,13 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
   o.distance_ = spec.distance.value_or(o.length_ / 20);
   o.settings_ = settings;
   o.roll_ = roll_curve(spec.roll);
-  o.build_table();
   switch (o.mode_) {
     case OrientationMode::Follow:
     case OrientationMode::LookAhead:
-    case OrientationMode::CenterOfInterest: o.fill_direct_frames(); break;
+    case OrientationMode::CenterOfInterest: o.build_direct_frames(); return o;
+    default: o.build_table(); break;
+  }
+  switch (o.mode_) {
     case OrientationMode::Frenet:
       if (!o.fill_frenet_frames()) {
         // Straight everywhere: the notes' frame does not exist, so frenet is follow.
@@ -123,27 +125,73 @@ void Orientation::build_table() {
   for (const auto& sample : table_) table_s_.push_back(sample.s);
 }
 
-// follow, look-ahead and center-of-interest: each frame by the direct rule, falling back to the one
-// before it.
-void Orientation::fill_direct_frames() {
+// follow, look-ahead and center-of-interest: each sample's frame by the direct rule, falling back
+// to the one before it; only sample 0 and the samples that fell back are kept.
+void Orientation::build_direct_frames() {
   const double tol = settings_.parallel_tolerance;
   const MotionCurve& c = *curve_;
-  auto& table = table_;
-  for (size_t k = 0; k < table.size(); ++k) {
-    if (k == 0) {
-      // No frame before the first: its fallbacks are the tangent and the fixed axes.
-      const dvec3 t = c.unit_tangent(0);
-      dvec3 forward = t;
-      if (mode_ != OrientationMode::Follow) {
-        const dvec3 w = aim_point(0).value() - c.position(0);
-        if (glm::length(w) > 1e-12 * c.scale()) forward = glm::normalize(w);
-      }
-      const auto up = perpendicular_unit(world_up_, forward, tol);
-      table[0].frame = orthonormal(forward, up ? *up : first_frame_up(forward, tol));
+  knot_s_.reserve(std::size_t(c.segment_count()) + 1);
+  for (int i = 0; i <= c.segment_count(); ++i) knot_s_.push_back(arc_->s_at(i));
+  // No frame before the first: its fallbacks are the tangent and the fixed axes.
+  const dvec3 t = c.unit_tangent(0);
+  dvec3 forward = t;
+  if (mode_ != OrientationMode::Follow) {
+    const dvec3 w = aim_point(0).value() - c.position(0);
+    if (glm::length(w) > 1e-12 * c.scale()) forward = glm::normalize(w);
+  }
+  const auto up = perpendicular_unit(world_up_, forward, tol);
+  CameraFrame before = orthonormal(forward, up ? *up : first_frame_up(forward, tol));
+  fallback_frames_.emplace_back(0, before);
+  for (size_t k = 1; k < direct_sample_count(); ++k) {
+    const double s = direct_sample_s(k), param = direct_sample_param(k);
+    if (auto frame = direct_frame(s, param)) {
+      before = *frame;
     } else {
-      table[k].frame = direct_or_fallback(table[k].s, table[k].param, k - 1);
+      before = direct_or_fallback(s, param, before);
+      fallback_frames_.emplace_back(k, before);
     }
   }
+}
+
+size_t Orientation::direct_sample_count() const {
+  return (knot_s_.size() - 1) * size_t(std::max(1, settings_.samples_per_segment)) + 1;
+}
+
+// build_table's sample k: segment i's samples 1..per (segment 0 also has sample 0 at its start).
+double Orientation::direct_sample_s(size_t k) const {
+  const size_t per = size_t(std::max(1, settings_.samples_per_segment));
+  const size_t i = k == 0 ? 0 : (k - 1) / per, j = k - i * per;
+  const double s0 = knot_s_[i], s1 = knot_s_[std::min(i + 1, knot_s_.size() - 1)];
+  return j == per ? s1 : s0 + (s1 - s0) * double(j) / double(per);
+}
+
+double Orientation::direct_sample_param(size_t k) const {
+  const size_t per = size_t(std::max(1, settings_.samples_per_segment));
+  const size_t i = k == 0 ? 0 : (k - 1) / per, j = k - i * per;
+  return j == 0 ? double(i) : j == per ? double(i + 1) : arc_->param_at(direct_sample_s(k));
+}
+
+// last_break_at_or_before over the samples' arc lengths, which never decrease with k.
+size_t Orientation::direct_sample_before(double s) const {
+  size_t low = 0, count = direct_sample_count();  // find the first k with s < s_k
+  while (count > 0) {
+    const size_t half = count / 2;
+    if (!(s < direct_sample_s(low + half))) {
+      low += half + 1;
+      count -= half + 1;
+    } else {
+      count = half;
+    }
+  }
+  return low == 0 ? 0 : low - 1;
+}
+
+CameraFrame Orientation::direct_sample_frame(size_t k) const {
+  const auto kept = std::lower_bound(fallback_frames_.begin(), fallback_frames_.end(), k,
+                                     [](const auto& entry, size_t index) { return entry.first < index; });
+  if (kept != fallback_frames_.end() && kept->first == k) return kept->second;
+  // Not kept: the direct rule did not need the frame before it here.
+  return *direct_frame(direct_sample_s(k), direct_sample_param(k));
 }
 
 // Raw Frenet up at each sample (invalid on straight spans), its sign made continuous, the nearest
@@ -225,10 +273,23 @@ std::optional<dvec3> Orientation::aim_point(double s) const {
   return std::nullopt;
 }
 
-// follow, look-ahead and center-of-interest: the direct rule, falling back to the table frame
-// before s where the rule is degenerate.
-CameraFrame Orientation::direct_or_fallback(double s, double param, size_t k) const {
-  const CameraFrame& before = table_[k].frame;
+// follow, look-ahead and center-of-interest: the direct rule; nullopt where it is degenerate and
+// needs the frame before.
+std::optional<CameraFrame> Orientation::direct_frame(double s, double param) const {
+  dvec3 forward = curve_->unit_tangent(param);
+  if (auto aim = aim_point(s)) {
+    const dvec3 w = *aim - curve_->position(param);
+    if (!(glm::length(w) > 1e-12 * std::max(curve_->scale(), glm::length(*aim)))) return std::nullopt;
+    forward = glm::normalize(w);
+  }
+  const auto up = perpendicular_unit(world_up_, forward, settings_.parallel_tolerance);
+  if (!up) return std::nullopt;
+  return orthonormal(forward, *up);
+}
+
+// The direct rule, falling back to the sample frame `before` s where the rule is degenerate.
+CameraFrame Orientation::direct_or_fallback(double s, double param, const CameraFrame& before) const {
+  if (auto frame = direct_frame(s, param)) return *frame;
   const double tol = settings_.parallel_tolerance;
   dvec3 forward = curve_->unit_tangent(param);
   if (auto aim = aim_point(s)) {
@@ -294,6 +355,7 @@ CameraFrame Orientation::rmf_frame(double s, double param, size_t k) const {
 }
 
 CameraFrame Orientation::unrolled_frame(double s, double param) const {
+  if (!knot_s_.empty()) return direct_or_fallback(s, param, direct_sample_frame(direct_sample_before(s)));
   const size_t k = sample_before(s);
   switch (mode_) {
     case OrientationMode::Frenet: return frenet_frame(s, param, k);
@@ -305,7 +367,7 @@ CameraFrame Orientation::unrolled_frame(double s, double param) const {
       }
       return frame;
     }
-    default: return direct_or_fallback(s, param, k);
+    default: return direct_or_fallback(s, param, table_[k].frame);  // not reached: direct modes return above
   }
 }
 

@@ -66,11 +66,21 @@ class Orientation {
   };
 
   void build_table();
-  void fill_direct_frames();
+  void build_direct_frames();
   bool fill_frenet_frames();
   void fill_rotation_minimizing_frames();
   CameraFrame unrolled_frame(double s, double param) const;
-  CameraFrame direct_or_fallback(double s, double param, size_t k) const;
+  std::optional<CameraFrame> direct_frame(double s, double param) const;
+  CameraFrame direct_or_fallback(double s, double param, const CameraFrame& before) const;
+  // The direct modes keep no table: sample k's arc length and parameter are recomputed from the
+  // knots' arc lengths by build_table's formula, and its frame by the direct rule, except where
+  // the rule needed the frame before (stored in fallback_frames_): the same frames in ~1/40 of
+  // the memory (8 bytes per knot instead of ~5 KB).
+  size_t direct_sample_count() const;
+  double direct_sample_s(size_t k) const;
+  double direct_sample_param(size_t k) const;
+  size_t direct_sample_before(double s) const;
+  CameraFrame direct_sample_frame(size_t k) const;
   CameraFrame frenet_frame(double s, double param, size_t k) const;
   CameraFrame rmf_frame(double s, double param, size_t k) const;
   size_t sample_before(double s) const;
@@ -88,6 +98,9 @@ class Orientation {
   std::vector<Sample> table_;
   std::vector<double> table_s_;
   std::vector<long> prev_valid_, next_valid_;  // frenet: nearest usable samples, -1 if none
+  std::vector<double> knot_s_;  // direct modes: arc length at each knot
+  std::vector<std::pair<size_t, CameraFrame>> fallback_frames_;  // direct modes: sample 0 and
+                                                                 // degenerate samples, by index
   std::optional<MonotoneCubic> roll_;
 };
 
