@@ -67,12 +67,7 @@ in vec4 v_color0;
 
 out vec4 frag_color;  // premultiplied display (sRGB-encoded) color, alpha = coverage
 
-#ifdef HAS_UV
-vec2 slot_uv(int slot) {
-  vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv0;
-  return (u_uv_transform[slot] * vec3(uv, 1.0)).xy;
-}
-#endif
+#include "surface_normal.glsl"
 
 vec3 fresnel_schlick(vec3 f0, float v_dot_h) {
   float m = 1.0 - v_dot_h;
@@ -104,29 +99,7 @@ vec2 environment_brdf(float roughness, float n_dot_v) {
 }
 
 #include "tone_map.glsl"
-
-// The shading normal (and the geometric one) for the face the camera sees.
-vec3 shading_normal() {
-  vec3 ng = v_normal;
-  float len = length(ng);
-  ng = len > 1e-20 ? ng / len : vec3(0.0, 0.0, 1.0);
-  // Back faces of double-sided materials are lit as their own front.
-  float side = (u_double_sided && !gl_FrontFacing) ? -1.0 : 1.0;
-#ifdef HAS_NORMAL_TEXTURE
-  vec3 t = v_tangent.xyz - ng * dot(ng, v_tangent.xyz);
-  float tlen = length(t);
-  if (tlen > 1e-20) {
-    t /= tlen;
-    vec3 b = cross(ng, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 tn = texture(u_normal_texture, slot_uv(2)).xyz * 2.0 - 1.0;
-    tn.xy *= u_normal_scale;
-    vec3 n = mat3(t, b, ng) * tn;
-    float nlen = length(n);
-    if (nlen > 1e-20) return side * (n / nlen);
-  }
-#endif
-  return side * ng;
-}
+#include "linear_output.glsl"
 
 void main() {
   vec4 base = u_base_color_factor;
@@ -225,5 +198,5 @@ void main() {
   color += emissive;
 #endif  // UNLIT
 
-  frag_color = vec4(display(color) * base.a, base.a);
+  frag_color = vec4(output_color(color) * base.a, base.a);
 }

@@ -28,13 +28,22 @@ Status FrameWriter::submit(std::string path, Image&& image) {
   if (std::string problem = image_problem(image); !problem.empty()) return cannot_write(path, problem);
   if (std::string problem = png_options_problem(options_.png); !problem.empty())
     return cannot_write(path, problem);
+  return queue_job(Job{0, std::move(path), std::move(image), {}});
+}
+
+Status FrameWriter::submit_task(std::string path, std::function<Status()> write) {
+  return queue_job(Job{0, std::move(path), Image{}, std::move(write)});
+}
+
+Status FrameWriter::queue_job(Job job) {
   std::unique_lock lock(mutex_);
   has_space_.wait(lock, [&] {
     return failed_ || closing_ || queue_.size() < static_cast<size_t>(queue_capacity_);
   });
-  if (failed_) return fail("", "", "frame " + path + " not written: an earlier frame failed: " + first_failure_);
-  if (closing_) return fail("", "", "frame " + path + " not written: the frame writer was already finished");
-  queue_.push_back(Job{counts_.submitted++, std::move(path), std::move(image)});
+  if (failed_) return fail("", "", "frame " + job.path + " not written: an earlier frame failed: " + first_failure_);
+  if (closing_) return fail("", "", "frame " + job.path + " not written: the frame writer was already finished");
+  job.sequence = counts_.submitted++;
+  queue_.push_back(std::move(job));
   lock.unlock();
   has_job_.notify_one();
   return {};
@@ -89,11 +98,12 @@ void FrameWriter::run_encoder() {
 
     Status status;
     try {
-      status = write_png(job.path, job.image, options_.png, options_.file);
+      status = job.write ? job.write() : write_png(job.path, job.image, options_.png, options_.file);
     } catch (const std::exception& e) {  // an escaped exception would terminate the program
       status = cannot_write(job.path, e.what());
     }
     job.image = Image{};
+    job.write = nullptr;  // frees the task's pixels before the next job
 
     bool stopped = false;
     {

@@ -1,4 +1,4 @@
-// FrameWriter: encodes and writes PNG frames on background threads while the renderer draws the
+// FrameWriter: encodes and writes PNG frames (or any other file, through submit_task) on background threads while the renderer draws the
 // next ones. The queue is bounded, so a 10,000-frame render holds at most
 // queue_capacity + threads images (plus the one the caller is filling) however slow the disk is:
 // submit() blocks while the queue is full. Every file is written atomically (atomic_file.h). The
@@ -20,6 +20,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -54,6 +55,9 @@ class FrameWriter {
   // on), finish() was called, or an earlier frame failed (the error then quotes that failure).
   // Safe to call from several threads.
   [[nodiscard]] Status submit(std::string path, Image&& image);
+  // Queues `write`, which encodes and writes the file at `path` (a JPEG, an EXR, a pass image) and
+  // owns its pixels, under the same rules: bounded queue, first failure stops the writer.
+  [[nodiscard]] Status submit_task(std::string path, std::function<Status()> write);
 
   // Waits until every queued frame is written or dropped and stops the threads. Returns the first
   // failure in submission order among the frames attempted, or ok. Calling it again returns the
@@ -69,7 +73,9 @@ class FrameWriter {
     uint64_t sequence = 0;
     std::string path;
     Image image;
+    std::function<Status()> write;  // set: submit_task's job, else a PNG of `image`
   };
+  [[nodiscard]] Status queue_job(Job job);  // submit's wait and push
 
   void run_encoder();
   void record_failure(uint64_t sequence, std::string error);  // needs mutex_ held

@@ -20,6 +20,9 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/pbr.vert
   ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
   ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/linear_output.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/surface_normal.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/passes.frag
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
@@ -39,6 +42,7 @@ target_sources(flythrough_render PRIVATE
   pbr_program.cpp
   scene_renderer.cpp
   scene_pass.cpp
+  pass_outputs.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_base)
+target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_image flythrough_base)

@@ -58,6 +58,7 @@ struct DrawItem {
   int primitive = 0;
   int material = 0;
   int program = 0;  // the renderer's program variant; 0 until it assigns one
+  int node = -1;    // the glTF node that placed it (DrawInstance::node): the dataset passes' object id
   glm::dmat4 world{1.0};
   glm::dmat3 normal_world{1.0};  // inverse transpose of the world matrix' 3x3
   bool flips_winding = false;

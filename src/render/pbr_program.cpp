@@ -52,6 +52,7 @@ void find_uniforms(PbrProgram& p) {
   p.uv_set = g.uniform_location("u_uv_set[0]");
   p.exposure = g.uniform_location("u_exposure");
   p.tone_mapper = g.uniform_location("u_tone_mapper");
+  p.linear_output = g.uniform_location("u_linear_output");
 }
 
 }  // namespace
@@ -183,10 +184,10 @@ std::string expand_includes(std::string_view source) {
 }
 
 Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
-                                     const std::vector<int>& light_types) {
+                                     const std::vector<int>& light_types, std::string_view fragment) {
   const std::string defines = pbr_variant_defines(features, light_types);
   const std::string vs = with_defines(expand_includes(shaders::kPbrVert), defines);
-  const std::string fs = with_defines(expand_includes(shaders::kPbrFrag), defines);
+  const std::string fs = with_defines(expand_includes(fragment.empty() ? shaders::kPbrFrag : fragment), defines);
   const ShaderStage stages[] = {{GL_VERTEX_SHADER, vs}, {GL_FRAGMENT_SHADER, fs}};
   Result<GlProgram> built = build_program(context, pbr_variant_name(features), stages);
   if (!built) return fail(built.error());

@@ -74,12 +74,14 @@ struct PbrProgram {
   GLint occlusion_strength = -1, emissive = -1, alpha_cutoff = -1, double_sided = -1;
   GLint uv_transform = -1, uv_set = -1;
   GLint exposure = -1, tone_mapper = -1;
+  GLint linear_output = -1;  // shaders/linear_output.glsl
 };
 
 // Compiles shaders/pbr.vert + pbr.frag (embedded) for `features` and `light_types`, binds the
 // uniform blocks and the material samplers to pbr_shader_interface.h's binding points and units.
+// `fragment`: another embedded fragment stage in place of pbr.frag (the dataset passes' passes.frag).
 Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
-                                     const std::vector<int>& light_types);
+                                     const std::vector<int>& light_types, std::string_view fragment = {});
 
 // The transparent-output pass (shaders/fullscreen.vert + unpremultiply.frag), reading the frame
 // from texture unit pbr::kStagingTextureUnit.

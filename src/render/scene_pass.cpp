@@ -1,5 +1,7 @@
 #include "render/scene_renderer_impl.h"
 
+#include "render/pass_outputs.h"
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -50,6 +52,7 @@ void SceneRenderer::Impl::draw_items(const std::vector<const DrawItem*>& items, 
       gl.UseProgram(program.program.id());
       gl.Uniform1f(program.exposure, options.exposure);
       gl.Uniform1i(program.tone_mapper, tone_mapper_index);
+      gl.Uniform1i(program.linear_output, options.linear_output ? 1 : 0);
       state.program = item->program;
       state.material = -1;  // material uniforms live in the program
     }
@@ -147,7 +150,8 @@ void SceneRenderer::Impl::begin_scene_pass(GLuint destination, int width, int he
     gl.DepthFunc(GL_LESS);
   }
   // The framebuffer holds display values (no GL_FRAMEBUFFER_SRGB), so the background is exact.
-  const glm::vec3 background = glm::clamp(options.background_srgb, 0.0f, 1.0f);
+  glm::vec3 background = glm::clamp(options.background_srgb, 0.0f, 1.0f);
+  if (options.linear_output) background = linear_background(background);  // pass_outputs.h
   if (options.transparent) {
     gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   } else {
@@ -255,7 +259,8 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
   draw_opaque(frame);
   draw_blend(frame);
   end_scene_pass(frame.reversed_z);
-  const Status ok = options.transparent ? unpremultiply_pass(destination, width, height) : Status();
+  // Linear output stays premultiplied, as OpenEXR stores alpha.
+  const Status ok = options.transparent && !options.linear_output ? unpremultiply_pass(destination, width, height) : Status();
   gl.BindFramebuffer(GL_FRAMEBUFFER, destination);
   gl.Viewport(0, 0, width, height);
   gl.BindVertexArray(0);

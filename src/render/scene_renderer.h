@@ -96,6 +96,10 @@ struct RendererOptions {
   // Scene lights beyond this are dropped at create() (a warning says so), 1..255: the Lights uniform
   // block must fit GL 3.3's 16 KiB.
   int max_lights = 16;
+  // Write premultiplied linear radiance times exposure, before tone mapping and sRGB encoding (into
+  // a float target: pass_outputs.h, `render --format exr`); the background is cleared to its linear
+  // value and transparent output stays premultiplied.
+  bool linear_output = false;
 };
 
 class SceneRenderer {
@@ -124,6 +128,9 @@ class SceneRenderer {
   // `width` x `height` pixels from its lower-left corner. It needs a depth buffer; transparent
   // output from a multisampled one needs RGBA8 color (the resolve blit copies into RGBA8).
   [[nodiscard]] Status draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
+  // The dataset passes (pass_outputs.h: world normal + depth into color attachment 0, object id into
+  // attachment 1) of the same frame into the bound framebuffer, single-sample; PassTarget calls it.
+  [[nodiscard]] Status draw_passes_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
 
   struct Stats {
     std::size_t draw_calls = 0;  // glDrawElements calls of the scene (culled draws not counted)

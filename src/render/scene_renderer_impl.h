@@ -90,6 +90,10 @@ struct SceneRenderer::Impl {
   Status ensure_programs(const std::vector<Light>& frame);
 
   Status render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);
+  // The dataset passes (pass_outputs.cpp), with pass_programs[i] built from programs[i]'s features.
+  std::vector<PbrProgram> pass_programs;
+  Status render_passes(GLuint destination, int width, int height, const ViewCamera& camera);
+  void draw_pass_items(const FrameCamera& frame);
   FrameCamera frame_camera(const ViewCamera& camera, int width, int height, bool float_depth) const;
   Status upload_frame_uniforms(const FrameCamera& frame);
   void begin_scene_pass(GLuint destination, int width, int height, bool reversed_z);

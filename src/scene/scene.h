@@ -165,6 +165,7 @@ struct Texture {
 struct DrawInstance {
   int primitive = 0;        // index into Scene::primitives
   int node = -1;            // the glTF node index, for names and debugging
+  std::string node_name;    // that node's name ("" when it has none): the dataset passes' id table
   glm::mat4 world{1.0f};    // local-to-world
   bool flips_winding = false;  // det(world) < 0: front faces wind clockwise; the renderer flips
 };

@@ -201,6 +201,7 @@ bool Converter::visit(std::size_t i, const glm::dmat4& world) {
       DrawInstance d;
       d.primitive = p;
       d.node = static_cast<int>(i);
+      d.node_name = node.name;
       d.world = glm::mat4(world);
       d.flips_winding = flips;
       scene_.draws.push_back(d);
