@@ -10,11 +10,13 @@
 
 namespace flythrough {
 
-std::string frame_file_name(int frame, int frame_count) {
+std::string frame_file_name(int frame, int frame_count) { return frame_file_name(frame, frame_count, ".png"); }
+
+std::string frame_file_name(int frame, int frame_count, std::string_view suffix) {
   const int digits = std::max(5, static_cast<int>(std::to_string(std::max(0, frame_count - 1)).size()));
   std::string number = std::to_string(frame);
   if (static_cast<int>(number.size()) < digits) number.insert(0, size_t(digits) - number.size(), '0');
-  return "frame_" + number + ".png";
+  return "frame_" + number + std::string(suffix);
 }
 
 namespace {
@@ -70,19 +72,29 @@ void write(std::string& out, const Json& value, const std::string& indent) {
   out += value.is_object() ? '}' : ']';
 }
 
+void add_dataset_fields(Json& document, const DatasetFields& dataset) {
+  if (dataset.depth_scale > 0) document["depth_unit_scale_factor"] = dataset.depth_scale;
+  if (dataset.object_ids.empty()) return;
+  Json& ids = document["object_ids"] = Json::object();
+  for (const auto& [id, name] : dataset.object_ids) ids[std::to_string(id)] = name;
+}
+
 }  // namespace
 
 std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> selected,
-                         int count) {
+                         int count, const DatasetFields& dataset) {
   const bool animated_fov = !path.spec().fov_keys.empty();
   Json document = Json::object();
   if (!animated_fov) add_intrinsics(document, path.spec().fov, width, height);
+  add_dataset_fields(document, dataset);
   Json& frames = document["frames"] = Json::array();
   for (const int k : selected) {
     const CameraSample c = path.at(k / fps);
     const dvec3 right = c.frame.right(), up = c.frame.up, back = -c.frame.forward;
     Json frame = Json::object();
-    frame["file_path"] = frame_file_name(k, count);
+    if (dataset.blender) frame["file_path"] = "./" + frame_file_name(k, count, "");
+    for (const FrameFile& file : dataset.files)
+      if (!dataset.blender) frame[file.key] = frame_file_name(k, count, file.suffix);
     if (animated_fov) add_intrinsics(frame, c.fov_deg, width, height);
     frame["time"] = c.t;
     frame["transform_matrix"] = Json::array({Json::array({right.x, up.x, back.x, c.position.x}),

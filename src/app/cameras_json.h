@@ -9,18 +9,39 @@
 //   std::string text = cameras_json(path, 30, 1280, 720, job_frames, grid_frames);
 #pragma once
 
+#include "app/output_spec.h"
 #include "motion/camera_path.h"
 
 #include <span>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 namespace flythrough {
 
 std::string frame_file_name(int frame, int frame_count);  // frame_00042.png (>= 5 digits)
+// frame_00042 + suffix: ".jpg", ".depth.exr", ... (output_spec.h lists them)
+std::string frame_file_name(int frame, int frame_count, std::string_view suffix);
+
+// What a dataset render adds (output_spec.h, `--format`, `--passes`): each frame's files under
+// their keys (color first: file_path), the depth PNG's fixed-point scale and the object id table.
+// The default, PNG color alone, gives the file cameras.json has always been.
+struct DatasetFields {
+  std::vector<FrameFile> files{{"file_path", ".png"}};
+  // > 0: depth PNGs hold round(depth / scale); written as "depth_unit_scale_factor" (nerfstudio's
+  // name: meters per stored unit when the scene is in meters).
+  double depth_scale = 0;
+  // id pass: "object_ids": {"<id>": "<node name>"}, ids ascending.
+  std::vector<std::pair<int, std::string>> object_ids;
+  // transforms_<split>.json (dataset_split.h): file_path "./frame_00042" without its extension, as
+  // the NeRF-synthetic loaders want it (they append ".png"); no other file keys.
+  bool blender = false;
+};
 
 // `frames`: sorted frame numbers of the grid of `frame_count` frames (which sets the names' digits);
 // each frame's time is computed as it is written (k / fps), nothing is sized by the grid.
 std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> frames,
-                         int frame_count);
+                         int frame_count, const DatasetFields& dataset = {});
 
 }  // namespace flythrough

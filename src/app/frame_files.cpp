@@ -1,6 +1,7 @@
 #include "app/frame_files.h"
 
 #include "app/cameras_json.h"
+#include "app/output_spec.h"
 
 #include <algorithm>
 #include <climits>
@@ -12,11 +13,13 @@ namespace fs = std::filesystem;
 
 std::optional<long long> frame_index(std::string_view name, int frame_count) {
   // The shape is taken from frame_file_name itself, so the two cannot drift apart.
-  const std::string sample = frame_file_name(0, frame_count);
-  if (name.size() != sample.size() || name.substr(0, 6) != "frame_" || name.substr(name.size() - 4) != ".png")
-    return std::nullopt;
+  const std::size_t length = frame_file_name(0, frame_count, "").size();
+  if (name.size() <= length || name.substr(0, 6) != "frame_") return std::nullopt;
+  const std::string_view suffix = name.substr(length);
+  const auto& known = all_frame_suffixes();
+  if (std::find(known.begin(), known.end(), suffix) == known.end()) return std::nullopt;
   long long index = 0;
-  for (const char c : name.substr(6, name.size() - 10)) {
+  for (const char c : name.substr(6, length - 6)) {
     if (c < '0' || c > '9') return std::nullopt;
     index = index * 10 + (c - '0');
   }
@@ -31,6 +34,7 @@ std::vector<long long> frames_past_the_grid(const std::string& dir, int frame_co
     if (index && *index >= frame_count && *index <= INT_MAX && it->is_regular_file(ec)) frames.push_back(*index);
   }
   std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   return frames;
 }
 
@@ -50,9 +54,14 @@ std::string frame_ranges(const std::vector<long long>& frames) {
 int remove_frames_past_the_grid(const std::string& dir, int frame_count) {
   int removed = 0;
   for (const long long k : frames_past_the_grid(dir, frame_count)) {
-    // Rebuilt from the index, so only a name of our shape is ever passed to remove().
-    std::error_code ec;
-    if (fs::remove(fs::path(dir) / frame_file_name(int(k), frame_count), ec)) ++removed;
+    bool any = false;
+    // Rebuilt from the index and a known suffix, so only a name of our shape is passed to remove().
+    for (const std::string& suffix : all_frame_suffixes()) {
+      std::error_code ec;
+      const fs::path file = fs::path(dir) / frame_file_name(int(k), frame_count, suffix);
+      if (fs::is_regular_file(fs::symlink_status(file, ec)) && fs::remove(file, ec)) any = true;
+    }
+    if (any) ++removed;
   }
   return removed;
 }

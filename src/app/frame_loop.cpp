@@ -86,10 +86,14 @@ Result<FrameLoopTimes> run_frame_loop(SceneRenderer& renderer, RenderTarget& tar
   for (int frame : job.frames) {
     if (job.stop != nullptr && job.stop->load() != 0) break;
     const auto t0 = std::chrono::steady_clock::now();
-    if (Status drawn = renderer.draw(target, frame_view(job.path.at(frame / job.fps))); !drawn)
-      return fail(drawn.error());
+    const ViewCamera camera = frame_view(job.path.at(frame / job.fps));
+    if (job.color)
+      if (Status drawn = renderer.draw(target, camera); !drawn) return fail(drawn.error());
+    if (job.passes)
+      if (Status drawn = job.passes(frame, camera); !drawn) return fail(drawn.error());
     loop.times.draw_seconds += seconds_since(t0);
-    if (Status queued = loop.queue(frame); !queued) return fail(queued.error());
+    if (job.color)
+      if (Status queued = loop.queue(frame); !queued) return fail(queued.error());
   }
   // Frames already drawn are finished even when stopped: only complete frames are left.
   if (Status finished = loop.finish(); !finished) return fail(finished.error());

@@ -13,6 +13,7 @@
 
 #include "base/error.h"
 #include "motion/camera_path.h"
+#include "render/camera_view.h"
 
 #include <atomic>
 #include <cstdint>
@@ -55,6 +56,10 @@ struct FrameLoopJob {
   std::span<const int> frames;  // drawn in this order
   // Polled before each frame; non-zero: draw no more, but finish the frames already drawn.
   const std::atomic<int>* stop = nullptr;
+  // Called for each frame after its color draw, with the same camera: the dataset passes
+  // (`--passes`, `--format exr`: pass_writer.h). Its time counts as drawing.
+  std::function<Status(int frame, const ViewCamera& camera)> passes;
+  bool color = true;  // false: no color draw and readback, only `passes` (the EXR color comes from there)
 };
 
 // Where the loop's time went, for a summary: drawing, and resolve + readback (on llvmpipe this

@@ -2,6 +2,8 @@
 
 #include "app/cameras_json.h"
 
+#include "image/jpeg_io.h"
+
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -25,12 +27,12 @@ Image to_output_image(std::span<const std::uint8_t> rgba, int width, int height,
   return image;
 }
 
-PngFrameSink::PngFrameSink(std::string out_dir, int frame_count, bool keep_alpha, FrameWriter& writer,
-                           Progress& progress)
-    : out_dir_(std::move(out_dir)), frame_count_(frame_count), keep_alpha_(keep_alpha), writer_(writer),
-      progress_(progress) {}
+ImageFrameSink::ImageFrameSink(std::string out_dir, int frame_count, bool keep_alpha, FrameWriter& writer,
+                               Progress& progress, ImageFormat format, int quality)
+    : out_dir_(std::move(out_dir)), frame_count_(frame_count), keep_alpha_(keep_alpha), format_(format),
+      quality_(quality), writer_(writer), progress_(progress) {}
 
-Status PngFrameSink::take(const FramePixels& pixels) {
+Status ImageFrameSink::take(const FramePixels& pixels) {
   const auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -38,8 +40,14 @@ Status PngFrameSink::take(const FramePixels& pixels) {
   Image image = to_output_image(pixels.rgba, pixels.width, pixels.height, keep_alpha_);
   convert_seconds_ += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const Status submitted = writer_.submit(
-      (std::filesystem::path(out_dir_) / frame_file_name(pixels.frame, frame_count_)).string(), std::move(image));
+  const bool jpeg = format_ == ImageFormat::Jpeg;
+  std::string path =
+      (std::filesystem::path(out_dir_) / frame_file_name(pixels.frame, frame_count_, jpeg ? ".jpg" : ".png")).string();
+  const Status submitted =
+      jpeg ? writer_.submit_task(path, [path, quality = quality_, frame = std::move(image)] {
+        return write_jpeg(path, frame, quality);
+      })
+           : writer_.submit(std::move(path), std::move(image));
   queue_seconds_ += seconds_since(t0);
   // The image layer's message is already the whole line.
   if (!submitted) return fail(submitted.error());

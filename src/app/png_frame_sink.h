@@ -1,6 +1,8 @@
-// The frame loop's sink for `flythrough render`: each frame becomes OUTDIR/frame_NNNNN.png (RGB, or
-// RGBA with straight alpha for a transparent background), compressed on the FrameWriter's encoder
-// threads. It also ticks the progress bar and times its own share of the GL thread.
+// The frame loop's image sink for `flythrough render`: each frame becomes OUTDIR/frame_NNNNN.png
+// (RGB, or RGBA with straight alpha for a transparent background) or, with --format jpeg,
+// frame_NNNNN.jpg (RGB at --quality), compressed on the FrameWriter's encoder threads. It also
+// ticks the progress bar and times its own share of the GL thread. (EXR frames come from the
+// linear color pass instead: pass_writer.h.)
 //
 //   FrameWriter writer(writer_options);
 //   Progress progress(int(frames.size()), quiet);
@@ -9,6 +11,7 @@
 #pragma once
 
 #include "app/frame_loop.h"
+#include "app/output_spec.h"
 #include "app/progress.h"
 
 #include "image/frame_writer.h"
@@ -21,10 +24,12 @@ namespace flythrough {
 // The target's RGBA readback as the PNG holds it: RGB, or RGBA with straight alpha.
 Image to_output_image(std::span<const std::uint8_t> rgba, int width, int height, bool keep_alpha);
 
-class PngFrameSink : public FrameSink {
+class ImageFrameSink : public FrameSink {
  public:
-  // `frame_count` (of the whole grid) sets the digits of the file names.
-  PngFrameSink(std::string out_dir, int frame_count, bool keep_alpha, FrameWriter& writer, Progress& progress);
+  // `frame_count` (of the whole grid) sets the digits of the file names. `format` Png or Jpeg
+  // (`quality` 1..100; JPEG needs keep_alpha false).
+  ImageFrameSink(std::string out_dir, int frame_count, bool keep_alpha, FrameWriter& writer, Progress& progress,
+                 ImageFormat format = ImageFormat::Png, int quality = 90);
 
   Status take(const FramePixels& pixels) override;
 
@@ -36,9 +41,12 @@ class PngFrameSink : public FrameSink {
   std::string out_dir_;
   int frame_count_ = 0;
   bool keep_alpha_ = false;
+  ImageFormat format_ = ImageFormat::Png;
+  int quality_ = 90;
   FrameWriter& writer_;
   Progress& progress_;
   double convert_seconds_ = 0, queue_seconds_ = 0;
 };
+using PngFrameSink = ImageFrameSink;  // its name before JPEG
 
 }  // namespace flythrough

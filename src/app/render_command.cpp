@@ -5,6 +5,7 @@
 #include "app/arc_length_option.h"
 #include "app/cameras_json.h"
 #include "app/command.h"
+#include "app/dataset_render.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
 #include "app/frame_files.h"
@@ -18,7 +19,6 @@
 
 #include "image/atomic_file.h"
 #include "image/frame_writer.h"
-#include "image/png_check.h"
 #include "render/frame_view.h"
 #include "render/gl_context.h"
 #include "render/render_target.h"
@@ -58,6 +58,7 @@ struct RenderOptions {
   std::optional<int> chunks;
   bool deterministic = false;
   bool allow_outside_links = false;
+  DatasetOptions dataset;  // --format, --quality, --passes, --split, --split-seed
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -78,6 +79,7 @@ struct RenderPlan {
   LoadedInputs inputs;
   std::vector<int> job;     // the job's frame set: --frames, or every frame
   std::vector<int> frames;  // this run's part of it (--chunk), before --skip-existing
+  DatasetPlan dataset;
 };
 
 Result<RenderPlan> plan_render(const RenderOptions& options) {
@@ -91,14 +93,15 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   if (!job) return fail(job.error());
   auto frames = frames_of_chunk(*job, {options.chunk, options.chunks, options.quiet});
   if (!frames) return fail(frames.error());
+  auto dataset = plan_dataset(options.dataset, arguments->background.transparent, *inputs, *job);
+  if (!dataset) return fail(dataset.error());
   if (Status folder = prepare_output_folder(options.out_dir); !folder) return fail(folder.error());
-  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames)};
+  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames), std::move(*dataset)};
 }
 
 // The last line of a successful render; scripts read its first part, `N frames in T s (F fps)`.
-void print_summary(const FrameWriter& writer, double seconds, size_t frames, const FrameLoopTimes& loop,
-                   const PngFrameSink& sink) {
-  const auto written = writer.counts().written;
+void print_summary(const FrameWriter& writer, unsigned long long written, double seconds, size_t frames,
+                   const FrameLoopTimes& loop, const PngFrameSink& sink) {
   const auto per_frame = [&](double s) { return frames == 0 ? 0.0 : 1000 * s / double(frames); };
   char line[320];
   std::snprintf(line, sizeof line,
@@ -137,6 +140,8 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   renderer_options.background_srgb = plan.arguments.background.color;
   renderer_options.transparent = plan.arguments.background.transparent;
   renderer_options.exposure = options.exposure;
+  const bool exr = plan.dataset.spec.format == ImageFormat::Exr;
+  renderer_options.linear_output = exr;  // EXR color: linear light before tone mapping
   auto renderer = SceneRenderer::create(**context, plan.inputs.scene, renderer_options);
   if (!renderer) {
     std::cerr << "flythrough: " << renderer.error().message() << "\n";
@@ -163,12 +168,20 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   writer_options.threads = options.threads;
   FrameWriter writer(writer_options);
   Progress progress(static_cast<int>(frames.size()), options.quiet);
-  PngFrameSink sink(options.out_dir, total, plan.arguments.background.transparent, writer, progress);
+  ImageFrameSink sink(options.out_dir, total, plan.arguments.background.transparent, writer, progress,
+                      plan.dataset.spec.format, plan.dataset.spec.quality);
+  auto pass_step = make_pass_step(**context, *renderer, plan.dataset,
+                                  {options.out_dir, total, size.width, size.height, options.samples}, writer, progress);
+  if (!pass_step) {
+    std::cerr << "flythrough: " << pass_step.error().message() << "\n";
+    return kExitRuntime;
+  }
   const auto start = std::chrono::steady_clock::now();
   Status outcome;
   FrameLoopTimes loop_times;
   {
-    auto times = run_frame_loop(*renderer, *target, {plan.inputs.path, plan.inputs.fps, frames, &received_signal()}, sink);
+    auto times = run_frame_loop(
+        *renderer, *target, {plan.inputs.path, plan.inputs.fps, frames, &received_signal(), *pass_step, !exr}, sink);
     const Status written = writer.finish();
     if (!times) outcome = fail(times.error());
     else if (!written) outcome = fail(written.error());
@@ -176,8 +189,10 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
     progress.finish();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const int code = finish_code(outcome, received_signal().load(), writer.counts().written);
-  if (!options.quiet && code == kExitOk) print_summary(writer, seconds, frames.size(), loop_times, sink);
+  // Whole frames: the writer counts files, and a frame is a file per pass.
+  const unsigned long long written = writer.counts().written / frame_files(plan.dataset.spec).size();
+  const int code = finish_code(outcome, received_signal().load(), written);
+  if (!options.quiet && code == kExitOk) print_summary(writer, written, seconds, frames.size(), loop_times, sink);
   return code;
 }
 
@@ -185,14 +200,20 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
 // same bytes, atomically, so any of them may finish last.
 Status write_job_files(const std::string& out_dir, const RenderPlan& plan) {
   const ImageSize size = plan.arguments.size;
-  const SequenceRecord record = recorded_job(out_dir, job_record(plan.inputs, plan.job, plan.arguments));
+  SequenceRecord fresh = job_record(plan.inputs, plan.job, plan.arguments);
+  fresh.format = plan.dataset.spec.format_name();
+  fresh.passes = plan.dataset.spec.pass_names();
+  const SequenceRecord record = recorded_job(out_dir, fresh);
   const Status sequence = write_file_atomically((fs::path(out_dir) / "sequence.json").string(), sequence_json(record));
   if (!sequence) return sequence;
   auto job = record_frames(record);
   if (!job) return fail(job.error());
-  return write_file_atomically((fs::path(out_dir) / "cameras.json").string(),
-                               cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job,
-                                            plan.inputs.frame_count));
+  const Status cameras = write_file_atomically(
+      (fs::path(out_dir) / "cameras.json").string(),
+      cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job, plan.inputs.frame_count,
+                   dataset_fields(plan.dataset, plan.inputs.scene)));
+  if (!cameras) return cameras;
+  return write_split_files(out_dir, plan.dataset, plan.inputs, size.width, size.height, *job);
 }
 
 // Frames past this path's grid, left by an earlier render of a longer path: --clean removes them,
@@ -249,14 +270,33 @@ int run_render(const RenderOptions& options) {
     return kExitOk;
   }
   report_stale_frames(options, total);
-  // A frame counts as done only if it is whole and of this render's size and layout (png_check.h).
+  // A frame counts as done only if all its files are there and its color is whole and of this
+  // render's size and layout (png_check.h for PNG).
   const ImageSize size = plan->arguments.size;
-  const PngShape shape{size.width, size.height, plan->arguments.background.transparent ? 4 : 3};
+  const int channels = plan->arguments.background.transparent ? 4 : 3;
   const std::vector<int> frames = drop_frames(plan->frames, [&](int k) {
-    return options.skip_existing &&
-           png_file_is_complete((fs::path(options.out_dir) / frame_file_name(k, total)).string(), shape);
+    return options.skip_existing && frame_files_problem(options.out_dir, k, total, plan->dataset.spec, size.width,
+                                                        size.height, channels, /*cheap=*/true)
+                                        .empty();
   });
   return render_offscreen(options, *plan, frames);
+}
+
+}  // namespace
+
+namespace {
+
+// The dataset options (docs/dataset.md); checked in plan_dataset, so bad values exit 2 before GL.
+void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
+  sub.add_option("--format", o.output.format, "Color frame format: png, jpeg, or exr (linear light before tone mapping, half float RGBA)")
+      ->capture_default_str();
+  sub.add_option("--quality", o.output.quality, "JPEG quality 1..100")->check(integer_in(1, 100))->capture_default_str();
+  sub.add_option("--passes", o.output.passes, "Files per frame, from color,depth,normal,mask,id (color required)")
+      ->capture_default_str();
+  sub.add_option("--split", o.split, "Write transforms_train/_val/_test.json: e.g. train=0.8,val=0.1,test=0.1")
+      ->check(non_empty("leave --split out for no split files"));
+  sub.add_option("--split-seed", o.split_seed, "Seed of the --split assignment (docs/dataset.md states the rule)")
+      ->check(integer_in(0, 2147483647))->capture_default_str();
 }
 
 }  // namespace
@@ -288,6 +328,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_flag("--deterministic", o->deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
+  add_dataset_options(*sub, o->dataset);
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });
 }
 

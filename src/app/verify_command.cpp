@@ -6,12 +6,12 @@
 #include "app/cameras_json.h"
 #include "app/chunks.h"
 #include "app/command.h"
+#include "app/dataset_render.h"
 #include "app/exit_codes.h"
 #include "app/render_job.h"
 #include "app/render_inputs.h"
 #include "app/sequence.h"
 
-#include "image/png_io.h"
 
 #include <filesystem>
 #include <fstream>
@@ -33,27 +33,26 @@ struct VerifyOptions {
 // Problem lines past this many are counted, not printed: the --frames spec names them all.
 constexpr int kMaxListed = 20;
 
-// Why frame `file` is not a finished frame of the record, or "" when it is.
-std::string frame_problem(const fs::path& file, const SequenceRecord& record) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return "missing";
-  const Result<Image> png = read_png(file.string());
-  if (!png) return "does not decode: " + png.error().message();
-  if (png->width != record.width || png->height != record.height || png->channels != record.channels)
-    return "is " + std::to_string(png->width) + "x" + std::to_string(png->height) + " with " +
-           std::to_string(png->channels) + " channels, the job is " + std::to_string(record.width) + "x" +
-           std::to_string(record.height) + " with " + std::to_string(record.channels);
-  return "";
+// The record's --format and --passes as options, and as render checked them.
+OutputOptions record_output_options(const SequenceRecord& record) {
+  std::string passes;
+  for (const std::string& pass : record.passes) passes += (passes.empty() ? "" : ",") + pass;
+  return OutputOptions{record.format, 90, passes};
+}
+Result<OutputSpec> record_spec(const SequenceRecord& record) {
+  return parse_output_spec(record_output_options(record), record.channels == 4);
 }
 
-// The frames of the job that are not finished, each reported on stderr (up to kMaxListed).
-std::vector<int> unfinished_frames(const std::string& out_dir, const SequenceRecord& record, const std::vector<int>& job) {
+// The frames of the job that are not finished (every file of the frame: dataset_render.h), each
+// reported on stderr (up to kMaxListed).
+std::vector<int> unfinished_frames(const std::string& out_dir, const SequenceRecord& record, const OutputSpec& spec,
+                                   const std::vector<int>& job) {
   std::vector<int> bad;
   for (const int k : job) {
-    const fs::path file = fs::path(out_dir) / frame_file_name(k, record.grid_frames);
-    const std::string problem = frame_problem(file, record);
+    const std::string problem = frame_files_problem(out_dir, k, record.grid_frames, spec, record.width, record.height,
+                                                    record.channels, /*cheap=*/false);
     if (problem.empty()) continue;
-    if (static_cast<int>(bad.size()) < kMaxListed) std::cerr << "flythrough: " << file.string() << ": " << problem << "\n";
+    if (static_cast<int>(bad.size()) < kMaxListed) std::cerr << "flythrough: " << problem << "\n";
     bad.push_back(k);
   }
   if (static_cast<int>(bad.size()) > kMaxListed)
@@ -90,9 +89,15 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std
   same(inputs->scene_identity, record.scene, "scene");
   same(inputs->path_identity, record.path, "path");
   if (code != kExitOk) return code;
+  auto dataset = plan_dataset({record_output_options(record), "", 0}, record.channels == 4, *inputs, job);
+  if (!dataset) {
+    std::cerr << "flythrough: " << dataset.error().message() << "\n";
+    return kExitBadInput;
+  }
   if (inputs->frame_count != record.grid_frames ||
       slurp(fs::path(o.out_dir) / "cameras.json") !=
-          cameras_json(inputs->path, record.fps, record.width, record.height, job, record.grid_frames)) {
+          cameras_json(inputs->path, record.fps, record.width, record.height, job, record.grid_frames,
+                       dataset_fields(*dataset, inputs->scene))) {
     std::cerr << "flythrough: " << (fs::path(o.out_dir) / "cameras.json").string()
               << ": does not match what these inputs give\n";
     return kExitRuntime;
@@ -112,11 +117,13 @@ int run_verify(const VerifyOptions& o) {
     std::cerr << "flythrough: " << record_file << ": /frames: " << (job ? "does not hold frame_count frames" : job.error().what) << "\n";
     return kExitBadInput;
   }
-  if (record->format != "png" || record->passes != std::vector<std::string>{"color"}) {
-    std::cerr << "flythrough: " << record_file << ": /passes: this flythrough checks only png color frames\n";
+  const auto spec = record_spec(*record);
+  if (!spec) {
+    std::cerr << "flythrough: " << record_file << ": /" << (spec.error().where == "--format" ? "format" : "passes")
+              << ": " << spec.error().what << "\n";
     return kExitBadInput;
   }
-  const std::vector<int> bad = unfinished_frames(o.out_dir, *record, *job);
+  const std::vector<int> bad = unfinished_frames(o.out_dir, *record, *spec, *job);
   if (!bad.empty()) {
     std::cerr << "flythrough: " << o.out_dir << ": " << bad.size() << " of " << job->size()
               << " frames missing or broken; re-render them with:\n";

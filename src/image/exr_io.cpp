@@ -4,6 +4,7 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStdIO.h>
 
@@ -74,6 +75,17 @@ Status write_exr(const std::string& path, const FloatImage& image, const std::ve
   auto bytes = encode_exr(image, names, pixel);
   if (!bytes) return cannot_write(path, bytes.error().what);
   return write_file_atomically(path, *bytes, file_options);
+}
+
+Result<std::pair<int, int>> read_exr_size(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str(), 1);
+    if (!file.isComplete()) return fail(path, "", "EXR file is incomplete");
+    const Imath::Box2i window = file.header().dataWindow();
+    return std::pair<int, int>{window.max.x - window.min.x + 1, window.max.y - window.min.y + 1};
+  } catch (const std::exception& e) {
+    return fail(path, "", std::string("not a readable EXR file: ") + e.what());
+  }
 }
 
 }  // namespace flythrough

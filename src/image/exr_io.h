@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace flythrough {
@@ -30,5 +31,9 @@ enum class ExrPixel { Half, Float };
 // Encodes and writes atomically; errors name `path` ("out/f.exr: file: cannot write: ...").
 [[nodiscard]] Status write_exr(const std::string& path, const FloatImage& image, const std::vector<std::string>& names,
                                ExrPixel pixel, const FileWriteOptions& file_options = {});
+
+// The data window's width and height of a whole EXR file (OpenEXR's isComplete: every line block
+// present), for --skip-existing and verify; errors name `path`.
+[[nodiscard]] Result<std::pair<int, int>> read_exr_size(const std::string& path);
 
 }  // namespace flythrough

@@ -7,6 +7,8 @@
 #include <csetjmp>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 namespace flythrough {
 
@@ -115,6 +117,13 @@ Result<Image> decode_jpeg(std::span<const std::uint8_t> bytes, const std::string
   jpeg_destroy_decompress(&dinfo);
   if (!ok) return fail(name, "", std::string("corrupt JPEG: ") + error.message);
   return image;
+}
+
+Result<Image> read_jpeg(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(path, "file", "cannot read");
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return decode_jpeg(bytes, path);
 }
 
 }  // namespace flythrough

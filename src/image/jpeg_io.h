@@ -28,4 +28,7 @@ namespace flythrough {
 // Any baseline or progressive JPEG into RGB8; `name` is used in errors ("<name>: corrupt JPEG: ...").
 [[nodiscard]] Result<Image> decode_jpeg(std::span<const std::uint8_t> bytes, const std::string& name);
 
+// Reads the file and decodes it as decode_jpeg does; errors begin with `path`.
+[[nodiscard]] Result<Image> read_jpeg(const std::string& path);
+
 }  // namespace flythrough

@@ -1,0 +1,124 @@
+#include "app/dataset_render.h"
+
+#include "app/pass_writer.h"
+
+#include "image/atomic_file.h"
+#include "image/exr_io.h"
+#include "image/jpeg_io.h"
+#include "image/png_check.h"
+#include "image/png_io.h"
+#include "render/pass_outputs.h"
+
+#include <filesystem>
+#include <memory>
+
+namespace flythrough {
+
+namespace fs = std::filesystem;
+
+Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent, const LoadedInputs& inputs,
+                                 std::span<const int> job) {
+  DatasetPlan plan;
+  auto spec = parse_output_spec(options.output, transparent);
+  if (!spec) return fail(spec.error());
+  plan.spec = *spec;
+  plan.split_seed = options.split_seed;
+  if (!options.split.empty()) {
+    auto split = parse_split(options.split);
+    if (!split) return fail(split.error());
+    if (plan.spec.format != ImageFormat::Png)
+      return fail("", "--split", "the NeRF-synthetic layout's loaders read PNG color frames; use --format png");
+    if (!inputs.path.spec().fov_keys.empty())
+      return fail("", "--split", "the NeRF-synthetic layout has one camera_angle_x, and this path animates the fov");
+    plan.split = *split;
+  }
+  if (plan.spec.depth && plan.spec.format != ImageFormat::Exr)
+    plan.depth_scale = depth_png_scale(inputs.path, inputs.fps, job, inputs.scene);
+  return plan;
+}
+
+DatasetFields dataset_fields(const DatasetPlan& plan, const Scene& scene) {
+  DatasetFields fields;
+  fields.files = frame_files(plan.spec);
+  fields.depth_scale = plan.depth_scale;
+  if (plan.spec.id) fields.object_ids = object_id_table(scene);
+  return fields;
+}
+
+Status write_split_files(const std::string& out_dir, const DatasetPlan& plan, const LoadedInputs& inputs, int width,
+                         int height, std::span<const int> job) {
+  if (!plan.split) return {};
+  const std::vector<int> frames(job.begin(), job.end());
+  DatasetFields fields;
+  fields.blender = true;
+  for (int s = 0; s < 3; ++s) {
+    const std::vector<int> part = frames_of_split(frames, *plan.split, plan.split_seed, SplitName(s));
+    const std::string file = (fs::path(out_dir) / (std::string("transforms_") + kSplitNames[s] + ".json")).string();
+    const Status written = write_file_atomically(
+        file, cameras_json(inputs.path, inputs.fps, width, height, part, inputs.frame_count, fields));
+    if (!written) return written;
+  }
+  return {};
+}
+
+Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& context, SceneRenderer& renderer,
+                                                                     const DatasetPlan& plan, const PassStepSetup& setup,
+                                                                     FrameWriter& writer, Progress& progress) {
+  const bool exr = plan.spec.format == ImageFormat::Exr;
+  if (!exr && !plan.spec.geometry()) return std::function<Status(int, const ViewCamera&)>();
+  auto target = PassTarget::create(context, {setup.width, setup.height, setup.samples, exr, plan.spec.geometry()});
+  if (!target) return fail(target.error());
+  auto shared = std::make_shared<PassTarget>(std::move(*target));
+  auto passes = std::make_shared<PassWriter>(plan.spec, setup.out_dir, setup.frame_count, plan.depth_scale, writer);
+  return std::function<Status(int, const ViewCamera&)>(
+      [shared, passes, &renderer, &progress, exr](int frame, const ViewCamera& camera) -> Status {
+        if (Status drawn = shared->draw(renderer, camera); !drawn) return drawn;
+        PassFrame pixels;
+        if (Status read = shared->read(pixels); !read) return read;
+        if (Status queued = passes->take(frame, std::move(pixels)); !queued) return queued;
+        if (exr) progress.frame_done();  // no color sink ticks it
+        return {};
+      });
+}
+
+namespace {
+
+std::string color_problem(const std::string& file, const OutputSpec& spec, int width, int height, int channels,
+                          bool cheap) {
+  const auto size_problem = [&](int w, int h, int c) -> std::string {
+    if (w == width && h == height && c == channels) return "";
+    return "is " + std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(c) + " channels, the job is " +
+           std::to_string(width) + "x" + std::to_string(height) + " with " + std::to_string(channels);
+  };
+  if (spec.format == ImageFormat::Exr) {
+    auto size = read_exr_size(file);
+    if (!size) return "does not decode: " + size.error().message();
+    return size_problem(size->first, size->second, channels);
+  }
+  if (spec.format == ImageFormat::Jpeg) {
+    auto image = read_jpeg(file);
+    if (!image) return "does not decode: " + image.error().message();
+    return size_problem(image->width, image->height, image->channels);
+  }
+  if (cheap) return png_file_is_complete(file, {width, height, channels}) ? "" : "is not a whole PNG of this size";
+  auto png = read_png(file);
+  if (!png) return "does not decode: " + png.error().message();
+  return size_problem(png->width, png->height, png->channels);
+}
+
+}  // namespace
+
+std::string frame_files_problem(const std::string& out_dir, int k, int frame_count, const OutputSpec& spec, int width,
+                                int height, int channels, bool cheap) {
+  for (const FrameFile& f : frame_files(spec)) {
+    const std::string file = (fs::path(out_dir) / frame_file_name(k, frame_count, f.suffix)).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return file + ": missing";
+    if (f.key != "file_path") continue;
+    if (std::string problem = color_problem(file, spec, width, height, channels, cheap); !problem.empty())
+      return file + ": " + problem;
+  }
+  return "";
+}
+
+}  // namespace flythrough

@@ -1,0 +1,73 @@
+#include "app/output_spec.h"
+
+#include <set>
+#include <sstream>
+
+namespace flythrough {
+
+std::vector<std::string> OutputSpec::pass_names() const {
+  std::vector<std::string> names{"color"};
+  if (depth) names.push_back("depth");
+  if (normal) names.push_back("normal");
+  if (mask) names.push_back("mask");
+  if (id) names.push_back("id");
+  return names;
+}
+
+std::string OutputSpec::format_name() const {
+  return format == ImageFormat::Png ? "png" : format == ImageFormat::Jpeg ? "jpeg" : "exr";
+}
+
+namespace {
+
+Status add_pass(OutputSpec& spec, const std::string& name, std::set<std::string>& seen) {
+  if (!seen.insert(name).second) return fail("", "--passes", quoted(name) + " is listed twice");
+  if (name == "color") return {};
+  bool* flag = name == "depth" ? &spec.depth : name == "normal" ? &spec.normal : name == "mask" ? &spec.mask
+               : name == "id"  ? &spec.id : nullptr;
+  if (flag == nullptr)
+    return fail("", "--passes", "unknown pass " + quoted(name) + " (the passes are color, depth, normal, mask, id)");
+  *flag = true;
+  return {};
+}
+
+}  // namespace
+
+Result<OutputSpec> parse_output_spec(const OutputOptions& options, bool transparent) {
+  OutputSpec spec;
+  if (options.format == "png") spec.format = ImageFormat::Png;
+  else if (options.format == "jpeg" || options.format == "jpg") spec.format = ImageFormat::Jpeg;
+  else if (options.format == "exr") spec.format = ImageFormat::Exr;
+  else return fail("", "--format", quoted(options.format) + " is not png, jpeg or exr");
+  if (spec.format == ImageFormat::Jpeg && transparent)
+    return fail("", "--format", "jpeg has no alpha channel; use png or exr with --background transparent");
+  spec.quality = options.quality;
+  std::set<std::string> seen;
+  std::stringstream list(options.passes);
+  for (std::string name; std::getline(list, name, ',');) {
+    if (Status added = add_pass(spec, name, seen); !added) return fail(added.error());
+  }
+  if (options.passes.empty() || options.passes.back() == ',')
+    return fail("", "--passes", "empty pass name in " + quoted(options.passes));
+  if (seen.count("color") == 0)
+    return fail("", "--passes", "color is required: each frame's file_path in cameras.json is its color image");
+  return spec;
+}
+
+std::vector<FrameFile> frame_files(const OutputSpec& spec) {
+  const bool exr = spec.format == ImageFormat::Exr;
+  std::vector<FrameFile> files{{"file_path", exr ? ".exr" : spec.format == ImageFormat::Jpeg ? ".jpg" : ".png"}};
+  if (spec.depth) files.push_back({"depth_file_path", exr ? ".depth.exr" : ".depth.png"});
+  if (spec.normal) files.push_back({"normal_file_path", exr ? ".normal.exr" : ".normal.png"});
+  if (spec.mask) files.push_back({"mask_path", ".mask.png"});
+  if (spec.id) files.push_back({"id_file_path", ".id.png"});
+  return files;
+}
+
+const std::vector<std::string>& all_frame_suffixes() {
+  static const std::vector<std::string> suffixes{".png",        ".jpg",        ".exr",       ".depth.exr", ".depth.png",
+                                                 ".normal.exr", ".normal.png", ".mask.png", ".id.png"};
+  return suffixes;
+}
+
+}  // namespace flythrough

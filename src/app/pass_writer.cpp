@@ -1,0 +1,116 @@
+#include "app/pass_writer.h"
+
+#include "app/cameras_json.h"
+
+#include "image/exr_io.h"
+#include "image/png_gray.h"
+#include "image/png_io.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+namespace flythrough {
+
+double depth_png_scale(const CameraPath& path, double fps, std::span<const int> frames, const Scene& scene) {
+  if (scene.bounds.empty()) return 1e-3;
+  double farthest = 0;
+  for (const int k : frames) {
+    const glm::dvec3 eye = path.at(k / fps).position;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p{(corner & 1) ? scene.bounds.max.x : scene.bounds.min.x,
+                         (corner & 2) ? scene.bounds.max.y : scene.bounds.min.y,
+                         (corner & 4) ? scene.bounds.max.z : scene.bounds.min.z};
+      farthest = std::max(farthest, glm::length(p - eye));
+    }
+  }
+  return farthest > 0 ? farthest / 65535.0 : 1e-3;
+}
+
+std::vector<std::pair<int, std::string>> object_id_table(const Scene& scene) {
+  std::map<int, std::string> ids;
+  for (const DrawInstance& d : scene.draws) {
+    if (d.node < 0 || d.node > 65534) continue;
+    ids.emplace(d.node + 1, d.node_name.empty() ? "nodes[" + std::to_string(d.node) + "]" : d.node_name);
+  }
+  return {ids.begin(), ids.end()};
+}
+
+namespace {
+
+using Frame = std::shared_ptr<const PassFrame>;
+
+FloatImage channels_of(const FloatImage& rgba, int first, int count) {
+  FloatImage out = make_float_image(rgba.width, rgba.height, count);
+  const std::size_t pixels = std::size_t(rgba.width) * std::size_t(rgba.height);
+  for (std::size_t i = 0; i < pixels; ++i)
+    for (int c = 0; c < count; ++c) out.pixels[i * count + c] = rgba.pixels[i * 4 + first + c];
+  return out;
+}
+
+Status write_depth_png(const std::string& file, const PassFrame& f, double scale) {
+  const FloatImage& nd = f.normal_depth;
+  std::vector<std::uint16_t> values(std::size_t(nd.width) * std::size_t(nd.height));
+  for (std::size_t i = 0; i < values.size(); ++i)
+    values[i] = std::uint16_t(std::clamp(std::lround(nd.pixels[i * 4 + 3] / scale), 0l, 65535l));
+  return write_png_gray16(file, nd.width, nd.height, values);
+}
+
+Status write_normal_png(const std::string& file, const PassFrame& f) {
+  const FloatImage& nd = f.normal_depth;
+  Image rgb = make_image(nd.width, nd.height, 3);
+  for (std::size_t i = 0; i < std::size_t(nd.width) * std::size_t(nd.height); ++i) {
+    if (f.object.pixels[i] <= 0) continue;  // background stays 0, 0, 0
+    for (int c = 0; c < 3; ++c)
+      rgb.pixels[i * 3 + c] = std::uint8_t(std::clamp(std::lround((nd.pixels[i * 4 + c] + 1) * 127.5f), 0l, 255l));
+  }
+  return write_png(file, rgb);
+}
+
+Status write_mask_or_id(const std::string& file, const PassFrame& f, bool id) {
+  const FloatImage& o = f.object;
+  std::vector<std::uint16_t> ids(o.pixels.size());
+  std::vector<std::uint8_t> mask(o.pixels.size());
+  for (std::size_t i = 0; i < o.pixels.size(); ++i) {
+    ids[i] = std::uint16_t(std::clamp(o.pixels[i], 0.0f, 65535.0f));
+    mask[i] = o.pixels[i] > 0 ? 255 : 0;
+  }
+  return id ? write_png_gray16(file, o.width, o.height, ids) : write_png_gray8(file, o.width, o.height, mask);
+}
+
+}  // namespace
+
+PassWriter::PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer)
+    : spec_(spec), out_dir_(std::move(out_dir)), frame_count_(frame_count), depth_scale_(depth_scale), writer_(writer) {}
+
+Status PassWriter::take(int frame, PassFrame&& pixels) {
+  const Frame f = std::make_shared<const PassFrame>(std::move(pixels));
+  const bool exr = spec_.format == ImageFormat::Exr;
+  const double scale = depth_scale_;
+  for (const FrameFile& file : frame_files(spec_)) {
+    const std::string path = (std::filesystem::path(out_dir_) / frame_file_name(frame, frame_count_, file.suffix)).string();
+    std::function<Status()> write;
+    if (file.key == "file_path" && exr) {
+      write = [path, f] { return write_exr(path, f->color, {"R", "G", "B", "A"}, ExrPixel::Half); };
+    } else if (file.key == "depth_file_path") {
+      write = exr ? std::function<Status()>([path, f] { return write_exr(path, channels_of(f->normal_depth, 3, 1), {"Z"}, ExrPixel::Float); })
+                  : [path, f, scale] { return write_depth_png(path, *f, scale); };
+    } else if (file.key == "normal_file_path") {
+      write = exr ? std::function<Status()>([path, f] { return write_exr(path, channels_of(f->normal_depth, 0, 3), {"R", "G", "B"}, ExrPixel::Float); })
+                  : [path, f] { return write_normal_png(path, *f); };
+    } else if (file.key == "mask_path" || file.key == "id_file_path") {
+      const bool id = file.key == "id_file_path";
+      write = [path, f, id] { return write_mask_or_id(path, *f, id); };
+    } else {
+      continue;  // a PNG or JPEG color frame comes from the color sink
+    }
+    if (Status queued = writer_.submit_task(path, std::move(write)); !queued) return queued;
+  }
+  return {};
+}
+
+}  // namespace flythrough
