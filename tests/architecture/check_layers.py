@@ -34,6 +34,7 @@ SYSTEM_RULES = [
     (re.compile(r"^tiny_gltf\.h$"), {"scene"}, "tinygltf stays inside src/scene"),
     (re.compile(r"^draco/"), {"scene"}, "Draco stays inside src/scene"),
     (re.compile(r"^png\.h$"), {"image"}, "libpng stays inside src/image"),
+    (re.compile(r"^(jpeglib\.h|OpenEXR/|Imath/)"), {"image"}, "libjpeg and OpenEXR stay inside src/image"),
     (re.compile(r"^nlohmann/"), {"pathfile", "scene", "app", "viewer"},
      "JSON parsing belongs to the layers that read files"),
     (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),
