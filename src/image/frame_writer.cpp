@@ -28,14 +28,18 @@ Status FrameWriter::submit(std::string path, Image&& image) {
   if (std::string problem = image_problem(image); !problem.empty()) return cannot_write(path, problem);
   if (std::string problem = png_options_problem(options_.png); !problem.empty())
     return cannot_write(path, problem);
-  return queue_job(Job{0, std::move(path), std::move(image), {}});
+  Job job{0, std::move(path), std::move(image), {}};
+  const Status queued = queue_job(job);
+  if (!queued) image = std::move(job.image);  // a refused frame stays with the caller
+  return queued;
 }
 
 Status FrameWriter::submit_task(std::string path, std::function<Status()> write) {
-  return queue_job(Job{0, std::move(path), Image{}, std::move(write)});
+  Job job{0, std::move(path), Image{}, std::move(write)};
+  return queue_job(job);
 }
 
-Status FrameWriter::queue_job(Job job) {
+Status FrameWriter::queue_job(Job& job) {
   std::unique_lock lock(mutex_);
   has_space_.wait(lock, [&] {
     return failed_ || closing_ || queue_.size() < static_cast<size_t>(queue_capacity_);

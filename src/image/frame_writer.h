@@ -75,7 +75,7 @@ class FrameWriter {
     Image image;
     std::function<Status()> write;  // set: submit_task's job, else a PNG of `image`
   };
-  [[nodiscard]] Status queue_job(Job job);  // submit's wait and push
+  [[nodiscard]] Status queue_job(Job& job);  // submit's wait and push; `job` is moved from only when queued
 
   void run_encoder();
   void record_failure(uint64_t sequence, std::string error);  // needs mutex_ held

@@ -34,8 +34,9 @@ TEST(OutputFolder, StaleFramesAreNamedAndCleanRemovesOnlyThem) {
   const fs::path dir = fresh_dir("stale");
   // Frames 40-42 and 50 of an earlier, longer render; the default path at 1 fps has 31 (0-30).
   for (const char* name : {"frame_00040.png", "frame_00041.png", "frame_00042.png", "frame_00050.png"}) touch(dir / name);
-  // Not ours: another digit count, another extension, another prefix, a notes file.
-  for (const char* name : {"frame_0041.png", "frame_00041.jpg", "xframe_00041.png", "notes.txt"}) touch(dir / name);
+  // Not ours: another digit count, an extension render never writes (.jpg and .exr are ours now:
+  // --format), another prefix, a notes file.
+  for (const char* name : {"frame_0041.png", "frame_00041.tif", "xframe_00041.png", "notes.txt"}) touch(dir / name);
   const auto warned = run_flythrough("render -o " + dir.string() + kSmall + " --frames 0");
   ASSERT_EQ(warned.exit_code, 0) << warned.err;
   EXPECT_NE(warned.err.find("flythrough: warning: " + dir.string() +
@@ -46,7 +47,7 @@ TEST(OutputFolder, StaleFramesAreNamedAndCleanRemovesOnlyThem) {
   const auto cleaned = run_flythrough("render -o " + dir.string() + kSmall + " --frames 0 --clean");
   ASSERT_EQ(cleaned.exit_code, 0) << cleaned.err;
   EXPECT_NE(cleaned.err.find("removed 4 frames left from an earlier render"), std::string::npos) << cleaned.err;
-  EXPECT_EQ(files_in(dir), (std::vector<std::string>{"cameras.json", "frame_00000.png", "frame_00041.jpg", "frame_0041.png",
+  EXPECT_EQ(files_in(dir), (std::vector<std::string>{"cameras.json", "frame_00000.png", "frame_00041.tif", "frame_0041.png",
                                                      "notes.txt", "sequence.json", "xframe_00041.png"}));
   fs::remove_all(dir);
 }

@@ -3,8 +3,9 @@
 include(GoogleTest)
 find_package(ZLIB REQUIRED)  # the tests build PNG files byte by byte, independent of libpng
 
-add_executable(image_tests png_io_test.cpp atomic_file_test.cpp frame_writer_test.cpp compare_test.cpp)
-target_link_libraries(image_tests PRIVATE flythrough_image ZLIB::ZLIB GTest::gtest_main)
+find_package(OpenEXR 3 REQUIRED CONFIG)  # formats_test reads the EXR files back through OpenEXR itself
+add_executable(image_tests png_io_test.cpp atomic_file_test.cpp frame_writer_test.cpp compare_test.cpp formats_test.cpp)
+target_link_libraries(image_tests PRIVATE flythrough_image ZLIB::ZLIB OpenEXR::OpenEXR GTest::gtest_main)
 gtest_discover_tests(image_tests PROPERTIES LABELS image)
 
 # Its own executable: it replaces the global operator new/delete to count live frames.
