@@ -1,7 +1,9 @@
 # End-to-end tests of the flythrough command: they run the built binary as a user would.
 file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_app ${app_test_sources})
-target_link_libraries(test_app PRIVATE flythrough_app flythrough_image nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+find_package(OpenEXR 3 REQUIRED CONFIG)  # dataset_test reads depth EXRs back through OpenEXR itself
+target_link_libraries(test_app PRIVATE flythrough_app flythrough_image nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+                      GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_app PRIVATE
   FLYTHROUGH_EXE="$<TARGET_FILE:flythrough>"
   FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

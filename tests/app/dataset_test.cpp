@@ -8,6 +8,10 @@
 #include "image/png_gray.h"
 #include "image/png_io.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -57,9 +61,33 @@ TEST(DatasetRender, CamerasJsonNamesEveryPassFileAndTheyAgree) {
     for (const int k : seen) EXPECT_TRUE(ids.contains(std::to_string(k))) << "id " << k << " not in object_ids";
     EXPECT_GT(seen.size(), 1u);  // the default scene's ground and at least one more object
   }
-  // Depth PNG values times the scale are distances in scene units: the path flies at most ~70
-  // units from anything, so the farthest depth stays below that.
   fs::remove_all(dir);
+}
+
+// The same frame's depth as a 16-bit PNG times depth_unit_scale_factor and as a float EXR (read
+// through OpenEXR): equal to half a fixed-point step, the PNG's rounding.
+TEST(DatasetRender, DepthPngTimesItsScaleIsTheExrDepth) {
+  const fs::path png = fresh_dir("depth_png"), exr = fresh_dir("depth_exr");
+  ASSERT_EQ(run_flythrough("render -o " + png.string() + kSmall + " --frames 5 --passes color,depth").exit_code, 0);
+  ASSERT_EQ(run_flythrough("render -o " + exr.string() + kSmall + " --frames 5 --format exr --passes color,depth").exit_code, 0);
+  const double scale = Json::parse(slurp(png / "cameras.json")).at("depth_unit_scale_factor").get<double>();
+  auto fixed = read_png_gray16((png / "frame_00005.depth.png").string());
+  ASSERT_TRUE(fixed);
+  Imf::InputFile file((exr / "frame_00005.depth.exr").string().c_str());
+  ASSERT_EQ(file.header().channels().findChannel("Z")->type, Imf::FLOAT);
+  std::vector<float> z(48 * 27);
+  Imf::FrameBuffer buffer;
+  buffer.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float), sizeof(float) * 48));
+  file.setFrameBuffer(buffer);
+  file.readPixels(0, 26);
+  int covered = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    EXPECT_NEAR(fixed->pixels[i] * scale, z[i], 0.5 * scale + 1e-6 * z[i]) << i;
+    covered += z[i] > 0;
+  }
+  EXPECT_GT(covered, 48 * 27 / 2);  // the ground and the objects fill most of the frame
+  fs::remove_all(png);
+  fs::remove_all(exr);
 }
 
 TEST(DatasetRender, ExrFramesAreLinearAndVerifyAndSkipExistingKnowThem) {
