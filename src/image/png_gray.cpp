@@ -62,8 +62,10 @@ Result<GrayImage16> read_png_gray16(const std::string& path) {
   void* buffer = sixteen ? static_cast<void*>(out.pixels.data()) : static_cast<void*>(eight.data());
   if (!png_image_finish_read(&image, nullptr, buffer, 0, nullptr))
     return fail(path, "", std::string("corrupt PNG: ") + image.message);
-  if (!sixteen) out.pixels.assign(eight.begin(), eight.end());
-  for (std::size_t i = 0; !sixteen && i < count; ++i) out.pixels[i] = std::uint16_t(eight[i] * 257);
+  if (!sixteen) {
+    out.pixels.resize(count);
+    for (std::size_t i = 0; i < count; ++i) out.pixels[i] = std::uint16_t(eight[i] * 257);  // 255 -> 65535
+  }
   return out;
 }
 

@@ -171,10 +171,11 @@ void SceneRenderer::Impl::draw_pass_items(const FrameCamera& frame) {
   for (const std::vector<DrawItem>* list : {&opaque, &blend}) {
     for (const DrawItem& item : *list) {
       if (box_outside_frustum(frame.frustum, item.bounds)) continue;
-      const PbrProgram& program = pass_programs[item.program];
+      const PassProgram& pass = pass_programs[item.program];
+      const PbrProgram& program = pass.pbr;
       if (item.program != state.program) {
         gl.UseProgram(program.program.id());
-        gl.UniformMatrix3fv(program.program.uniform_location("u_passes_eye_to_world"), 1, GL_FALSE, &eye_to_world[0][0]);
+        gl.UniformMatrix3fv(pass.eye_to_world, 1, GL_FALSE, &eye_to_world[0][0]);
         state = DrawState{};
         state.program = item.program;
       }
@@ -188,7 +189,7 @@ void SceneRenderer::Impl::draw_pass_items(const FrameCamera& frame) {
       gl.UniformMatrix4fv(program.model_view, 1, GL_FALSE, &model_view[0][0]);
       gl.UniformMatrix3fv(program.normal_matrix, 1, GL_FALSE, &normal_matrix[0][0]);
       gl.Uniform1f(program.handedness, item.flips_winding ? -1.0f : 1.0f);
-      gl.Uniform1f(program.program.uniform_location("u_passes_object_id"), float(std::clamp(item.node + 1, 0, 65535)));
+      gl.Uniform1f(pass.object_id, float(std::clamp(item.node + 1, 0, 65535)));
       const GpuPrimitive& prim = gpu.primitives[item.primitive];
       gl.BindVertexArray(prim.vao.id());
       gl.DrawElements(GL_TRIANGLES, prim.index_count, prim.index_type, nullptr);
@@ -201,7 +202,9 @@ Status SceneRenderer::Impl::render_passes(GLuint destination, int width, int hei
   for (std::size_t i = pass_programs.size(); i < programs.size(); ++i) {
     Result<PbrProgram> built = build_pbr_program(*context, programs[i].features, {}, shaders::kPassesFrag);
     if (!built) return fail(built.error());
-    pass_programs.push_back(std::move(*built));
+    const GLint eye_to_world = built->program.uniform_location("u_passes_eye_to_world");
+    const GLint object_id = built->program.uniform_location("u_passes_object_id");
+    pass_programs.push_back({std::move(*built), eye_to_world, object_id});
   }
   // Depth24 like the color frame's target: the same projection, so the same geometry per pixel.
   const FrameCamera frame = frame_camera(camera, width, height, false);

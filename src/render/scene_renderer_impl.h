@@ -91,7 +91,11 @@ struct SceneRenderer::Impl {
 
   Status render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);
   // The dataset passes (pass_outputs.cpp), with pass_programs[i] built from programs[i]'s features.
-  std::vector<PbrProgram> pass_programs;
+  struct PassProgram {
+    PbrProgram pbr;
+    GLint eye_to_world = -1, object_id = -1;  // shaders/passes.frag's own uniforms
+  };
+  std::vector<PassProgram> pass_programs;
   Status render_passes(GLuint destination, int width, int height, const ViewCamera& camera);
   void draw_pass_items(const FrameCamera& frame);
   FrameCamera frame_camera(const ViewCamera& camera, int width, int height, bool float_depth) const;
