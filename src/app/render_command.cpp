@@ -1,7 +1,8 @@
 // `flythrough render [SCENE] [PATH] -o OUTDIR ...`: the main job. Renders the fly-through offscreen
 // to OUTDIR/frame_NNNNN.png plus OUTDIR/cameras.json: inputs are resolved as `view` resolves them
 // (render_inputs.h), then the offscreen frame loop (frame_loop.h) draws and reads back while encoder
-// threads compress earlier frames (png_frame_sink.h), fed through a bounded queue.
+// threads compress earlier frames (png_frame_sink.h), fed through a bounded queue. `-o OUT.mp4`
+// (.mkv, .mov, .webm) makes a video instead, with OUT.cameras.json beside it (video_frame_sink.h).
 #include "app/arc_length_option.h"
 #include "app/cameras_json.h"
 #include "app/command.h"
@@ -15,6 +16,8 @@
 #include "app/render_inputs.h"
 #include "app/render_job.h"
 #include "app/signals.h"
+#include "app/video_frame_sink.h"
+#include "app/video_output.h"
 
 #include "image/atomic_file.h"
 #include "image/frame_writer.h"
@@ -58,6 +61,7 @@ struct RenderOptions {
   std::optional<int> chunks;
   bool deterministic = false;
   bool allow_outside_links = false;
+  VideoArguments video;
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -78,9 +82,30 @@ struct RenderPlan {
   LoadedInputs inputs;
   std::vector<int> job;     // the job's frame set: --frames, or every frame
   std::vector<int> frames;  // this run's part of it (--chunk), before --skip-existing
+  std::optional<VideoSettings> video;  // -o OUT.mp4: the video's settings
 };
 
+// -o OUT.mp4: the options that make sense only for a folder of frames are refused, and the video
+// settings checked, before anything is loaded.
+Status check_video_render(const RenderOptions& o) {
+  const auto refuse = [](const std::string& option, const std::string& why) {
+    return fail("", option, "not with a video output: " + why);
+  };
+  if (!o.chunk.empty() || o.chunks)
+    return refuse(o.chunk.empty() ? "--chunks" : "--chunk", "a video is made in one run; render the chunks into a folder, then `flythrough encode FOLDER -o OUT.mp4`");
+  if (o.skip_existing) return refuse("--skip-existing", "an encoded video cannot be resumed; render a clip with --frames instead");
+  if (o.clean) return refuse("--clean", "it removes frame files from an output folder");
+  if (o.threads != 0) return refuse("--threads", "it sets PNG encoder threads (the video has one encoder thread of its own)");
+  if (o.background == "transparent") return refuse("--background", "a video has no alpha channel; give a color, or render PNG frames");
+  return prepare_video_output(o.out_dir);
+}
+
 Result<RenderPlan> plan_render(const RenderOptions& options) {
+  const bool video = is_video_file(options.out_dir);
+  if (const std::string given = video_option_given(options.video); !video && !given.empty())
+    return fail("", given, "applies to a video output (-o OUT with " + video_extensions_text() + ")");
+  if (video)
+    if (Status fits = check_video_render(options); !fits) return fail(fits.error());
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
@@ -91,8 +116,15 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   if (!job) return fail(job.error());
   auto frames = frames_of_chunk(*job, {options.chunk, options.chunks, options.quiet});
   if (!frames) return fail(frames.error());
-  if (Status folder = prepare_output_folder(options.out_dir); !folder) return fail(folder.error());
-  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames)};
+  std::optional<VideoSettings> settings;
+  if (video) {
+    auto checked = video_settings_for(options.out_dir, options.video, arguments->size, inputs->fps);
+    if (!checked) return fail(checked.error());
+    settings = *checked;
+  } else if (Status folder = prepare_output_folder(options.out_dir); !folder) {
+    return fail(folder.error());
+  }
+  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames), std::move(settings)};
 }
 
 // The last line of a successful render; scripts read its first part, `N frames in T s (F fps)`.
@@ -159,6 +191,9 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
       std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
   }
 
+  if (plan.video)
+    return render_to_video(*renderer, *target,
+                           {plan.inputs.path, plan.inputs.fps, frames, total, options.out_dir, *plan.video, options.quiet});
   FrameWriterOptions writer_options;
   writer_options.threads = options.threads;
   FrameWriter writer(writer_options);
@@ -225,6 +260,16 @@ void raise_test_signal() {
   if (const char* number = std::getenv("FLYTHROUGH_TEST_SIGNAL_AT_STARTUP")) std::raise(std::atoi(number));
 }
 
+int render_video_plan(const RenderOptions& options, const RenderPlan& plan) {
+  if (plan.frames.empty()) {
+    if (!options.quiet)
+      std::cerr << "flythrough: note: --frames " << options.frames << " selects no frame of the " << plan.inputs.frame_count
+                << " in this path; no video written\n";
+    return kExitOk;
+  }
+  return render_offscreen(options, plan, plan.frames);
+}
+
 int run_render(const RenderOptions& options) {
   // The handlers go in before anything is written (the probe file, cameras.json, frames).
   SignalCapture capture;
@@ -236,6 +281,8 @@ int run_render(const RenderOptions& options) {
   }
   raise_test_signal();
   if (const auto code = stopped_during_startup()) return *code;
+  // A video's poses are written once it is finished, for the frames it holds (video_output.h).
+  if (plan->video) return render_video_plan(options, *plan);
   if (Status written = write_job_files(options.out_dir, *plan); !written) {
     std::cerr << "flythrough: " << written.error().message() << "\n";
     return kExitRuntime;
@@ -263,11 +310,11 @@ int run_render(const RenderOptions& options) {
 
 void add_render_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* sub = app.add_subcommand("render", "Render the fly-through offscreen to OUTDIR/frame_NNNNN.png and cameras.json");
-  sub->formatter(std::make_shared<UsageLine>("flythrough render [SCENE] [PATH] -o OUTDIR [OPTIONS]"));
+  CLI::App* sub = app.add_subcommand("render", "Render the fly-through offscreen to OUTDIR/frame_NNNNN.png and cameras.json, or to a video");
+  sub->formatter(std::make_shared<UsageLine>("flythrough render [SCENE] [PATH] -o OUTDIR|OUT.mp4 [OPTIONS]"));
   sub->add_option("inputs", o->inputs, "[SCENE.gltf|.glb] [PATH.json]; none: the embedded default scene and path; a scene alone: an orbit around it")
       ->expected(0, 2);
-  sub->add_option("-o,--output", o->out_dir, "Output folder (created if missing)")->required();
+  sub->add_option("-o,--output", o->out_dir, "Output folder (created if missing), or a video file: .mp4, .mkv, .mov, .webm")->required();
   sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   sub->add_option("--fps", o->fps, "Frame rate (default: the path's fps, else 30)")->check(positive_number());
   sub->add_option("--frames", o->frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)")
@@ -287,6 +334,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--chunks", o->chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")->check(integer_in(1, 1000000));
   sub->add_flag("--deterministic", o->deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
+  add_video_options(sub, o->video);
   sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });
 }

@@ -122,6 +122,63 @@ Status write_file_atomically(const std::string& path, std::span<const uint8_t> b
   return {};
 }
 
+Result<StreamingFile> StreamingFile::create(const std::string& path) {
+  if (path.empty()) return fail("", "", "cannot write a file with an empty path");
+  if (std::filesystem::path(path).filename().empty())
+    return cannot_write(path, "the path names a folder, not a file");
+  if (const std::string blocked = not_replaceable(path); !blocked.empty()) return cannot_write(path, blocked);
+  std::string temp = temporary_path_for(path);
+  const int fd = create_temporary(temp);
+  if (fd < 0) return failure(path, "cannot create temporary file " + temp, errno);
+  return StreamingFile(path, std::move(temp), fd);
+}
+
+StreamingFile::StreamingFile(StreamingFile&& other) noexcept
+    : path_(std::move(other.path_)), temporary_(std::move(other.temporary_)), fd_(other.fd_) {
+  other.fd_ = -1;
+  other.temporary_.clear();
+}
+
+StreamingFile::~StreamingFile() { discard(); }
+
+Status StreamingFile::commit(const FileWriteOptions& options) {
+  if (temporary_.empty()) return cannot_write(path_, "the file was already committed or discarded");
+  int error = 0;
+  std::string step;
+  if (options.sync && ::fsync(fd_) != 0) {
+    error = errno;
+    step = "fsync of " + temporary_;
+  }
+  // close() can be the first to report a failed delayed write (e.g. NFS quota), so it is checked.
+  if (::close(fd_) != 0 && error == 0) {
+    error = errno;
+    step = "closing " + temporary_;
+  }
+  fd_ = -1;
+  // Checked again at the end: minutes of encoding may have passed since create().
+  if (const std::string blocked = not_replaceable(path_); error == 0 && !blocked.empty()) {
+    discard();
+    return cannot_write(path_, blocked);
+  }
+  if (error == 0 && ::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    error = errno;
+    step = "renaming " + temporary_ + " to the final name";
+  }
+  if (error != 0) {
+    discard();
+    return failure(path_, step, error);
+  }
+  temporary_.clear();
+  return {};
+}
+
+void StreamingFile::discard() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
+  temporary_.clear();
+}
+
 Status write_file_atomically(const std::string& path, std::string_view text,
                              const FileWriteOptions& options) {
   return write_file_atomically(

@@ -18,6 +18,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace flythrough {
 
@@ -43,5 +44,38 @@ inline tl::unexpected<Error> cannot_write(const std::string& path, const std::st
 // The temporary name write_file_atomically uses for `path` from the calling thread; a name that
 // begins with "." + file name + ".tmp-" is one of ours (a killed process can leave one behind).
 std::string temporary_path_for(const std::string& path);
+
+// A file written in pieces over time (a video being encoded) that appears under its final name only
+// when committed: the bytes go to temporary_path_for(path), created as write_file_atomically
+// creates it (O_EXCL | O_NOFOLLOW), and commit() renames it over the final name with the same
+// checks. Destroyed uncommitted, the temporary is removed: the final name never holds a partial file.
+//
+//   auto file = StreamingFile::create("out/clip.mp4");
+//   if (!file) return fail(file.error());
+//   ::write(file->fd(), data, size);          // or seek and rewrite, as a muxer does
+//   Status done = file->commit();             // out/clip.mp4 now holds every byte written
+class StreamingFile {
+ public:
+  [[nodiscard]] static Result<StreamingFile> create(const std::string& path);
+  StreamingFile(StreamingFile&& other) noexcept;
+  StreamingFile& operator=(StreamingFile&&) = delete;
+  StreamingFile(const StreamingFile&) = delete;
+  ~StreamingFile();  // discard() unless committed
+
+  int fd() const { return fd_; }
+  const std::string& path() const { return path_; }
+  const std::string& temporary() const { return temporary_; }
+
+  // Closes the file and renames it over the final name (a regular file or nothing may stand there).
+  [[nodiscard]] Status commit(const FileWriteOptions& options = {});
+  // Closes and removes the temporary; nothing appears under the final name.
+  void discard();
+
+ private:
+  StreamingFile(std::string path, std::string temporary, int fd)
+      : path_(std::move(path)), temporary_(std::move(temporary)), fd_(fd) {}
+  std::string path_, temporary_;
+  int fd_ = -1;
+};
 
 }  // namespace flythrough

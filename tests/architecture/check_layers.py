@@ -19,10 +19,11 @@ ALLOWED_LAYERS = {
     "motion": {"motion"},
     "pathfile": {"pathfile", "motion", "base"},
     "image": {"image", "base"},
+    "video": {"video", "image", "base"},
     "scene": {"scene", "base"},
     "render": {"render", "scene", "motion", "image", "base"},
     "viewer": {"viewer", "render", "scene", "motion", "pathfile", "image", "base"},
-    "app": {"app", "viewer", "render", "scene", "motion", "pathfile", "image", "base"},
+    "app": {"app", "viewer", "render", "scene", "motion", "pathfile", "video", "image", "base"},
 }
 LAYERS = set(ALLOWED_LAYERS)
 
@@ -34,6 +35,7 @@ SYSTEM_RULES = [
     (re.compile(r"^tiny_gltf\.h$"), {"scene"}, "tinygltf stays inside src/scene"),
     (re.compile(r"^draco/"), {"scene"}, "Draco stays inside src/scene"),
     (re.compile(r"^png\.h$"), {"image"}, "libpng stays inside src/image"),
+    (re.compile(r"^(libavformat|libavcodec|libavutil|libswscale)/"), {"video"}, "FFmpeg's libraries stay inside src/video"),
     (re.compile(r"^nlohmann/"), {"pathfile", "scene", "app", "viewer"},
      "JSON parsing belongs to the layers that read files"),
     (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),

@@ -24,7 +24,7 @@ class LayerRules(unittest.TestCase):
         self.assertEqual(len(problems_for("motion", "#include <tl/expected.hpp>\n")), 2)
 
     def test_libraries_never_reach_app(self):
-        for layer in ["base", "motion", "pathfile", "image", "scene", "render", "viewer"]:
+        for layer in ["base", "motion", "pathfile", "image", "video", "scene", "render", "viewer"]:
             self.assertEqual(len(problems_for(layer, '#include "app/cli.h"\n')), 1, layer)
 
     def test_render_has_no_window(self):
@@ -34,6 +34,12 @@ class LayerRules(unittest.TestCase):
     def test_gl_only_in_render(self):
         self.assertEqual(len(problems_for("scene", "#include <glad/gl.h>\n")), 1)
         self.assertEqual(problems_for("render", "#include <glad/gl.h>\n"), [])
+
+    def test_video_has_no_gl_and_keeps_ffmpeg(self):
+        self.assertEqual(problems_for("video", '#include "image/image.h"\n#include <libavcodec/avcodec.h>\n'), [])
+        self.assertEqual(len(problems_for("video", '#include "render/render_target.h"\n')), 1)
+        self.assertEqual(len(problems_for("video", "#include <GL/gl.h>\n")), 1)
+        self.assertEqual(len(problems_for("app", "#include <libavformat/avformat.h>\n")), 1)
 
     def test_unknown_layer_and_unprefixed_quotes(self):
         self.assertEqual(len(problems_for("newlayer", "")), 1)
