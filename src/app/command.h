@@ -31,5 +31,6 @@ void add_compare_command(CLI::App& app, Command& command);
 void add_view_command(CLI::App& app, Command& command);
 void add_verify_command(CLI::App& app, Command& command);
 void add_frames_command(CLI::App& app, Command& command);
+void add_encode_command(CLI::App& app, Command& command);
 
 }  // namespace flythrough

@@ -47,6 +47,41 @@ std::string frame_ranges(const std::vector<long long>& frames) {
   return text;
 }
 
+namespace {
+
+// The digit count of a frame_<digits>.png name (0 when it is not one), at least five as written.
+size_t frame_name_digits(const std::string& name) {
+  if (name.size() < 15 || name.rfind("frame_", 0) != 0 || name.substr(name.size() - 4) != ".png") return 0;
+  const std::string digits = name.substr(6, name.size() - 10);
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return digits.size();
+}
+
+}  // namespace
+
+Result<FolderFrames> frames_in_folder(const std::string& dir) {
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (frame_name_digits(it->path().filename().string()) > 0) names.push_back(it->path().filename().string());
+  if (ec) return fail(dir, "frames", "cannot read the folder: " + ec.message());
+  FolderFrames found;
+  if (names.empty()) return found;
+  const size_t digits = frame_name_digits(names.front());
+  if (digits > 9) return fail(dir, "frames", "frame numbers of " + std::to_string(digits) + " digits are past the largest grid");
+  // The smallest grid whose names have `digits` digits: 10^(digits-1) + 1 frames.
+  int grid = 1;
+  for (size_t d = 1; d < digits; ++d) grid *= 10;
+  found.grid_frames = grid + 1;
+  for (const auto& name : names) {
+    if (frame_name_digits(name) != digits)
+      return fail(dir, "frames", "frame files of two digit counts (" + names.front() + ", " + name + "); move one set away");
+    if (const auto index = frame_index(name, found.grid_frames)) found.frames.push_back(int(*index));
+  }
+  std::sort(found.frames.begin(), found.frames.end());
+  return found;
+}
+
 int remove_frames_past_the_grid(const std::string& dir, int frame_count) {
   int removed = 0;
   for (const long long k : frames_past_the_grid(dir, frame_count)) {

@@ -7,6 +7,8 @@
 //   if (!stale.empty()) warn(out_dir + ": frames " + frame_ranges(stale) + " are left from an earlier render");
 #pragma once
 
+#include "base/error.h"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +26,16 @@ std::vector<long long> frames_past_the_grid(const std::string& dir, int frame_co
 
 // "30-59", "3, 7-9": sorted indices as ranges, for messages.
 std::string frame_ranges(const std::vector<long long>& frames);
+
+// The frame files in `dir` when no sequence.json says which there should be (`encode`): every
+// frame_NNNNN.png of one digit count (five or more), as indices, sorted, with a grid size whose
+// frame_file_name gives those names back. Error (where "frames"): two digit counts, or a folder that
+// cannot be read.
+struct FolderFrames {
+  std::vector<int> frames;
+  int grid_frames = 1;  // frame_file_name(k, grid_frames) is the file of frame k
+};
+Result<FolderFrames> frames_in_folder(const std::string& dir);
 
 // Removes those stale frames (--clean): only regular files of our shape; returns how many.
 int remove_frames_past_the_grid(const std::string& dir, int frame_count);

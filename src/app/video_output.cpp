@@ -126,8 +126,9 @@ int finish_video(VideoWriter& writer, const VideoEnd& end, std::int64_t* frames_
   }
   if (frames_out != nullptr) *frames_out = *frames;
   if (*frames > 0 && end.cameras) {
-    const std::string cameras = video_cameras_path(end.out);
-    if (Status written = write_file_atomically(cameras, end.cameras(*frames)); !written) {
+    const std::string cameras = video_cameras_path(end.out), text = end.cameras(*frames);
+    Status written = text.empty() ? Status{} : write_file_atomically(cameras, text);
+    if (!written) {
       std::cerr << "flythrough: " << written.error().message() << "\n";
       return kExitRuntime;
     }

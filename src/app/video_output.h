@@ -48,7 +48,7 @@ struct VideoEnd {
   std::string out;
   Status outcome;  // the loop's or reader's failure, if any (exit 1 unless bad_input)
   bool bad_input = false;  // the failure was a bad frame file (exit 2)
-  // cameras.json text for the first N frames encoded; empty function: none is written.
+  // cameras.json text for the first N frames encoded; no function, or "": none is written.
   std::function<std::string(std::int64_t frames)> cameras;
   bool quiet = false;
 };
