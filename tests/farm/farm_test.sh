@@ -127,6 +127,12 @@ scontrol -o show job "$finish_job" | grep -q 'JobState=COMPLETED' ||
 "$ft" verify "$work/a" || fail "verify $work/a: exit $?"
 expect_logs "$work/a"
 expect_same_as_local "$work/a"
+# The finishing job made the video of the whole job (`flythrough encode`): every frame in it.
+video_frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+  -of csv=p=0 "$work/a.mp4") || fail "finish job wrote no playable $work/a.mp4"
+local_frames=$(find "$work/local" -name 'frame_*.png' | wc -l)
+[ "$video_frames" -eq "$local_frames" ] || fail "$work/a.mp4 holds $video_frames frames, the job $local_frames"
+say "finish job: $work/a.mp4 holds all $video_frames frames"
 
 say "2. kill a task midway, resubmit it"
 array_job=$(sbatch --parsable --array="0-$((chunks - 1))" "$slurm/render-array.sbatch" "$work/b" "${render_opts[@]}")

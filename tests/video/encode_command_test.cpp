@@ -1,7 +1,6 @@
 // End-to-end: `flythrough encode FRAMES_DIR -o OUT.mp4` on a 64x36 PNG render (5 fps): the video
 // holds every frame of the job at the job's fps, the poses go beside it, and a missing frame is
 // exit 2 naming the first gap, before any file is written.
-#include "app/run_command.h"
 #include "video_tools.h"
 
 #include "image/png_io.h"
@@ -13,19 +12,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTiny = " --size 64x36 --fps 5 --samples 2 --quiet";
-
-class Encode : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!have_ffmpeg()) GTEST_FAIL() << "ffprobe / ffmpeg not found: scripts/install-deps.sh installs Debian's ffmpeg";
-  }
-};
+class Encode : public NeedsFfmpeg {};
 
 TEST_F(Encode, FolderOfARenderBecomesAVideoOfItsFramesAtItsFps) {
   const fs::path dir = fresh_dir("ft_encode", "whole");
   const fs::path frames = dir / "frames", video = dir / "frames.mp4";
-  ASSERT_EQ(run_flythrough("render -o " + frames.string() + kTiny + " --frames 0-7").exit_code, 0);
+  ASSERT_TRUE(render_pngs(frames, "0-7"));
   const auto r = run_flythrough("encode " + frames.string() + " -o " + video.string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto info = probe(video);
@@ -47,7 +39,7 @@ TEST_F(Encode, FolderOfARenderBecomesAVideoOfItsFramesAtItsFps) {
 TEST_F(Encode, MissingFrameIsExit2NamingTheFirstGap) {
   const fs::path dir = fresh_dir("ft_encode", "gap");
   const fs::path frames = dir / "frames", video = dir / "out.mp4";
-  ASSERT_EQ(run_flythrough("render -o " + frames.string() + kTiny + " --frames 0-7").exit_code, 0);
+  ASSERT_TRUE(render_pngs(frames, "0-7"));
   fs::remove(frames / "frame_00003.png");
   fs::remove(frames / "frame_00005.png");
   fs::remove(frames / "frame_00006.png");
@@ -67,7 +59,7 @@ TEST_F(Encode, MissingFrameIsExit2NamingTheFirstGap) {
 TEST_F(Encode, FolderWithoutSequenceJsonUsesItsFramesAndFps) {
   const fs::path dir = fresh_dir("ft_encode", "bare");
   const fs::path frames = dir / "frames", video = dir / "out.webm";
-  ASSERT_EQ(run_flythrough("render -o " + frames.string() + kTiny + " --frames 3-6").exit_code, 0);
+  ASSERT_TRUE(render_pngs(frames, "3-6"));
   fs::remove(frames / "sequence.json");
   const auto r = run_flythrough("encode " + frames.string() + " -o " + video.string() + " --fps 12.5 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -82,7 +74,7 @@ TEST_F(Encode, FolderWithoutSequenceJsonUsesItsFramesAndFps) {
 TEST_F(Encode, BadInputsExit2WithOneLine) {
   const fs::path dir = fresh_dir("ft_encode", "bad");
   const fs::path frames = dir / "frames";
-  ASSERT_EQ(run_flythrough("render -o " + frames.string() + kTiny + " --frames 0-1").exit_code, 0);
+  ASSERT_TRUE(render_pngs(frames, "0-1"));
   fs::create_directories(dir / "empty");
   const fs::path alpha = dir / "alpha";
   ASSERT_EQ(run_flythrough("render -o " + alpha.string() + kTiny + " --frames 0 --background transparent").exit_code, 0);

@@ -1,7 +1,6 @@
 // End-to-end: `flythrough render -o OUT.mp4` and friends, checked the way a player reads the file
 // (ffprobe counts frames by decoding) and against the PNG frames of the same render. Renders are
 // 64x36 at 5 fps (the default path is then 151 frames), so the whole file runs in seconds.
-#include "app/run_command.h"
 #include "video_tools.h"
 
 #include "image/png_io.h"
@@ -24,14 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTiny = " --size 64x36 --fps 5 --samples 2 --quiet";
-
-class VideoRender : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!have_ffmpeg()) GTEST_FAIL() << "ffprobe / ffmpeg not found: scripts/install-deps.sh installs Debian's ffmpeg";
-  }
-};
+class VideoRender : public NeedsFfmpeg {};
 
 Image png(const fs::path& file) {
   auto image = read_png(file.string());
@@ -43,12 +35,12 @@ Image png(const fs::path& file) {
 // of the same render (the bar; measured 43 and 48 dB). RGB PSNR is bounded by 4:2:0 chroma
 // on a detailed 64x36 frame, not by the encoder: an RGB -> yuv420p -> RGB round trip without any
 // encoding (CRF 0) measures 35-37 dB on these frames, CRF 18 gives 33.7 and 36.2 dB, so RGB is held
-// to 32 dB. A wrong
-// matrix or range would show as a bias: every channel's mean error stays within 1 level.
+// to 32 dB. A wrong matrix or range would show as a bias: every channel's mean error stays within
+// 1 level.
 TEST_F(VideoRender, H264HasTheFramesRateDurationAndColorsAskedForAndMatchesThePngs) {
   const fs::path dir = fresh_dir("ft_video", "h264");
   const fs::path frames = dir / "frames", video = dir / "clip.mp4";
-  ASSERT_EQ(run_flythrough("render -o " + frames.string() + kTiny + " --frames 0-9").exit_code, 0);
+  ASSERT_TRUE(render_pngs(frames, "0-9"));
   const auto r = run_flythrough("render -o " + video.string() + kTiny + " --frames 0-9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto info = probe(video);
@@ -86,7 +78,7 @@ TEST_F(VideoRender, H264HasTheFramesRateDurationAndColorsAskedForAndMatchesThePn
 TEST_F(VideoRender, Ffv1ClipIsExactlyThePngFrames) {
   const fs::path dir = fresh_dir("ft_video", "ffv1");
   const fs::path frames = dir / "frames", video = dir / "clip.mkv";
-  ASSERT_EQ(run_flythrough("render -o " + frames.string() + kTiny + " --frames 4-9").exit_code, 0);
+  ASSERT_TRUE(render_pngs(frames, "4-9"));
   const auto r = run_flythrough("render -o " + video.string() + kTiny + " --frames 4-9 --codec ffv1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto info = probe(video);

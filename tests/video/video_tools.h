@@ -2,7 +2,10 @@
 // by decoding, frame rate, duration, color tags) and its frames decoded to RGB, plus PSNR.
 #pragma once
 
+#include "app/run_command.h"
 #include "image/image.h"
+
+#include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +30,22 @@ inline std::optional<std::string> capture(const std::string& command) {
 }
 
 inline bool have_ffmpeg() { return capture("ffprobe -version").has_value() && capture("ffmpeg -version").has_value(); }
+
+// The tests' renders: 64x36 at 5 fps (the default path is then 151 frames), 2x MSAA, quiet.
+inline const std::string kTiny = " --size 64x36 --fps 5 --samples 2 --quiet";
+
+// Tests that read files back with ffprobe / ffmpeg, which scripts/install-deps.sh installs.
+class NeedsFfmpeg : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!have_ffmpeg()) GTEST_FAIL() << "ffprobe / ffmpeg not found: scripts/install-deps.sh installs Debian's ffmpeg";
+  }
+};
+
+// `frames` (a --frames spec) of the default path rendered at kTiny as PNGs into `dir`.
+inline bool render_pngs(const std::filesystem::path& dir, const std::string& frames) {
+  return run_flythrough("render -o " + dir.string() + kTiny + " --frames " + frames).exit_code == 0;
+}
 
 // The first video stream as ffprobe sees it, frames counted by decoding (nb_read_frames), plus the
 // container's duration as "format_duration".
