@@ -27,18 +27,21 @@ std::string refusal(const std::string& args) {
 
 TEST(Messages, UnknownCommandSuggestsTheClosest) {
   EXPECT_EQ(refusal("rendr"), "flythrough: unknown command \"rendr\" (did you mean \"render\"?); commands: render, "
-                              "sample, path, compare, view, verify, frames (see flythrough --help)");
+                              "sample, path, compare, view, verify, frames, encode (see flythrough --help)");
   EXPECT_EQ(refusal("frobnicate"),
-            "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames (see flythrough --help)");
+            "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames, encode (see flythrough --help)");
   EXPECT_EQ(refusal("path orbt"), "flythrough: unknown command \"path orbt\" (did you mean \"path orbit\"?); commands: orbit "
                                   "(see flythrough path --help)");
 }
 
 TEST(Messages, UsageLinesNameTheInputs) {
-  EXPECT_NE(run_flythrough("render --help").out.find("Usage: flythrough render [SCENE] [PATH] -o OUTDIR [OPTIONS]"),
+  EXPECT_NE(run_flythrough("render --help").out.find("Usage: flythrough render [SCENE] [PATH] -o OUTDIR|OUT.mp4 [OPTIONS]"),
             std::string::npos);
   EXPECT_NE(run_flythrough("view --help").out.find("Usage: flythrough view [SCENE] [PATH] [OPTIONS]"), std::string::npos);
   EXPECT_NE(run_flythrough("sample --help").out.find("Usage: flythrough sample PATH"), std::string::npos);
+  // scripts/slurm/finish.sbatch looks for this line to know that `encode` exists.
+  EXPECT_NE(run_flythrough("encode --help").out.find("\nUsage: flythrough encode FRAMES_DIR -o OUT.mp4 [OPTIONS]"),
+            std::string::npos);
 }
 
 TEST(Messages, InputsOfTheWrongKindSayWhatWasExpectedAndFound) {
