@@ -1,6 +1,7 @@
 // StreamingFile (image/atomic_file.h, the file the video writer fills): a file written in pieces
 // appears under its final name only when committed, never partial; dropped or failed, it leaves nothing.
 #include "image/atomic_file.h"
+#include "app/run_command.h"
 #include "image/test_support.h"
 
 #include <gtest/gtest.h>
@@ -9,18 +10,11 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace flythrough {
 namespace {
 
-std::string contents(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string contents(const std::string& path) { return test::slurp(path); }
 
 TEST(StreamingFile, AppearsUnderTheFinalNameOnlyWhenCommitted) {
   test::ScratchDir dir;

@@ -31,6 +31,16 @@ Image png(const fs::path& file) {
   return image ? *image : Image{};
 }
 
+// The same frames rendered as PNGs into `frames` and as a video (with `options`) into `video`: the
+// video's probe, or null (and a failure) when a render failed.
+nlohmann::json render_pngs_and_video(const fs::path& frames, const fs::path& video, const std::string& spec,
+                                     const std::string& options) {
+  const auto r = run_flythrough("render -o " + video.string() + kTiny + " --frames " + spec + options);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (!render_pngs(frames, spec) || r.exit_code != 0) return nlohmann::json();
+  return probe(video);
+}
+
 // Lossy H.264 at CRF 18: the first and last frames decode to within 40 dB luma PSNR of the PNG frames
 // of the same render (the bar; measured 43 and 48 dB). RGB PSNR is bounded by 4:2:0 chroma
 // on a detailed 64x36 frame, not by the encoder: an RGB -> yuv420p -> RGB round trip without any
@@ -40,10 +50,7 @@ Image png(const fs::path& file) {
 TEST_F(VideoRender, H264HasTheFramesRateDurationAndColorsAskedForAndMatchesThePngs) {
   const fs::path dir = fresh_dir("ft_video", "h264");
   const fs::path frames = dir / "frames", video = dir / "clip.mp4";
-  ASSERT_TRUE(render_pngs(frames, "0-9"));
-  const auto r = run_flythrough("render -o " + video.string() + kTiny + " --frames 0-9");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto info = probe(video);
+  const auto info = render_pngs_and_video(frames, video, "0-9", "");
   ASSERT_FALSE(info.is_null());
   EXPECT_EQ(info["codec_name"], "h264");
   EXPECT_EQ(info["pix_fmt"], "yuv420p");
@@ -78,10 +85,8 @@ TEST_F(VideoRender, H264HasTheFramesRateDurationAndColorsAskedForAndMatchesThePn
 TEST_F(VideoRender, Ffv1ClipIsExactlyThePngFrames) {
   const fs::path dir = fresh_dir("ft_video", "ffv1");
   const fs::path frames = dir / "frames", video = dir / "clip.mkv";
-  ASSERT_TRUE(render_pngs(frames, "4-9"));
-  const auto r = run_flythrough("render -o " + video.string() + kTiny + " --frames 4-9 --codec ffv1");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto info = probe(video);
+  const auto info = render_pngs_and_video(frames, video, "4-9", " --codec ffv1");
+  ASSERT_FALSE(info.is_null());
   EXPECT_EQ(info["codec_name"], "ffv1");
   EXPECT_EQ(info["pix_fmt"], "bgr0");
   EXPECT_EQ(info["nb_read_frames"], "6");
