@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace flythrough {
 
@@ -85,6 +86,12 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
   o.distance_ = spec.distance.value_or(o.length_ / 20);
   o.settings_ = settings;
   o.roll_ = roll_curve(spec.roll);
+  if (o.mode_ == OrientationMode::Keyed) {
+    const std::size_t knots = std::size_t(o.curve_->segment_count()) + (o.curve_->closed() ? 0 : 1);
+    if (spec.rotations.size() != knots) throw std::invalid_argument("Orientation: keyed needs one rotation per knot");
+    for (const dquat& q : spec.rotations) o.rotations_.push_back(glm::normalize(q));
+    return o;  // no table: a keyed frame is a function of param alone
+  }
   o.build_table();
   switch (o.mode_) {
     case OrientationMode::Follow:
@@ -99,6 +106,7 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
       }
       break;
     case OrientationMode::RotationMinimizing: o.fill_rotation_minimizing_frames(); break;
+    case OrientationMode::Keyed: break;  // returned above
   }
   return o;
 }
@@ -293,7 +301,20 @@ CameraFrame Orientation::rmf_frame(double s, double param, size_t k) const {
   return orthonormal(t1, up ? *up : first_frame_up(t1, settings_.parallel_tolerance));
 }
 
+CameraFrame Orientation::keyed_frame(double param) const {
+  const int segments = curve_->segment_count();
+  const double p = std::clamp(param, 0.0, double(segments));
+  const int i = std::min(int(std::floor(p)), segments - 1);
+  const double f = p - i;
+  const dquat& a = rotations_[size_t(i)];
+  const dquat& b = rotations_[size_t(i + 1) % rotations_.size()];
+  // The ends exactly, so the knots (the keys) are reproduced to rounding of the rotation alone.
+  const dquat q = f == 0 ? a : f == 1 ? b : glm::slerp(a, b, f);
+  return orthonormal(q * dvec3(0, 0, -1), q * dvec3(0, 1, 0));
+}
+
 CameraFrame Orientation::unrolled_frame(double s, double param) const {
+  if (mode_ == OrientationMode::Keyed) return keyed_frame(param);
   const size_t k = sample_before(s);
   switch (mode_) {
     case OrientationMode::Frenet: return frenet_frame(s, param, k);

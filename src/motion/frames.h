@@ -10,6 +10,9 @@
 //                        paths spread the seam's twist linearly in arc length.
 //   center-of-interest   w = center - P, u = up x w, v = w x u.
 //   look-ahead           w = P(s + distance) - P, then as center-of-interest.
+//   keyed                a rotation per knot (forward = q (0,0,-1), up = q (0,1,0)), slerped the
+//                        short way in the curve parameter: exact at the knots, so a path whose
+//                        knots are a camera's keys (knot-times timing) reproduces it at every key.
 // Degenerate cases fall back to the frame before them (see frames.cpp). Everything that needs
 // history is computed once on a table in arc length, so a frame is a pure function of s and t.
 //
@@ -73,6 +76,7 @@ class Orientation {
   CameraFrame direct_or_fallback(double s, double param, size_t k) const;
   CameraFrame frenet_frame(double s, double param, size_t k) const;
   CameraFrame rmf_frame(double s, double param, size_t k) const;
+  CameraFrame keyed_frame(double param) const;
   size_t sample_before(double s) const;
   dvec3 point_at(double s) const;
 
@@ -89,6 +93,7 @@ class Orientation {
   std::vector<double> table_s_;
   std::vector<long> prev_valid_, next_valid_;  // frenet: nearest usable samples, -1 if none
   std::optional<MonotoneCubic> roll_;
+  std::vector<dquat> rotations_;  // keyed: one per knot
 };
 
 // Rotates v about the unit axis by angle (radians), right-handed (Rodrigues).

@@ -10,6 +10,7 @@
 
 #include "motion/arc_length_settings.h"
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
 #include <optional>
@@ -18,6 +19,7 @@
 namespace flythrough {
 
 using dvec3 = glm::dvec3;
+using dquat = glm::dquat;
 
 // A key of a scalar motion curve over time: (time in seconds, value).
 struct ScalarKey {
@@ -61,7 +63,7 @@ struct TimingSpec {
   std::vector<double> times;  // knot-times mode: one per knot (closed: one more), 0 .. duration
 };
 
-enum class OrientationMode { Follow, Frenet, RotationMinimizing, LookAhead, CenterOfInterest };
+enum class OrientationMode { Follow, Frenet, RotationMinimizing, LookAhead, CenterOfInterest, Keyed };
 
 struct OrientationSpec {
   OrientationMode mode = OrientationMode::Follow;
@@ -69,6 +71,9 @@ struct OrientationSpec {
   dvec3 center{0};                 // center-of-interest
   dvec3 up{0, 1, 0};               // world up
   std::vector<ScalarKey> roll;     // degrees about forward over time; empty: no roll
+  // keyed: one unit camera-to-world rotation per knot (glTF camera: looks down local -Z, +Y up),
+  // slerped along the curve parameter between knots (frames.h).
+  std::vector<dquat> rotations;
 };
 
 struct PathSpec {

@@ -91,6 +91,11 @@ Json document_json(const PathSpec& spec) {
   if (o.mode == OrientationMode::CenterOfInterest) orientation["center"] = vec_json(o.center);
   orientation["up"] = vec_json(o.up);
   if (!o.roll.empty()) orientation["roll"] = keys_json(o.roll);
+  if (o.mode == OrientationMode::Keyed) {
+    Json rotations = Json::array();
+    for (const dquat& q : o.rotations) rotations.push_back(Json::array({q.x, q.y, q.z, q.w}));
+    orientation["rotations"] = std::move(rotations);
+  }
   doc["orientation"] = std::move(orientation);
   if (std::optional<Json> arc_length = pathfile::arc_length_json(spec.arc_length)) doc["arc_length"] = *arc_length;
   return doc;

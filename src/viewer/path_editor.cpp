@@ -52,6 +52,7 @@ const char* orientation_name(OrientationMode mode) {
     case OrientationMode::RotationMinimizing: return "rotation-minimizing";
     case OrientationMode::LookAhead: return "look-ahead";
     case OrientationMode::CenterOfInterest: return "center-of-interest";
+    case OrientationMode::Keyed: return "keyed";
   }
   return "?";
 }
@@ -380,7 +381,8 @@ EditResult PathEditor::cycle_orientation(const dvec3& scene_center) {
       mode = OrientationMode::CenterOfInterest;
       if (candidate.orientation.center == dvec3(0)) candidate.orientation.center = scene_center;
       break;
-    case OrientationMode::CenterOfInterest: mode = OrientationMode::Follow; break;
+    case OrientationMode::CenterOfInterest:
+    case OrientationMode::Keyed: mode = OrientationMode::Follow; break;  // keyed rotations are not made up
   }
   return commit(std::move(candidate), broken_, selection_, std::string("orientation ") + orientation_name(mode));
 }

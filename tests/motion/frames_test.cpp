@@ -24,6 +24,7 @@ const char* name(OrientationMode mode) {
     case OrientationMode::RotationMinimizing: return "rotation-minimizing";
     case OrientationMode::LookAhead: return "look-ahead";
     case OrientationMode::CenterOfInterest: return "center-of-interest";
+    case OrientationMode::Keyed: return "keyed";
   }
   return "?";
 }
@@ -334,6 +335,46 @@ TEST(Frames, PureFunctionOfTime) {
       EXPECT_EQ(a.position, b.position) << name(mode) << " k=" << k;
     }
   }
+}
+
+
+// keyed: a closed square of knots, each with its own rotation about +Y (0, 90, 180, 270 degrees).
+PathSpec keyed_square() {
+  PathSpec spec;
+  spec.duration = 8;
+  spec.curve.closed = true;
+  spec.curve.points = {KnotSpec{{4, 0, 0}, {}, {}}, KnotSpec{{0, 0, 4}, {}, {}}, KnotSpec{{-4, 0, 0}, {}, {}},
+                       KnotSpec{{0, 0, -4}, {}, {}}};
+  spec.timing.mode = TimingMode::KnotTimes;
+  spec.timing.times = {0, 2, 4, 6, 8};
+  spec.orientation.mode = OrientationMode::Keyed;
+  for (int i = 0; i < 4; ++i) spec.orientation.rotations.push_back(glm::angleAxis(i * pi / 2, dvec3(0, 1, 0)));
+  return spec;
+}
+
+TEST(Keyed, ExactAtTheKnotsAndSlerpedBetween) {
+  const CameraPath path = CameraPath::build(keyed_square());
+  for (int i = 0; i < 4; ++i) {
+    // At knot i (time 2i) forward is -Z turned by i * 90 degrees about +Y: rounding of sin/cos only.
+    const double a = i * pi / 2;
+    const CameraSample c = path.at(2.0 * i);
+    EXPECT_NEAR(glm::length(c.frame.forward - dvec3(-std::sin(a), 0, -std::cos(a))), 0, 1e-15) << i;
+    EXPECT_NEAR(glm::length(c.frame.up - dvec3(0, 1, 0)), 0, 1e-15) << i;
+    EXPECT_NEAR(glm::length(c.position - path.spec().curve.points[size_t(i)].p), 0, 1e-14) << i;
+  }
+  // Halfway in the parameter between knots 0 and 1: 45 degrees (slerp is uniform in angle).
+  const CameraFrame half = path.orientation().frame_at(0, 0.5, 0);
+  EXPECT_NEAR(glm::length(half.forward - dvec3(-std::sqrt(0.5), 0, -std::sqrt(0.5))), 0, 1e-14);
+  // The seam: from knot 3 (270 degrees) back to knot 0 the short way, through 315 degrees.
+  const CameraFrame seam = path.orientation().frame_at(0, 3.5, 0);
+  EXPECT_NEAR(glm::length(seam.forward - dvec3(std::sqrt(0.5), 0, -std::sqrt(0.5))), 0, 1e-14);
+  expect_orthonormal(seam, "seam");
+}
+
+TEST(Keyed, NeedsOneRotationPerKnot) {
+  PathSpec spec = keyed_square();
+  spec.orientation.rotations.pop_back();
+  EXPECT_THROW(CameraPath::build(spec), std::invalid_argument);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ READER_ONLY = {
     "velocity-not-to-one", "velocity-not-increasing",
     "times-wrong-count", "times-wrong-count-closed", "times-not-increasing", "times-last-not-duration",
     "points-duplicate-consecutive", "points-duplicate-closed-last-first", "points-all-equal",
+    "keyed-rotation-not-unit", "keyed-rotations-count",
 }
 
 

@@ -110,6 +110,8 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   EXPECT_EQ(a.orientation.center, b.orientation.center);
   EXPECT_EQ(a.orientation.up, b.orientation.up);
   expect_keys_eq(a.orientation.roll, b.orientation.roll, "roll");
+  ASSERT_EQ(a.orientation.rotations.size(), b.orientation.rotations.size());
+  for (std::size_t i = 0; i < a.orientation.rotations.size(); ++i) EXPECT_EQ(a.orientation.rotations[i], b.orientation.rotations[i]);
   // describe() prints every field the method reads, shortest round-trip, so equal text is equal settings.
   EXPECT_EQ(describe(a.arc_length), describe(b.arc_length));
   EXPECT_EQ(is_default(a.arc_length), is_default(b.arc_length));
@@ -139,7 +141,7 @@ const BadCase kBadCases[] = {
     {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
     {"unknown-key-timing", "/timing/speed", "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
-    {"unknown-key-orientation", "/orientation/target", "unknown key \"target\" (allowed: mode, distance, center, up, roll)"},
+    {"unknown-key-orientation", "/orientation/target", "unknown key \"target\" (allowed: mode, distance, center, up, roll, rotations)"},
     {"unknown-key-fov", "/fov/interp", "unknown key \"interp\" (allowed: keys)"},
     {"version-2", "/version", "unsupported version 2 (this reader supports 1)"},
     {"version-string", "/version", "expected a number, got string"},
@@ -207,7 +209,11 @@ const BadCase kBadCases[] = {
     {"times-last-not-duration", "/timing/times/1", "last time must equal duration (10), got 9.5"},
     {"times-not-numbers", "/timing/times/1", "expected a number, got string"},
     {"orientation-not-object", "/orientation", "expected an object, got string"},
-    {"orientation-mode-unknown", "/orientation/mode", "unknown value \"orbit\" (allowed: \"follow\", \"frenet\", \"rotation-minimizing\", \"look-ahead\", \"center-of-interest\")"},
+    {"orientation-mode-unknown", "/orientation/mode", "unknown value \"orbit\" (allowed: \"follow\", \"frenet\", \"rotation-minimizing\", \"look-ahead\", \"center-of-interest\", \"keyed\")"},
+    {"keyed-rotations-missing", "/orientation/rotations", "missing required key (mode \"keyed\" needs a quaternion"},
+    {"keyed-rotations-count", "/orientation/rotations", "expected one rotation per knot (2), got 3"},
+    {"keyed-rotation-not-unit", "/orientation/rotations/1", "must be a unit quaternion (length 1 to 1e-6), got length 2"},
+    {"keyed-rotation-three-numbers", "/orientation/rotations/0", "expected a quaternion [x, y, z, w], got array"},
     {"center-missing", "/orientation/center", "missing required key"},
     {"center-two-numbers", "/orientation/center", "expected 3 numbers [x, y, z], got 2 elements"},
     {"distance-zero", "/orientation/distance", "must be > 0 (arc length ahead), got 0"},
@@ -292,7 +298,7 @@ TEST(GoodExamples, CoverEveryEaseAndOrientationMode) {
     timings.insert(spec.timing.mode);
   }
   EXPECT_EQ(eases.size(), 5u);
-  EXPECT_EQ(orientations.size(), 5u);
+  EXPECT_EQ(orientations.size(), 6u);
   EXPECT_EQ(rules.size(), 3u);
   EXPECT_EQ(timings.size(), 2u);
 }

@@ -62,12 +62,13 @@ inline constexpr std::array<EnumName<EaseKind>, 5> kEaseKinds{{
     {"parabolic", EaseKind::Parabolic},
     {"velocity", EaseKind::Velocity},
 }};
-inline constexpr std::array<EnumName<OrientationMode>, 5> kOrientationModes{{
+inline constexpr std::array<EnumName<OrientationMode>, 6> kOrientationModes{{
     {"follow", OrientationMode::Follow},
     {"frenet", OrientationMode::Frenet},
     {"rotation-minimizing", OrientationMode::RotationMinimizing},
     {"look-ahead", OrientationMode::LookAhead},
     {"center-of-interest", OrientationMode::CenterOfInterest},
+    {"keyed", OrientationMode::Keyed},
 }};
 
 template <class E, std::size_t N>

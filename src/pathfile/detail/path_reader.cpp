@@ -160,7 +160,9 @@ class Reader {
     if (!curve) fail("/curve", "missing required key (an object with the curve's \"points\")");
     spec.curve = read_curve(*curve);
     if (const Json* timing = member(doc, "timing")) spec.timing = read_timing(*timing, spec);
-    if (const Json* orientation = member(doc, "orientation")) spec.orientation = read_orientation(*orientation);
+    if (const Json* orientation = member(doc, "orientation")) {
+      spec.orientation = read_orientation(*orientation, spec.curve.points.size());
+    }
     if (const Json* arc_length = member(doc, "arc_length")) {
       spec.arc_length = read_arc_length(*arc_length, "/arc_length");
     }
@@ -393,10 +395,30 @@ class Reader {
     return times;
   }
 
-  OrientationSpec read_orientation(const Json& value) {
+  // keyed: "rotations", one unit quaternion [x, y, z, w] per knot.
+  static std::vector<dquat> rotations_at(const Json& value, std::size_t knots) {
+    const std::string pointer = "/orientation/rotations";
+    check_array(value, pointer, "quaternions [x, y, z, w], one per knot");
+    if (value.size() != knots) {
+      fail(pointer, "expected one rotation per knot (" + std::to_string(knots) + "), got " + std::to_string(value.size()));
+    }
+    std::vector<dquat> rotations;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string at = child(pointer, i);
+      if (!value[i].is_array() || value[i].size() != 4) fail(at, "expected a quaternion [x, y, z, w], " + got(value[i]));
+      double q[4];
+      for (std::size_t c = 0; c < 4; ++c) q[c] = number_at(value[i][c], child(at, c));
+      const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (!(std::abs(norm - 1) <= 1e-6)) fail(at, "must be a unit quaternion (length 1 to 1e-6), got length " + number_text(norm));
+      rotations.push_back(dquat(q[3], q[0], q[1], q[2]));
+    }
+    return rotations;
+  }
+
+  OrientationSpec read_orientation(const Json& value, std::size_t knots) {
     const std::string pointer = "/orientation";
     check_object(value, pointer);
-    check_keys(value, pointer, {"mode", "distance", "center", "up", "roll"});
+    check_keys(value, pointer, {"mode", "distance", "center", "up", "roll", "rotations"});
     OrientationSpec orientation;
     if (const Json* mode = member(value, "mode")) {
       orientation.mode = enum_at(*mode, "/orientation/mode", kOrientationModes);
@@ -428,6 +450,14 @@ class Reader {
     if (const Json* roll = member(value, "roll")) {
       orientation.roll = keys_at(*roll, "/orientation/roll", "[time_s, degrees]");
       check_increasing(orientation.roll, "/orientation/roll", "key times");
+    }
+    const Json* rotations = member(value, "rotations");
+    if (rotations && orientation.mode == OrientationMode::Keyed) {
+      orientation.rotations = rotations_at(*rotations, knots);
+    } else if (rotations) {
+      warn_unused("/orientation/rotations", by);
+    } else if (orientation.mode == OrientationMode::Keyed) {
+      fail("/orientation/rotations", "missing required key (mode \"keyed\" needs a quaternion [x, y, z, w] per knot)");
     }
     return orientation;
   }
