@@ -97,6 +97,7 @@ int run_cli(int argc, char** argv) {
   add_view_command(app, command);
   add_verify_command(app, command);
   add_frames_command(app, command);
+  add_export_command(app, command);
   if (const auto unknown = unknown_command(app, argc, argv)) {
     std::cerr << "flythrough: " << *unknown << "\n";
     return kExitBadInput;

@@ -31,5 +31,8 @@ void add_compare_command(CLI::App& app, Command& command);
 void add_view_command(CLI::App& app, Command& command);
 void add_verify_command(CLI::App& app, Command& command);
 void add_frames_command(CLI::App& app, Command& command);
+void add_export_command(CLI::App& app, Command& command);
+// `path from-gltf`, `path from-nerfstudio`, `path from-transforms` under the `path` command.
+void add_path_import_commands(CLI::App& path, Command& command);
 
 }  // namespace flythrough

@@ -1,5 +1,5 @@
 // `flythrough path orbit [SCENE]`: prints the automatic orbit path of a scene as a path file
-// (format v1) to start editing from.
+// (format v1) to start editing from; the from-* imports are in path_import_command.cpp.
 #include "app/command.h"
 #include "app/exit_codes.h"
 #include "app/option_checks.h"
@@ -15,6 +15,7 @@ namespace flythrough {
 void add_path_command(CLI::App& app, Command& command) {
   CLI::App* sub = app.add_subcommand("path", "Make camera path files");
   sub->require_subcommand(1);
+  add_path_import_commands(*sub, command);
   CLI::App* orbit = sub->add_subcommand("orbit", "Print the orbit path framed to a scene's bounds (the path render uses for a scene alone)");
   orbit->formatter(std::make_shared<UsageLine>("flythrough path orbit [SCENE] [--scene N]"));
   auto scene_file = std::make_shared<std::string>();

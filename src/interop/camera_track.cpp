@@ -42,7 +42,7 @@ std::vector<double> knot_times(const CameraPath& path) {
   const PathSpec& spec = path.spec();
   if (spec.timing.mode == TimingMode::KnotTimes) return spec.timing.times;
   const int knots = path.curve().segment_count() + 1;
-  std::vector<double> times(size_t(knots));
+  std::vector<double> times(static_cast<size_t>(knots));
   for (int i = 0; i < knots; ++i) {
     const double target = path.arc_length().s_at(i);
     double lo = 0, hi = path.duration();

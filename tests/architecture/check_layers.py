@@ -18,11 +18,12 @@ ALLOWED_LAYERS = {
     "base": {"base"},
     "motion": {"motion"},
     "pathfile": {"pathfile", "motion", "base"},
+    "interop": {"interop", "pathfile", "motion", "base"},
     "image": {"image", "base"},
     "scene": {"scene", "base"},
     "render": {"render", "scene", "motion", "image", "base"},
     "viewer": {"viewer", "render", "scene", "motion", "pathfile", "image", "base"},
-    "app": {"app", "viewer", "render", "scene", "motion", "pathfile", "image", "base"},
+    "app": {"app", "viewer", "render", "scene", "interop", "motion", "pathfile", "image", "base"},
 }
 LAYERS = set(ALLOWED_LAYERS)
 
@@ -34,7 +35,7 @@ SYSTEM_RULES = [
     (re.compile(r"^tiny_gltf\.h$"), {"scene"}, "tinygltf stays inside src/scene"),
     (re.compile(r"^draco/"), {"scene"}, "Draco stays inside src/scene"),
     (re.compile(r"^png\.h$"), {"image"}, "libpng stays inside src/image"),
-    (re.compile(r"^nlohmann/"), {"pathfile", "scene", "app", "viewer"},
+    (re.compile(r"^nlohmann/"), {"pathfile", "scene", "interop", "app", "viewer"},
      "JSON parsing belongs to the layers that read files"),
     (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),
 ]

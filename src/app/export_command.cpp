@@ -1,0 +1,160 @@
+// `flythrough export PATH.json --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F]
+// [--with-scene SCENE]`: the camera move, one pose per frame of the render grid, in another tool's
+// format (src/interop, docs/interop.md). Nothing is rendered.
+#include "app/cameras_json.h"
+#include "app/command.h"
+#include "app/exit_codes.h"
+#include "app/input_kind.h"
+#include "app/option_checks.h"
+#include "app/path_loading.h"
+#include "app/render_inputs.h"
+
+#include "image/atomic_file.h"
+#include "interop/camera_track.h"
+#include "interop/gltf_camera.h"
+#include "interop/gltf_file.h"
+#include "interop/pose_formats.h"
+
+#include <glm/geometric.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <numeric>
+#include <optional>
+
+namespace flythrough {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExportOptions {
+  std::string path_file, to, output, size = "1280x720", with_scene;
+  std::optional<double> fps;
+};
+
+bool ends_with(const std::string& text, std::string_view suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Near plane of the exported camera: a thousandth of the move's extent (glTF needs one; no far plane).
+double znear_for(const CameraTrack& track) {
+  dvec3 lo = track.keys[0].position, hi = lo;
+  for (const CameraKey& key : track.keys) {
+    lo = glm::min(lo, key.position);
+    hi = glm::max(hi, key.position);
+  }
+  const double extent = glm::length(hi - lo);
+  return extent > 0 && std::isfinite(extent) ? extent * 1e-3 : 0.01;
+}
+
+// Relative buffer and image URIs of a .gltf scene, made relative to the folder it is written to.
+void rebase_uris(GltfJson& doc, const fs::path& from, const fs::path& to) {
+  const fs::path base = fs::absolute(to.empty() ? "." : to).lexically_normal();
+  for (const char* array : {"buffers", "images"}) {
+    if (!doc.contains(array) || !doc[array].is_array()) continue;
+    for (GltfJson& item : doc[array]) {
+      if (!item.is_object() || !item.contains("uri") || !item["uri"].is_string()) continue;
+      const std::string uri = item["uri"].get<std::string>();
+      if (uri.find(':') != std::string::npos || uri.empty() || uri[0] == '/') continue;  // data:, http:, absolute
+      const fs::path target = (fs::absolute(from.empty() ? "." : from) / uri).lexically_normal();
+      item["uri"] = target.lexically_relative(base).generic_string();
+    }
+  }
+}
+
+Result<std::vector<uint8_t>> gltf_bytes(const ExportOptions& o, const CameraTrack& track, double aspect) {
+  const bool glb = ends_with(o.output, ".glb");
+  GltfJson doc = new_gltf_document();
+  std::vector<uint8_t> bin;
+  int buffer = 0;
+  if (!o.with_scene.empty()) {
+    auto scene = read_gltf_file(o.with_scene);
+    if (!scene) return fail(scene.error());
+    if (scene->glb != glb)
+      return fail(o.output, "-o", std::string("a ") + (scene->glb ? ".glb" : ".gltf") + " scene is written as " + (scene->glb ? ".glb" : ".gltf"));
+    doc = std::move(scene->doc);
+    const size_t buffers = doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"].size() : 0;
+    buffer = int(buffers);
+    if (glb && scene->has_bin && buffers > 0 && !doc["buffers"][0].contains("uri")) {
+      bin = std::move(scene->bin);  // the old BIN chunk, ours after it
+      buffer = 0;
+    } else if (!glb) {
+      rebase_uris(doc, scene->folder, fs::path(o.output).parent_path());
+    }
+  }
+  // Only a GLB's buffer 0 can be its BIN chunk; any other new buffer carries its bytes as a data: URI.
+  const bool data_uri = !(glb && buffer == 0);
+  append_camera_animation(doc, bin, buffer, track, {aspect, znear_for(track), "flythrough camera"});
+  finish_buffer(doc, buffer, bin, data_uri);
+  if (glb) return glb_bytes(doc, data_uri ? std::vector<uint8_t>{} : bin);
+  const std::string text = doc.dump(2) + "\n";
+  return std::vector<uint8_t>(text.begin(), text.end());
+}
+
+Status write_colmap(const std::string& folder, const CameraTrack& track, ImageSize size) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return fail(folder, "file", "cannot create the folder: " + ec.message());
+  const ColmapModel model = colmap_model(track, size.width, size.height);
+  for (const auto& [name, text] : {std::pair{"cameras.txt", &model.cameras}, {"images.txt", &model.images}, {"points3D.txt", &model.points3D}}) {
+    if (Status ok = write_file_atomically((fs::path(folder) / name).string(), *text); !ok) return ok;
+  }
+  return {};
+}
+
+Status export_to(const ExportOptions& o, const CameraPath& path, double fps, ImageSize size) {
+  const CameraTrack track = bake_track(path, fps);
+  const double aspect = double(size.width) / size.height;
+  if (o.to == "gltf") {
+    auto bytes = gltf_bytes(o, track, aspect);
+    if (!bytes) return fail(bytes.error());
+    return write_file_atomically(o.output, *bytes);
+  }
+  if (o.to == "nerfstudio") return write_file_atomically(o.output, nerfstudio_camera_path(path, track, size.width, size.height));
+  if (o.to == "colmap") return write_colmap(o.output, track, size);
+  std::vector<int> frames(track.keys.size());
+  std::iota(frames.begin(), frames.end(), 0);
+  return write_file_atomically(o.output, cameras_json(path, fps, size.width, size.height, frames, int(frames.size())));
+}
+
+int run_export(const ExportOptions& o) {
+  auto bad = [](const Error& error) {
+    std::cerr << "flythrough: " << error.message() << "\n";
+    return kExitBadInput;
+  };
+  if (Status kind = expect_input(o.path_file, probe_input(o.path_file), kExpectPath); !kind) return bad(kind.error());
+  const std::optional<ImageSize> size = parse_size(o.size);
+  if (!size) return bad({"", "--size", "expected WIDTHxHEIGHT with 1..16384 each, got " + quoted(o.size)});
+  if (o.to == "gltf" && !ends_with(o.output, ".gltf") && !ends_with(o.output, ".glb"))
+    return bad({o.output, "-o", "a glTF export is named .gltf or .glb"});
+  if (!o.with_scene.empty() && o.to != "gltf") return bad({"", "--with-scene", "only with --to gltf"});
+  auto path = load_camera_path(o.path_file);
+  if (!path) return bad(path.error());
+  const double fps = o.fps.value_or(path->fps());
+  if (const Result<int> count = checked_frame_count(*path, fps, o.path_file); !count) return bad(count.error());
+  if (Status written = export_to(o, *path, fps, *size); !written) {
+    std::cerr << "flythrough: " << written.error().message() << "\n";
+    return written.error().where == "file" ? kExitRuntime : kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app, Command& command) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* sub = app.add_subcommand("export", "Write the camera move (one pose per frame) as glTF, nerfstudio, COLMAP or transforms.json");
+  sub->formatter(std::make_shared<UsageLine>(
+      "flythrough export PATH --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F] [--with-scene SCENE]"));
+  sub->add_option("path", o->path_file, "Camera path file (format v1)")->required();
+  sub->add_option("--to", o->to, "Format")->required()->check(CLI::IsMember({"gltf", "nerfstudio", "colmap", "transforms"}));
+  sub->add_option("-o,--output", o->output, "Output file (.gltf/.glb, camera_path.json, transforms.json) or folder (colmap)")
+      ->required()
+      ->check(non_empty("-o names the output"));
+  sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT (aspect and intrinsics)")->capture_default_str();
+  sub->add_option("--fps", o->fps, "Frame rate of the pose grid (default: the path's fps)")->check(positive_number());
+  sub->add_option("--with-scene", o->with_scene, "gltf: write this scene (.gltf or .glb) with the camera added");
+  sub->callback([&command, o] { command.run = [o] { return run_export(*o); }; });
+}
+
+}  // namespace flythrough
