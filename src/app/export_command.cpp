@@ -94,7 +94,7 @@ Result<std::vector<uint8_t>> gltf_bytes(const ExportOptions& o, const CameraTrac
 Status write_colmap(const std::string& folder, const CameraTrack& track, ImageSize size) {
   std::error_code ec;
   fs::create_directories(folder, ec);
-  if (ec) return fail(folder, "file", "cannot create the folder: " + ec.message());
+  if (ec) return fail(folder, "file", "cannot create the folder: " + ec.message());  // exit 1 (run_export)
   const ColmapModel model = colmap_model(track, size.width, size.height);
   for (const auto& [name, text] : {std::pair{"cameras.txt", &model.cameras}, {"images.txt", &model.images}, {"points3D.txt", &model.points3D}}) {
     if (Status ok = write_file_atomically((fs::path(folder) / name).string(), *text); !ok) return ok;
@@ -134,7 +134,9 @@ int run_export(const ExportOptions& o) {
   if (const Result<int> count = checked_frame_count(*path, fps, o.path_file); !count) return bad(count.error());
   if (Status written = export_to(o, *path, fps, *size); !written) {
     std::cerr << "flythrough: " << written.error().message() << "\n";
-    return written.error().where == "file" ? kExitRuntime : kExitBadInput;
+    // Writing may fail for reasons a retry fixes; anything else is the input's fault.
+    const bool io = written.error().what.rfind("cannot write", 0) == 0 || written.error().what.rfind("cannot create", 0) == 0;
+    return io ? kExitRuntime : kExitBadInput;
   }
   return kExitOk;
 }
