@@ -58,6 +58,7 @@ struct RenderOptions {
   std::optional<int> chunks;
   bool deterministic = false;
   bool allow_outside_links = false;
+  std::string camera;  // --camera gltf:N|NAME
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -83,6 +84,7 @@ struct RenderPlan {
 Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
+  arguments->files.gltf_camera = options.camera;
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
                                                options.allow_outside_links,
                                                double(arguments->size.width) / arguments->size.height});
@@ -286,6 +288,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--chunk", o->chunk, "Render part I of N (0-based) of the frame set, or auto: from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX");
   sub->add_option("--chunks", o->chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")->check(integer_in(1, 1000000));
   sub->add_flag("--deterministic", o->deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
+  sub->add_option("--camera", o->camera, "gltf:N or gltf:NAME: fly the scene's own camera (animated, or one frame of a still one)")
+      ->check(non_empty("leave --camera out to use the path"));
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
   sub->callback([&command, o] { command.run = [o] { return run_render(*o); }; });

@@ -2,6 +2,7 @@
 
 #include "app/arc_length_option.h"
 #include "app/default_assets.h"
+#include "app/gltf_camera_path.h"
 #include "app/input_kind.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
@@ -156,6 +157,8 @@ Status identify_inputs(const InputFiles& files, const std::string& orbit_json, L
     out.path_identity = *id;
   } else if (files.scene_file.empty()) {
     out.path_identity = text_identity("(embedded default path)", default_path_json());
+  } else if (!files.gltf_camera.empty()) {
+    out.path_identity = text_identity("(" + files.gltf_camera + " of " + out.scene_identity.name + ")", orbit_json);
   } else {
     out.path_identity = text_identity("(orbit of " + out.scene_identity.name + ")", orbit_json);
   }
@@ -176,6 +179,7 @@ Result<InputFiles> resolve_kinds(const InputFiles& files) {
   const InputProbe probe = probe_input(file);
   if (Status s = expect_input(file, probe, kExpectSceneOrPath); !s) return fail(s.error());
   InputFiles resolved;
+  resolved.gltf_camera = files.gltf_camera;
   (probe.kind == InputKind::Path ? resolved.path_file : resolved.scene_file) = file;
   return resolved;
 }
@@ -188,8 +192,16 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   if (!scene) return fail(scene.error());
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
-  std::string orbit_json;  // the generated orbit as a path file: what sequence.json hashes
-  if (!files.path_file.empty()) {
+  std::string orbit_json;  // the generated orbit (or glTF camera) as a path file: what sequence.json hashes
+  if (!files.gltf_camera.empty()) {
+    if (!files.path_file.empty()) return fail(files.path_file, "", "--camera gltf:... is the path; give no path file with it");
+    auto spec = gltf_camera_path(files.scene_file, files.gltf_camera);
+    if (!spec) return fail(spec.error());
+    apply_arc_length(*spec, options.arc_length);
+    orbit_json = write_path_json(*spec);
+    path = CameraPath::build(*spec);
+    path_name = files.gltf_camera + " of " + files.scene_file;
+  } else if (!files.path_file.empty()) {
     path = load_camera_path(files.path_file, options.arc_length);
     path_name = files.path_file;
   } else if (files.scene_file.empty()) {

@@ -39,6 +39,7 @@ std::optional<Background> parse_background(const std::string& text);
 struct InputFiles {
   std::string scene_file;  // empty: the embedded default scene
   std::string path_file;   // empty: the embedded default path, or an orbit around a given scene
+  std::string gltf_camera;  // render --camera gltf:N|NAME: the scene's own camera is the path
 };
 // [SCENE.gltf|.glb] [PATH.json] by position (a lone .json argument is a first guess at a path for
 // the default scene); load_inputs then checks each from its content (input_kind.h).

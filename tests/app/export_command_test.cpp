@@ -147,6 +147,41 @@ TEST(ExportWithScene, SceneInAnotherFolderKeepsItsFilesAndGainsTheCamera) {
   fs::remove_all(dir);
 }
 
+// render --camera gltf:N: the exported camera, rendered through the scene that holds it, has the
+// poses of the original path (cameras.json to 1e-6 of the path's extent: float32 keys), and a
+// still camera renders one frame at its node's pose.
+TEST(RenderGltfCamera, FliesTheScenesOwnCamera) {
+  const fs::path dir = fresh_dir("ft_export", "render_camera");
+  fs::create_directories(dir);
+  const std::string scene = (dir / "course.gltf").string(), path = kSource + "/scenes/default.path.json";
+  CommandResult r = run_flythrough("export '" + path + "' --to gltf --with-scene '" + kSource + "/scenes/test/course.gltf' -o '" + scene + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string common = " --size 64x36 --frames 0,450,900 --quiet -o ";
+  r = run_flythrough("render '" + scene + "' --camera gltf:0" + common + "'" + (dir / "own").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_flythrough("render '" + kSource + "/scenes/test/course.gltf' '" + path + "'" + common + "'" + (dir / "path").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json own = json::parse(slurp(dir / "own/cameras.json")), original = json::parse(slurp(dir / "path/cameras.json"));
+  ASSERT_EQ(own["frames"].size(), 3u);
+  for (size_t f = 0; f < 3; ++f) {
+    EXPECT_EQ(own["frames"][f]["file_path"], original["frames"][f]["file_path"]);
+    for (size_t i = 0; i < 3; ++i)
+      for (size_t j = 0; j < 4; ++j)
+        EXPECT_NEAR(own["frames"][f]["transform_matrix"][i][j].get<double>(),
+                    original["frames"][f]["transform_matrix"][i][j].get<double>(), j == 3 ? 1e-6 * 50 : 1e-6) << f;
+  }
+  const fs::path cameras = fs::path(kSource) / "../shared/gltf-samples/Cameras/glTF/Cameras.gltf";
+  if (fs::exists(cameras)) {
+    r = run_flythrough("render '" + cameras.string() + "' --camera gltf:0 --size 64x36 --quiet -o '" + (dir / "still").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json still = json::parse(slurp(dir / "still/cameras.json"));
+    ASSERT_EQ(still["frames"].size(), 1u);
+    // The sample's camera 0: node translation (0.5, 0.5, 3), no rotation.
+    EXPECT_EQ(still["frames"][0]["transform_matrix"], json::parse("[[1,0,0,0.5],[0,1,0,0.5],[0,0,1,3],[0,0,0,1]]"));
+  }
+  fs::remove_all(dir);
+}
+
 struct BadCase {
   const char* args;     // after "flythrough "; {SRC} is the source folder, {OUT} a temporary folder
   const char* message;  // the whole stderr line after "flythrough: ", {SRC} and {OUT} substituted
@@ -193,6 +228,10 @@ const BadCase kBad[] = {
     {"path from-transforms {SRC}/tests/data/interop/bad/transforms-time-string.json",
      "{SRC}/tests/data/interop/bad/transforms-time-string.json: /frames/0/time: expected a number, got string"},
     {"path from-transforms {OUT}/missing.json", "{OUT}/missing.json: file: cannot open: not a regular file"},
+    {"render {SRC}/scenes/test/course.gltf --camera foo -o {OUT}/r", "--camera: expected gltf:N or gltf:NAME (a camera of the scene), got \"foo\""},
+    {"render {SRC}/scenes/test/course.gltf --camera gltf:3 -o {OUT}/r", "{SRC}/scenes/test/course.gltf: /nodes: no node holds a camera"},
+    {"render {SRC}/scenes/test/course.gltf {SRC}/scenes/default.path.json --camera gltf:0 -o {OUT}/r",
+     "{SRC}/scenes/default.path.json: --camera gltf:... is the path; give no path file with it"},
 };
 
 std::string substitute(std::string text, const std::string& out) {
