@@ -124,6 +124,19 @@ TEST(ExportColmap, OneImageAFrameNamedLikeRender) {
   fs::remove_all(dir);
 }
 
+// --to transforms is render's cameras.json without rendering: the same bytes (144 frames at 16x9).
+TEST(ExportTransforms, IsRendersCamerasJsonByteForByte) {
+  const fs::path dir = fresh_dir("ft_export", "transforms");
+  const std::string path = kSource + "/tests/data/paths/good/keyed-knot-times-closed.json";
+  CommandResult r = run_flythrough("render '" + kSource + "/scenes/test/course.gltf' '" + path + "' --size 16x9 --quiet -o '" +
+                                   (dir / "render").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_flythrough("export '" + path + "' --to transforms --size 16x9 -o '" + (dir / "t.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "t.json"), slurp(dir / "render/cameras.json"));
+  fs::remove_all(dir);
+}
+
 TEST(ExportWithScene, SceneInAnotherFolderKeepsItsFilesAndGainsTheCamera) {
   const fs::path samples = fs::path(kSource) / "../shared/gltf-samples/Cameras/glTF/Cameras.gltf";
   if (!fs::exists(samples)) GTEST_SKIP() << "../shared/gltf-samples absent";
