@@ -25,6 +25,16 @@ struct ImportOptions {
 
 using TrackReader = std::function<Result<CameraTrack>(const ImportOptions&)>;
 
+// A reader of a JSON pose file: the file's text, then `parse` on it.
+template <class Parse>
+TrackReader text_reader(Parse parse) {
+  return [parse](const ImportOptions& o) -> Result<CameraTrack> {
+    auto text = read_text_file(o.input);
+    if (!text) return tl::unexpected(text.error());
+    return parse(*text, o);
+  };
+}
+
 int run_import(const ImportOptions& o, const TrackReader& read) {
   auto track = read(o);
   Result<PathSpec> spec = track ? path_from_track(*track, o.input) : Result<PathSpec>(tl::unexpected(track.error()));
@@ -73,11 +83,7 @@ void add_path_import_commands(CLI::App& path, Command& command) {
   CLI::App* from_ns = add_import(
       path, command, "from-nerfstudio", "Print a nerfstudio camera_path.json as a path (its baked poses, or --keyframes)",
       "flythrough path from-nerfstudio camera_path.json [--keyframes] [-o FILE]", "nerfstudio camera path (camera_path.json)",
-      [](const ImportOptions& o) -> Result<CameraTrack> {
-        auto text = read_text_file(o.input);
-        if (!text) return tl::unexpected(text.error());
-        return read_nerfstudio(*text, o.input, o.keyframes);
-      },
+      text_reader([](const std::string& text, const ImportOptions& o) { return read_nerfstudio(text, o.input, o.keyframes); }),
       nerfstudio);
   from_ns->add_flag("--keyframes", nerfstudio->keyframes,
                     "Use the keyframes (transitions become knot times) instead of the baked camera_path");
@@ -86,11 +92,7 @@ void add_path_import_commands(CLI::App& path, Command& command) {
   add_import(
       path, command, "from-transforms", "Print the poses of a transforms.json (cameras.json) as a path through them, in order",
       "flythrough path from-transforms transforms.json [-o FILE]", "NeRF transforms.json or a render's cameras.json",
-      [](const ImportOptions& o) -> Result<CameraTrack> {
-        auto text = read_text_file(o.input);
-        if (!text) return tl::unexpected(text.error());
-        return read_transforms(*text, o.input);
-      },
+      text_reader([](const std::string& text, const ImportOptions& o) { return read_transforms(text, o.input); }),
       transforms);
 }
 

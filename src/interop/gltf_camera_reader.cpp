@@ -1,5 +1,7 @@
 #include "interop/gltf_camera_reader.h"
 
+#include "interop/reader_failure.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -20,11 +22,8 @@ namespace {
 
 using Json = GltfJson;
 
-struct Failure {
-  std::string where, what;
-};
-
-[[noreturn]] void fail_at(std::string where, std::string what) { throw Failure{std::move(where), std::move(what)}; }
+using interop_detail::Failure;
+using interop_detail::fail_at;
 
 // One sampler's keys: times and `components` values per key (CUBICSPLINE: in-tangent, value, out-tangent).
 struct Sampler {

@@ -1,6 +1,7 @@
 #include "interop/pose_formats.h"
 
 #include "interop/gltf_camera.h"
+#include "interop/reader_failure.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -15,11 +16,8 @@ namespace {
 
 using Json = GltfJson;
 
-struct Failure {
-  std::string where, what;
-};
-
-[[noreturn]] void fail_at(std::string where, std::string what) { throw Failure{std::move(where), std::move(what)}; }
+using interop_detail::Failure;
+using interop_detail::fail_at;
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 double radians(double degrees) { return degrees * std::numbers::pi / 180; }
