@@ -15,7 +15,6 @@ namespace flythrough {
 void add_path_command(CLI::App& app, Command& command) {
   CLI::App* sub = app.add_subcommand("path", "Make camera path files");
   sub->require_subcommand(1);
-  add_path_import_commands(*sub, command);
   CLI::App* orbit = sub->add_subcommand("orbit", "Print the orbit path framed to a scene's bounds (the path render uses for a scene alone)");
   orbit->formatter(std::make_shared<UsageLine>("flythrough path orbit [SCENE] [--scene N]"));
   auto scene_file = std::make_shared<std::string>();
@@ -35,6 +34,7 @@ void add_path_command(CLI::App& app, Command& command) {
       return std::cout.flush() ? kExitOk : kExitRuntime;
     };
   });
+  add_path_import_commands(*sub, command);
 }
 
 }  // namespace flythrough

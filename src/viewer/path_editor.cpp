@@ -45,6 +45,10 @@ const char* ease_name(EaseKind kind) {
   return "?";
 }
 
+// A keyed path's knots are imported camera keys, each with its rotation: a new knot would have none.
+constexpr const char* kKeyedInsert =
+    "insert refused: the knots of a keyed path carry the imported camera's rotations; change the orientation mode first";
+
 const char* orientation_name(OrientationMode mode) {
   switch (mode) {
     case OrientationMode::Follow: return "follow";
@@ -228,6 +232,7 @@ EditResult PathEditor::insert_at_param(double param) {
   if (has_tangent(i, TangentHandle::In)) points[size_t(i)].in = ti.in;
   points[size_t(j)].in = (1 - u) * seg.m1;
   if (has_tangent(j, TangentHandle::Out)) points[size_t(j)].out = tj.out;
+  if (spec_.orientation.mode == OrientationMode::Keyed) return refused(kKeyedInsert);
   KnotSpec knot{seg.position(u), u * d, (1 - u) * d};
   const int index = i + 1;
   points.insert(points.begin() + index, knot);
@@ -253,6 +258,7 @@ EditResult PathEditor::insert_at_point(const dvec3& position) {
         glm::dot(position - curve.position(curve.param_end()), curve.derivative(curve.param_end())) > 0)
       index = n;
   }
+  if (spec_.orientation.mode == OrientationMode::Keyed) return refused(kKeyedInsert);
   PathSpec candidate = spec_;
   candidate.curve.points.insert(candidate.curve.points.begin() + index, KnotSpec{position, {}, {}});
   if (candidate.timing.mode == TimingMode::KnotTimes) {
@@ -278,6 +284,8 @@ EditResult PathEditor::delete_knot(int knot) {
                        " curve needs at least " + std::to_string(least) + " knots");
   PathSpec candidate = spec_;
   candidate.curve.points.erase(candidate.curve.points.begin() + knot);
+  auto& rotations = candidate.orientation.rotations;  // keyed: each knot's own rotation goes with it
+  if (candidate.orientation.mode == OrientationMode::Keyed) rotations.erase(rotations.begin() + knot);
   if (candidate.timing.mode == TimingMode::KnotTimes) {
     auto& times = candidate.timing.times;
     const bool last_of_open = !spec_.curve.closed && knot == knot_count() - 1;

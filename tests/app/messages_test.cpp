@@ -27,11 +27,11 @@ std::string refusal(const std::string& args) {
 
 TEST(Messages, UnknownCommandSuggestsTheClosest) {
   EXPECT_EQ(refusal("rendr"), "flythrough: unknown command \"rendr\" (did you mean \"render\"?); commands: render, "
-                              "sample, path, compare, view, verify, frames (see flythrough --help)");
+                              "sample, path, compare, view, verify, frames, export (see flythrough --help)");
   EXPECT_EQ(refusal("frobnicate"),
-            "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames (see flythrough --help)");
-  EXPECT_EQ(refusal("path orbt"), "flythrough: unknown command \"path orbt\" (did you mean \"path orbit\"?); commands: orbit "
-                                  "(see flythrough path --help)");
+            "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames, export (see flythrough --help)");
+  EXPECT_EQ(refusal("path orbt"), "flythrough: unknown command \"path orbt\" (did you mean \"path orbit\"?); commands: orbit, "
+                                  "from-gltf, from-nerfstudio, from-transforms (see flythrough path --help)");
 }
 
 TEST(Messages, UsageLinesNameTheInputs) {
