@@ -109,6 +109,23 @@ TEST(PathEditor, InsertOnAKnotIsRefused) {
   EXPECT_EQ(editor.knot_count(), 5);
 }
 
+// Keyed (imported) paths: each knot owns a rotation, so a delete removes it with the knot and an
+// insert, which would need a rotation nobody gave, is refused with the reason.
+TEST(PathEditor, KeyedKnotsKeepTheirRotations) {
+  PathSpec spec = zigzag(false, TimingMode::KnotTimes);
+  spec.orientation.mode = OrientationMode::Keyed;
+  for (size_t i = 0; i < spec.curve.points.size(); ++i)
+    spec.orientation.rotations.push_back(glm::angleAxis(0.3 * double(i), dvec3(0, 1, 0)));
+  PathEditor editor(spec);
+  const EditResult insert = editor.insert_at_param(1.5);
+  ASSERT_FALSE(insert.has_value());
+  EXPECT_NE(insert.error().message().find("keyed path"), std::string::npos) << insert.error().message();
+  ASSERT_TRUE(editor.delete_knot(2).has_value());
+  ASSERT_EQ(editor.spec().orientation.rotations.size(), 4u);
+  EXPECT_EQ(editor.spec().orientation.rotations[2], spec.orientation.rotations[3]);
+  expect_loadable(editor);
+}
+
 TEST(PathEditor, InsertInKnotTimesModeKeepsThePassingTime) {
   PathEditor editor(zigzag(false, TimingMode::KnotTimes));
   const CameraPath before = editor.path();
