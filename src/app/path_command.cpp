@@ -1,5 +1,5 @@
 // `flythrough path orbit [SCENE]`: prints the automatic orbit path of a scene as a path file
-// (format v1) to start editing from.
+// (format v1) to start editing from; the from-* imports are in path_import_command.cpp.
 #include "app/command.h"
 #include "app/exit_codes.h"
 #include "app/option_checks.h"
@@ -34,6 +34,7 @@ void add_path_command(CLI::App& app, Command& command) {
       return std::cout.flush() ? kExitOk : kExitRuntime;
     };
   });
+  add_path_import_commands(*sub, command);
 }
 
 }  // namespace flythrough

@@ -63,6 +63,7 @@ struct RenderOptions {
   bool allow_outside_links = false;
   DatasetOptions dataset;  // --format, --quality, --passes, --split, --split-seed
   VideoArguments video;
+  std::string camera;  // --camera gltf:N|NAME
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -113,6 +114,7 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
     if (Status fits = check_video_render(options); !fits) return fail(fits.error());
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
+  arguments->files.gltf_camera = options.camera;
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
                                                options.allow_outside_links,
                                                double(arguments->size.width) / arguments->size.height});
@@ -377,6 +379,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--chunk", o->chunk, "Render part I of N (0-based) of the frame set, or auto: from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX");
   sub->add_option("--chunks", o->chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")->check(integer_in(1, 1000000));
   sub->add_flag("--deterministic", o->deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
+  sub->add_option("--camera", o->camera, "gltf:N or gltf:NAME: fly the scene's own camera (animated, or one frame of a still one)")
+      ->check(non_empty("leave --camera out to use the path"));
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   add_video_options(sub, o->video);
   sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");

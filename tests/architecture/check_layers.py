@@ -18,12 +18,13 @@ ALLOWED_LAYERS = {
     "base": {"base"},
     "motion": {"motion"},
     "pathfile": {"pathfile", "motion", "base"},
+    "interop": {"interop", "pathfile", "motion", "base"},
     "image": {"image", "base"},
     "video": {"video", "image", "base"},
     "scene": {"scene", "base"},
     "render": {"render", "scene", "motion", "image", "base"},
     "viewer": {"viewer", "render", "scene", "motion", "pathfile", "image", "base"},
-    "app": {"app", "viewer", "render", "scene", "motion", "pathfile", "video", "image", "base"},
+    "app": {"app", "viewer", "render", "scene", "interop", "motion", "pathfile", "video", "image", "base"},
 }
 LAYERS = set(ALLOWED_LAYERS)
 
@@ -37,7 +38,7 @@ SYSTEM_RULES = [
     (re.compile(r"^png\.h$"), {"image"}, "libpng stays inside src/image"),
     (re.compile(r"^(jpeglib\.h|OpenEXR/|Imath/)"), {"image"}, "libjpeg and OpenEXR stay inside src/image"),
     (re.compile(r"^(libavformat|libavcodec|libavutil|libswscale)/"), {"video"}, "FFmpeg's libraries stay inside src/video"),
-    (re.compile(r"^nlohmann/"), {"pathfile", "scene", "app", "viewer"},
+    (re.compile(r"^nlohmann/"), {"pathfile", "scene", "interop", "app", "viewer"},
      "JSON parsing belongs to the layers that read files"),
     (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),
 ]
