@@ -61,6 +61,15 @@ void compute_flat_normals(Primitive& prim) {
   unindex(prim.texcoords0, indices);
   unindex(prim.texcoords1, indices);
   unindex(prim.colors0, indices);
+  unindex(prim.joints0, indices);
+  unindex(prim.joints1, indices);
+  unindex(prim.weights0, indices);
+  unindex(prim.weights1, indices);
+  for (MorphTarget& t : prim.targets) {
+    unindex(t.positions, indices);
+    unindex(t.normals, indices);
+    unindex(t.tangents, indices);
+  }
   const std::size_t n = prim.positions.size();
   prim.normals.assign(n, glm::vec3(0, 0, 1));
   for (std::size_t i = 0; i + 2 < n; i += 3) {

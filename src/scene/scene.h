@@ -17,6 +17,7 @@
 #pragma once
 
 #include <glm/common.hpp>
+#include <glm/ext/vector_uint4_sized.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -52,6 +53,15 @@ struct Aabb {
   glm::vec3 size() const { return empty() ? glm::vec3(0) : max - min; }
 };
 
+// One morph target of a primitive: per-vertex deltas added with the target's weight; an absent
+// attribute is empty (the others have the primitive's vertex count).
+struct MorphTarget {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec3> tangents;  // xyz deltas; glTF morph targets never move the handedness
+  Aabb bounds;                      // box of the position deltas (empty without positions)
+};
+
 // One drawable piece of a mesh: an indexed triangle list. Attribute arrays that are present all
 // have the same length (the vertex count); absent ones are empty.
 struct Primitive {
@@ -66,6 +76,11 @@ struct Primitive {
   std::vector<glm::vec2> texcoords1;  // TEXCOORD_1
   std::vector<glm::vec4> colors0;     // COLOR_0 as linear RGBA (vec3 colors get alpha 1)
   std::vector<std::uint32_t> indices; // triangle list, 3 per triangle, each < positions.size()
+  // Skinning (JOINTS_n / WEIGHTS_n): joint indices into the drawing node's Skin::joints, weights
+  // summing to 1 over all 8 (the loader renormalizes); set 1 is empty when the file has only set 0.
+  std::vector<glm::u16vec4> joints0, joints1;
+  std::vector<glm::vec4> weights0, weights1;
+  std::vector<MorphTarget> targets;   // morph targets, in the file's order
   Aabb bounds;                        // local space, over the referenced vertices
   bool normals_generated = false;     // true when normals were computed (flat, vertices un-indexed)
   bool tangents_generated = false;    // true when tangents were computed from UVs
@@ -78,6 +93,16 @@ struct Primitive {
 struct Mesh {
   std::string name;
   std::vector<int> primitives;  // indices into Scene::primitives
+  std::vector<float> weights;   // default morph weights (one per target; zeros when the file has none)
+};
+
+// A glTF skin: the joints (glTF node indices) and their inverse bind matrices (identity when the
+// file has none). jointMatrix[k] = node_world[joints[k]] * inverse_bind[k].
+struct Skin {
+  std::string name;
+  std::vector<int> joints;
+  std::vector<glm::mat4> inverse_bind;  // one per joint
+  int skeleton = -1;                    // the skeleton root node, -1 when not given (informative)
 };
 
 // KHR_texture_transform. uv' = T(offset) * R(rotation) * S(scale) * uv, applied to the slot's UVs.
@@ -167,6 +192,10 @@ struct DrawInstance {
   int node = -1;            // the glTF node index, for names and debugging
   glm::mat4 world{1.0f};    // local-to-world
   bool flips_winding = false;  // det(world) < 0: front faces wind clockwise; the renderer flips
+  int skin = -1;            // index into Scene::skins: vertices are skinned, `world` is not used
+  std::vector<float> weights;  // morph weights (the node's, else the mesh's); empty without targets
+  // EXT_mesh_gpu_instancing: per-instance TRS matrices, drawn as world * instance; empty = one plain draw.
+  std::vector<glm::mat4> instances;
 };
 
 struct SceneCamera {
@@ -231,6 +260,8 @@ struct Scene {
   std::vector<Texture> textures;
   std::vector<SceneImage> images;
   std::vector<DrawInstance> draws;
+  std::vector<Skin> skins;
+  std::vector<glm::mat4> node_world;  // rest-pose world matrix per glTF node (identity when unreached)
   std::vector<SceneCamera> cameras;
   std::vector<Light> lights;
   Aabb bounds;                 // world AABB of all drawn geometry

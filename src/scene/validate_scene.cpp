@@ -1,5 +1,7 @@
 #include "scene/validate_scene.h"
 
+#include "scene/deform.h"
+
 #include <cstdint>
 #include <limits>
 #include <tuple>
@@ -140,7 +142,8 @@ Status validate_scene(const Scene& scene) {
       return valid;
     }
   }
-  return validate_draws(scene);
+  if (Status valid = validate_draws(scene); !valid) return valid;
+  return validate_deformation(scene);
 }
 
 }  // namespace flythrough

@@ -73,8 +73,50 @@ const char* use_name(AccessorUse use) {
     case AccessorUse::Texcoord: return "TEXCOORD";
     case AccessorUse::Color: return "COLOR";
     case AccessorUse::Indices: return "indices";
+    case AccessorUse::Joints: return "JOINTS";
+    case AccessorUse::Weights: return "WEIGHTS";
+    case AccessorUse::MorphDelta: return "morph target";
+    case AccessorUse::InverseBind: return "inverseBindMatrices";
+    case AccessorUse::InstanceTranslation: return "TRANSLATION";
+    case AccessorUse::InstanceRotation: return "ROTATION";
+    case AccessorUse::InstanceScale: return "SCALE";
   }
   return "?";
+}
+
+// Skins, morph targets and EXT_mesh_gpu_instancing (the uses check_format leaves to it).
+template <typename BadType, typename BadComponent>
+std::string check_deform_format(AccessorUse use, int elements, int ctype, bool normalized, BadType bad_type,
+                                BadComponent bad_component) {
+  const bool is_int = ctype != kFloat;
+  switch (use) {
+    case AccessorUse::Joints:
+      if (elements != 4) return bad_type("VEC4");
+      if (normalized || (ctype != kUByte && ctype != kUShort))
+        return bad_component("UNSIGNED_BYTE or UNSIGNED_SHORT, not normalized");
+      return {};
+    case AccessorUse::Weights:
+      if (elements != 4) return bad_type("VEC4");
+      if (is_int && !((ctype == kUByte || ctype == kUShort) && normalized))
+        return bad_component("FLOAT, normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
+      return {};
+    case AccessorUse::MorphDelta:
+    case AccessorUse::InstanceTranslation:
+    case AccessorUse::InstanceScale:
+      if (elements != 3) return bad_type("VEC3");
+      if (ctype == kUInt) return bad_component("FLOAT, or [UNSIGNED_]BYTE/SHORT");
+      return {};
+    case AccessorUse::InstanceRotation:
+      if (elements != 4) return bad_type("VEC4");
+      if (is_int && !((ctype == kByte || ctype == kShort) && normalized))
+        return bad_component("FLOAT, normalized BYTE or SHORT");
+      return {};
+    case AccessorUse::InverseBind:
+      if (elements != 16) return bad_type("MAT4");
+      if (is_int) return bad_component("FLOAT");
+      return {};
+    default: return {};
+  }
 }
 
 // The element/component combinations glTF 2.0 and KHR_mesh_quantization allow. Returns an empty
@@ -117,6 +159,7 @@ std::string check_format(AccessorUse use, int elements, int ctype, bool normaliz
       if (normalized || (ctype != kUByte && ctype != kUShort && ctype != kUInt))
         return bad_component("UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not normalized");
       return {};
+    default: return check_deform_format(use, elements, ctype, normalized, bad_type, bad_component);
   }
   return {};
 }
@@ -319,7 +362,8 @@ bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, A
     return ctx.fail(where, "componentType " + std::to_string(acc.componentType) +
                                " is not a glTF 2.0 component type" + used);
   }
-  const int comps = element_components(acc.type);
+  // MAT4 only where a matrix is read (inverseBindMatrices); elsewhere it stays an unknown element.
+  const int comps = use == AccessorUse::InverseBind && acc.type == TINYGLTF_TYPE_MAT4 ? 16 : element_components(acc.type);
   const std::string format = comps == 0 ? std::string(use_name(use)) + " cannot be " + element_name(acc.type)
                                         : check_format(use, comps, acc.componentType, acc.normalized);
   if (!format.empty()) return ctx.fail(where, format + used);

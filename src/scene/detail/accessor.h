@@ -20,7 +20,10 @@ namespace flythrough::detail {
 
 // What an accessor is read as; decides the element and component types allowed (glTF 2.0 plus
 // KHR_mesh_quantization).
-enum class AccessorUse { Position, Normal, Tangent, Texcoord, Color, Indices };
+enum class AccessorUse {
+  Position, Normal, Tangent, Texcoord, Color, Indices,
+  Joints, Weights, MorphDelta, InverseBind, InstanceTranslation, InstanceRotation, InstanceScale,
+};
 
 struct AccessorInfo {
   int index = -1;

@@ -2,6 +2,8 @@
 
 #include "scene/detail/converter.h"
 
+#include "scene/deform.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +17,7 @@ const std::set<std::string>& supported_extensions() {
   static const std::set<std::string> names = {
       "KHR_draco_mesh_compression",      "KHR_mesh_quantization", "KHR_texture_transform",
       "KHR_materials_emissive_strength", "KHR_lights_punctual",   "KHR_materials_unlit",
+      "EXT_mesh_gpu_instancing",
   };
   return names;
 }
@@ -214,7 +217,11 @@ bool Converter::finish() {
   SceneStats& s = scene_.stats;
   for (const DrawInstance& d : scene_.draws) {
     const Primitive& p = scene_.primitives[static_cast<std::size_t>(d.primitive)];
-    s.triangles += p.triangle_count();
+    s.triangles += p.triangle_count() * std::max<std::size_t>(1, d.instances.size());
+    if (d.skin >= 0 || !d.instances.empty() || !d.weights.empty()) {
+      if (!deformed_scene_bounds(d)) return false;
+      continue;
+    }
     // World box of the local box's corners: exact for translation, scale and right-angle
     // rotations, a tight-enough superset otherwise.
     for (int c = 0; c < 8 && !p.bounds.empty(); ++c) {
@@ -248,6 +255,19 @@ bool Converter::finish() {
   return true;
 }
 
+// A skinned, morphed or instanced draw's rest-pose bounds (scene/deform.h), checked like the rest.
+bool Converter::deformed_scene_bounds(const DrawInstance& d) {
+  const Aabb box = deformed_bounds(scene_, d, scene_.node_world, {});
+  if (box.empty()) return true;
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(box.min[k]) <= kMaxWorldCoordinate) || !(std::abs(box.max[k]) <= kMaxWorldCoordinate)) {
+      return ctx_.fail(indexed("nodes", static_cast<std::size_t>(std::max(d.node, 0))),
+                       "places a deformed vertex beyond the +-1e18 we can draw");
+    }
+  }
+  scene_.bounds.add(box);
+  return true;
+}
 
 SceneImage fallback_image(std::string name) {
   SceneImage img;

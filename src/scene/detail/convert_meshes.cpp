@@ -26,9 +26,7 @@ bool Converter::convert_mesh(std::size_t m, int& out) {
     }
     morphs = morphs || !tm.primitives[p].targets.empty();
   }
-  if (morphs && std::any_of(tm.weights.begin(), tm.weights.end(), [](double w) { return w != 0; })) {
-    ctx_.warn(indexed("meshes", m), "morph targets are not supported; drawn without their default weights");
-  }
+  if (morphs && !mesh_weights(m, mesh)) return false;
   out = static_cast<int>(scene_.meshes.size());
   mesh_map_[m] = out;
   scene_.meshes.push_back(std::move(mesh));
@@ -128,7 +126,8 @@ bool Converter::primitive_attributes(const tinygltf::Primitive& tp, const std::s
       !read_attribute(tp, "TANGENT", AccessorUse::Tangent, vertex_count, where, prim.tangents, dg) ||
       !read_attribute(tp, "TEXCOORD_0", AccessorUse::Texcoord, vertex_count, where, prim.texcoords0, dg) ||
       !read_attribute(tp, "TEXCOORD_1", AccessorUse::Texcoord, vertex_count, where, prim.texcoords1, dg) ||
-      !read_attribute(tp, "COLOR_0", AccessorUse::Color, vertex_count, where, prim.colors0, dg)) {
+      !read_attribute(tp, "COLOR_0", AccessorUse::Color, vertex_count, where, prim.colors0, dg) ||
+      !skin_attributes(tp, where, vertex_count, dg, prim) || !morph_targets(tp, where, vertex_count, prim)) {
     return false;
   }
   for (const glm::vec3& v : prim.positions) {
@@ -238,5 +237,9 @@ bool Converter::convert_primitive(std::size_t m, std::size_t p, const std::strin
   scene_.primitives.push_back(std::move(prim));
   return true;
 }
+
+// convert_skins.cpp reads JOINTS_n / WEIGHTS_n through it.
+template bool Converter::read_attribute<4>(const tinygltf::Primitive&, const char*, AccessorUse, std::size_t,
+                                           const std::string&, std::vector<glm::vec4>&, const DracoGeometry*);
 
 }  // namespace flythrough::detail

@@ -174,12 +174,16 @@ bool Converter::walk_nodes(const std::vector<int>& roots) {
 bool Converter::hierarchy() {
   std::vector<int> parent;
   std::vector<int> roots;
+  scene_.node_world.assign(model_.nodes.size(), glm::mat4(1.0f));
+  visited_.assign(model_.nodes.size(), 0);
   return link_parents(parent) && check_acyclic(parent) && choose_roots(parent, roots) && walk_nodes(roots);
 }
 
 bool Converter::visit(std::size_t i, const glm::dmat4& world) {
   const tinygltf::Node& node = model_.nodes[i];
   const std::string where = indexed("nodes", i);
+  scene_.node_world[i] = glm::mat4(world);
+  visited_[i] = 1;
   // Entries past 1e15 (a scale of 1e300) overflow float or leave no precision for the vertices.
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {
@@ -197,17 +201,18 @@ bool Converter::visit(std::size_t i, const glm::dmat4& world) {
     int mesh = -1;
     if (!convert_mesh(static_cast<std::size_t>(node.mesh), mesh)) return false;
     const bool flips = glm::determinant(world) < 0;
-    for (int p : scene_.meshes[static_cast<std::size_t>(mesh)].primitives) {
+    std::vector<glm::mat4> instances;
+    if (!node_instances(i, instances)) return false;
+    const Mesh& converted = scene_.meshes[static_cast<std::size_t>(mesh)];
+    for (int p : converted.primitives) {
       DrawInstance d;
       d.primitive = p;
       d.node = static_cast<int>(i);
       d.world = glm::mat4(world);
       d.flips_winding = flips;
-      scene_.draws.push_back(d);
-    }
-    if (node.skin >= 0 && !warned_skin_) {
-      warned_skin_ = true;
-      ctx_.warn(where, "skins are not supported; skinned meshes are drawn in their bind pose");
+      d.instances = instances;
+      if (!deform_draw(i, converted, d)) return false;
+      scene_.draws.push_back(std::move(d));
     }
   }
   if (node.camera >= 0 && !camera(i, world)) return false;

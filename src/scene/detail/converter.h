@@ -43,7 +43,7 @@ class Converter {
       : ctx_(ctx), model_(model), image_warned_(image_warned), scene_(scene) {}
 
   bool run() {
-    return asset() && extensions() && images() && textures() && materials() && hierarchy() && finish();
+    return asset() && extensions() && images() && textures() && materials() && hierarchy() && skins() && finish();
   }
 
  private:
@@ -62,6 +62,7 @@ class Converter {
   bool sampler(int index, const std::string& user, Sampler& out);
   bool textures();
   bool finish();
+  bool deformed_scene_bounds(const DrawInstance& d);
 
   // convert_materials.cpp
   template <typename Info>
@@ -99,6 +100,23 @@ class Converter {
   bool primitive_shading(const std::string& where, Primitive& prim);
   bool convert_primitive(std::size_t m, std::size_t p, const std::string& mesh_name, int& out_index);
 
+  // convert_skins.cpp
+  bool read_floats(int accessor, AccessorUse use, const std::string& user, std::size_t count, int components,
+                   std::vector<float>& out);
+  bool normalize_weights(const std::string& where, Primitive& prim);
+  bool skin_attributes(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
+                       const DracoGeometry* draco, Primitive& prim);
+  bool morph_targets(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
+                     Primitive& prim);
+  bool mesh_weights(std::size_t m, Mesh& mesh);
+  std::vector<float> fitted_weights(const std::vector<double>& given, std::size_t targets, const std::string& where,
+                                    const std::vector<float>& fallback);
+  bool node_instances(std::size_t i, std::vector<glm::mat4>& out);
+  bool skin(std::size_t s, const std::vector<std::uint8_t>& reached, Skin& out);
+  bool check_draw_joints(const DrawInstance& d);
+  bool skins();
+  bool deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d);
+
   LoadContext& ctx_;
   tinygltf::Model& model_;
   const std::vector<bool>& image_warned_;
@@ -106,7 +124,7 @@ class Converter {
   std::vector<int> mesh_map_;
   int default_material_ = -1;
   int fallback_index_ = -1;
-  bool warned_skin_ = false;
+  std::vector<std::uint8_t> visited_;  // per glTF node: reached from the drawn scene
 };
 
 }  // namespace flythrough::detail
