@@ -35,12 +35,20 @@ out vec2 v_uv1;
 out vec4 v_color0;
 #endif
 
+#include "skinning.glsl"
+
 void main() {
-  vec4 p = u_model_view * vec4(a_position, 1.0);
+  vec3 position = a_position;
+  vec3 normal = a_normal;
+  vec4 tangent = a_tangent;
+  mat4 model_view = u_model_view;
+  mat3 normal_matrix = u_normal_matrix;
+  deform_vertex(position, normal, tangent, model_view, normal_matrix);  // skinning.glsl
+  vec4 p = model_view * vec4(position, 1.0);
   v_position = p.xyz;
-  v_normal = u_normal_matrix * a_normal;
+  v_normal = normal_matrix * normal;
 #ifdef HAS_NORMAL_TEXTURE
-  v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w * u_handedness);
+  v_tangent = vec4(mat3(model_view) * tangent.xyz, tangent.w * u_handedness);
 #endif
 #ifdef HAS_UV
   v_uv0 = a_uv0;

@@ -20,6 +20,7 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/pbr.vert
   ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
   ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/skinning.glsl
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
@@ -36,6 +37,7 @@ target_sources(flythrough_render PRIVATE
   tone_map.cpp
   frame_lights.cpp
   gpu_scene.cpp
+  deform.cpp
   pbr_program.cpp
   scene_renderer.cpp
   scene_pass.cpp

@@ -226,6 +226,7 @@ void make_draw_items(const Scene& scene, GpuScene& gpu) {
     if (p.indices.empty() || local_bounds[d.primitive].empty()) continue;
     DrawItem item;
     item.primitive = d.primitive;
+    item.scene_draw = static_cast<int>(&d - scene.draws.data());
     item.material = p.material;
     item.world = glm::dmat4(d.world);
     item.normal_world = glm::transpose(glm::inverse(glm::dmat3(item.world)));

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,9 @@ struct DrawItem {
   DoubleAabb bounds;  // world space, from the vertices the indices use
   glm::dvec3 center{0.0};
   std::size_t triangles = 0;
+  int scene_draw = -1;               // index into Scene::draws
+  int deform = -1;                   // index into GpuDeform::draws (render/deform.h); -1: not deformed
+  std::uint32_t deform_features = 0; // kSkinned / kMorphed / kInstanced (pbr_program.h)
 };
 
 struct GpuScene {

@@ -23,6 +23,9 @@ constexpr FeatureName kFeatureNames[] = {
     {kAlphaMask, "ALPHA_MASK"},
     {kAlphaBlend, "ALPHA_BLEND"},
     {kUnlit, "UNLIT"},
+    {kSkinned, "SKINNED"},
+    {kMorphed, "MORPHED"},
+    {kInstanced, "INSTANCED"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -52,6 +55,11 @@ void find_uniforms(PbrProgram& p) {
   p.uv_set = g.uniform_location("u_uv_set[0]");
   p.exposure = g.uniform_location("u_exposure");
   p.tone_mapper = g.uniform_location("u_tone_mapper");
+  p.joint_base = g.uniform_location("u_joint_base");
+  p.morph_count = g.uniform_location("u_morph_count");
+  p.morph_weight_base = g.uniform_location("u_morph_weight_base");
+  p.morph_vertex_count = g.uniform_location("u_morph_vertex_count");
+  p.morph_slots = g.uniform_location("u_morph_slots");
 }
 
 }  // namespace
@@ -204,6 +212,12 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   for (int unit = 0; unit < pbr::kMaterialSlotCount; ++unit) {
     const GLint loc = p.program.uniform_location(kSlotSamplers[unit]);
     if (loc >= 0) gl.Uniform1i(loc, unit);
+  }
+  if (const GLint loc = p.program.uniform_location("u_deform_data"); loc >= 0) {
+    gl.Uniform1i(loc, static_cast<GLint>(pbr::kDeformDataTextureUnit));
+  }
+  if (const GLint loc = p.program.uniform_location("u_morph_deltas"); loc >= 0) {
+    gl.Uniform1i(loc, static_cast<GLint>(pbr::kDeformMorphTextureUnit));
   }
   gl.UseProgram(0);
   return p;

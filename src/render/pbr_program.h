@@ -32,6 +32,9 @@ enum PbrFeature : std::uint32_t {
   kAlphaMask = 1u << 6,
   kAlphaBlend = 1u << 7,
   kUnlit = 1u << 8,
+  kSkinned = 1u << 9,    // shaders/skinning.glsl: joints and weights, joint matrices from a texture
+  kMorphed = 1u << 10,   // morph target deltas and weights from textures
+  kInstanced = 1u << 11, // EXT_mesh_gpu_instancing: a per-instance matrix attribute
 };
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;
@@ -74,6 +77,7 @@ struct PbrProgram {
   GLint occlusion_strength = -1, emissive = -1, alpha_cutoff = -1, double_sided = -1;
   GLint uv_transform = -1, uv_set = -1;
   GLint exposure = -1, tone_mapper = -1;
+  GLint joint_base = -1, morph_count = -1, morph_weight_base = -1, morph_vertex_count = -1, morph_slots = -1;
 };
 
 // Compiles shaders/pbr.vert + pbr.frag (embedded) for `features` and `light_types`, binds the

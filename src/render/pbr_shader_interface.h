@@ -21,6 +21,12 @@ inline constexpr GLuint kTangentAttribute = 2;    // vec4, w = bitangent sign
 inline constexpr GLuint kTexcoord0Attribute = 3;  // vec2
 inline constexpr GLuint kTexcoord1Attribute = 4;  // vec2
 inline constexpr GLuint kColor0Attribute = 5;     // vec4, linear RGBA
+// Skinning and instancing (render/deform.h, shaders/skinning.glsl).
+inline constexpr GLuint kJoints0Attribute = 6;    // vec4 of joint indices (uint16 as float)
+inline constexpr GLuint kWeights0Attribute = 7;   // vec4
+inline constexpr GLuint kJoints1Attribute = 8;    // vec4
+inline constexpr GLuint kWeights1Attribute = 9;   // vec4; constant 0 without JOINTS_1
+inline constexpr GLuint kInstanceAttribute = 10;  // mat4 per instance: locations 10..13, divisor 1
 
 // Uniform block binding points (GLSL 330 has no layout(binding), so the program is told at build).
 inline constexpr GLuint kCameraBlockBinding = 0;  // block Camera: the projection
@@ -31,6 +37,11 @@ inline constexpr GLuint kLightsBlockBinding = 1;  // block Lights: fill light an
 inline constexpr int kMaterialSlotCount = 5;
 // The texture unit the transparent-output pass reads the resolved frame from (after the slots).
 inline constexpr GLuint kStagingTextureUnit = 5;
+// Deformation textures, read by the vertex stage (render/deform.h): high units, clear of the
+// material and lighting units below them.
+inline constexpr GLuint kDeformDataTextureUnit = 14;   // RGBA32F: joint matrices, morph weights
+inline constexpr GLuint kDeformMorphTextureUnit = 15;  // RGBA32F: morph target deltas
+inline constexpr int kDeformTextureWidth = 1024;       // texels per row of both (4 per matrix)
 
 // The constants above as GLSL #define lines, for the shaders' use.
 inline std::string pbr_interface_defines() {
@@ -40,7 +51,10 @@ inline std::string pbr_interface_defines() {
   return define("ATTRIB_POSITION", kPositionAttribute) + define("ATTRIB_NORMAL", kNormalAttribute) +
          define("ATTRIB_TANGENT", kTangentAttribute) + define("ATTRIB_TEXCOORD0", kTexcoord0Attribute) +
          define("ATTRIB_TEXCOORD1", kTexcoord1Attribute) + define("ATTRIB_COLOR0", kColor0Attribute) +
-         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount);
+         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount) + define("ATTRIB_JOINTS0", kJoints0Attribute) +
+         define("ATTRIB_WEIGHTS0", kWeights0Attribute) + define("ATTRIB_JOINTS1", kJoints1Attribute) +
+         define("ATTRIB_WEIGHTS1", kWeights1Attribute) + define("ATTRIB_INSTANCE", kInstanceAttribute) +
+         define("DEFORM_TEXTURE_WIDTH", kDeformTextureWidth);
 }
 
 }  // namespace flythrough::pbr

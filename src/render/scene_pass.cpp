@@ -73,7 +73,11 @@ void SceneRenderer::Impl::draw_items(const std::vector<const DrawItem*>& items, 
       gl.BindVertexArray(prim.vao.id());
       state.primitive = item->primitive;
     }
-    gl.DrawElements(GL_TRIANGLES, prim.index_count, prim.index_type, nullptr);
+    if (item->deform >= 0) {
+      deform.draw(gl, program, *item, prim);  // skins, morphs, instances: render/deform.h
+    } else {
+      gl.DrawElements(GL_TRIANGLES, prim.index_count, prim.index_type, nullptr);
+    }
     stats.draw_calls += 1;
     stats.triangles += item->triangles;
   }
@@ -246,6 +250,10 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
                                  const ViewCamera& camera) {
   const GladGLContext& gl = context->gl();
   stats = {};
+  if (pose_dirty) {
+    deform.apply_pose(gl, has_pose ? &pose : nullptr, opaque, blend, gpu.world_bounds);
+    pose_dirty = false;
+  }
   tone_mapper_index = options.tone_mapper == ToneMapper::PbrNeutral ? 0
                       : options.tone_mapper == ToneMapper::Aces     ? 1
                                                                     : 2;

@@ -20,6 +20,7 @@ std::string scene_label(const Scene& scene) {
 
 Status SceneRenderer::Impl::upload(const Scene& scene) {
   gpu = GpuScene::upload(*context, scene, warnings);
+  deform = GpuDeform::upload(*context, scene, gpu, warnings);
   apply_sampler_anisotropy();
   // Lights first: the programs are compiled for their types.
   lights = scene.lights;
@@ -32,6 +33,7 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
     program_light_types.push_back(light_type_index(l.type));
   }
   if (Status built = build_programs(scene); !built) return built;
+  deform.apply_pose(context->gl(), nullptr, opaque, blend, gpu.world_bounds);
 
   // Frame-level objects.
   empty_vao = GlVertexArray(*context);
@@ -54,7 +56,8 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
   for (DrawItem item : gpu.draws) {
     const Primitive& p = scene.primitives[item.primitive];
     const Material& m = scene.materials[item.material];
-    const PbrVariant variant = pbr_variant(m, p);
+    PbrVariant variant = pbr_variant(m, p);
+    variant.features |= item.deform_features;
     if (variant.normal_map_dropped) {
       warnings.push_back("primitives[" + std::to_string(item.primitive) + "] \"" + p.name + "\": material \"" +
                          m.name + "\" has a normal map but the primitive has no tangents; drawn without it");
@@ -207,6 +210,12 @@ void SceneRenderer::set_options(const RendererOptions& options) {
   impl_->options = options;
   impl_->options.max_lights = max_lights;
   if (impl_->context->make_current()) impl_->apply_sampler_anisotropy();
+}
+
+void SceneRenderer::set_pose(const ScenePose& pose) {
+  impl_->pose = pose;
+  impl_->has_pose = true;
+  impl_->pose_dirty = true;
 }
 
 const std::vector<std::string>& SceneRenderer::warnings() const { return impl_->warnings; }

@@ -55,6 +55,7 @@
 #include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/tone_map.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <glm/vec3.hpp>
@@ -136,6 +137,12 @@ class SceneRenderer {
   // default light on or off recompiles the shaders then.
   const RendererOptions& options() const;
   void set_options(const RendererOptions& options);
+
+  // Draws the next frames in `pose` (scene/pose.h; without a call, the rest pose): joint matrices
+  // from pose.node_world (the skinned node's own transform ignored, as glTF says), morph weights
+  // from pose.node_weights (an empty or wrong-length entry: the draw's defaults). Culling bounds of
+  // deformed draws follow the pose (render/deform.h).
+  void set_pose(const ScenePose& pose);
 
   // What the scene asked for that is not drawn as asked (more lights than max_lights, an image
   // scaled down to fit, a normal map on a primitive without tangents), one line each.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "render/camera_view.h"
+#include "render/deform.h"
 #include "render/frame_lights.h"
 #include "render/gl_objects.h"
 #include "render/gpu_scene.h"
@@ -63,6 +64,10 @@ struct SceneRenderer::Impl {
   Stats stats;
 
   GpuScene gpu;
+  GpuDeform deform;       // skins, morph targets, instancing (render/deform.h)
+  ScenePose pose;         // set_pose's; drawn when has_pose
+  bool has_pose = false;
+  bool pose_dirty = false;
   std::vector<PbrProgram> programs;
   std::vector<DrawItem> opaque;  // opaque and MASK, in state-sorted order
   std::vector<DrawItem> blend;

@@ -51,7 +51,7 @@ Aabb deformed_bounds(const Scene& scene, const DrawInstance& draw, const std::ve
   const Aabb local = morphed_bounds(prim, draw_weights(draw, pose_weights));
   Aabb out;
   if (local.empty()) return out;
-  if (draw.skin >= 0 && static_cast<std::size_t>(draw.skin) < scene.skins.size() && !prim.joints0.empty()) {
+  if (draw.skin >= 0 && static_cast<std::size_t>(draw.skin) < scene.skins.size()) {
     for (const glm::mat4& j : joint_matrices(scene.skins[static_cast<std::size_t>(draw.skin)], node_world)) {
       add_corners(j, local, out);
     }
@@ -100,6 +100,7 @@ Status validate_deformed_draw(const Scene& scene, const DrawInstance& d, const s
                                std::to_string(scene.skins.size()) + " skins)");
   }
   const std::size_t count = scene.skins[static_cast<std::size_t>(d.skin)].joints.size();
+  if (p.joints0.empty()) return fail("", where, "has a skin but its primitive has no joints");
   for (const std::vector<glm::u16vec4>* set : {&p.joints0, &p.joints1}) {
     for (const glm::u16vec4& j : *set) {
       if (std::max({j.x, j.y, j.z, j.w}) >= count) {

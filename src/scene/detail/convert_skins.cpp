@@ -267,12 +267,13 @@ bool Converter::skin(std::size_t s, const std::vector<std::uint8_t>& reached, Sk
 }
 
 // Every joint index a skinned draw uses with a non-zero weight is below its skin's joint count.
-bool Converter::check_draw_joints(const DrawInstance& d) {
+bool Converter::check_draw_joints(DrawInstance& d) {
   const Primitive& p = scene_.primitives[static_cast<std::size_t>(d.primitive)];
   const std::size_t count = scene_.skins[static_cast<std::size_t>(d.skin)].joints.size();
   const std::string where = indexed("nodes", static_cast<std::size_t>(d.node));
   if (p.joints0.empty()) {
     ctx_.warn(where, "has a skin but " + p.name + " has no JOINTS_0/WEIGHTS_0; drawn unskinned at the origin");
+    d.skin = -1;
     return true;
   }
   for (int set = 0; set < 2; ++set) {
@@ -297,7 +298,7 @@ bool Converter::skins() {
     if (!skin(s, reached, out)) return false;
     scene_.skins.push_back(std::move(out));
   }
-  for (const DrawInstance& d : scene_.draws) {
+  for (DrawInstance& d : scene_.draws) {
     if (d.skin >= 0 && !check_draw_joints(d)) return false;
   }
   return true;

@@ -113,7 +113,7 @@ class Converter {
                                     const std::vector<float>& fallback);
   bool node_instances(std::size_t i, std::vector<glm::mat4>& out);
   bool skin(std::size_t s, const std::vector<std::uint8_t>& reached, Skin& out);
-  bool check_draw_joints(const DrawInstance& d);
+  bool check_draw_joints(DrawInstance& d);
   bool skins();
   bool deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d);
 
