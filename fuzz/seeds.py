@@ -193,7 +193,7 @@ def modes():
 
 
 def sparse():
-    """Sparse accessors with and without a base view, morph targets, skins are ignored."""
+    """Sparse accessors with and without a base view, morph targets."""
     b = Builder()
     base = b.accessor(QUAD, FLOAT, "VEC3", minmax=True)
     idx = b.accessor(QUAD_INDICES, USHORT, "SCALAR")
@@ -304,6 +304,8 @@ SEEDS = {
     "hierarchy.gltf": lambda: hierarchy().gltf_embedded(),
     "hierarchy.glb": lambda: hierarchy().glb(),
     "empty.gltf": lambda: empty_scene().gltf_embedded(),
+    # Skins (JOINTS/WEIGHTS, inverse bind matrices), a morph target with weights, EXT_mesh_gpu_instancing.
+    "deform.gltf": lambda: deform_scene(),
 }
 
 # Seeds the loader must refuse with a one-line error (tests/fuzzregress checks that they are).
@@ -311,6 +313,13 @@ HOSTILE_SEEDS = {
     "hostile-values.glb": lambda: hostile_values().glb(),
     "version-one.gltf": lambda: version_one().gltf_embedded(),
 }
+
+
+def deform_scene():
+    """scenes/test/deform/deform.gltf (made by its generator there): skins, morphs, instancing."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "test", "deform", "deform.gltf")
+    with open(path, "rb") as f:
+        return f.read()
 
 
 def write_project_seeds(out, seeds):

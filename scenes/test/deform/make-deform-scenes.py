@@ -9,6 +9,10 @@ deterministic):
   deform-weight-0.9.gltf         the same with the morph weight 0.9 instead of 1.0
 
     python3 scenes/test/deform/make-deform-scenes.py [--out DIR]
+    python3 scenes/test/deform/make-deform-scenes.py --bad tests/data/gltf/bad   # the malformed corpus
+
+--bad writes the skin / morph / instancing files of the malformed corpus (each the deform scene with
+one thing broken; tests/data/gltf/bad/expected.json names the phrase each error must contain).
 """
 
 import argparse
@@ -64,7 +68,7 @@ def box(x0, x1, ys, z0, z1):
     return pos, idx
 
 
-def make(ibm_dropped=False, weight=1.0):
+def make(ibm_dropped=False, weight=1.0, break_doc=None):
     b = Builder()
     # Skinned bar: rings at y = 0, 0.5, 1, 1.5, 2; joint 0 at the root, joint 1 at y = 1.
     ys = [0.0, 0.5, 1.0, 1.5, 2.0]
@@ -123,6 +127,10 @@ def make(ibm_dropped=False, weight=1.0):
         "buffers": [{"byteLength": len(b.data),
                      "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(b.data)).decode()}],
     }
+    if break_doc:
+        break_doc(doc, b)
+        doc["buffers"][0] = {"byteLength": len(b.data),
+                             "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(b.data)).decode()}
     return json.dumps(doc, indent=1, sort_keys=True) + "\n"
 
 
@@ -133,10 +141,53 @@ SCENES = {
 }
 
 
+def joint_past_count(doc, b):
+    doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = b.add(
+        "B", [0, 5, 0, 0] * 20, "VEC4", 5121, 20, None, 34962)
+
+
+def negative_weight(doc, b):
+    doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = b.add(
+        "f", [1.5, -0.5, 0, 0] * 20, "VEC4", 5126, 20, None, 34962)
+
+
+def joint_not_a_node(doc, b):
+    doc["skins"][0]["joints"] = [0, 99]
+
+
+def too_few_inverse_binds(doc, b):
+    doc["skins"][0]["inverseBindMatrices"] = b.add("f", [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "MAT4", 5126, 1)
+
+
+def target_count_mismatch(doc, b):
+    doc["meshes"][1]["primitives"][0]["targets"][0]["POSITION"] = b.vec3([(0, 0, 0)] * 3, target=None)
+
+
+def instance_count_mismatch(doc, b):
+    attributes = doc["nodes"][4]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"]
+    attributes["ROTATION"] = b.add("f", [0, 0, 0, 1] * 2, "VEC4", 5126, 2)
+
+
+BAD = {
+    "skin-joint-past-joint-count.gltf": (joint_past_count, "uses joint 5 but skins[0] has 2 joints"),
+    "skin-negative-weight.gltf": (negative_weight, "weights must be finite and not negative"),
+    "skin-joint-not-a-node.gltf": (joint_not_a_node, "node 99 does not exist"),
+    "skin-too-few-inverse-bind-matrices.gltf": (too_few_inverse_binds, "has 1 matrices for 2 joints"),
+    "morph-target-count-mismatch.gltf": (target_count_mismatch, "has 3 elements but POSITION has 4"),
+    "instancing-count-mismatch.gltf": (instance_count_mismatch, "has 2 elements, expected 3"),
+}
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
+    parser.add_argument("--bad", help="write the malformed-corpus files to this folder instead")
     args = parser.parse_args(argv)
+    if args.bad:
+        for name, (breaker, _) in BAD.items():
+            with open(os.path.join(args.bad, name), "w", encoding="utf-8", newline="\n") as f:
+                f.write(make(break_doc=breaker))
+        return 0
     os.makedirs(args.out, exist_ok=True)
     for name, make_scene in SCENES.items():
         with open(os.path.join(args.out, name + ".gltf"), "w", encoding="utf-8", newline="\n") as f:
