@@ -2,7 +2,7 @@
 // (render/deform.h feeds it). Each part is compiled only into variants with its define (SKINNED,
 // MORPHED, INSTANCED), so static meshes run none of it.
 //   Joint matrices and morph weights: one RGBA32F texture per frame, DEFORM_TEXTURE_WIDTH texels a
-//   row (a matrix is 4 texels, its columns; 4 weights a texel), so 200+ joints fit where a uniform
+//   row (a matrix is 4 texels, its rows; 4 weights a texel), so 200+ joints fit where a uniform
 //   array would not. Morph deltas: one RGBA32F texture per primitive, texel
 //   (target * slots + slot) * vertex_count + vertex, any number of targets.
 
@@ -42,20 +42,30 @@ layout(location = ATTRIB_JOINTS1) in vec4 a_joints1;
 layout(location = ATTRIB_WEIGHTS1) in vec4 a_weights1;
 uniform int u_joint_base;  // first texel of this draw's joint matrices in u_deform_data
 
-mat4 joint_matrix(float joint) {
+// Adds w times rows 0..2 of joint `joint`'s matrix (texels 0..2 of its 4; row 3 is (0, 0, 0, 1):
+// glTF joint and inverse bind transforms are affine), so a joint costs 3 fetches, not 4.
+void add_joint(inout vec4 r0, inout vec4 r1, inout vec4 r2, float joint, float w) {
   int i = u_joint_base + 4 * int(joint);
-  return mat4(deform_texel(u_deform_data, i), deform_texel(u_deform_data, i + 1),
-              deform_texel(u_deform_data, i + 2), deform_texel(u_deform_data, i + 3));
+  r0 += w * deform_texel(u_deform_data, i);
+  r1 += w * deform_texel(u_deform_data, i + 1);
+  r2 += w * deform_texel(u_deform_data, i + 2);
 }
 
 mat4 skin_matrix() {
-  mat4 m = a_weights0.x * joint_matrix(a_joints0.x) + a_weights0.y * joint_matrix(a_joints0.y) +
-           a_weights0.z * joint_matrix(a_joints0.z) + a_weights0.w * joint_matrix(a_joints0.w);
-  if (a_weights1 != vec4(0.0)) {
-    m += a_weights1.x * joint_matrix(a_joints1.x) + a_weights1.y * joint_matrix(a_joints1.y) +
-         a_weights1.z * joint_matrix(a_joints1.z) + a_weights1.w * joint_matrix(a_joints1.w);
+  vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
+  add_joint(r0, r1, r2, a_joints0.x, a_weights0.x);
+  add_joint(r0, r1, r2, a_joints0.y, a_weights0.y);
+  if (a_weights0.z != 0.0 || a_weights0.w != 0.0) {  // most vertices of most meshes have 1-2 joints
+    add_joint(r0, r1, r2, a_joints0.z, a_weights0.z);
+    add_joint(r0, r1, r2, a_joints0.w, a_weights0.w);
   }
-  return m;
+  if (a_weights1 != vec4(0.0)) {
+    add_joint(r0, r1, r2, a_joints1.x, a_weights1.x);
+    add_joint(r0, r1, r2, a_joints1.y, a_weights1.y);
+    add_joint(r0, r1, r2, a_joints1.z, a_weights1.z);
+    add_joint(r0, r1, r2, a_joints1.w, a_weights1.w);
+  }
+  return transpose(mat4(r0, r1, r2, vec4(0.0, 0.0, 0.0, 1.0)));
 }
 #endif
 

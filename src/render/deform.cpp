@@ -168,7 +168,11 @@ void GpuDeform::apply_pose(const GladGLContext& gl, const ScenePose* pose, std::
       const std::vector<glm::mat4> joints =
           joint_matrices(shapes.skins[static_cast<std::size_t>(dd.draw.skin)], node_world);
       for (std::size_t j = 0; j < joints.size(); ++j) {
-        for (int c = 0; c < 4; ++c) texels[static_cast<std::size_t>(dd.joint_base) + 4 * j + c] = joints[j][c];
+        // Rows, so the shader can leave out the 4th, (0, 0, 0, 1) for the affine transforms of glTF.
+        for (int r = 0; r < 4; ++r) {
+          texels[static_cast<std::size_t>(dd.joint_base) + 4 * j + static_cast<std::size_t>(r)] =
+              glm::vec4(joints[j][0][r], joints[j][1][r], joints[j][2][r], joints[j][3][r]);
+        }
       }
     }
     if (dd.weight_base >= 0) {

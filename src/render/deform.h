@@ -46,7 +46,7 @@ struct GpuDeform {
   std::vector<GpuMorph> morphs;       // by primitive (targets 0: none)
   std::vector<GlBuffer> skin_buffers; // JOINTS/WEIGHTS of the skinned primitives
   std::vector<GlBuffer> instance_buffers;
-  GlTexture data;                     // joint matrices and weights of the current pose
+  GlTexture data;                     // joint matrices (4 texels: the rows) and weights of the pose
   int data_texels = 0;
   std::vector<glm::vec4> texels;      // scratch for the data texture
 
