@@ -36,6 +36,8 @@
 //   pbr_program.h            shader variants and uniform locations; pbr_shader_interface.h holds the
 //                            attribute locations, block bindings and texture units the GLSL shares
 //   frame_lights.h           the lights of a frame and their uniform block
+//   deform.h                 skins, morph targets, EXT_mesh_gpu_instancing: joint and weight
+//                            textures per pose (set_pose), morph delta textures, instanced draws
 //   scene_renderer.cpp       create(): the parts put together; options
 //   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
 // Lighting (environment maps, shadow maps) adds a part next to frame_lights.h whose passes render()

@@ -240,18 +240,32 @@ View framing(const Scene& scene, glm::dvec3 direction) {
   return {c + glm::normalize(direction) * (r / std::sin(glm::radians(20.0)) * 1.1), c, 40};
 }
 
+// A sample read twice: by our loader (for the renderer) and by the reference reader, with the
+// reference's rest-pose world matrices.
+struct SampleCase {
+  explicit SampleCase(const fs::path& file)
+      : loaded(load_scene(file.string(), {})),
+        gltf(file),
+        nodes(gltf.doc["nodes"].size()),
+        rest(gltf.worlds(std::vector<glm::mat4>(nodes, glm::mat4(1.0f)))) {}
+  SceneLoadResult loaded;
+  Gltf gltf;
+  std::size_t nodes;
+  std::vector<glm::mat4> rest;
+};
+
 // Rest pose and two bent poses (a joint turned about an axis), ours vs the reference.
 void check_skin(DeformTest& test, const std::string& model, const std::vector<std::pair<int, glm::vec3>>& bends,
                 glm::dvec3 direction) {
   const fs::path file = sample(model);
   if (!fs::exists(file)) GTEST_SKIP() << file << " not found";
-  auto loaded = load_scene(file.string(), {});
-  ASSERT_TRUE(loaded) << loaded.scene.error().message();
-  const Scene& scene = *loaded.scene;
-  const Gltf g(file);
-  const std::size_t n = g.doc["nodes"].size();
+  const SampleCase c(file);
+  ASSERT_TRUE(c.loaded) << c.loaded.scene.error().message();
+  const Scene& scene = *c.loaded.scene;
+  const Gltf& g = c.gltf;
+  const std::size_t n = c.nodes;
+  const std::vector<glm::mat4>& rest = c.rest;
   const View view = framing(scene, direction);
-  const std::vector<glm::mat4> rest = g.worlds(std::vector<glm::mat4>(n, glm::mat4(1.0f)));
   const std::vector<std::uint8_t> rest_ref = rasterize(reference_mesh(g, rest, {}, 0), view);
   const double at_rest = iou(test.render(scene, view, nullptr), rest_ref);
   std::cout << model << " rest pose: IoU " << at_rest << "\n";
@@ -284,13 +298,12 @@ TEST_F(DeformTest, CesiumManMatchesCpuSkinning) {
 void check_morph(DeformTest& test, const std::string& model, glm::dvec3 direction) {
   const fs::path file = sample(model);
   if (!fs::exists(file)) GTEST_SKIP() << file << " not found";
-  auto loaded = load_scene(file.string(), {});
-  ASSERT_TRUE(loaded) << loaded.scene.error().message();
-  const Scene& scene = *loaded.scene;
-  const Gltf g(file);
-  const std::size_t n = g.doc["nodes"].size();
-  const std::vector<glm::mat4> world = g.worlds(std::vector<glm::mat4>(n, glm::mat4(1.0f)));
+  const SampleCase c(file);
+  ASSERT_TRUE(c.loaded) << c.loaded.scene.error().message();
+  const Scene& scene = *c.loaded.scene;
   const View view = framing(scene, direction);
+  const Gltf& g = c.gltf;
+  const std::vector<glm::mat4>& world = c.rest;
   const json& mesh = g.doc["meshes"][0];
   const std::vector<float> weights = mesh["weights"].get<std::vector<float>>();
   std::vector<std::uint8_t> ref(kSize * kSize, 0), flat(kSize * kSize, 0);
@@ -306,7 +319,7 @@ void check_morph(DeformTest& test, const std::string& model, glm::dvec3 directio
   // A pose's weights replace the defaults: all zero gives the unmorphed shape.
   ScenePose pose;
   pose.node_world = scene.node_world;
-  pose.node_weights.assign(n, std::vector<float>(weights.size(), 0.0f));
+  pose.node_weights.assign(c.nodes, std::vector<float>(weights.size(), 0.0f));
   EXPECT_GE(iou(test.render(scene, view, &pose), flat), kMinIou) << model << " with weights 0";
 }
 
