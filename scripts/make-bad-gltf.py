@@ -2,7 +2,7 @@
 """Writes the malformed-glTF corpus tests/data/gltf/bad/ (each file named after what it breaks) and
 tests/data/gltf/bad/expected.json (a phrase each error message must contain), plus the tiny good
 scene tests/data/gltf/quad.gltf. Deterministic. Regenerate: python3 scripts/make-bad-gltf.py"""
-import base64, copy, json, os, struct, zlib
+import base64, copy, importlib.util, json, os, struct, zlib
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "gltf")
 
@@ -100,13 +100,23 @@ def glb(doc):
     body = struct.pack("<II", len(js), 0x4E4F534A) + js
     return struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body
 
+def deform_cases():
+    """The skin / morph / instancing cases: the deform test scene with one thing broken, made by
+    scenes/test/deform/make-deform-scenes.py (its BAD table)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "test", "deform",
+                        "make-deform-scenes.py")
+    spec = importlib.util.spec_from_file_location("make_deform_scenes", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return {name: (module.make(break_doc=breaker).encode(), phrase) for name, (breaker, phrase) in module.BAD.items()}
+
 def main():
     os.makedirs(os.path.join(ROOT, "bad"), exist_ok=True)
     with open(os.path.join(ROOT, "quad.gltf"), "w") as f:
         json.dump(quad(), f, indent=1, sort_keys=True)
         f.write("\n")
     expected = {}
-    for name, (content, phrase) in CASES.items():
+    for name, (content, phrase) in {**CASES, **deform_cases()}.items():
         path = os.path.join(ROOT, "bad", name)
         if name == "truncated.glb":
             content = glb(quad())[:40]

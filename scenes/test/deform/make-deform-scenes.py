@@ -9,10 +9,10 @@ deterministic):
   deform-weight-0.9.gltf         the same with the morph weight 0.9 instead of 1.0
 
     python3 scenes/test/deform/make-deform-scenes.py [--out DIR]
-    python3 scenes/test/deform/make-deform-scenes.py --bad tests/data/gltf/bad   # the malformed corpus
 
---bad writes the skin / morph / instancing files of the malformed corpus (each the deform scene with
-one thing broken; tests/data/gltf/bad/expected.json names the phrase each error must contain).
+Its BAD table (the deform scene with one thing broken, and the phrase each error must contain) is
+the skin / morph / instancing part of the malformed corpus tests/data/gltf/bad, which
+scripts/make-bad-gltf.py writes.
 """
 
 import argparse
@@ -181,13 +181,7 @@ BAD = {
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
-    parser.add_argument("--bad", help="write the malformed-corpus files to this folder instead")
     args = parser.parse_args(argv)
-    if args.bad:
-        for name, (breaker, _) in BAD.items():
-            with open(os.path.join(args.bad, name), "w", encoding="utf-8", newline="\n") as f:
-                f.write(make(break_doc=breaker))
-        return 0
     os.makedirs(args.out, exist_ok=True)
     for name, make_scene in SCENES.items():
         with open(os.path.join(args.out, name + ".gltf"), "w", encoding="utf-8", newline="\n") as f:
