@@ -58,6 +58,11 @@ add_test(NAME golden.scenes.reproducible
          COMMAND Python3::Interpreter ${here}/check_test_scenes.py ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/regenerated-scenes)
 list(APPEND golden_tests golden.scenes.reproducible)
+# The skin / morph / instancing scenes of the deform cases (scenes/test/deform).
+add_test(NAME golden.scenes.deform_reproducible
+         COMMAND Python3::Interpreter ${here}/check_test_scenes.py ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/regenerated-deform-scenes scenes/test/deform make-deform-scenes.py)
+list(APPEND golden_tests golden.scenes.deform_reproducible)
 file(GLOB test_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/test/*.gltf)
 foreach(scene ${test_scenes})
   get_filename_component(scene_name ${scene} NAME_WE)

@@ -2,7 +2,10 @@
 """Checks that scenes/test/make-test-scenes.py reproduces every committed scenes/test/*.gltf byte for
 byte, and writes no scene that is not committed (so the goldens render what the generator makes).
 
-    python3 tests/golden/check_test_scenes.py REPO_ROOT WORKDIR
+    python3 tests/golden/check_test_scenes.py REPO_ROOT WORKDIR [FOLDER GENERATOR]
+
+FOLDER and GENERATOR (default scenes/test and make-test-scenes.py) check another generated folder,
+e.g. scenes/test/deform make-deform-scenes.py.
 
 Exit 0 when all are identical, 1 when not (naming each file and the first differing byte), 2 when the
 generator fails.
@@ -15,14 +18,15 @@ import sys
 
 
 def main(argv):
-    if len(argv) != 2:
-        print("usage: check_test_scenes.py REPO_ROOT WORKDIR", file=sys.stderr)
+    if len(argv) not in (2, 4):
+        print("usage: check_test_scenes.py REPO_ROOT WORKDIR [FOLDER GENERATOR]", file=sys.stderr)
         return 2
-    root, work = argv
-    committed_dir = os.path.join(root, "scenes", "test")
+    root, work = argv[:2]
+    folder, generator_name = argv[2:] if len(argv) == 4 else ("scenes/test", "make-test-scenes.py")
+    committed_dir = os.path.join(root, folder)
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
-    generator = os.path.join(committed_dir, "make-test-scenes.py")
+    generator = os.path.join(committed_dir, generator_name)
     run = subprocess.run([sys.executable, generator, "--out", work], capture_output=True, text=True, timeout=300)
     if run.returncode != 0:
         print(f"{generator} failed ({run.returncode}):\n{run.stdout}{run.stderr}")
