@@ -36,5 +36,6 @@ gtest_discover_tests(scene_render_tests TEST_PREFIX "render." PROPERTIES LABELS 
 add_executable(deform_render_tests deform_test.cpp)
 target_link_libraries(deform_render_tests PRIVATE flythrough_render flythrough_scene nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(deform_render_tests PRIVATE
-  FLYTHROUGH_GLTF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf-samples")
+  FLYTHROUGH_GLTF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf-samples"
+  FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(deform_render_tests TEST_PREFIX "render.deform." PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")

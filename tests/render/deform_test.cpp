@@ -13,6 +13,7 @@
 #include "render/scene_renderer.h"
 #include "scene/load_scene.h"
 #include "scene/pose.h"
+#include "scene/scene.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -325,6 +326,33 @@ void check_morph(DeformTest& test, const std::string& model, glm::dvec3 directio
 
 TEST_F(DeformTest, SimpleMorphDefaultWeights) { check_morph(*this, "SimpleMorph", {0, 0, 1}); }
 TEST_F(DeformTest, MorphPrimitivesTestDefaultWeights) { check_morph(*this, "MorphPrimitivesTest", {1, 0.05, 0}); }
+
+// JOINTS_1 / WEIGHTS_1: the deform scene's bar with set 1 a copy of set 0 (so every weight halves
+// after renormalization and the shape stays) draws the same coverage as with set 0 alone; the
+// bent upper joint makes a wrong set-1 joint or weight move pixels (and set 1 ignored would halve
+// every skin matrix, shrinking the bar towards the origin).
+TEST_F(DeformTest, EightInfluencesDrawLikeFour) {
+  std::ifstream in(std::string(FLYTHROUGH_SOURCE_DIR) + "/scenes/test/deform/deform.gltf");
+  json doc = json::parse(in);
+  const auto scene_of = [](const json& d) {
+    const std::string text = d.dump();
+    return load_scene_from_memory({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "", "deform.gltf");
+  };
+  const SceneLoadResult four = scene_of(doc);
+  ASSERT_TRUE(four) << four.scene.error().message();
+  json& attributes = doc["meshes"][0]["primitives"][0]["attributes"];
+  attributes["JOINTS_1"] = attributes["JOINTS_0"];
+  attributes["WEIGHTS_1"] = attributes["WEIGHTS_0"];
+  const SceneLoadResult eight = scene_of(doc);
+  ASSERT_TRUE(eight) << eight.scene.error().message();
+  ASSERT_FALSE(eight.scene->primitives[0].joints1.empty());
+  const View view{{0, 1, 6}, {0, 1, 0}, 40};
+  const std::vector<std::uint8_t> a = render(*four.scene, view, nullptr), b = render(*eight.scene, view, nullptr);
+  std::size_t covered = 0;
+  for (std::uint8_t m : a) covered += m;
+  EXPECT_GT(covered, 1000u);
+  EXPECT_GE(iou(a, b), kMinIou);
+}
 
 }  // namespace
 }  // namespace flythrough::test
