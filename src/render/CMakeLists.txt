@@ -23,6 +23,7 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/linear_output.glsl
   ${PROJECT_SOURCE_DIR}/shaders/surface_normal.glsl
   ${PROJECT_SOURCE_DIR}/shaders/passes.frag
+  ${PROJECT_SOURCE_DIR}/shaders/skinning.glsl
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
@@ -39,6 +40,7 @@ target_sources(flythrough_render PRIVATE
   tone_map.cpp
   frame_lights.cpp
   gpu_scene.cpp
+  deform.cpp
   pbr_program.cpp
   scene_renderer.cpp
   scene_pass.cpp

@@ -227,6 +227,7 @@ void make_draw_items(const Scene& scene, GpuScene& gpu) {
     DrawItem item;
     item.primitive = d.primitive;
     item.node = d.node;
+    item.scene_draw = static_cast<int>(&d - scene.draws.data());
     item.material = p.material;
     item.world = glm::dmat4(d.world);
     item.normal_world = glm::transpose(glm::inverse(glm::dmat3(item.world)));

@@ -36,6 +36,8 @@
 //   pbr_program.h            shader variants and uniform locations; pbr_shader_interface.h holds the
 //                            attribute locations, block bindings and texture units the GLSL shares
 //   frame_lights.h           the lights of a frame and their uniform block
+//   deform.h                 skins, morph targets, EXT_mesh_gpu_instancing: joint and weight
+//                            textures per pose (set_pose), morph delta textures, instanced draws
 //   scene_renderer.cpp       create(): the parts put together; options
 //   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
 // Lighting (environment maps, shadow maps) adds a part next to frame_lights.h whose passes render()
@@ -55,6 +57,7 @@
 #include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/tone_map.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <glm/vec3.hpp>
@@ -143,6 +146,12 @@ class SceneRenderer {
   // default light on or off recompiles the shaders then.
   const RendererOptions& options() const;
   void set_options(const RendererOptions& options);
+
+  // Draws the next frames in `pose` (scene/pose.h; without a call, the rest pose): joint matrices
+  // from pose.node_world (the skinned node's own transform ignored, as glTF says), morph weights
+  // from pose.node_weights (an empty or wrong-length entry: the draw's defaults). Culling bounds of
+  // deformed draws follow the pose (render/deform.h).
+  void set_pose(const ScenePose& pose);
 
   // What the scene asked for that is not drawn as asked (more lights than max_lights, an image
   // scaled down to fit, a normal map on a primitive without tangents), one line each.
