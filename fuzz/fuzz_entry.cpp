@@ -2,6 +2,7 @@
 
 #include "motion/camera_path.h"
 #include "pathfile/path_file.h"
+#include "scene/animate.h"
 
 #include <glm/geometric.hpp>
 
@@ -243,6 +244,28 @@ SceneLoadOptions fuzz_scene_options() {
   return options;
 }
 
+namespace {
+
+// The pose at a few times (before, inside and long after the keys): one matrix per node, and the
+// sampled weights of every weights channel's node as long as its sampler says.
+std::string check_animations(const Scene& scene) {
+  if (scene.node_world.size() != scene.nodes.size()) return "node_world has not one matrix per node";
+  ScenePose pose;
+  for (double t : {-1.0, 0.0, 0.37, 1e6}) {
+    evaluate_pose(scene, all_animations(scene), t, pose);
+    if (pose.node_world.size() != scene.nodes.size() || pose.node_weights.size() != scene.nodes.size())
+      return "evaluate_pose: not one entry per node";
+    for (const Animation& a : scene.animations)
+      for (const AnimationChannel& c : a.channels) {
+        if (c.node < 0 || std::size_t(c.node) >= scene.nodes.size()) return a.name + ": channel node out of range";
+        if (!index_ok(c.sampler, a.samplers)) return a.name + ": channel sampler out of range";
+      }
+  }
+  return {};
+}
+
+}  // namespace
+
 Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOptions& options) {
   Verdict verdict;
   try {
@@ -259,6 +282,7 @@ Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOp
     }
     verdict.accepted = true;
     verdict.problem = check_scene(*result.scene);
+    if (verdict.problem.empty()) verdict.problem = check_animations(*result.scene);
     if (verdict.problem.empty() && describe(*result.scene).empty()) verdict.problem = "describe() is empty";
   } catch (const std::exception& e) {
     verdict.problem = std::string("exception: ") + e.what();

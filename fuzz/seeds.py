@@ -8,7 +8,7 @@
 `project` writes small glTF / GLB files, each reaching a different part of the loader: data URIs and
 the BIN chunk, every index type and primitive mode, sparse accessors, quantized and interleaved
 attributes, textures with samplers and KHR_texture_transform, generated tangents, node hierarchies,
-cameras, lights, several scenes. Deterministic (the same bytes on every run); standard library only.
+cameras, lights, several scenes, animations. Deterministic (the same bytes on every run); standard library only.
 The Draco seed in the same folder, draco.glb, comes from fuzz/make_draco_seed.cpp (Python cannot
 encode Draco): ninja -C build-fuzz make_draco_seed && build-fuzz/fuzz/make_draco_seed fuzz/seeds/scene/draco.glb
 
@@ -257,6 +257,41 @@ def hierarchy():
     return b
 
 
+def animated():
+    """Animations: every path (translation, rotation, scale, weights) and interpolation (LINEAR,
+    STEP, CUBICSPLINE), a normalized-short rotation output, a sampler shared by two channels, two
+    animations on one node and a KHR_animation_pointer channel (ignored with a warning)."""
+    b = Builder()
+    pos = b.accessor([0, 0, 0, 1, 0, 0, 0, 1, 0], FLOAT, "VEC3", minmax=True)
+    target = b.accessor([0, 0, 0.5, 0, 0, 0.5, 0, 0, 0.5], FLOAT, "VEC3")
+    mesh = b.add("meshes", {"primitives": [{"attributes": {"POSITION": pos}, "targets": [{"POSITION": target}]}],
+                            "weights": [0.25]})
+    child = b.node(mesh=mesh, translation=[0, 1, 0], name="child")
+    root = b.node(children=[child], name="root")
+    b.scene([root])
+    times = b.accessor([0, 0.5, 1], FLOAT, "SCALAR")
+    moves = b.accessor([0, 0, 0, 1, 0, 0, 1, 1, 0], FLOAT, "VEC3")
+    turns = b.accessor([0, 0, 0, 32767, 0, 0, 23170, 23170, 0, 0, 32767, 0], SHORT, "VEC4", normalized=True)
+    cubic = b.accessor([0, 1, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 0, 2, 0, 1, 1, 1, 0, 1, 0, 0, 1, 1, 0, 1, 0], FLOAT, "VEC3")
+    weights = b.accessor([0, 1, 0], FLOAT, "SCALAR")
+    b.add("animations", {"name": "all paths", "samplers": [
+        {"input": times, "output": moves},
+        {"input": times, "output": turns, "interpolation": "LINEAR"},
+        {"input": times, "output": cubic, "interpolation": "CUBICSPLINE"},
+        {"input": times, "output": weights, "interpolation": "STEP"}], "channels": [
+        {"sampler": 0, "target": {"node": root, "path": "translation"}},
+        {"sampler": 1, "target": {"node": child, "path": "rotation"}},
+        {"sampler": 2, "target": {"node": child, "path": "scale"}},
+        {"sampler": 3, "target": {"node": child, "path": "weights"}},
+        {"sampler": 0, "target": {"node": child, "path": "translation"}},
+        {"sampler": 3, "target": {"path": "pointer", "extensions": {
+            "KHR_animation_pointer": {"pointer": "/materials/0/alphaCutoff"}}}}]})
+    b.add("animations", {"name": "second", "samplers": [{"input": times, "output": moves, "interpolation": "STEP"}],
+                         "channels": [{"sampler": 0, "target": {"node": root, "path": "translation"}}]})
+    b.doc["extensionsUsed"] = ["KHR_animation_pointer"]
+    return b
+
+
 def empty_scene():
     """No meshes at all, no buffers: the smallest valid file."""
     b = Builder()
@@ -304,6 +339,8 @@ SEEDS = {
     "hierarchy.gltf": lambda: hierarchy().gltf_embedded(),
     "hierarchy.glb": lambda: hierarchy().glb(),
     "empty.gltf": lambda: empty_scene().gltf_embedded(),
+    "animated.gltf": lambda: animated().gltf_embedded(),
+    "animated.glb": lambda: animated().glb(),
 }
 
 # Seeds the loader must refuse with a one-line error (tests/fuzzregress checks that they are).

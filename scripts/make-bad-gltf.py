@@ -70,7 +70,27 @@ def with_images(doc, blobs, mime):
     doc["textures"] = [{"source": i} for i in range(len(blobs))]
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
 
+def animated(times, values, kind="VEC3", path="translation", interpolation="LINEAR", node=0):
+    """An edit that adds one animation (its data in a second buffer): times, flat values of `kind`."""
+    def edit(doc):
+        data = struct.pack("<%df" % len(times), *times) + struct.pack("<%df" % len(values), *values)
+        doc["buffers"].append({"byteLength": len(data),
+                               "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()})
+        doc["bufferViews"] += [{"buffer": 1, "byteOffset": 0, "byteLength": 4 * len(times)},
+                               {"buffer": 1, "byteOffset": 4 * len(times), "byteLength": 4 * len(values)}]
+        width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[kind]
+        doc["accessors"] += [{"bufferView": 2, "componentType": 5126, "count": len(times), "type": "SCALAR"},
+                             {"bufferView": 3, "componentType": 5126, "count": len(values) // width, "type": kind}]
+        doc["animations"] = [{"samplers": [{"input": 2, "output": 3, "interpolation": interpolation}],
+                              "channels": [{"sampler": 0, "target": {"node": node, "path": path}}]}]
+    return edit
+
 CASES = {
+    "animation-times-not-increasing.gltf": (variant(animated([0, 1, 0.5], [0] * 9)), "key times must increase"),
+    "animation-output-count-mismatch.gltf": (variant(animated([0, 1, 2], [0] * 6)), "has 2 values for 3 keys"),
+    "animation-cubicspline-needs-3-per-key.gltf": (variant(animated([0, 1], [0] * 8, "VEC4", "rotation", "CUBICSPLINE")),
+                                                   "in-tangent, value, out-tangent"),
+    "animation-channel-node-missing.gltf": (variant(animated([0, 1], [0] * 6, node=5)), "node 5 does not exist"),
     # name: (document or bytes, phrase the message must contain)
     "index-out-of-range.gltf": (variant(set_index_out_of_range), "index"),
     "accessor-past-end-of-buffer.gltf": (variant(lambda d: d["accessors"][0].update(count=400)), "accessors[0]"),

@@ -322,6 +322,12 @@ class Gltf:
         self.doc["accessors"].append(acc)
         return len(self.doc["accessors"]) - 1
 
+    def time_accessor(self, times):
+        """An animation sampler's input: float key times with the min and max glTF requires."""
+        index = self.accessor(times, "SCALAR", target=None)
+        self.doc["accessors"][index].update(min=[r(min(times))], max=[r(max(times))])
+        return index
+
     def mesh(self, name, geometry, material, colors=None):
         """colors: (values, component, normalized) for COLOR_0."""
         attrs = {"POSITION": self.accessor(geometry["POSITION"], "VEC3", bounds=True),
@@ -711,6 +717,46 @@ def scene_hierarchy():
     return g
 
 
+def scene_animated(rotation_time_scale=1.0):
+    """Rigid node animation: a cube turning about Y (LINEAR rotation, slerp) carrying a child cube
+    (the hierarchy follows), a cube that jumps (STEP translation) and one that swells (CUBICSPLINE
+    scale), over 4 s. rotation_time_scale stretches the turn's key times (1.05: 5% slower)."""
+    g = Gltf("animated")
+    ground(g)
+    tex = g.texture("arrow", 32, 32, arrow, {"magFilter": LINEAR, "minFilter": LINEAR_MIPMAP_LINEAR})
+    mat = g.material("arrow", baseColorTexture={"index": tex}, metallicFactor=0.0, roughnessFactor=0.6)
+    red = g.material("red", baseColorFactor=[0.8, 0.15, 0.1, 1.0], metallicFactor=0.0, roughnessFactor=0.5)
+    cube = g.mesh("cube", box((0, 0, 0), (0.6, 0.6, 0.6)), mat)
+    small = g.mesh("small cube", box((0, 0, 0), (0.3, 0.3, 0.3)), red)
+    child = g.node("carried", small, root=False, translation=[0.9, 0.0, 0.0])
+    spinner = g.node("spinner", cube, [child], translation=[-1.2, 0.5, 0.0])
+    stepper = g.node("stepper", cube, translation=[1.0, 0.5, -0.8])
+    pulser = g.node("pulser", cube, translation=[1.4, 0.5, 1.0])
+    g.light("sun", {"type": "directional", "color": [1.0, 0.95, 0.9], "intensity": 3.0},
+            rotation=quat_look((0.45, -0.8, -0.4)))
+    times = [0.0, 1.0, 2.0, 3.0, 4.0]
+
+    def sampler(input_times, values, kind, interpolation):
+        return {"input": g.time_accessor(input_times),
+                "output": g.accessor(values, kind, target=None), "interpolation": interpolation}
+
+    turns = [quat_axis_angle(Y, 90 * k) for k in range(5)]
+    steps = [[1.0 + 0.4 * k, 0.5, -0.8] for k in range(5)]
+    # CUBICSPLINE (in-tangent, value, out-tangent) per key: scale 1 -> 1.6 -> 1 -> 1.6 -> 1.
+    swell = []
+    for k in range(5):
+        v = 1.0 if k % 2 == 0 else 1.6
+        swell += [[0.0, 0.0, 0.0], [v, v, v], [0.0, 0.0, 0.0]]
+    g.doc["animations"] = [{"name": "move", "samplers": [
+        sampler([t * rotation_time_scale for t in times], turns, "VEC4", "LINEAR"),
+        sampler(times, steps, "VEC3", "STEP"),
+        sampler(times, swell, "VEC3", "CUBICSPLINE")], "channels": [
+        {"sampler": 0, "target": {"node": spinner, "path": "rotation"}},
+        {"sampler": 1, "target": {"node": stepper, "path": "translation"}},
+        {"sampler": 2, "target": {"node": pulser, "path": "scale"}}]}]
+    return g
+
+
 SCENES = {
     "course": scene_course,
     "samplers": scene_samplers,
@@ -727,6 +773,8 @@ SCENES = {
     "light_spot": lambda: scene_light("spot"),
     "light_directional": lambda: scene_light("directional"),
     "hierarchy": scene_hierarchy,
+    "animated": scene_animated,
+    "animated-rotation-slower": lambda: scene_animated(rotation_time_scale=1.05),
 }
 
 

@@ -83,10 +83,17 @@ class Loop {
 Result<FrameLoopTimes> run_frame_loop(SceneRenderer& renderer, RenderTarget& target, const FrameLoopJob& job,
                                       FrameSink& sink) {
   Loop loop(target, sink);
+  const bool animated = job.scene != nullptr && job.animation != nullptr && !job.animation->empty();
+  ScenePose pose;
   for (int frame : job.frames) {
     if (job.stop != nullptr && job.stop->load() != 0) break;
     const auto t0 = std::chrono::steady_clock::now();
-    if (Status drawn = renderer.draw(target, frame_view(job.path.at(frame / job.fps))); !drawn)
+    const double t = frame / job.fps;  // camera and scene share the frame's time
+    if (animated) {
+      evaluate_pose(*job.scene, *job.animation, t, pose);
+      renderer.set_pose(pose);
+    }
+    if (Status drawn = renderer.draw(target, frame_view(job.path.at(t))); !drawn)
       return fail(drawn.error());
     loop.times.draw_seconds += seconds_since(t0);
     if (Status queued = loop.queue(frame); !queued) return fail(queued.error());

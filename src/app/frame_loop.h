@@ -7,12 +7,15 @@
 //   auto frames = select_frames(options.frames, inputs.frame_count);          // --frames, or all
 //   std::vector<int> to_render = drop_frames(*frames, [&](int k) { return done(k); });
 //   PngFrameSink sink(out_dir, inputs.frame_count, transparent, writer, progress);
-//   auto times = run_frame_loop(renderer, target, {inputs.path, inputs.fps, to_render, &received_signal()}, sink);
+//   auto times = run_frame_loop(renderer, target, {inputs.path, inputs.fps, to_render, &received_signal(),
+//                                                  &inputs.scene, &inputs.animation}, sink);
 //   if (!times) std::cerr << "flythrough: " << times.error().message() << "\n";
 #pragma once
 
 #include "base/error.h"
 #include "motion/camera_path.h"
+#include "scene/animate.h"
+#include "scene/scene.h"
 
 #include <atomic>
 #include <cstdint>
@@ -55,6 +58,10 @@ struct FrameLoopJob {
   std::span<const int> frames;  // drawn in this order
   // Polled before each frame; non-zero: draw no more, but finish the frames already drawn.
   const std::atomic<int>* stop = nullptr;
+  // Scene animation: with both set and the selection not empty, each frame first poses the scene at
+  // its time (evaluate_pose, set_pose); otherwise the renderer's pose is left as it is.
+  const Scene* scene = nullptr;
+  const AnimationSelection* animation = nullptr;
 };
 
 // Where the loop's time went, for a summary: drawing, and resolve + readback (on llvmpipe this

@@ -7,6 +7,7 @@
 #include "app/render_inputs.h"
 
 #include "pathfile/path_file.h"
+#include "scene/animate.h"
 
 #include <iostream>
 
@@ -30,7 +31,8 @@ void add_path_command(CLI::App& app, Command& command) {
         std::cerr << "flythrough: " << scene.error().message() << "\n";
         return kExitBadInput;
       }
-      std::cout << write_path_json(orbit_path(scene->bounds));
+      // Framed like render's orbit: over the scene's animations (all play by default).
+      std::cout << write_path_json(orbit_path(animated_bounds(*scene, all_animations(*scene))));
       return std::cout.flush() ? kExitOk : kExitRuntime;
     };
   });

@@ -2,6 +2,7 @@
 // to OUTDIR/frame_NNNNN.png plus OUTDIR/cameras.json: inputs are resolved as `view` resolves them
 // (render_inputs.h), then the offscreen frame loop (frame_loop.h) draws and reads back while encoder
 // threads compress earlier frames (png_frame_sink.h), fed through a bounded queue.
+#include "app/animation_option.h"
 #include "app/arc_length_option.h"
 #include "app/cameras_json.h"
 #include "app/command.h"
@@ -47,6 +48,7 @@ struct RenderOptions {
   int samples = 4;
   std::string background = "grey";
   std::string arc_length;
+  std::vector<std::string> animations;
   std::string backend = "osmesa";
   int scene_index = -1;
   float exposure = 1.0f;
@@ -85,7 +87,8 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   if (!arguments) return fail(arguments.error());
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
                                                options.allow_outside_links,
-                                               double(arguments->size.width) / arguments->size.height});
+                                               double(arguments->size.width) / arguments->size.height,
+                                               options.animations});
   if (!inputs) return fail(inputs.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
@@ -168,7 +171,8 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   Status outcome;
   FrameLoopTimes loop_times;
   {
-    auto times = run_frame_loop(*renderer, *target, {plan.inputs.path, plan.inputs.fps, frames, &received_signal()}, sink);
+    auto times = run_frame_loop(*renderer, *target, {plan.inputs.path, plan.inputs.fps, frames, &received_signal(),
+                                                        &plan.inputs.scene, &plan.inputs.animation}, sink);
     const Status written = writer.finish();
     if (!times) outcome = fail(times.error());
     else if (!written) outcome = fail(written.error());
@@ -275,6 +279,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--samples", o->samples, "MSAA samples per pixel (1 = off)")->check(integer_in(1, 16))->capture_default_str();
   sub->add_option("--background", o->background, "transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
+  sub->add_option("--animation", o->animations, kAnimationOptionHelp);
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(integer_in(0, 1 << 30));
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(positive_number())->capture_default_str();

@@ -186,6 +186,8 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   const InputFiles& files = *resolved;
   auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet, options.allow_outside_links);
   if (!scene) return fail(scene.error());
+  const std::string scene_name = files.scene_file.empty() ? kDefaultSceneName : files.scene_file;
+  Result<AnimationSelection> animation = AnimationSelection{};
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
   std::string orbit_json;  // the generated orbit as a path file: what sequence.json hashes
@@ -196,19 +198,26 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
     path = load_camera_path_text(default_path_json(), kDefaultPathName, options.arc_length);
     path_name = kDefaultPathName;
   } else {
+    animation = choose_animations(*scene, scene_name, options.animations, {});
+    if (!animation) return fail(animation.error());
     OrbitSettings settings;
     settings.aspect = options.aspect;
-    PathSpec orbit = orbit_path(scene->bounds, settings);
+    // Framed for the scene over its animation (sampled), so moving parts stay in the frame.
+    PathSpec orbit = orbit_path(animated_bounds(*scene, *animation), settings);
     apply_arc_length(orbit, options.arc_length);
     orbit_json = write_path_json(orbit);
     path = CameraPath::build(orbit);
     path_name = "orbit of " + files.scene_file;
   }
   if (!path) return fail(path.error());
+  if (orbit_json.empty())  // a path file or the default path: its "animation" key applies
+    animation = animations_for_path(*scene, scene_name, options.animations, path->spec().animation, path_name);
+  if (!animation) return fail(animation.error());
   const double fps = options.fps.value_or(path->fps());
   const Result<int> frames = checked_frame_count(*path, fps, path_name);
   if (!frames) return fail(frames.error());
-  LoadedInputs loaded{std::move(*scene), std::move(*path), std::move(path_name), fps, *frames, {}, {}};
+  LoadedInputs loaded{std::move(*scene), std::move(*path), std::move(path_name), fps, *frames, {}, {},
+                      std::move(*animation)};
   if (Status identified = identify_inputs(files, orbit_json, loaded); !identified) return fail(identified.error());
   return loaded;
 }

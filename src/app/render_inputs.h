@@ -10,6 +10,7 @@
 //   if (!inputs) { ... }      // inputs->path is the orbit, inputs->frame_count its frames at 30 fps
 #pragma once
 
+#include "app/animation_option.h"
 #include "app/sequence.h"
 #include "base/error.h"
 #include "motion/camera_path.h"
@@ -68,6 +69,7 @@ struct LoadOptions {
   std::optional<ArcLengthSettings> arc_length;  // --arc-length; replaces the path's (orbit included)
   bool allow_outside_links = false;  // --allow-outside-links: follow links out of the scene folder
   double aspect = 16.0 / 9;   // image width / height: what the orbit of a scene alone is framed for
+  std::vector<std::string> animations;  // --animation, as typed (animation_option.h); empty: all
 };
 struct LoadedInputs {
   Scene scene;
@@ -77,6 +79,7 @@ struct LoadedInputs {
   int frame_count = 0;    // frames in the grid
   // What sequence.json records of the inputs: names without folders and hashes of the bytes.
   InputIdentity scene_identity, path_identity;
+  AnimationSelection animation;  // what plays (--animation); the orbit frames the scene over it
 };
 
 // The most frames one path may have at one fps: frame numbers stay far from INT_MAX (2^31 - 1) and

@@ -28,6 +28,7 @@ struct VerifyOptions {
   std::string out_dir;
   std::vector<std::string> inputs;
   int scene_index = -1;
+  std::vector<std::string> animations;  // --animation as given to render: the orbit is framed over them
 };
 
 // Problem lines past this many are counted, not printed: the --frames spec names them all.
@@ -74,7 +75,8 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std
   auto arguments = check_arguments({o.inputs, size, "grey", false, ""});
   // The job's aspect: an orbit of a scene alone is framed for the size it was rendered at.
   const double aspect = double(record.width) / record.height;
-  auto inputs = arguments ? load_inputs(arguments->files, {o.scene_index, record.fps, true, std::nullopt, false, aspect})
+  auto inputs = arguments ? load_inputs(arguments->files,
+                                          {o.scene_index, record.fps, true, std::nullopt, false, aspect, o.animations})
                           : Result<LoadedInputs>(fail(arguments.error()));
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
@@ -142,6 +144,7 @@ void add_verify_command(CLI::App& app, Command& command) {
   sub->add_option("outdir", o->out_dir, "The render's output folder")->required();
   sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")->expected(0, 2);
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")->check(CLI::NonNegativeNumber);
+  sub->add_option("--animation", o->animations, "The --animation choices given to render (they frame a scene's orbit)");
   sub->callback([&command, o] { command.run = [o] { return run_verify(*o); }; });
 }
 

@@ -28,6 +28,7 @@ struct ViewOptions {
   int samples = 4;
   std::string background = "grey";
   std::string arc_length;
+  std::vector<std::string> animations;
   float exposure = 1.0f;
   int scene_index = -1;
   std::optional<double> fps;
@@ -48,6 +49,8 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   ViewerOptions viewer;
   viewer.scene = std::move(inputs.scene);
   viewer.scene_name = files.scene_file.empty() ? kDefaultSceneName : files.scene_file;
+  if (!inputs.animation.empty()) viewer.animation_label = describe_animations(viewer.scene, inputs.animation);
+  viewer.animation = std::move(inputs.animation);
   viewer.path = inputs.path.spec();
   viewer.path_name = inputs.path_name;
   viewer.path_file = files.path_file;
@@ -89,7 +92,8 @@ int run_view(const ViewOptions& options) {
   }
   auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false, arguments->arc_length,
                                                options.allow_outside_links,
-                                               double(arguments->size.width) / arguments->size.height});
+                                               double(arguments->size.width) / arguments->size.height,
+                                               options.animations});
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
@@ -137,6 +141,7 @@ void add_view_command(CLI::App& app, Command& command) {
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
       ->check(positive_number())->capture_default_str();
+  sub->add_option("--animation", o->animations, kAnimationOptionHelp);
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
       ->check(integer_in(0, 1 << 30));
   sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(positive_number());

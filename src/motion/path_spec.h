@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace flythrough {
@@ -71,6 +72,15 @@ struct OrientationSpec {
   std::vector<ScalarKey> roll;     // degrees about forward over time; empty: no roll
 };
 
+// The path file's optional "animation" key: which of the scene's glTF animations play along the
+// path and on what clock (docs/animation.md). Plain data; the app resolves names against the scene.
+struct AnimationSpec {
+  std::vector<std::string> play;  // animation names, indices as decimal text, "all" or "none"; empty: all
+  double offset = 0;              // scene seconds before the animations start (>= 0)
+  double speed = 1;               // animation seconds per scene second (> 0)
+  bool loop = true;               // false: each holds its last key after its end
+};
+
 struct PathSpec {
   double duration = 0;               // seconds, > 0
   double fps = 30;                   // frame rate of the render frame grid
@@ -80,6 +90,7 @@ struct PathSpec {
   TimingSpec timing;
   OrientationSpec orientation;
   ArcLengthSettings arc_length;      // the file's "arc_length" object; default when absent
+  std::optional<AnimationSpec> animation;  // the file's "animation" object, when present
 };
 
 }  // namespace flythrough

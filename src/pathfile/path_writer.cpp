@@ -2,6 +2,7 @@
 // an equal spec, laid out for people (short values on one line).
 #include "pathfile/path_file.h"
 
+#include "pathfile/detail/animation_json.h"
 #include "pathfile/detail/arc_length_json.h"
 #include "pathfile/detail/path_json.h"
 
@@ -93,6 +94,7 @@ Json document_json(const PathSpec& spec) {
   if (!o.roll.empty()) orientation["roll"] = keys_json(o.roll);
   doc["orientation"] = std::move(orientation);
   if (std::optional<Json> arc_length = pathfile::arc_length_json(spec.arc_length)) doc["arc_length"] = *arc_length;
+  if (spec.animation) doc["animation"] = pathfile::animation_json(*spec.animation);
   return doc;
 }
 

@@ -39,6 +39,7 @@ target_sources(flythrough_render PRIVATE
   pbr_program.cpp
   scene_renderer.cpp
   scene_pass.cpp
+  draw_pose.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_base)

@@ -216,7 +216,8 @@ GpuPrimitive upload_primitive(GlContext& context, const Primitive& p) {
 
 // Draw items with world bounds from the vertices the indices use (not from trusted fields).
 void make_draw_items(const Scene& scene, GpuScene& gpu) {
-  std::vector<DoubleAabb> local_bounds(scene.primitives.size());
+  std::vector<DoubleAabb>& local_bounds = gpu.primitive_bounds;
+  local_bounds.assign(scene.primitives.size(), DoubleAabb{});
   for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& p = scene.primitives[i];
     for (std::uint32_t index : p.indices) local_bounds[i].add(glm::dvec3(p.positions[index]));
@@ -227,6 +228,7 @@ void make_draw_items(const Scene& scene, GpuScene& gpu) {
     DrawItem item;
     item.primitive = d.primitive;
     item.material = p.material;
+    item.node = d.node;
     item.world = glm::dmat4(d.world);
     item.normal_world = glm::transpose(glm::inverse(glm::dmat3(item.world)));
     item.flips_winding = d.flips_winding;

@@ -58,6 +58,7 @@ struct DrawItem {
   int primitive = 0;
   int material = 0;
   int program = 0;  // the renderer's program variant; 0 until it assigns one
+  int node = -1;    // the glTF node that places it (DrawInstance::node), for ScenePose
   glm::dmat4 world{1.0};
   glm::dmat3 normal_world{1.0};  // inverse transpose of the world matrix' 3x3
   bool flips_winding = false;
@@ -74,6 +75,7 @@ struct GpuScene {
   std::vector<GpuMaterial> materials;    // by scene material index
   std::vector<DrawItem> draws;           // scene.draws order; draws of empty primitives left out
   DoubleAabb world_bounds;               // of all draws
+  std::vector<DoubleAabb> primitive_bounds;  // local, by primitive: of the vertices its indices use
 
   // Uploads `scene`, which must pass validate_scene (scene/validate_scene.h), on `context` (current):
   // mipmaps where a sampler needs them, sRGB for base color and emissive, linear for the rest, images

@@ -209,6 +209,11 @@ void SceneRenderer::set_options(const RendererOptions& options) {
   if (impl_->context->make_current()) impl_->apply_sampler_anisotropy();
 }
 
+void SceneRenderer::set_pose(const ScenePose& pose) {
+  impl_->pose.apply(pose, impl_->gpu.primitive_bounds, impl_->opaque, impl_->blend, impl_->gpu.world_bounds,
+                    impl_->lights);
+}
+
 const std::vector<std::string>& SceneRenderer::warnings() const { return impl_->warnings; }
 bool SceneRenderer::reversed_z_available() const { return impl_->options.reversed_z && impl_->clip_control; }
 

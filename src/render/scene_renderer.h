@@ -55,6 +55,7 @@
 #include "render/gl_context.h"
 #include "render/render_target.h"
 #include "render/tone_map.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 #include <glm/vec3.hpp>
@@ -124,6 +125,12 @@ class SceneRenderer {
   // `width` x `height` pixels from its lower-left corner. It needs a depth buffer; transparent
   // output from a multisampled one needs RGBA8 color (the resolve blit copies into RGBA8).
   [[nodiscard]] Status draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
+
+  // The pose later draws show, until the next call (scene/pose.h; scene/animate.h makes one per
+  // frame time): each draw moves to pose.node_world[its glTF node], culling bounds, sort keys,
+  // clip planes and the scene's lights with it. An empty pose (node_world empty) is the rest pose;
+  // a renderer that never gets a pose draws the rest pose too, the same bytes.
+  void set_pose(const ScenePose& pose);
 
   struct Stats {
     std::size_t draw_calls = 0;  // glDrawElements calls of the scene (culled draws not counted)

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "render/camera_view.h"
+#include "render/draw_pose.h"
 #include "render/frame_lights.h"
 #include "render/gl_objects.h"
 #include "render/gpu_scene.h"
@@ -63,6 +64,7 @@ struct SceneRenderer::Impl {
   Stats stats;
 
   GpuScene gpu;
+  DrawPose pose;  // rigid node animation: moves the draws below (set_pose)
   std::vector<PbrProgram> programs;
   std::vector<DrawItem> opaque;  // opaque and MASK, in state-sorted order
   std::vector<DrawItem> blend;

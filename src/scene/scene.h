@@ -16,6 +16,8 @@
 // Stable interface: the renderer is written against it; change it only by adding.
 #pragma once
 
+#include "scene/animation.h"
+
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -215,6 +217,7 @@ struct SceneStats {
   std::size_t draws = 0;
   std::size_t lights = 0;
   std::size_t cameras = 0;
+  std::size_t animations = 0;
   std::size_t skipped_primitives = 0;  // points/lines or otherwise dropped (each has a warning)
   std::vector<std::string> extensions_used;
   std::vector<std::string> extensions_required;
@@ -233,6 +236,10 @@ struct Scene {
   std::vector<DrawInstance> draws;
   std::vector<SceneCamera> cameras;
   std::vector<Light> lights;
+  std::vector<SceneNode> nodes;        // every glTF node, by glTF index (scene/animation.h)
+  std::vector<int> root_nodes;         // the roots drawn, in the scene's order
+  std::vector<glm::mat4> node_world;   // rest-pose world matrix per glTF node; identity where not reached
+  std::vector<Animation> animations;   // by glTF animation index
   Aabb bounds;                 // world AABB of all drawn geometry
   SceneStats stats;
 };

@@ -33,6 +33,7 @@ std::vector<std::string> hud_lines(const HudInfo& info) {
   // The default is exact to the eye; any other method changes the motion, so it is named.
   const std::string arc = info.arc_length.empty() ? "" : "   arc length " + info.arc_length;
   lines.push_back("ease " + info.ease + "   orientation " + info.orientation + arc + "   H: help");
+  if (!info.animations.empty()) lines.push_back("animation " + info.animations);
   return lines;
 }
 

@@ -31,6 +31,7 @@ struct HudInfo {
   std::string arc_length;  // describe() of the method; "" for the default, which the HUD does not name
   int knots = 0;
   std::optional<int> selected;
+  std::string animations;  // the scene animations that play ("Walk, Run"); empty: no line
 };
 
 std::vector<std::string> hud_lines(const HudInfo& info);

@@ -84,6 +84,7 @@ class Viewer {
   bool cursor_seen_ = false;
   std::deque<Clock::time_point> frame_times_;
   double draw_ms_ = 0;
+  ScenePose pose_;  // kept to reuse its storage frame to frame
 };
 
 void Viewer::update_held_keys(double dt) {
@@ -192,9 +193,11 @@ void Viewer::build_overlay(OverlayCanvas& canvas, PixelSize size) const {
                       kErrorBackground) +
            6 * canvas.pixel_scale();
   }
-  if (state_.show_hud())
-    draw_panel(canvas, 10 * canvas.pixel_scale(), top, hud_lines(state_.hud_info(render_fps(), draw_ms_)), kPanelText,
-               kPanelBackground);
+  if (state_.show_hud()) {
+    HudInfo info = state_.hud_info(render_fps(), draw_ms_);
+    info.animations = options_.animation_label;
+    draw_panel(canvas, 10 * canvas.pixel_scale(), top, hud_lines(info), kPanelText, kPanelBackground);
+  }
   if (state_.show_help()) {
     const auto lines = help_lines();
     const glm::dvec2 box = panel_size(canvas, lines);
@@ -247,6 +250,10 @@ Status Viewer::draw_frame() {
   if (Status current = window_->make_current(); !current) return current;
   if (auto made = ensure_target(size); !made) return made;
   const auto start = Clock::now();
+  if (!options_.animation.empty()) {  // the scene moves with the timeline: playing, scrubbing, stepping
+    evaluate_pose(options_.scene, options_.animation, state_.playback().time(), pose_);
+    renderer_->set_pose(pose_);
+  }
   if (Status drawn = renderer_->draw(*target_, state_.current_view()); !drawn) return drawn;
   OverlayCanvas canvas(ScreenProjector(state_.current_view(), size.width, size.height, state_.overlay_near()),
                        window_->content_scale());

@@ -1,7 +1,7 @@
 // The interactive viewer behind `flythrough view`: opens a resizable, HiDPI-aware GLFW window and
 // plays the fly-through in real time. Each frame is drawn exactly as `render` draws it, by the same
 // SceneRenderer into a RenderTarget of the same size and sample count, from the same camera
-// (CameraPath::at(k / fps)), then blitted to the window; the overlay and HUD are drawn over it only
+// (CameraPath::at(k / fps)) and scene pose (evaluate_pose at k / fps), then blitted to the window; the overlay and HUD are drawn over it only
 // when shown. Keys and mouse are listed in help_lines() (key_bindings.h) and README.md.
 //
 //   ViewerOptions options;
@@ -16,6 +16,7 @@
 #include "base/error.h"
 #include "motion/path_spec.h"
 #include "render/scene_renderer.h"
+#include "scene/animate.h"
 #include "scene/scene.h"
 #include "viewer/view_script.h"
 
@@ -29,6 +30,8 @@ namespace flythrough {
 struct ViewerOptions {
   Scene scene;
   std::string scene_name;       // for the title and messages
+  AnimationSelection animation; // what plays, posed at the timeline's time (render's frame loop rule)
+  std::string animation_label;  // for the HUD: "Walk, Run"; empty: no line
   PathSpec path;                // valid; what the viewer starts with
   std::string path_name;        // for the title and HUD
   std::string path_file;        // watched (4 polls/s) and reloaded on change and on R; empty: none

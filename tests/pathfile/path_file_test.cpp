@@ -113,6 +113,13 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   // describe() prints every field the method reads, shortest round-trip, so equal text is equal settings.
   EXPECT_EQ(describe(a.arc_length), describe(b.arc_length));
   EXPECT_EQ(is_default(a.arc_length), is_default(b.arc_length));
+  ASSERT_EQ(a.animation.has_value(), b.animation.has_value());
+  if (a.animation) {
+    EXPECT_EQ(a.animation->play, b.animation->play);
+    EXPECT_EQ(a.animation->offset, b.animation->offset);
+    EXPECT_EQ(a.animation->speed, b.animation->speed);
+    EXPECT_EQ(a.animation->loop, b.animation->loop);
+  }
 }
 
 // ---- the bad-input corpus: tests/data/paths/bad/<what-it-breaks>.json ----
@@ -135,7 +142,7 @@ const BadCase kBadCases[] = {
     {"top-level-number", "(root)", "got number"},
     {"duplicate-key", "/duration", "duplicate key \"duration\""},
     {"duplicate-key-in-point", "/curve/points/1/p", "duplicate key \"p\""},
-    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length)"},
+    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation)"},
     {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
     {"unknown-key-timing", "/timing/speed", "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
@@ -234,6 +241,14 @@ const BadCase kBadCases[] = {
     {"arc-length-inverse-unknown", "/arc_length/inverse", "unknown value \"regula-falsi\" (allowed: bisection, newton, secant, newton-bisection)"},
     {"arc-length-value-boolean", "/arc_length/order", "expected a number or a name, got boolean"},
     {"nested-too-deep", "/curve", "nested deeper than 64 levels"},
+    {"animation-not-object", "/animation", "expected an object such as {\"play\": \"all\", \"speed\": 1}, got string"},
+    {"animation-unknown-key", "/animation/rate", "unknown key \"rate\" (allowed: play, offset, speed, loop)"},
+    {"animation-speed-zero", "/animation/speed", "must be > 0, got 0"},
+    {"animation-offset-negative", "/animation/offset", "must be >= 0 seconds, got -1"},
+    {"animation-loop-string", "/animation/loop", "expected true or false, got string"},
+    {"animation-play-empty-array", "/animation/play", "is an empty array"},
+    {"animation-play-negative-index", "/animation/play/1", "an animation index must be an integer >= 0, got -1"},
+    {"animation-play-boolean", "/animation/play", "expected an animation name or index, got boolean"},
 };
 
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
@@ -320,6 +335,20 @@ TEST(Defaults, MinimalFileGetsDocumentedDefaults) {
   EXPECT_FALSE(spec.orientation.distance);
   EXPECT_EQ(spec.orientation.up, dvec3(0, 1, 0));
   EXPECT_TRUE(spec.orientation.roll.empty());
+}
+
+TEST(Animation, KeyReadsEveryMember) {
+  const PathSpec spec = load_ok(kGoodDir / "animation.json").spec;
+  ASSERT_TRUE(spec.animation);
+  EXPECT_EQ(spec.animation->play, (std::vector<std::string>{"move", "0"}));
+  EXPECT_EQ(spec.animation->offset, 0.5);
+  EXPECT_EQ(spec.animation->speed, 2);
+  EXPECT_FALSE(spec.animation->loop);
+  EXPECT_FALSE(load_ok(kGoodDir / "minimal.json").spec.animation);  // absent: all play, at the defaults
+  const PathSpec one = parse_ok(doc_with(R"("animation": {"play": "Walk"})")).spec;
+  EXPECT_EQ(one.animation->play, std::vector<std::string>{"Walk"});
+  EXPECT_EQ(one.animation->speed, 1);
+  EXPECT_TRUE(one.animation->loop);
 }
 
 TEST(Defaults, EaseParametersDefaultWhenOmitted) {
@@ -498,7 +527,7 @@ TEST(Messages, SyntaxErrorLineAndColumn) {
 TEST(Messages, KeysArePrintedSafely) {
   const Error error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
   EXPECT_EQ(error.where, "/a~1b~0c\\u000a\"") << "RFC 6901 escapes, control characters as \\u";
-  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length)");
+  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation)");
   EXPECT_EQ(error.message().find('\n'), std::string::npos);
 }
 

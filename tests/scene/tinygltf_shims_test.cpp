@@ -213,3 +213,24 @@ TEST(TinygltfShims, TinygltfErrorTextMayHoldSeveralLines) {
 
 }  // namespace
 }  // namespace flythrough::detail
+
+namespace flythrough::detail {
+namespace {
+
+// glTF ignores an animation channel without target.node (KHR_animation_pointer's channels have
+// none); tinygltf drops such a channel while parsing and still succeeds, so convert_animations.cpp
+// never sees it (docs/animation.md, "Bad input").
+TEST(TinygltfShims, TinygltfDropsAnAnimationChannelWithoutNode) {
+  ServedFiles served;
+  const TinygltfRun run = run_text(R"({"asset": {"version": "2.0"}, "nodes": [{}],
+    "animations": [{"samplers": [{"input": 0, "output": 1}],
+                    "channels": [{"sampler": 0, "target": {"path": "pointer"}},
+                                 {"sampler": 0, "target": {"node": 0, "path": "translation"}}]}]})", served);
+  ASSERT_TRUE(run.ok) << run.err;
+  ASSERT_EQ(run.model.animations.size(), 1u);
+  ASSERT_EQ(run.model.animations[0].channels.size(), 1u);
+  EXPECT_EQ(run.model.animations[0].channels[0].target_path, "translation");
+}
+
+}  // namespace
+}  // namespace flythrough::detail

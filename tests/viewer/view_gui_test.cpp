@@ -235,6 +235,23 @@ TEST_F(ViewGui, FrameMatchesRender) {
   EXPECT_TRUE(clearly_differs(shown, load(file("hud.png"))));
 }
 
+// Scene animation: the paused viewer frame K poses the scene at K / fps as render's frame K does
+// (scenes/test/animated.gltf; the same limits as FrameMatchesRender), and the neighbouring animated
+// frame fails them.
+TEST_F(ViewGui, AnimatedFrameMatchesRender) {
+  const fs::path source(FLYTHROUGH_SOURCE_DIR);
+  const std::string inputs = quote(source / "scenes/test/animated.gltf") + " " +
+                             quote(source / "tests/golden/animated/path.json") + " --size 160x90";
+  ASSERT_EQ(run("view --frame 45 --screenshot " + quote(file("anim.png")) + " " + inputs).exit_code, 0);
+  const RunResult render = run("render --frames 45,60 --quiet -o " + quote(file("anim")) + " " + inputs);
+  ASSERT_EQ(render.exit_code, 0) << render.err;
+  const Image shown = load(file("anim.png"));
+  const CompareReport same = compare_images(load(file("anim/frame_00045.png")), shown, same_frame());
+  EXPECT_TRUE(same.passed) << describe(same);
+  const CompareReport later = compare_images(load(file("anim/frame_00060.png")), shown, same_frame());
+  EXPECT_FALSE(later.passed) << describe(later);
+}
+
 TEST_F(ViewGui, KeysThroughTheXServerChangeWhatIsShown) {
   write_text(file("keys.txt"),
              "frame 100\nscreenshot a.png\n"

@@ -235,6 +235,15 @@ TEST(Hud, NamesTheArcLengthMethodWhenNotTheDefault) {
   EXPECT_EQ(hud_lines(info).back(), "ease linear   orientation follow   arc length chord-table:200:linear   H: help");
 }
 
+// The scene animations that play get a last line; a static scene (or --animation none) none.
+TEST(Hud, NamesThePlayingAnimations) {
+  HudInfo info;
+  const std::size_t lines = hud_lines(info).size();
+  info.animations = "Walk, Run";
+  ASSERT_EQ(hud_lines(info).size(), lines + 1);
+  EXPECT_EQ(hud_lines(info).back(), "animation Walk, Run");
+}
+
 // Before the first frame is drawn (e.g. the first HUD after switching to the free camera) there is
 // no draw time: the HUD says so instead of "render 0.0 ms".
 TEST(PathOverlay, HudSaysWhenTheDrawTimeIsNotMeasuredYet) {

@@ -1,6 +1,7 @@
 #include "pathfile/detail/path_reader.h"
 
 #include "base/error.h"
+#include "pathfile/detail/animation_json.h"
 #include "pathfile/detail/arc_length_json.h"
 
 #include <glm/geometric.hpp>
@@ -144,7 +145,7 @@ class Reader {
   PathSpec read(const Json& doc) {
     if (!doc.is_object()) fail("", "expected a JSON object at the top level, " + got(doc));
     check_keys(doc, "", {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation",
-                     "arc_length"});
+                     "arc_length", "animation"});
     if (const Json* schema = member(doc, "$schema")) string_at(*schema, "/$schema");
     if (const Json* version = member(doc, "version")) {
       const double v = number_at(*version, "/version");
@@ -164,6 +165,7 @@ class Reader {
     if (const Json* arc_length = member(doc, "arc_length")) {
       spec.arc_length = read_arc_length(*arc_length, "/arc_length");
     }
+    if (const Json* animation = member(doc, "animation")) spec.animation = read_animation(*animation, "/animation");
     return spec;
   }
 

@@ -73,6 +73,10 @@ const char* use_name(AccessorUse use) {
     case AccessorUse::Texcoord: return "TEXCOORD";
     case AccessorUse::Color: return "COLOR";
     case AccessorUse::Indices: return "indices";
+    case AccessorUse::AnimationInput: return "an animation sampler's input";
+    case AccessorUse::AnimationVec3: return "a translation or scale output";
+    case AccessorUse::AnimationRotation: return "a rotation output";
+    case AccessorUse::AnimationWeights: return "a weights output";
   }
   return "?";
 }
@@ -116,6 +120,21 @@ std::string check_format(AccessorUse use, int elements, int ctype, bool normaliz
       if (elements != 1) return bad_type("SCALAR");
       if (normalized || (ctype != kUByte && ctype != kUShort && ctype != kUInt))
         return bad_component("UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, not normalized");
+      return {};
+    case AccessorUse::AnimationInput:
+      if (elements != 1) return bad_type("SCALAR");
+      if (is_int) return bad_component("FLOAT");
+      return {};
+    case AccessorUse::AnimationVec3:
+      if (elements != 3) return bad_type("VEC3");
+      if (is_int) return bad_component("FLOAT");
+      return {};
+    case AccessorUse::AnimationRotation:
+    case AccessorUse::AnimationWeights:
+      if (elements != (use == AccessorUse::AnimationRotation ? 4 : 1))
+        return bad_type(use == AccessorUse::AnimationRotation ? "VEC4" : "SCALAR");
+      if (is_int && !normalized) return bad_component("FLOAT, or normalized [UNSIGNED_]BYTE/SHORT");
+      if (ctype == kUInt) return bad_component("FLOAT, or normalized [UNSIGNED_]BYTE/SHORT");
       return {};
   }
   return {};

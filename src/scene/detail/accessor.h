@@ -20,7 +20,9 @@ namespace flythrough::detail {
 
 // What an accessor is read as; decides the element and component types allowed (glTF 2.0 plus
 // KHR_mesh_quantization).
-enum class AccessorUse { Position, Normal, Tangent, Texcoord, Color, Indices };
+enum class AccessorUse { Position, Normal, Tangent, Texcoord, Color, Indices,
+  // Animation samplers: key times; translation/scale values; rotation values; morph weights.
+  AnimationInput, AnimationVec3, AnimationRotation, AnimationWeights };
 
 struct AccessorInfo {
   int index = -1;

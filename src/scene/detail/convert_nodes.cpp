@@ -17,6 +17,8 @@ bool Converter::local_matrix(std::size_t i, glm::dmat4& out) {
       return ctx_.fail(where, "matrix has " + std::to_string(n.matrix.size()) + " values, expected 16");
     }
     out = glm::make_mat4(n.matrix.data());  // glTF stores column-major, as glm does
+    scene_.nodes[i].has_matrix = true;
+    scene_.nodes[i].matrix = out;
     return true;
   }
   glm::dvec3 t(0), s(1);
@@ -41,6 +43,10 @@ bool Converter::local_matrix(std::size_t i, glm::dmat4& out) {
     s = glm::dvec3(n.scale[0], n.scale[1], n.scale[2]);
   }
   out = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), s);
+  SceneNode& node = scene_.nodes[i];
+  node.translation = t;
+  node.rotation = q;
+  node.scale = s;
   return true;
 }
 
@@ -158,6 +164,8 @@ bool Converter::walk_nodes(const std::vector<int>& roots) {
     ++scene_.stats.nodes;
     if (!finite(world[i])) return ctx_.fail(indexed("nodes", i), "world transform is not finite");
     if (!visit(i, world[i])) return false;
+    scene_.nodes[i].reached = true;
+    scene_.node_world[i] = glm::mat4(world[i]);
     const std::vector<int>& children = model_.nodes[i].children;
     for (auto it = children.rbegin(); it != children.rend(); ++it) {
       const std::size_t c = static_cast<std::size_t>(*it);
@@ -171,10 +179,28 @@ bool Converter::walk_nodes(const std::vector<int>& roots) {
   return true;
 }
 
+// Scene::nodes before the walk fills their transforms: names, links and meshes.
+void Converter::record_nodes(const std::vector<int>& parent) {
+  const std::size_t n = model_.nodes.size();
+  scene_.nodes.assign(n, SceneNode{});
+  scene_.node_world.assign(n, glm::mat4(1.0f));
+  for (std::size_t i = 0; i < n; ++i) {
+    const tinygltf::Node& node = model_.nodes[i];
+    SceneNode& out = scene_.nodes[i];
+    out.name = node.name.empty() ? indexed("nodes", i) : node.name;
+    out.parent = parent[i];
+    out.children = node.children;
+    out.mesh = node.mesh;
+  }
+}
+
 bool Converter::hierarchy() {
   std::vector<int> parent;
   std::vector<int> roots;
-  return link_parents(parent) && check_acyclic(parent) && choose_roots(parent, roots) && walk_nodes(roots);
+  if (!link_parents(parent) || !check_acyclic(parent) || !choose_roots(parent, roots)) return false;
+  record_nodes(parent);
+  scene_.root_nodes = roots;
+  return walk_nodes(roots);
 }
 
 bool Converter::visit(std::size_t i, const glm::dmat4& world) {

@@ -1,8 +1,8 @@
 // The Converter behind convert_model (internal to src/scene): one object per load that turns a
 // tinygltf::Model into our Scene, stage by stage. Its methods live in convert.cpp (extensions, images,
-// textures, totals), convert_materials.cpp, convert_nodes.cpp (hierarchy, cameras, lights) and
-// convert_meshes.cpp (primitives). Every stage records the first error in the LoadContext and
-// returns false.
+// textures, totals), convert_materials.cpp, convert_nodes.cpp (hierarchy, cameras, lights),
+// convert_meshes.cpp (primitives) and convert_animations.cpp. Every stage records the first error in
+// the LoadContext and returns false.
 //
 //   Converter converter(ctx, model, image_warned, scene);
 //   if (!converter.run()) return;  // ctx.error says why
@@ -43,7 +43,8 @@ class Converter {
       : ctx_(ctx), model_(model), image_warned_(image_warned), scene_(scene) {}
 
   bool run() {
-    return asset() && extensions() && images() && textures() && materials() && hierarchy() && finish();
+    return asset() && extensions() && images() && textures() && materials() && hierarchy() && animations() &&
+           finish();
   }
 
  private:
@@ -76,10 +77,19 @@ class Converter {
   bool check_acyclic(const std::vector<int>& parent);
   bool choose_roots(const std::vector<int>& parent, std::vector<int>& roots);
   bool walk_nodes(const std::vector<int>& roots);
+  void record_nodes(const std::vector<int>& parent);
   bool hierarchy();
   bool visit(std::size_t i, const glm::dmat4& world);
   bool camera(std::size_t i, const glm::dmat4& world);
   bool light(std::size_t i, const tinygltf::Value& ext, const glm::dmat4& world);
+
+  // convert_animations.cpp
+  bool sampler_times(const tinygltf::AnimationSampler& s, const std::string& where, AnimationSampler& out);
+  bool animation_sampler(const tinygltf::AnimationSampler& s, AnimationPath path, const std::string& where,
+                         AnimationSampler& out);
+  bool check_channel(const tinygltf::AnimationChannel& c, std::size_t a, const std::string& where, bool& keep);
+  bool animation(std::size_t a);
+  bool animations();
 
   // convert_meshes.cpp
   static constexpr int kNotConverted = -2;
@@ -107,6 +117,7 @@ class Converter {
   int default_material_ = -1;
   int fallback_index_ = -1;
   bool warned_skin_ = false;
+  bool warned_pointer_ = false;  // KHR_animation_pointer, warned once
 };
 
 }  // namespace flythrough::detail
