@@ -34,6 +34,7 @@ std::string render(const std::string& scene, const fs::path& dir, const std::str
 
 TEST(AnimationCommand, NoneIsTheSceneWithoutAnimationsByteForByte) {
   const fs::path dir = fresh_dir("ft_anim", "none");
+  fs::create_directories(dir);
   nlohmann::json doc = nlohmann::json::parse(slurp(kScene));
   doc.erase("animations");
   const fs::path stripped = dir / "static.gltf";
@@ -43,10 +44,11 @@ TEST(AnimationCommand, NoneIsTheSceneWithoutAnimationsByteForByte) {
   render(kScene, dir / "played", "--frames 45");
   const std::string none = frame(dir / "none", 45);
   ASSERT_FALSE(none.empty());
-  EXPECT_EQ(none, frame(dir / "static", 45));
-  EXPECT_NE(none, frame(dir / "played", 45)) << "by default the animation plays";
+  // Compared as booleans: a failure should not print two PNGs.
+  EXPECT_TRUE(none == frame(dir / "static", 45));
+  EXPECT_FALSE(none == frame(dir / "played", 45)) << "by default the animation plays";
   render(kScene, dir / "by-name", "--frames 45 --animation move");
-  EXPECT_EQ(frame(dir / "played", 45), frame(dir / "by-name", 45));
+  EXPECT_TRUE(frame(dir / "played", 45) == frame(dir / "by-name", 45));
   fs::remove_all(dir);
 }
 
@@ -56,13 +58,14 @@ TEST(AnimationCommand, AFrameIsTheSameAloneAndInARange) {
   render(kScene, dir / "alone", "--frames 45");
   render(kScene, dir / "chunk", "--frames 40-47 --chunk 1/2");
   ASSERT_FALSE(frame(dir / "alone", 45).empty());
-  EXPECT_EQ(frame(dir / "range", 45), frame(dir / "alone", 45));
-  EXPECT_EQ(frame(dir / "chunk", 45), frame(dir / "alone", 45));
+  EXPECT_TRUE(frame(dir / "range", 45) == frame(dir / "alone", 45));
+  EXPECT_TRUE(frame(dir / "chunk", 45) == frame(dir / "alone", 45));
   fs::remove_all(dir);
 }
 
 TEST(AnimationCommand, BadChoicesAreOneLineErrors) {
   const fs::path dir = fresh_dir("ft_anim", "bad");
+  fs::create_directories(dir);
   const fs::path bad_path = dir / "bad-play.json";
   std::ofstream(bad_path) << R"({"duration": 2, "curve": {"points": [[0, 3, 6], [1, 3, 6]]}, "animation": {"play": "walk"}})";
   struct Case { std::string args, expect; };
