@@ -10,6 +10,9 @@ geometry seen from behind) are left out. The worst (smallest) fill over the orbi
 must lie in 0.55 .. 0.95, and no frame's box may touch the image border (a clipped model). 320x180:
 one pixel is 0.6% of the height, well inside the 0.55 .. 0.95 band; every 24th frame: 15 views, 24
 degrees apart, and the fill changes smoothly with the angle.
+The fill band is measured with --animation none (the orbit of the rest pose, framed for it); a
+scene with glTF animations is rendered a second time with them playing (the orbit then frames the
+bounds over the animation, so a moving part may fill less), and there no frame may be clipped.
 With --samples DIR, every model DIR/NAME/glTF/*.gltf is measured too (skipped when DIR is absent).
 --low lowers the band's floor: the Khronos samples include test grids laid out in one long row or
 a flat sheet (EmissiveStrengthTest 0.37, AnisotropyRotationTest 0.44, AttenuationTest 0.51,
@@ -20,8 +23,10 @@ Prints one line per scene and the min/median/max of the worst fills; exit 0 when
 
 import argparse
 import glob
+import json
 import os
 import statistics
+import struct
 import subprocess
 import sys
 
@@ -32,10 +37,24 @@ WIDTH, HEIGHT = 320, 180
 HIGH = 0.95
 
 
-def measure(flythrough, scene, out):
+def has_animations(scene):
+    """True when a .gltf (JSON) or .glb (JSON chunk) lists animations."""
+    try:
+        with open(scene, "rb") as f:
+            data = f.read()
+        if data[:4] == b"glTF":
+            length = struct.unpack_from("<I", data, 12)[0]
+            data = data[20:20 + length]
+        return bool(json.loads(data.decode("utf-8")).get("animations"))
+    except (OSError, ValueError, struct.error):
+        return False
+
+
+def measure(flythrough, scene, out, animation="none"):
     """(worst fill, clipped frame count) over the orbit, or None when the scene does not render."""
     run = subprocess.run([flythrough, "render", scene, "-o", out, "--size", f"{WIDTH}x{HEIGHT}",
-                          "--background", "transparent", "--frames", "0-359:24", "--quiet"],
+                          "--background", "transparent", "--frames", "0-359:24", "--quiet",
+                          "--animation", animation],
                          capture_output=True, text=True, timeout=600)
     if run.returncode != 0:
         return None, run.stderr.strip().splitlines()[-1:] or [f"exit {run.returncode}"]
@@ -84,6 +103,9 @@ def main(argv):
             print(f"not rendered {scene}: {' '.join(error)}")
             continue
         fill, clipped = result
+        if has_animations(scene):
+            played, _ = measure(args.flythrough, scene, os.path.join(args.out, f"{index}-animated"), "all")
+            clipped += played[1] if played else 0
         ok = args.low <= fill <= HIGH and clipped == 0
         failures += not ok
         worst.append(fill)

@@ -22,6 +22,7 @@ add_dependencies(viewer_gui_tests flythrough)
 # the command before it, so a reload that lands first is not missed), never on time.
 set(viewer_gui_test_names
   FrameMatchesRender
+  AnimatedFrameMatchesRender
   WatchedPathReloadsKeepsTimeAndSurvivesABadFile
   KeysThroughTheXServerChangeWhatIsShown
   ScriptedDragSavedMovesTheKnotOnTheSampledCurve
