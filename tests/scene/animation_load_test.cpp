@@ -74,34 +74,28 @@ TEST(AnimationLoad, CubicSplineNeedsThreeValuesPerKey) {
   expect_error(bad, "animations[0].samplers[0].output", "expected 6");
 }
 
-TEST(AnimationLoad, OutputCountMustMatchTheKeys) {
-  GltfBuilder b = animated_base();
-  animate(b, 0, "translation", {0, 1, 2}, {1, 0, 0, 2, 0, 0}, "VEC3");
-  expect_error(b, "animations[0].samplers[0].output", "has 2 values for 3 keys");
-}
-
-TEST(AnimationLoad, KeyTimesMustIncrease) {
-  GltfBuilder b = animated_base();
-  animate(b, 0, "translation", {0, 1, 1}, {1, 0, 0, 2, 0, 0, 3, 0, 0}, "VEC3");
-  expect_error(b, "animations[0].samplers[0].input", "key times must increase");
-}
-
-TEST(AnimationLoad, ChannelOnAMissingNodeIsAnError) {
-  GltfBuilder b = animated_base();
-  animate(b, 7, "translation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3");
-  expect_error(b, "animations[0].channels[0].target.node", "node 7 does not exist");
-}
-
-TEST(AnimationLoad, RotationMustBeVec4) {
-  GltfBuilder b = animated_base();
-  animate(b, 0, "rotation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3");
-  expect_error(b, "accessors[2]", "a rotation output must be VEC4");
-}
-
-TEST(AnimationLoad, HugeValuesAreRefusedLikeNodeTransforms) {
-  GltfBuilder b = animated_base();
-  animate(b, 0, "translation", {0, 1}, {1, 0, 0, 3e30f, 0, 0}, "VEC3");
-  expect_error(b, "animations[0].samplers[0].output", "past the limit of 1e15");
+// Data that cannot be played: one-line errors at the member that is wrong.
+TEST(AnimationLoad, UnplayableDataIsAnError) {
+  struct Case {
+    int node;
+    std::string path;
+    std::vector<float> times, values;
+    std::string type, where, phrase;
+  };
+  const std::vector<Case> cases = {
+      {0, "translation", {0, 1, 2}, {1, 0, 0, 2, 0, 0}, "VEC3", "animations[0].samplers[0].output", "has 2 values for 3 keys"},
+      {0, "translation", {0, 1, 1}, {1, 0, 0, 2, 0, 0, 3, 0, 0}, "VEC3", "animations[0].samplers[0].input", "key times must increase"},
+      {7, "translation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3", "animations[0].channels[0].target.node", "node 7 does not exist"},
+      {0, "rotation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3", "accessors[2]", "a rotation output must be VEC4"},
+      // The node rule (docs/robustness.md): transform values past 1e15 are refused.
+      {0, "translation", {0, 1}, {1, 0, 0, 3e30f, 0, 0}, "VEC3", "animations[0].samplers[0].output", "past the limit of 1e15"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.phrase);
+    GltfBuilder b = animated_base();
+    animate(b, c.node, c.path, c.times, c.values, c.type);
+    expect_error(b, c.where, c.phrase);
+  }
 }
 
 TEST(AnimationLoad, ChannelOnAMatrixNodeIsDroppedWithAWarning) {
