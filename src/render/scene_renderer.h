@@ -38,6 +38,7 @@
 //   frame_lights.h           the lights of a frame and their uniform block
 //   scene_renderer.cpp       create(): the parts put together; options
 //   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
+//   draw_pose.h              rigid node animation: set_pose moves draws, bounds and lights (scene/pose.h)
 // Lighting (environment maps, shadow maps) adds a part next to frame_lights.h whose passes render()
 // runs before the scene pass, and binds its textures after the material units; animation
 // (skinning, morph targets) adds a part next to gpu_scene.h that uploads joint matrices and morph
