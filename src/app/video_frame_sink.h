@@ -43,6 +43,8 @@ struct VideoRenderJob {
   std::string out;
   VideoSettings settings;
   bool quiet = false;
+  const Scene* scene = nullptr;                  // with animation: posed per frame (frame_loop.h)
+  const AnimationSelection* animation = nullptr;
 };
 
 int render_to_video(SceneRenderer& renderer, RenderTarget& target, const VideoRenderJob& job);

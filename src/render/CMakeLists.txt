@@ -45,6 +45,7 @@ target_sources(flythrough_render PRIVATE
   scene_renderer.cpp
   scene_pass.cpp
   pass_outputs.cpp
+  draw_pose.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_image flythrough_base)

@@ -213,6 +213,9 @@ void SceneRenderer::set_options(const RendererOptions& options) {
 }
 
 void SceneRenderer::set_pose(const ScenePose& pose) {
+  // Rigid draws and lights move now; skins and morphs take the pose at the next draw.
+  impl_->draw_pose.apply(pose, impl_->gpu.primitive_bounds, impl_->opaque, impl_->blend, impl_->gpu.world_bounds,
+                         impl_->lights);
   impl_->pose = pose;
   impl_->has_pose = true;
   impl_->pose_dirty = true;

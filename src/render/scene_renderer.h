@@ -40,6 +40,7 @@
 //                            textures per pose (set_pose), morph delta textures, instanced draws
 //   scene_renderer.cpp       create(): the parts put together; options
 //   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
+//   draw_pose.h              rigid node animation: set_pose moves draws, bounds and lights (scene/pose.h)
 // Lighting (environment maps, shadow maps) adds a part next to frame_lights.h whose passes render()
 // runs before the scene pass, and binds its textures after the material units; animation
 // (skinning, morph targets) adds a part next to gpu_scene.h that uploads joint matrices and morph
@@ -134,6 +135,12 @@ class SceneRenderer {
   // The dataset passes (pass_outputs.h: world normal + depth into color attachment 0, object id into
   // attachment 1) of the same frame into the bound framebuffer, single-sample; PassTarget calls it.
   [[nodiscard]] Status draw_passes_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
+
+  // The pose later draws show, until the next call (scene/pose.h; scene/animate.h makes one per
+  // frame time): each draw moves to pose.node_world[its glTF node], culling bounds, sort keys,
+  // clip planes and the scene's lights with it. An empty pose (node_world empty) is the rest pose;
+  // a renderer that never gets a pose draws the rest pose too, the same bytes.
+  void set_pose(const ScenePose& pose);
 
   struct Stats {
     std::size_t draw_calls = 0;  // glDrawElements calls of the scene (culled draws not counted)

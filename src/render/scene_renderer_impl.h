@@ -7,6 +7,7 @@
 
 #include "render/camera_view.h"
 #include "render/deform.h"
+#include "render/draw_pose.h"
 #include "render/frame_lights.h"
 #include "render/gl_objects.h"
 #include "render/gpu_scene.h"
@@ -68,6 +69,7 @@ struct SceneRenderer::Impl {
   ScenePose pose;         // set_pose's; drawn when has_pose
   bool has_pose = false;
   bool pose_dirty = false;
+  DrawPose draw_pose;     // rigid node animation: moves the draws below (set_pose)
   std::vector<PbrProgram> programs;
   std::vector<DrawItem> opaque;  // opaque and MASK, in state-sorted order
   std::vector<DrawItem> blend;

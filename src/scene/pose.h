@@ -1,11 +1,13 @@
-// ScenePose: the state of a scene's nodes at one moment, as the renderer draws it
-// (SceneRenderer::set_pose). Animation evaluation fills it; without one, the rest pose
-// (Scene::node_world and each draw's default morph weights) is drawn.
+// ScenePose: the state of a scene's nodes at one moment, as the renderer draws it. The animation
+// evaluator (scene/animate.h) makes one per frame time; SceneRenderer::set_pose takes it. A pose is
+// indexed by glTF node index, like Scene::nodes and Scene::node_world (the rest pose). Rigid draws
+// move to pose.node_world[draw.node]; skins take their joints' matrices from it, morphed meshes
+// their node's weights (an empty inner vector: the mesh's or node's defaults).
 //
-//   flythrough::ScenePose pose;
-//   pose.node_world = scene.node_world;                       // the rest pose
+//   flythrough::ScenePose pose = flythrough::evaluate_pose(scene, selection, t);
+//   renderer.set_pose(pose);
 //   pose.node_world[3] = pose.node_world[3] * glm::rotate(glm::mat4(1), 0.5f, {0, 0, 1});
-//   renderer.set_pose(pose);                                  // joint 3 bends
+//   renderer.set_pose(pose);  // joint 3 bends
 #pragma once
 
 #include <glm/mat4x4.hpp>

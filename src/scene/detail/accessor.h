@@ -23,6 +23,8 @@ namespace flythrough::detail {
 enum class AccessorUse {
   Position, Normal, Tangent, Texcoord, Color, Indices,
   Joints, Weights, MorphDelta, InverseBind, InstanceTranslation, InstanceRotation, InstanceScale,
+  // Animation samplers: key times; translation/scale values; rotation values; morph weights.
+  AnimationInput, AnimationVec3, AnimationRotation, AnimationWeights,
 };
 
 struct AccessorInfo {
