@@ -9,7 +9,7 @@
 //   MATERIAL_SLOT_COUNT (src/render/pbr_shader_interface.h, its one definition),
 //   LIGHT_COUNT n, LIGHT_TYPES t0, t1, ... (each 0 point, 1 spot, 2 directional; compile-time, so the
 //   light loop unrolls without branches on the type), HAS_UV, HAS_BASE_COLOR_TEXTURE,
-//   HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE, HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT.
+//   HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE, HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT, SHADOWS (shadows.glsl).
 
 const float PI = 3.14159265358979;
 
@@ -104,6 +104,7 @@ vec2 environment_brdf(float roughness, float n_dot_v) {
 }
 
 #include "tone_map.glsl"
+#include "shadows.glsl"
 
 // The shading normal (and the geometric one) for the face the camera sees.
 vec3 shading_normal() {
@@ -194,6 +195,9 @@ void main() {
     }
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0 || attenuation <= 0.0) continue;
+#ifdef SHADOWS
+    if (type != 0 && i < SHADOW_MAX_LIGHTS) attenuation *= shadow_visibility(min(i, SHADOW_MAX_LIGHTS - 1), v_position, v_normal, l);
+#endif
     vec3 h = normalize(l + v);
     float n_dot_h = max(dot(n, h), 0.0);
     float v_dot_h = max(dot(v, h), 0.0);

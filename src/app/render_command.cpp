@@ -50,6 +50,7 @@ struct RenderOptions {
   std::string backend = "osmesa";
   int scene_index = -1;
   float exposure = 1.0f;
+  std::string shadows = "on";
   int threads = 0;
   bool skip_existing = false;
   bool clean = false;
@@ -137,6 +138,7 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   renderer_options.background_srgb = plan.arguments.background.color;
   renderer_options.transparent = plan.arguments.background.transparent;
   renderer_options.exposure = options.exposure;
+  renderer_options.shadows.enabled = options.shadows == "on";
   auto renderer = SceneRenderer::create(**context, plan.inputs.scene, renderer_options);
   if (!renderer) {
     std::cerr << "flythrough: " << renderer.error().message() << "\n";
@@ -278,6 +280,7 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(integer_in(0, 1 << 30));
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(positive_number())->capture_default_str();
+  sub->add_option("--shadows", o->shadows, "Shadow maps of directional and spot lights and the default key light")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   // 256: past the cores of any machine this runs on; each thread holds a frame in flight (1280x720:
   // ~3.6 MB), and a thousand threads exhaust the process's thread limit on a default system.
   sub->add_option("--threads", o->threads, "PNG encoder threads, 0..256 (0, the default: one per core)")->check(integer_in(0, 256));

@@ -29,6 +29,7 @@ struct ViewOptions {
   std::string background = "grey";
   std::string arc_length;
   float exposure = 1.0f;
+  std::string shadows = "on";
   int scene_index = -1;
   std::optional<double> fps;
   std::optional<int> frame;
@@ -60,6 +61,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.samples = options.samples;
   viewer.renderer.background_srgb = arguments.background.color;
   viewer.renderer.exposure = options.exposure;
+  viewer.renderer.shadows.enabled = options.shadows == "on";
   viewer.start_frame = options.frame;
   if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
   viewer.screenshot_file = options.screenshot;
@@ -137,6 +139,8 @@ void add_view_command(CLI::App& app, Command& command) {
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
       ->check(positive_number())->capture_default_str();
+  sub->add_option("--shadows", o->shadows, "Shadow maps of directional and spot lights and the default key light (key G toggles)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
       ->check(integer_in(0, 1 << 30));
   sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(positive_number());

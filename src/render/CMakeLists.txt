@@ -21,7 +21,10 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
   ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
-  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag
+  ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.vert
+  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
 add_custom_command(
   OUTPUT ${flythrough_shader_header}
@@ -39,6 +42,8 @@ target_sources(flythrough_render PRIVATE
   pbr_program.cpp
   scene_renderer.cpp
   scene_pass.cpp
+  shadow_fit.cpp
+  shadow_maps.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_base)

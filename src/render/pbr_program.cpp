@@ -23,6 +23,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kAlphaMask, "ALPHA_MASK"},
     {kAlphaBlend, "ALPHA_BLEND"},
     {kUnlit, "UNLIT"},
+    {kShadows, "SHADOWS"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -199,12 +200,15 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   // Attribute locations are fixed in the shader (layout qualifiers); blocks get fixed bindings.
   bind_block(gl, id, "Camera", pbr::kCameraBlockBinding);
   bind_block(gl, id, "Lights", pbr::kLightsBlockBinding);
+  bind_block(gl, id, "Shadows", pbr::kShadowBlockBinding);
   find_uniforms(p);
   gl.UseProgram(id);
   for (int unit = 0; unit < pbr::kMaterialSlotCount; ++unit) {
     const GLint loc = p.program.uniform_location(kSlotSamplers[unit]);
     if (loc >= 0) gl.Uniform1i(loc, unit);
   }
+  if (const GLint loc = p.program.uniform_location("u_shadow_maps"); loc >= 0)
+    gl.Uniform1i(loc, static_cast<GLint>(pbr::kShadowMapTextureUnit));
   gl.UseProgram(0);
   return p;
 }

@@ -32,6 +32,7 @@ enum PbrFeature : std::uint32_t {
   kAlphaMask = 1u << 6,
   kAlphaBlend = 1u << 7,
   kUnlit = 1u << 8,
+  kShadows = 1u << 9,  // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
 };
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;

@@ -32,6 +32,13 @@ inline constexpr int kMaterialSlotCount = 5;
 // The texture unit the transparent-output pass reads the resolved frame from (after the slots).
 inline constexpr GLuint kStagingTextureUnit = 5;
 
+// Shadow maps (shadow_maps.h, shaders/shadows.glsl): the Shadows block, the depth texture array
+// (unit 12, clear of the material and lighting units below it; GL 3.3 guarantees 16), and how many
+// of a frame's first lights can have a map (the block's array size).
+inline constexpr GLuint kShadowBlockBinding = 8;
+inline constexpr GLuint kShadowMapTextureUnit = 12;
+inline constexpr int kShadowMaxLights = 4;
+
 // The constants above as GLSL #define lines, for the shaders' use.
 inline std::string pbr_interface_defines() {
   const auto define = [](const char* name, unsigned value) {
@@ -40,7 +47,7 @@ inline std::string pbr_interface_defines() {
   return define("ATTRIB_POSITION", kPositionAttribute) + define("ATTRIB_NORMAL", kNormalAttribute) +
          define("ATTRIB_TANGENT", kTangentAttribute) + define("ATTRIB_TEXCOORD0", kTexcoord0Attribute) +
          define("ATTRIB_TEXCOORD1", kTexcoord1Attribute) + define("ATTRIB_COLOR0", kColor0Attribute) +
-         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount);
+         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount) + define("SHADOW_MAX_LIGHTS", kShadowMaxLights);
 }
 
 }  // namespace flythrough::pbr

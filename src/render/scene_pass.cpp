@@ -251,10 +251,15 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
   if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
+  const std::vector<Light> lit_by = frame_lights(lights, options.default_lighting);
+  if (Status shadowed = shadows.prepare(*context, {gpu, opaque, lit_by, frame.view, frame.frustum, options.shadows});
+      !shadowed)
+    return shadowed;
   begin_scene_pass(destination, width, height, frame.reversed_z);
   draw_opaque(frame);
   draw_blend(frame);
   end_scene_pass(frame.reversed_z);
+  shadows.unbind(*context);
   const Status ok = options.transparent ? unpremultiply_pass(destination, width, height) : Status();
   gl.BindFramebuffer(GL_FRAMEBUFFER, destination);
   gl.Viewport(0, 0, width, height);

@@ -31,6 +31,7 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
   for (const Light& l : frame_lights(lights, options.default_lighting)) {
     program_light_types.push_back(light_type_index(l.type));
   }
+  program_shadows = shadow_feature(options.shadows, frame_lights(lights, options.default_lighting));
   if (Status built = build_programs(scene); !built) return built;
 
   // Frame-level objects.
@@ -61,7 +62,7 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
     }
     auto [it, inserted] = program_index.try_emplace(variant.features, static_cast<int>(programs.size()));
     if (inserted) {
-      Result<PbrProgram> built = build_pbr_program(*context, variant.features, program_light_types);
+      Result<PbrProgram> built = build_pbr_program(*context, variant.features | program_shadows, program_light_types);
       if (!built) return fail(built.error());
       programs.push_back(std::move(*built));
     }
@@ -87,13 +88,15 @@ void SceneRenderer::Impl::apply_sampler_anisotropy() {
 Status SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {
   std::vector<int> types;
   for (const Light& l : frame) types.push_back(light_type_index(l.type));
-  if (types == program_light_types) return {};
+  const std::uint32_t shadowed = shadow_feature(options.shadows, frame);
+  if (types == program_light_types && shadowed == program_shadows) return {};
   for (PbrProgram& program : programs) {
-    Result<PbrProgram> built = build_pbr_program(*context, program.features, types);
+    Result<PbrProgram> built = build_pbr_program(*context, (program.features & ~kShadows) | shadowed, types);
     if (!built) return fail("", "", built.error().message());
     program = std::move(*built);
   }
   program_light_types = std::move(types);
+  program_shadows = shadowed;
   return {};
 }
 

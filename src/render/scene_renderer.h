@@ -54,6 +54,7 @@
 #include "render/frame_lights.h"
 #include "render/gl_context.h"
 #include "render/render_target.h"
+#include "render/shadow_fit.h"
 #include "render/tone_map.h"
 #include "scene/scene.h"
 
@@ -96,6 +97,9 @@ struct RendererOptions {
   // Scene lights beyond this are dropped at create() (a warning says so), 1..255: the Lights uniform
   // block must fit GL 3.3's 16 KiB.
   int max_lights = 16;
+  // Shadow maps of directional and spot lights (shadow_fit.h): off here, on in `render` and `view`
+  // unless --shadows off; map_size is each map's resolution.
+  ShadowOptions shadows;
 };
 
 class SceneRenderer {

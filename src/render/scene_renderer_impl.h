@@ -12,6 +12,7 @@
 #include "render/pbr_program.h"
 #include "render/pbr_shader_interface.h"
 #include "render/scene_renderer.h"
+#include "render/shadow_maps.h"
 
 #include <glm/mat4x4.hpp>
 
@@ -68,6 +69,8 @@ struct SceneRenderer::Impl {
   std::vector<DrawItem> blend;
   std::vector<Light> lights;
   std::vector<int> program_light_types;  // the lights the programs are compiled for
+  std::uint32_t program_shadows = 0;      // kShadows when they are compiled with shadow maps
+  ShadowMaps shadows;
 
   GlProgram unpremultiply;
   GlVertexArray empty_vao;
@@ -86,7 +89,8 @@ struct SceneRenderer::Impl {
   Status build_programs(const Scene& scene);
   void apply_sampler_anisotropy();
   Status ensure_staging(int width, int height);
-  // Recompiles every program when the frame's light types differ from the compiled ones.
+  // Recompiles every program when the frame's light types or shadow feature (shadow_maps.h) differ
+  // from the compiled ones.
   Status ensure_programs(const std::vector<Light>& frame);
 
   Status render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);

@@ -1,0 +1,107 @@
+#include "render/shadow_fit.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace flythrough {
+
+namespace {
+
+// A light's view with its eye at `eye`, looking along `forward` (unit); world +Y is up unless the
+// light travels (nearly) vertically, then +Z.
+glm::dmat4 light_view(const glm::dvec3& eye, const glm::dvec3& forward) {
+  const glm::dvec3 up = std::abs(forward.y) > 0.99 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(0.0, 1.0, 0.0);
+  return glm::lookAt(eye, eye + forward, up);
+}
+
+std::array<glm::dvec3, 8> box_corners(const DoubleAabb& box) {
+  std::array<glm::dvec3, 8> c;
+  for (int i = 0; i < 8; ++i) {
+    c[i] = {(i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y, (i & 4) ? box.max.z : box.min.z};
+  }
+  return c;
+}
+
+DoubleAabb bounds_in(const glm::dmat4& view, const std::array<glm::dvec3, 8>& points) {
+  DoubleAabb box;
+  for (const glm::dvec3& p : points) box.add(glm::dvec3(view * glm::dvec4(p, 1.0)));
+  return box;
+}
+
+// The point where three planes (a, b, c, d: a x + b y + c z + d = 0) meet; the origin when two are
+// parallel (a degenerate frustum).
+glm::dvec3 meet(const glm::dvec4& p, const glm::dvec4& q, const glm::dvec4& r) {
+  const glm::dvec3 n1(p), n2(q), n3(r);
+  const double det = glm::dot(n1, glm::cross(n2, n3));
+  if (std::abs(det) < 1e-300) return glm::dvec3(0.0);
+  return (-p.w * glm::cross(n2, n3) - q.w * glm::cross(n3, n1) - r.w * glm::cross(n1, n2)) / det;
+}
+
+}  // namespace
+
+std::array<glm::dvec3, 8> frustum_corners(const FrustumPlanes& planes) {
+  std::array<glm::dvec3, 8> corners;
+  for (int i = 0; i < 8; ++i) {
+    corners[i] = meet(planes[(i & 1) ? 1 : 0], planes[(i & 2) ? 3 : 2], planes[(i & 4) ? 5 : 4]);
+  }
+  return corners;
+}
+
+std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& direction,
+                                                       const std::array<glm::dvec3, 8>* view_corners,
+                                                       int map_size) {
+  if (scene_bounds.empty() || !(glm::length(direction) > 0.0) || map_size < 1) return std::nullopt;
+  ShadowProjection out;
+  // Rotation only (eye at the world origin): the snapping grid below is then fixed in the world.
+  out.view = light_view(glm::dvec3(0.0), glm::normalize(direction));
+  const DoubleAabb scene = bounds_in(out.view, box_corners(scene_bounds));
+  double x0 = scene.min.x, x1 = scene.max.x, y0 = scene.min.y, y1 = scene.max.y;
+  if (view_corners) {
+    const DoubleAabb seen = bounds_in(out.view, *view_corners);
+    const double ix0 = std::max(x0, seen.min.x), ix1 = std::min(x1, seen.max.x);
+    const double iy0 = std::max(y0, seen.min.y), iy1 = std::min(y1, seen.max.y);
+    if (ix0 < ix1 && iy0 < iy1) x0 = ix0, x1 = ix1, y0 = iy0, y1 = iy1;
+  }
+  // A square of side 2^(k/4) >= the extent (at most 19% more), on a grid of side / 8.
+  const double extent = std::max({x1 - x0, y1 - y0, 1e-6 * std::max(1.0, glm::length(scene.max - scene.min))});
+  const double quantized = std::exp2(std::ceil(4.0 * std::log2(extent)) / 4.0);
+  const double grid = quantized / 8.0;
+  const double side = quantized + grid;  // floor() below moves the start back by less than one grid step
+  const double left = std::floor(x0 / grid) * grid, bottom = std::floor(y0 / grid) * grid;
+  // Depth: the whole scene along the light, with a margin so no caster touches a clip plane.
+  const double margin = 0.01 * (scene.max.z - scene.min.z) + 1e-6 * std::max(1.0, std::abs(scene.min.z));
+  out.projection = glm::ortho(left, left + side, bottom, bottom + side, -scene.max.z - margin, -scene.min.z + margin);
+  out.texel_world = side / map_size;
+  return out;
+}
+
+std::optional<ShadowProjection> fit_spot_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& position,
+                                                const glm::dvec3& direction, double outer_cone, int map_size) {
+  if (scene_bounds.empty() || !(glm::length(direction) > 0.0) || map_size < 1) return std::nullopt;
+  const glm::dvec3 forward = glm::normalize(direction);
+  double nearest = std::numeric_limits<double>::max(), farthest = -std::numeric_limits<double>::max();
+  for (const glm::dvec3& c : box_corners(scene_bounds)) {
+    const double d = glm::dot(c - position, forward);
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+  }
+  if (!(farthest > 0.0)) return std::nullopt;
+  constexpr double kMaxFarOverNear = 1.0e4;
+  const double far_plane = farthest * 1.01;
+  const double near_plane = std::max(far_plane / kMaxFarOverNear, nearest > 0.0 ? nearest * 0.9 : 0.0);
+  // Two texels of margin so the filter's taps at the cone's rim stay inside the map.
+  const double half = std::clamp(outer_cone, 1e-3, 80.0 * M_PI / 180.0);
+  const double tan_half = std::tan(half) * (1.0 + 4.0 / map_size);
+  ShadowProjection out;
+  out.view = light_view(position, forward);
+  out.projection = glm::perspective(2.0 * std::atan(tan_half), 1.0, near_plane, far_plane);
+  out.perspective = true;
+  out.texel_world = 2.0 * tan_half / map_size;
+  return out;
+}
+
+}  // namespace flythrough
