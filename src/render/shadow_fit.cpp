@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace flythrough {
 
@@ -41,7 +42,74 @@ glm::dvec3 meet(const glm::dvec4& p, const glm::dvec4& q, const glm::dvec4& r) {
   return (-p.w * glm::cross(n2, n3) - q.w * glm::cross(n3, n1) - r.w * glm::cross(n1, n2)) / det;
 }
 
+// The 12 edges of a box-like solid given by its 8 corners (index bits 0, 1, 2 for the 3 axes).
+constexpr int kEdges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                               {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+
+bool in_box(const DoubleAabb& box, const glm::dvec3& p, double eps) {
+  return p.x >= box.min.x - eps && p.x <= box.max.x + eps && p.y >= box.min.y - eps && p.y <= box.max.y + eps &&
+         p.z >= box.min.z - eps && p.z <= box.max.z + eps;
+}
+
+// The 6 planes of the box, inside >= 0, in frustum_planes' form.
+FrustumPlanes box_planes(const DoubleAabb& b) {
+  return {glm::dvec4(1, 0, 0, -b.min.x), glm::dvec4(-1, 0, 0, b.max.x), glm::dvec4(0, 1, 0, -b.min.y),
+          glm::dvec4(0, -1, 0, b.max.y), glm::dvec4(0, 0, 1, -b.min.z), glm::dvec4(0, 0, -1, b.max.z)};
+}
+
+bool inside(const FrustumPlanes& planes, const glm::dvec3& p, double eps) {
+  for (const glm::dvec4& q : planes) {
+    if (glm::dot(glm::dvec3(q), p) + q.w < -eps * glm::length(glm::dvec3(q))) return false;
+  }
+  return true;
+}
+
+// Where the edges of `solid` (8 corners) cross the planes of `other`, kept when inside both.
+void edge_crossings(const std::array<glm::dvec3, 8>& solid, const FrustumPlanes& other, const FrustumPlanes& mine,
+                    double eps, std::vector<glm::dvec3>& out) {
+  for (const auto& e : kEdges) {
+    const glm::dvec3 a = solid[e[0]], b = solid[e[1]];
+    for (const glm::dvec4& q : other) {
+      const double da = glm::dot(glm::dvec3(q), a) + q.w, db = glm::dot(glm::dvec3(q), b) + q.w;
+      if ((da < 0) == (db < 0) || da == db) continue;
+      const glm::dvec3 p = a + (b - a) * (da / (da - db));
+      if (inside(other, p, eps) && inside(mine, p, eps)) out.push_back(p);
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<glm::dvec3> view_in_bounds(const std::array<glm::dvec3, 8>& view_corners, const DoubleAabb& bounds) {
+  std::vector<glm::dvec3> points;
+  if (bounds.empty()) return points;
+  const double eps = 1e-9 * std::max(1.0, glm::length(bounds.max - bounds.min));
+  const std::array<glm::dvec3, 8> box = box_corners(bounds);
+  const FrustumPlanes box_faces = box_planes(bounds);
+  // The frustum's own planes, from its corners: inward normals of the faces named in frustum_corners.
+  const glm::dvec3 center = [&] {
+    glm::dvec3 c(0.0);
+    for (const glm::dvec3& p : view_corners) c += p / 8.0;
+    return c;
+  }();
+  constexpr int kFaces[6][3] = {{0, 2, 4}, {1, 5, 3}, {0, 4, 1}, {2, 3, 6}, {0, 1, 2}, {4, 6, 5}};
+  FrustumPlanes frustum;
+  for (int f = 0; f < 6; ++f) {
+    const glm::dvec3 a = view_corners[kFaces[f][0]], b = view_corners[kFaces[f][1]], c = view_corners[kFaces[f][2]];
+    glm::dvec3 n = glm::cross(b - a, c - a);
+    if (glm::dot(n, center - a) < 0) n = -n;  // inward, whatever the winding
+    frustum[f] = glm::dvec4(n, -glm::dot(n, a));
+  }
+  for (const glm::dvec3& p : view_corners) {
+    if (in_box(bounds, p, eps)) points.push_back(p);
+  }
+  for (const glm::dvec3& p : box) {
+    if (inside(frustum, p, eps)) points.push_back(p);
+  }
+  edge_crossings(view_corners, box_faces, frustum, eps, points);
+  edge_crossings(box, frustum, box_faces, eps, points);
+  return points;
+}
 
 std::array<glm::dvec3, 8> frustum_corners(const FrustumPlanes& planes) {
   std::array<glm::dvec3, 8> corners;
@@ -61,10 +129,13 @@ std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_b
   const DoubleAabb scene = bounds_in(out.view, box_corners(scene_bounds));
   double x0 = scene.min.x, x1 = scene.max.x, y0 = scene.min.y, y1 = scene.max.y;
   if (view_corners) {
-    const DoubleAabb seen = bounds_in(out.view, *view_corners);
-    const double ix0 = std::max(x0, seen.min.x), ix1 = std::min(x1, seen.max.x);
-    const double iy0 = std::max(y0, seen.min.y), iy1 = std::min(y1, seen.max.y);
-    if (ix0 < ix1 && iy0 < iy1) x0 = ix0, x1 = ix1, y0 = iy0, y1 = iy1;
+    // The part of the scene the camera can see, as light-space extents (nothing seen: the whole).
+    DoubleAabb seen;
+    for (const glm::dvec3& p : view_in_bounds(*view_corners, scene_bounds)) seen.add(glm::dvec3(out.view * glm::dvec4(p, 1.0)));
+    if (!seen.empty()) {
+      x0 = std::max(x0, seen.min.x), x1 = std::min(x1, seen.max.x);
+      y0 = std::max(y0, seen.min.y), y1 = std::min(y1, seen.max.y);
+    }
   }
   // A square of side 2^(k/4) >= the extent (at most 19% more), on a grid of side / 8.
   const double extent = std::max({x1 - x0, y1 - y0, 1e-6 * std::max(1.0, glm::length(scene.max - scene.min))});

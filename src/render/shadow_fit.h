@@ -17,6 +17,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 namespace flythrough {
 
@@ -57,10 +58,15 @@ struct ShadowProjection {
 // index picks right, bit 1 top, bit 2 far.
 std::array<glm::dvec3, 8> frustum_corners(const FrustumPlanes& planes);
 
+// Vertices of the intersection of a frustum (its 8 corners, frustum_corners' order) and a box: the
+// corners of each inside the other and where the edges of each cross the faces of the other. Empty
+// when they do not meet.
+std::vector<glm::dvec3> view_in_bounds(const std::array<glm::dvec3, 8>& view_corners, const DoubleAabb& bounds);
+
 // Orthographic shadow of a light travelling along `direction` (need not be unit) over
 // `scene_bounds`. Depth covers the whole scene along the light (every caster); across the light the
-// map covers the scene's light-space rectangle intersected with that of `view_corners` (the
-// camera's frustum, when given and overlapping), grown to a square of side 2^(k/4) and snapped to a
+// map covers the light-space rectangle of the part of the scene inside `view_corners` (the camera's
+// frustum, view_in_bounds; the whole scene when not given or not overlapping), grown to a square of side 2^(k/4) and snapped to a
 // grid of 1/8 of that side in light space, so the map stays put while the camera moves a little
 // (no shimmering edges, and the map can be reused). nullopt for empty bounds or a zero direction.
 std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& direction,

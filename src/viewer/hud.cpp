@@ -25,7 +25,7 @@ std::vector<std::string> hud_lines(const HudInfo& info) {
   std::string render = info.draw_ms <= 0     ? std::string("render -- ms (not measured yet)")
                        : info.render_fps > 0 ? format("render %.1f fps (%.1f ms)", info.render_fps, info.draw_ms)
                                              : format("render %.1f ms", info.draw_ms);
-  lines.push_back("camera " + info.camera + "   " + render);
+  lines.push_back("camera " + info.camera + "   " + render + (info.shadows ? "   shadows" : "   no shadows"));
   std::string path_line = "path " + info.path_name + (info.modified ? " (modified)" : "") + "   " +
                           std::to_string(info.knots) + " knots";
   if (info.selected) path_line += ", knot " + std::to_string(*info.selected) + " selected";

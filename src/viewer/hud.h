@@ -25,6 +25,7 @@ struct HudInfo {
   std::string camera;         // "path", "free", "orbit"
   double render_fps = 0;      // frames drawn per second recently (0: not measured yet)
   double draw_ms = 0;         // CPU + GPU time of the last frame's draw
+  bool shadows = false;       // shadow maps on (G)
   std::string path_name;
   bool modified = false;
   std::string ease, orientation;

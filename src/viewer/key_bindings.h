@@ -18,7 +18,7 @@ namespace flythrough {
 enum class KeyAction {
   None,  // a help line for the mouse: no key
   TogglePlaying, PreviousFrame, NextFrame, ScrubBack, ScrubForward, Faster, Slower, Home, End, ToggleLooping,
-  ToggleCamera, ToggleOrbit, ToggleOverlay, ToggleHud, ToggleHelp, Screenshot, Reload,
+  ToggleCamera, ToggleOrbit, ToggleOverlay, ToggleHud, ToggleHelp, ToggleShadows, Screenshot, Reload,
   SelectNext, SelectPrevious, NudgeLeft, NudgeRight, NudgeForward, NudgeBack, NudgeUp, NudgeDown,
   InsertAtPathCamera, InsertAtFreeCamera, DeleteKnot, ToggleBroken, ResetTangents, CycleEase,
   CycleOrientation, Undo, Redo, Save, Escape

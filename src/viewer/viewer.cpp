@@ -247,6 +247,11 @@ Status Viewer::draw_frame() {
   if (Status current = window_->make_current(); !current) return current;
   if (auto made = ensure_target(size); !made) return made;
   const auto start = Clock::now();
+  if (renderer_->options().shadows.enabled != state_.shadows()) {
+    RendererOptions changed = renderer_->options();
+    changed.shadows.enabled = state_.shadows();
+    renderer_->set_options(changed);
+  }
   if (Status drawn = renderer_->draw(*target_, state_.current_view()); !drawn) return drawn;
   OverlayCanvas canvas(ScreenProjector(state_.current_view(), size.width, size.height, state_.overlay_near()),
                        window_->content_scale());
@@ -293,6 +298,7 @@ ViewerOutcome Viewer::run() {
   if (ViewerOutcome opened = open_window(); opened.status != ViewerOutcome::Status::Ok) return opened;
   state_.set_show_overlay(options_.overlay);
   state_.set_show_hud(options_.hud);
+  state_.set_shadows(options_.renderer.shadows.enabled);
   state_.start_watching();
   const bool screenshot_run = !options_.screenshot_file.empty();
   if (options_.start_frame) state_.playback().go_to_frame(*options_.start_frame);

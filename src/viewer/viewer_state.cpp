@@ -214,6 +214,7 @@ HudInfo ViewerState::hud_info(double render_fps, double draw_ms) const {
   info.camera = camera_name();
   info.render_fps = render_fps;
   info.draw_ms = draw_ms;
+  info.shadows = shadows_;
   info.path_name = options_.path_name;
   info.modified = editor_.modified();
   info.ease = editor_.spec().timing.mode == TimingMode::KnotTimes ? "(knot-times)" : ease_name(editor_.spec().timing.ease.kind);
@@ -244,6 +245,10 @@ void ViewerState::perform(KeyAction action, int mods) {
     case KeyAction::ToggleOverlay: show_overlay_ = !show_overlay_; return;
     case KeyAction::ToggleHud: show_hud_ = !show_hud_; return;
     case KeyAction::ToggleHelp: show_help_ = !show_help_; return;
+    case KeyAction::ToggleShadows:
+      shadows_ = !shadows_;
+      message(shadows_ ? "shadows on" : "shadows off");
+      return;
     case KeyAction::Screenshot: queue_numbered_screenshot(); return;
     case KeyAction::Reload: reload("R"); return;
     case KeyAction::Save: save(options_.save_file); return;

@@ -126,6 +126,8 @@ class Case:
             raise CaseError(f"{golden_path}: /size: expected WIDTHxHEIGHT, got {json.dumps(self.size)}")
         self.samples = need(golden, golden_path, "samples", "int")
         self.options = need(golden, golden_path, "options", "list", [], required=False)
+        if self.kind == "sensitivity" and "options" in m:
+            self.options = need(m, p, "options", "list")  # an options variant replaces the base's options
         self.golden_frames = need(golden, golden_path, "frames", "frames")
         self.frames = need(m, p, "frames", "frames") if self.kind != "golden" else self.golden_frames
         missing = [f for f in self.frames if f not in self.golden_frames]
@@ -386,8 +388,8 @@ def run_sensitivity(args, case, name, work):
         path_override = os.path.join(work, "changed.path.json")
         with open(path_override, "w", encoding="utf-8") as f:
             json.dump(spec, f, indent=1)
-    elif "scene" not in m:
-        raise CaseError(f"{p}: (root): a sensitivity case needs a path \"change\" or a variant \"scene\"")
+    elif "scene" not in m and "options" not in m:
+        raise CaseError(f"{p}: (root): a sensitivity case needs a path \"change\", a variant \"scene\" or \"options\"")
     if not need(m, p, "why", "str").strip():
         raise CaseError(f"{p}: /why: say what the change stands for")
     actual_dir = os.path.join(work, "changed")

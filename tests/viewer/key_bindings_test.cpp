@@ -39,6 +39,7 @@ TEST(KeyBindings, HelpTextIsUnchanged) {
       "O\torbit the scene center",
       "right drag\tlook; with W A S D Q E: fly (Shift: faster)",
       "P  I  H\toverlay, HUD, this help",
+      "G\tshadows on / off",
       "S\tscreenshot (flythrough_view_NNNNN.png)",
       "R\treload the path (the file is also watched)",
       "EDIT (free camera)",

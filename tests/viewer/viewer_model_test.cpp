@@ -219,6 +219,9 @@ TEST(PathOverlay, HudSaysWhereThePlaybackIs) {
   EXPECT_EQ(lines[0], "t 6.667 / 30.000 s   frame 200 / 900   paused  x1");
   EXPECT_EQ(lines[1], "s 17.563 / 93.304   u 2.8703   speed 3.491 units/s");
   EXPECT_EQ(lines[3], "path tour.json (modified)   18 knots, knot 5 selected");
+  EXPECT_EQ(lines[2], "camera path   render -- ms (not measured yet)   no shadows");
+  info.shadows = true;
+  EXPECT_EQ(hud_lines(info)[2], "camera path   render -- ms (not measured yet)   shadows");
   info.on_frame = false;  // between grid frames: the frame shown is the one before, marked "+"
   info.playing = true;
   info.looping = true;

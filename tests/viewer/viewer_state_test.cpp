@@ -102,6 +102,17 @@ TEST_F(StateTest, LookingTurnsLettersIntoFlying) {
   EXPECT_EQ(state.pending_screenshots().size(), 1u);
 }
 
+TEST_F(StateTest, GTogglesShadowsAndTheHudSaysSo) {
+  EXPECT_TRUE(state.shadows());  // on by default, like render
+  key(GLFW_KEY_G);
+  EXPECT_FALSE(state.shadows());
+  EXPECT_EQ(state.status(), "shadows off");
+  EXPECT_FALSE(state.hud_info(0, 0).shadows);
+  ASSERT_TRUE(run("key g\n"));
+  EXPECT_TRUE(state.shadows());
+  EXPECT_TRUE(state.hud_info(0, 0).shadows);
+}
+
 TEST_F(StateTest, ScriptsRunTheSameActions) {
   ASSERT_TRUE(run("frame 3\ncamera free\nselect 1\ntranslate 1 0 1 0\nhud on\nkey ctrl+z\nquit\n"));
   EXPECT_EQ(state.playback().frame(), 3);
