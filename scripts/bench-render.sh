@@ -33,13 +33,14 @@ Options:
   --build DIR        build folder with src/app/flythrough and bench/image/bench_image (default: build)
   --frames N         frames per run, the first N of each path (default 30)
   --repeat R         runs of each scene and setting; rows show each run (default 2)
-  --scenes LIST      of: default tri100k tri1m draws1k (default: all)
+  --scenes LIST      of: default tri100k tri1m draws1k, or .gltf/.glb files (orbits) (default: all four)
   --settings LIST    of (default: all):
                        base      --samples 4 (the default), llvmpipe's default threads, default encoders
                        samples1  --samples 1
                        lp1       LP_NUM_THREADS=1 (one rasterizer thread)
                        threads1  --threads 1 (one PNG encoder thread)
                        threads4  --threads 4
+                       noshadows --shadows off (shadows are on by default)
   --no-encode        skip the bench_image PNG encode measurement
 EOF
 }
@@ -85,7 +86,8 @@ flythrough, scene_dir, work, frames, repeat, scenes, settings = sys.argv[1:]
 frames, repeat = int(frames), int(repeat)
 TICK = os.sysconf("SC_CLK_TCK")
 SETTINGS = {"base": ([], {}), "samples1": (["--samples", "1"], {}), "lp1": ([], {"LP_NUM_THREADS": "1"}),
-            "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {})}
+            "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {}),
+            "noshadows": (["--shadows", "off"], {})}
 SUMMARY = re.compile(r"(\d+) frames in ([\d.]+) s \(([\d.]+) fps\); GL thread ms/frame: draw ([\d.]+), "
                      r"readback ([\d.]+), to RGB ([\d.]+), waiting for encoders ([\d.]+)")
 
@@ -175,7 +177,8 @@ def header():
 
 
 def row(scene, setting, r):
-    print(FMT % ((scene, setting) + tuple(r[k] for k in KEYS)), flush=True)
+    name = os.path.splitext(os.path.basename(scene))[0]  # a model file: its name
+    print(FMT % ((name, setting) + tuple(r[k] for k in KEYS)), flush=True)
 
 
 jobs = []
@@ -184,8 +187,10 @@ for scene in scenes.split():
         inputs = []
     elif scene in ("tri100k", "tri1m", "draws1k"):
         inputs = [os.path.join(scene_dir, scene + ".glb")]
+    elif scene.endswith((".gltf", ".glb")) and os.path.isfile(scene):
+        inputs = [scene]  # a model file: its automatic orbit
     else:
-        sys.exit("bench-render: unknown scene %s (default tri100k tri1m draws1k)" % scene)
+        sys.exit("bench-render: unknown scene %s (default tri100k tri1m draws1k, or a .gltf/.glb file)" % scene)
     for setting in settings.split():
         if setting not in SETTINGS:
             sys.exit("bench-render: unknown setting %s (%s)" % (setting, " ".join(SETTINGS)))

@@ -196,7 +196,7 @@ void main() {
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0 || attenuation <= 0.0) continue;
 #ifdef SHADOWS
-    if (type != 0 && i < SHADOW_MAX_LIGHTS) attenuation *= shadow_visibility(min(i, SHADOW_MAX_LIGHTS - 1), v_position, v_normal, l);
+    if (type != 0 && i < SHADOW_SLOTS) attenuation *= shadow_visibility(min(i, SHADOW_SLOTS - 1));
 #endif
     vec3 h = normalize(l + v);
     float n_dot_h = max(dot(n, h), 0.0);

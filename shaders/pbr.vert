@@ -2,7 +2,8 @@
 // Metallic-roughness PBR, vertex stage: positions, normals and tangent frames into eye space.
 // The renderer inserts #define lines after #version (pbr_program.cpp, build_pbr_program): the
 // attribute locations ATTRIB_* (src/render/pbr_shader_interface.h, their one definition) and the
-// material's features HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
+// material's features HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR, SHADOWS (shadows.glsl, with
+// LIGHT_COUNT and LIGHT_TYPES).
 
 layout(location = ATTRIB_POSITION) in vec3 a_position;
 layout(location = ATTRIB_NORMAL) in vec3 a_normal;
@@ -35,10 +36,16 @@ out vec2 v_uv1;
 out vec4 v_color0;
 #endif
 
+#define SHADOW_VERTEX_STAGE
+#include "shadows.glsl"
+
 void main() {
   vec4 p = u_model_view * vec4(a_position, 1.0);
   v_position = p.xyz;
   v_normal = u_normal_matrix * a_normal;
+#ifdef SHADOWS
+  shadow_coordinates(v_position, v_normal);
+#endif
 #ifdef HAS_NORMAL_TEXTURE
   v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w * u_handedness);
 #endif

@@ -1,44 +1,78 @@
-// Shadow maps of directional and spot lights, included by pbr.frag (its light loop multiplies a
-// light's attenuation by shadow_visibility). src/render/shadow_maps.h renders the maps, one layer of
-// u_shadow_maps per light index below SHADOW_MAX_LIGHTS (pbr_shader_interface.h), and fills the
-// Shadows block; the bias choices are in docs/shadows.md. Everything is inside #ifdef SHADOWS, so a
-// program without shadows compiles exactly as it did before they existed.
+// Shadow maps of directional and spot lights, included by pbr.vert (with SHADOW_VERTEX_STAGE
+// defined: shadow_coordinates() writes each light's map coordinates) and by pbr.frag (its light
+// loop multiplies a light's attenuation by shadow_visibility). src/render/shadow_maps.h renders the
+// maps, one layer of u_shadow_maps per light index below SHADOW_MAX_LIGHTS (pbr_shader_interface.h),
+// and fills the Shadows block; the bias choices are in docs/shadows.md. The map coordinates are
+// computed per vertex (exact: they are affine in the position, or projective for spot lights,
+// divided per fragment) because per fragment they cost llvmpipe more than the lookups. SHADOW_SOFT:
+// 4 lookups at +-radius texels instead of 1 (ShadowOptions::filter_taps). Everything
+// is inside #ifdef SHADOWS, so a program without shadows compiles exactly as before they existed.
 #ifdef SHADOWS
 
+#if LIGHT_COUNT < SHADOW_MAX_LIGHTS
+#define SHADOW_SLOTS LIGHT_COUNT
+#else
+#define SHADOW_SLOTS SHADOW_MAX_LIGHTS
+#endif
+
 struct ShadowMap {
-  mat4 eye_to_map;      // eye space to the map's clip space with the [-1, 1] -> [0, 1] bias folded in
-  vec4 params;          // x: world size of a texel (perspective: at distance 1), y: 1 perspective,
-                        // z: normal offset in texels, w: filter radius in texture coordinates
-  vec4 light_position;  // xyz: eye-space position of a perspective (spot) light
+  mat4 eye_to_map;       // eye space to the map's clip space with the [-1, 1] -> [0, 1] bias folded in
+  vec4 params;           // x: world size of a texel (perspective: at distance 1), y: 1 perspective,
+                         // z: normal offset in texels, w: filter radius in texture coordinates
+  vec4 light_position;   // xyz: eye-space position of a perspective (spot) light
+  vec4 light_direction;  // xyz: eye-space unit direction a directional light travels
 };
 
 // Shared by every program, filled once per frame (binding point pbr::kShadowBlockBinding).
 layout(std140) uniform Shadows {
   ShadowMap u_shadow[SHADOW_MAX_LIGHTS];
 };
+
+#ifdef SHADOW_VERTEX_STAGE
+out vec4 v_shadow[SHADOW_SLOTS];  // map clip coordinates per light (w: 1 orthographic)
+
+// Eye-space `position` with normal `normal` (need not be unit): moved along the normal, turned
+// toward the light, by normal-offset texels times sin(angle to the light), into each light's map.
+void shadow_coordinates(vec3 position, vec3 normal) {
+  float len = length(normal);
+  for (int k = 0; k < SHADOW_SLOTS; ++k) {
+    ShadowMap s = u_shadow[k];
+    bool perspective = s.params.y > 0.5;
+    vec3 to_light = s.light_position.xyz - position;
+    vec3 l = perspective ? normalize(to_light) : -s.light_direction.xyz;
+    vec3 n = len > 1e-20 ? normal / len : l;
+    float cos_l = dot(n, l);
+    n = cos_l < 0.0 ? -n : n;
+    float sin_l = sqrt(max(1.0 - cos_l * cos_l, 0.0));
+    float texel = perspective ? s.params.x * length(to_light) : s.params.x;
+    v_shadow[k] = s.eye_to_map * vec4(position + n * (s.params.z * texel * sin_l), 1.0);
+  }
+}
+
+#else
+in vec4 v_shadow[SHADOW_SLOTS];
 uniform sampler2DArrayShadow u_shadow_maps;  // depth compare GL_LEQUAL, GL_LINEAR: 2x2 PCF per tap
 
-// How much of light `index` reaches the eye-space `position` with geometric normal `normal` (need
-// not be unit), `l` the unit direction to the light: 1 lit, 0 in shadow, soft in between.
-float shadow_visibility(int index, vec3 position, vec3 normal, vec3 l) {
+// How much of light `index` reaches this fragment: 1 lit, 0 in shadow, soft in between.
+float shadow_visibility(int index) {
   ShadowMap s = u_shadow[index];
-  float len = length(normal);
-  vec3 ng = len > 1e-20 ? normal / len : l;
-  ng = dot(ng, l) < 0.0 ? -ng : ng;  // offset toward the lit side, whichever face is seen
-  float cos_l = clamp(dot(ng, l), 0.0, 1.0);
-  float sin_l = sqrt(1.0 - cos_l * cos_l);
-  float texel = s.params.y > 0.5 ? s.params.x * length(s.light_position.xyz - position) : s.params.x;
-  vec4 c = s.eye_to_map * vec4(position + ng * (s.params.z * texel * sin_l), 1.0);
-  if (c.w <= 0.0) return 1.0;  // behind a spot light
-  vec3 p = c.xyz / c.w;
-  float ref = min(p.z, 1.0);  // past the far plane nothing casts: compare as at the far plane
-  float r = s.params.w;
+  vec4 c = v_shadow[index];
+  vec3 p = c.xyz / max(c.w, 1e-30);
+  // Past the far plane nothing casts: compare as at the far plane; behind a spot light (w <= 0):
+  // ref 0 passes every comparison. A select, not a branch: branches around lookups cost llvmpipe.
+  float ref = c.w > 0.0 ? min(p.z, 1.0) : 0.0;
   float layer = float(index);
+#ifndef SHADOW_SOFT
+  return texture(u_shadow_maps, vec4(p.xy, layer, ref));  // one 2x2 bilinear PCF lookup
+#else
+  float r = s.params.w;
   float lit = texture(u_shadow_maps, vec4(p.xy + vec2(-r, -r), layer, ref));
   lit += texture(u_shadow_maps, vec4(p.xy + vec2(r, -r), layer, ref));
   lit += texture(u_shadow_maps, vec4(p.xy + vec2(-r, r), layer, ref));
   lit += texture(u_shadow_maps, vec4(p.xy + vec2(r, r), layer, ref));
   return 0.25 * lit;
+#endif
 }
+#endif  // SHADOW_VERTEX_STAGE
 
 #endif  // SHADOWS

@@ -201,12 +201,15 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   bind_block(gl, id, "Camera", pbr::kCameraBlockBinding);
   bind_block(gl, id, "Lights", pbr::kLightsBlockBinding);
   bind_block(gl, id, "Shadows", pbr::kShadowBlockBinding);
+  bind_block(gl, id, "Shadows", pbr::kShadowBlockBinding);
   find_uniforms(p);
   gl.UseProgram(id);
   for (int unit = 0; unit < pbr::kMaterialSlotCount; ++unit) {
     const GLint loc = p.program.uniform_location(kSlotSamplers[unit]);
     if (loc >= 0) gl.Uniform1i(loc, unit);
   }
+  if (const GLint loc = p.program.uniform_location("u_shadow_maps"); loc >= 0)
+    gl.Uniform1i(loc, static_cast<GLint>(pbr::kShadowMapTextureUnit));
   if (const GLint loc = p.program.uniform_location("u_shadow_maps"); loc >= 0)
     gl.Uniform1i(loc, static_cast<GLint>(pbr::kShadowMapTextureUnit));
   gl.UseProgram(0);

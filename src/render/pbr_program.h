@@ -32,8 +32,10 @@ enum PbrFeature : std::uint32_t {
   kAlphaMask = 1u << 6,
   kAlphaBlend = 1u << 7,
   kUnlit = 1u << 8,
-  kShadows = 1u << 9,  // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
+  kShadows = 1u << 9,     // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
+  kShadowSoft = 1u << 10,  // with kShadows: 4 filter lookups instead of 1
 };
+inline constexpr std::uint32_t kShadowFeatures = kShadows | kShadowSoft;
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;
 

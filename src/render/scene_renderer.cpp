@@ -31,7 +31,7 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
   for (const Light& l : frame_lights(lights, options.default_lighting)) {
     program_light_types.push_back(light_type_index(l.type));
   }
-  program_shadows = shadow_feature(options.shadows, frame_lights(lights, options.default_lighting));
+  program_shadows = shadow_feature(options.shadows, frame_lights(lights, options.default_lighting), software_rasterizer);
   if (Status built = build_programs(scene); !built) return built;
 
   // Frame-level objects.
@@ -88,10 +88,10 @@ void SceneRenderer::Impl::apply_sampler_anisotropy() {
 Status SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {
   std::vector<int> types;
   for (const Light& l : frame) types.push_back(light_type_index(l.type));
-  const std::uint32_t shadowed = shadow_feature(options.shadows, frame);
+  const std::uint32_t shadowed = shadow_feature(options.shadows, frame, software_rasterizer);
   if (types == program_light_types && shadowed == program_shadows) return {};
   for (PbrProgram& program : programs) {
-    Result<PbrProgram> built = build_pbr_program(*context, (program.features & ~kShadows) | shadowed, types);
+    Result<PbrProgram> built = build_pbr_program(*context, (program.features & ~kShadowFeatures) | shadowed, types);
     if (!built) return fail("", "", built.error().message());
     program = std::move(*built);
   }

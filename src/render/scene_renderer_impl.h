@@ -69,7 +69,7 @@ struct SceneRenderer::Impl {
   std::vector<DrawItem> blend;
   std::vector<Light> lights;
   std::vector<int> program_light_types;  // the lights the programs are compiled for
-  std::uint32_t program_shadows = 0;      // kShadows when they are compiled with shadow maps
+  std::uint32_t program_shadows = 0;      // their kShadowFeatures bits (shadow maps, filter)
   ShadowMaps shadows;
 
   GlProgram unpremultiply;

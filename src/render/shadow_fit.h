@@ -38,8 +38,11 @@ struct ShadowOptions {
   // by sin(angle to the light) (nothing when the light is straight on), which removes the acne a
   // slope bias alone leaves at grazing angles without lifting shadows off their casters.
   float normal_offset_texels = 1.5f;
-  // PCF: 4 hardware-filtered (2x2 bilinear) comparisons at +-radius texels diagonally: a soft edge
-  // about 2 * radius + 1 texels wide.
+  // PCF lookups per pixel and light, each a hardware-filtered (2x2 bilinear) comparison: 1 (an
+  // antialiased edge one texel wide) or 4 at +-filter_radius_texels diagonally (a soft edge about
+  // 2 * radius + 1 texels wide). 0: automatic, 4 on GPUs and 1 on software rasterizers (llvmpipe,
+  // softpipe), where 4 cost a 720p frame 12-19% more than 1 (docs/shadows.md).
+  int filter_taps = 0;
   float filter_radius_texels = 1.0f;
 };
 

@@ -22,8 +22,9 @@ struct ShadowStd140 {
   float eye_to_map[16];
   float params[4];
   float light_position[4];
+  float light_direction[4];
 };
-static_assert(sizeof(ShadowStd140) == 96);
+static_assert(sizeof(ShadowStd140) == 112);
 
 // Clip space [-1, 1] to texture coordinates and window depth [0, 1].
 const glm::dmat4 kClipToMap = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) *
@@ -48,8 +49,11 @@ int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& l
   return 0;
 }
 
-std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights) {
-  return shadow_layer_count(options, lights) > 0 ? kShadows : 0u;
+std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
+                             bool software_rasterizer) {
+  if (shadow_layer_count(options, lights) == 0) return 0u;
+  const int taps = options.filter_taps > 0 ? options.filter_taps : software_rasterizer ? 1 : 4;
+  return taps > 1 ? kShadows | kShadowSoft : kShadows;
 }
 
 Status ShadowMaps::build_programs(GlContext& context) {
@@ -166,6 +170,11 @@ void ShadowMaps::upload_block(GlContext& context, const ShadowFrame& frame) {
     out.light_position[0] = static_cast<float>(eye.x);
     out.light_position[1] = static_cast<float>(eye.y);
     out.light_position[2] = static_cast<float>(eye.z);
+    glm::dvec3 dir = glm::dmat3(frame.view) * glm::dvec3(light.direction);
+    dir = glm::length(dir) > 0.0 ? glm::normalize(dir) : glm::dvec3(0.0, 0.0, -1.0);
+    out.light_direction[0] = static_cast<float>(dir.x);
+    out.light_direction[1] = static_cast<float>(dir.y);
+    out.light_direction[2] = static_cast<float>(dir.z);
   }
   const GladGLContext& gl = context.gl();
   gl.BindBuffer(GL_UNIFORM_BUFFER, block_.id());

@@ -35,8 +35,10 @@ namespace flythrough {
 // else min(lights, kShadowMaxLights) (a point light's layer stays unused).
 int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& lights);
 
-// The PBR feature bit (pbr_program.h kShadows) the programs need for these lights and options.
-std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights);
+// The PBR feature bits (pbr_program.h kShadows, kShadowSoft) the programs need for these lights
+// and options; `software_rasterizer` picks the automatic filter (ShadowOptions::filter_taps 0).
+std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
+                             bool software_rasterizer);
 
 struct ShadowFrame {
   const GpuScene& gpu;

@@ -76,6 +76,8 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
       {"sample " + kPath + " --steps 0", "--steps: must be an integer in 1..1073741824, got \"0\""},
       {"compare a.png b.png --max-mean nan", "--max-mean: must be a number in 0..255, got \"nan\""},
       {"view --fps -1", "--fps: must be a finite number > 0, got \"-1\""},
+      {"render --shadows maybe" + out, "--shadows: maybe not in {on,off}"},
+      {"view --shadows 1", "--shadows: 1 not in {on,off}"},
   };
   for (const auto& c : cases) EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
   // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 
 namespace flythrough::test {
 namespace {
@@ -176,7 +177,8 @@ bool hits_box(glm::dvec3 o, glm::dvec3 dir, glm::dvec3 lo, glm::dvec3 hi, double
   return t0 <= t1;
 }
 
-TEST_F(ShadowRenderTest, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneHasNoAcne) {
+// taps: ShadowOptions::filter_taps, 1 (llvmpipe's automatic choice) and 4.
+void check_floating_cube_shadow(GlContext& context, int taps) {
   Scene scene;
   Material white = matte_material(glm::vec3(0.8f));
   add_draw(scene, add_primitive(scene, make_quad({4, 4}), add_material(scene, white)),
@@ -192,12 +194,13 @@ TEST_F(ShadowRenderTest, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneH
   RendererOptions options;
   options.ambient = 0.0f;  // shadowed plane: black
   options.shadows.enabled = true;
+  options.shadows.filter_taps = taps;
   const ViewCamera camera{{0, 7, 4}, glm::dvec3(0.4, 0, 0.3) - glm::dvec3(0, 7, 4), {0, 1, 0}, 50};
   const int w = 128, h = 128;
-  const Frame on = render_scene(*context_, scene, options, camera, w, h, 0, "shadow_cube_on");
+  const Frame on = render_scene(context, scene, options, camera, w, h, 0, "shadow_cube_on_" + std::to_string(taps));
   ASSERT_TRUE(on.ok()) << on.error;
   options.shadows.enabled = false;
-  const Frame off = render_scene(*context_, scene, options, camera, w, h, 0, "shadow_cube_off");
+  const Frame off = render_scene(context, scene, options, camera, w, h, 0, "shadow_cube_off");
   ASSERT_TRUE(off.ok()) << off.error;
 
   const glm::dmat3 eye_to_world = glm::transpose(glm::dmat3(view_matrix(camera)));
@@ -234,6 +237,13 @@ TEST_F(ShadowRenderTest, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneH
   // boundary pixels of a ~600-pixel shadow. A shadow shifted by one pixel scores ~0.85.
   EXPECT_GE(iou, 0.95) << both << " / " << either;
   EXPECT_GT(lit_checked, 5000);
+}
+
+TEST_F(ShadowRenderTest, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneHasNoAcne) {
+  for (int taps : {1, 4}) {
+    SCOPED_TRACE(std::to_string(taps) + " filter taps");
+    check_floating_cube_shadow(*context_, taps);
+  }
 }
 
 }  // namespace

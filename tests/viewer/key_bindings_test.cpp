@@ -73,7 +73,7 @@ TEST(KeyBindings, EveryBoundKeyAppearsInTheHelp) {
     const auto heading = std::find(help.begin(), help.end(), b.section);
     EXPECT_LT(heading - help.begin(), line - help.begin()) << b.help;
   }
-  EXPECT_EQ(keys, 43);
+  EXPECT_EQ(keys, 44);
 }
 
 TEST(KeyBindings, NoChordIsBoundTwice) {
