@@ -243,11 +243,11 @@ TEST(Hud, NamesTheArcLengthMethodWhenNotTheDefault) {
 TEST(PathOverlay, HudSaysWhenTheDrawTimeIsNotMeasuredYet) {
   HudInfo info;
   info.camera = "free";
-  EXPECT_EQ(hud_lines(info)[2], "camera free   render -- ms (not measured yet)");
+  EXPECT_EQ(hud_lines(info)[2], "camera free   render -- ms (not measured yet)   no shadows");
   info.draw_ms = 4.25;
-  EXPECT_EQ(hud_lines(info)[2], "camera free   render 4.2 ms");
+  EXPECT_EQ(hud_lines(info)[2], "camera free   render 4.2 ms   no shadows");
   info.render_fps = 60;
-  EXPECT_EQ(hud_lines(info)[2], "camera free   render 60.0 fps (4.2 ms)");
+  EXPECT_EQ(hud_lines(info)[2], "camera free   render 60.0 fps (4.2 ms)   no shadows");
 }
 
 TEST(PathOverlay, PanelsAnchorToTheirCorner) {
