@@ -36,6 +36,8 @@
 //   pbr_program.h            shader variants and uniform locations; pbr_shader_interface.h holds the
 //                            attribute locations, block bindings and texture units the GLSL shares
 //   frame_lights.h           the lights of a frame and their uniform block
+//   shadow_maps.h            shadow maps (fitting math: shadow_fit.h), rendered before the scene
+//                            pass when RendererOptions::shadows.enabled, cached across frames
 //   scene_renderer.cpp       create(): the parts put together; options
 //   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
 // Lighting (environment maps, shadow maps) adds a part next to frame_lights.h whose passes render()
@@ -46,7 +48,8 @@
 // GL state: draw() sets all state it relies on and leaves the context with GL_DEPTH_TEST,
 // GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, depth func GL_LESS, clear depth 1,
 // clip control at the GL default, program 0, vertex array 0, textures and samplers of units 0..5
-// unbound, active unit 0, and the destination framebuffer bound with the viewport covering it.
+// unbound (and the shadow maps' unit, pbr::kShadowMapTextureUnit), polygon offset off, active unit
+// 0, and the destination framebuffer bound with the viewport covering it.
 #pragma once
 
 #include "base/error.h"

@@ -7,6 +7,7 @@
 #include "render/shadow_fit.h"
 #include "scene_builders.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -22,12 +23,8 @@
 namespace flythrough::test {
 namespace {
 
-DoubleAabb box(glm::dvec3 lo, glm::dvec3 hi) {
-  DoubleAabb b;
-  b.add(lo);
-  b.add(hi);
-  return b;
-}
+// DoubleAabb is an aggregate {min, max}.
+DoubleAabb box(glm::dvec3 lo, glm::dvec3 hi) { return {glm::min(lo, hi), glm::max(lo, hi)}; }
 
 glm::dvec3 to_clip(const ShadowProjection& p, const glm::dvec3& world) {
   const glm::dvec4 c = p.projection * p.view * glm::dvec4(world, 1.0);
@@ -148,16 +145,6 @@ TEST(ShadowFit, SpotMapHoldsItsConeWithinTheScene) {
 // ---------------------------------------------------------------------------------------------
 // Through OSMesa: a floating unit cube over an 8 x 8 m plane under a slanting directional light.
 
-class ShadowRenderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    auto r = create_offscreen_context({});  // OSMesa
-    ASSERT_TRUE(r) << r.error().message();
-    context_ = std::move(*r);
-  }
-  std::unique_ptr<GlContext> context_;
-};
-
 constexpr glm::dvec3 kCubeMin{-0.5, 1.0, -0.5}, kCubeMax{0.5, 2.0, 0.5};
 
 // Ray-box slab test: does o + t dir (t > 0) hit the box?
@@ -239,10 +226,12 @@ void check_floating_cube_shadow(GlContext& context, int taps) {
   EXPECT_GT(lit_checked, 5000);
 }
 
-TEST_F(ShadowRenderTest, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneHasNoAcne) {
+TEST(ShadowRender, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneHasNoAcne) {
+  auto context = create_offscreen_context({});  // OSMesa
+  ASSERT_TRUE(context) << context.error().message();
   for (int taps : {1, 4}) {
     SCOPED_TRACE(std::to_string(taps) + " filter taps");
-    check_floating_cube_shadow(*context_, taps);
+    check_floating_cube_shadow(**context, taps);
   }
 }
 
