@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <random>
 #include <string>
@@ -219,10 +220,12 @@ void check_floating_cube_shadow(GlContext& context, int taps) {
   }
   ASSERT_GT(either, 200) << "the shadow should cover a few hundred pixels";
   const double iou = double(both) / either;
-  // 0.95: the map's texels are ~4 mm against ~6 cm pixels, so only pixels whose centers lie within
-  // the PCF blur plus normal offset (~1 cm) of the exact edge can flip: a few percent of the ~100
-  // boundary pixels of a ~600-pixel shadow. A shadow shifted by one pixel scores ~0.85.
+  // 0.95: the map's texels are a few mm against ~6 cm pixels, so only pixels whose centers lie
+  // within the PCF blur plus normal offset (~1 cm) of the exact edge can flip: a few of the ~80
+  // boundary pixels of the ~416-pixel shadow (measured: 0.998). A shadow shifted by one pixel
+  // changes about 20 boundary pixels on each of two sides: IoU ~0.9, which fails.
   EXPECT_GE(iou, 0.95) << both << " / " << either;
+  std::cout << taps << " filter taps: IoU " << iou << " (" << both << " / " << either << " pixels)\n";
   EXPECT_GT(lit_checked, 5000);
 }
 
