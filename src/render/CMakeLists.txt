@@ -25,7 +25,10 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/passes.frag
   ${PROJECT_SOURCE_DIR}/shaders/skinning.glsl
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
-  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag
+  ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.vert
+  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
 add_custom_command(
   OUTPUT ${flythrough_shader_header}
@@ -46,6 +49,8 @@ target_sources(flythrough_render PRIVATE
   scene_pass.cpp
   pass_outputs.cpp
   draw_pose.cpp
+  shadow_fit.cpp
+  shadow_maps.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_image flythrough_base)

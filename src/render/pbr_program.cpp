@@ -26,6 +26,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kSkinned, "SKINNED"},
     {kMorphed, "MORPHED"},
     {kInstanced, "INSTANCED"},
+    {kShadows, "SHADOWS"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -208,6 +209,8 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   // Attribute locations are fixed in the shader (layout qualifiers); blocks get fixed bindings.
   bind_block(gl, id, "Camera", pbr::kCameraBlockBinding);
   bind_block(gl, id, "Lights", pbr::kLightsBlockBinding);
+  bind_block(gl, id, "Shadows", pbr::kShadowBlockBinding);
+  bind_block(gl, id, "Shadows", pbr::kShadowBlockBinding);
   find_uniforms(p);
   gl.UseProgram(id);
   for (int unit = 0; unit < pbr::kMaterialSlotCount; ++unit) {
@@ -220,6 +223,8 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   if (const GLint loc = p.program.uniform_location("u_morph_deltas"); loc >= 0) {
     gl.Uniform1i(loc, static_cast<GLint>(pbr::kDeformMorphTextureUnit));
   }
+  if (const GLint loc = p.program.uniform_location("u_shadow_maps"); loc >= 0)
+    gl.Uniform1i(loc, static_cast<GLint>(pbr::kShadowMapTextureUnit));
   gl.UseProgram(0);
   return p;
 }

@@ -35,7 +35,10 @@ enum PbrFeature : std::uint32_t {
   kSkinned = 1u << 9,    // shaders/skinning.glsl: joints and weights, joint matrices from a texture
   kMorphed = 1u << 10,   // morph target deltas and weights from textures
   kInstanced = 1u << 11, // EXT_mesh_gpu_instancing: a per-instance matrix attribute
+  kShadows = 1u << 12,     // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
+  kShadowSoft = 1u << 13,  // with kShadows: 4 filter lookups instead of 1
 };
+inline constexpr std::uint32_t kShadowFeatures = kShadows | kShadowSoft;
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;
 

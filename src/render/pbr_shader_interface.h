@@ -43,6 +43,13 @@ inline constexpr GLuint kDeformDataTextureUnit = 14;   // RGBA32F: joint matrice
 inline constexpr GLuint kDeformMorphTextureUnit = 15;  // RGBA32F: morph target deltas
 inline constexpr int kDeformTextureWidth = 1024;       // texels per row of both (4 per matrix)
 
+// Shadow maps (shadow_maps.h, shaders/shadows.glsl): the Shadows block, the depth texture array
+// (unit 12, clear of the material and lighting units below it; GL 3.3 guarantees 16), and how many
+// of a frame's first lights can have a map (the block's array size).
+inline constexpr GLuint kShadowBlockBinding = 8;
+inline constexpr GLuint kShadowMapTextureUnit = 12;
+inline constexpr int kShadowMaxLights = 4;
+
 // The constants above as GLSL #define lines, for the shaders' use.
 inline std::string pbr_interface_defines() {
   const auto define = [](const char* name, unsigned value) {
@@ -54,7 +61,7 @@ inline std::string pbr_interface_defines() {
          define("MATERIAL_SLOT_COUNT", kMaterialSlotCount) + define("ATTRIB_JOINTS0", kJoints0Attribute) +
          define("ATTRIB_WEIGHTS0", kWeights0Attribute) + define("ATTRIB_JOINTS1", kJoints1Attribute) +
          define("ATTRIB_WEIGHTS1", kWeights1Attribute) + define("ATTRIB_INSTANCE", kInstanceAttribute) +
-         define("DEFORM_TEXTURE_WIDTH", kDeformTextureWidth);
+         define("DEFORM_TEXTURE_WIDTH", kDeformTextureWidth) + define("SHADOW_MAX_LIGHTS", kShadowMaxLights);
 }
 
 }  // namespace flythrough::pbr

@@ -263,10 +263,15 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
   if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
+  const std::vector<Light> lit_by = frame_lights(lights, options.default_lighting);
+  if (Status shadowed = shadows.prepare(*context, {gpu, opaque, lit_by, frame.view, frame.frustum, options.shadows});
+      !shadowed)
+    return shadowed;
   begin_scene_pass(destination, width, height, frame.reversed_z);
   draw_opaque(frame);
   draw_blend(frame);
   end_scene_pass(frame.reversed_z);
+  shadows.unbind(*context);
   // Linear output stays premultiplied, as OpenEXR stores alpha.
   const Status ok = options.transparent && !options.linear_output ? unpremultiply_pass(destination, width, height) : Status();
   gl.BindFramebuffer(GL_FRAMEBUFFER, destination);

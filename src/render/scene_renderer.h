@@ -38,6 +38,8 @@
 //   frame_lights.h           the lights of a frame and their uniform block
 //   deform.h                 skins, morph targets, EXT_mesh_gpu_instancing: joint and weight
 //                            textures per pose (set_pose), morph delta textures, instanced draws
+//   shadow_maps.h            shadow maps (fitting math: shadow_fit.h), rendered before the scene
+//                            pass when RendererOptions::shadows.enabled, cached across frames
 //   scene_renderer.cpp       create(): the parts put together; options
 //   scene_pass.cpp           a frame: uniforms, GL state, culling, sorting, draws, transparent output
 //   draw_pose.h              rigid node animation: set_pose moves draws, bounds and lights (scene/pose.h)
@@ -49,7 +51,8 @@
 // GL state: draw() sets all state it relies on and leaves the context with GL_DEPTH_TEST,
 // GL_CULL_FACE, GL_BLEND off, depth mask on, glFrontFace GL_CCW, depth func GL_LESS, clear depth 1,
 // clip control at the GL default, program 0, vertex array 0, textures and samplers of units 0..5
-// unbound, active unit 0, and the destination framebuffer bound with the viewport covering it.
+// unbound (and the shadow maps' unit, pbr::kShadowMapTextureUnit), polygon offset off, active unit
+// 0, and the destination framebuffer bound with the viewport covering it.
 #pragma once
 
 #include "base/error.h"
@@ -57,6 +60,7 @@
 #include "render/frame_lights.h"
 #include "render/gl_context.h"
 #include "render/render_target.h"
+#include "render/shadow_fit.h"
 #include "render/tone_map.h"
 #include "scene/pose.h"
 #include "scene/scene.h"
@@ -104,6 +108,9 @@ struct RendererOptions {
   // a float target: pass_outputs.h, `render --format exr`); the background is cleared to its linear
   // value and transparent output stays premultiplied.
   bool linear_output = false;
+  // Shadow maps of directional and spot lights (shadow_fit.h): off here, on in `render` and `view`
+  // unless --shadows off; map_size is each map's resolution.
+  ShadowOptions shadows;
 };
 
 class SceneRenderer {

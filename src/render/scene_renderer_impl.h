@@ -14,6 +14,7 @@
 #include "render/pbr_program.h"
 #include "render/pbr_shader_interface.h"
 #include "render/scene_renderer.h"
+#include "render/shadow_maps.h"
 
 #include <glm/mat4x4.hpp>
 
@@ -75,6 +76,8 @@ struct SceneRenderer::Impl {
   std::vector<DrawItem> blend;
   std::vector<Light> lights;
   std::vector<int> program_light_types;  // the lights the programs are compiled for
+  std::uint32_t program_shadows = 0;      // their kShadowFeatures bits (shadow maps, filter)
+  ShadowMaps shadows;
 
   GlProgram unpremultiply;
   GlVertexArray empty_vao;
@@ -93,7 +96,8 @@ struct SceneRenderer::Impl {
   Status build_programs(const Scene& scene);
   void apply_sampler_anisotropy();
   Status ensure_staging(int width, int height);
-  // Recompiles every program when the frame's light types differ from the compiled ones.
+  // Recompiles every program when the frame's light types or shadow feature (shadow_maps.h) differ
+  // from the compiled ones.
   Status ensure_programs(const std::vector<Light>& frame);
 
   Status render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);

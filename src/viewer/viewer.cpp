@@ -254,6 +254,11 @@ Status Viewer::draw_frame() {
     evaluate_pose(options_.scene, options_.animation, state_.playback().time(), pose_);
     renderer_->set_pose(pose_);
   }
+  if (renderer_->options().shadows.enabled != state_.shadows()) {
+    RendererOptions changed = renderer_->options();
+    changed.shadows.enabled = state_.shadows();
+    renderer_->set_options(changed);
+  }
   if (Status drawn = renderer_->draw(*target_, state_.current_view()); !drawn) return drawn;
   OverlayCanvas canvas(ScreenProjector(state_.current_view(), size.width, size.height, state_.overlay_near()),
                        window_->content_scale());
@@ -300,6 +305,7 @@ ViewerOutcome Viewer::run() {
   if (ViewerOutcome opened = open_window(); opened.status != ViewerOutcome::Status::Ok) return opened;
   state_.set_show_overlay(options_.overlay);
   state_.set_show_hud(options_.hud);
+  state_.set_shadows(options_.renderer.shadows.enabled);
   state_.start_watching();
   const bool screenshot_run = !options_.screenshot_file.empty();
   if (options_.start_frame) state_.playback().go_to_frame(*options_.start_frame);

@@ -39,6 +39,7 @@ TEST(KeyBindings, HelpTextIsUnchanged) {
       "O\torbit the scene center",
       "right drag\tlook; with W A S D Q E: fly (Shift: faster)",
       "P  I  H\toverlay, HUD, this help",
+      "G\tshadows on / off",
       "S\tscreenshot (flythrough_view_NNNNN.png)",
       "R\treload the path (the file is also watched)",
       "EDIT (free camera)",
@@ -72,7 +73,7 @@ TEST(KeyBindings, EveryBoundKeyAppearsInTheHelp) {
     const auto heading = std::find(help.begin(), help.end(), b.section);
     EXPECT_LT(heading - help.begin(), line - help.begin()) << b.help;
   }
-  EXPECT_EQ(keys, 43);
+  EXPECT_EQ(keys, 44);
 }
 
 TEST(KeyBindings, NoChordIsBoundTwice) {
