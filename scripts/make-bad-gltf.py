@@ -70,6 +70,11 @@ def with_images(doc, blobs, mime):
     doc["textures"] = [{"source": i} for i in range(len(blobs))]
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
 
+def variant_mapping_out_of_range(doc):
+    doc["extensions"] = {"KHR_materials_variants": {"variants": [{"name": "a"}]}}
+    doc["meshes"][0]["primitives"][0]["extensions"] = {
+        "KHR_materials_variants": {"mappings": [{"material": 9, "variants": [0]}]}}
+
 CASES = {
     # name: (document or bytes, phrase the message must contain)
     "index-out-of-range.gltf": (variant(set_index_out_of_range), "index"),
@@ -92,6 +97,11 @@ CASES = {
     "huge-coordinates.gltf": (variant(huge_coordinates), "beyond the +-1e18"),
     "jpeg-declares-16000x16000.gltf": (variant(lambda d: with_images(d, [jpeg_header(16000, 16000)] * 2, "image/jpeg")), "decoding image 16000x16000"),
     "truncated.glb": (None, "truncated"),
+    # Material extensions (docs/materials.md): a texture that does not exist is an error, as for core slots.
+    "clearcoat-texture-out-of-range.gltf": (variant(lambda d: d["materials"][0].update(extensions={
+        "KHR_materials_clearcoat": {"clearcoatFactor": 1.0, "clearcoatTexture": {"index": 3}}})),
+        "KHR_materials_clearcoat.clearcoatTexture: texture 3 does not exist"),
+    "variant-mapping-material-out-of-range.gltf": (variant(variant_mapping_out_of_range), "mappings[0].material"),
 }
 
 def glb(doc):

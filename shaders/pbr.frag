@@ -9,7 +9,8 @@
 //   MATERIAL_SLOT_COUNT (src/render/pbr_shader_interface.h, its one definition),
 //   LIGHT_COUNT n, LIGHT_TYPES t0, t1, ... (each 0 point, 1 spot, 2 directional; compile-time, so the
 //   light loop unrolls without branches on the type), HAS_UV, HAS_BASE_COLOR_TEXTURE,
-//   HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE, HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT.
+//   HAS_METALLIC_ROUGHNESS_TEXTURE, HAS_NORMAL_TEXTURE, HAS_OCCLUSION_TEXTURE, HAS_EMISSIVE_TEXTURE, HAS_VERTEX_COLOR, ALPHA_MASK, ALPHA_BLEND, UNLIT,
+//   HAS_TANGENTS, MATERIAL_EXTENSIONS and its extensions' defines (materials.glsl).
 
 const float PI = 3.14159265358979;
 
@@ -54,7 +55,7 @@ uniform sampler2D u_emissive_texture;
 
 in vec3 v_position;
 in vec3 v_normal;
-#ifdef HAS_NORMAL_TEXTURE
+#if defined(HAS_NORMAL_TEXTURE) || defined(HAS_TANGENTS)
 in vec4 v_tangent;
 #endif
 #ifdef HAS_UV
@@ -128,6 +129,8 @@ vec3 shading_normal() {
   return side * ng;
 }
 
+#include "materials.glsl"
+
 void main() {
   vec4 base = u_base_color_factor;
 #ifdef HAS_VERTEX_COLOR
@@ -163,6 +166,9 @@ void main() {
   vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
   // Interpolated normals can face slightly away from the eye at silhouettes.
   float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
+#ifdef MATERIAL_EXTENSIONS
+  MaterialLayers mx = materials_inputs(base, metallic, roughness, n, v);
+#endif
 
   vec3 color = vec3(0.0);
 #if LIGHT_COUNT > 0
@@ -192,6 +198,10 @@ void main() {
         attenuation *= s * s;
       }
     }
+#ifdef MATERIAL_EXTENSIONS
+    if (attenuation > 0.0) color += materials_punctual(mx, n, v, l, light.color.rgb * attenuation);
+    continue;
+#endif
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0 || attenuation <= 0.0) continue;
     vec3 h = normalize(l + v);
@@ -216,7 +226,11 @@ void main() {
 #ifdef HAS_OCCLUSION_TEXTURE
   occlusion = 1.0 + u_occlusion_strength * (texture(u_occlusion_texture, slot_uv(3)).r - 1.0);
 #endif
+#ifdef MATERIAL_EXTENSIONS
+  color += materials_ambient(mx, n, v, materials_hemisphere(mx, n, v)) * occlusion;
+#else
   color += (c_diff * fill_diffuse + fill_reflected * (f0 * env.x + env.y)) * occlusion;
+#endif
 
   vec3 emissive = u_emissive;
 #ifdef HAS_EMISSIVE_TEXTURE

@@ -2,7 +2,8 @@
 // Metallic-roughness PBR, vertex stage: positions, normals and tangent frames into eye space.
 // The renderer inserts #define lines after #version (pbr_program.cpp, build_pbr_program): the
 // attribute locations ATTRIB_* (src/render/pbr_shader_interface.h, their one definition) and the
-// material's features HAS_UV, HAS_NORMAL_TEXTURE, HAS_VERTEX_COLOR.
+// material's features HAS_UV, HAS_NORMAL_TEXTURE, HAS_TANGENTS (a
+// material extension's tangent frame), HAS_VERTEX_COLOR.
 
 layout(location = ATTRIB_POSITION) in vec3 a_position;
 layout(location = ATTRIB_NORMAL) in vec3 a_normal;
@@ -24,7 +25,7 @@ uniform float u_handedness;    // sign of det(model): a mirroring transform flip
 
 out vec3 v_position;  // eye space
 out vec3 v_normal;    // eye space, not normalized
-#ifdef HAS_NORMAL_TEXTURE
+#if defined(HAS_NORMAL_TEXTURE) || defined(HAS_TANGENTS)
 out vec4 v_tangent;   // eye space xyz, bitangent sign w
 #endif
 #ifdef HAS_UV
@@ -39,7 +40,7 @@ void main() {
   vec4 p = u_model_view * vec4(a_position, 1.0);
   v_position = p.xyz;
   v_normal = u_normal_matrix * a_normal;
-#ifdef HAS_NORMAL_TEXTURE
+#if defined(HAS_NORMAL_TEXTURE) || defined(HAS_TANGENTS)
   v_tangent = vec4(mat3(u_model_view) * a_tangent.xyz, a_tangent.w * u_handedness);
 #endif
 #ifdef HAS_UV

@@ -29,6 +29,12 @@ Scenes (+Y up, meters; the "front" of every test wall faces +Z):
   materials-base-color-95        the same with the wall's base color 5% darker (sensitivity variant)
   light_point, light_spot, light_directional   one KHR_lights_punctual light each over the same set
   hierarchy            nested TRS and matrix nodes, instancing, negative scale (one and two axes)
+  material_layers      KHR_materials_clearcoat (factor, roughness, texture), _specular (factor, color,
+                       texture), _ior and _sheen on spheres beside core references, one sun
+  material_layers-no-clearcoat   the same with the clearcoat extension removed (sensitivity variant)
+  transmission         KHR_materials_transmission + _volume: smooth, rough and thin glass, tinted
+                       attenuation through thickness, in front of a checker wall
+  transmission-ignored the same without the transmission and volume extensions (sensitivity variant)
 """
 
 import argparse
@@ -711,6 +717,95 @@ def scene_hierarchy():
     return g
 
 
+def stripes(x, y):
+    """Vertical stripes, white and black: a clearcoat / specular mask (R and A channels alike)."""
+    v = 1.0 if (x // 4) % 2 == 0 else 0.0
+    return (v, v, v, v)
+
+
+def shared_mesh(g, cache, name, geometry, material):
+    """A mesh of `geometry` for `material`, reusing the accessors of an earlier one with the same UV sets."""
+    key = tuple(sorted(texcoord_sets(g.doc["materials"][material])))
+    if key not in cache:
+        cache[key] = g.mesh(name, geometry, material)
+        return cache[key]
+    primitive = dict(g.doc["meshes"][cache[key]]["primitives"][0], material=material)
+    g.doc["meshes"].append({"name": name, "primitives": [primitive]})
+    return len(g.doc["meshes"]) - 1
+
+
+def scene_material_layers(clearcoat=True):
+    g = Gltf("material_layers" if clearcoat else "material_layers without clearcoat")
+    ground(g)
+    wall = g.material("matte wall", baseColorFactor=[0.35, 0.4, 0.45, 1.0], metallicFactor=0.0, roughnessFactor=1.0)
+    g.node("wall", g.mesh("wall", quad((0, 2.0, -1.2), X, Y, 10.0, 4.0), wall))
+    mask = g.texture("stripes", 16, 16, stripes, {"magFilter": NEAREST, "minFilter": LINEAR_MIPMAP_LINEAR})
+    tint = g.texture("specular tint", 16, 16, checker(2, 8, (1.0, 0.3, 0.2, 1), (0.2, 0.5, 1.0, 1)),
+                     {"magFilter": NEAREST, "minFilter": LINEAR_MIPMAP_LINEAR})
+    red = dict(baseColorFactor=[0.7, 0.08, 0.05, 1.0], metallicFactor=0.0, roughnessFactor=0.8)
+    coat = {"clearcoatFactor": 1.0, "clearcoatRoughnessFactor": 0.05}
+    coat_striped = {"clearcoatFactor": 1.0, "clearcoatTexture": {"index": mask}, "clearcoatRoughnessFactor": 0.3}
+    blue = dict(baseColorFactor=[0.05, 0.08, 0.3, 1.0], metallicFactor=0.0, roughnessFactor=0.9)
+    rows = [
+        # Back row: the base red, coated smooth, coated in stripes, and the base without any coat.
+        ("red, no coat", dict(red), (-3.0, 1.1)),
+        ("red, clearcoat", dict(red, extensions={"KHR_materials_clearcoat": coat}), (-1.0, 1.1)),
+        ("red, striped clearcoat", dict(red, extensions={"KHR_materials_clearcoat": coat_striped}), (1.0, 1.1)),
+        ("gold, clearcoat", dict(baseColorFactor=[1.0, 0.78, 0.34, 1.0], metallicFactor=1.0, roughnessFactor=0.5,
+                                 extensions={"KHR_materials_clearcoat": coat}), (3.0, 1.1)),
+        # Front row: specular off, specular tinted by a texture, ior 2.4 (a diamond's F0 0.17), sheen.
+        ("red, specular 0", dict(red, roughnessFactor=0.3,
+                                 extensions={"KHR_materials_specular": {"specularFactor": 0.0}}), (-3.0, -0.3)),
+        ("red, specular color texture", dict(red, roughnessFactor=0.3, extensions={"KHR_materials_specular": {
+            "specularColorFactor": [1.0, 1.0, 1.0], "specularColorTexture": {"index": tint},
+            "specularTexture": {"index": mask}}}), (-1.0, -0.3)),
+        ("red, ior 2.4", dict(red, roughnessFactor=0.3, extensions={"KHR_materials_ior": {"ior": 2.4}}), (1.0, -0.3)),
+        ("blue, sheen", dict(blue, extensions={"KHR_materials_sheen": {
+            "sheenColorFactor": [1.0, 0.85, 0.6], "sheenRoughnessFactor": 0.5}}), (3.0, -0.3)),
+    ]
+    ball, meshes = sphere((0, 0, 0), 0.6, rings=24, segments=36), {}
+    for name, fields, (x, z) in rows:
+        if not clearcoat:
+            fields.get("extensions", {}).pop("KHR_materials_clearcoat", None)
+            if not fields.get("extensions", True):
+                del fields["extensions"]
+        g.node(name, shared_mesh(g, meshes, name, ball, g.material(name, **fields)), translation=[x, 0.6, z])
+    g.light("sun", {"type": "directional", "color": [1.0, 0.95, 0.9], "intensity": 3.0},
+            rotation=quat_look((-0.4, -0.6, -0.7)))
+    return g
+
+
+def scene_transmission(transmission=True):
+    g = Gltf("transmission" if transmission else "transmission ignored")
+    ground(g)
+    back = g.texture("wall checker", 16, 16, checker(4, 4, (0.1, 0.15, 0.5, 1), (0.95, 0.9, 0.8, 1)),
+                     {"magFilter": NEAREST, "minFilter": LINEAR_MIPMAP_LINEAR})
+    g.node("wall", g.mesh("wall", quad((0, 2.0, -1.5), X, Y, 10.0, 4.0, (5, 2)),
+                          g.material("wall", baseColorTexture={"index": back}, metallicFactor=0.0)))
+    glass = dict(baseColorFactor=[1.0, 1.0, 1.0, 1.0], metallicFactor=0.0, roughnessFactor=0.0)
+    items = [
+        ("clear glass ball", dict(glass), {"transmissionFactor": 1.0},
+         {"thicknessFactor": 1.2}, (-2.4, 0.6, 0.0), sphere((0, 0, 0), 0.6, rings=24, segments=36)),
+        ("green glass ball", dict(glass), {"transmissionFactor": 1.0},
+         {"thicknessFactor": 1.2, "attenuationColor": [0.2, 0.8, 0.3], "attenuationDistance": 0.5},
+         (0.0, 0.6, 0.0), sphere((0, 0, 0), 0.6, rings=24, segments=36)),
+        ("frosted glass pane", dict(glass, roughnessFactor=0.4), {"transmissionFactor": 1.0}, None,
+         (2.4, 1.0, 0.0), box((0, 0, 0), (1.6, 2.0, 0.05))),
+    ]
+    meshes = {}
+    for name, fields, tx, volume, position, geometry in items:
+        if transmission:
+            ext = {"KHR_materials_transmission": tx}
+            if volume is not None:
+                ext["KHR_materials_volume"] = volume
+            fields["extensions"] = ext
+        cache = meshes.setdefault(len(geometry["POSITION"]), {})  # the two balls share theirs
+        g.node(name, shared_mesh(g, cache, name, geometry, g.material(name, **fields)), translation=list(position))
+    g.light("sun", {"type": "directional", "color": [1.0, 0.95, 0.9], "intensity": 3.0},
+            rotation=quat_look((-0.4, -0.7, -0.6)))
+    return g
+
+
 SCENES = {
     "course": scene_course,
     "samplers": scene_samplers,
@@ -727,6 +822,10 @@ SCENES = {
     "light_spot": lambda: scene_light("spot"),
     "light_directional": lambda: scene_light("directional"),
     "hierarchy": scene_hierarchy,
+    "material_layers": scene_material_layers,
+    "material_layers-no-clearcoat": lambda: scene_material_layers(clearcoat=False),
+    "transmission": scene_transmission,
+    "transmission-ignored": lambda: scene_transmission(transmission=False),
 }
 
 

@@ -49,6 +49,7 @@ struct RenderOptions {
   std::string arc_length;
   std::string backend = "osmesa";
   int scene_index = -1;
+  std::string variant;
   float exposure = 1.0f;
   int threads = 0;
   bool skip_existing = false;
@@ -83,9 +84,10 @@ struct RenderPlan {
 Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
-                                               options.allow_outside_links,
-                                               double(arguments->size.width) / arguments->size.height});
+  LoadOptions load{options.scene_index, options.fps, options.quiet, arguments->arc_length,
+                   options.allow_outside_links, double(arguments->size.width) / arguments->size.height};
+  load.variant = options.variant;
+  auto inputs = load_inputs(arguments->files, load);
   if (!inputs) return fail(inputs.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
@@ -277,6 +279,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(integer_in(0, 1 << 30));
+  sub->add_option("--variant", o->variant, "KHR_materials_variants variant to draw (default: the default materials)")
+      ->check(non_empty("leave --variant out for the default materials"));
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(positive_number())->capture_default_str();
   // 256: past the cores of any machine this runs on; each thread holds a frame in flight (1280x720:
   // ~3.6 MB), and a thousand threads exhaust the process's thread limit on a default system.

@@ -184,7 +184,8 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   auto resolved = resolve_kinds(given);
   if (!resolved) return fail(resolved.error());
   const InputFiles& files = *resolved;
-  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet, options.allow_outside_links);
+  auto scene = load_render_scene(files.scene_file, options.scene_index, options.quiet, options.allow_outside_links,
+                                 options.variant);
   if (!scene) return fail(scene.error());
   Result<CameraPath> path = fail("", "", "");
   std::string path_name;
@@ -213,9 +214,11 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   return loaded;
 }
 
-Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet, bool allow_outside_links) {
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet, bool allow_outside_links,
+                                const std::string& variant) {
   SceneLoadOptions options;
   options.scene_index = scene_index;
+  options.variant = variant;
   if (!file.empty())
     if (Status kind = expect_input(file, probe_input(file), kExpectScene); !kind) return fail(kind.error());
   options.allow_outside_links = allow_outside_links;

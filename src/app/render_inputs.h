@@ -68,6 +68,7 @@ struct LoadOptions {
   std::optional<ArcLengthSettings> arc_length;  // --arc-length; replaces the path's (orbit included)
   bool allow_outside_links = false;  // --allow-outside-links: follow links out of the scene folder
   double aspect = 16.0 / 9;   // image width / height: what the orbit of a scene alone is framed for
+  std::string variant;        // --variant: a KHR_materials_variants name; "" = the default materials
 };
 struct LoadedInputs {
   Scene scene;
@@ -94,6 +95,6 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
 // to stderr. The error is the scene's message line; a file that is not a glTF scene is refused
 // first, from its content ("README.md: file: expected a glTF scene (.gltf or .glb), found ...").
 Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet,
-                                bool allow_outside_links = false);
+                                bool allow_outside_links = false, const std::string& variant = "");
 
 }  // namespace flythrough

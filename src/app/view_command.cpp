@@ -30,6 +30,7 @@ struct ViewOptions {
   std::string arc_length;
   float exposure = 1.0f;
   int scene_index = -1;
+  std::string variant;
   std::optional<double> fps;
   std::optional<int> frame;
   std::string screenshot;
@@ -87,9 +88,10 @@ int run_view(const ViewOptions& options) {
     }
     script = std::move(*loaded);
   }
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, false, arguments->arc_length,
-                                               options.allow_outside_links,
-                                               double(arguments->size.width) / arguments->size.height});
+  LoadOptions load{options.scene_index, options.fps, false, arguments->arc_length,
+                   options.allow_outside_links, double(arguments->size.width) / arguments->size.height};
+  load.variant = options.variant;
+  auto inputs = load_inputs(arguments->files, load);
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
@@ -139,6 +141,8 @@ void add_view_command(CLI::App& app, Command& command) {
       ->check(positive_number())->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
       ->check(integer_in(0, 1 << 30));
+  sub->add_option("--variant", o->variant, "KHR_materials_variants variant to draw (default: the default materials)")
+      ->check(non_empty("leave --variant out for the default materials"));
   sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(positive_number());
   sub->add_option("--frame", o->frame, "Start paused at frame K of the render frame grid")->check(integer_in(0, 1 << 30));
   auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frame, default 0) to this PNG and exit");

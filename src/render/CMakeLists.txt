@@ -21,7 +21,8 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
   ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
-  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag
+  ${PROJECT_SOURCE_DIR}/shaders/materials.glsl)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
 add_custom_command(
   OUTPUT ${flythrough_shader_header}
@@ -37,6 +38,7 @@ target_sources(flythrough_render PRIVATE
   frame_lights.cpp
   gpu_scene.cpp
   pbr_program.cpp
+  material_extensions.cpp
   scene_renderer.cpp
   scene_pass.cpp
   ${flythrough_shader_header})

@@ -57,12 +57,14 @@ using ImageUses = std::map<std::pair<int, bool>, ImageUse>;
 ImageUses find_image_uses(const Scene& scene) {
   ImageUses uses;
   for (const Material& m : scene.materials) {
-    for (const auto& [slot, srgb] : material_slots(m)) {
-      if (!slot->present()) continue;
+    const auto add = [&](const TextureSlot* slot, bool srgb) {
+      if (!slot->present()) return;
       const Texture& t = scene.textures[slot->texture];
       ImageUse& use = uses[{t.image, srgb}];
       use.mipmaps = use.mipmaps || uses_mipmaps(t.sampler.min_filter);
-    }
+    };
+    for (const auto& [slot, srgb] : material_slots(m)) add(slot, srgb);
+    for (const auto& [slot, srgb] : material_extension_slots(m)) add(slot, srgb);
   }
   return uses;
 }
@@ -157,6 +159,11 @@ GpuMaterial make_material(const Scene& scene, const Material& m, const GpuScene&
     g.textures[k] = gpu.textures[uses.at({t.image, slots[k].second}).index].id();
     g.samplers[k] = gpu.samplers[texture_sampler[slot.texture]].id();
   }
+  g.ext = make_material_extensions(m, [&](const TextureSlot& slot, bool srgb) {
+    const Texture& t = scene.textures[slot.texture];
+    return std::make_pair(gpu.textures[uses.at({t.image, srgb}).index].id(),
+                          gpu.samplers[texture_sampler[slot.texture]].id());
+  });
   return g;
 }
 

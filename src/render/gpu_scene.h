@@ -15,6 +15,7 @@
 #include "render/camera_view.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
+#include "render/material_extensions.h"
 #include "render/pbr_shader_interface.h"
 #include "scene/scene.h"
 
@@ -51,6 +52,7 @@ struct GpuMaterial {
   float alpha_cutoff = 0.5f;
   bool double_sided = false;
   AlphaMode alpha_mode = AlphaMode::Opaque;
+  GpuMaterialExtensions ext;  // KHR_materials_* (material_extensions.h)
 };
 
 // One draw of a primitive with its instance transform.

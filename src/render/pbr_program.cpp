@@ -23,6 +23,12 @@ constexpr FeatureName kFeatureNames[] = {
     {kAlphaMask, "ALPHA_MASK"},
     {kAlphaBlend, "ALPHA_BLEND"},
     {kUnlit, "UNLIT"},
+    {kClearcoat, "CLEARCOAT"},
+    {kSheen, "SHEEN"},
+    {kSpecularIor, "SPECULAR_IOR"},
+    {kTransmission, "TRANSMISSION"},
+    {kVolume, "VOLUME"},
+    {kExtensionTangents, "HAS_TANGENTS"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -74,6 +80,7 @@ PbrVariant pbr_variant(const Material& m, const Primitive& p) {
       }
     }
   }
+  v.features |= material_extension_features(m, p);
   if (!p.colors0.empty()) v.features |= kVertexColor;
   if (m.alpha_mode == AlphaMode::Mask) v.features |= kAlphaMask;
   if (m.alpha_mode == AlphaMode::Blend) v.features |= kAlphaBlend;
@@ -88,7 +95,8 @@ std::string pbr_variant_defines(std::uint32_t features, const std::vector<int>& 
     for (std::size_t i = 0; i < light_types.size(); ++i) defines += (i ? ", " : "") + std::to_string(light_types[i]);
     defines += "\n";
   }
-  if (features & kAnyTexture) defines += "#define HAS_UV\n";
+  if (features & (kAnyTexture | kExtensionTextures)) defines += "#define HAS_UV\n";
+  if (features & kAnyMaterialExtension) defines += "#define MATERIAL_EXTENSIONS\n";
   for (const FeatureName& f : kFeatureNames) {
     if (features & f.bit) defines += std::string("#define ") + f.define + "\n";
   }
@@ -205,6 +213,7 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
     const GLint loc = p.program.uniform_location(kSlotSamplers[unit]);
     if (loc >= 0) gl.Uniform1i(loc, unit);
   }
+  if (features & kAnyMaterialExtension) p.mx = find_material_extension_uniforms(gl, p.program);
   gl.UseProgram(0);
   return p;
 }

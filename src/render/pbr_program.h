@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
+#include "render/material_extensions.h"
 #include "scene/scene.h"
 
 #include <cstdint>
@@ -74,6 +75,7 @@ struct PbrProgram {
   GLint occlusion_strength = -1, emissive = -1, alpha_cutoff = -1, double_sided = -1;
   GLint uv_transform = -1, uv_set = -1;
   GLint exposure = -1, tone_mapper = -1;
+  MaterialExtensionUniforms mx;  // KHR_materials_* variants only
 };
 
 // Compiles shaders/pbr.vert + pbr.frag (embedded) for `features` and `light_types`, binds the

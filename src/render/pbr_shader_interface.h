@@ -32,6 +32,17 @@ inline constexpr int kMaterialSlotCount = 5;
 // The texture unit the transparent-output pass reads the resolved frame from (after the slots).
 inline constexpr GLuint kStagingTextureUnit = 5;
 
+// KHR_materials_* texture slots (shaders/materials.glsl, render/material_extensions.h), in this
+// order; slot k samples unit kMaterialExtensionUnit0 + k. Units from 16 leave the ones below to
+// the core slots and the lighting passes.
+enum MaterialExtensionSlot : int {
+  kClearcoatSlot, kClearcoatRoughnessSlot, kClearcoatNormalSlot, kSpecularSlot, kSpecularColorSlot,
+  kSheenColorSlot, kSheenRoughnessSlot, kTransmissionSlot, kThicknessSlot, kMaterialExtensionSlotCount
+};
+inline constexpr GLuint kMaterialExtensionUnit0 = 16;
+// The copy of the opaque frame that KHR_materials_transmission refracts (after the extension slots).
+inline constexpr GLuint kMaterialBackgroundUnit = kMaterialExtensionUnit0 + kMaterialExtensionSlotCount;
+
 // The constants above as GLSL #define lines, for the shaders' use.
 inline std::string pbr_interface_defines() {
   const auto define = [](const char* name, unsigned value) {
@@ -40,7 +51,7 @@ inline std::string pbr_interface_defines() {
   return define("ATTRIB_POSITION", kPositionAttribute) + define("ATTRIB_NORMAL", kNormalAttribute) +
          define("ATTRIB_TANGENT", kTangentAttribute) + define("ATTRIB_TEXCOORD0", kTexcoord0Attribute) +
          define("ATTRIB_TEXCOORD1", kTexcoord1Attribute) + define("ATTRIB_COLOR0", kColor0Attribute) +
-         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount);
+         define("MATERIAL_SLOT_COUNT", kMaterialSlotCount) + define("MX_SLOT_COUNT", kMaterialExtensionSlotCount);
 }
 
 }  // namespace flythrough::pbr

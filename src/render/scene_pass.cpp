@@ -33,6 +33,7 @@ void SceneRenderer::Impl::bind_material(const PbrProgram& program, const GpuMate
       state.samplers[k] = m.samplers[k];
     }
   }
+  if (program.features & kAnyMaterialExtension) bind_material_extensions(gl, program.mx, m.ext);
   const int want_cull = m.double_sided ? 0 : 1;
   if (want_cull != state.cull) {
     if (want_cull) gl.Enable(GL_CULL_FACE); else gl.Disable(GL_CULL_FACE);
@@ -207,6 +208,25 @@ void SceneRenderer::Impl::draw_blend(const FrameCamera& frame) {
   gl.Disable(GL_BLEND);
 }
 
+// KHR_materials_transmission: the opaque frame so far is captured, then the transmissive draws,
+// near to far like the opaque ones, refract it. Not drawn into the capture: a transmissive surface
+// behind another is not seen through it (the Khronos Sample Viewer's limit too).
+Status SceneRenderer::Impl::draw_transmissive(const FrameCamera& frame, GLuint destination, int width, int height) {
+  visible.clear();
+  opaque_order.clear();
+  for (const DrawItem& item : transmissive) {
+    if (box_outside_frustum(frame.frustum, item.bounds)) ++stats.culled;
+    else opaque_order.emplace_back(farthest_corner_distance(item.bounds, frame.position), &item);
+  }
+  if (opaque_order.empty()) return {};
+  if (Status captured = background.capture(*context, destination, width, height); !captured) return captured;
+  std::stable_sort(opaque_order.begin(), opaque_order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [distance, item] : opaque_order) visible.push_back(item);
+  draw_items(visible, frame.view);
+  return {};
+}
+
 // Back to GL defaults for anything drawn after us.
 void SceneRenderer::Impl::end_scene_pass(bool reversed_z) {
   const GladGLContext& gl = context->gl();
@@ -221,6 +241,7 @@ void SceneRenderer::Impl::end_scene_pass(bool reversed_z) {
     gl.BindTexture(GL_TEXTURE_2D, 0);
     gl.BindSampler(static_cast<GLuint>(k), 0);
   }
+  if (material_extensions_used) unbind_material_extensions(gl);
 }
 
 // Transparent output: resolve a copy, then write it back un-premultiplied (straight alpha).
@@ -253,9 +274,10 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
   if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
   begin_scene_pass(destination, width, height, frame.reversed_z);
   draw_opaque(frame);
+  Status ok = draw_transmissive(frame, destination, width, height);
   draw_blend(frame);
   end_scene_pass(frame.reversed_z);
-  const Status ok = options.transparent ? unpremultiply_pass(destination, width, height) : Status();
+  if (ok && options.transparent) ok = unpremultiply_pass(destination, width, height);
   gl.BindFramebuffer(GL_FRAMEBUFFER, destination);
   gl.Viewport(0, 0, width, height);
   gl.BindVertexArray(0);

@@ -66,7 +66,9 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
       programs.push_back(std::move(*built));
     }
     item.program = it->second;
-    (m.alpha_mode == AlphaMode::Blend ? blend : opaque).push_back(item);
+    material_extensions_used = material_extensions_used || (variant.features & kAnyMaterialExtension) != 0;
+    (m.alpha_mode == AlphaMode::Blend ? blend : gpu.materials[item.material].ext.transmits ? transmissive : opaque)
+        .push_back(item);
   }
   // State order (program, material, mesh): the per-frame near-to-far sort is stable, so draws at
   // equal distances (instances of one mesh in a row) keep it.

@@ -66,6 +66,9 @@ struct SceneRenderer::Impl {
   std::vector<PbrProgram> programs;
   std::vector<DrawItem> opaque;  // opaque and MASK, in state-sorted order
   std::vector<DrawItem> blend;
+  std::vector<DrawItem> transmissive;  // KHR_materials_transmission, not BLEND: drawn after `background`
+  TransmissionBackground background;   // the opaque frame they refract
+  bool material_extensions_used = false;  // a program draws KHR_materials_* (their units to unbind)
   std::vector<Light> lights;
   std::vector<int> program_light_types;  // the lights the programs are compiled for
 
@@ -95,6 +98,7 @@ struct SceneRenderer::Impl {
   void begin_scene_pass(GLuint destination, int width, int height, bool reversed_z);
   void draw_opaque(const FrameCamera& frame);
   void draw_blend(const FrameCamera& frame);
+  Status draw_transmissive(const FrameCamera& frame, GLuint destination, int width, int height);
   void end_scene_pass(bool reversed_z);
   Status unpremultiply_pass(GLuint destination, int width, int height);
   void draw_items(const std::vector<const DrawItem*>& items, const glm::dmat4& view);

@@ -36,6 +36,7 @@ struct SceneLoadOptions {
   bool generate_tangents = true;             // compute tangents for normal-mapped primitives lacking them
   int max_json_depth = 256;                  // deeper JSON nesting is refused (bounds parser recursion)
   int image_threads = 0;                     // threads decoding images; 0 = one per hardware thread
+  std::string variant;                       // KHR_materials_variants name to draw; "" = the default materials
 };
 
 struct SceneWarning {

@@ -105,6 +105,53 @@ struct TextureSlot {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
+// The KHR_materials_* extensions a material may carry (material_extensions.h tells how they are
+// drawn). Each is present only when the file gives it; absent means the glTF 2.0 core material.
+// Texture channels follow the extensions' specs; the sRGB ones are named so.
+struct Clearcoat {                  // KHR_materials_clearcoat
+  float factor = 0.0f;
+  TextureSlot texture;              // R
+  float roughness = 0.0f;
+  TextureSlot roughness_texture;    // G
+  TextureSlot normal_texture;       // tangent-space normal of the coat
+  float normal_scale = 1.0f;
+};
+struct Specular {                   // KHR_materials_specular
+  float factor = 1.0f;
+  TextureSlot texture;              // A
+  glm::vec3 color{1.0f};            // linear
+  TextureSlot color_texture;        // RGB, sRGB
+};
+struct Sheen {                      // KHR_materials_sheen
+  glm::vec3 color{0.0f};            // linear
+  TextureSlot color_texture;        // RGB, sRGB
+  float roughness = 0.0f;
+  TextureSlot roughness_texture;    // A
+};
+struct Transmission {               // KHR_materials_transmission
+  float factor = 0.0f;
+  TextureSlot texture;              // R
+};
+struct Volume {                     // KHR_materials_volume
+  float thickness = 0.0f;           // in the mesh's own (local) units
+  TextureSlot thickness_texture;    // G
+  float attenuation_distance = std::numeric_limits<float>::infinity();  // world units
+  glm::vec3 attenuation_color{1.0f};
+};
+struct Iridescence {                // KHR_materials_iridescence
+  float factor = 0.0f;
+  TextureSlot texture;              // R
+  float ior = 1.3f;
+  float thickness_min = 100.0f;     // nanometres
+  float thickness_max = 400.0f;
+  TextureSlot thickness_texture;    // G, between min and max
+};
+struct Anisotropy {                 // KHR_materials_anisotropy
+  float strength = 0.0f;
+  float rotation = 0.0f;            // radians, counter-clockwise from the tangent
+  TextureSlot texture;              // RG direction in tangent space, B strength
+};
+
 // Metallic-roughness PBR material, glTF defaults.
 struct Material {
   std::string name;
@@ -125,6 +172,15 @@ struct Material {
   bool double_sided = false;
   bool unlit = false;                      // KHR_materials_unlit
   bool is_default = false;                 // the loader's stand-in for primitives without material
+  float ior = 1.5f;                        // KHR_materials_ior (1.5 = the core material's F0 0.04)
+  bool has_ior = false;                    // the file gives KHR_materials_ior
+  std::optional<Clearcoat> clearcoat;
+  std::optional<Specular> specular;
+  std::optional<Sheen> sheen;
+  std::optional<Transmission> transmission;
+  std::optional<Volume> volume;            // drawn only with transmission (the spec's rule)
+  std::optional<Iridescence> iridescence;  // read, not drawn yet (the loader still warns)
+  std::optional<Anisotropy> anisotropy;    // read, not drawn yet (the loader still warns)
 };
 
 // GL enum values, as glTF stores them, so a renderer can pass them straight to glTexParameteri.
@@ -233,6 +289,7 @@ struct Scene {
   std::vector<DrawInstance> draws;
   std::vector<SceneCamera> cameras;
   std::vector<Light> lights;
+  std::vector<std::string> variants;  // KHR_materials_variants names, in file order
   Aabb bounds;                 // world AABB of all drawn geometry
   SceneStats stats;
 };

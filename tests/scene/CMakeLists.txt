@@ -9,6 +9,7 @@ add_executable(scene_tests ${scene_test_sources})
 target_link_libraries(scene_tests PRIVATE flythrough_scene GTest::gtest_main nlohmann_json::nlohmann_json
                       PkgConfig::STB draco::draco)
 target_compile_definitions(scene_tests PRIVATE
-  FLYTHROUGH_GLTF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf-samples")
+  FLYTHROUGH_GLTF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf-samples"
+  FLYTHROUGH_TEST_IMAGES_DIR="${PROJECT_SOURCE_DIR}/tests/data/images")
 gtest_discover_tests(scene_tests PROPERTIES LABELS scene DISCOVERY_TIMEOUT 60)
 

@@ -15,6 +15,9 @@ const std::set<std::string>& supported_extensions() {
   static const std::set<std::string> names = {
       "KHR_draco_mesh_compression",      "KHR_mesh_quantization", "KHR_texture_transform",
       "KHR_materials_emissive_strength", "KHR_lights_punctual",   "KHR_materials_unlit",
+      // Drawn as material_extensions.h describes.
+      "KHR_materials_clearcoat", "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_sheen",
+      "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_variants", "EXT_texture_webp",
   };
   return names;
 }
@@ -121,7 +124,8 @@ bool Converter::extensions() {
   }
   std::string ignored;
   for (const std::string& e : model_.extensionsUsed) {
-    if (!supported_extensions().count(e)) ignored += (ignored.empty() ? "" : ", ") + e;
+    // KHR_texture_basisu gets its own warning from textures(), where its fallback images are known.
+    if (!supported_extensions().count(e) && e != "KHR_texture_basisu") ignored += (ignored.empty() ? "" : ", ") + e;
   }
   if (!ignored.empty()) ctx_.warn("extensionsUsed", "not supported, ignored: " + ignored);
   return true;
@@ -192,17 +196,19 @@ bool Converter::textures() {
     const std::string where = indexed("textures", i);
     Texture out;
     out.name = t.name.empty() ? where : t.name;
-    if (t.source < 0) {
+    int source = t.source;
+    if (!texture_source_extensions(t, where, source)) return false;
+    if (source < 0) {
       std::string exts;
       for (const auto& [k, v] : t.extensions) exts += (exts.empty() ? "" : ", ") + k;
       ctx_.warn(where, "has no image in a supported format" + (exts.empty() ? std::string() : " (only " + exts + ")") +
                            "; using the fallback checker");
       out.image = shared_fallback_image();
-    } else if (static_cast<std::size_t>(t.source) >= model_.images.size()) {
-      return ctx_.fail(where, "source " + std::to_string(t.source) + " does not exist (" +
+    } else if (static_cast<std::size_t>(source) >= model_.images.size()) {
+      return ctx_.fail(where, "source " + std::to_string(source) + " does not exist (" +
                                   std::to_string(model_.images.size()) + " images)");
     } else {
-      out.image = t.source;
+      out.image = source;
     }
     if (!sampler(t.sampler, where, out.sampler)) return false;
     scene_.textures.push_back(std::move(out));

@@ -112,6 +112,7 @@ bool Converter::materials() {
         ctx_.warn(where, "KHR_materials_emissive_strength.emissiveStrength must be a number >= 0; ignored");
     }
     out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
+    if (!material_extensions(m, where, out)) return false;
     scene_.materials.push_back(std::move(out));
   }
   return true;

@@ -1,4 +1,5 @@
 #include "scene/detail/converter.h"
+#include "scene/material_extensions.h"
 
 #include "scene/geometry.h"
 
@@ -191,12 +192,13 @@ bool Converter::primitive_shading(const std::string& where, Primitive& prim) {
     compute_flat_normals(prim);
   }
   const Material& mat = scene_.materials[static_cast<std::size_t>(prim.material)];
-  if (mat.normal_texture.present() && prim.tangents.empty() && ctx_.options.generate_tangents) {
+  const int tangent_uv = tangent_texcoord(mat);  // the normal map's set, or a material extension's
+  if (tangent_uv >= 0 && prim.tangents.empty() && ctx_.options.generate_tangents) {
     if (!ctx_.charge(prim.positions.size() * (sizeof(glm::vec4) + 2 * sizeof(glm::vec3)), where, "tangents")) {
       return false;
     }
-    if (!generate_tangents(prim, mat.normal_texture.texcoord)) {
-      ctx_.warn(where, "normal map without TANGENT and without TEXCOORD_" + std::to_string(mat.normal_texture.texcoord) +
+    if (!generate_tangents(prim, tangent_uv)) {
+      ctx_.warn(where, "normal map without TANGENT and without TEXCOORD_" + std::to_string(tangent_uv) +
                            "; no tangents generated");
     }
   }
@@ -223,6 +225,7 @@ bool Converter::convert_primitive(std::size_t m, std::size_t p, const std::strin
   } else {
     prim.material = default_material();
   }
+  if (!variant_material(tp, where, prim.material)) return false;
   PrimitiveSource source;
   if (!primitive_source(tp, where, source, skipped)) return false;
   if (skipped) return true;

@@ -1,6 +1,6 @@
 // The Converter behind convert_model (internal to src/scene): one object per load that turns a
 // tinygltf::Model into our Scene, stage by stage. Its methods live in convert.cpp (extensions, images,
-// textures, totals), convert_materials.cpp, convert_nodes.cpp (hierarchy, cameras, lights) and
+// textures, totals), convert_materials.cpp, convert_material_extensions.cpp (KHR_materials_*), convert_nodes.cpp (hierarchy, cameras, lights) and
 // convert_meshes.cpp (primitives). Every stage records the first error in the LoadContext and
 // returns false.
 //
@@ -43,7 +43,8 @@ class Converter {
       : ctx_(ctx), model_(model), image_warned_(image_warned), scene_(scene) {}
 
   bool run() {
-    return asset() && extensions() && images() && textures() && materials() && hierarchy() && finish();
+    return asset() && extensions() && variants() && images() && textures() && materials() && hierarchy() &&
+           finish();
   }
 
  private:
@@ -69,6 +70,28 @@ class Converter {
   bool factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst);
   bool materials();
   int default_material();
+
+  // convert_material_extensions.cpp
+  void ext_number(const tinygltf::Value& ext, const char* key, double lo, double hi, const std::string& where,
+                  float& value);
+  void ext_color(const tinygltf::Value& ext, const char* key, double hi, const std::string& where, glm::vec3& value);
+  bool ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where, TextureSlot& out,
+                   float* scale = nullptr);
+  bool clearcoat(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool specular(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool sheen(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool transmission(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool volume(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool iridescence(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool anisotropy(const tinygltf::Value& x, const std::string& where, Material& out);
+  bool material_extensions(const tinygltf::Material& m, const std::string& where, Material& out);
+
+  // convert_texture_sources.cpp
+  bool texture_source_extensions(const tinygltf::Texture& t, const std::string& where, int& source);
+
+  // convert_variants.cpp
+  bool variants();
+  bool variant_material(const tinygltf::Primitive& tp, const std::string& where, int& material);
 
   // convert_nodes.cpp
   bool local_matrix(std::size_t i, glm::dmat4& out);
@@ -105,8 +128,10 @@ class Converter {
   Scene& scene_;
   std::vector<int> mesh_map_;
   int default_material_ = -1;
+  int variant_ = -1;  // index of SceneLoadOptions::variant in Scene::variants; -1: none asked
   int fallback_index_ = -1;
   bool warned_skin_ = false;
+  bool warned_basisu_ = false;
 };
 
 }  // namespace flythrough::detail

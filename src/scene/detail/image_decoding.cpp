@@ -1,5 +1,7 @@
 #include "scene/detail/image_decoding.h"
 
+#include "scene/detail/webp.h"
+
 #include <stb/stb_image.h>
 
 #include <algorithm>
@@ -26,6 +28,11 @@ void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
     stbi_set_flip_vertically_on_load_thread(0);  // rows top to bottom, whatever others set globally
     for (std::size_t i = next++; i < pending.size(); i = next++) {
       PendingImage& p = pending[i];
+      if (is_webp(p.encoded.data(), p.encoded.size())) {
+        webp_decode(p.encoded.data(), p.encoded.size(), p.rgba, p.width, p.height, p.failure);
+        std::vector<unsigned char>().swap(p.encoded);
+        continue;
+      }
       int comp = 0;
       stbi_uc* px = stbi_load_from_memory(p.encoded.data(), static_cast<int>(p.encoded.size()), &p.width,
                                           &p.height, &comp, 4);
@@ -68,6 +75,12 @@ std::string refusal_reason(const unsigned char* bytes, int size) {
   return why ? why : "unknown format";
 }
 
+// A KTX2 container (its 12-byte identifier), or an image declared image/ktx2.
+bool is_ktx2(const tinygltf::Image& image, const unsigned char* bytes, int size) {
+  static constexpr unsigned char kKtx2[12] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
+  return image.mimeType == "image/ktx2" || (bytes != nullptr && size >= 12 && std::equal(kKtx2, kKtx2 + 12, bytes));
+}
+
 }  // namespace
 
 bool queue_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
@@ -86,7 +99,14 @@ bool queue_image(tinygltf::Image* image, const int index, std::string* err, std:
     return true;
   };
   int w = 0, h = 0, comp = 0;
-  if (bytes == nullptr || size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comp)) {
+  if (is_ktx2(*image, bytes, size)) {
+    // KHR_texture_basisu's images: the converter warns once and draws the texture's fallback image.
+    if (known) (*d.warned)[static_cast<std::size_t>(index)] = true;
+    return true;
+  }
+  const bool webp = bytes != nullptr && size > 0 && is_webp(bytes, static_cast<std::size_t>(size));
+  if (webp && !webp_size(bytes, static_cast<std::size_t>(size), w, h)) return undecodable("libwebp refuses its header");
+  if (!webp && (bytes == nullptr || size <= 0 || !stbi_info_from_memory(bytes, size, &w, &h, &comp))) {
     return undecodable(refusal_reason(bytes, size));
   }
   if (w <= 0 || h <= 0) return undecodable("zero size");

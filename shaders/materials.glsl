@@ -1,0 +1,346 @@
+// KHR_materials_* lobes of the PBR fragment shader, included by pbr.frag, compiled only into variants
+// whose material uses an extension (MATERIAL_EXTENSIONS and one define per extension: CLEARCOAT,
+// SHEEN, SPECULAR_IOR, TRANSMISSION, VOLUME; pbr_program.cpp's kFeatureNames). docs/materials.md
+// lists each extension and its approximation. Uses pbr.frag's helpers (distribution_ggx,
+// visibility_smith, environment_brdf, slot_uv's UV inputs) and u_exposure.
+//
+// The interface for light sources, each call in eye space with unit vectors:
+//   MaterialLayers mx = materials_inputs(base, metallic, roughness, n, v);  // once per fragment
+//   color += materials_punctual(mx, n, v, l, radiance);   // per light: radiance at the surface
+//                                                        // (light color * attenuation, no cosine)
+//   color += materials_ambient(mx, n, v, ambient) * occlusion;  // environment light, see AmbientLight
+// materials_hemisphere fills AmbientLight from the hemisphere fill; image-based lighting fills it
+// from its maps instead.
+
+#ifdef MATERIAL_EXTENSIONS
+
+// Texture slots of the extensions, in pbr::MaterialExtensionSlot order (pbr_shader_interface.h);
+// slot k samples unit MX_TEXTURE_UNIT0 + k, bit k of u_mx_texture_mask says it holds a texture.
+const int MX_CLEARCOAT = 0;            // R
+const int MX_CLEARCOAT_ROUGHNESS = 1;  // G
+const int MX_CLEARCOAT_NORMAL = 2;
+const int MX_SPECULAR = 3;             // A
+const int MX_SPECULAR_COLOR = 4;       // RGB, sRGB
+const int MX_SHEEN_COLOR = 5;          // RGB, sRGB
+const int MX_SHEEN_ROUGHNESS = 6;      // A
+const int MX_TRANSMISSION = 7;         // R
+const int MX_THICKNESS = 8;            // G
+
+uniform sampler2D u_mx_texture[MX_SLOT_COUNT];
+uniform mat3 u_mx_uv_transform[MX_SLOT_COUNT];
+uniform int u_mx_uv_set[MX_SLOT_COUNT];
+uniform int u_mx_texture_mask;
+uniform vec4 u_mx_clearcoat;      // factor, roughness, normal scale, -
+uniform vec4 u_mx_specular;       // rgb: specular color, a: specular factor
+uniform float u_mx_ior;
+uniform vec4 u_mx_sheen;          // rgb: sheen color, a: sheen roughness
+uniform float u_mx_transmission;  // transmission factor
+uniform vec4 u_mx_attenuation;    // rgb: attenuation color, a: attenuation distance (0: none)
+uniform float u_mx_thickness;     // thickness factor, local units
+#ifdef TRANSMISSION
+uniform sampler2D u_mx_background;  // the opaque frame (display values, mipmapped), unit MX_BACKGROUND_UNIT
+uniform mat4 u_model_view;          // pbr.vert's; here for the model scale of the thickness
+layout(std140) uniform Camera {
+  mat4 u_projection;
+};
+#endif
+
+struct MaterialLayers {
+  vec3 base_color;
+  float metallic;
+  float roughness;      // perceptual, clamped
+  float a2;             // roughness^4
+  vec3 c_diff;          // base color * (1 - metallic)
+  vec3 f0_dielectric;   // KHR_materials_specular / ior
+  float specular_weight;
+  float clearcoat;
+  float clearcoat_roughness;
+  float clearcoat_a2;
+  vec3 clearcoat_normal;
+  vec3 sheen_color;
+  float sheen_roughness;
+  float transmission;
+  float thickness;      // eye-space units
+  vec4 attenuation;     // rgb color, a distance (0: no attenuation)
+};
+
+bool mx_has(int slot) { return (u_mx_texture_mask & (1 << slot)) != 0; }
+
+vec4 mx_sample(int slot) {
+#ifdef HAS_UV
+  vec2 uv = u_mx_uv_set[slot] == 1 ? v_uv1 : v_uv0;
+  return texture(u_mx_texture[slot], (u_mx_uv_transform[slot] * vec3(uv, 1.0)).xy);
+#else
+  return vec4(1.0);
+#endif
+}
+
+float mx_max3(vec3 c) { return max(c.r, max(c.g, c.b)); }
+
+// The clearcoat's own normal: its map in the geometric tangent frame, else the geometric normal
+// (the spec: not the base layer's normal map).
+vec3 mx_clearcoat_normal(vec3 n_shading) {
+  vec3 ng = normalize(v_normal);
+  if (u_double_sided && !gl_FrontFacing) ng = -ng;
+#ifdef HAS_TANGENTS
+  if (mx_has(MX_CLEARCOAT_NORMAL)) {
+    vec3 t = v_tangent.xyz - ng * dot(ng, v_tangent.xyz);
+    if (dot(t, t) > 1e-30) {
+      t = normalize(t);
+      vec3 b = cross(ng, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+      vec3 tn = mx_sample(MX_CLEARCOAT_NORMAL).xyz * 2.0 - 1.0;
+      tn.xy *= u_mx_clearcoat.z;
+      vec3 nn = mat3(t, b, ng) * tn;
+      if (dot(nn, nn) > 1e-30) return normalize(nn);
+    }
+  }
+#endif
+  return ng;
+}
+
+MaterialLayers materials_inputs(vec4 base, float metallic, float roughness, vec3 n, vec3 v) {
+  MaterialLayers m;
+  m.base_color = base.rgb;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  m.a2 = roughness * roughness * roughness * roughness;
+  m.c_diff = base.rgb * (1.0 - metallic);
+  m.f0_dielectric = vec3(0.04);
+  m.specular_weight = 1.0;
+#ifdef SPECULAR_IOR
+  float r = (u_mx_ior - 1.0) / (u_mx_ior + 1.0);
+  vec3 specular_color = u_mx_specular.rgb;
+  if (mx_has(MX_SPECULAR_COLOR)) specular_color *= mx_sample(MX_SPECULAR_COLOR).rgb;
+  m.f0_dielectric = min(vec3(r * r) * specular_color, vec3(1.0));
+  m.specular_weight = u_mx_specular.a * (mx_has(MX_SPECULAR) ? mx_sample(MX_SPECULAR).a : 1.0);
+#endif
+  m.clearcoat = 0.0;
+  m.clearcoat_roughness = 0.045;
+  m.clearcoat_a2 = 0.0;
+  m.clearcoat_normal = n;
+#ifdef CLEARCOAT
+  m.clearcoat = u_mx_clearcoat.x * (mx_has(MX_CLEARCOAT) ? mx_sample(MX_CLEARCOAT).r : 1.0);
+  float ccr = u_mx_clearcoat.y * (mx_has(MX_CLEARCOAT_ROUGHNESS) ? mx_sample(MX_CLEARCOAT_ROUGHNESS).g : 1.0);
+  m.clearcoat_roughness = clamp(ccr, 0.045, 1.0);  // the base layer's floor, for the same aliasing reason
+  m.clearcoat_a2 = m.clearcoat_roughness * m.clearcoat_roughness * m.clearcoat_roughness * m.clearcoat_roughness;
+  m.clearcoat_normal = mx_clearcoat_normal(n);
+#endif
+  m.sheen_color = vec3(0.0);
+  m.sheen_roughness = 0.0;
+#ifdef SHEEN
+  m.sheen_color = u_mx_sheen.rgb * (mx_has(MX_SHEEN_COLOR) ? mx_sample(MX_SHEEN_COLOR).rgb : vec3(1.0));
+  m.sheen_roughness = clamp(u_mx_sheen.a * (mx_has(MX_SHEEN_ROUGHNESS) ? mx_sample(MX_SHEEN_ROUGHNESS).a : 1.0),
+                            0.07, 1.0);  // below 0.07 sin^(1/r) underflows in float
+#endif
+  m.transmission = 0.0;
+  m.thickness = 0.0;
+  m.attenuation = vec4(1.0, 1.0, 1.0, 0.0);
+#ifdef TRANSMISSION
+  m.transmission = u_mx_transmission * (mx_has(MX_TRANSMISSION) ? mx_sample(MX_TRANSMISSION).r : 1.0);
+#ifdef VOLUME
+  float scale = length(u_model_view[0].xyz);  // uniform scale assumed, as the spec's thickness is
+  m.thickness = u_mx_thickness * (mx_has(MX_THICKNESS) ? mx_sample(MX_THICKNESS).g : 1.0) * scale;
+  m.attenuation = u_mx_attenuation;
+#endif
+#endif
+  return m;
+}
+
+vec3 mx_fresnel(vec3 f0, vec3 f90, float v_dot_h) {
+  float x = 1.0 - v_dot_h;
+  float x2 = x * x;
+  return f0 + (f90 - f0) * (x2 * x2 * x);
+}
+
+// Charlie sheen distribution (Estevez & Kulla 2017), alpha = sheen roughness^2.
+float mx_charlie(float n_dot_h, float sheen_roughness) {
+  float inv_alpha = 1.0 / max(sheen_roughness * sheen_roughness, 1e-4);
+  float sin2 = max(1.0 - n_dot_h * n_dot_h, 0.0);
+  return (2.0 + inv_alpha) * pow(sin2, 0.5 * inv_alpha) / (2.0 * PI);
+}
+
+// The Charlie lobe's visibility with Estevez & Kulla's fit of its lambda (as the Khronos Sample
+// Viewer's V_Sheen).
+float mx_sheen_lambda_fit(float x, float alpha) {
+  float t = (1.0 - alpha) * (1.0 - alpha);
+  float a = mix(21.5473, 25.3245, t), b = mix(3.82987, 3.32435, t), c = mix(0.19823, 0.16801, t);
+  float d = mix(-1.97760, -1.27393, t), e = mix(-4.32054, -4.85967, t);
+  return a / (1.0 + b * pow(x, c)) + d * x + e;
+}
+float mx_sheen_lambda(float cos_theta, float alpha) {
+  return cos_theta < 0.5 ? exp(mx_sheen_lambda_fit(cos_theta, alpha))
+                         : exp(2.0 * mx_sheen_lambda_fit(0.5, alpha) - mx_sheen_lambda_fit(1.0 - cos_theta, alpha));
+}
+float mx_sheen_visibility(float n_dot_l, float n_dot_v, float sheen_roughness) {
+  float alpha = sheen_roughness * sheen_roughness;
+  float lambdas = 1.0 + mx_sheen_lambda(n_dot_v, alpha) + mx_sheen_lambda(n_dot_l, alpha);
+  return clamp(1.0 / (lambdas * 4.0 * n_dot_v * n_dot_l), 0.0, 1.0);
+}
+
+// Directional albedo E(n.v, roughness) of that lobe, its numerical integral tabulated by
+// scripts/sheen-albedo-table.py (rows n.v = 0.02, 1/8 .. 1, columns roughness 0.07 .. 1 in 8 steps),
+// read bilinearly: the base layer under the sheen is scaled by 1 - max(sheen color) * E.
+const float MX_SHEEN_E[72] = float[72](
+    1.3581, 0.9029, 0.7289, 0.6863, 0.7009, 0.7368, 0.7656, 0.7602,
+    0.2576, 0.4707, 0.4807, 0.5069, 0.5525, 0.6032, 0.6400, 0.6433,
+    0.0186, 0.2081, 0.2918, 0.3526, 0.4146, 0.4743, 0.5180, 0.5300,
+    0.0007, 0.0892, 0.1786, 0.2483, 0.3130, 0.3723, 0.4171, 0.4347,
+    0.0000, 0.0348, 0.1060, 0.1727, 0.2354, 0.2921, 0.3355, 0.3564,
+    0.0000, 0.0116, 0.0598, 0.1178, 0.1760, 0.2295, 0.2717, 0.2950,
+    0.0000, 0.0030, 0.0306, 0.0769, 0.1290, 0.1790, 0.2200, 0.2455,
+    0.0000, 0.0004, 0.0126, 0.0450, 0.0892, 0.1352, 0.1750, 0.2024,
+    0.0000, 0.0000, 0.0026, 0.0201, 0.0545, 0.0960, 0.1348, 0.1638);
+float mx_sheen_albedo(float n_dot_v, float sheen_roughness) {
+  float fy = clamp(n_dot_v * 8.0, 0.0, 8.0);  // row 0 is n.v 0.02: close enough to 0 for a table this coarse
+  float fx = clamp((sheen_roughness - 0.07) / (0.93 / 7.0), 0.0, 7.0);
+  int y0 = min(int(fy), 7), x0 = min(int(fx), 6);
+  float ty = fy - float(y0), tx = fx - float(x0);
+  float top = mix(MX_SHEEN_E[y0 * 8 + x0], MX_SHEEN_E[y0 * 8 + x0 + 1], tx);
+  float bottom = mix(MX_SHEEN_E[(y0 + 1) * 8 + x0], MX_SHEEN_E[(y0 + 1) * 8 + x0 + 1], tx);
+  return min(mix(top, bottom, ty), 1.0);
+}
+
+float mx_ior_roughness(float roughness, float ior) { return roughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0); }
+
+// The base layer (diffuse + specular, dielectric and metal mixed) and the transmission of one light.
+vec3 mx_base_lobe(MaterialLayers m, vec3 n, vec3 v, vec3 l, float n_dot_v) {
+  float n_dot_l = dot(n, l);
+  vec3 h = normalize(l + v);
+  float v_dot_h = max(dot(v, h), 0.0);
+  vec3 dielectric_f = mx_fresnel(m.f0_dielectric * m.specular_weight, vec3(m.specular_weight), v_dot_h);
+  vec3 metal_f = mx_fresnel(m.base_color, vec3(1.0), v_dot_h);
+  vec3 diffuse = vec3(0.0);
+  vec3 specular = vec3(0.0);
+  if (n_dot_l > 0.0) {
+    diffuse = m.base_color * (n_dot_l / PI);
+    float ds = distribution_ggx(max(dot(n, h), 0.0), m.a2) * visibility_smith(n_dot_l, n_dot_v, m.a2);
+    specular = vec3(ds * n_dot_l);
+  }
+#ifdef TRANSMISSION
+  // Light from behind the surface, refracted toward the eye: the GGX lobe mirrored to the front
+  // (the Khronos Sample Viewer's thin-surface approximation), tinted by the base color.
+  vec3 l_mirror = normalize(l - 2.0 * n * dot(l, n));
+  vec3 ht = normalize(l_mirror + v);
+  float ta = mx_ior_roughness(m.roughness, u_mx_ior);
+  float ta2 = max(ta * ta * ta * ta, 1e-6);
+  float transmitted = distribution_ggx(max(dot(n, ht), 0.0), ta2) *
+                      visibility_smith(max(dot(n, l_mirror), 0.0), n_dot_v, ta2) * max(-n_dot_l, 0.0);
+  diffuse = mix(diffuse, m.base_color * transmitted, m.transmission);
+#endif
+  vec3 dielectric = mix(diffuse, specular, dielectric_f);
+  vec3 metal = metal_f * specular;
+  return mix(dielectric, metal, m.metallic);
+}
+
+vec3 materials_punctual(MaterialLayers m, vec3 n, vec3 v, vec3 l, vec3 radiance) {
+  float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
+  vec3 color = mx_base_lobe(m, n, v, l, n_dot_v);
+  float n_dot_l = max(dot(n, l), 0.0);
+#ifdef SHEEN
+  if (n_dot_l > 0.0) {
+    float sheen_max = mx_max3(m.sheen_color);
+    float scaling = min(1.0 - sheen_max * mx_sheen_albedo(n_dot_v, m.sheen_roughness),
+                        1.0 - sheen_max * mx_sheen_albedo(n_dot_l, m.sheen_roughness));
+    vec3 h = normalize(l + v);
+    vec3 sheen = m.sheen_color * (mx_charlie(max(dot(n, h), 0.0), m.sheen_roughness) *
+                                  mx_sheen_visibility(n_dot_l, n_dot_v, m.sheen_roughness) * n_dot_l);
+    color = color * scaling + sheen;
+  }
+#endif
+#ifdef CLEARCOAT
+  vec3 nc = m.clearcoat_normal;
+  float nc_dot_v = clamp(dot(nc, v), 1e-4, 1.0);
+  float nc_dot_l = dot(nc, l);
+  vec3 coat = vec3(0.0);
+  if (nc_dot_l > 0.0) {
+    vec3 h = normalize(l + v);
+    vec3 f = mx_fresnel(vec3(0.04), vec3(1.0), max(dot(v, h), 0.0));
+    coat = f * (distribution_ggx(max(dot(nc, h), 0.0), m.clearcoat_a2) *
+                visibility_smith(nc_dot_l, nc_dot_v, m.clearcoat_a2) * nc_dot_l);
+  }
+  vec3 coat_f = mx_fresnel(vec3(0.04), vec3(1.0), nc_dot_v);
+  color = color * (1.0 - m.clearcoat * coat_f) + m.clearcoat * coat;
+#endif
+  return color * radiance;
+}
+
+// Environment light as the layers see it. diffuse: irradiance / pi about n (what a white Lambert
+// surface reflects); specular: radiance prefiltered at the base roughness along reflect(-v, n);
+// clearcoat: the same at the clearcoat roughness along reflect(-v, clearcoat_normal); sheen: the
+// radiance the sheen lobe gathers (the diffuse term is a fair stand-in for a cloth lobe this broad);
+// transmitted: radiance arriving through the surface along the refracted ray
+// (materials_transmitted samples the opaque frame for it).
+struct AmbientLight {
+  vec3 diffuse;
+  vec3 specular;
+  vec3 clearcoat;
+  vec3 sheen;
+  vec3 transmitted;
+};
+
+#ifdef TRANSMISSION
+vec3 srgb_decode(vec3 c) {
+  return mix(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, lessThanEqual(c, vec3(0.04045)));
+}
+
+// The opaque scene behind the surface: the refracted ray leaves the volume after `thickness`, its
+// exit point is projected into the captured frame, read at a level blurred by the roughness, and
+// attenuated by Beer's law over the distance travelled. The frame holds display values: decoded
+// from sRGB and divided by the exposure, which is the linear radiance wherever the tone mapper is
+// near the identity (PBR Neutral below 0.76), compressed highlights stay compressed.
+vec3 materials_transmitted(MaterialLayers m, vec3 n, vec3 v) {
+  vec3 ray = refract(-v, n, 1.0 / max(u_mx_ior, 1.0)) * m.thickness;
+  vec4 clip = u_projection * vec4(v_position + ray, 1.0);
+  vec2 uv = clip.w > 0.0 ? clip.xy / clip.w * 0.5 + 0.5 : gl_FragCoord.xy / vec2(textureSize(u_mx_background, 0));
+  float lod = log2(float(textureSize(u_mx_background, 0).x)) * mx_ior_roughness(m.roughness, u_mx_ior);
+  vec3 behind = srgb_decode(textureLod(u_mx_background, uv, lod).rgb) / max(u_exposure, 1e-6);
+  if (m.attenuation.a > 0.0) behind *= pow(m.attenuation.rgb, vec3(length(ray) / m.attenuation.a));
+  return behind;
+}
+#endif
+
+vec3 materials_ambient(MaterialLayers m, vec3 n, vec3 v, AmbientLight a) {
+  float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
+  vec2 env = environment_brdf(m.roughness, n_dot_v);
+  vec3 dielectric_spec = (m.f0_dielectric * m.specular_weight * env.x + m.specular_weight * env.y);
+  vec3 metal_spec = m.base_color * env.x + env.y;
+  vec3 diffuse = m.base_color * a.diffuse;
+#ifdef TRANSMISSION
+  diffuse = mix(diffuse, m.base_color * a.transmitted, m.transmission);
+#endif
+  vec3 dielectric = diffuse * (1.0 - dielectric_spec) + a.specular * dielectric_spec;
+  vec3 color = mix(dielectric, a.specular * metal_spec, m.metallic);
+#ifdef SHEEN
+  float e = mx_sheen_albedo(n_dot_v, m.sheen_roughness);
+  color = color * (1.0 - mx_max3(m.sheen_color) * e) + m.sheen_color * a.sheen * e;
+#endif
+#ifdef CLEARCOAT
+  float nc_dot_v = clamp(dot(m.clearcoat_normal, v), 1e-4, 1.0);
+  vec2 cenv = environment_brdf(m.clearcoat_roughness, nc_dot_v);
+  vec3 coat_f = mx_fresnel(vec3(0.04), vec3(1.0), nc_dot_v);
+  color = color * (1.0 - m.clearcoat * coat_f) + m.clearcoat * a.clearcoat * (0.04 * cenv.x + cenv.y);
+#endif
+  return color;
+}
+
+// pbr.frag's hemisphere fill as AmbientLight: sky above, ground below, the reflections seeing the
+// horizon sharp when smooth and spread when rough.
+vec3 mx_hemisphere(vec3 dir, float width, vec3 up) {
+  return mix(u_ground.rgb, u_sky.rgb, clamp(0.5 + 0.5 * dot(dir, up) / width, 0.0, 1.0));
+}
+
+AmbientLight materials_hemisphere(MaterialLayers m, vec3 n, vec3 v) {
+  vec3 up = u_up.xyz;
+  AmbientLight a;
+  a.diffuse = mix(u_ground.rgb, u_sky.rgb, 0.5 + 0.5 * dot(n, up));
+  a.specular = mx_hemisphere(reflect(-v, n), mix(0.05, 1.0, m.roughness), up);
+  a.clearcoat = mx_hemisphere(reflect(-v, m.clearcoat_normal), mix(0.05, 1.0, m.clearcoat_roughness), up);
+  a.sheen = a.diffuse;
+  a.transmitted = vec3(0.0);
+#ifdef TRANSMISSION
+  a.transmitted = materials_transmitted(m, n, v);
+#endif
+  return a;
+}
+
+#endif  // MATERIAL_EXTENSIONS
