@@ -1,6 +1,6 @@
 // KHR_materials_* lobes of the PBR fragment shader, included by pbr.frag, compiled only into variants
 // whose material uses an extension (MATERIAL_EXTENSIONS and one define per extension: CLEARCOAT,
-// SHEEN, SPECULAR_IOR, TRANSMISSION, VOLUME; pbr_program.cpp's kFeatureNames). docs/materials.md
+// SHEEN, SPECULAR_IOR, TRANSMISSION, VOLUME, IRIDESCENCE; pbr_program.cpp's kFeatureNames). docs/materials.md
 // lists each extension and its approximation. Uses pbr.frag's helpers (distribution_ggx,
 // visibility_smith, environment_brdf, slot_uv's UV inputs) and u_exposure.
 //
@@ -25,6 +25,8 @@ const int MX_SHEEN_COLOR = 5;          // RGB, sRGB
 const int MX_SHEEN_ROUGHNESS = 6;      // A
 const int MX_TRANSMISSION = 7;         // R
 const int MX_THICKNESS = 8;            // G
+const int MX_IRIDESCENCE = 9;          // R
+const int MX_IRIDESCENCE_THICKNESS = 10;  // G
 
 uniform sampler2D u_mx_texture[MX_SLOT_COUNT];
 uniform mat3 u_mx_uv_transform[MX_SLOT_COUNT];
@@ -37,6 +39,7 @@ uniform vec4 u_mx_sheen;          // rgb: sheen color, a: sheen roughness
 uniform float u_mx_transmission;  // transmission factor
 uniform vec4 u_mx_attenuation;    // rgb: attenuation color, a: attenuation distance (0: none)
 uniform float u_mx_thickness;     // thickness factor, local units
+uniform vec4 u_mx_iridescence;    // factor, film ior, thickness minimum, maximum (nm)
 #ifdef TRANSMISSION
 uniform sampler2D u_mx_background;  // the opaque frame (display values, mipmapped), unit MX_BACKGROUND_UNIT
 uniform mat4 u_model_view;          // pbr.vert's; here for the model scale of the thickness
@@ -62,17 +65,28 @@ struct MaterialLayers {
   float transmission;
   float thickness;      // eye-space units
   vec4 attenuation;     // rgb color, a distance (0: no attenuation)
+  float iridescence;
+  vec3 iridescence_dielectric;  // thin-film Fresnel at n.v over the dielectric F0
+  vec3 iridescence_metal;       // ... and over the base color
 };
 
 bool mx_has(int slot) { return (u_mx_texture_mask & (1 << slot)) != 0; }
 
-vec4 mx_sample(int slot) {
 #ifdef HAS_UV
+vec2 mx_uv(int slot) {
   vec2 uv = u_mx_uv_set[slot] == 1 ? v_uv1 : v_uv0;
-  return texture(u_mx_texture[slot], (u_mx_uv_transform[slot] * vec3(uv, 1.0)).xy);
+  return (u_mx_uv_transform[slot] * vec3(uv, 1.0)).xy;
+}
+// A macro, not a function: GLSL 3.30 indexes sampler arrays only with constant expressions.
+#define mx_sample(slot) texture(u_mx_texture[slot], mx_uv(slot))
 #else
-  return vec4(1.0);
+#define mx_sample(slot) vec4(1.0)
 #endif
+
+vec3 mx_fresnel(vec3 f0, vec3 f90, float v_dot_h) {
+  float x = 1.0 - v_dot_h;
+  float x2 = x * x;
+  return f0 + (f90 - f0) * (x2 * x2 * x);
 }
 
 float mx_max3(vec3 c) { return max(c.r, max(c.g, c.b)); }
@@ -97,6 +111,56 @@ vec3 mx_clearcoat_normal(vec3 n_shading) {
 #endif
   return ng;
 }
+
+#ifdef IRIDESCENCE
+// Thin-film interference (Belcour & Barla 2017, "A Practical Extension to Microfacet Theory for the
+// Modeling of Varying Iridescence"), the formulation the KHR_materials_iridescence spec and the
+// Khronos Sample Viewer use: Airy summation of two orders, the XYZ sensitivity in Fourier space.
+vec3 mx_sensitivity(float opd, vec3 shift) {
+  float phase = 2.0 * PI * opd * 1.0e-9;
+  const vec3 val = vec3(5.4856e-13, 4.4201e-13, 5.2481e-13);
+  const vec3 pos = vec3(1.6810e+06, 1.7953e+06, 2.2084e+06);
+  const vec3 var = vec3(4.3278e+09, 9.3046e+09, 6.6121e+09);
+  vec3 xyz = val * sqrt(2.0 * PI * var) * cos(pos * phase + shift) * exp(-phase * phase * var);
+  xyz.x += 9.7470e-14 * sqrt(2.0 * PI * 4.5282e+09) * cos(2.2399e+06 * phase + shift.x) *
+           exp(-4.5282e+09 * phase * phase);
+  xyz /= 1.0685e-7;
+  const mat3 xyz_to_rec709 = mat3(3.2404542, -0.9692660, 0.0556434, -1.5371385, 1.8760108, -0.2040259,
+                                  -0.4985314, 0.0415560, 1.0572252);
+  return xyz_to_rec709 * xyz;
+}
+
+vec3 mx_iridescence(float eta2, float cos1, float thickness, vec3 base_f0) {
+  // The film fades to the outside medium (air) as its thickness goes to 0.
+  float film_ior = mix(1.0, eta2, smoothstep(0.0, 0.03, thickness));
+  float sin2_sq = (1.0 / film_ior) * (1.0 / film_ior) * (1.0 - cos1 * cos1);
+  float cos2_sq = 1.0 - sin2_sq;
+  if (cos2_sq < 0.0) return vec3(1.0);  // total internal reflection
+  float cos2 = sqrt(cos2_sq);
+  float r0 = (film_ior - 1.0) / (film_ior + 1.0);
+  float r12 = mx_fresnel(vec3(r0 * r0), vec3(1.0), cos1).x;
+  float t121 = 1.0 - r12;
+  float phi12 = film_ior < 1.0 ? PI : 0.0;
+  float phi21 = PI - phi12;
+  vec3 sqrt_f0 = sqrt(clamp(base_f0, 0.0, 0.9999));
+  vec3 base_ior = (1.0 + sqrt_f0) / (1.0 - sqrt_f0);
+  vec3 r1 = (base_ior - film_ior) / (base_ior + film_ior);
+  vec3 r23 = mx_fresnel(r1 * r1, vec3(1.0), cos2);
+  vec3 phi23 = mix(vec3(0.0), vec3(PI), lessThan(base_ior, vec3(film_ior)));
+  float opd = 2.0 * film_ior * thickness * cos2;
+  vec3 phi = vec3(phi21) + phi23;
+  vec3 r123 = clamp(r12 * r23, 1e-5, 0.9999);
+  vec3 sqrt_r123 = sqrt(r123);
+  vec3 rs = t121 * t121 * r23 / (1.0 - r123);
+  vec3 result = r12 + rs;
+  vec3 cm = rs - t121;
+  for (int m = 1; m <= 2; ++m) {
+    cm *= sqrt_r123;
+    result += cm * 2.0 * mx_sensitivity(float(m) * opd, float(m) * phi);
+  }
+  return max(result, vec3(0.0));
+}
+#endif
 
 MaterialLayers materials_inputs(vec4 base, float metallic, float roughness, vec3 n, vec3 v) {
   MaterialLayers m;
@@ -143,14 +207,21 @@ MaterialLayers materials_inputs(vec4 base, float metallic, float roughness, vec3
   m.attenuation = u_mx_attenuation;
 #endif
 #endif
+  m.iridescence = 0.0;
+  m.iridescence_dielectric = vec3(0.0);
+  m.iridescence_metal = vec3(0.0);
+#ifdef IRIDESCENCE
+  m.iridescence = u_mx_iridescence.x * (mx_has(MX_IRIDESCENCE) ? mx_sample(MX_IRIDESCENCE).r : 1.0);
+  float film = mx_has(MX_IRIDESCENCE_THICKNESS)
+                   ? mix(u_mx_iridescence.z, u_mx_iridescence.w, mx_sample(MX_IRIDESCENCE_THICKNESS).g)
+                   : u_mx_iridescence.w;
+  float n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
+  m.iridescence_dielectric = mx_iridescence(u_mx_iridescence.y, n_dot_v, film, m.f0_dielectric);
+  m.iridescence_metal = mx_iridescence(u_mx_iridescence.y, n_dot_v, film, base.rgb);
+#endif
   return m;
 }
 
-vec3 mx_fresnel(vec3 f0, vec3 f90, float v_dot_h) {
-  float x = 1.0 - v_dot_h;
-  float x2 = x * x;
-  return f0 + (f90 - f0) * (x2 * x2 * x);
-}
 
 // Charlie sheen distribution (Estevez & Kulla 2017), alpha = sheen roughness^2.
 float mx_charlie(float n_dot_h, float sheen_roughness) {
@@ -209,6 +280,10 @@ vec3 mx_base_lobe(MaterialLayers m, vec3 n, vec3 v, vec3 l, float n_dot_v) {
   float v_dot_h = max(dot(v, h), 0.0);
   vec3 dielectric_f = mx_fresnel(m.f0_dielectric * m.specular_weight, vec3(m.specular_weight), v_dot_h);
   vec3 metal_f = mx_fresnel(m.base_color, vec3(1.0), v_dot_h);
+#ifdef IRIDESCENCE
+  dielectric_f = mix(dielectric_f, m.iridescence_dielectric * m.specular_weight, m.iridescence);
+  metal_f = mix(metal_f, m.iridescence_metal, m.iridescence);
+#endif
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   if (n_dot_l > 0.0) {
@@ -304,6 +379,12 @@ vec3 materials_ambient(MaterialLayers m, vec3 n, vec3 v, AmbientLight a) {
   vec2 env = environment_brdf(m.roughness, n_dot_v);
   vec3 dielectric_spec = (m.f0_dielectric * m.specular_weight * env.x + m.specular_weight * env.y);
   vec3 metal_spec = m.base_color * env.x + env.y;
+#ifdef IRIDESCENCE
+  // The thin film replaces the Fresnel term (env.x + env.y: the lobe's albedo at F = 1).
+  dielectric_spec = mix(dielectric_spec, m.iridescence_dielectric * m.specular_weight * (env.x + env.y),
+                        m.iridescence);
+  metal_spec = mix(metal_spec, m.iridescence_metal * (env.x + env.y), m.iridescence);
+#endif
   vec3 diffuse = m.base_color * a.diffuse;
 #ifdef TRANSMISSION
   diffuse = mix(diffuse, m.base_color * a.transmitted, m.transmission);

@@ -30,7 +30,7 @@ Scenes (+Y up, meters; the "front" of every test wall faces +Z):
   light_point, light_spot, light_directional   one KHR_lights_punctual light each over the same set
   hierarchy            nested TRS and matrix nodes, instancing, negative scale (one and two axes)
   material_layers      KHR_materials_clearcoat (factor, roughness, texture), _specular (factor, color,
-                       texture), _ior and _sheen on spheres beside core references, one sun
+                       texture), _ior, _sheen and _iridescence on spheres beside core references, one sun
   material_layers-no-clearcoat   the same with the clearcoat extension removed (sensitivity variant)
   transmission         KHR_materials_transmission + _volume: smooth, rough and thin glass, tinted
                        attenuation through thickness, in front of a checker wall
@@ -738,7 +738,7 @@ def scene_material_layers(clearcoat=True):
     g = Gltf("material_layers" if clearcoat else "material_layers without clearcoat")
     ground(g)
     wall = g.material("matte wall", baseColorFactor=[0.35, 0.4, 0.45, 1.0], metallicFactor=0.0, roughnessFactor=1.0)
-    g.node("wall", g.mesh("wall", quad((0, 2.0, -1.2), X, Y, 10.0, 4.0), wall))
+    g.node("wall", g.mesh("wall", quad((0, 2.0, -1.4), X, Y, 14.0, 4.0), wall))
     mask = g.texture("stripes", 16, 16, stripes, {"magFilter": NEAREST, "minFilter": LINEAR_MIPMAP_LINEAR})
     tint = g.texture("specular tint", 16, 16, checker(2, 8, (1.0, 0.3, 0.2, 1), (0.2, 0.5, 1.0, 1)),
                      {"magFilter": NEAREST, "minFilter": LINEAR_MIPMAP_LINEAR})
@@ -747,21 +747,32 @@ def scene_material_layers(clearcoat=True):
     coat_striped = {"clearcoatFactor": 1.0, "clearcoatTexture": {"index": mask}, "clearcoatRoughnessFactor": 0.3}
     blue = dict(baseColorFactor=[0.05, 0.08, 0.3, 1.0], metallicFactor=0.0, roughnessFactor=0.9)
     rows = [
-        # Back row: the base red, coated smooth, coated in stripes, and the base without any coat.
-        ("red, no coat", dict(red), (-3.0, 1.1)),
-        ("red, clearcoat", dict(red, extensions={"KHR_materials_clearcoat": coat}), (-1.0, 1.1)),
-        ("red, striped clearcoat", dict(red, extensions={"KHR_materials_clearcoat": coat_striped}), (1.0, 1.1)),
+        # Back row (z -0.5): the base red, coated smooth, coated in stripes, a coated metal, sheen.
+        ("red, no coat", dict(red), (-5.0, -0.5)),
+        ("red, clearcoat", dict(red, extensions={"KHR_materials_clearcoat": coat}), (-3.0, -0.5)),
+        ("red, striped clearcoat", dict(red, extensions={"KHR_materials_clearcoat": coat_striped}), (-1.0, -0.5)),
         ("gold, clearcoat", dict(baseColorFactor=[1.0, 0.78, 0.34, 1.0], metallicFactor=1.0, roughnessFactor=0.5,
-                                 extensions={"KHR_materials_clearcoat": coat}), (3.0, 1.1)),
-        # Front row: specular off, specular tinted by a texture, ior 2.4 (a diamond's F0 0.17), sheen.
+                                 extensions={"KHR_materials_clearcoat": coat}), (1.0, -0.5)),
+        # Front row (z 1), between them: specular off, specular tinted by a texture, ior 2.4 (a
+        # diamond's F0 0.17), then thin-film iridescence over a dark dielectric and, film thickness by
+        # texture, over a metal.
         ("red, specular 0", dict(red, roughnessFactor=0.3,
-                                 extensions={"KHR_materials_specular": {"specularFactor": 0.0}}), (-3.0, -0.3)),
+                                 extensions={"KHR_materials_specular": {"specularFactor": 0.0}}), (-4.0, 1.0)),
         ("red, specular color texture", dict(red, roughnessFactor=0.3, extensions={"KHR_materials_specular": {
             "specularColorFactor": [1.0, 1.0, 1.0], "specularColorTexture": {"index": tint},
-            "specularTexture": {"index": mask}}}), (-1.0, -0.3)),
-        ("red, ior 2.4", dict(red, roughnessFactor=0.3, extensions={"KHR_materials_ior": {"ior": 2.4}}), (1.0, -0.3)),
+            "specularTexture": {"index": mask}}}), (-2.0, 1.0)),
+        ("red, ior 2.4", dict(red, roughnessFactor=0.3, extensions={"KHR_materials_ior": {"ior": 2.4}}), (0.0, 1.0)),
         ("blue, sheen", dict(blue, extensions={"KHR_materials_sheen": {
-            "sheenColorFactor": [1.0, 0.85, 0.6], "sheenRoughnessFactor": 0.5}}), (3.0, -0.3)),
+            "sheenColorFactor": [1.0, 0.85, 0.6], "sheenRoughnessFactor": 0.5}}), (3.0, -0.5)),
+        ("black, iridescence", dict(baseColorFactor=[0.02, 0.02, 0.02, 1.0], metallicFactor=0.0, roughnessFactor=0.25,
+                                    extensions={"KHR_materials_iridescence": {
+                                        "iridescenceFactor": 1.0, "iridescenceIor": 1.5,
+                                        "iridescenceThicknessMaximum": 550}}), (2.0, 1.0)),
+        ("silver, iridescence thickness texture", dict(
+            baseColorFactor=[0.9, 0.9, 0.9, 1.0], metallicFactor=1.0, roughnessFactor=0.3,
+            extensions={"KHR_materials_iridescence": {
+                "iridescenceFactor": 1.0, "iridescenceThicknessTexture": {"index": mask},
+                "iridescenceThicknessMinimum": 200, "iridescenceThicknessMaximum": 800}}), (4.0, 1.0)),
     ]
     ball, meshes = sphere((0, 0, 0), 0.6, rings=24, segments=36), {}
     for name, fields, (x, z) in rows:
@@ -785,7 +796,7 @@ def scene_transmission(transmission=True):
     glass = dict(baseColorFactor=[1.0, 1.0, 1.0, 1.0], metallicFactor=0.0, roughnessFactor=0.0)
     items = [
         ("clear glass ball", dict(glass), {"transmissionFactor": 1.0},
-         {"thicknessFactor": 1.2}, (-2.4, 0.6, 0.0), sphere((0, 0, 0), 0.6, rings=24, segments=36)),
+         {"thicknessFactor": 0.3}, (-2.4, 0.6, 0.0), sphere((0, 0, 0), 0.6, rings=24, segments=36)),
         ("green glass ball", dict(glass), {"transmissionFactor": 1.0},
          {"thicknessFactor": 1.2, "attenuationColor": [0.2, 0.8, 0.3], "attenuationDistance": 0.5},
          (0.0, 0.6, 0.0), sphere((0, 0, 0), 0.6, rings=24, segments=36)),

@@ -84,9 +84,9 @@ struct RenderPlan {
 Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
-  LoadOptions load{options.scene_index, options.fps, options.quiet, arguments->arc_length,
-                   options.allow_outside_links, double(arguments->size.width) / arguments->size.height};
-  load.variant = options.variant;
+  const LoadOptions load{options.scene_index, options.fps, options.quiet, arguments->arc_length,
+                         options.allow_outside_links, double(arguments->size.width) / arguments->size.height,
+                         options.variant};
   auto inputs = load_inputs(arguments->files, load);
   if (!inputs) return fail(inputs.error());
   auto job = select_frames(options.frames, inputs->frame_count);

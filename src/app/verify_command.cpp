@@ -74,8 +74,8 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std
   auto arguments = check_arguments({o.inputs, size, "grey", false, ""});
   // The job's aspect: an orbit of a scene alone is framed for the size it was rendered at.
   const double aspect = double(record.width) / record.height;
-  auto inputs = arguments ? load_inputs(arguments->files, {o.scene_index, record.fps, true, std::nullopt, false, aspect})
-                          : Result<LoadedInputs>(fail(arguments.error()));
+  const LoadOptions load{o.scene_index, record.fps, true, std::nullopt, false, aspect, ""};
+  auto inputs = arguments ? load_inputs(arguments->files, load) : Result<LoadedInputs>(fail(arguments.error()));
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;

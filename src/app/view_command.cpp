@@ -88,9 +88,9 @@ int run_view(const ViewOptions& options) {
     }
     script = std::move(*loaded);
   }
-  LoadOptions load{options.scene_index, options.fps, false, arguments->arc_length,
-                   options.allow_outside_links, double(arguments->size.width) / arguments->size.height};
-  load.variant = options.variant;
+  const LoadOptions load{options.scene_index, options.fps, false, arguments->arc_length,
+                         options.allow_outside_links, double(arguments->size.width) / arguments->size.height,
+                         options.variant};
   auto inputs = load_inputs(arguments->files, load);
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";

@@ -25,6 +25,7 @@ std::array<std::pair<const TextureSlot*, bool>, pbr::kMaterialExtensionSlotCount
   // Volume is drawn only with transmission (the spec: volume alone has no effect).
   const Transmission* t = transmits(m) ? &*m.transmission : nullptr;
   const Volume* v = t != nullptr && m.volume ? &*m.volume : nullptr;
+  const Iridescence* i = m.iridescence ? &*m.iridescence : nullptr;
   return {{{c ? &c->texture : &kNone, false},
            {c ? &c->roughness_texture : &kNone, false},
            {c ? &c->normal_texture : &kNone, false},
@@ -33,7 +34,9 @@ std::array<std::pair<const TextureSlot*, bool>, pbr::kMaterialExtensionSlotCount
            {sh ? &sh->color_texture : &kNone, true},
            {sh ? &sh->roughness_texture : &kNone, false},
            {t ? &t->texture : &kNone, false},
-           {v ? &v->thickness_texture : &kNone, false}}};
+           {v ? &v->thickness_texture : &kNone, false},
+           {i ? &i->texture : &kNone, false},
+           {i ? &i->thickness_texture : &kNone, false}}};
 }
 
 std::uint32_t material_extension_features(const Material& m, const Primitive& p) {
@@ -46,6 +49,7 @@ std::uint32_t material_extension_features(const Material& m, const Primitive& p)
     bits |= kTransmission | kSpecularIor;  // the refraction reads the ior
     if (m.volume && (m.volume->thickness > 0.0f || m.volume->thickness_texture.present())) bits |= kVolume;
   }
+  if (m.iridescence && m.iridescence->factor > 0.0f) bits |= kIridescence;
   if (bits != 0 && any_present(material_extension_slots(m))) bits |= kExtensionTextures;
   if ((bits & kClearcoat) && m.clearcoat->normal_texture.present() && !p.tangents.empty()) bits |= kExtensionTangents;
   return bits;
@@ -63,6 +67,10 @@ GpuMaterialExtensions make_material_extensions(const Material& m, const TextureL
     g.thickness = m.volume->thickness;
     const float d = m.volume->attenuation_distance;
     g.attenuation = glm::vec4(m.volume->attenuation_color, std::isinf(d) ? 0.0f : d);
+  }
+  if (m.iridescence) {
+    const Iridescence& i = *m.iridescence;
+    g.iridescence = {i.factor, i.ior, i.thickness_min, i.thickness_max};
   }
   const auto slots = material_extension_slots(m);
   for (int k = 0; k < pbr::kMaterialExtensionSlotCount; ++k) {
@@ -85,6 +93,7 @@ MaterialExtensionUniforms find_material_extension_uniforms(const GladGLContext& 
   u.transmission = p.uniform_location("u_mx_transmission");
   u.attenuation = p.uniform_location("u_mx_attenuation");
   u.thickness = p.uniform_location("u_mx_thickness");
+  u.iridescence = p.uniform_location("u_mx_iridescence");
   u.uv_transform = p.uniform_location("u_mx_uv_transform[0]");
   u.uv_set = p.uniform_location("u_mx_uv_set[0]");
   u.texture_mask = p.uniform_location("u_mx_texture_mask");
@@ -107,6 +116,7 @@ void bind_material_extensions(const GladGLContext& gl, const MaterialExtensionUn
   gl.Uniform1f(u.transmission, m.transmission);
   gl.Uniform4fv(u.attenuation, 1, &m.attenuation.x);
   gl.Uniform1f(u.thickness, m.thickness);
+  gl.Uniform4fv(u.iridescence, 1, &m.iridescence.x);
   gl.UniformMatrix3fv(u.uv_transform, pbr::kMaterialExtensionSlotCount, GL_FALSE, &m.uv_transforms[0][0][0]);
   gl.Uniform1iv(u.uv_set, pbr::kMaterialExtensionSlotCount, m.uv_sets.data());
   gl.Uniform1i(u.texture_mask, m.texture_mask);

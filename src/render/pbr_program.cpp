@@ -28,6 +28,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kSpecularIor, "SPECULAR_IOR"},
     {kTransmission, "TRANSMISSION"},
     {kVolume, "VOLUME"},
+    {kIridescence, "IRIDESCENCE"},
     {kExtensionTangents, "HAS_TANGENTS"},
 };
 

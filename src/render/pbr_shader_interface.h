@@ -37,7 +37,8 @@ inline constexpr GLuint kStagingTextureUnit = 5;
 // the core slots and the lighting passes.
 enum MaterialExtensionSlot : int {
   kClearcoatSlot, kClearcoatRoughnessSlot, kClearcoatNormalSlot, kSpecularSlot, kSpecularColorSlot,
-  kSheenColorSlot, kSheenRoughnessSlot, kTransmissionSlot, kThicknessSlot, kMaterialExtensionSlotCount
+  kSheenColorSlot, kSheenRoughnessSlot, kTransmissionSlot, kThicknessSlot, kIridescenceSlot,
+  kIridescenceThicknessSlot, kMaterialExtensionSlotCount
 };
 inline constexpr GLuint kMaterialExtensionUnit0 = 16;
 // The copy of the opaque frame that KHR_materials_transmission refracts (after the extension slots).

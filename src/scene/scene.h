@@ -179,7 +179,7 @@ struct Material {
   std::optional<Sheen> sheen;
   std::optional<Transmission> transmission;
   std::optional<Volume> volume;            // drawn only with transmission (the spec's rule)
-  std::optional<Iridescence> iridescence;  // read, not drawn yet (the loader still warns)
+  std::optional<Iridescence> iridescence;
   std::optional<Anisotropy> anisotropy;    // read, not drawn yet (the loader still warns)
 };
 

@@ -163,7 +163,8 @@ TEST(MaterialExtensions, WrongTypesAreIgnoredWithAWarning) {
   EXPECT_FALSE(out.clearcoat->texture.present());
   EXPECT_EQ(out.specular->color, glm::vec3(1.0f));
   EXPECT_FALSE(out.sheen);
-  EXPECT_EQ(r.warnings.size(), 4u) << warnings_text(r);
+  // Three: tinygltf drops an extension whose value is not an object (sheen: 7) before we see it.
+  EXPECT_EQ(r.warnings.size(), 3u) << warnings_text(r);
 }
 
 TEST(MaterialExtensions, AMissingTextureIsAnError) {
@@ -178,14 +179,14 @@ TEST(MaterialExtensions, AMissingTextureIsAnError) {
 }
 
 TEST(MaterialExtensions, UnimplementedExtensionsStillWarn) {
-  // Iridescence and anisotropy are read (below) but not drawn: the file is told so.
+  // Anisotropy is read (below) but not drawn: the file is told so; iridescence is drawn.
   json m = ext("KHR_materials_iridescence", {{"iridescenceFactor", 0.5}, {"iridescenceThicknessMaximum", 500}});
   m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", 2}, {"anisotropyRotation", 1.5}};
   const SceneLoadResult r = load_materials(
       {m}, {"KHR_materials_clearcoat", "KHR_materials_iridescence", "KHR_materials_anisotropy"});
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.warnings.size(), 2u) << warnings_text(r);
-  EXPECT_NE(warnings_text(r).find("ignored: KHR_materials_iridescence, KHR_materials_anisotropy"), std::string::npos)
+  EXPECT_NE(warnings_text(r).find("not supported, ignored: KHR_materials_anisotropy\n"), std::string::npos)
       << warnings_text(r);
   const Material& out = r.scene->materials[0];
   EXPECT_EQ(out.iridescence->factor, 0.5f);
