@@ -1,6 +1,6 @@
 // KHR_materials_* lobes of the PBR fragment shader, included by pbr.frag, compiled only into variants
 // whose material uses an extension (MATERIAL_EXTENSIONS and one define per extension: CLEARCOAT,
-// SHEEN, SPECULAR_IOR, TRANSMISSION, VOLUME, IRIDESCENCE; pbr_program.cpp's kFeatureNames). docs/materials.md
+// SHEEN, SPECULAR_IOR, TRANSMISSION, VOLUME, IRIDESCENCE, ANISOTROPY; pbr_program.cpp's kFeatureNames). docs/materials.md
 // lists each extension and its approximation. Uses pbr.frag's helpers (distribution_ggx,
 // visibility_smith, environment_brdf, slot_uv's UV inputs) and u_exposure.
 //
@@ -27,6 +27,7 @@ const int MX_TRANSMISSION = 7;         // R
 const int MX_THICKNESS = 8;            // G
 const int MX_IRIDESCENCE = 9;          // R
 const int MX_IRIDESCENCE_THICKNESS = 10;  // G
+const int MX_ANISOTROPY = 11;          // RG direction, B strength
 
 uniform sampler2D u_mx_texture[MX_SLOT_COUNT];
 uniform mat3 u_mx_uv_transform[MX_SLOT_COUNT];
@@ -40,6 +41,7 @@ uniform float u_mx_transmission;  // transmission factor
 uniform vec4 u_mx_attenuation;    // rgb: attenuation color, a: attenuation distance (0: none)
 uniform float u_mx_thickness;     // thickness factor, local units
 uniform vec4 u_mx_iridescence;    // factor, film ior, thickness minimum, maximum (nm)
+uniform vec3 u_mx_anisotropy;     // cos rotation, sin rotation, strength
 #ifdef TRANSMISSION
 uniform sampler2D u_mx_background;  // the opaque frame (display values, mipmapped), unit MX_BACKGROUND_UNIT
 uniform mat4 u_model_view;          // pbr.vert's; here for the model scale of the thickness
@@ -68,6 +70,8 @@ struct MaterialLayers {
   float iridescence;
   vec3 iridescence_dielectric;  // thin-film Fresnel at n.v over the dielectric F0
   vec3 iridescence_metal;       // ... and over the base color
+  float anisotropy;             // strength
+  vec3 anisotropy_t, anisotropy_b;  // the direction of the stretch and across it (eye space)
 };
 
 bool mx_has(int slot) { return (u_mx_texture_mask & (1 << slot)) != 0; }
@@ -219,6 +223,32 @@ MaterialLayers materials_inputs(vec4 base, float metallic, float roughness, vec3
   m.iridescence_dielectric = mx_iridescence(u_mx_iridescence.y, n_dot_v, film, m.f0_dielectric);
   m.iridescence_metal = mx_iridescence(u_mx_iridescence.y, n_dot_v, film, base.rgb);
 #endif
+  m.anisotropy = 0.0;
+  m.anisotropy_t = vec3(1.0, 0.0, 0.0);
+  m.anisotropy_b = vec3(0.0, 1.0, 0.0);
+#if defined(ANISOTROPY) && defined(HAS_TANGENTS)
+  // The spec: direction in the tangent frame (texture RG, default +T) turned by the rotation.
+  vec3 ng = normalize(v_normal);
+  if (u_double_sided && !gl_FrontFacing) ng = -ng;
+  vec3 t = v_tangent.xyz - n * dot(n, v_tangent.xyz);
+  if (dot(t, t) > 1e-30) {
+    t = normalize(t);
+    vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+    vec2 direction = vec2(1.0, 0.0);
+    float strength = u_mx_anisotropy.z;
+    if (mx_has(MX_ANISOTROPY)) {
+      vec3 a = mx_sample(MX_ANISOTROPY).rgb;
+      direction = a.xy * 2.0 - 1.0;
+      strength *= a.z;
+    }
+    direction = mat2(u_mx_anisotropy.x, u_mx_anisotropy.y, -u_mx_anisotropy.y, u_mx_anisotropy.x) * direction;
+    if (dot(direction, direction) > 1e-12) {
+      m.anisotropy_t = mat3(t, b, n) * normalize(vec3(direction, 0.0));
+      m.anisotropy_b = cross(ng, m.anisotropy_t);
+      m.anisotropy = clamp(strength, 0.0, 1.0);
+    }
+  }
+#endif
   return m;
 }
 
@@ -271,6 +301,36 @@ float mx_sheen_albedo(float n_dot_v, float sheen_roughness) {
   return min(mix(top, bottom, ty), 1.0);
 }
 
+#ifdef ANISOTROPY
+// Anisotropic GGX (Burley 2012; the spec's and the Sample Viewer's form): alpha along the direction
+// stretched toward 1 by strength^2, across it the base alpha. Returns D * V.
+float mx_anisotropic_ggx(MaterialLayers m, vec3 n, vec3 v, vec3 l, vec3 h) {
+  float alpha = m.roughness * m.roughness;
+  float at = mix(alpha, 1.0, m.anisotropy * m.anisotropy);
+  float ab = clamp(alpha, 0.001, 1.0);
+  vec3 t = m.anisotropy_t, b = m.anisotropy_b;
+  float n_dot_l = clamp(dot(n, l), 0.0, 1.0), n_dot_v = clamp(dot(n, v), 1e-4, 1.0);
+  float n_dot_h = clamp(dot(n, h), 0.0, 1.0);
+  float a2 = at * ab;
+  vec3 f = vec3(ab * dot(t, h), at * dot(b, h), a2 * n_dot_h);
+  float w2 = a2 / max(dot(f, f), 1e-30);
+  float d = a2 * w2 * w2 / PI;
+  float gv = n_dot_l * length(vec3(at * dot(t, v), ab * dot(b, v), n_dot_v));
+  float gl = n_dot_v * length(vec3(at * dot(t, l), ab * dot(b, l), n_dot_l));
+  return d * clamp(0.5 / max(gv + gl, 1e-30), 0.0, 1.0);
+}
+
+// The normal environment reflections see: bent toward the anisotropy's plane (Sample Viewer).
+vec3 mx_anisotropic_reflection(MaterialLayers m, vec3 n, vec3 v) {
+  vec3 direction = m.anisotropy >= 0.0 ? m.anisotropy_b : -m.anisotropy_t;
+  vec3 tangent = cross(direction, v);
+  vec3 bent = cross(tangent, direction);
+  float bend = 1.0 - m.anisotropy * (1.0 - m.roughness);
+  bend = bend * bend * bend * bend;
+  return reflect(-v, normalize(mix(bent, n, bend)));
+}
+#endif
+
 float mx_ior_roughness(float roughness, float ior) { return roughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0); }
 
 // The base layer (diffuse + specular, dielectric and metal mixed) and the transmission of one light.
@@ -289,6 +349,9 @@ vec3 mx_base_lobe(MaterialLayers m, vec3 n, vec3 v, vec3 l, float n_dot_v) {
   if (n_dot_l > 0.0) {
     diffuse = m.base_color * (n_dot_l / PI);
     float ds = distribution_ggx(max(dot(n, h), 0.0), m.a2) * visibility_smith(n_dot_l, n_dot_v, m.a2);
+#ifdef ANISOTROPY
+    if (m.anisotropy > 0.0) ds = mx_anisotropic_ggx(m, n, v, l, h);
+#endif
     specular = vec3(ds * n_dot_l);
   }
 #ifdef TRANSMISSION
@@ -414,7 +477,11 @@ AmbientLight materials_hemisphere(MaterialLayers m, vec3 n, vec3 v) {
   vec3 up = u_up.xyz;
   AmbientLight a;
   a.diffuse = mix(u_ground.rgb, u_sky.rgb, 0.5 + 0.5 * dot(n, up));
-  a.specular = mx_hemisphere(reflect(-v, n), mix(0.05, 1.0, m.roughness), up);
+  vec3 r = reflect(-v, n);
+#ifdef ANISOTROPY
+  if (m.anisotropy > 0.0) r = mx_anisotropic_reflection(m, n, v);
+#endif
+  a.specular = mx_hemisphere(r, mix(0.05, 1.0, m.roughness), up);
   a.clearcoat = mx_hemisphere(reflect(-v, m.clearcoat_normal), mix(0.05, 1.0, m.clearcoat_roughness), up);
   a.sheen = a.diffuse;
   a.transmitted = vec3(0.0);

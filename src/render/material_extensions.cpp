@@ -26,6 +26,7 @@ std::array<std::pair<const TextureSlot*, bool>, pbr::kMaterialExtensionSlotCount
   const Transmission* t = transmits(m) ? &*m.transmission : nullptr;
   const Volume* v = t != nullptr && m.volume ? &*m.volume : nullptr;
   const Iridescence* i = m.iridescence ? &*m.iridescence : nullptr;
+  const Anisotropy* a = m.anisotropy ? &*m.anisotropy : nullptr;
   return {{{c ? &c->texture : &kNone, false},
            {c ? &c->roughness_texture : &kNone, false},
            {c ? &c->normal_texture : &kNone, false},
@@ -36,7 +37,8 @@ std::array<std::pair<const TextureSlot*, bool>, pbr::kMaterialExtensionSlotCount
            {t ? &t->texture : &kNone, false},
            {v ? &v->thickness_texture : &kNone, false},
            {i ? &i->texture : &kNone, false},
-           {i ? &i->thickness_texture : &kNone, false}}};
+           {i ? &i->thickness_texture : &kNone, false},
+           {a ? &a->texture : &kNone, false}}};
 }
 
 std::uint32_t material_extension_features(const Material& m, const Primitive& p) {
@@ -50,6 +52,7 @@ std::uint32_t material_extension_features(const Material& m, const Primitive& p)
     if (m.volume && (m.volume->thickness > 0.0f || m.volume->thickness_texture.present())) bits |= kVolume;
   }
   if (m.iridescence && m.iridescence->factor > 0.0f) bits |= kIridescence;
+  if (m.anisotropy && m.anisotropy->strength > 0.0f && !p.tangents.empty()) bits |= kAnisotropy | kExtensionTangents;
   if (bits != 0 && any_present(material_extension_slots(m))) bits |= kExtensionTextures;
   if ((bits & kClearcoat) && m.clearcoat->normal_texture.present() && !p.tangents.empty()) bits |= kExtensionTangents;
   return bits;
@@ -71,6 +74,9 @@ GpuMaterialExtensions make_material_extensions(const Material& m, const TextureL
   if (m.iridescence) {
     const Iridescence& i = *m.iridescence;
     g.iridescence = {i.factor, i.ior, i.thickness_min, i.thickness_max};
+  }
+  if (m.anisotropy) {
+    g.anisotropy = {std::cos(m.anisotropy->rotation), std::sin(m.anisotropy->rotation), m.anisotropy->strength};
   }
   const auto slots = material_extension_slots(m);
   for (int k = 0; k < pbr::kMaterialExtensionSlotCount; ++k) {
@@ -94,6 +100,7 @@ MaterialExtensionUniforms find_material_extension_uniforms(const GladGLContext& 
   u.attenuation = p.uniform_location("u_mx_attenuation");
   u.thickness = p.uniform_location("u_mx_thickness");
   u.iridescence = p.uniform_location("u_mx_iridescence");
+  u.anisotropy = p.uniform_location("u_mx_anisotropy");
   u.uv_transform = p.uniform_location("u_mx_uv_transform[0]");
   u.uv_set = p.uniform_location("u_mx_uv_set[0]");
   u.texture_mask = p.uniform_location("u_mx_texture_mask");
@@ -117,6 +124,7 @@ void bind_material_extensions(const GladGLContext& gl, const MaterialExtensionUn
   gl.Uniform4fv(u.attenuation, 1, &m.attenuation.x);
   gl.Uniform1f(u.thickness, m.thickness);
   gl.Uniform4fv(u.iridescence, 1, &m.iridescence.x);
+  gl.Uniform3fv(u.anisotropy, 1, &m.anisotropy.x);
   gl.UniformMatrix3fv(u.uv_transform, pbr::kMaterialExtensionSlotCount, GL_FALSE, &m.uv_transforms[0][0][0]);
   gl.Uniform1iv(u.uv_set, pbr::kMaterialExtensionSlotCount, m.uv_sets.data());
   gl.Uniform1i(u.texture_mask, m.texture_mask);

@@ -1,5 +1,5 @@
 // The GPU side of the KHR_materials_* extensions (clearcoat, specular, ior, sheen, transmission,
-// volume, iridescence; shaders/materials.glsl draws them): the feature bits a material's variant needs, the
+// volume, iridescence, anisotropy; shaders/materials.glsl draws them): the feature bits a material's variant needs, the
 // uniforms and texture units of those variants, and the copy of the opaque frame that transmission
 // refracts. Materials without an extension get none of the bits and draw exactly as before.
 //
@@ -34,10 +34,12 @@ enum MaterialExtensionFeature : std::uint32_t {
   kTransmission = 1u << 19,
   kVolume = 1u << 20,          // only with kTransmission
   kExtensionTextures = 1u << 21,  // an extension slot holds a texture: the variant needs UVs
-  kExtensionTangents = 1u << 22,  // the clearcoat normal map needs the tangent frame
+  kExtensionTangents = 1u << 22,  // the clearcoat normal map or the anisotropy needs the tangent frame
   kIridescence = 1u << 23,
+  kAnisotropy = 1u << 24,  // only with tangents (the primitive's or generated)
 };
-inline constexpr std::uint32_t kAnyMaterialExtension = kClearcoat | kSheen | kSpecularIor | kTransmission | kIridescence;
+inline constexpr std::uint32_t kAnyMaterialExtension =
+    kClearcoat | kSheen | kSpecularIor | kTransmission | kIridescence | kAnisotropy;
 
 // The bits `material` needs on `primitive` (0 for core materials and unlit ones).
 std::uint32_t material_extension_features(const Material& material, const Primitive& primitive);
@@ -61,6 +63,7 @@ struct GpuMaterialExtensions {
   glm::vec4 attenuation{1.0f, 1.0f, 1.0f, 0.0f};  // color, distance (0: none)
   float thickness = 0.0f;
   glm::vec4 iridescence{0.0f, 1.3f, 100.0f, 400.0f};  // factor, ior, thickness min, max (nm)
+  glm::vec3 anisotropy{1.0f, 0.0f, 0.0f};              // cos rotation, sin rotation, strength
   bool transmits = false;                         // drawn after the opaque frame is captured
 };
 
@@ -70,7 +73,7 @@ GpuMaterialExtensions make_material_extensions(const Material& m, const TextureL
 
 struct MaterialExtensionUniforms {
   GLint clearcoat = -1, specular = -1, ior = -1, sheen = -1, transmission = -1, attenuation = -1;
-  GLint thickness = -1, iridescence = -1, uv_transform = -1, uv_set = -1, texture_mask = -1;
+  GLint thickness = -1, iridescence = -1, anisotropy = -1, uv_transform = -1, uv_set = -1, texture_mask = -1;
 };
 // Finds the uniforms and points the samplers at their units; `program` must be in use.
 MaterialExtensionUniforms find_material_extension_uniforms(const GladGLContext& gl, const GlProgram& program);

@@ -29,6 +29,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kTransmission, "TRANSMISSION"},
     {kVolume, "VOLUME"},
     {kIridescence, "IRIDESCENCE"},
+    {kAnisotropy, "ANISOTROPY"},
     {kExtensionTangents, "HAS_TANGENTS"},
 };
 

@@ -38,7 +38,7 @@ inline constexpr GLuint kStagingTextureUnit = 5;
 enum MaterialExtensionSlot : int {
   kClearcoatSlot, kClearcoatRoughnessSlot, kClearcoatNormalSlot, kSpecularSlot, kSpecularColorSlot,
   kSheenColorSlot, kSheenRoughnessSlot, kTransmissionSlot, kThicknessSlot, kIridescenceSlot,
-  kIridescenceThicknessSlot, kMaterialExtensionSlotCount
+  kIridescenceThicknessSlot, kAnisotropySlot, kMaterialExtensionSlotCount
 };
 inline constexpr GLuint kMaterialExtensionUnit0 = 16;
 // The copy of the opaque frame that KHR_materials_transmission refracts (after the extension slots).

@@ -12,7 +12,7 @@
 namespace flythrough {
 
 // The UV set whose derivatives give the tangent frame a material needs (its normal map, else its
-// clearcoat normal map), or -1 when it needs none.
+// clearcoat normal map, else its anisotropy), or -1 when it needs none.
 int tangent_texcoord(const Material& m);
 
 // True when the material has KHR_materials_transmission with a factor or texture that can make it

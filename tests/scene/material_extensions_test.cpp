@@ -179,23 +179,22 @@ TEST(MaterialExtensions, AMissingTextureIsAnError) {
 }
 
 TEST(MaterialExtensions, UnimplementedExtensionsStillWarn) {
-  // Anisotropy is read (below) but not drawn: the file is told so; iridescence is drawn.
   json m = ext("KHR_materials_iridescence", {{"iridescenceFactor", 0.5}, {"iridescenceThicknessMaximum", 500}});
   m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", 2}, {"anisotropyRotation", 1.5}};
   const SceneLoadResult r = load_materials(
-      {m}, {"KHR_materials_clearcoat", "KHR_materials_iridescence", "KHR_materials_anisotropy"});
+      {m}, {"KHR_materials_iridescence", "KHR_materials_anisotropy", "KHR_materials_dispersion"});
   ASSERT_TRUE(r) << error_text(r);
-  ASSERT_EQ(r.warnings.size(), 2u) << warnings_text(r);
-  EXPECT_NE(warnings_text(r).find("not supported, ignored: KHR_materials_anisotropy\n"), std::string::npos)
+  ASSERT_EQ(r.warnings.size(), 2u) << warnings_text(r);  // the clamp, and dispersion ignored
+  EXPECT_NE(warnings_text(r).find("not supported, ignored: KHR_materials_dispersion\n"), std::string::npos)
       << warnings_text(r);
   const Material& out = r.scene->materials[0];
   EXPECT_EQ(out.iridescence->factor, 0.5f);
   EXPECT_EQ(out.iridescence->thickness_max, 500.0f);
   EXPECT_EQ(out.iridescence->ior, 1.3f);
-  EXPECT_EQ(out.anisotropy->strength, 1.0f);  // clamped: the second warning
+  EXPECT_EQ(out.anisotropy->strength, 1.0f);  // clamped: the other warning
   EXPECT_EQ(out.anisotropy->rotation, 1.5f);
+  EXPECT_FALSE(r.scene->primitives[0].tangents.empty());  // anisotropy needs the tangent frame
 }
-
 
 // Two materials, two variants: "red" maps material 1 onto the primitive, "blue" maps nothing.
 SceneLoadResult load_variants(const std::string& variant) {

@@ -18,7 +18,7 @@ const std::set<std::string>& supported_extensions() {
       // Drawn as material_extensions.h describes.
       "KHR_materials_clearcoat", "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_sheen",
       "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_variants", "EXT_texture_webp",
-      "KHR_materials_iridescence",
+      "KHR_materials_iridescence",       "KHR_materials_anisotropy",
   };
   return names;
 }
