@@ -54,6 +54,7 @@ struct RenderOptions {
   std::vector<std::string> animations;
   std::string backend = "osmesa";
   int scene_index = -1;
+  std::string variant;
   float exposure = 1.0f;
   std::string shadows = "on";
   int threads = 0;
@@ -118,10 +119,10 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   auto arguments = check_arguments({options.inputs, options.size, options.background, false, options.arc_length});
   if (!arguments) return fail(arguments.error());
   arguments->files.gltf_camera = options.camera;
-  auto inputs = load_inputs(arguments->files, {options.scene_index, options.fps, options.quiet, arguments->arc_length,
-                                               options.allow_outside_links,
-                                               double(arguments->size.width) / arguments->size.height,
-                                               options.animations});
+  const LoadOptions load{options.scene_index, options.fps, options.quiet, arguments->arc_length,
+                         options.allow_outside_links, double(arguments->size.width) / arguments->size.height,
+                         options.animations, options.variant};
+  auto inputs = load_inputs(arguments->files, load);
   if (!inputs) return fail(inputs.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
@@ -379,6 +380,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--animation", o->animations, kAnimationOptionHelp);
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(integer_in(0, 1 << 30));
+  sub->add_option("--variant", o->variant, "KHR_materials_variants variant to draw (default: the default materials)")
+      ->check(non_empty("leave --variant out for the default materials"));
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(positive_number())->capture_default_str();
   sub->add_option("--shadows", o->shadows, "Shadow maps of directional and spot lights and the default key light")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   // 256: past the cores of any machine this runs on; each thread holds a frame in flight (1280x720:

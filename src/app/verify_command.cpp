@@ -75,9 +75,9 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std
   auto arguments = check_arguments({o.inputs, size, "grey", false, record.arc_length});
   // The job's aspect: an orbit of a scene alone is framed for the size it was rendered at.
   const double aspect = double(record.width) / record.height;
-  auto inputs = arguments ? load_inputs(arguments->files, {o.scene_index, record.fps, true, arguments->arc_length,
-                                                           false, aspect, o.animations})
-                          : Result<LoadedInputs>(fail(arguments.error()));
+  const LoadOptions load{o.scene_index, record.fps, true, arguments ? arguments->arc_length : std::nullopt,
+                         false, aspect, o.animations, ""};
+  auto inputs = arguments ? load_inputs(arguments->files, load) : Result<LoadedInputs>(fail(arguments.error()));
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;

@@ -28,7 +28,8 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag
   ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl
   ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.vert
-  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/shadow_depth.frag
+  ${PROJECT_SOURCE_DIR}/shaders/materials.glsl)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
 add_custom_command(
   OUTPUT ${flythrough_shader_header}
@@ -45,6 +46,7 @@ target_sources(flythrough_render PRIVATE
   gpu_scene.cpp
   deform.cpp
   pbr_program.cpp
+  material_extensions.cpp
   scene_renderer.cpp
   scene_pass.cpp
   pass_outputs.cpp

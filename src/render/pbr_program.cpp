@@ -27,6 +27,14 @@ constexpr FeatureName kFeatureNames[] = {
     {kMorphed, "MORPHED"},
     {kInstanced, "INSTANCED"},
     {kShadows, "SHADOWS"},
+    {kClearcoat, "CLEARCOAT"},
+    {kSheen, "SHEEN"},
+    {kSpecularIor, "SPECULAR_IOR"},
+    {kTransmission, "TRANSMISSION"},
+    {kVolume, "VOLUME"},
+    {kIridescence, "IRIDESCENCE"},
+    {kAnisotropy, "ANISOTROPY"},
+    {kExtensionTangents, "HAS_TANGENTS"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -84,6 +92,7 @@ PbrVariant pbr_variant(const Material& m, const Primitive& p) {
       }
     }
   }
+  v.features |= material_extension_features(m, p);
   if (!p.colors0.empty()) v.features |= kVertexColor;
   if (m.alpha_mode == AlphaMode::Mask) v.features |= kAlphaMask;
   if (m.alpha_mode == AlphaMode::Blend) v.features |= kAlphaBlend;
@@ -98,7 +107,8 @@ std::string pbr_variant_defines(std::uint32_t features, const std::vector<int>& 
     for (std::size_t i = 0; i < light_types.size(); ++i) defines += (i ? ", " : "") + std::to_string(light_types[i]);
     defines += "\n";
   }
-  if (features & kAnyTexture) defines += "#define HAS_UV\n";
+  if (features & (kAnyTexture | kExtensionTextures)) defines += "#define HAS_UV\n";
+  if (features & kAnyMaterialExtension) defines += "#define MATERIAL_EXTENSIONS\n";
   for (const FeatureName& f : kFeatureNames) {
     if (features & f.bit) defines += std::string("#define ") + f.define + "\n";
   }
@@ -225,6 +235,7 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   }
   if (const GLint loc = p.program.uniform_location("u_shadow_maps"); loc >= 0)
     gl.Uniform1i(loc, static_cast<GLint>(pbr::kShadowMapTextureUnit));
+  if (features & kAnyMaterialExtension) p.mx = find_material_extension_uniforms(gl, p.program);
   gl.UseProgram(0);
   return p;
 }

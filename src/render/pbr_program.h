@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
+#include "render/material_extensions.h"
 #include "scene/scene.h"
 
 #include <cstdint>
@@ -82,6 +83,7 @@ struct PbrProgram {
   GLint exposure = -1, tone_mapper = -1;
   GLint linear_output = -1;  // shaders/linear_output.glsl
   GLint joint_base = -1, morph_count = -1, morph_weight_base = -1, morph_vertex_count = -1, morph_slots = -1;
+  MaterialExtensionUniforms mx;  // KHR_materials_* variants only
 };
 
 // Compiles shaders/pbr.vert + pbr.frag (embedded) for `features` and `light_types`, binds the

@@ -50,6 +50,18 @@ inline constexpr GLuint kShadowBlockBinding = 8;
 inline constexpr GLuint kShadowMapTextureUnit = 12;
 inline constexpr int kShadowMaxLights = 4;
 
+// KHR_materials_* texture slots (shaders/materials.glsl, render/material_extensions.h), in this
+// order; slot k samples unit kMaterialExtensionUnit0 + k. Units from 16 leave the ones below to
+// the core slots and the lighting passes.
+enum MaterialExtensionSlot : int {
+  kClearcoatSlot, kClearcoatRoughnessSlot, kClearcoatNormalSlot, kSpecularSlot, kSpecularColorSlot,
+  kSheenColorSlot, kSheenRoughnessSlot, kTransmissionSlot, kThicknessSlot, kIridescenceSlot,
+  kIridescenceThicknessSlot, kAnisotropySlot, kMaterialExtensionSlotCount
+};
+inline constexpr GLuint kMaterialExtensionUnit0 = 16;
+// The copy of the opaque frame that KHR_materials_transmission refracts (after the extension slots).
+inline constexpr GLuint kMaterialBackgroundUnit = kMaterialExtensionUnit0 + kMaterialExtensionSlotCount;
+
 // The constants above as GLSL #define lines, for the shaders' use.
 inline std::string pbr_interface_defines() {
   const auto define = [](const char* name, unsigned value) {
@@ -61,7 +73,8 @@ inline std::string pbr_interface_defines() {
          define("MATERIAL_SLOT_COUNT", kMaterialSlotCount) + define("ATTRIB_JOINTS0", kJoints0Attribute) +
          define("ATTRIB_WEIGHTS0", kWeights0Attribute) + define("ATTRIB_JOINTS1", kJoints1Attribute) +
          define("ATTRIB_WEIGHTS1", kWeights1Attribute) + define("ATTRIB_INSTANCE", kInstanceAttribute) +
-         define("DEFORM_TEXTURE_WIDTH", kDeformTextureWidth) + define("SHADOW_MAX_LIGHTS", kShadowMaxLights);
+         define("DEFORM_TEXTURE_WIDTH", kDeformTextureWidth) + define("SHADOW_MAX_LIGHTS", kShadowMaxLights) +
+         define("MX_SLOT_COUNT", kMaterialExtensionSlotCount);
 }
 
 }  // namespace flythrough::pbr

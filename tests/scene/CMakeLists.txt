@@ -10,6 +10,7 @@ target_link_libraries(scene_tests PRIVATE flythrough_scene GTest::gtest_main nlo
                       PkgConfig::STB draco::draco)
 target_compile_definitions(scene_tests PRIVATE
   FLYTHROUGH_GLTF_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf-samples"
-  FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FLYTHROUGH_TEST_IMAGES_DIR="${PROJECT_SOURCE_DIR}/tests/data/images")
 gtest_discover_tests(scene_tests PROPERTIES LABELS scene DISCOVERY_TIMEOUT 60)
 
