@@ -5,7 +5,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libtinygltf-dev libstb-dev libdraco-dev libpng-dev
+  libtinygltf-dev libstb-dev libdraco-dev libpng-dev libopenexr-dev
   libosmesa6-dev libegl-dev libegl1-mesa libgl-dev libglfw3-dev
   xvfb xauth xdotool python3
   python3-jsonschema

@@ -104,6 +104,7 @@ vec2 environment_brdf(float roughness, float n_dot_v) {
 }
 
 #include "tone_map.glsl"
+#include "environment.glsl"
 
 // The shading normal (and the geometric one) for the face the camera sees.
 vec3 shading_normal() {
@@ -204,6 +205,13 @@ void main() {
   }
 #endif
 
+  float occlusion = 1.0;
+#ifdef HAS_OCCLUSION_TEXTURE
+  occlusion = 1.0 + u_occlusion_strength * (texture(u_occlusion_texture, slot_uv(3)).r - 1.0);
+#endif
+#ifdef ENVIRONMENT_LIGHT
+  color += environment_light(n, v, n_dot_v, roughness, c_diff, f0, occlusion);
+#else
   // Hemisphere fill: diffuse irradiance / pi of sky above and ground below is exactly this mix;
   // the reflection sees the horizon, sharp when smooth and spread toward the diffuse mix when rough.
   vec3 up = u_up.xyz;
@@ -212,11 +220,8 @@ void main() {
   float horizon_width = mix(0.05, 1.0, roughness);
   vec3 fill_reflected = mix(u_ground.rgb, u_sky.rgb, clamp(0.5 + 0.5 * dot(r, up) / horizon_width, 0.0, 1.0));
   vec2 env = environment_brdf(roughness, n_dot_v);
-  float occlusion = 1.0;
-#ifdef HAS_OCCLUSION_TEXTURE
-  occlusion = 1.0 + u_occlusion_strength * (texture(u_occlusion_texture, slot_uv(3)).r - 1.0);
-#endif
   color += (c_diff * fill_diffuse + fill_reflected * (f0 * env.x + env.y)) * occlusion;
+#endif
 
   vec3 emissive = u_emissive;
 #ifdef HAS_EMISSIVE_TEXTURE

@@ -9,6 +9,7 @@
 #include "app/exit_codes.h"
 #include "app/frame_files.h"
 #include "app/frame_loop.h"
+#include "app/lighting_options.h"
 #include "app/option_checks.h"
 #include "app/png_frame_sink.h"
 #include "app/progress.h"
@@ -58,6 +59,7 @@ struct RenderOptions {
   std::optional<int> chunks;
   bool deterministic = false;
   bool allow_outside_links = false;
+  LightingArguments lighting;
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -78,6 +80,7 @@ struct RenderPlan {
   LoadedInputs inputs;
   std::vector<int> job;     // the job's frame set: --frames, or every frame
   std::vector<int> frames;  // this run's part of it (--chunk), before --skip-existing
+  ResolvedLighting lighting;
 };
 
 Result<RenderPlan> plan_render(const RenderOptions& options) {
@@ -87,12 +90,14 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
                                                options.allow_outside_links,
                                                double(arguments->size.width) / arguments->size.height});
   if (!inputs) return fail(inputs.error());
+  auto lighting = resolve_lighting(options.lighting, arguments->background, "");
+  if (!lighting) return fail(lighting.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
   auto frames = frames_of_chunk(*job, {options.chunk, options.chunks, options.quiet});
   if (!frames) return fail(frames.error());
   if (Status folder = prepare_output_folder(options.out_dir); !folder) return fail(folder.error());
-  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames)};
+  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames), std::move(*lighting)};
 }
 
 // The last line of a successful render; scripts read its first part, `N frames in T s (F fps)`.
@@ -137,6 +142,7 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   renderer_options.background_srgb = plan.arguments.background.color;
   renderer_options.transparent = plan.arguments.background.transparent;
   renderer_options.exposure = options.exposure;
+  apply_lighting(plan.lighting, renderer_options);
   auto renderer = SceneRenderer::create(**context, plan.inputs.scene, renderer_options);
   if (!renderer) {
     std::cerr << "flythrough: " << renderer.error().message() << "\n";
@@ -155,7 +161,8 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
               << frames.size() << " of " << total << " frames to render\n";
     // Once per run, where the frames are about to be drawn: why metals may come out black.
     const std::string& scene_file = plan.arguments.files.scene_file;
-    if (auto note = metal_without_environment_note(plan.inputs.scene))
+    auto note = metal_without_environment_note(plan.inputs.scene);
+    if (note && !plan.lighting.environment)
       std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
   }
 
@@ -273,7 +280,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--frames", o->frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)")
       ->check(non_empty("leave --frames out to render every frame"));
   sub->add_option("--samples", o->samples, "MSAA samples per pixel (1 = off)")->check(integer_in(1, 16))->capture_default_str();
-  sub->add_option("--background", o->background, "transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  sub->add_option("--background", o->background, "environment, blurred (the environment, rough), transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  add_lighting_options(sub, o->lighting);
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")->check(integer_in(0, 1 << 30));

@@ -59,6 +59,8 @@ std::optional<Background> parse_background(const std::string& text) {
     return b;
   }
   if (text == "grey" || text == "gray") return b;
+  if (text == "environment") return Background{b.color, false, EnvironmentBackground::Environment};
+  if (text == "blurred") return Background{b.color, false, EnvironmentBackground::Blurred};
   if (text == "black") return Background{glm::vec3(0), false};
   if (text == "white") return Background{glm::vec3(1), false};
   // from_chars alone would take "#-1-1-1" (a sign is no hex digit): every digit is checked.
@@ -102,11 +104,11 @@ Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
   const auto background = parse_background(arguments.background);
   if (!arguments.window && !background)
     return fail("", "--background",
-                "expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
+                "expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
                     arguments.background + "\"");
   if (arguments.window && (!background || background->transparent))
     return fail("", "--background",
-                std::string("expected a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
+                std::string("expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
                     (background ? " (a window shows no transparency; render has --background transparent)" : "") +
                     ", got \"" + arguments.background + "\"");
   auto arc_length = parse_arc_length_option(arguments.arc_length);

@@ -13,6 +13,7 @@
 #include "app/sequence.h"
 #include "base/error.h"
 #include "motion/camera_path.h"
+#include "render/environment_map.h"
 #include "scene/scene.h"
 
 #include <glm/vec3.hpp>
@@ -32,8 +33,9 @@ std::optional<ImageSize> parse_size(const std::string& text);
 struct Background {
   glm::vec3 color{0.5f};  // display (sRGB) values in 0..1
   bool transparent = false;
+  EnvironmentBackground environment = EnvironmentBackground::Color;  // "environment", "blurred"
 };
-// "transparent", "grey"/"gray", "black", "white", "#RRGGBB", or "R,G,B" with each in 0..1.
+// "environment", "blurred" (the environment, lighting_options.h), "transparent", "grey"/"gray", "black", "white", "#RRGGBB", or "R,G,B" with each in 0..1.
 std::optional<Background> parse_background(const std::string& text);
 
 struct InputFiles {

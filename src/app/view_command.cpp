@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
+#include "app/lighting_options.h"
 #include "app/option_checks.h"
 #include "app/render_inputs.h"
 #include "app/signals.h"
@@ -39,11 +40,12 @@ struct ViewOptions {
   std::string script;
   std::string save_as;
   bool no_vsync = false;
+  LightingArguments lighting;
 };
 
 // The viewer's settings from the resolved inputs and the options.
 ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments& arguments, LoadedInputs&& inputs,
-                             std::optional<ViewScript>&& script) {
+                             std::optional<ViewScript>&& script, const ResolvedLighting& lighting) {
   const InputFiles& files = arguments.files;
   ViewerOptions viewer;
   viewer.scene = std::move(inputs.scene);
@@ -60,6 +62,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.samples = options.samples;
   viewer.renderer.background_srgb = arguments.background.color;
   viewer.renderer.exposure = options.exposure;
+  apply_lighting(lighting, viewer.renderer);
   viewer.start_frame = options.frame;
   if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
   viewer.screenshot_file = options.screenshot;
@@ -94,6 +97,11 @@ int run_view(const ViewOptions& options) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
   }
+  const auto lighting = resolve_lighting(options.lighting, arguments->background, "");
+  if (!lighting) {
+    std::cerr << "flythrough: " << lighting.error().message() << "\n";
+    return kExitBadInput;
+  }
   const int frames = inputs->frame_count;
   if (options.frame && *options.frame >= frames) {
     std::cerr << "flythrough: --frame " << *options.frame << ": the path has " << frames << " frames (0.."
@@ -104,7 +112,7 @@ int run_view(const ViewOptions& options) {
   ViewerOutcome outcome;
   {
     SignalCapture capture;
-    outcome = run_viewer(viewer_options(options, *arguments, std::move(*inputs), std::move(script)), std::cerr);
+    outcome = run_viewer(viewer_options(options, *arguments, std::move(*inputs), std::move(script), *lighting), std::cerr);
   }
   switch (outcome.status) {
     case ViewerOutcome::Status::Ok: break;
@@ -133,7 +141,8 @@ void add_view_command(CLI::App& app, Command& command) {
       ->capture_default_str();
   sub->add_option("--samples", o->samples, "MSAA samples per pixel, as render --samples (1 = off)")
       ->check(integer_in(1, 16))->capture_default_str();
-  sub->add_option("--background", o->background, "grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  sub->add_option("--background", o->background, "environment, blurred (the environment, rough), grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  add_lighting_options(sub, o->lighting);
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
       ->check(positive_number())->capture_default_str();

@@ -1,6 +1,11 @@
 # Image files for the offscreen renderer: PNG encode/decode (libpng), atomic file writes and the
-# threaded frame writer. No GL: the render layer hands it finished pixels.
+# threaded frame writer; HDR environment images (Radiance .hdr through Debian's libstb, OpenEXR
+# through libopenexr-dev). No GL: the render layer hands it finished pixels.
 find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 file(GLOB image_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flythrough_image STATIC ${image_sources})
-target_link_libraries(flythrough_image PUBLIC flythrough_base Threads::Threads PRIVATE PNG::PNG)
+target_link_libraries(flythrough_image PUBLIC flythrough_base Threads::Threads
+                      PRIVATE PNG::PNG PkgConfig::STB PkgConfig::OPENEXR)

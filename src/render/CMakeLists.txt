@@ -20,6 +20,8 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/pbr.vert
   ${PROJECT_SOURCE_DIR}/shaders/pbr.frag
   ${PROJECT_SOURCE_DIR}/shaders/tone_map.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/environment.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/environment_background.frag
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag)
 set(flythrough_shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/embedded_shaders.h)
@@ -35,10 +37,14 @@ target_sources(flythrough_render PRIVATE
   frame_view.cpp
   tone_map.cpp
   frame_lights.cpp
+  environment_map.cpp
+  environment_prefilter.cpp
+  studio_environment.cpp
+  environment_light.cpp
   gpu_scene.cpp
   pbr_program.cpp
   scene_renderer.cpp
   scene_pass.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_base)
+target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_image flythrough_base)

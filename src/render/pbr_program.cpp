@@ -1,6 +1,7 @@
 #include "render/pbr_program.h"
 
 #include "render/embedded_shaders.h"
+#include "render/environment_light.h"
 #include "render/pbr_shader_interface.h"
 
 #include <utility>
@@ -23,6 +24,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kAlphaMask, "ALPHA_MASK"},
     {kAlphaBlend, "ALPHA_BLEND"},
     {kUnlit, "UNLIT"},
+    {kEnvironmentLight, "ENVIRONMENT_LIGHT"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -205,6 +207,7 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
     const GLint loc = p.program.uniform_location(kSlotSamplers[unit]);
     if (loc >= 0) gl.Uniform1i(loc, unit);
   }
+  bind_environment_interface(gl, p.program);
   gl.UseProgram(0);
   return p;
 }

@@ -32,6 +32,7 @@ enum PbrFeature : std::uint32_t {
   kAlphaMask = 1u << 6,
   kAlphaBlend = 1u << 7,
   kUnlit = 1u << 8,
+  kEnvironmentLight = 1u << 24,  // image-based lighting (environment_light.h); set by the renderer
 };
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;

@@ -25,12 +25,16 @@ inline constexpr GLuint kColor0Attribute = 5;     // vec4, linear RGBA
 // Uniform block binding points (GLSL 330 has no layout(binding), so the program is told at build).
 inline constexpr GLuint kCameraBlockBinding = 0;  // block Camera: the projection
 inline constexpr GLuint kLightsBlockBinding = 1;  // block Lights: fill light and punctual lights
+inline constexpr GLuint kEnvironmentBlockBinding = 2;  // block Environment (shaders/environment.glsl)
 
 // Material texture slots, in TextureSlot order (base color, metallic-roughness, normal, occlusion,
 // emissive): slot k samples texture unit k, and u_uv_transform / u_uv_set have one entry per slot.
 inline constexpr int kMaterialSlotCount = 5;
 // The texture unit the transparent-output pass reads the resolved frame from (after the slots).
 inline constexpr GLuint kStagingTextureUnit = 5;
+// Image-based lighting (environment_light.h): the prefiltered radiance chain and the BRDF table.
+inline constexpr GLuint kEnvironmentSpecularTextureUnit = 6;
+inline constexpr GLuint kEnvironmentBrdfTextureUnit = 7;
 
 // The constants above as GLSL #define lines, for the shaders' use.
 inline std::string pbr_interface_defines() {

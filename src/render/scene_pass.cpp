@@ -107,7 +107,8 @@ Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
   const GladGLContext& gl = context->gl();
   gl.BindBuffer(GL_UNIFORM_BUFFER, camera_ubo.id());
   gl.BufferData(GL_UNIFORM_BUFFER, sizeof(glm::mat4), &frame.projection[0][0], GL_STREAM_DRAW);
-  const std::vector<Light> lit_by = frame_lights(lights, options.default_lighting);
+  const std::vector<Light> lit_by =
+      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
   if (Status compiled = ensure_programs(lit_by); !compiled) return compiled;
   const HemisphereFill fill{options.ambient * options.ambient_sky_color,
                             options.ambient * options.ambient_ground_color};
@@ -118,6 +119,7 @@ Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
   gl.BindBuffer(GL_UNIFORM_BUFFER, 0);
   gl.BindBufferBase(GL_UNIFORM_BUFFER, pbr::kCameraBlockBinding, camera_ubo.id());
   gl.BindBufferBase(GL_UNIFORM_BUFFER, pbr::kLightsBlockBinding, lights_ubo.id());
+  environment.begin_frame(gl, frame.view, options.environment_options);
   return {};
 }
 
@@ -248,13 +250,18 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
   stats = {};
   tone_mapper_index = options.tone_mapper == ToneMapper::PbrNeutral ? 0
                       : options.tone_mapper == ToneMapper::Aces     ? 1
+                      : options.tone_mapper == ToneMapper::Agx      ? 3
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
   if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
   begin_scene_pass(destination, width, height, frame.reversed_z);
+  if (environment.draws_background(options.environment_options, options.transparent))
+    environment.draw_background(gl, {width, height, camera.fov_y_deg, options.exposure, tone_mapper_index,
+                                     environment.background_lod(options.environment_options), empty_vao.id()});
   draw_opaque(frame);
   draw_blend(frame);
   end_scene_pass(frame.reversed_z);
+  environment.end_frame(gl);
   const Status ok = options.transparent ? unpremultiply_pass(destination, width, height) : Status();
   gl.BindFramebuffer(GL_FRAMEBUFFER, destination);
   gl.Viewport(0, 0, width, height);

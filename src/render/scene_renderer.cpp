@@ -28,7 +28,10 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
                        " are drawn (RendererOptions::max_lights)");
     lights.resize(static_cast<std::size_t>(max_lights));
   }
-  for (const Light& l : frame_lights(lights, options.default_lighting)) {
+  Result<EnvironmentLight> environment_light = EnvironmentLight::create(*context, options.environment);
+  if (!environment_light) return fail(environment_light.error());
+  environment = std::move(*environment_light);
+  for (const Light& l : frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()))) {
     program_light_types.push_back(light_type_index(l.type));
   }
   if (Status built = build_programs(scene); !built) return built;
@@ -54,7 +57,8 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
   for (DrawItem item : gpu.draws) {
     const Primitive& p = scene.primitives[item.primitive];
     const Material& m = scene.materials[item.material];
-    const PbrVariant variant = pbr_variant(m, p);
+    PbrVariant variant = pbr_variant(m, p);
+    if (environment.active() && !m.unlit) variant.features |= kEnvironmentLight;
     if (variant.normal_map_dropped) {
       warnings.push_back("primitives[" + std::to_string(item.primitive) + "] \"" + p.name + "\": material \"" +
                          m.name + "\" has a normal map but the primitive has no tangents; drawn without it");
@@ -206,6 +210,7 @@ void SceneRenderer::set_options(const RendererOptions& options) {
   const int max_lights = impl_->max_lights;  // compiled into the shaders at create()
   impl_->options = options;
   impl_->options.max_lights = max_lights;
+  impl_->options.environment = impl_->environment.environment();  // uploaded at create()
   if (impl_->context->make_current()) impl_->apply_sampler_anisotropy();
 }
 

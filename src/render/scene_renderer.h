@@ -51,6 +51,7 @@
 
 #include "base/error.h"
 #include "render/camera_view.h"
+#include "render/environment_map.h"
 #include "render/frame_lights.h"
 #include "render/gl_context.h"
 #include "render/render_target.h"
@@ -76,6 +77,10 @@ struct RendererOptions {
   // before tone mapping: glTF sample models and their lights are authored for about this.
   float exposure = 1.0f;
   ToneMapper tone_mapper = ToneMapper::PbrNeutral;
+  // Image-based lighting (environment_light.h), applied at create(): null keeps the default key
+  // light and the hemisphere fill below; an environment replaces both (scene lights stay).
+  std::shared_ptr<const PrefilteredEnvironment> environment;
+  EnvironmentOptions environment_options;  // rotation, intensity, background; each draw
   DefaultLighting default_lighting;
   // Hemisphere fill light in every scene (there is no image-based lighting): the sky's radiance from
   // above, `ambient * ambient_sky_color`, and the ground's from below, `ambient *

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "render/camera_view.h"
+#include "render/environment_light.h"
 #include "render/frame_lights.h"
 #include "render/gl_objects.h"
 #include "render/gpu_scene.h"
@@ -68,6 +69,7 @@ struct SceneRenderer::Impl {
   std::vector<DrawItem> blend;
   std::vector<Light> lights;
   std::vector<int> program_light_types;  // the lights the programs are compiled for
+  EnvironmentLight environment;          // inactive without RendererOptions::environment
 
   GlProgram unpremultiply;
   GlVertexArray empty_vao;

@@ -1,5 +1,5 @@
 // Tone mapping and sRGB encoding: how the renderer turns linear HDR radiance into display values.
-// shaders/tonemap.frag runs these formulas on the GPU; the C++ versions here are the reference the
+// shaders/tone_map.glsl runs these formulas on the GPU; the C++ versions here are the reference the
 // tests compare rendered pixels against (and a way to predict a pixel without GL).
 //
 //   glm::vec3 display = flythrough::tone_map_to_srgb(flythrough::ToneMapper::PbrNeutral, {1, 0, 0}, 1.0f);
@@ -14,6 +14,7 @@ enum class ToneMapper {
   PbrNeutral,  // Khronos PBR Neutral: identity below 0.76, hue-preserving roll-off to 1 above it
   Aces,        // ACES filmic fit (Stephen Hill's RRT+ODT fit in ACEScg, input scaled by 1 / 0.6)
   None,        // clamp to [0, 1]
+  Agx,         // AgX (Blender's default view transform), three.js's polynomial fit
 };
 
 // Khronos PBR Neutral tone mapper (KhronosGroup/ToneMapping, "PBR Neutral" specification):
@@ -22,6 +23,9 @@ enum class ToneMapper {
 glm::vec3 tone_map_pbr_neutral(glm::vec3 linear);
 // ACES fitted: M_out * rrt_odt(M_in * (linear / 0.6)), clamped to [0, 1].
 glm::vec3 tone_map_aces(glm::vec3 linear);
+// AgX: linear sRGB to Rec.2020, inset matrix, log2 encoding of [-12.47, 4.03] EV, the default-
+// contrast sigmoid (a 6th-order polynomial), outset matrix, 2.2 power, back to linear sRGB, clamped.
+glm::vec3 tone_map_agx(glm::vec3 linear);
 // The chosen curve; None clamps. Input and output are linear.
 glm::vec3 tone_map(ToneMapper mapper, glm::vec3 linear);
 

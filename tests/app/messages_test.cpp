@@ -80,7 +80,7 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
   for (const auto& c : cases) EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
   // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".
   EXPECT_EQ(refusal("render --background '#-1-1-1'" + out),
-            "flythrough: --background: expected transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+            "flythrough: --background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_numbers_unused"));
 }
 

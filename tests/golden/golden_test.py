@@ -126,6 +126,14 @@ class Case:
             raise CaseError(f"{golden_path}: /size: expected WIDTHxHEIGHT, got {json.dumps(self.size)}")
         self.samples = need(golden, golden_path, "samples", "int")
         self.options = need(golden, golden_path, "options", "list", [], required=False)
+        # An environment image beside the repository (../shared/environments/...): relative to it.
+        environment = need(golden, golden_path, "environment", "str?", None, required=False)
+        self.environment = None if environment is None else os.path.normpath(os.path.join(source_dir, environment))
+        if self.environment:
+            self.options = self.options + ["--environment", self.environment]
+        # A sensitivity case's deliberate change may be options added to the base case's.
+        if self.kind == "sensitivity":
+            self.options = self.options + need(m, p, "options", "list", [], required=False)
         self.golden_frames = need(golden, golden_path, "frames", "frames")
         self.frames = need(m, p, "frames", "frames") if self.kind != "golden" else self.golden_frames
         missing = [f for f in self.frames if f not in self.golden_frames]
@@ -386,8 +394,8 @@ def run_sensitivity(args, case, name, work):
         path_override = os.path.join(work, "changed.path.json")
         with open(path_override, "w", encoding="utf-8") as f:
             json.dump(spec, f, indent=1)
-    elif "scene" not in m:
-        raise CaseError(f"{p}: (root): a sensitivity case needs a path \"change\" or a variant \"scene\"")
+    elif "scene" not in m and "options" not in m:
+        raise CaseError(f"{p}: (root): a sensitivity case needs a path \"change\", a variant \"scene\" or added \"options\"")
     if not need(m, p, "why", "str").strip():
         raise CaseError(f"{p}: /why: say what the change stands for")
     actual_dir = os.path.join(work, "changed")
@@ -479,6 +487,11 @@ def main(argv):
                 print(f"SKIP: {case.scene} is not here (the shared sample models are optional)")
                 return SKIP
             raise CaseError(f"{case.golden_manifest_path}: /scene: no such file {case.scene}")
+        if case.environment and not os.path.isfile(case.environment):
+            if case.skip_if_missing:
+                print(f"SKIP: {case.environment} is not here (the shared environments are optional)")
+                return SKIP
+            raise CaseError(f"{case.golden_manifest_path}: /environment: no such file {case.environment}")
         if os.environ.get("UPDATE_GOLDEN") == "1" and case.kind != "golden":
             print("UPDATE_GOLDEN: checking against the goldens as they are now (this case writes none)")
         shutil.rmtree(args.work, ignore_errors=True)

@@ -1,0 +1,93 @@
+// Environment maps for image-based lighting, GL-free: the equirectangular mapping, bilinear
+// sampling, the split-sum prefiltering (a GGX-filtered mip chain for specular light, 9 spherical-
+// harmonic coefficients of irradiance for diffuse light, the table of the specular BRDF's scale and
+// bias on F0) and the options a renderer draws an environment with. environment_light.h uploads
+// the result; studio_environment.h makes the built-in environment.
+//
+// Orientation (three.js's and Blender's after a glTF import): a direction (x, y, z) in glTF axes
+// (+Y up) is at u = 0.5 + atan2(z, x) / 2pi, v = acos(y) / pi, v = 0 on the top row: the image's
+// center faces +X, its left quarter -Z, its right quarter +Z.
+//
+//   flythrough::Result<flythrough::FloatImage> sky = flythrough::read_float_image("sky.hdr");
+//   auto prefiltered = std::make_shared<const flythrough::PrefilteredEnvironment>(
+//       flythrough::prefilter_environment(*sky, {}));   // once per process: ~0.3 s for 2k on 2 cores
+//   glm::vec3 e = flythrough::evaluate_irradiance(prefiltered->irradiance, {0, 1, 0});  // E(up)
+#pragma once
+
+#include "image/float_image.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace flythrough {
+
+// u in [0, 1] (wrapping), v in [0, 1] from the top row, for a unit direction.
+glm::vec2 equirect_uv(glm::vec3 direction);
+// The unit direction at (u, v); the inverse of equirect_uv.
+glm::vec3 equirect_direction(glm::vec2 uv);
+// Bilinear at (u, v) between texel centers, u wrapping round, v clamped at the poles' rows.
+glm::vec3 sample_equirect(const FloatImage& image, glm::vec2 uv);
+// Half the size in each direction (2x2 box; odd sizes keep their last column or row's weight).
+FloatImage downsample_equirect(const FloatImage& image);
+// `width` x width/2: 2x2 boxes while at least twice as large, then bilinear.
+FloatImage resample_equirect(const FloatImage& image, int width);
+
+// Irradiance as order-2 real spherical harmonics: E(n) = sum_i c_i Y_i(n), the radiance's
+// projection times the clamped cosine's band factors (pi, 2pi/3, pi/4; Ramamoorthi & Hanrahan
+// 2001). A constant radiance L gives E = pi L everywhere; a Lambert surface reflects albedo E / pi.
+// Basis order: Y00; Y1-1 (y), Y10 (z), Y11 (x); Y2-2 (xy), Y2-1 (yz), Y20 (3z^2 - 1), Y21 (xz),
+// Y22 (x^2 - y^2); shaders/environment.glsl evaluates the same.
+struct ShIrradiance {
+  std::array<glm::vec3, 9> coefficients{};
+};
+std::array<float, 9> sh_basis(glm::vec3 direction);
+// Projects the whole image (each texel weighted by its solid angle).
+ShIrradiance irradiance_sh(const FloatImage& image);
+glm::vec3 evaluate_irradiance(const ShIrradiance& sh, glm::vec3 normal);
+
+// The split-sum specular BRDF integral for GGX with height-correlated Smith visibility (as
+// shaders/pbr.frag's direct lights) and Schlick Fresnel: the reflectance of the hemisphere is
+// F0 * x + y, for perceptual roughness r (alpha = r^2), by importance sampling `samples`
+// Hammersley points.
+glm::vec2 integrate_specular_brdf(float n_dot_v, float roughness, int samples);
+// size x size of those: column i has n_dot_v = (i + 0.5) / size, row j roughness (j + 0.5) / size,
+// so linear filtering of a texture of it between texel centers interpolates the integral.
+std::vector<glm::vec2> specular_brdf_table(int size, int samples);
+
+struct PrefilterSettings {
+  int width = 1024;  // level 0 (mirror reflection, the background): width x width / 2
+  int levels = 7;    // level k: half the size of k - 1, GGX roughness k / (levels - 1)
+  int samples = 64;  // importance samples per texel of the roughest levels (fewer for sharp ones)
+  int threads = 0;   // 0: std::thread::hardware_concurrency
+};
+
+// What the renderer lights with; prefilter once per process and share it (it is immutable).
+struct PrefilteredEnvironment {
+  std::string name;               // for messages: the file or "studio"
+  std::vector<FloatImage> levels;  // specular chain: level k has roughness k / (levels - 1)
+  ShIrradiance irradiance;
+  double seconds = 0.0;  // the prefiltering's wall time
+};
+
+// Filtered importance sampling (Krivanek & Colbert 2008): each GGX sample reads a box-filtered
+// copy of the source whose texel matches the sample's solid angle, so 16-64 samples a texel give
+// no noise. The irradiance is projected from a 128-wide copy.
+PrefilteredEnvironment prefilter_environment(const FloatImage& source, const PrefilterSettings& settings);
+
+// How the renderer uses an environment (RendererOptions::environment_options).
+enum class EnvironmentBackground {
+  Color,        // RendererOptions::background_srgb (or transparent)
+  Environment,  // the environment itself, as sharp as its level 0
+  Blurred,      // a rough level of the chain (roughness 0.5)
+};
+struct EnvironmentOptions {
+  float rotation_deg = 0.0f;  // about +Y, counter-clockwise seen from above
+  float intensity = 1.0f;     // linear scale of the environment's radiance
+  EnvironmentBackground background = EnvironmentBackground::Color;
+};
+
+}  // namespace flythrough
