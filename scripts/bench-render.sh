@@ -40,6 +40,8 @@ Options:
                        lp1       LP_NUM_THREADS=1 (one rasterizer thread)
                        threads1  --threads 1 (one PNG encoder thread)
                        threads4  --threads 4
+                       envnone   --environment none (today's key light and fill, no image-based lighting)
+                       envhdr    --environment FLYTHROUGH_BENCH_HDR (default: ../shared/environments/*.hdr)
   --no-encode        skip the bench_image PNG encode measurement
 EOF
 }
@@ -85,7 +87,10 @@ flythrough, scene_dir, work, frames, repeat, scenes, settings = sys.argv[1:]
 frames, repeat = int(frames), int(repeat)
 TICK = os.sysconf("SC_CLK_TCK")
 SETTINGS = {"base": ([], {}), "samples1": (["--samples", "1"], {}), "lp1": ([], {"LP_NUM_THREADS": "1"}),
-            "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {})}
+            "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {}),
+            "envnone": (["--environment", "none"], {}),
+            "envhdr": (["--environment", os.environ.get("FLYTHROUGH_BENCH_HDR", os.path.join(
+                os.path.dirname(flythrough), "../../../shared/environments/qwantani_afternoon_puresky_1k.hdr"))], {})}
 SUMMARY = re.compile(r"(\d+) frames in ([\d.]+) s \(([\d.]+) fps\); GL thread ms/frame: draw ([\d.]+), "
                      r"readback ([\d.]+), to RGB ([\d.]+), waiting for encoders ([\d.]+)")
 

@@ -5,6 +5,7 @@
 #include "render/studio_environment.h"
 
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 
 namespace flythrough {
@@ -80,6 +81,14 @@ Result<ResolvedLighting> resolve_lighting(const LightingArguments& arguments, co
   if (!r.environment && background.environment != EnvironmentBackground::Color)
     return fail("", "--background", "environment and blurred need an environment (--environment is none)");
   return r;
+}
+
+std::string path_file_environment(const LoadedInputs& inputs) {
+  const std::string& given = inputs.path.spec().environment;
+  if (given.empty() || given == "studio" || given == "none") return given;
+  const std::filesystem::path file(given);
+  if (file.is_absolute()) return given;
+  return (std::filesystem::path(inputs.path_name).parent_path() / file).string();
 }
 
 void apply_lighting(const ResolvedLighting& lighting, RendererOptions& options) {

@@ -47,6 +47,10 @@ struct ResolvedLighting {
 Result<ResolvedLighting> resolve_lighting(const LightingArguments& arguments, const Background& background,
                                           const std::string& path_file_environment);
 
+// The path file's "environment" of `inputs` with a file name resolved against the path file's
+// folder ("studio" and "none" as they are); empty when it has none.
+std::string path_file_environment(const LoadedInputs& inputs);
+
 void apply_lighting(const ResolvedLighting& lighting, RendererOptions& options);
 
 // The built-in studio, prefiltered on first use and shared by every later call.

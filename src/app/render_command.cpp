@@ -90,7 +90,7 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
                                                options.allow_outside_links,
                                                double(arguments->size.width) / arguments->size.height});
   if (!inputs) return fail(inputs.error());
-  auto lighting = resolve_lighting(options.lighting, arguments->background, "");
+  auto lighting = resolve_lighting(options.lighting, arguments->background, path_file_environment(*inputs));
   if (!lighting) return fail(lighting.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
@@ -161,6 +161,12 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
               << frames.size() << " of " << total << " frames to render\n";
     // Once per run, where the frames are about to be drawn: why metals may come out black.
     const std::string& scene_file = plan.arguments.files.scene_file;
+    if (const auto& env = plan.lighting.environment) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s", int(env->levels.size()),
+                    env->levels[0].width, env->levels[0].height, env->seconds);
+      std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
+    }
     auto note = metal_without_environment_note(plan.inputs.scene);
     if (note && !plan.lighting.environment)
       std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";

@@ -97,7 +97,7 @@ int run_view(const ViewOptions& options) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
   }
-  const auto lighting = resolve_lighting(options.lighting, arguments->background, "");
+  const auto lighting = resolve_lighting(options.lighting, arguments->background, path_file_environment(*inputs));
   if (!lighting) {
     std::cerr << "flythrough: " << lighting.error().message() << "\n";
     return kExitBadInput;

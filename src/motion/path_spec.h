@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace flythrough {
@@ -80,6 +81,9 @@ struct PathSpec {
   TimingSpec timing;
   OrientationSpec orientation;
   ArcLengthSettings arc_length;      // the file's "arc_length" object; default when absent
+  // The file's "environment" (image-based lighting, not motion): FILE.hdr|.exr relative to the
+  // path file, "studio" or "none"; empty when absent. --environment overrides it.
+  std::string environment;
 };
 
 }  // namespace flythrough

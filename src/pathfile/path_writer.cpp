@@ -93,6 +93,7 @@ Json document_json(const PathSpec& spec) {
   if (!o.roll.empty()) orientation["roll"] = keys_json(o.roll);
   doc["orientation"] = std::move(orientation);
   if (std::optional<Json> arc_length = pathfile::arc_length_json(spec.arc_length)) doc["arc_length"] = *arc_length;
+  if (!spec.environment.empty()) doc["environment"] = spec.environment;
   return doc;
 }
 

@@ -24,6 +24,7 @@ constexpr std::string_view kInsertLine = "N  Shift+N\tnew knot at the path camer
 constexpr std::string_view kDeleteLine = "Delete\tdelete the knot";
 constexpr std::string_view kTangentLine = "B  T\tbreak or join / reset its tangents";
 constexpr std::string_view kModeLine = "V  F\tnext ease / orientation mode";
+constexpr std::string_view kEnvironmentLine = ",  .\tturn the environment 15 degrees (Shift: 90)";
 constexpr std::string_view kHistoryLine = "Ctrl+Z  Ctrl+Y  Ctrl+S\tundo, redo, save the path";
 
 constexpr std::array kBindings = {
@@ -47,6 +48,8 @@ constexpr std::array kBindings = {
     KeyBinding{GLFW_KEY_H, Any, Any, false, ToggleHelp, kView, kShowLine},
     KeyBinding{GLFW_KEY_S, NotHeld, Any, false, Screenshot, kView, "S\tscreenshot (flythrough_view_NNNNN.png)"},
     KeyBinding{GLFW_KEY_R, Any, Any, false, Reload, kView, "R\treload the path (the file is also watched)"},
+    KeyBinding{GLFW_KEY_COMMA, Any, Any, true, TurnEnvironmentLeft, kView, kEnvironmentLine},
+    KeyBinding{GLFW_KEY_PERIOD, Any, Any, true, TurnEnvironmentRight, kView, kEnvironmentLine},
     KeyBinding{GLFW_KEY_TAB, Any, NotHeld, false, SelectNext, kEdit, kSelectLine},
     KeyBinding{GLFW_KEY_TAB, Any, Held, false, SelectPrevious, kEdit, kSelectLine},
     KeyBinding{0, Any, Any, false, None, kEdit, "drag\tmove a knot or a tangent handle"},

@@ -21,7 +21,8 @@ enum class KeyAction {
   ToggleCamera, ToggleOrbit, ToggleOverlay, ToggleHud, ToggleHelp, Screenshot, Reload,
   SelectNext, SelectPrevious, NudgeLeft, NudgeRight, NudgeForward, NudgeBack, NudgeUp, NudgeDown,
   InsertAtPathCamera, InsertAtFreeCamera, DeleteKnot, ToggleBroken, ResetTangents, CycleEase,
-  CycleOrientation, Undo, Redo, Save, Escape
+  CycleOrientation, Undo, Redo, Save, Escape,
+  TurnEnvironmentLeft, TurnEnvironmentRight  // the environment about +Y (render's --environment-rotation)
 };
 
 // What a modifier must be for a binding to match.

@@ -61,6 +61,7 @@ class Viewer {
   void install_mouse_callbacks();
   Status ensure_target(PixelSize size);
   Status draw_frame();
+  void sync_environment_turn();
   Status write_pending_screenshots(PixelSize size);
   void build_overlay(OverlayCanvas& canvas, PixelSize size) const;
   double render_fps() const;
@@ -241,12 +242,23 @@ Status Viewer::write_pending_screenshots(PixelSize size) {
   return {};
 }
 
+// The environment keys' turn on top of --environment-rotation (the renderer's options change only then).
+void Viewer::sync_environment_turn() {
+  const float wanted =
+      options_.renderer.environment_options.rotation_deg + static_cast<float>(state_.environment_turn_deg());
+  if (renderer_->options().environment_options.rotation_deg == wanted) return;
+  RendererOptions changed = renderer_->options();
+  changed.environment_options.rotation_deg = wanted;
+  renderer_->set_options(changed);
+}
+
 Status Viewer::draw_frame() {
   const PixelSize size = window_->framebuffer_size();
   if (size.width <= 0 || size.height <= 0) return {};  // minimized
   if (Status current = window_->make_current(); !current) return current;
   if (auto made = ensure_target(size); !made) return made;
   const auto start = Clock::now();
+  sync_environment_turn();
   if (Status drawn = renderer_->draw(*target_, state_.current_view()); !drawn) return drawn;
   OverlayCanvas canvas(ScreenProjector(state_.current_view(), size.width, size.height, state_.overlay_near()),
                        window_->content_scale());

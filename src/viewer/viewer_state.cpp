@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -250,6 +251,8 @@ void ViewerState::perform(KeyAction action, int mods) {
     case KeyAction::Undo: apply(editor_.undo()); return;
     case KeyAction::Redo: apply(editor_.redo()); return;
     case KeyAction::Escape: escape(); return;
+    case KeyAction::TurnEnvironmentLeft: turn_environment((mods & GLFW_MOD_SHIFT) ? -90.0 : -15.0); return;
+    case KeyAction::TurnEnvironmentRight: turn_environment((mods & GLFW_MOD_SHIFT) ? 90.0 : 15.0); return;
     case KeyAction::NudgeLeft: nudge({-1, 0, 0}, mods); return;
     case KeyAction::NudgeRight: nudge({1, 0, 0}, mods); return;
     case KeyAction::NudgeForward: nudge({0, 0, -1}, mods); return;
@@ -267,6 +270,15 @@ void ViewerState::perform(KeyAction action, int mods) {
     case KeyAction::CycleOrientation: perform_edit(action, mods); return;
     default: perform_playback(action); return;
   }
+}
+
+void ViewerState::turn_environment(double degrees) {
+  environment_turn_deg_ = std::fmod(environment_turn_deg_ + degrees, 360.0);
+  if (environment_turn_deg_ < 0.0) environment_turn_deg_ += 360.0;
+  char text[64];
+  std::snprintf(text, sizeof text, "environment turned %g degrees", environment_turn_deg_);
+  message(text);
+  dirty_ = true;
 }
 
 void ViewerState::perform_playback(KeyAction action) {

@@ -104,6 +104,9 @@ class ViewerState {
   void set_show_overlay(bool on) { show_overlay_ = on; }
   void set_show_hud(bool on) { show_hud_ = on; }
   void set_show_help(bool on) { show_help_ = on; }
+  // Degrees the environment keys have turned it, added to --environment-rotation; in [0, 360).
+  double environment_turn_deg() const { return environment_turn_deg_; }
+  void turn_environment(double degrees);
 
   // Something changed that the window should draw.
   bool dirty() const { return dirty_; }
@@ -178,6 +181,7 @@ class ViewerState {
   FreeCamera free_camera_;
   bool free_camera_placed_ = false;
   bool show_overlay_ = false, show_hud_ = false, show_help_ = false;
+  double environment_turn_deg_ = 0.0;
   bool dirty_ = true;
   bool quit_armed_ = false;
   bool close_requested_ = false;

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace flythrough::test {
@@ -76,12 +79,38 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
       {"sample " + kPath + " --steps 0", "--steps: must be an integer in 1..1073741824, got \"0\""},
       {"compare a.png b.png --max-mean nan", "--max-mean: must be a number in 0..255, got \"nan\""},
       {"view --fps -1", "--fps: must be a finite number > 0, got \"-1\""},
+      {"render --environment-rotation nan" + out, "--environment-rotation: must be a number in -36000..36000, got \"nan\""},
+      {"render --environment-intensity -1" + out, "--environment-intensity: must be a finite number >= 0, got \"-1\""},
+      {"view --environment-intensity inf", "--environment-intensity: must be a finite number >= 0, got \"inf\""},
   };
   for (const auto& c : cases) EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
   // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".
   EXPECT_EQ(refusal("render --background '#-1-1-1'" + out),
             "flythrough: --background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_numbers_unused"));
+}
+
+// The lighting options' bad values: one line, exit 2, before any rendering.
+TEST(Messages, BadLightingOptionsAreOneLine) {
+  const std::string out = " -o " + (fs::temp_directory_path() / "ft_lighting_unused").string();
+  EXPECT_EQ(refusal("render --tone-map filmic" + out),
+            "flythrough: --tone-map: expected neutral, aces, agx or none, got \"filmic\"");
+  EXPECT_EQ(refusal("render --environment none --background blurred" + out),
+            "flythrough: --background: environment and blurred need an environment (--environment is none)");
+  EXPECT_EQ(refusal("render --environment sky.png" + out), "flythrough: sky.png: expected a .hdr or .exr file");
+  EXPECT_EQ(refusal("render --environment /no/such/sky.hdr" + out),
+            "flythrough: /no/such/sky.hdr: cannot read the file");
+  // A 4x4 Radiance image is not equirectangular (2:1).
+  const fs::path square = fs::temp_directory_path() / ("ft_square_" + std::to_string(::getpid()) + ".hdr");
+  {
+    std::ofstream file(square, std::ios::binary);
+    file << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 4\n";
+    for (int i = 0; i < 16; ++i) file << std::string("\x80\x80\x80\x81", 4);
+  }
+  EXPECT_EQ(refusal("render --environment " + square.string() + out),
+            "flythrough: " + square.string() + ": an equirectangular environment is twice as wide as high, this one is 4x4");
+  fs::remove(square);
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_lighting_unused"));
 }
 
 }  // namespace

@@ -151,11 +151,16 @@ TEST(RenderCommand, FullDiskStopsWithExit1AndNoPartialFile) {
   fs::remove_all(dir);
 }
 
-// The default scene has fully metallic materials: a render says once why they may look black
-// (no environment lighting), however many frames it draws; --quiet says nothing.
+// The default scene has fully metallic materials: with --environment none a render says once why
+// they may look black (no environment lighting), however many frames it draws; --quiet says
+// nothing; with the default studio environment there is nothing to say.
 TEST(RenderCommand, NotesMetalsWithoutEnvironmentOncePerRun) {
   const fs::path dir = fs::temp_directory_path() / ("ft_metal_" + std::to_string(::getpid()));
-  const auto r = run_flythrough("render -o " + dir.string() + " --frames 0-2 --size 32x18");
+  const auto lit = run_flythrough("render -o " + dir.string() + " --frames 0 --size 32x18");
+  ASSERT_EQ(lit.exit_code, 0) << lit.err;
+  EXPECT_EQ(lit.err.find("note:"), std::string::npos) << lit.err;
+  EXPECT_NE(lit.err.find("flythrough: environment \"studio\": "), std::string::npos) << lit.err;
+  const auto r = run_flythrough("render -o " + dir.string() + " --frames 0-2 --size 32x18 --environment none");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string note = "flythrough: note: <embedded>/default.glb: 4 of 17 materials are fully metallic";
   const size_t at = r.err.find(note);

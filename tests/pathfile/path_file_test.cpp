@@ -113,6 +113,7 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   // describe() prints every field the method reads, shortest round-trip, so equal text is equal settings.
   EXPECT_EQ(describe(a.arc_length), describe(b.arc_length));
   EXPECT_EQ(is_default(a.arc_length), is_default(b.arc_length));
+  EXPECT_EQ(a.environment, b.environment);
 }
 
 // ---- the bad-input corpus: tests/data/paths/bad/<what-it-breaks>.json ----
@@ -135,7 +136,7 @@ const BadCase kBadCases[] = {
     {"top-level-number", "(root)", "got number"},
     {"duplicate-key", "/duration", "duplicate key \"duration\""},
     {"duplicate-key-in-point", "/curve/points/1/p", "duplicate key \"p\""},
-    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length)"},
+    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, environment)"},
     {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
     {"unknown-key-timing", "/timing/speed", "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
@@ -144,6 +145,8 @@ const BadCase kBadCases[] = {
     {"version-2", "/version", "unsupported version 2 (this reader supports 1)"},
     {"version-string", "/version", "expected a number, got string"},
     {"schema-not-string", "/$schema", "expected a string, got number"},
+    {"environment-not-string", "/environment", "expected a string, got number"},
+    {"environment-empty", "/environment", "expected FILE.hdr, FILE.exr (relative to this file), \"studio\" or \"none\", got \"\""},
     {"duration-missing", "/duration", "missing required key"},
     {"duration-zero", "/duration", "must be > 0, got 0"},
     {"duration-negative", "/duration", "must be > 0, got -1"},
@@ -498,7 +501,7 @@ TEST(Messages, SyntaxErrorLineAndColumn) {
 TEST(Messages, KeysArePrintedSafely) {
   const Error error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
   EXPECT_EQ(error.where, "/a~1b~0c\\u000a\"") << "RFC 6901 escapes, control characters as \\u";
-  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length)");
+  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, environment)");
   EXPECT_EQ(error.message().find('\n'), std::string::npos);
 }
 

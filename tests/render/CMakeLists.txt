@@ -21,7 +21,7 @@ set_tests_properties(render.no_direct_gl_calls PROPERTIES LABELS render)
 # The scene renderer (src/render/scene_renderer.h) through OSMesa: scenes built in memory, the
 # default scene and, when ../shared/gltf-samples exists, a few Khronos sample models. Label "render".
 # FLYTHROUGH_TEST_IMAGE_DIR=<dir> makes it write every frame it renders as a PNG there.
-add_executable(scene_render_tests scene_render_test.cpp scene_builders.cpp triangle_scene.cpp)
+add_executable(scene_render_tests scene_render_test.cpp environment_render_test.cpp scene_builders.cpp triangle_scene.cpp)
 target_link_libraries(scene_render_tests PRIVATE flythrough_render flythrough_scene flythrough_image GTest::gtest_main)
 target_compile_definitions(scene_render_tests PRIVATE
   FLYTHROUGH_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/default.glb"
@@ -31,7 +31,7 @@ target_compile_definitions(scene_render_tests PRIVATE
 target_include_directories(scene_render_tests PRIVATE ${PROJECT_BINARY_DIR}/src/render/generated)
 gtest_discover_tests(scene_render_tests TEST_PREFIX "render." PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")
 
-# Image-based lighting's GL-free math (environment_map.h) against closed forms. Label "render".
-add_executable(environment_tests environment_map_test.cpp)
+# Image-based lighting's GL-free math (environment_map.h) and AgX against closed forms. Label "render".
+add_executable(environment_tests environment_map_test.cpp tone_map_agx_test.cpp)
 target_link_libraries(environment_tests PRIVATE flythrough_render GTest::gtest_main)
 gtest_discover_tests(environment_tests TEST_PREFIX "render." PROPERTIES LABELS render)

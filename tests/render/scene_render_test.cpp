@@ -192,7 +192,8 @@ TEST_F(SceneRenderTest, EmissiveQuadIsToneMappedRedOverTheBackground) {
     const char* name;
   };
   for (const Case& c : {Case{ToneMapper::PbrNeutral, 1.0f, "neutral"}, Case{ToneMapper::PbrNeutral, 0.5f, "neutral_half"},
-                        Case{ToneMapper::Aces, 1.0f, "aces"}, Case{ToneMapper::None, 1.0f, "none"}}) {
+                        Case{ToneMapper::Aces, 1.0f, "aces"}, Case{ToneMapper::None, 1.0f, "none"},
+                        Case{ToneMapper::Agx, 1.0f, "agx"}}) {
     SCOPED_TRACE(c.name);
     RendererOptions options = dark_options();
     options.background_srgb = {0.2f, 0.4f, 0.6f};
@@ -205,9 +206,12 @@ TEST_F(SceneRenderTest, EmissiveQuadIsToneMappedRedOverTheBackground) {
     EXPECT_LE(max_rgb_difference(center, expected_display(c.mapper, {1, 0, 0}, c.exposure)), 2)
         << to_string(center) << " vs reference " << to_string(expected_display(c.mapper, {1, 0, 0}, c.exposure));
     EXPECT_GT(center.r, 150) << to_string(center);
-    // PBR Neutral desaturates a saturated 1.0 a little (G = B = sRGB(0.0156) = 34 codes).
-    EXPECT_LE(center.g, 40) << to_string(center);
-    EXPECT_LE(center.b, 40) << to_string(center);
+    // PBR Neutral desaturates a saturated 1.0 a little (G = B = sRGB(0.0156) = 34 codes); AgX
+    // desaturates more by design (its own test: tone_map_agx_test.cpp).
+    if (c.mapper != ToneMapper::Agx) {
+      EXPECT_LE(center.g, 40) << to_string(center);
+      EXPECT_LE(center.b, 40) << to_string(center);
+    }
     EXPECT_EQ(center.a, 255);
     // The background is the requested display color exactly (to 8-bit rounding: 1 code).
     const Rgba8 corner = frame.at(0, 0);

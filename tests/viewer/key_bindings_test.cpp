@@ -41,6 +41,7 @@ TEST(KeyBindings, HelpTextIsUnchanged) {
       "P  I  H\toverlay, HUD, this help",
       "S\tscreenshot (flythrough_view_NNNNN.png)",
       "R\treload the path (the file is also watched)",
+      ",  .\tturn the environment 15 degrees (Shift: 90)",
       "EDIT (free camera)",
       "click  Tab\tselect a knot (Shift+Tab: previous)",
       "drag\tmove a knot or a tangent handle",
@@ -72,7 +73,7 @@ TEST(KeyBindings, EveryBoundKeyAppearsInTheHelp) {
     const auto heading = std::find(help.begin(), help.end(), b.section);
     EXPECT_LT(heading - help.begin(), line - help.begin()) << b.help;
   }
-  EXPECT_EQ(keys, 43);
+  EXPECT_EQ(keys, 45);
 }
 
 TEST(KeyBindings, NoChordIsBoundTwice) {

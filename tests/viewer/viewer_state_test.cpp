@@ -48,6 +48,21 @@ TEST_F(StateTest, KeysDrivePlayback) {
   EXPECT_NE(log.str().find("flythrough: " + toggled + "\n"), std::string::npos);
 }
 
+// , and . turn the environment 15 degrees (Shift: 90), kept in [0, 360); the viewer adds it to
+// --environment-rotation.
+TEST_F(StateTest, EnvironmentKeysTurnTheEnvironment) {
+  EXPECT_EQ(state.environment_turn_deg(), 0.0);
+  key(GLFW_KEY_PERIOD);
+  EXPECT_EQ(state.environment_turn_deg(), 15.0);
+  EXPECT_EQ(state.status(), "environment turned 15 degrees");
+  key(GLFW_KEY_COMMA);
+  key(GLFW_KEY_COMMA);
+  EXPECT_EQ(state.environment_turn_deg(), 345.0);
+  key(GLFW_KEY_PERIOD, GLFW_MOD_SHIFT);
+  EXPECT_EQ(state.environment_turn_deg(), 75.0);
+  EXPECT_TRUE(state.take_dirty());
+}
+
 TEST_F(StateTest, EditingKeysNeedTheFreeCamera) {
   key(GLFW_KEY_TAB);
   EXPECT_EQ(state.status(), "editing works in the free camera: press C");

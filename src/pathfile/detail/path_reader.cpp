@@ -144,7 +144,7 @@ class Reader {
   PathSpec read(const Json& doc) {
     if (!doc.is_object()) fail("", "expected a JSON object at the top level, " + got(doc));
     check_keys(doc, "", {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation",
-                     "arc_length"});
+                     "arc_length", "environment"});
     if (const Json* schema = member(doc, "$schema")) string_at(*schema, "/$schema");
     if (const Json* version = member(doc, "version")) {
       const double v = number_at(*version, "/version");
@@ -163,6 +163,11 @@ class Reader {
     if (const Json* orientation = member(doc, "orientation")) spec.orientation = read_orientation(*orientation);
     if (const Json* arc_length = member(doc, "arc_length")) {
       spec.arc_length = read_arc_length(*arc_length, "/arc_length");
+    }
+    if (const Json* environment = member(doc, "environment")) {
+      spec.environment = string_at(*environment, "/environment");
+      if (spec.environment.empty())
+        fail("/environment", "expected FILE.hdr, FILE.exr (relative to this file), \"studio\" or \"none\", got \"\"");
     }
     return spec;
   }

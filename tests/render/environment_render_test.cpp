@@ -1,0 +1,110 @@
+// Image-based lighting through the renderer (OSMesa): a constant environment lights a matte quad
+// with exactly albedo * L plus the split-sum specular L * (F0 * A + B) (the BRDF table's entry),
+// the environment drawn as the background shows L tone mapped, rotation turns the background, and
+// the intensity scales the light. Closed forms; the C++ tone mapper is the reference.
+#include "render/environment_light.h"
+#include "render/environment_map.h"
+#include "render/scene_renderer.h"
+#include "render/tone_map.h"
+#include "scene_builders.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace flythrough::test {
+namespace {
+
+class EnvironmentRenderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto r = create_offscreen_context({});
+    ASSERT_TRUE(r) << r.error().message();
+    context_ = std::move(*r);
+  }
+  std::unique_ptr<GlContext> context_;
+};
+
+FloatImage filled(int width, const std::function<glm::vec3(glm::vec3)>& radiance) {
+  FloatImage image{width, width / 2, {}};
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const glm::vec3 c = radiance(equirect_direction({(x + 0.5f) / image.width, (y + 0.5f) / image.height}));
+      image.rgb.insert(image.rgb.end(), {c.x, c.y, c.z});
+    }
+  return image;
+}
+
+std::shared_ptr<const PrefilteredEnvironment> prefiltered(const FloatImage& image) {
+  return std::make_shared<const PrefilteredEnvironment>(prefilter_environment(image, {.width = 128, .levels = 5}));
+}
+
+int byte_of(float v) { return int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+// Largest channel difference between a pixel and the display value of `linear`.
+int off_by(const Rgba8& p, glm::vec3 linear) {
+  const glm::vec3 d = tone_map_to_srgb(ToneMapper::PbrNeutral, linear, 1.0f);
+  return std::max({std::abs(p.r - byte_of(d.x)), std::abs(p.g - byte_of(d.y)), std::abs(p.b - byte_of(d.z))});
+}
+
+// A matte quad (base color 0.8, roughness 1) facing the camera under constant radiance L = 0.5:
+// diffuse 0.8 * E / pi = 0.8 L, specular L (0.04 A + B) with (A, B) the table's entry at
+// n.v = 1, roughness 1 (its last texel: clamp to edge). Tolerance 3 codes: RGB16F storage of L and
+// the table (~0.05 %), SH quadrature (~0.1 %), 8-bit rounding.
+TEST_F(EnvironmentRenderTest, ConstantEnvironmentLightsAMatteQuadInClosedForm) {
+  Scene scene;
+  add_draw(scene, add_primitive(scene, make_quad({4, 4}), add_material(scene, matte_material(glm::vec3(0.8f)))),
+           glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -2)));
+  RendererOptions options;
+  options.environment = prefiltered(filled(128, [](glm::vec3) { return glm::vec3(0.5f); }));
+  const ViewCamera camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 30.0};
+  const Frame frame = render_scene(*context_, scene, options, camera, 32, 32, 0, "environment_constant");
+  ASSERT_TRUE(frame.ok()) << frame.error;
+  const float last = (kBrdfTableSize - 0.5f) / kBrdfTableSize;
+  const glm::vec2 ab = integrate_specular_brdf(last, last, kBrdfTableSamples);
+  const glm::vec3 expected(0.5f * (0.8f + 0.04f * ab.x + ab.y));
+  EXPECT_LE(off_by(frame.at(16, 16), expected), 3) << "center " << int(frame.at(16, 16).r);
+  // Half the intensity, half the light.
+  options.environment_options.intensity = 0.5f;
+  const Frame dim = render_scene(*context_, scene, options, camera, 32, 32);
+  ASSERT_TRUE(dim.ok()) << dim.error;
+  EXPECT_LE(off_by(dim.at(16, 16), expected * 0.5f), 3);
+}
+
+// The environment as the background: +X red, everything else black. Looking down +X the center
+// is red; with the environment turned 90 degrees (+X's light now comes from -Z), looking down -Z
+// shows it. Tolerance: red over 200 where the red is, 0 where it is not; green up to 40 (PBR
+// Neutral desaturates a saturated 1.0 to G = sRGB(0.0156) = 34).
+TEST_F(EnvironmentRenderTest, BackgroundShowsTheEnvironmentTurnedByTheRotation) {
+  Scene scene;  // nothing to draw: only the background
+  RendererOptions options;
+  options.environment = prefiltered(filled(256, [](glm::vec3 d) {
+    return glm::vec3(d.x > 0.9f ? 1.0f : 0.0f, 0.0f, 0.0f);
+  }));
+  options.environment_options.background = EnvironmentBackground::Environment;
+  const ViewCamera toward_x{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 20.0};
+  const ViewCamera toward_minus_z{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 20.0};
+  const Frame plain = render_scene(*context_, scene, options, toward_x, 32, 32, 0, "environment_background");
+  ASSERT_TRUE(plain.ok()) << plain.error;
+  EXPECT_GT(plain.at(16, 16).r, 200);
+  EXPECT_LE(plain.at(16, 16).g, 40);
+  const Frame away = render_scene(*context_, scene, options, toward_minus_z, 32, 32);
+  EXPECT_EQ(away.at(16, 16).r, 0);
+  options.environment_options.rotation_deg = 90.0f;
+  const Frame turned = render_scene(*context_, scene, options, toward_minus_z, 32, 32, 0, "environment_turned");
+  ASSERT_TRUE(turned.ok()) << turned.error;
+  EXPECT_GT(turned.at(16, 16).r, 200);
+}
+
+// With an environment the default key light is off (it replaces it); scene lights stay.
+TEST(EnvironmentLighting, ReplacesTheDefaultKeyLightOnly) {
+  DefaultLighting lighting;
+  EXPECT_TRUE(default_lighting_beside(lighting, false).enabled_when_scene_has_none);
+  EXPECT_FALSE(default_lighting_beside(lighting, true).enabled_when_scene_has_none);
+}
+
+}  // namespace
+}  // namespace flythrough::test
