@@ -163,8 +163,9 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
     const std::string& scene_file = plan.arguments.files.scene_file;
     if (const auto& env = plan.lighting.environment) {
       char line[160];
-      std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s", int(env->levels.size()),
-                    env->levels[0].width, env->levels[0].height, env->seconds);
+      std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s (%.2f s of CPU)",
+                    int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds,
+                    env->cpu_seconds);
       std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
     }
     auto note = metal_without_environment_note(plan.inputs.scene);

@@ -32,7 +32,7 @@ DefaultLighting default_lighting_beside(const DefaultLighting& lighting, bool en
 // and units (no-ops for a program without them). Leaves `program` in use.
 void bind_environment_interface(const GladGLContext& gl, const GlProgram& program);
 
-// Split-sum BRDF table size and samples per entry: 32 x 32 x 512 takes ~15 ms once per renderer.
+// Split-sum BRDF table size and samples per entry: 32 x 32 x 512 = 524k GGX samples, once per renderer.
 inline constexpr int kBrdfTableSize = 32;
 inline constexpr int kBrdfTableSamples = 512;
 

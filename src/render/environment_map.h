@@ -10,7 +10,7 @@
 //
 //   flythrough::Result<flythrough::FloatImage> sky = flythrough::read_float_image("sky.hdr");
 //   auto prefiltered = std::make_shared<const flythrough::PrefilteredEnvironment>(
-//       flythrough::prefilter_environment(*sky, {}));   // once per process: ~0.3 s for 2k on 2 cores
+//       flythrough::prefilter_environment(*sky, {}));   // once per process: 0.42 s of CPU for 2k
 //   glm::vec3 e = flythrough::evaluate_irradiance(prefiltered->irradiance, {0, 1, 0});  // E(up)
 #pragma once
 
@@ -70,7 +70,8 @@ struct PrefilteredEnvironment {
   std::string name;               // for messages: the file or "studio"
   std::vector<FloatImage> levels;  // specular chain: level k has roughness k / (levels - 1)
   ShIrradiance irradiance;
-  double seconds = 0.0;  // the prefiltering's wall time
+  double seconds = 0.0;      // the prefiltering's wall time
+  double cpu_seconds = 0.0;  // and the CPU time of all its threads (the process's, while it ran)
 };
 
 // Filtered importance sampling (Krivanek & Colbert 2008): each GGX sample reads a box-filtered

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 #include <thread>
 
@@ -146,6 +147,7 @@ std::vector<glm::vec2> specular_brdf_table(int size, int samples) {
 
 PrefilteredEnvironment prefilter_environment(const FloatImage& source, const PrefilterSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const int levels = std::max(1, settings.levels);
   const int width = std::max(settings.width, 2 << levels);
   Pyramid pyramid;
@@ -176,6 +178,7 @@ PrefilteredEnvironment prefilter_environment(const FloatImage& source, const Pre
                                   [](const FloatImage& l) { return l.width <= 128; });
   env.irradiance = irradiance_sh(small == pyramid.levels.end() ? pyramid.levels.back() : *small);
   env.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  env.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return env;
 }
 
