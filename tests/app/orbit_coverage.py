@@ -35,7 +35,8 @@ HIGH = 0.95
 def measure(flythrough, scene, out):
     """(worst fill, clipped frame count) over the orbit, or None when the scene does not render."""
     run = subprocess.run([flythrough, "render", scene, "-o", out, "--size", f"{WIDTH}x{HEIGHT}",
-                          "--background", "transparent", "--frames", "0-359:24", "--quiet"],
+                          "--background", "transparent", "--frames", "0-359:24", "--quiet",
+                          "--environment", "none"],  # coverage is alpha: the cheapest lighting will do
                          capture_output=True, text=True, timeout=600)
     if run.returncode != 0:
         return None, run.stderr.strip().splitlines()[-1:] or [f"exit {run.returncode}"]

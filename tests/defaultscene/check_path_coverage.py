@@ -67,7 +67,8 @@ def main(argv):
     for old in glob.glob(os.path.join(frames_dir, "frame_*.png")):
         os.remove(old)
     run = subprocess.run([args.flythrough, "render", objects, args.path, "-o", frames_dir, "--size", "320x180",
-                          "--background", "transparent", "--frames", frames, "--quiet"],
+                          "--background", "transparent", "--frames", frames, "--quiet",
+                          "--environment", "none"],  # coverage is alpha: the cheapest lighting will do
                          capture_output=True, text=True, timeout=900)
     if run.returncode != 0:
         print(f"check_path_coverage: render failed (exit {run.returncode}): {run.stderr.strip()}")
