@@ -6,6 +6,7 @@
 #include "render/environment_map.h"
 #include "render/scene_renderer.h"
 #include "render/tone_map.h"
+#include "osmesa_fixture.h"
 #include "scene_builders.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,15 +19,7 @@
 namespace flythrough::test {
 namespace {
 
-class EnvironmentRenderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    auto r = create_offscreen_context({});
-    ASSERT_TRUE(r) << r.error().message();
-    context_ = std::move(*r);
-  }
-  std::unique_ptr<GlContext> context_;
-};
+using EnvironmentRenderTest = OsmesaContextTest;
 
 FloatImage filled(int width, const std::function<glm::vec3(glm::vec3)>& radiance) {
   FloatImage image{width, width / 2, {}};

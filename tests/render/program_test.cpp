@@ -1,6 +1,7 @@
 // Shader compile/link errors carry the program name, the stage and the driver's log on one line;
 // GL object handles own their names.
 #include "render/gl_objects.h"
+#include "osmesa_fixture.h"
 
 #include <gtest/gtest.h>
 
@@ -15,15 +16,7 @@ layout(location = 0) in vec2 position;
 void main() { gl_Position = vec4(position, 0.0, 1.0); }
 )";
 
-class ProgramTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    auto r = create_offscreen_context({});
-    ASSERT_TRUE(r) << r.error().message();
-    context_ = std::move(*r);
-  }
-  std::unique_ptr<GlContext> context_;
-};
+using ProgramTest = test::OsmesaContextTest;
 
 TEST_F(ProgramTest, BuildsAndFindsUniforms) {
   const char* fragment = R"(#version 330 core

@@ -1,6 +1,7 @@
 // RenderTarget: validation against the context's limits, MSAA that really multisamples, depth
 // attachments that depth-test, top-row-first readback, and the queued (double-buffered) readback.
 #include "render/render_target.h"
+#include "osmesa_fixture.h"
 #include "triangle_scene.h"
 
 #include <gtest/gtest.h>
@@ -22,15 +23,7 @@ constexpr int kHeight = 48;
 // GL may round a float color to either unorm8 neighbor of f * 255 (GL 4.5 section 2.3.5.2).
 constexpr int kUnorm8Tolerance = 1;
 
-class RenderTargetTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    auto r = create_offscreen_context({});
-    ASSERT_TRUE(r) << r.error().message();
-    context_ = std::move(*r);
-  }
-  std::unique_ptr<GlContext> context_;
-};
+using RenderTargetTest = test::OsmesaContextTest;
 
 TEST_F(RenderTargetTest, RejectsSizesSamplesAndSlotsOutsideTheLimits) {
   GLint max_samples = 0;
