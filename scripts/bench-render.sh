@@ -41,6 +41,8 @@ Options:
                        threads1  --threads 1 (one PNG encoder thread)
                        threads4  --threads 4
                        noshadows --shadows off (shadows are on by default)
+                       envnone   --environment none (today's key light and fill, no image-based lighting)
+                       envhdr    --environment FLYTHROUGH_BENCH_HDR (default: ../shared/environments/*.hdr)
   --no-encode        skip the bench_image PNG encode measurement
 EOF
 }
@@ -87,7 +89,10 @@ frames, repeat = int(frames), int(repeat)
 TICK = os.sysconf("SC_CLK_TCK")
 SETTINGS = {"base": ([], {}), "samples1": (["--samples", "1"], {}), "lp1": ([], {"LP_NUM_THREADS": "1"}),
             "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {}),
-            "noshadows": (["--shadows", "off"], {})}
+            "noshadows": (["--shadows", "off"], {}),
+            "envnone": (["--environment", "none"], {}),
+            "envhdr": (["--environment", os.environ.get("FLYTHROUGH_BENCH_HDR", os.path.join(
+                os.path.dirname(flythrough), "../../../shared/environments/qwantani_afternoon_puresky_1k.hdr"))], {})}
 SUMMARY = re.compile(r"(\d+) frames in ([\d.]+) s \(([\d.]+) fps\); GL thread ms/frame: draw ([\d.]+), "
                      r"readback ([\d.]+), to RGB ([\d.]+), waiting for encoders ([\d.]+)")
 

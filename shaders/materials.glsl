@@ -491,4 +491,27 @@ AmbientLight materials_hemisphere(MaterialLayers m, vec3 n, vec3 v) {
   return a;
 }
 
+#ifdef ENVIRONMENT_LIGHT
+// The environment (environment.glsl) as the layers' ambient light, the way materials_hemisphere
+// gives today's fill: irradiance / pi about n, prefiltered radiance along each lobe's reflection at
+// its roughness, the refracted opaque scene.
+AmbientLight materials_environment(MaterialLayers m, vec3 n, vec3 v) {
+  mat3 to_env = mat3(u_env_from_eye);
+  AmbientLight a;
+  a.diffuse = environment_irradiance(to_env * n) * (1.0 / PI);
+  vec3 r = reflect(-v, n);
+#ifdef ANISOTROPY
+  if (m.anisotropy > 0.0) r = mx_anisotropic_reflection(m, n, v);
+#endif
+  a.specular = environment_radiance(to_env * r, m.roughness * u_env_params.y);
+  a.clearcoat = environment_radiance(to_env * reflect(-v, m.clearcoat_normal), m.clearcoat_roughness * u_env_params.y);
+  a.sheen = a.diffuse;
+  a.transmitted = vec3(0.0);
+#ifdef TRANSMISSION
+  a.transmitted = materials_transmitted(m, n, v);
+#endif
+  return a;
+}
+#endif  // ENVIRONMENT_LIGHT
+
 #endif  // MATERIAL_EXTENSIONS

@@ -102,6 +102,7 @@ vec2 environment_brdf(float roughness, float n_dot_v) {
 #include "tone_map.glsl"
 #include "linear_output.glsl"
 #include "shadows.glsl"
+#include "environment.glsl"
 
 #include "materials.glsl"
 
@@ -172,15 +173,16 @@ void main() {
         attenuation *= s * s;
       }
     }
+#ifdef SHADOWS
+    if (type != 0 && i < SHADOW_SLOTS && attenuation > 0.0 && dot(n, l) > 0.0)
+      attenuation *= shadow_visibility(min(i, SHADOW_SLOTS - 1));
+#endif
 #ifdef MATERIAL_EXTENSIONS
     if (attenuation > 0.0) color += materials_punctual(mx, n, v, l, light.color.rgb * attenuation);
     continue;
 #endif
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0 || attenuation <= 0.0) continue;
-#ifdef SHADOWS
-    if (type != 0 && i < SHADOW_SLOTS) attenuation *= shadow_visibility(min(i, SHADOW_SLOTS - 1));
-#endif
     vec3 h = normalize(l + v);
     float n_dot_h = max(dot(n, h), 0.0);
     float v_dot_h = max(dot(v, h), 0.0);
@@ -191,6 +193,17 @@ void main() {
   }
 #endif
 
+  float occlusion = 1.0;
+#ifdef HAS_OCCLUSION_TEXTURE
+  occlusion = 1.0 + u_occlusion_strength * (texture(u_occlusion_texture, slot_uv(3)).r - 1.0);
+#endif
+#ifdef ENVIRONMENT_LIGHT
+#ifdef MATERIAL_EXTENSIONS
+  color += materials_ambient(mx, n, v, materials_environment(mx, n, v)) * occlusion;
+#else
+  color += environment_light(n, v, n_dot_v, roughness, c_diff, f0, occlusion);
+#endif
+#else
   // Hemisphere fill: diffuse irradiance / pi of sky above and ground below is exactly this mix;
   // the reflection sees the horizon, sharp when smooth and spread toward the diffuse mix when rough.
   vec3 up = u_up.xyz;
@@ -199,14 +212,11 @@ void main() {
   float horizon_width = mix(0.05, 1.0, roughness);
   vec3 fill_reflected = mix(u_ground.rgb, u_sky.rgb, clamp(0.5 + 0.5 * dot(r, up) / horizon_width, 0.0, 1.0));
   vec2 env = environment_brdf(roughness, n_dot_v);
-  float occlusion = 1.0;
-#ifdef HAS_OCCLUSION_TEXTURE
-  occlusion = 1.0 + u_occlusion_strength * (texture(u_occlusion_texture, slot_uv(3)).r - 1.0);
-#endif
 #ifdef MATERIAL_EXTENSIONS
   color += materials_ambient(mx, n, v, materials_hemisphere(mx, n, v)) * occlusion;
 #else
   color += (c_diff * fill_diffuse + fill_reflected * (f0 * env.x + env.y)) * occlusion;
+#endif
 #endif
 
   vec3 emissive = u_emissive;

@@ -12,6 +12,7 @@
 #include "app/exit_codes.h"
 #include "app/frame_files.h"
 #include "app/frame_loop.h"
+#include "app/lighting_options.h"
 #include "app/option_checks.h"
 #include "app/png_frame_sink.h"
 #include "app/progress.h"
@@ -68,6 +69,7 @@ struct RenderOptions {
   DatasetOptions dataset;  // --format, --quality, --passes, --split, --split-seed
   VideoArguments video;
   std::string camera;  // --camera gltf:N|NAME
+  LightingArguments lighting;
 };
 
 // Fails (exit 2) before any rendering when OUTDIR cannot be created or written.
@@ -90,6 +92,7 @@ struct RenderPlan {
   std::vector<int> frames;  // this run's part of it (--chunk), before --skip-existing
   DatasetPlan dataset;
   std::optional<VideoSettings> video;  // -o OUT.mp4: the video's settings
+  ResolvedLighting lighting;
 };
 
 // -o OUT.mp4: the options that make sense only for a folder of frames are refused, and the video
@@ -124,6 +127,8 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
                          options.animations, options.variant};
   auto inputs = load_inputs(arguments->files, load);
   if (!inputs) return fail(inputs.error());
+  auto lighting = resolve_lighting(options.lighting, arguments->background, path_file_environment(*inputs));
+  if (!lighting) return fail(lighting.error());
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
   auto frames = frames_of_chunk(*job, {options.chunk, options.chunks, options.quiet});
@@ -139,7 +144,7 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
     return fail(folder.error());
   }
   return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames), std::move(*dataset),
-                    std::move(settings)};
+                    std::move(settings), std::move(*lighting)};
 }
 
 // The last line of a successful render; scripts read its first part, `N frames in T s (F fps)`.
@@ -183,6 +188,7 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   renderer_options.background_srgb = plan.arguments.background.color;
   renderer_options.transparent = plan.arguments.background.transparent;
   renderer_options.exposure = options.exposure;
+  apply_lighting(plan.lighting, renderer_options);
   const bool exr = plan.dataset.spec.format == ImageFormat::Exr;
   renderer_options.linear_output = exr;  // EXR color: linear light before tone mapping
   renderer_options.shadows.enabled = options.shadows == "on";
@@ -204,7 +210,15 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
               << frames.size() << " of " << total << " frames to render\n";
     // Once per run, where the frames are about to be drawn: why metals may come out black.
     const std::string& scene_file = plan.arguments.files.scene_file;
-    if (auto note = metal_without_environment_note(plan.inputs.scene))
+    if (const auto& env = plan.lighting.environment) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s (%.2f s of CPU)",
+                    int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds,
+                    env->cpu_seconds);
+      std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
+    }
+    auto note = metal_without_environment_note(plan.inputs.scene);
+    if (note && !plan.lighting.environment)
       std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
   }
 
@@ -375,7 +389,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--frames", o->frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)")
       ->check(non_empty("leave --frames out to render every frame"));
   sub->add_option("--samples", o->samples, "MSAA samples per pixel (1 = off)")->check(integer_in(1, 16))->capture_default_str();
-  sub->add_option("--background", o->background, "transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  sub->add_option("--background", o->background, "environment, blurred (the environment, rough), transparent, grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
+  add_lighting_options(sub, o->lighting);
   sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
   sub->add_option("--animation", o->animations, kAnimationOptionHelp);
   sub->add_option("--backend", o->backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();

@@ -96,6 +96,9 @@ struct PathSpec {
   OrientationSpec orientation;
   ArcLengthSettings arc_length;      // the file's "arc_length" object; default when absent
   std::optional<AnimationSpec> animation;  // the file's "animation" object, when present
+  // The file's "environment" (image-based lighting, not motion): FILE.hdr|.exr relative to the
+  // path file, "studio" or "none"; empty when absent. --environment overrides it.
+  std::string environment;
 };
 
 }  // namespace flythrough

@@ -100,6 +100,7 @@ Json document_json(const PathSpec& spec) {
   doc["orientation"] = std::move(orientation);
   if (std::optional<Json> arc_length = pathfile::arc_length_json(spec.arc_length)) doc["arc_length"] = *arc_length;
   if (spec.animation) doc["animation"] = pathfile::animation_json(*spec.animation);
+  if (!spec.environment.empty()) doc["environment"] = spec.environment;
   return doc;
 }
 

@@ -24,6 +24,8 @@ set(flythrough_shader_files
   ${PROJECT_SOURCE_DIR}/shaders/surface_normal.glsl
   ${PROJECT_SOURCE_DIR}/shaders/passes.frag
   ${PROJECT_SOURCE_DIR}/shaders/skinning.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/environment.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/environment_background.frag
   ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/shaders/unpremultiply.frag
   ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl
@@ -43,6 +45,10 @@ target_sources(flythrough_render PRIVATE
   frame_view.cpp
   tone_map.cpp
   frame_lights.cpp
+  environment_map.cpp
+  environment_prefilter.cpp
+  studio_environment.cpp
+  environment_light.cpp
   gpu_scene.cpp
   deform.cpp
   pbr_program.cpp

@@ -1,6 +1,7 @@
 #include "render/pbr_program.h"
 
 #include "render/embedded_shaders.h"
+#include "render/environment_light.h"
 #include "render/pbr_shader_interface.h"
 
 #include <utility>
@@ -35,6 +36,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kIridescence, "IRIDESCENCE"},
     {kAnisotropy, "ANISOTROPY"},
     {kExtensionTangents, "HAS_TANGENTS"},
+    {kEnvironmentLight, "ENVIRONMENT_LIGHT"},
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
@@ -236,6 +238,7 @@ Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
   if (const GLint loc = p.program.uniform_location("u_shadow_maps"); loc >= 0)
     gl.Uniform1i(loc, static_cast<GLint>(pbr::kShadowMapTextureUnit));
   if (features & kAnyMaterialExtension) p.mx = find_material_extension_uniforms(gl, p.program);
+  bind_environment_interface(gl, p.program);
   gl.UseProgram(0);
   return p;
 }

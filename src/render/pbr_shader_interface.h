@@ -31,12 +31,17 @@ inline constexpr GLuint kInstanceAttribute = 10;  // mat4 per instance: location
 // Uniform block binding points (GLSL 330 has no layout(binding), so the program is told at build).
 inline constexpr GLuint kCameraBlockBinding = 0;  // block Camera: the projection
 inline constexpr GLuint kLightsBlockBinding = 1;  // block Lights: fill light and punctual lights
+inline constexpr GLuint kEnvironmentBlockBinding = 2;  // block Environment (shaders/environment.glsl)
 
 // Material texture slots, in TextureSlot order (base color, metallic-roughness, normal, occlusion,
 // emissive): slot k samples texture unit k, and u_uv_transform / u_uv_set have one entry per slot.
 inline constexpr int kMaterialSlotCount = 5;
 // The texture unit the transparent-output pass reads the resolved frame from (after the slots).
 inline constexpr GLuint kStagingTextureUnit = 5;
+// Image-based lighting (environment_light.h): the prefiltered radiance chain and the BRDF table.
+inline constexpr GLuint kEnvironmentSpecularTextureUnit = 6;
+inline constexpr GLuint kEnvironmentBrdfTextureUnit = 7;
+
 // Deformation textures, read by the vertex stage (render/deform.h): high units, clear of the
 // material and lighting units below them.
 inline constexpr GLuint kDeformDataTextureUnit = 14;   // RGBA32F: joint matrices, morph weights

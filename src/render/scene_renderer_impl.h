@@ -8,6 +8,7 @@
 #include "render/camera_view.h"
 #include "render/deform.h"
 #include "render/draw_pose.h"
+#include "render/environment_light.h"
 #include "render/frame_lights.h"
 #include "render/gl_objects.h"
 #include "render/gpu_scene.h"
@@ -81,6 +82,7 @@ struct SceneRenderer::Impl {
   std::vector<int> program_light_types;  // the lights the programs are compiled for
   std::uint32_t program_shadows = 0;      // their kShadowFeatures bits (shadow maps, filter)
   ShadowMaps shadows;
+  EnvironmentLight environment;          // inactive without RendererOptions::environment
 
   GlProgram unpremultiply;
   GlVertexArray empty_vao;

@@ -107,6 +107,9 @@ class ViewerState {
   // Shadow maps (G); the window applies it to its renderer's options before the next draw.
   bool shadows() const { return shadows_; }
   void set_shadows(bool on) { shadows_ = on; }
+  // Degrees the environment keys have turned it, added to --environment-rotation; in [0, 360).
+  double environment_turn_deg() const { return environment_turn_deg_; }
+  void turn_environment(double degrees);
 
   // Something changed that the window should draw.
   bool dirty() const { return dirty_; }
@@ -182,6 +185,7 @@ class ViewerState {
   bool free_camera_placed_ = false;
   bool show_overlay_ = false, show_hud_ = false, show_help_ = false;
   bool shadows_ = true;
+  double environment_turn_deg_ = 0.0;
   bool dirty_ = true;
   bool quit_armed_ = false;
   bool close_requested_ = false;

@@ -81,6 +81,19 @@ def need(manifest, path, key, kind, default=None, required=True):
     return value
 
 
+def merged_options(base, changes):
+    """base ("--flag value" pairs) with each flag of changes replaced by its new value, or added."""
+    flags = {o for o in changes if isinstance(o, str) and o.startswith("--")}
+    kept, i = [], 0
+    while i < len(base):
+        if base[i] in flags:
+            i += 2 if i + 1 < len(base) and not str(base[i + 1]).startswith("--") else 1
+            continue
+        kept.append(base[i])
+        i += 1
+    return kept + list(changes)
+
+
 def thresholds_args(manifest, path):
     t = need(manifest, path, "thresholds", "obj")
     if not isinstance(manifest.get("thresholds_reason"), str) or not manifest["thresholds_reason"].strip():
@@ -126,8 +139,15 @@ class Case:
             raise CaseError(f"{golden_path}: /size: expected WIDTHxHEIGHT, got {json.dumps(self.size)}")
         self.samples = need(golden, golden_path, "samples", "int")
         self.options = need(golden, golden_path, "options", "list", [], required=False)
-        if self.kind == "sensitivity" and "options" in m:
-            self.options = need(m, p, "options", "list")  # an options variant replaces the base's options
+        # An environment image beside the repository (../shared/environments/...): relative to it.
+        environment = need(golden, golden_path, "environment", "str?", None, required=False)
+        self.environment = None if environment is None else os.path.normpath(os.path.join(source_dir, environment))
+        if self.environment:
+            self.options = self.options + ["--environment", self.environment]
+        # A sensitivity case's deliberate change may be options: each replaces the base case's
+        # value of the same option, or is added.
+        if self.kind == "sensitivity":
+            self.options = merged_options(self.options, need(m, p, "options", "list", [], required=False))
         self.golden_frames = need(golden, golden_path, "frames", "frames")
         self.frames = need(m, p, "frames", "frames") if self.kind != "golden" else self.golden_frames
         missing = [f for f in self.frames if f not in self.golden_frames]
@@ -481,6 +501,11 @@ def main(argv):
                 print(f"SKIP: {case.scene} is not here (the shared sample models are optional)")
                 return SKIP
             raise CaseError(f"{case.golden_manifest_path}: /scene: no such file {case.scene}")
+        if case.environment and not os.path.isfile(case.environment):
+            if case.skip_if_missing:
+                print(f"SKIP: {case.environment} is not here (the shared environments are optional)")
+                return SKIP
+            raise CaseError(f"{case.golden_manifest_path}: /environment: no such file {case.environment}")
         if os.environ.get("UPDATE_GOLDEN") == "1" and case.kind != "golden":
             print("UPDATE_GOLDEN: checking against the goldens as they are now (this case writes none)")
         shutil.rmtree(args.work, ignore_errors=True)

@@ -8,6 +8,11 @@ add_executable(image_tests png_io_test.cpp atomic_file_test.cpp frame_writer_tes
 target_link_libraries(image_tests PRIVATE flythrough_image ZLIB::ZLIB OpenEXR::OpenEXR GTest::gtest_main)
 gtest_discover_tests(image_tests PROPERTIES LABELS image)
 
+# HDR environment images (.hdr, .exr); writes its EXR inputs through OpenEXR.
+add_executable(hdr_image_tests hdr_image_test.cpp)
+target_link_libraries(hdr_image_tests PRIVATE flythrough_image OpenEXR::OpenEXR GTest::gtest_main)
+gtest_discover_tests(hdr_image_tests PROPERTIES LABELS image)
+
 # Its own executable: it replaces the global operator new/delete to count live frames.
 add_executable(image_memory_tests frame_writer_memory_test.cpp)
 target_link_libraries(image_memory_tests PRIVATE flythrough_image GTest::gtest_main)

@@ -122,6 +122,7 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
     EXPECT_EQ(a.animation->speed, b.animation->speed);
     EXPECT_EQ(a.animation->loop, b.animation->loop);
   }
+  EXPECT_EQ(a.environment, b.environment);
 }
 
 // ---- the bad-input corpus: tests/data/paths/bad/<what-it-breaks>.json ----
@@ -144,7 +145,7 @@ const BadCase kBadCases[] = {
     {"top-level-number", "(root)", "got number"},
     {"duplicate-key", "/duration", "duplicate key \"duration\""},
     {"duplicate-key-in-point", "/curve/points/1/p", "duplicate key \"p\""},
-    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation)"},
+    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)"},
     {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
     {"unknown-key-timing", "/timing/speed", "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
@@ -153,6 +154,8 @@ const BadCase kBadCases[] = {
     {"version-2", "/version", "unsupported version 2 (this reader supports 1)"},
     {"version-string", "/version", "expected a number, got string"},
     {"schema-not-string", "/$schema", "expected a string, got number"},
+    {"environment-not-string", "/environment", "expected a string, got number"},
+    {"environment-empty", "/environment", "expected FILE.hdr, FILE.exr (relative to this file), \"studio\" or \"none\", got \"\""},
     {"duration-missing", "/duration", "missing required key"},
     {"duration-zero", "/duration", "must be > 0, got 0"},
     {"duration-negative", "/duration", "must be > 0, got -1"},
@@ -533,7 +536,7 @@ TEST(Messages, SyntaxErrorLineAndColumn) {
 TEST(Messages, KeysArePrintedSafely) {
   const Error error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
   EXPECT_EQ(error.where, "/a~1b~0c\\u000a\"") << "RFC 6901 escapes, control characters as \\u";
-  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation)");
+  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)");
   EXPECT_EQ(error.message().find('\n'), std::string::npos);
 }
 

@@ -42,6 +42,7 @@ TEST(KeyBindings, HelpTextIsUnchanged) {
       "G\tshadows on / off",
       "S\tscreenshot (flythrough_view_NNNNN.png)",
       "R\treload the path (the file is also watched)",
+      ",  .\tturn the environment 15 degrees (Shift: 90)",
       "EDIT (free camera)",
       "click  Tab\tselect a knot (Shift+Tab: previous)",
       "drag\tmove a knot or a tangent handle",
@@ -73,7 +74,7 @@ TEST(KeyBindings, EveryBoundKeyAppearsInTheHelp) {
     const auto heading = std::find(help.begin(), help.end(), b.section);
     EXPECT_LT(heading - help.begin(), line - help.begin()) << b.help;
   }
-  EXPECT_EQ(keys, 44);
+  EXPECT_EQ(keys, 46);
 }
 
 TEST(KeyBindings, NoChordIsBoundTwice) {

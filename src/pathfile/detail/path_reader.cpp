@@ -145,7 +145,7 @@ class Reader {
   PathSpec read(const Json& doc) {
     if (!doc.is_object()) fail("", "expected a JSON object at the top level, " + got(doc));
     check_keys(doc, "", {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation",
-                     "arc_length", "animation"});
+                     "arc_length", "animation", "environment"});
     if (const Json* schema = member(doc, "$schema")) string_at(*schema, "/$schema");
     if (const Json* version = member(doc, "version")) {
       const double v = number_at(*version, "/version");
@@ -168,6 +168,11 @@ class Reader {
       spec.arc_length = read_arc_length(*arc_length, "/arc_length");
     }
     if (const Json* animation = member(doc, "animation")) spec.animation = read_animation(*animation, "/animation");
+    if (const Json* environment = member(doc, "environment")) {
+      spec.environment = string_at(*environment, "/environment");
+      if (spec.environment.empty())
+        fail("/environment", "expected FILE.hdr, FILE.exr (relative to this file), \"studio\" or \"none\", got \"\"");
+    }
     return spec;
   }
 
