@@ -173,6 +173,34 @@ int finish_code(const Status& outcome, int signal, unsigned long long written) {
   return signal == SIGINT ? kExitInterrupted : kExitTerminated;
 }
 
+RendererOptions renderer_options_for(const RenderOptions& options, const RenderPlan& plan) {
+  RendererOptions renderer_options;
+  renderer_options.background_srgb = plan.arguments.background.color;
+  renderer_options.transparent = plan.arguments.background.transparent;
+  renderer_options.exposure = options.exposure;
+  apply_lighting(plan.lighting, renderer_options);
+  // EXR color: linear light before tone mapping.
+  renderer_options.linear_output = plan.dataset.spec.format == ImageFormat::Exr;
+  renderer_options.shadows.enabled = options.shadows == "on";
+  return renderer_options;
+}
+
+// Once per run, where the frames are about to be drawn: the environment's prefiltering, and why
+// metals may come out black without one.
+void log_lighting(const RenderPlan& plan) {
+  const std::string& scene_file = plan.arguments.files.scene_file;
+  if (const auto& env = plan.lighting.environment) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s (%.2f s of CPU)",
+                  int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds,
+                  env->cpu_seconds);
+    std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
+  }
+  auto note = metal_without_environment_note(plan.inputs.scene);
+  if (note && !plan.lighting.environment)
+    std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
+}
+
 // Draws `frames` offscreen into OUTDIR; GL failures are runtime (exit 1): another machine or a retry
 // may succeed.
 int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const std::vector<int>& frames) {
@@ -184,15 +212,8 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
     std::cerr << "flythrough: " << context.error().message() << "\n";
     return kExitRuntime;
   }
-  RendererOptions renderer_options;
-  renderer_options.background_srgb = plan.arguments.background.color;
-  renderer_options.transparent = plan.arguments.background.transparent;
-  renderer_options.exposure = options.exposure;
-  apply_lighting(plan.lighting, renderer_options);
   const bool exr = plan.dataset.spec.format == ImageFormat::Exr;
-  renderer_options.linear_output = exr;  // EXR color: linear light before tone mapping
-  renderer_options.shadows.enabled = options.shadows == "on";
-  auto renderer = SceneRenderer::create(**context, plan.inputs.scene, renderer_options);
+  auto renderer = SceneRenderer::create(**context, plan.inputs.scene, renderer_options_for(options, plan));
   if (!renderer) {
     std::cerr << "flythrough: " << renderer.error().message() << "\n";
     return kExitRuntime;
@@ -208,18 +229,7 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
     std::cerr << "flythrough: " << (*context)->renderer_string() << " via " << (*context)->backend() << ", "
               << size.width << "x" << size.height << ", " << target->samples() << "x MSAA, "
               << frames.size() << " of " << total << " frames to render\n";
-    // Once per run, where the frames are about to be drawn: why metals may come out black.
-    const std::string& scene_file = plan.arguments.files.scene_file;
-    if (const auto& env = plan.lighting.environment) {
-      char line[160];
-      std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s (%.2f s of CPU)",
-                    int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds,
-                    env->cpu_seconds);
-      std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
-    }
-    auto note = metal_without_environment_note(plan.inputs.scene);
-    if (note && !plan.lighting.environment)
-      std::cerr << "flythrough: note: " << (scene_file.empty() ? kDefaultSceneName : scene_file) << ": " << *note << "\n";
+    log_lighting(plan);
   }
 
   if (plan.video)

@@ -200,7 +200,9 @@ void SceneRenderer::Impl::draw_pass_items(const FrameCamera& frame) {
 Status SceneRenderer::Impl::render_passes(GLuint destination, int width, int height, const ViewCamera& camera) {
   const GladGLContext& gl = context->gl();
   for (std::size_t i = pass_programs.size(); i < programs.size(); ++i) {
-    Result<PbrProgram> built = build_pbr_program(*context, programs[i].features, {}, shaders::kPassesFrag);
+    // Geometry only: no lights, so neither shadow lookups nor the environment.
+    const std::uint32_t features = programs[i].features & ~(kShadowFeatures | kEnvironmentLight);
+    Result<PbrProgram> built = build_pbr_program(*context, features, {}, shaders::kPassesFrag);
     if (!built) return fail(built.error());
     const GLint eye_to_world = built->program.uniform_location("u_passes_eye_to_world");
     const GLint object_id = built->program.uniform_location("u_passes_object_id");

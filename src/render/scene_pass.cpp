@@ -287,7 +287,8 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
   if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
-  const std::vector<Light> lit_by = frame_lights(lights, options.default_lighting);
+  const std::vector<Light> lit_by =
+      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
   if (Status shadowed = shadows.prepare(*context, {gpu, opaque, lit_by, frame.view, frame.frustum, options.shadows});
       !shadowed)
     return shadowed;

@@ -32,10 +32,11 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
   Result<EnvironmentLight> environment_light = EnvironmentLight::create(*context, options.environment);
   if (!environment_light) return fail(environment_light.error());
   environment = std::move(*environment_light);
-  for (const Light& l : frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()))) {
-    program_light_types.push_back(light_type_index(l.type));
-  }
-  program_shadows = shadow_feature(options.shadows, frame_lights(lights, options.default_lighting), software_rasterizer);
+  // An environment replaces the default key light, so only the scene's own lights cast shadows then.
+  const std::vector<Light> lit_by =
+      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
+  for (const Light& l : lit_by) program_light_types.push_back(light_type_index(l.type));
+  program_shadows = shadow_feature(options.shadows, lit_by, software_rasterizer);
   if (Status built = build_programs(scene); !built) return built;
   deform.apply_pose(context->gl(), nullptr, opaque, blend, gpu.world_bounds);
 

@@ -149,9 +149,13 @@ class SceneRenderer {
   [[nodiscard]] Status draw_passes_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
 
   // The pose later draws show, until the next call (scene/pose.h; scene/animate.h makes one per
-  // frame time): each draw moves to pose.node_world[its glTF node], culling bounds, sort keys,
-  // clip planes and the scene's lights with it. An empty pose (node_world empty) is the rest pose;
-  // a renderer that never gets a pose draws the rest pose too, the same bytes.
+  // frame time): each rigid draw moves to pose.node_world[its glTF node], culling bounds, sort
+  // keys, clip planes and the scene's lights with it; skins take their joint matrices from
+  // pose.node_world (the skinned node's own transform ignored, as glTF says), morphs their weights
+  // from pose.node_weights (an empty or wrong-length entry: the draw's defaults), and deformed
+  // draws' culling bounds follow (render/deform.h). Cached shadow maps are redrawn. An empty pose
+  // (node_world empty) is the rest pose; a renderer that never gets a pose draws the rest pose too,
+  // the same bytes.
   void set_pose(const ScenePose& pose);
 
   struct Stats {
@@ -166,11 +170,6 @@ class SceneRenderer {
   const RendererOptions& options() const;
   void set_options(const RendererOptions& options);
 
-  // Draws the next frames in `pose` (scene/pose.h; without a call, the rest pose): joint matrices
-  // from pose.node_world (the skinned node's own transform ignored, as glTF says), morph weights
-  // from pose.node_weights (an empty or wrong-length entry: the draw's defaults). Culling bounds of
-  // deformed draws follow the pose (render/deform.h).
-  void set_pose(const ScenePose& pose);
 
   // What the scene asked for that is not drawn as asked (more lights than max_lights, an image
   // scaled down to fit, a normal map on a primitive without tangents), one line each.

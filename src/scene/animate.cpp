@@ -1,5 +1,7 @@
 #include "scene/animate.h"
 
+#include "scene/deform.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -195,16 +197,16 @@ ScenePose evaluate_pose(const Scene& scene, const AnimationSelection& selection,
 }
 
 Aabb pose_bounds(const Scene& scene, const ScenePose& pose) {
+  // Each draw's conservative box in the pose: rigid, skinned, morphed and instanced alike.
+  const std::vector<glm::mat4>& node_world =
+      pose.node_world.size() == scene.node_world.size() ? pose.node_world : scene.node_world;
+  static const std::vector<float> kDefaults;
   Aabb bounds;
   for (const DrawInstance& d : scene.draws) {
-    const Aabb& lb = scene.primitives[static_cast<std::size_t>(d.primitive)].bounds;
-    if (lb.empty()) continue;
-    const bool posed = d.node >= 0 && static_cast<std::size_t>(d.node) < pose.node_world.size();
-    const glm::mat4 world = posed ? pose.node_world[static_cast<std::size_t>(d.node)] : d.world;
-    for (int c = 0; c < 8; ++c) {
-      const glm::vec3 corner((c & 1) ? lb.max.x : lb.min.x, (c & 2) ? lb.max.y : lb.min.y, (c & 4) ? lb.max.z : lb.min.z);
-      bounds.add(glm::vec3(world * glm::vec4(corner, 1.0f)));
-    }
+    const bool weighted = d.node >= 0 && static_cast<std::size_t>(d.node) < pose.node_weights.size();
+    const Aabb box = deformed_bounds(scene, d, node_world,
+                                     weighted ? pose.node_weights[static_cast<std::size_t>(d.node)] : kDefaults);
+    if (!box.empty()) bounds.add(box);
   }
   return bounds;
 }

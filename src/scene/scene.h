@@ -326,7 +326,6 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<SceneNode> nodes;        // every glTF node, by glTF index (scene/animation.h)
   std::vector<int> root_nodes;         // the roots drawn, in the scene's order
-  std::vector<glm::mat4> node_world;   // rest-pose world matrix per glTF node; identity where not reached
   std::vector<Animation> animations;   // by glTF animation index
   std::vector<std::string> variants;   // KHR_materials_variants names, in file order
   Aabb bounds;                 // world AABB of all drawn geometry

@@ -29,7 +29,7 @@ for cmd in munged slurmctld slurmd sbatch scontrol sinfo; do
   command -v "$cmd" >/dev/null || { say "skipped: $cmd not installed (scripts/install-deps.sh)"; exit $SKIP; }
 done
 [ -x "$ft" ] || fail "no flythrough at $ft"
-"$ft" render --help | grep -q -- --chunk ||
+"$ft" render --help | grep -- --chunk >/dev/null ||
   fail "this flythrough has no 'render --chunk I/N' (issue 14): build it first, or configure with -DFLYTHROUGH_FARM_TESTS=OFF"
 "$ft" verify --help >/dev/null 2>&1 ||
   fail "this flythrough has no 'verify' command (issue 14): build it first, or configure with -DFLYTHROUGH_FARM_TESTS=OFF"
