@@ -473,22 +473,35 @@ vec3 mx_hemisphere(vec3 dir, float width, vec3 up) {
   return mix(u_ground.rgb, u_sky.rgb, clamp(0.5 + 0.5 * dot(dir, up) / width, 0.0, 1.0));
 }
 
-AmbientLight materials_hemisphere(MaterialLayers m, vec3 n, vec3 v) {
-  vec3 up = u_up.xyz;
-  AmbientLight a;
-  a.diffuse = mix(u_ground.rgb, u_sky.rgb, 0.5 + 0.5 * dot(n, up));
+// The base lobe's reflection direction: the mirror one, or the anisotropic lobe's.
+vec3 mx_reflection(MaterialLayers m, vec3 n, vec3 v) {
   vec3 r = reflect(-v, n);
 #ifdef ANISOTROPY
   if (m.anisotropy > 0.0) r = mx_anisotropic_reflection(m, n, v);
 #endif
-  a.specular = mx_hemisphere(r, mix(0.05, 1.0, m.roughness), up);
-  a.clearcoat = mx_hemisphere(reflect(-v, m.clearcoat_normal), mix(0.05, 1.0, m.clearcoat_roughness), up);
-  a.sheen = a.diffuse;
+  return r;
+}
+
+// An AmbientLight from its diffuse, base and clearcoat light; sheen sees the diffuse light and
+// transmission the refracted opaque scene, whatever lights the rest.
+AmbientLight mx_ambient(MaterialLayers m, vec3 n, vec3 v, vec3 diffuse, vec3 specular, vec3 clearcoat) {
+  AmbientLight a;
+  a.diffuse = diffuse;
+  a.specular = specular;
+  a.clearcoat = clearcoat;
+  a.sheen = diffuse;
   a.transmitted = vec3(0.0);
 #ifdef TRANSMISSION
   a.transmitted = materials_transmitted(m, n, v);
 #endif
   return a;
+}
+
+AmbientLight materials_hemisphere(MaterialLayers m, vec3 n, vec3 v) {
+  vec3 up = u_up.xyz;
+  return mx_ambient(m, n, v, mix(u_ground.rgb, u_sky.rgb, 0.5 + 0.5 * dot(n, up)),
+                    mx_hemisphere(mx_reflection(m, n, v), mix(0.05, 1.0, m.roughness), up),
+                    mx_hemisphere(reflect(-v, m.clearcoat_normal), mix(0.05, 1.0, m.clearcoat_roughness), up));
 }
 
 #ifdef ENVIRONMENT_LIGHT
@@ -497,20 +510,10 @@ AmbientLight materials_hemisphere(MaterialLayers m, vec3 n, vec3 v) {
 // its roughness, the refracted opaque scene.
 AmbientLight materials_environment(MaterialLayers m, vec3 n, vec3 v) {
   mat3 to_env = mat3(u_env_from_eye);
-  AmbientLight a;
-  a.diffuse = environment_irradiance(to_env * n) * (1.0 / PI);
-  vec3 r = reflect(-v, n);
-#ifdef ANISOTROPY
-  if (m.anisotropy > 0.0) r = mx_anisotropic_reflection(m, n, v);
-#endif
-  a.specular = environment_radiance(to_env * r, m.roughness * u_env_params.y);
-  a.clearcoat = environment_radiance(to_env * reflect(-v, m.clearcoat_normal), m.clearcoat_roughness * u_env_params.y);
-  a.sheen = a.diffuse;
-  a.transmitted = vec3(0.0);
-#ifdef TRANSMISSION
-  a.transmitted = materials_transmitted(m, n, v);
-#endif
-  return a;
+  return mx_ambient(m, n, v, environment_irradiance(to_env * n) * (1.0 / PI),
+                    environment_radiance(to_env * mx_reflection(m, n, v), m.roughness * u_env_params.y),
+                    environment_radiance(to_env * reflect(-v, m.clearcoat_normal),
+                                         m.clearcoat_roughness * u_env_params.y));
 }
 #endif  // ENVIRONMENT_LIGHT
 
