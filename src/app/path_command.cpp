@@ -3,6 +3,7 @@
 #include "app/command.h"
 #include "app/exit_codes.h"
 #include "app/option_checks.h"
+#include "app/orbit_framing.h"
 #include "app/orbit_path.h"
 #include "app/render_inputs.h"
 
@@ -32,7 +33,7 @@ void add_path_command(CLI::App& app, Command& command) {
         return kExitBadInput;
       }
       // Framed like render's orbit: over the scene's animations (all play by default).
-      std::cout << write_path_json(orbit_path(animated_bounds(*scene, all_animations(*scene))));
+      std::cout << write_path_json(orbit_path(orbit_target(*scene, all_animations(*scene))));
       return std::cout.flush() ? kExitOk : kExitRuntime;
     };
   });

@@ -4,6 +4,7 @@
 #include "app/default_assets.h"
 #include "app/gltf_camera_path.h"
 #include "app/input_kind.h"
+#include "app/orbit_framing.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
 #include "pathfile/path_file.h"
@@ -218,7 +219,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
     OrbitSettings settings;
     settings.aspect = options.aspect;
     // Framed for the scene over its animation (sampled), so moving parts stay in the frame.
-    PathSpec orbit = orbit_path(animated_bounds(*scene, *animation), settings);
+    PathSpec orbit = orbit_path(orbit_target(*scene, *animation), settings);
     apply_arc_length(orbit, options.arc_length);
     orbit_json = write_path_json(orbit);
     path = CameraPath::build(orbit);

@@ -21,8 +21,10 @@ file(GLOB orbit_test_scenes ${PROJECT_SOURCE_DIR}/scenes/test/*.gltf)
 add_test(NAME app.orbit_coverage_scenes
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/orbit_coverage.py $<TARGET_FILE:flythrough>
                  ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_scenes ${orbit_test_scenes} ${PROJECT_SOURCE_DIR}/scenes/default.glb)
+# EmissiveStrengthTest measures 0.43: its one-sided backdrop turns away within one knot interval and
+# the camera, as far back as the backdrop needed, cannot jump nearer (orbit_coverage.py); 0.4 below.
 add_test(NAME app.orbit_coverage_samples
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/orbit_coverage.py $<TARGET_FILE:flythrough>
-                 ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_samples --low 0.35 --samples ${PROJECT_SOURCE_DIR}/../shared/gltf-samples)
+                 ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_samples --floor EmissiveStrengthTest=0.4 --samples ${PROJECT_SOURCE_DIR}/../shared/gltf-samples)
 set_tests_properties(app.orbit_coverage_scenes app.orbit_coverage_samples PROPERTIES
                      LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -14,9 +14,10 @@ The fill band is measured with --animation none (the orbit of the rest pose, fra
 scene with glTF animations is rendered a second time with them playing (the orbit then frames the
 bounds over the animation, so a moving part may fill less), and there no frame may be clipped.
 With --samples DIR, every model DIR/NAME/glTF/*.gltf is measured too (skipped when DIR is absent).
---low lowers the band's floor: the Khronos samples include test grids laid out in one long row or
-a flat sheet (EmissiveStrengthTest 0.37, AnisotropyRotationTest 0.44, AttenuationTest 0.51,
-AlphaBlendModeTest 0.54), which a level orbit sees end-on; their test uses --low 0.35.
+--floor NAME=VALUE lowers the band's floor for one model (the scene file's stem), with the reason
+next to it where the test is declared (tests/app/CMakeLists.txt). The samples need one:
+EmissiveStrengthTest 0.43, a one-sided backdrop wall that turns away from the camera within one
+knot interval: the camera is still as far back as the wall needed and cannot jump nearer.
 Prints one line per scene and the min/median/max of the worst fills; exit 0 when every scene passes,
 1 otherwise, 77 when there is nothing to measure.
 """
@@ -34,7 +35,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from png_alpha import alpha_box, read_alpha  # noqa: E402
 
 WIDTH, HEIGHT = 320, 180
-HIGH = 0.95
+LOW, HIGH = 0.55, 0.95
 
 
 def has_animations(scene):
@@ -87,8 +88,10 @@ def main(argv):
     parser.add_argument("out")
     parser.add_argument("scenes", nargs="*")
     parser.add_argument("--samples", help="a glTF-Sample-Models style folder; skipped when absent")
-    parser.add_argument("--low", type=float, default=0.55, help="least worst fill that passes")
+    parser.add_argument("--floor", action="append", default=[], metavar="NAME=VALUE",
+                        help="least worst fill that passes for the model NAME (default 0.55)")
     args = parser.parse_args(argv)
+    floors = {name: float(value) for name, value in (f.split("=", 1) for f in args.floor)}
     scenes = list(args.scenes)
     if args.samples and os.path.isdir(args.samples):
         scenes += sample_scenes(args.samples)
@@ -107,7 +110,8 @@ def main(argv):
         if has_animations(scene):
             played, _ = measure(args.flythrough, scene, os.path.join(args.out, f"{index}-animated"), "all")
             clipped += played[1] if played else 0
-        ok = args.low <= fill <= HIGH and clipped == 0
+        low = floors.get(os.path.splitext(os.path.basename(scene))[0], LOW)
+        ok = low <= fill <= HIGH and clipped == 0
         failures += not ok
         worst.append(fill)
         print(f"{'ok  ' if ok else 'FAIL'} worst fill {fill:.3f} clipped frames {clipped}  {scene}")
@@ -115,7 +119,7 @@ def main(argv):
         print("SKIP: no scene rendered")
         return 77
     print(f"worst fill over {len(worst)} scenes: min {min(worst):.3f} median "
-          f"{statistics.median(worst):.3f} max {max(worst):.3f} (band {args.low} .. {HIGH})")
+          f"{statistics.median(worst):.3f} max {max(worst):.3f} (band {LOW} .. {HIGH})")
     return 1 if failures else 0
 
 

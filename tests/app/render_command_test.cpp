@@ -177,7 +177,7 @@ TEST(PathCommand, OrbitPathIsAValidClosedPathAroundTheScene) {
   const auto file = write_temp("orbit.json", r.out);
   const auto sampled = run_flythrough("sample " + file.string() + " --steps 4");
   ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
-  EXPECT_NE(r.out.find("\"center-of-interest\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"keyed\""), std::string::npos);  // aimed per knot (orbit_path.h)
   EXPECT_NE(r.out.find("\"closed\": true"), std::string::npos) << r.out.substr(0, 400);
 }
 
