@@ -42,6 +42,7 @@ Options:
                        threads4  --threads 4
                        noshadows --shadows off (shadows are on by default)
                        envnone   --environment none (today's key light and fill, no image-based lighting)
+                       plain     --environment none --shadows off (the frames before lighting and shadows)
                        envhdr    --environment FLYTHROUGH_BENCH_HDR (default: ../shared/environments/*.hdr)
   --no-encode        skip the bench_image PNG encode measurement
 EOF
@@ -91,6 +92,7 @@ SETTINGS = {"base": ([], {}), "samples1": (["--samples", "1"], {}), "lp1": ([], 
             "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {}),
             "noshadows": (["--shadows", "off"], {}),
             "envnone": (["--environment", "none"], {}),
+            "plain": (["--environment", "none", "--shadows", "off"], {}),
             "envhdr": (["--environment", os.environ.get("FLYTHROUGH_BENCH_HDR", os.path.join(
                 os.path.dirname(flythrough), "../../../shared/environments/qwantani_afternoon_puresky_1k.hdr"))], {})}
 SUMMARY = re.compile(r"(\d+) frames in ([\d.]+) s \(([\d.]+) fps\); GL thread ms/frame: draw ([\d.]+), "
