@@ -30,7 +30,7 @@ void upload_chain(const GladGLContext& gl, const PrefilteredEnvironment& env) {
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (std::size_t k = 0; k < env.levels.size(); ++k) {
     const HdrImage& level = env.levels[k];
-    gl.TexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGBA16F, level.width, level.height, 0, GL_RGB, GL_FLOAT,
+    gl.TexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGB16F, level.width, level.height, 0, GL_RGB, GL_FLOAT,
                   level.rgb.data());
   }
   // u wraps round the horizon; v stops at the poles.

@@ -1,5 +1,5 @@
 // EnvironmentLight: the GPU side of image-based lighting, a part of the renderer beside
-// frame_lights. It uploads a PrefilteredEnvironment (environment_map.h) as one RGBA16F
+// frame_lights. It uploads a PrefilteredEnvironment (environment_map.h) as one RGB16F
 // equirectangular texture whose mip level k is the GGX-prefiltered radiance for roughness
 // k / (levels - 1), plus the split-sum BRDF table (computed here at start-up, 32 x 32), fills the
 // Environment uniform block each frame (rotation into the environment's axes, SH irradiance,

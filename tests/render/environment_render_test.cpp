@@ -45,7 +45,7 @@ int off_by(const Rgba8& p, glm::vec3 linear) {
 
 // A matte quad (base color 0.8, roughness 1) facing the camera under constant radiance L = 0.5:
 // diffuse 0.8 * E / pi = 0.8 L, specular L (0.04 A + B) with (A, B) the table's entry at
-// n.v = 1, roughness 1 (its last texel: clamp to edge). Tolerance 3 codes: half-float storage of L and
+// n.v = 1, roughness 1 (its last texel: clamp to edge). Tolerance 3 codes: RGB16F storage of L and
 // the table (~0.05 %), SH quadrature (~0.1 %), 8-bit rounding.
 TEST_F(EnvironmentRenderTest, ConstantEnvironmentLightsAMatteQuadInClosedForm) {
   Scene scene;
