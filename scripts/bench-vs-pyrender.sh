@@ -18,6 +18,8 @@ model="${2:?usage: bench-vs-pyrender.sh VENV_PYTHON MODEL.gltf [FRAMES] [REPEAT]
 frames="${3:-30}"
 repeat="${4:-3}"
 flythrough="${5:-$here/build/src/app/flythrough}"
+[ -f "$model" ] || { echo "bench-vs-pyrender: $model: no such file" >&2; exit 2; }
+model="$(realpath "$model")"  # pyrender runs in the work folder
 case "$frames$repeat" in *[!0-9]*) echo "bench-vs-pyrender: FRAMES and REPEAT are positive integers" >&2; exit 2 ;; esac
 work="$(mktemp -d "${TMPDIR:-/tmp}/bench-vs-pyrender.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
