@@ -24,14 +24,21 @@ struct EnvironmentStd140 {
 };
 static_assert(sizeof(EnvironmentStd140) == 224);
 
+constexpr float kHalfMax = 65504.0f;  // the largest finite half float
+
 void upload_chain(const GladGLContext& gl, const PrefilteredEnvironment& env) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(env.levels.size()) - 1);
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  std::vector<float> clamped;
   for (std::size_t k = 0; k < env.levels.size(); ++k) {
     const HdrImage& level = env.levels[k];
+    // Half floats end at 65504: a brighter texel (a captured sun) would become inf, and the tone
+    // mapper's inf / inf a black NaN pixel where a mirror reflects it or the background shows it.
+    clamped.assign(level.rgb.begin(), level.rgb.end());
+    for (float& c : clamped) c = std::min(c, kHalfMax);
     gl.TexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGB16F, level.width, level.height, 0, GL_RGB, GL_FLOAT,
-                  level.rgb.data());
+                  clamped.data());
   }
   // u wraps round the horizon; v stops at the poles.
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
