@@ -34,6 +34,8 @@ def parse_args(argv):
     p.add_argument("--samples", type=int, default=64)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--transparent", action="store_true", help="film transparent (default: the HDR behind)")
+    p.add_argument("--no-sun-shadow", action="store_true",
+                   help="EEVEE: no shadow from the sun it extracts from the HDR (as flythrough, which has none)")
     p.add_argument("-o", "--output", required=True)
     return p.parse_args(argv)
 
@@ -73,8 +75,10 @@ def add_camera(scene, cameras, frame):
     scene.render.pixel_aspect_x = scene.render.pixel_aspect_y = 1
 
 
-def add_world(scene, hdr):
+def add_world(scene, hdr, sun_shadow):
     world = bpy.data.worlds.new("hdr")
+    # EEVEE turns the HDR's brightest part (over sun_threshold, default 10) into a shadowed sun.
+    world.use_sun_shadow = sun_shadow
     world.use_nodes = True
     nodes = world.node_tree.nodes
     nodes.clear()
@@ -131,7 +135,7 @@ def main(argv):
     import_gltf(args.scene)
     scene = bpy.context.scene
     add_camera(scene, cameras, args.frame)
-    add_world(scene, args.hdr)
+    add_world(scene, args.hdr, not args.no_sun_shadow)
     set_color(scene)
     set_engine(scene, args)
     set_output(scene, args.output, args.transparent)

@@ -11,7 +11,7 @@ For each scene it renders frame --frame of flythrough's automatic orbit at --siz
 HDR behind the model, Khronos PBR Neutral), once more with a transparent background for the model's
 coverage mask, then the same camera (cameras.json) and HDR in Blender with Cycles and EEVEE
 (blender_render.py), and writes OUT/results.json and a Markdown table: mean LDR-FLIP over the whole
-frame and over the model's pixels (flythrough's alpha > 0), for ours vs Cycles and EEVEE vs Cycles.
+frame, over the model's pixels (flythrough's alpha > 0) and over the rest (the HDR alone), for ours vs Cycles and EEVEE vs Cycles.
 Renders already in OUT are reused (delete them to redo one).
 """
 
@@ -93,12 +93,14 @@ def flip_means(reference, test, mask):
     # LDR-FLIP on sRGB images in [0, 1]; the default 0.7 m / 0.7 m / 3840 px viewing setup.
     error_map, mean, _ = flip.evaluate(reference, test, "LDR", inputsRGB=True, applyMagma=False)
     error_map = np.asarray(error_map).reshape(mask.shape)
-    return float(mean), float(error_map[mask].mean()) if mask.any() else float("nan")
+    model = float(error_map[mask].mean()) if mask.any() else float("nan")
+    background = float(error_map[~mask].mean()) if (~mask).any() else float("nan")
+    return float(mean), model, background
 
 
 def compare_scene(args, name, out):
     gltf = scene_file(args.samples_dir, name)
-    d = out / Path(name).stem
+    d = out / (Path(name).stem + (f"@{args.frame}" if args.frame else ""))
     times = {}
     times["ours"] = render_ours(args, gltf, d / args.tag, "environment")
     render_ours(args, gltf, d / "mask", "transparent")
@@ -110,19 +112,23 @@ def compare_scene(args, name, out):
     alpha = np.asarray(Image.open(d / "mask" / frame).convert("RGBA"))[..., 3]
     mask = alpha > 0
     cycles = rgb(d / "cycles.png")
-    row = {"scene": Path(name).stem, "model_fraction": float(mask.mean()), "seconds": times}
+    row = {"scene": d.name, "model_fraction": float(mask.mean()), "seconds": times}
     row["ours"] = flip_means(cycles, rgb(d / args.tag / frame), mask)
     if "BLENDER_EEVEE" in engines:
         row["eevee"] = flip_means(cycles, rgb(d / "blender_eevee.png"), mask)
     return row
 
 
+def cell(frame, model, background):
+    return f"**{model:.3f}** / {frame:.3f} / {background:.3f}"
+
+
 def table(rows):
-    lines = ["| scene | model px | ours vs Cycles: frame / model | EEVEE vs Cycles: frame / model |",
+    lines = ["| scene | model px | ours vs Cycles: model / frame / HDR | EEVEE vs Cycles: model / frame / HDR |",
              "|---|---|---|---|"]
     for r in rows:
-        ours = "{:.3f} / **{:.3f}**".format(*r["ours"])
-        eevee = "{:.3f} / **{:.3f}**".format(*r["eevee"]) if "eevee" in r else "-"
+        ours = cell(*r["ours"])
+        eevee = cell(*r["eevee"]) if "eevee" in r else "-"
         lines.append(f"| {r['scene']} | {100 * r['model_fraction']:.0f}% | {ours} | {eevee} |")
     return "\n".join(lines)
 

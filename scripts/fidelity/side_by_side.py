@@ -30,7 +30,8 @@ def main(folder, out, tag="ours"):
     top = [(x * 255).astype(np.uint8) for x in (ours, eevee, cycles)]
     bottom = [flip_map(cycles, ours), flip_map(cycles, eevee), np.full((h, w, 3), 255, np.uint8)]
     sheet = np.concatenate([np.concatenate(top, 1), np.concatenate(bottom, 1)], 0)
-    Image.fromarray(sheet).save(out, optimize=True)
+    # 256 colors keep a sheet near 200 KB, small enough to commit (docs/fidelity/).
+    Image.fromarray(sheet).quantize(256, dither=Image.Dither.NONE).save(out, optimize=True)
 
 
 if __name__ == "__main__":
