@@ -11,7 +11,8 @@ glTF importer turns glTF (x, y, z) into Blender (x, -z, y), so the camera goes i
 that axis change. The world is the equirectangular HDR at strength 1 with Blender's default
 mapping: Blender reads direction d at u = 0.5 - atan2(d.y, d.x) / 2pi, which for the imported
 glTF direction (x, y, z) -> (x, -z, y) is u = 0.5 + atan2(z, x) / 2pi, flythrough's mapping
-(docs/lighting.md), so no rotation is needed (docs/fidelity.md shows the check). View transform Khronos PBR Neutral, look None, exposure 0, gamma 1, sRGB.
+(docs/lighting.md), so no rotation is needed (docs/fidelity.md shows the check).
+View transform Khronos PBR Neutral, look None, exposure 0, gamma 1, sRGB.
 """
 
 import argparse

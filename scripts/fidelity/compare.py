@@ -10,8 +10,9 @@ Run by hand, not in CI (minutes per scene on 2 cores), with a Python 3.11 that h
 For each scene it renders frame --frame of flythrough's automatic orbit at --size (4x MSAA, the
 HDR behind the model, Khronos PBR Neutral), once more with a transparent background for the model's
 coverage mask, then the same camera (cameras.json) and HDR in Blender with Cycles and EEVEE
-(blender_render.py), and writes OUT/results.json and a Markdown table: mean LDR-FLIP over the whole
-frame, over the model's pixels (flythrough's alpha > 0) and over the rest (the HDR alone), for ours vs Cycles and EEVEE vs Cycles.
+(blender_render.py), and writes OUT/results-TAG.json and OUT/table-TAG.md: mean LDR-FLIP over the
+whole frame, over the model's pixels (flythrough's alpha > 0) and over the rest (the HDR alone), for
+ours vs Cycles and EEVEE vs Cycles.
 Renders already in OUT are reused (delete them to redo one).
 """
 
@@ -42,7 +43,8 @@ def parse_args():
     p.add_argument("--cycles-samples", type=int, default=64)
     p.add_argument("--eevee-samples", type=int, default=32)
     p.add_argument("--engines", default="CYCLES,BLENDER_EEVEE")
-    p.add_argument("--flythrough-args", default="", help="extra options for our render, e.g. '--environment-rotation 90'")
+    p.add_argument("--flythrough-args", default="",
+                   help="extra options for our render, e.g. '--environment-rotation 90'")
     p.add_argument("--tag", default="ours", help="folder name of our render (to keep variants apart)")
     return p.parse_args()
 

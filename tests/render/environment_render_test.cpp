@@ -1,7 +1,8 @@
 // Image-based lighting through the renderer (OSMesa): a constant environment lights a matte quad
 // with exactly albedo * L plus the split-sum specular L * (F0 * A + B) (the BRDF table's entry),
-// the environment drawn as the background shows L tone mapped, rotation turns the background, and
-// the intensity scales the light. Closed forms; the C++ tone mapper is the reference.
+// the environment drawn as the background shows L tone mapped, rotation turns the background,
+// the intensity scales the light, and radiance over the half-float maximum is white, not NaN.
+// Closed forms; the C++ tone mapper is the reference.
 #include "render/environment_light.h"
 #include "render/environment_map.h"
 #include "render/scene_renderer.h"
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 namespace flythrough::test {
 namespace {
@@ -90,6 +92,28 @@ TEST_F(EnvironmentRenderTest, BackgroundShowsTheEnvironmentTurnedByTheRotation) 
   const Frame turned = render_scene(*context_, scene, options, toward_minus_z, 32, 32, 0, "environment_turned");
   ASSERT_TRUE(turned.ok()) << turned.error;
   EXPECT_GT(turned.at(16, 16).r, 200);
+}
+
+// A captured sun is brighter than a half float (65504): such texels must show as the brightest
+// white, not as +inf, which the tone mapper turns into a black NaN. A constant 1e5 environment:
+// the background and a mirror-like quad reflecting it are white (PBR Neutral maps 65504 to 255).
+TEST_F(EnvironmentRenderTest, RadianceOverTheHalfFloatMaximumStaysWhite) {
+  Scene scene;
+  Material mirror = matte_material(glm::vec3(1.0f), 0.0f);
+  mirror.metallic_factor = 1.0f;
+  add_draw(scene, add_primitive(scene, make_quad({1, 1}), add_material(scene, mirror)),
+           glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0, -2)));
+  RendererOptions options;
+  options.environment = prefiltered(filled(128, [](glm::vec3) { return glm::vec3(1e5f); }));
+  options.environment_options.background = EnvironmentBackground::Environment;
+  const ViewCamera camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 40.0};
+  const Frame frame = render_scene(*context_, scene, options, camera, 32, 32, 0, "environment_sun");
+  ASSERT_TRUE(frame.ok()) << frame.error;
+  for (const auto& [x, y] : {std::pair{4, 16}, std::pair{24, 16}}) {  // background, the mirror quad
+    const Rgba8 p = frame.at(x, y);
+    EXPECT_EQ(std::min({p.r, p.g, p.b}), 255)
+        << x << "," << y << ": " << int(p.r) << " " << int(p.g) << " " << int(p.b);
+  }
 }
 
 // With an environment the default key light is off (it replaces it); scene lights stay.
