@@ -50,6 +50,30 @@ def import_gltf(path):
     bpy.ops.import_scene.gltf(filepath=path)
 
 
+def cull_back_faces_for_camera_rays():
+    """Cycles draws every back face; glTF culls a single-sided material's (the importer marks them
+    use_backface_culling, which only EEVEE obeys). A camera ray that meets such a back face goes
+    through it (Transparent BSDF); other rays (refraction inside a closed glass, shadows) do not."""
+    for mat in bpy.data.materials:
+        if not mat.use_backface_culling or not mat.node_tree:
+            continue
+        nodes, links = mat.node_tree.nodes, mat.node_tree.links
+        out = next((n for n in nodes if n.type == "OUTPUT_MATERIAL" and n.is_active_output), None)
+        if out is None or not out.inputs["Surface"].links:
+            continue
+        surface = out.inputs["Surface"].links[0].from_socket
+        geometry, light_path = nodes.new("ShaderNodeNewGeometry"), nodes.new("ShaderNodeLightPath")
+        both = nodes.new("ShaderNodeMath")
+        both.operation = "MULTIPLY"
+        links.new(geometry.outputs["Backfacing"], both.inputs[0])
+        links.new(light_path.outputs["Is Camera Ray"], both.inputs[1])
+        mix, clear = nodes.new("ShaderNodeMixShader"), nodes.new("ShaderNodeBsdfTransparent")
+        links.new(both.outputs["Value"], mix.inputs["Fac"])
+        links.new(surface, mix.inputs[1])
+        links.new(clear.outputs["BSDF"], mix.inputs[2])
+        links.new(mix.outputs["Shader"], out.inputs["Surface"])
+
+
 def gltf_to_blender():
     # glTF +Y up -> Blender +Z up: (x, y, z) -> (x, -z, y), as the importer converts the scene.
     return mathutils.Matrix(((1, 0, 0, 0), (0, 0, -1, 0), (0, 1, 0, 0), (0, 0, 0, 1)))
@@ -110,6 +134,7 @@ def set_engine(scene, args):
     scene.render.threads_mode = "FIXED"
     scene.render.threads = args.threads
     if args.engine == "CYCLES":
+        cull_back_faces_for_camera_rays()
         scene.cycles.device = "CPU"
         scene.cycles.samples = args.samples
         scene.cycles.use_adaptive_sampling = False
