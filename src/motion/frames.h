@@ -14,7 +14,8 @@
 //                        short way in the curve parameter: exact at the knots, so a path whose
 //                        knots are a camera's keys (knot-times timing) reproduces it at every key.
 // Degenerate cases fall back to the frame before them (see frames.cpp). Everything that needs
-// history is computed once on a table in arc length, so a frame is a pure function of s and t.
+// history is defined on a table of samples in arc length, so a frame is a pure function of s and
+// t; the table itself is not kept (a few hundred bytes per knot, see "No table" below).
 //
 //   Orientation orientation = Orientation::build(curve, arc, spec.orientation);
 //   CameraFrame frame = orientation.frame_at(s, t);
@@ -22,20 +23,16 @@
 
 #include "motion/arc_length.h"
 #include "motion/curve.h"
+#include "motion/frame_math.h"
 #include "motion/monotone_cubic.h"
 #include "motion/path_spec.h"
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace flythrough {
-
-struct CameraFrame {
-  dvec3 forward{0, 0, -1};
-  dvec3 up{0, 1, 0};
-  dvec3 right() const;
-};
 
 struct FrameSettings {
   // Frame-table samples per curve segment, equally spaced in arc length. Sets how finely the
@@ -44,6 +41,10 @@ struct FrameSettings {
   int samples_per_segment = 64;
   // sin of the angle below which two directions count as parallel (up vs forward, P' vs P'').
   double parallel_tolerance = 1e-9;
+  // rotation-minimizing: the transported up is kept at every n-th sample; a frame between is
+  // carried again from the one kept before it. Memory 24 / n bytes a sample, up to n - 1 extra
+  // steps a query; the frames do not depend on n.
+  int transport_checkpoint_spacing = 8;
 };
 
 class Orientation {
@@ -62,32 +63,34 @@ class Orientation {
   std::optional<dvec3> aim_point(double s) const;
 
  private:
-  struct Sample {
-    double s = 0, param = 0;
-    CameraFrame frame;
-    bool valid = true;  // frenet: P' x P'' usable here
-  };
-
-  void build_table();
   void build_direct_frames();
-  bool fill_frenet_frames();
-  void fill_rotation_minimizing_frames();
+  bool build_frenet_signs();
+  void build_rotation_minimizing_checkpoints();
   CameraFrame unrolled_frame(double s, double param) const;
   std::optional<CameraFrame> direct_frame(double s, double param) const;
   CameraFrame direct_or_fallback(double s, double param, const CameraFrame& before) const;
-  // The direct modes keep no table: sample k's arc length and parameter are recomputed from the
-  // knots' arc lengths by build_table's formula, and its frame by the direct rule, except where
-  // the rule needed the frame before (stored in fallback_frames_): the same frames in ~1/40 of
-  // the memory (8 bytes per knot instead of ~5 KB).
-  size_t direct_sample_count() const;
-  double direct_sample_s(size_t k) const;
-  double direct_sample_param(size_t k) const;
-  size_t direct_sample_before(double s) const;
-  CameraFrame direct_sample_frame(size_t k) const;
-  CameraFrame frenet_frame(double s, double param, size_t k) const;
-  CameraFrame rmf_frame(double s, double param, size_t k) const;
-  CameraFrame keyed_frame(double param) const;
+  // No table: sample k's arc length and parameter are recomputed from the knots' arc lengths by
+  // the table's formula (samples_per_segment per segment, equally spaced in arc length), and its
+  // frame from what the mode keeps, in the same operations as a table build would do them:
+  //   direct modes  the direct rule, except the samples where it needed the frame before
+  //                 (fallback_frames_)
+  //   frenet        the raw Frenet up, negated where the sign rule flipped it (1 bit a sample);
+  //                 the straight spans (runs of samples without a Frenet up) by index
+  //   rotation-min  the up every transport_checkpoint_spacing samples, carried on from there
+  size_t sample_count() const;
+  double sample_s(size_t k) const;
+  double sample_param(size_t k) const;
   size_t sample_before(double s) const;
+  CameraFrame direct_sample_frame(size_t k) const;
+  const std::pair<size_t, size_t>* straight_run(size_t k) const;
+  long usable_at_or_before(size_t k) const;
+  long usable_at_or_after(size_t k) const;
+  dvec3 frenet_sample_up(size_t k) const;
+  CameraFrame frenet_frame(double s, double param, size_t k) const;
+  CameraFrame frenet_straight_frame(double s, const dvec3& forward, size_t k) const;
+  CameraFrame rotation_minimizing_sample(size_t k, double& param) const;
+  CameraFrame rotation_minimizing_frame(double s, double param, size_t k) const;
+  CameraFrame keyed_frame(double param) const;
   dvec3 point_at(double s) const;
 
   std::shared_ptr<const MotionCurve> curve_;
@@ -99,20 +102,14 @@ class Orientation {
   double length_ = 0;
   double seam_twist_ = 0;  // rotation-minimizing on a closed path: twist spread over L
   FrameSettings settings_;
-  std::vector<Sample> table_;
-  std::vector<double> table_s_;
-  std::vector<long> prev_valid_, next_valid_;  // frenet: nearest usable samples, -1 if none
-  std::vector<double> knot_s_;  // direct modes: arc length at each knot
+  std::vector<double> knot_s_;  // arc length at each knot (every mode but keyed)
   std::vector<std::pair<size_t, CameraFrame>> fallback_frames_;  // direct modes: sample 0 and
                                                                  // degenerate samples, by index
+  std::vector<bool> frenet_flipped_;  // frenet: the sign rule negated sample k's up
+  std::vector<std::pair<size_t, size_t>> straight_runs_;  // frenet: [first, end) sample runs
+  std::vector<dvec3> checkpoint_ups_;  // rotation-minimizing: up at every spacing-th sample
   std::optional<MonotoneCubic> roll_;
   std::vector<dquat> rotations_;  // keyed: one per knot
 };
-
-// Rotates v about the unit axis by angle (radians), right-handed (Rodrigues).
-dvec3 rotate_about(const dvec3& v, const dvec3& axis, double angle);
-
-// v made perpendicular to unit n and normalized; nullopt when v is parallel to n (|sin| <= tol).
-std::optional<dvec3> perpendicular_unit(const dvec3& v, const dvec3& n, double tolerance);
 
 }  // namespace flythrough

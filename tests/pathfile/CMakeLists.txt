@@ -1,5 +1,5 @@
 # Path-file reader/writer tests (label "pathfile"). Inputs live in tests/data/paths/{good,bad}.
-add_executable(pathfile_tests path_file_test.cpp)
+add_executable(pathfile_tests path_file_test.cpp frame_table_files_test.cpp)
 target_link_libraries(pathfile_tests PRIVATE flythrough_pathfile GTest::gtest_main)
 target_compile_definitions(pathfile_tests PRIVATE FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(pathfile_tests PROPERTIES LABELS pathfile)
