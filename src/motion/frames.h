@@ -18,7 +18,7 @@
 // t; the table itself is not kept (a few hundred bytes per knot, see "No table" below).
 //
 //   Orientation orientation = Orientation::build(curve, arc, spec.orientation);
-//   CameraFrame frame = orientation.frame_at(s, t);
+//   CameraFrame frame = orientation.frame_at(s, arc->param_at(s), t);
 #pragma once
 
 #include "motion/arc_length.h"
@@ -35,7 +35,7 @@
 namespace flythrough {
 
 struct FrameSettings {
-  // Frame-table samples per curve segment, equally spaced in arc length. Sets how finely the
+  // Table samples per curve segment, equally spaced in arc length. Sets how finely the
   // frenet sign rule, the straight-span interpolation and the rotation-minimizing transport are
   // resolved; the double reflection's error falls as (spacing)^4 (Wang et al.).
   int samples_per_segment = 64;
