@@ -1,17 +1,17 @@
 // Image-based lighting (split sum), included by pbr.frag and environment_background.frag; active
 // with ENVIRONMENT_LIGHT (the renderer's kEnvironmentLight feature bit). The C++ side is
-// src/render/environment_light.cpp (uploads) and environment_map.cpp (the same mapping and SH
-// basis, the tests' reference). Needs PI.
+// src/render/environment_light.cpp (uploads) and environment_map.cpp (the same mapping and
+// irradiance map, the tests' reference). Needs PI.
 #ifdef ENVIRONMENT_LIGHT
 
 // Filled once per frame (binding point pbr::kEnvironmentBlockBinding).
 layout(std140) uniform Environment {
   mat4 u_env_from_eye;  // rotation: eye space to the environment's (glTF world turned by -rotation)
-  vec4 u_env_sh[9];     // rgb: irradiance SH coefficients, E(n) = sum c_i Y_i(n)
   vec4 u_env_params;    // x: intensity, y: the chain's last level (roughness 1), z: the blurred level
 };
 uniform sampler2D u_environment_specular;  // equirect, level k = GGX roughness k / y
 uniform sampler2D u_environment_brdf;      // split-sum (scale, bias): x = n.v, y = roughness
+uniform sampler2D u_environment_irradiance;  // equirect E(n), the exact cosine convolution
 
 // three.js's equirectangular mapping: u = 0.5 + atan2(z, x) / 2pi, v = acos(y) / pi from the top.
 // Texture row 0 is the image's top row, so v needs no flip.
@@ -23,14 +23,13 @@ vec3 environment_radiance(vec3 d, float lod) {
   return textureLod(u_environment_specular, environment_uv(d), lod).rgb * u_env_params.x;
 }
 
+// Bilinear in the map (repeat in u), whose rows run from pole to pole: row j is at v = j / (rows - 1),
+// as evaluate_irradiance reads it.
 vec3 environment_irradiance(vec3 n) {
-  vec3 e = u_env_sh[0].rgb * 0.282095
-         + u_env_sh[1].rgb * (0.488603 * n.y) + u_env_sh[2].rgb * (0.488603 * n.z)
-         + u_env_sh[3].rgb * (0.488603 * n.x)
-         + u_env_sh[4].rgb * (1.092548 * n.x * n.y) + u_env_sh[5].rgb * (1.092548 * n.y * n.z)
-         + u_env_sh[6].rgb * (0.315392 * (3.0 * n.z * n.z - 1.0)) + u_env_sh[7].rgb * (1.092548 * n.x * n.z)
-         + u_env_sh[8].rgb * (0.546274 * (n.x * n.x - n.y * n.y));
-  return max(e, vec3(0.0)) * u_env_params.x;
+  vec2 uv = environment_uv(n);
+  float rows = float(textureSize(u_environment_irradiance, 0).y);
+  uv.y = (uv.y * (rows - 1.0) + 0.5) / rows;
+  return textureLod(u_environment_irradiance, uv, 0.0).rgb * u_env_params.x;
 }
 
 // Diffuse irradiance / pi plus prefiltered radiance times the BRDF table's F0 scale and bias; the

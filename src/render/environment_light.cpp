@@ -19,10 +19,9 @@ namespace {
 // The Environment block of shaders/environment.glsl, std140.
 struct EnvironmentStd140 {
   float env_from_eye[16];
-  float sh[9][4];
   float params[4];
 };
-static_assert(sizeof(EnvironmentStd140) == 224);
+static_assert(sizeof(EnvironmentStd140) == 80);
 
 constexpr float kHalfMax = 65504.0f;  // the largest finite half float
 
@@ -44,6 +43,17 @@ void upload_chain(const GladGLContext& gl, const PrefilteredEnvironment& env) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+}
+
+// RGB32F: no half-float clamp, and the shader reads what evaluate_irradiance does.
+void upload_irradiance(const GladGLContext& gl, const HdrImage& map) {
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, map.width, map.height, 0, GL_RGB, GL_FLOAT, map.rgb.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
 }
 
@@ -84,6 +94,8 @@ void bind_environment_interface(const GladGLContext& gl, const GlProgram& progra
   if (specular >= 0) gl.Uniform1i(specular, GLint(pbr::kEnvironmentSpecularTextureUnit));
   const GLint brdf = program.uniform_location("u_environment_brdf");
   if (brdf >= 0) gl.Uniform1i(brdf, GLint(pbr::kEnvironmentBrdfTextureUnit));
+  const GLint irradiance = program.uniform_location("u_environment_irradiance");
+  if (irradiance >= 0) gl.Uniform1i(irradiance, GLint(pbr::kEnvironmentIrradianceTextureUnit));
 }
 
 Result<EnvironmentLight> EnvironmentLight::create(GlContext& context,
@@ -99,6 +111,9 @@ Result<EnvironmentLight> EnvironmentLight::create(GlContext& context,
   light.brdf_ = GlTexture(context);
   gl.BindTexture(GL_TEXTURE_2D, light.brdf_.id());
   upload_brdf_table(gl);
+  light.irradiance_ = GlTexture(context);
+  gl.BindTexture(GL_TEXTURE_2D, light.irradiance_.id());
+  upload_irradiance(gl, environment->irradiance);
   gl.BindTexture(GL_TEXTURE_2D, 0);
   light.block_ = GlBuffer(context);
   Result<GlProgram> background = build_background_program(context);
@@ -138,12 +153,6 @@ void EnvironmentLight::begin_frame(const GladGLContext& gl, const glm::dmat4& vi
   const glm::mat3 unturn(glm::rotate(glm::mat4(1.0f), glm::radians(-options.rotation_deg), glm::vec3(0, 1, 0)));
   const glm::mat4 env_from_eye(unturn * eye_to_world);
   std::copy(&env_from_eye[0][0], &env_from_eye[0][0] + 16, block.env_from_eye);
-  for (int i = 0; i < 9; ++i) {
-    const glm::vec3 c = environment_->irradiance.coefficients[i];
-    block.sh[i][0] = c.x;
-    block.sh[i][1] = c.y;
-    block.sh[i][2] = c.z;
-  }
   block.params[0] = options.intensity;
   block.params[1] = float(environment_->levels.size() - 1);
   block.params[2] = blurred_lod();
@@ -157,6 +166,9 @@ void EnvironmentLight::begin_frame(const GladGLContext& gl, const glm::dmat4& vi
   gl.ActiveTexture(GL_TEXTURE0 + pbr::kEnvironmentBrdfTextureUnit);
   gl.BindTexture(GL_TEXTURE_2D, brdf_.id());
   gl.BindSampler(pbr::kEnvironmentBrdfTextureUnit, 0);
+  gl.ActiveTexture(GL_TEXTURE0 + pbr::kEnvironmentIrradianceTextureUnit);
+  gl.BindTexture(GL_TEXTURE_2D, irradiance_.id());
+  gl.BindSampler(pbr::kEnvironmentIrradianceTextureUnit, 0);
   gl.ActiveTexture(GL_TEXTURE0);
 }
 
@@ -183,7 +195,8 @@ void EnvironmentLight::draw_background(const GladGLContext& gl, const Environmen
 
 void EnvironmentLight::end_frame(const GladGLContext& gl) {
   if (!active()) return;
-  for (GLuint unit : {pbr::kEnvironmentSpecularTextureUnit, pbr::kEnvironmentBrdfTextureUnit}) {
+  for (GLuint unit : {pbr::kEnvironmentSpecularTextureUnit, pbr::kEnvironmentBrdfTextureUnit,
+                      pbr::kEnvironmentIrradianceTextureUnit}) {
     gl.ActiveTexture(GL_TEXTURE0 + unit);
     gl.BindTexture(GL_TEXTURE_2D, 0);
   }

@@ -1,9 +1,9 @@
 // EnvironmentLight: the GPU side of image-based lighting, a part of the renderer beside
 // frame_lights. It uploads a PrefilteredEnvironment (environment_map.h) as one RGB16F
 // equirectangular texture whose mip level k is the GGX-prefiltered radiance for roughness
-// k / (levels - 1), plus the split-sum BRDF table (computed here at start-up, 32 x 32), fills the
-// Environment uniform block each frame (rotation into the environment's axes, SH irradiance,
-// intensity) and draws the environment as the background when asked. GLSL: shaders/environment.glsl
+// k / (levels - 1), an RGB32F irradiance map and the split-sum BRDF table (computed here at
+// start-up, 32 x 32), fills the Environment uniform block each frame (rotation into the
+// environment's axes, intensity) and draws the environment as the background when asked. GLSL: shaders/environment.glsl
 // and environment_background.frag. Texture units and the block binding: pbr_shader_interface.h.
 //
 //   auto light = flythrough::EnvironmentLight::create(context, prefiltered);  // once per renderer
@@ -71,6 +71,7 @@ class EnvironmentLight {
   std::shared_ptr<const PrefilteredEnvironment> environment_;
   GlTexture specular_;
   GlTexture brdf_;
+  GlTexture irradiance_;
   GlBuffer block_;
   GlProgram background_;
   GLint viewport_ = -1, tan_half_fov_ = -1, lod_ = -1, exposure_ = -1, tone_mapper_ = -1;

@@ -86,45 +86,45 @@ HdrImage resample_equirect(const HdrImage& image, int width) {
   return out;
 }
 
-std::array<float, 9> sh_basis(glm::vec3 d) {
-  return {0.282095f,
-          0.488603f * d.y,
-          0.488603f * d.z,
-          0.488603f * d.x,
-          1.092548f * d.x * d.y,
-          1.092548f * d.y * d.z,
-          0.315392f * (3.0f * d.z * d.z - 1.0f),
-          1.092548f * d.x * d.z,
-          0.546274f * (d.x * d.x - d.y * d.y)};
-}
-
-ShIrradiance irradiance_sh(const HdrImage& image) {
-  std::array<glm::dvec3, 9> sum{};
-  const double d_phi = 2.0 * std::numbers::pi / image.width, d_theta = std::numbers::pi / image.height;
-  for (int y = 0; y < image.height; ++y) {
-    const double theta = (y + 0.5) * d_theta;
-    const double solid_angle = d_phi * d_theta * std::sin(theta);
-    for (int x = 0; x < image.width; ++x) {
-      const glm::vec2 uv((float(x) + 0.5f) / float(image.width), (float(y) + 0.5f) / float(image.height));
-      const std::array<float, 9> basis = sh_basis(equirect_direction(uv));
-      const glm::dvec3 radiance = glm::dvec3(texel(image, x, y)) * solid_angle;
-      for (int i = 0; i < 9; ++i) sum[i] += radiance * double(basis[i]);
+HdrImage irradiance_map(const HdrImage& source, int width) {
+  // Each source texel once: its direction and radiance times its exact solid angle (the band's
+  // dphi (cos theta0 - cos theta1), so a constant radiance sums to 4pi L).
+  struct Flux {
+    glm::vec3 direction;
+    glm::dvec3 flux;
+  };
+  std::vector<Flux> texels;
+  texels.reserve(std::size_t(source.width) * std::size_t(source.height));
+  const double d_phi = 2.0 * std::numbers::pi / source.width;
+  for (int y = 0; y < source.height; ++y) {
+    const double theta0 = std::numbers::pi * y / source.height, theta1 = std::numbers::pi * (y + 1) / source.height;
+    const double solid_angle = d_phi * (std::cos(theta0) - std::cos(theta1));
+    for (int x = 0; x < source.width; ++x) {
+      const glm::vec3 radiance = texel(source, x, y);
+      if (radiance == glm::vec3(0.0f)) continue;
+      const glm::vec2 uv((float(x) + 0.5f) / float(source.width), (float(y) + 0.5f) / float(source.height));
+      texels.push_back({equirect_direction(uv), glm::dvec3(radiance) * solid_angle});
     }
   }
-  // The clamped cosine's convolution: band l scales by pi, 2pi/3, pi/4.
-  constexpr double kBand[9] = {std::numbers::pi,       2 * std::numbers::pi / 3, 2 * std::numbers::pi / 3,
-                               2 * std::numbers::pi / 3, std::numbers::pi / 4,     std::numbers::pi / 4,
-                               std::numbers::pi / 4,   std::numbers::pi / 4,     std::numbers::pi / 4};
-  ShIrradiance sh;
-  for (int i = 0; i < 9; ++i) sh.coefficients[i] = glm::vec3(sum[i] * kBand[i]);
-  return sh;
+  HdrImage out = blank(width, width / 2 + 1);
+  for (int y = 0; y < out.height; ++y) {
+    const float v = float(y) / float(std::max(1, out.height - 1));  // from pole to pole
+    for (int x = 0; x < out.width; ++x) {
+      const glm::vec3 n = equirect_direction({(float(x) + 0.5f) / float(out.width), v});
+      glm::dvec3 sum(0.0);
+      for (const Flux& t : texels) {
+        const float c = glm::dot(n, t.direction);
+        if (c > 0.0f) sum += t.flux * double(c);
+      }
+      set_texel(out, x, y, glm::vec3(sum));
+    }
+  }
+  return out;
 }
 
-glm::vec3 evaluate_irradiance(const ShIrradiance& sh, glm::vec3 normal) {
-  const std::array<float, 9> basis = sh_basis(normal);
-  glm::vec3 e(0.0f);
-  for (int i = 0; i < 9; ++i) e += sh.coefficients[i] * basis[i];
-  return glm::max(e, glm::vec3(0.0f));
+glm::vec3 evaluate_irradiance(const HdrImage& map, glm::vec3 normal) {
+  const glm::vec2 uv = equirect_uv(normal);
+  return sample_equirect(map, {uv.x, (uv.y * float(map.height - 1) + 0.5f) / float(map.height)});
 }
 
 }  // namespace flythrough

@@ -1,6 +1,6 @@
 // Environment maps for image-based lighting, GL-free: the equirectangular mapping, bilinear
-// sampling, the split-sum prefiltering (a GGX-filtered mip chain for specular light, 9 spherical-
-// harmonic coefficients of irradiance for diffuse light, the table of the specular BRDF's scale and
+// sampling, the split-sum prefiltering (a GGX-filtered mip chain for specular light, a small
+// equirectangular map of exact irradiance for diffuse light, the table of the specular BRDF's scale and
 // bias on F0) and the options a renderer draws an environment with. environment_light.h uploads
 // the result; studio_environment.h makes the built-in environment.
 //
@@ -19,7 +19,6 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include <array>
 #include <string>
 #include <vector>
 
@@ -36,18 +35,17 @@ HdrImage downsample_equirect(const HdrImage& image);
 // `width` x width/2: 2x2 boxes while at least twice as large, then bilinear.
 HdrImage resample_equirect(const HdrImage& image, int width);
 
-// Irradiance as order-2 real spherical harmonics: E(n) = sum_i c_i Y_i(n), the radiance's
-// projection times the clamped cosine's band factors (pi, 2pi/3, pi/4; Ramamoorthi & Hanrahan
-// 2001). A constant radiance L gives E = pi L everywhere; a Lambert surface reflects albedo E / pi.
-// Basis order: Y00; Y1-1 (y), Y10 (z), Y11 (x); Y2-2 (xy), Y2-1 (yz), Y20 (3z^2 - 1), Y21 (xz),
-// Y22 (x^2 - y^2); shaders/environment.glsl evaluates the same.
-struct ShIrradiance {
-  std::array<glm::vec3, 9> coefficients{};
-};
-std::array<float, 9> sh_basis(glm::vec3 direction);
-// Projects the whole image (each texel weighted by its solid angle).
-ShIrradiance irradiance_sh(const HdrImage& image);
-glm::vec3 evaluate_irradiance(const ShIrradiance& sh, glm::vec3 normal);
+// Irradiance E(n) = the integral of L(l) max(0, n.l) over the sphere, as an equirectangular map
+// `width` x (width/2 + 1): the exact cosine convolution of `source` (each of its texels weighted by
+// its solid angle), so no ringing and never negative. A constant radiance L gives E = pi L
+// everywhere; a Lambert surface reflects albedo E / pi. Column x is at u = (x + 0.5) / width as
+// usual, but row y at v = y / (rows - 1), from pole to pole: rows at texel centers would read E
+// 2.8 degrees off the pole for an up-facing floor (4% too bright under a 45-degree sun).
+// Cost: width x rows x the source's texels (64 x 33 from 128 x 64: 17M multiply-adds).
+HdrImage irradiance_map(const HdrImage& source, int width);
+// Bilinear in the map at n's (u, v) (v remapped to the rows' layout), as shaders/environment.glsl's
+// environment_irradiance.
+glm::vec3 evaluate_irradiance(const HdrImage& irradiance_map, glm::vec3 normal);
 
 // The split-sum specular BRDF integral for GGX with height-correlated Smith visibility (as
 // shaders/pbr.frag's direct lights) and Schlick Fresnel: the reflectance of the hemisphere is
@@ -57,6 +55,10 @@ glm::vec2 integrate_specular_brdf(float n_dot_v, float roughness, int samples);
 // size x size of those: column i has n_dot_v = (i + 0.5) / size, row j roughness (j + 0.5) / size,
 // so linear filtering of a texture of it between texel centers interpolates the integral.
 std::vector<glm::vec2> specular_brdf_table(int size, int samples);
+
+// The irradiance map's width: 64 x 33 texels (5.6 degrees apart) keep bilinear error near a sun's
+// terminator under 3% of the sun's irradiance (docs/lighting.md measures it; 32 wide: 4%).
+inline constexpr int kIrradianceMapWidth = 64;
 
 struct PrefilterSettings {
   int width = 1024;  // level 0 (mirror reflection, the background): width x width / 2
@@ -69,14 +71,14 @@ struct PrefilterSettings {
 struct PrefilteredEnvironment {
   std::string name;               // for messages: the file or "studio"
   std::vector<HdrImage> levels;  // specular chain: level k has roughness k / (levels - 1)
-  ShIrradiance irradiance;
+  HdrImage irradiance;             // irradiance_map of a 128-wide copy, kIrradianceMapWidth wide
   double seconds = 0.0;      // the prefiltering's wall time
   double cpu_seconds = 0.0;  // and the CPU time of all its threads (the process's, while it ran)
 };
 
 // Filtered importance sampling (Krivanek & Colbert 2008): each GGX sample reads a box-filtered
 // copy of the source whose texel matches the sample's solid angle, so 16-64 samples a texel give
-// no noise. The irradiance is projected from a 128-wide copy.
+// no noise. The irradiance map is convolved from a 128-wide copy.
 PrefilteredEnvironment prefilter_environment(const HdrImage& source, const PrefilterSettings& settings);
 
 // How the renderer uses an environment (RendererOptions::environment_options).

@@ -38,9 +38,11 @@ inline constexpr GLuint kEnvironmentBlockBinding = 2;  // block Environment (sha
 inline constexpr int kMaterialSlotCount = 5;
 // The texture unit the transparent-output pass reads the resolved frame from (after the slots).
 inline constexpr GLuint kStagingTextureUnit = 5;
-// Image-based lighting (environment_light.h): the prefiltered radiance chain and the BRDF table.
+// Image-based lighting (environment_light.h): the prefiltered radiance chain, the BRDF table and
+// the irradiance map (sampler u_environment_irradiance).
 inline constexpr GLuint kEnvironmentSpecularTextureUnit = 6;
 inline constexpr GLuint kEnvironmentBrdfTextureUnit = 7;
+inline constexpr GLuint kEnvironmentIrradianceTextureUnit = 8;
 
 // Deformation textures, read by the vertex stage (render/deform.h): high units, clear of the
 // material and lighting units below them.

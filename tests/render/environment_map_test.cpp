@@ -1,14 +1,16 @@
 // GL-free tests of image-based lighting's math (src/render/environment_map.h, studio_environment.h)
-// against closed forms: the equirectangular mapping of the six axes, SH irradiance of environments
-// whose irradiance is known exactly, the split-sum BRDF table against a brute-force integral, and
-// the prefiltered chain of a constant environment.
+// against closed forms: the equirectangular mapping of the six axes, the irradiance map of
+// environments whose irradiance is known exactly (and of a sun, which rings in SH), the split-sum
+// BRDF table against a brute-force integral, and the prefiltered chain of a constant environment.
 #include "render/environment_map.h"
 #include "render/studio_environment.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 
@@ -62,36 +64,83 @@ TEST(EquirectMapping, ImageCenterFacesPlusXAndLeftQuarterFacesMinusZ) {
   EXPECT_FLOAT_EQ(sample_equirect(image, equirect_uv({0, 0, 1})).x, 0.0f);
 }
 
-// Constant radiance L: E(n) = pi L for every n. Tolerance 2e-3 relative: the midpoint rule's
-// solid-angle sum over 128 x 64 texels is 4pi to about 1e-4; the margin covers float sums.
-TEST(ShIrradiance, ConstantEnvironmentGivesPiTimesRadiance) {
-  const ShIrradiance sh = irradiance_sh(make_environment(128, [](glm::vec3) { return glm::vec3(0.5f, 1.0f, 2.0f); }));
+// The renderer's map (kIrradianceMapWidth wide) of a 128 x 64 environment, as prefiltering makes it.
+HdrImage map_of(const std::function<glm::vec3(glm::vec3)>& radiance) {
+  return irradiance_map(make_environment(128, radiance), kIrradianceMapWidth);
+}
+
+// Constant radiance L: E(n) = pi L for every n. Tolerance 2e-3 relative: the midpoint rule's sum of
+// the clamped cosine over 128 x 64 texels (exact solid angles) is pi to about 5e-4; the margin
+// covers float sums.
+TEST(IrradianceMap, ConstantEnvironmentGivesPiTimesRadiance) {
+  const HdrImage map = map_of([](glm::vec3) { return glm::vec3(0.5f, 1.0f, 2.0f); });
+  ASSERT_EQ(map.width, kIrradianceMapWidth);
+  ASSERT_EQ(map.height, kIrradianceMapWidth / 2 + 1);
   for (glm::vec3 n : kNormals) {
-    const glm::vec3 e = evaluate_irradiance(sh, n);
+    const glm::vec3 e = evaluate_irradiance(map, n);
     EXPECT_NEAR(e.x, kPi * 0.5f, 2e-3f * kPi * 0.5f);
     EXPECT_NEAR(e.y, kPi * 1.0f, 2e-3f * kPi);
     EXPECT_NEAR(e.z, kPi * 2.0f, 2e-3f * kPi * 2.0f);
   }
 }
 
-// L(w) = 1 + w.a (bands 0 and 1 only, so order-2 SH are exact): E(n) = pi + (2pi / 3) n.a.
-// L(w) = (w.a)^2 = 1/3 + (2/3) P2(w.a) (bands 0 and 2): E(n) = pi / 3 + (pi / 6) P2(n.a), which is
-// pi / 2 = the integral of cos^3 over the hemisphere at n = a. Tolerance 5e-3 absolute (E ~ 1..5):
-// the quadrature error of 128 x 64 texels.
-TEST(ShIrradiance, CosineLobeEnvironmentsMatchTheirClosedForms) {
+// L(w) = 1 + w.a: E(n) = pi + (2pi / 3) n.a. L(w) = (w.a)^2: E(n) = pi / 3 + (pi / 6) P2(n.a), which
+// is pi / 2 = the integral of cos^3 over the hemisphere at n = a. Tolerance 1e-2 absolute (E ~ 1..5):
+// bilinear between texel centers 5.6 degrees apart (h^2 / 8 times E's second derivative, <= 2pi/3)
+// plus the 128 x 64 quadrature.
+TEST(IrradianceMap, SmoothEnvironmentsMatchTheirClosedForms) {
   const glm::vec3 a = glm::normalize(glm::vec3(0.3f, 0.8f, -0.5f));
-  const ShIrradiance linear = irradiance_sh(make_environment(128, [&](glm::vec3 w) {
-    return glm::vec3(1.0f + glm::dot(w, a));
-  }));
-  const ShIrradiance squared = irradiance_sh(make_environment(128, [&](glm::vec3 w) {
-    return glm::vec3(glm::dot(w, a) * glm::dot(w, a));
-  }));
+  const HdrImage linear = map_of([&](glm::vec3 w) { return glm::vec3(1.0f + glm::dot(w, a)); });
+  const HdrImage squared = map_of([&](glm::vec3 w) { return glm::vec3(glm::dot(w, a) * glm::dot(w, a)); });
   for (glm::vec3 n : kNormals) {
     const float c = glm::dot(n, a);
-    EXPECT_NEAR(evaluate_irradiance(linear, n).x, kPi + 2.0f * kPi / 3.0f * c, 5e-3f);
-    EXPECT_NEAR(evaluate_irradiance(squared, n).x, kPi / 3.0f + kPi / 6.0f * (3.0f * c * c - 1.0f) / 2.0f, 5e-3f);
+    EXPECT_NEAR(evaluate_irradiance(linear, n).x, kPi + 2.0f * kPi / 3.0f * c, 1e-2f);
+    EXPECT_NEAR(evaluate_irradiance(squared, n).x, kPi / 3.0f + kPi / 6.0f * (3.0f * c * c - 1.0f) / 2.0f, 1e-2f);
   }
-  EXPECT_NEAR(evaluate_irradiance(squared, a).x, kPi / 2.0f, 5e-3f);
+  EXPECT_NEAR(evaluate_irradiance(squared, a).x, kPi / 2.0f, 1e-2f);
+}
+
+// A cosine lobe about +Y, L(d) = max(0, d.y): at a normal gamma from +Y both clamped cosines
+// overlap, E(gamma) = (2/3) ((pi - gamma) cos gamma + sin gamma): 2pi/3 up, 2/3 horizontal, 0 down
+// (checked against a 400 x 400 midpoint integral). Tolerance 1e-2 absolute (E(up) = 2.09): as above.
+TEST(IrradianceMap, CosineLobeEnvironmentMatchesItsClosedForm) {
+  const HdrImage map = map_of([](glm::vec3 d) { return glm::vec3(std::max(0.0f, d.y)); });
+  const auto exact = [](float gamma) { return 2.0f / 3.0f * ((kPi - gamma) * std::cos(gamma) + std::sin(gamma)); };
+  EXPECT_NEAR(evaluate_irradiance(map, {0, 1, 0}).x, 2.0f * kPi / 3.0f, 1e-2f);
+  EXPECT_NEAR(evaluate_irradiance(map, {1, 0, 0}).x, 2.0f / 3.0f, 1e-2f);
+  EXPECT_NEAR(evaluate_irradiance(map, {0, -1, 0}).x, 0.0f, 1e-2f);
+  for (glm::vec3 n : kNormals) {
+    EXPECT_NEAR(evaluate_irradiance(map, n).x, exact(std::acos(n.y)), 1e-2f) << n.x << "," << n.y << "," << n.z;
+  }
+}
+
+// One bright texel (a sun of 1e5, as a captured HDR's): E(n) is that texel's flux times max(0, n.s),
+// never negative, and exactly 0 on the far side. Nine SH coefficients fail this: they ring to
+// -0.04 flux (clamped to 0) 122 degrees from the sun and give +0.09 flux at 90 degrees.
+// Tolerance 3% of the flux: bilinear across the terminator's kink, where max(0, cos) is linear
+// on one side only (h / 4 for texels h = 5.6 degrees = 0.1 rad apart), and the texel's extent.
+TEST(IrradianceMap, ASunGivesAClampedCosineWithoutRinging) {
+  HdrImage sky = make_environment(128, [](glm::vec3) { return glm::vec3(0.0f); });
+  const int sx = 80, sy = 20;  // 56 degrees from the zenith
+  for (int c = 0; c < 3; ++c) sky.rgb[(std::size_t(sy) * 128 + sx) * 3 + c] = 1e5f;
+  const glm::vec3 sun = equirect_direction({(sx + 0.5f) / 128.0f, (sy + 0.5f) / 64.0f});
+  const double theta0 = kPi * sy / 64.0, theta1 = kPi * (sy + 1) / 64.0;
+  const float flux = float(1e5 * (2.0 * kPi / 128.0) * (std::cos(theta0) - std::cos(theta1)));
+  const HdrImage map = irradiance_map(sky, kIrradianceMapWidth);
+  float worst = 0.0f;
+  constexpr int kCount = 400;  // a Fibonacci sphere of normals
+  for (int i = 0; i < kCount; ++i) {
+    const float y = 1.0f - 2.0f * (float(i) + 0.5f) / kCount, r = std::sqrt(1.0f - y * y);
+    const float phi = float(i) * 2.39996323f;
+    const glm::vec3 n(r * std::cos(phi), y, r * std::sin(phi));
+    const glm::vec3 e = evaluate_irradiance(map, n);
+    ASSERT_GE(std::min({e.x, e.y, e.z}), 0.0f);
+    worst = std::max(worst, std::abs(e.x - flux * std::max(0.0f, glm::dot(n, sun))) / flux);
+  }
+  EXPECT_LT(worst, 0.03f);
+  EXPECT_NEAR(evaluate_irradiance(map, sun).x, flux, 0.01f * flux);
+  EXPECT_EQ(evaluate_irradiance(map, -sun).x, 0.0f);
+  std::printf("sun: worst |E - flux max(0, n.s)| = %.4f flux\n", worst);
 }
 
 // The split-sum integral by brute force: a midpoint grid over the hemisphere of l, of
@@ -157,6 +206,7 @@ TEST(Prefilter, ConstantEnvironmentStaysConstantAtEveryLevel) {
     EXPECT_EQ(env.levels[k].height, 64 >> k);
     for (float v : env.levels[k].rgb) ASSERT_NEAR(v, 0.25f, 0.25f * 1e-4f) << "level " << k;
   }
+  EXPECT_EQ(env.irradiance.width, kIrradianceMapWidth);
   EXPECT_NEAR(evaluate_irradiance(env.irradiance, {0, 1, 0}).x, kPi * 0.25f, 2e-3f);
 }
 
@@ -191,9 +241,9 @@ TEST(StudioEnvironment, IsNeutralFiniteAndLitFromTheFrontLeftAbove) {
   EXPECT_GT(key, 3.0f);
   EXPECT_LT(floor, 0.2f);
   // More light from above than from below, and from the front (+Z) than from behind.
-  const ShIrradiance sh = irradiance_sh(studio);
-  EXPECT_GT(evaluate_irradiance(sh, {0, 1, 0}).x, evaluate_irradiance(sh, {0, -1, 0}).x);
-  EXPECT_GT(evaluate_irradiance(sh, {0, 0, 1}).x, evaluate_irradiance(sh, {0, 0, -1}).x);
+  const HdrImage map = irradiance_map(resample_equirect(studio, 128), kIrradianceMapWidth);
+  EXPECT_GT(evaluate_irradiance(map, {0, 1, 0}).x, evaluate_irradiance(map, {0, -1, 0}).x);
+  EXPECT_GT(evaluate_irradiance(map, {0, 0, 1}).x, evaluate_irradiance(map, {0, 0, -1}).x);
 }
 
 }  // namespace
