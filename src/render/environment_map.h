@@ -1,8 +1,8 @@
 // Environment maps for image-based lighting, GL-free: the equirectangular mapping, bilinear
 // sampling, the split-sum prefiltering (a GGX-filtered mip chain for specular light, a small
-// equirectangular map of exact irradiance for diffuse light, the table of the specular BRDF's scale and
-// bias on F0) and the options a renderer draws an environment with. environment_light.h uploads
-// the result; studio_environment.h makes the built-in environment.
+// equirectangular map of exact irradiance for diffuse light, the table of the specular BRDF's
+// scale and bias on F0) and the options a renderer draws an environment with.
+// environment_light.h uploads the result; studio_environment.h makes the built-in environment.
 //
 // Orientation (three.js's and Blender's after a glTF import): a direction (x, y, z) in glTF axes
 // (+Y up) is at u = 0.5 + atan2(z, x) / 2pi, v = acos(y) / pi, v = 0 on the top row: the image's
