@@ -4,9 +4,15 @@
 #include "image/hdr_image.h"
 #include "render/studio_environment.h"
 
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
 #include <cmath>
-#include <filesystem>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
 
 namespace flythrough {
 
@@ -15,15 +21,15 @@ namespace {
 // 2:1 within a row: some captures are 2048 x 1025.
 bool two_to_one(const HdrImage& image) { return std::abs(image.width - 2 * image.height) <= 2; }
 
-Result<std::shared_ptr<const PrefilteredEnvironment>> load_environment(const std::string& spec) {
+Result<std::shared_ptr<const PrefilteredEnvironment>> load_environment(const std::string& spec, float sun_threshold) {
   if (spec == "none") return std::shared_ptr<const PrefilteredEnvironment>();
-  if (spec == "studio") return studio_prefiltered();
+  if (spec == "studio") return studio_prefiltered(sun_threshold);
   Result<HdrImage> image = read_hdr_image(spec);
   if (!image) return fail(image.error());
   if (!two_to_one(*image))
     return fail(spec, "", "an equirectangular environment is twice as wide as high, this one is " +
                               std::to_string(image->width) + "x" + std::to_string(image->height));
-  auto env = std::make_shared<PrefilteredEnvironment>(prefilter_environment(*image, {}));
+  auto env = std::make_shared<PrefilteredEnvironment>(prefilter_environment(*image, {.sun_threshold = sun_threshold}));
   env->name = spec;
   return std::shared_ptr<const PrefilteredEnvironment>(std::move(env));
 }
@@ -40,6 +46,10 @@ void add_lighting_options(CLI::App* sub, LightingArguments& a) {
       ->check(number_in(-36000, 36000))->capture_default_str();
   sub->add_option("--environment-intensity", a.intensity, "Linear scale of the environment's light")
       ->check(non_negative_number())->capture_default_str();
+  sub->add_option("--environment-sun-threshold", a.sun_threshold,
+                  "Radiance above X (the image's own units) leaves the environment map and lights as a "
+                  "shadow-casting sun, as EEVEE's sun threshold; 0 keeps it in the map (no environment shadow)")
+      ->check(non_negative_number())->capture_default_str();
   sub->add_option("--tone-map", a.tone_map, "Tone mapper: neutral (Khronos PBR Neutral), aces, agx or none (clamp)")
       ->capture_default_str();
 }
@@ -52,14 +62,18 @@ std::optional<ToneMapper> parse_tone_map(const std::string& name) {
   return std::nullopt;
 }
 
-std::shared_ptr<const PrefilteredEnvironment> studio_prefiltered() {
-  static const std::shared_ptr<const PrefilteredEnvironment> studio = [] {
+std::shared_ptr<const PrefilteredEnvironment> studio_prefiltered(float sun_threshold) {
+  static std::mutex mutex;
+  static std::map<float, std::shared_ptr<const PrefilteredEnvironment>> by_threshold;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& studio = by_threshold[sun_threshold];
+  if (!studio) {
     // 512 wide is sharp enough for soft panels and halves the prefiltering of 1024.
-    auto env = std::make_shared<PrefilteredEnvironment>(
-        prefilter_environment(studio_environment(512), {.width = 512, .levels = 6}));
+    auto env = std::make_shared<PrefilteredEnvironment>(prefilter_environment(
+        studio_environment(512), {.width = 512, .levels = 6, .sun_threshold = sun_threshold}));
     env->name = "studio";
-    return env;
-  }();
+    studio = std::move(env);
+  }
   return studio;
 }
 
@@ -72,7 +86,7 @@ Result<ResolvedLighting> resolve_lighting(const LightingArguments& arguments, co
   const std::string spec = arguments.environment    ? *arguments.environment
                            : !path_file_environment.empty() ? path_file_environment
                                                             : std::string("studio");
-  auto env = load_environment(spec);
+  auto env = load_environment(spec, arguments.sun_threshold);
   if (!env) return fail(env.error());
   r.environment = std::move(*env);
   r.options.rotation_deg = arguments.rotation_deg;
@@ -89,6 +103,17 @@ std::string path_file_environment(const LoadedInputs& inputs) {
   const std::filesystem::path file(given);
   if (file.is_absolute()) return given;
   return (std::filesystem::path(inputs.path_name).parent_path() / file).string();
+}
+
+std::string describe_sun(const EnvironmentSun& sun) {
+  const glm::vec3 d = sun.direction;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "sun above the threshold (%d texels) lights as a shadowed directional light: azimuth %.1f, "
+                "elevation %.1f degrees, irradiance (%.4g, %.4g, %.4g), radius %.2f degrees",
+                sun.texels, glm::degrees(std::atan2(d.z, d.x)), glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f))),
+                sun.irradiance.x, sun.irradiance.y, sun.irradiance.z, glm::degrees(sun.angular_radius));
+  return line;
 }
 
 void apply_lighting(const ResolvedLighting& lighting, RendererOptions& options) {

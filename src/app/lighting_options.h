@@ -1,5 +1,6 @@
 // The lighting options `render` and `view` share: --environment FILE.hdr|FILE.exr|studio|none,
-// --environment-rotation DEG, --environment-intensity X and --tone-map neutral|aces|agx|none, checked
+// --environment-rotation DEG, --environment-intensity X, --environment-sun-threshold X and
+// --tone-map neutral|aces|agx|none, checked
 // and resolved into what RendererOptions takes. The environment is read and prefiltered here, once
 // per process (the built-in studio is made once and shared), before any GL work: a bad file is
 // exit 2 like every other input.
@@ -28,6 +29,7 @@ struct LightingArguments {
   std::optional<std::string> environment;  // --environment; unset: the path file's, else studio
   float rotation_deg = 0.0f;               // --environment-rotation
   float intensity = 1.0f;                  // --environment-intensity
+  float sun_threshold = kDefaultSunThreshold;  // --environment-sun-threshold; 0 keeps the sun in the map
   std::string tone_map = "neutral";        // --tone-map
 };
 
@@ -51,9 +53,14 @@ Result<ResolvedLighting> resolve_lighting(const LightingArguments& arguments, co
 // folder ("studio" and "none" as they are); empty when it has none.
 std::string path_file_environment(const LoadedInputs& inputs);
 
+// One line for the log: where the environment's extracted sun is (azimuth from +X toward +Z,
+// elevation), how bright (irradiance E per channel) and how large.
+std::string describe_sun(const EnvironmentSun& sun);
+
 void apply_lighting(const ResolvedLighting& lighting, RendererOptions& options);
 
-// The built-in studio, prefiltered on first use and shared by every later call.
-std::shared_ptr<const PrefilteredEnvironment> studio_prefiltered();
+// The built-in studio, prefiltered on first use and shared by every later call with the same
+// sun threshold (its panels stay under the default one, so by default it has no sun).
+std::shared_ptr<const PrefilteredEnvironment> studio_prefiltered(float sun_threshold = kDefaultSunThreshold);
 
 }  // namespace flythrough

@@ -195,6 +195,7 @@ void log_lighting(const RenderPlan& plan) {
                   int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds,
                   env->cpu_seconds);
     std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
+    if (env->sun) std::cerr << "flythrough: environment " << quoted(env->name) << ": " << describe_sun(*env->sun) << "\n";
   }
   auto note = metal_without_environment_note(plan.inputs.scene);
   if (note && !plan.lighting.environment)

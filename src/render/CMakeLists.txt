@@ -46,6 +46,7 @@ target_sources(flythrough_render PRIVATE
   tone_map.cpp
   frame_lights.cpp
   environment_map.cpp
+  environment_sun.cpp
   environment_prefilter.cpp
   studio_environment.cpp
   environment_light.cpp

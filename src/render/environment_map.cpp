@@ -59,12 +59,20 @@ glm::vec3 sample_equirect(const HdrImage& image, glm::vec2 uv) {
 HdrImage downsample_equirect(const HdrImage& image) {
   const int w = std::max(1, image.width / 2), h = std::max(1, image.height / 2);
   HdrImage out = blank(w, h);
+  const auto row_weight = [&](int row) {  // a row's solid angle is proportional to sin(theta)
+    return float(std::sin(std::numbers::pi * (row + 0.5) / image.height));
+  };
   for (int y = 0; y < h; ++y) {
     const int y0 = std::min(2 * y, image.height - 1), y1 = std::min(2 * y + 1, image.height - 1);
+    // Rows weighted by solid angle, so what lies near a pole keeps its flux: an equal-weight box
+    // doubled the irradiance of a zenith sun in 2 halvings (Prefilter.DownsamplingKeepsTheFluxNearAPole).
+    const float w0 = row_weight(y0), w1 = y1 == y0 ? 0.0f : row_weight(y1);
+    const float scale = 0.5f / (w0 + w1);
     for (int x = 0; x < w; ++x) {
       const int x0 = std::min(2 * x, image.width - 1), x1 = std::min(2 * x + 1, image.width - 1);
       set_texel(out, x, y,
-                0.25f * (texel(image, x0, y0) + texel(image, x1, y0) + texel(image, x0, y1) + texel(image, x1, y1)));
+                scale * (w0 * (texel(image, x0, y0) + texel(image, x1, y0)) +
+                         w1 * (texel(image, x0, y1) + texel(image, x1, y1))));
     }
   }
   return out;

@@ -15,10 +15,12 @@
 #pragma once
 
 #include "image/hdr_image.h"
+#include "render/environment_sun.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +32,8 @@ glm::vec2 equirect_uv(glm::vec3 direction);
 glm::vec3 equirect_direction(glm::vec2 uv);
 // Bilinear at (u, v) between texel centers, u wrapping round, v clamped at the poles' rows.
 glm::vec3 sample_equirect(const HdrImage& image, glm::vec2 uv);
-// Half the size in each direction (2x2 box; odd sizes keep their last column or row's weight).
+// Half the size in each direction: 2x2 texels, their rows weighted by solid angle (sin theta), so
+// the flux of every region is kept, near the poles too (odd sizes keep their last column or row).
 HdrImage downsample_equirect(const HdrImage& image);
 // `width` x width/2: 2x2 boxes while at least twice as large, then bilinear.
 HdrImage resample_equirect(const HdrImage& image, int width);
@@ -65,6 +68,7 @@ struct PrefilterSettings {
   int levels = 7;    // level k: half the size of k - 1, GGX roughness k / (levels - 1)
   int samples = 64;  // importance samples per texel of the roughest levels (fewer for sharp ones)
   int threads = 0;   // 0: std::thread::hardware_concurrency
+  float sun_threshold = 0.0f;  // > 0: radiance above it becomes PrefilteredEnvironment::sun (environment_sun.h)
 };
 
 // What the renderer lights with; prefilter once per process and share it (it is immutable).
@@ -72,6 +76,7 @@ struct PrefilteredEnvironment {
   std::string name;               // for messages: the file or "studio"
   std::vector<HdrImage> levels;  // specular chain: level k has roughness k / (levels - 1)
   HdrImage irradiance;             // irradiance_map of a 128-wide copy, kIrradianceMapWidth wide
+  std::optional<EnvironmentSun> sun;  // what the maps were clamped of (PrefilterSettings::sun_threshold)
   double seconds = 0.0;      // the prefiltering's wall time
   double cpu_seconds = 0.0;  // and the CPU time of all its threads (the process's, while it ran)
 };

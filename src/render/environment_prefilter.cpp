@@ -151,10 +151,18 @@ PrefilteredEnvironment prefilter_environment(const HdrImage& source, const Prefi
   const int levels = std::max(1, settings.levels);
   const int width = std::max(settings.width, 2 << levels);
   Pyramid pyramid;
-  pyramid.levels.push_back(resample_equirect(source, width));
+  std::optional<EnvironmentSun> sun;
+  if (settings.sun_threshold > 0.0f) {
+    HdrImage clamped = source;  // the sun leaves the maps before any filtering spreads it
+    sun = extract_sun(clamped, settings.sun_threshold);
+    pyramid.levels.push_back(resample_equirect(clamped, width));
+  } else {
+    pyramid.levels.push_back(resample_equirect(source, width));
+  }
   while (pyramid.levels.back().width > 4) pyramid.levels.push_back(downsample_equirect(pyramid.levels.back()));
 
   PrefilteredEnvironment env;
+  env.sun = sun;
   env.levels.push_back(pyramid.levels[0]);
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const int threads = settings.threads > 0 ? settings.threads : int(hardware);

@@ -115,8 +115,7 @@ Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
   const GladGLContext& gl = context->gl();
   gl.BindBuffer(GL_UNIFORM_BUFFER, camera_ubo.id());
   gl.BufferData(GL_UNIFORM_BUFFER, sizeof(glm::mat4), &frame.projection[0][0], GL_STREAM_DRAW);
-  const std::vector<Light> lit_by =
-      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
+  const std::vector<Light> lit_by = frame_light_list();
   if (Status compiled = ensure_programs(lit_by); !compiled) return compiled;
   const HemisphereFill fill{options.ambient * options.ambient_sky_color,
                             options.ambient * options.ambient_ground_color};
@@ -287,8 +286,7 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
   if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
-  const std::vector<Light> lit_by =
-      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
+  const std::vector<Light> lit_by = frame_light_list();
   if (Status shadowed = shadows.prepare(*context, {gpu, opaque, lit_by, frame.view, frame.frustum, options.shadows});
       !shadowed)
     return shadowed;

@@ -32,9 +32,7 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
   Result<EnvironmentLight> environment_light = EnvironmentLight::create(*context, options.environment);
   if (!environment_light) return fail(environment_light.error());
   environment = std::move(*environment_light);
-  // An environment replaces the default key light, so only the scene's own lights cast shadows then.
-  const std::vector<Light> lit_by =
-      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
+  const std::vector<Light> lit_by = frame_light_list();
   for (const Light& l : lit_by) program_light_types.push_back(light_type_index(l.type));
   program_shadows = shadow_feature(options.shadows, lit_by, software_rasterizer);
   if (Status built = build_programs(scene); !built) return built;
@@ -93,6 +91,15 @@ void SceneRenderer::Impl::apply_sampler_anisotropy() {
   if (max_anisotropy_supported <= 1.0f) return;
   const float wanted = options.max_anisotropy > 0.0f ? options.max_anisotropy : software_rasterizer ? 1.0f : 8.0f;
   gpu.set_max_anisotropy(context->gl(), std::clamp(wanted, 1.0f, max_anisotropy_supported));
+}
+
+std::vector<Light> SceneRenderer::Impl::frame_light_list() const {
+  // An environment replaces the default key light; its sun (when it has one) casts a shadow.
+  std::vector<Light> lit_by = frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
+  const auto& map = environment.environment();
+  if (map && map->sun && options.environment_options.intensity > 0.0f)
+    lit_by.insert(lit_by.begin(), environment_sun_light(*map->sun, options.environment_options));
+  return lit_by;
 }
 
 Status SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {

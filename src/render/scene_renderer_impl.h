@@ -104,6 +104,9 @@ struct SceneRenderer::Impl {
   // Recompiles every program when the frame's light types or shadow feature (shadow_maps.h) differ
   // from the compiled ones.
   Status ensure_programs(const std::vector<Light>& frame);
+  // What lights this frame: the environment's sun first (so it gets a shadow slot), then the
+  // scene's lights, or the default key light where neither an environment nor scene lights are.
+  std::vector<Light> frame_light_list() const;
 
   Status render(GLuint destination, int width, int height, bool float_depth, const ViewCamera& camera);
   // The dataset passes (pass_outputs.cpp), with pass_programs[i] built from programs[i]'s features.

@@ -87,6 +87,9 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
       {"render --environment-rotation nan" + out, "--environment-rotation: must be a number in -36000..36000, got \"nan\""},
       {"render --environment-intensity -1" + out, "--environment-intensity: must be a finite number >= 0, got \"-1\""},
       {"view --environment-intensity inf", "--environment-intensity: must be a finite number >= 0, got \"inf\""},
+      {"render --environment-sun-threshold nan" + out,
+       "--environment-sun-threshold: must be a finite number >= 0, got \"nan\""},
+      {"view --environment-sun-threshold -5", "--environment-sun-threshold: must be a finite number >= 0, got \"-5\""},
   };
   for (const auto& c : cases) EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
   // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".

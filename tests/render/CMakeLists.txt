@@ -41,6 +41,6 @@ target_compile_definitions(deform_render_tests PRIVATE
   FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(deform_render_tests TEST_PREFIX "render.deform." PROPERTIES LABELS render ENVIRONMENT "${render_test_env}")
 # Image-based lighting's GL-free math (environment_map.h) and AgX against closed forms. Label "render".
-add_executable(environment_tests environment_map_test.cpp tone_map_agx_test.cpp)
+add_executable(environment_tests environment_map_test.cpp environment_sun_test.cpp tone_map_agx_test.cpp)
 target_link_libraries(environment_tests PRIVATE flythrough_render GTest::gtest_main)
 gtest_discover_tests(environment_tests TEST_PREFIX "render." PROPERTIES LABELS render)

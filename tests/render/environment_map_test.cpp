@@ -227,6 +227,31 @@ TEST(Prefilter, RougherLevelsSpreadASpotAboutItsDirection) {
   }
 }
 
+// Downsampling keeps each region's flux (radiance times solid angle): a 1.5-degree sun at the
+// zenith of a 512 x 256 map, halved twice, has the same flux as before, and the irradiance of an
+// up-facing surface computed from the 128-wide copy is the sun's. Tolerance 0.5%: the midpoint
+// rule for the rows' solid angles. (Equal-weight 2x2 boxes gave 2.5x the irradiance here.)
+TEST(Prefilter, DownsamplingKeepsTheFluxNearAPole) {
+  const HdrImage sky = make_environment(512, [](glm::vec3 d) {
+    return glm::vec3(d.y > std::cos(1.5f * kPi / 180.0f) ? 1000.0f : 0.0f);
+  });
+  const auto flux = [](const HdrImage& image) {
+    double sum = 0.0;
+    for (int y = 0; y < image.height; ++y) {
+      const double solid_angle = (2.0 * kPi / image.width) * (kPi / image.height) * std::sin(kPi * (y + 0.5) / image.height);
+      for (int x = 0; x < image.width; ++x) sum += image.rgb[(std::size_t(y) * image.width + x) * 3] * solid_angle;
+    }
+    return sum;
+  };
+  const HdrImage half = downsample_equirect(sky), quarter = downsample_equirect(half);
+  const double original = flux(sky);
+  std::printf("flux: 512 %.5f, 256 %.5f, 128 %.5f\n", original, flux(half), flux(quarter));
+  EXPECT_NEAR(flux(half), original, 0.005 * original);
+  EXPECT_NEAR(flux(quarter), original, 0.005 * original);
+  const float up = evaluate_irradiance(irradiance_map(quarter, kIrradianceMapWidth), {0, 1, 0}).x;
+  EXPECT_NEAR(up, original, 0.005 * original);  // all of the sun within 1.5 degrees of the normal
+}
+
 TEST(StudioEnvironment, IsNeutralFiniteAndLitFromTheFrontLeftAbove) {
   const HdrImage studio = studio_environment(256);
   ASSERT_EQ(studio.width, 256);

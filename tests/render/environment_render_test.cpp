@@ -116,6 +116,49 @@ TEST_F(EnvironmentRenderTest, RadianceOverTheHalfFloatMaximumStaysWhite) {
   }
 }
 
+// The environment's sun casts a shadow. A matte floor (y = 0) and a cube floating over its middle,
+// a sky of 0.1 with a 1-degree sun of 1e3 at the zenith (irradiance 0.96, three times the sky's); the camera looks down at the floor's
+// middle, where the cube's shadow falls (the cube itself hides another part of the floor).
+// Extracted (threshold 10): the shadowed middle is lit by the clamped map alone, so it matches a
+// render of the clamped map with no sun; the lit floor to the left matches the unextracted map's
+// (the sun in the maps, no shadow). Tolerances: 2 codes in the shadow (the PCF kernel's edge is
+// 0.25 units away); 4 codes on the lit floor (a delta light against the 1-degree disc blurred into
+// the irradiance map's 5.6-degree texels and the GGX chain: 1-2 codes measured).
+TEST_F(EnvironmentRenderTest, TheExtractedSunCastsAShadowAndLightsAsTheMapDid) {
+  const glm::vec3 sun_direction = glm::normalize(glm::vec3(0.5f, 1.0f, 0.0f));
+  Scene scene;
+  const int matte = add_material(scene, matte_material(glm::vec3(0.8f)));
+  add_draw(scene, add_primitive(scene, make_quad({3, 3}), matte),
+           glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+  add_draw(scene, add_primitive(scene, make_cube(0.25f), matte), glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)));
+  const auto sky = [&](float sun) {
+    return filled(512, [&](glm::vec3 d) {
+      return glm::vec3(glm::dot(d, sun_direction) > std::cos(glm::radians(1.0f)) ? sun : 0.1f);
+    });
+  };
+  RendererOptions options;
+  options.environment = std::make_shared<const PrefilteredEnvironment>(
+      prefilter_environment(sky(1e3f), {.width = 128, .levels = 5, .sun_threshold = 10.0f}));
+  ASSERT_TRUE(options.environment->sun.has_value());
+  const ViewCamera camera{{0, 4, 3}, glm::normalize(glm::vec3(0, -4, -3)), {0, 1, 0}, 40.0};
+  options.shadows.enabled = true;
+  const Frame with_sun = render_scene(*context_, scene, options, camera, 64, 64, 0, "environment_sun_shadow");
+  ASSERT_TRUE(with_sun.ok()) << with_sun.error;
+  options.environment = prefiltered(sky(10.0f));  // the clamped map, no sun
+  const Frame clamped = render_scene(*context_, scene, options, camera, 64, 64);
+  options.environment = prefiltered(sky(1e3f));   // the sun left in the maps
+  const Frame kept = render_scene(*context_, scene, options, camera, 64, 64, 0, "environment_sun_kept");
+  ASSERT_TRUE(clamped.ok() && kept.ok()) << clamped.error << kept.error;
+  const auto channel_gap = [](Rgba8 a, Rgba8 b) {
+    return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+  };
+  const Rgba8 shadow = with_sun.at(23, 32), lit = with_sun.at(44, 32);
+  EXPECT_LE(channel_gap(shadow, clamped.at(23, 32)), 2) << int(shadow.r) << " vs " << int(clamped.at(23, 32).r);
+  EXPECT_LE(channel_gap(lit, kept.at(44, 32)), 4) << int(lit.r) << " vs " << int(kept.at(44, 32).r);
+  EXPECT_GT(lit.r, shadow.r + 60) << "lit " << int(lit.r) << ", shadow " << int(shadow.r);
+  EXPECT_GT(kept.at(23, 32).r, shadow.r + 60);  // the sun left in the maps casts no shadow
+}
+
 // With an environment the default key light is off (it replaces it); scene lights stay.
 TEST(EnvironmentLighting, ReplacesTheDefaultKeyLightOnly) {
   DefaultLighting lighting;
