@@ -174,7 +174,7 @@ void main() {
       }
     }
 #ifdef SHADOWS
-    if (type != 0 && i < SHADOW_SLOTS && attenuation > 0.0 && dot(n, l) > 0.0)
+    if (SHADOW_CASTS(type) && i < SHADOW_SLOTS && attenuation > 0.0 && dot(n, l) > 0.0)
       attenuation *= shadow_visibility(min(i, SHADOW_SLOTS - 1));
 #endif
 #ifdef MATERIAL_EXTENSIONS

@@ -1,13 +1,21 @@
-// Shadow maps of directional and spot lights, included by pbr.vert (with SHADOW_VERTEX_STAGE
+// Shadow maps of directional, spot and point lights, included by pbr.vert (with SHADOW_VERTEX_STAGE
 // defined: shadow_coordinates() writes each light's map coordinates) and by pbr.frag (its light
 // loop multiplies a light's attenuation by shadow_visibility). src/render/shadow_maps.h renders the
-// maps, one layer of u_shadow_maps per light index below SHADOW_MAX_LIGHTS (pbr_shader_interface.h),
-// and fills the Shadows block; the bias choices are in docs/shadows.md. The map coordinates are
+// maps, layers of u_shadow_maps for each light index below SHADOW_MAX_LIGHTS (pbr_shader_interface.h):
+// one, or 6 cube faces for a point light (SHADOW_POINT: the programs of frames with one), and fills
+// the Shadows block; the bias choices are in docs/shadows.md. The map coordinates are
 // computed per vertex (exact: they are affine in the position, or projective for spot lights,
 // divided per fragment) because per fragment they cost llvmpipe more than the lookups. SHADOW_SOFT:
 // 4 lookups at +-radius texels instead of 1 (ShadowOptions::filter_taps). Everything
 // is inside #ifdef SHADOWS, so a program without shadows compiles exactly as before they existed.
 #ifdef SHADOWS
+
+// Which light types pbr.frag's light loop looks up: point lights (type 0) only with SHADOW_POINT.
+#ifdef SHADOW_POINT
+#define SHADOW_CASTS(type) true
+#else
+#define SHADOW_CASTS(type) (type != 0)
+#endif
 
 #if LIGHT_COUNT < SHADOW_MAX_LIGHTS
 #define SHADOW_SLOTS LIGHT_COUNT
@@ -18,9 +26,10 @@
 struct ShadowMap {
   mat4 eye_to_map;       // eye space to the map's clip space with the [-1, 1] -> [0, 1] bias folded in
   vec4 params;           // x: world size of a texel (perspective: at distance 1), y: 1 perspective,
-                         // z: normal offset in texels, w: filter radius in texture coordinates
-  vec4 light_position;   // xyz: eye-space position of a perspective (spot) light
-  vec4 light_direction;  // xyz: eye-space unit direction a directional light travels
+                         // 2 point, z: normal offset in texels, w: filter radius in texture coordinates
+  vec4 light_position;   // xyz: eye-space position of a perspective (spot, point) light, w: first layer
+  vec4 light_direction;  // xyz: eye-space unit direction a directional light travels; point: x, y the
+                         // faces' depth terms (z = x + y / w), z: 1 / the faces' widening
 };
 
 // Shared by every program, filled once per frame (binding point pbr::kShadowBlockBinding).
@@ -53,6 +62,28 @@ void shadow_coordinates(vec3 position, vec3 normal) {
 in vec4 v_shadow[SHADOW_SLOTS];
 uniform sampler2DArrayShadow u_shadow_maps;  // depth compare GL_LEQUAL, GL_LINEAR: 2x2 PCF per tap
 
+#ifdef SHADOW_POINT
+// A point light's face (src/render/shadow_fit.h point_shadow_face: the major axis of d, the offset
+// from the light in world axes) and, in it, the texture coordinates p.xy and depth ref of d.
+void point_shadow_lookup(ShadowMap s, vec3 d, inout vec3 p, inout float ref, inout float layer) {
+  vec3 a = abs(d);
+  vec3 q;  // (x, y, w) of the face's clip coordinates
+  if (a.x >= a.y && a.x >= a.z) {
+    q = vec3(d.y, d.z, a.x);
+    layer += d.x < 0.0 ? 1.0 : 0.0;
+  } else if (a.y >= a.z) {
+    q = vec3(d.z, d.x, a.y);
+    layer += d.y < 0.0 ? 3.0 : 2.0;
+  } else {
+    q = vec3(d.x, d.y, a.z);
+    layer += d.z < 0.0 ? 5.0 : 4.0;
+  }
+  float w = max(q.z, 1e-30);
+  p.xy = 0.5 + 0.5 * s.light_direction.z * q.xy / w;
+  ref = min(0.5 + 0.5 * (s.light_direction.x + s.light_direction.y / w), 1.0);
+}
+#endif
+
 // How much of light `index` reaches this fragment: 1 lit, 0 in shadow, soft in between.
 float shadow_visibility(int index) {
   ShadowMap s = u_shadow[index];
@@ -61,7 +92,12 @@ float shadow_visibility(int index) {
   // Past the far plane nothing casts: compare as at the far plane; behind a spot light (w <= 0):
   // ref 0 passes every comparison. A select, not a branch: branches around lookups cost llvmpipe.
   float ref = c.w > 0.0 ? min(p.z, 1.0) : 0.0;
+#ifndef SHADOW_POINT
   float layer = float(index);
+#else
+  float layer = s.light_position.w;
+  if (s.params.y > 1.5) point_shadow_lookup(s, c.xyz, p, ref, layer);
+#endif
 #ifndef SHADOW_SOFT
   return texture(u_shadow_maps, vec4(p.xy, layer, ref));  // one 2x2 bilinear PCF lookup
 #else

@@ -28,6 +28,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kMorphed, "MORPHED"},
     {kInstanced, "INSTANCED"},
     {kShadows, "SHADOWS"},
+    {kShadowPoint, "SHADOW_POINT"},
     {kClearcoat, "CLEARCOAT"},
     {kSheen, "SHEEN"},
     {kSpecularIor, "SPECULAR_IOR"},

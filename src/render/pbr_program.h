@@ -38,10 +38,11 @@ enum PbrFeature : std::uint32_t {
   kInstanced = 1u << 11, // EXT_mesh_gpu_instancing: a per-instance matrix attribute
   kShadows = 1u << 12,     // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
   kShadowSoft = 1u << 13,  // with kShadows: 4 filter lookups instead of 1
+  kShadowPoint = 1u << 14, // with kShadows: a shadowed point light (6 cube-face layers, shadows.glsl)
   // Bits 16-24: the KHR_materials_* variants (material_extensions.h).
   kEnvironmentLight = 1u << 25,  // image-based lighting (environment_light.h); set by the renderer
 };
-inline constexpr std::uint32_t kShadowFeatures = kShadows | kShadowSoft;
+inline constexpr std::uint32_t kShadowFeatures = kShadows | kShadowSoft | kShadowPoint;
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;
 

@@ -175,4 +175,40 @@ std::optional<ShadowProjection> fit_spot_shadow(const DoubleAabb& scene_bounds, 
   return out;
 }
 
+int point_shadow_face(const glm::dvec3& d) {
+  const glm::dvec3 a = glm::abs(d);
+  const int axis = a.x >= a.y && a.x >= a.z ? 0 : a.y >= a.z ? 1 : 2;
+  return 2 * axis + (d[axis] < 0.0 ? 1 : 0);
+}
+
+std::optional<ShadowProjection> fit_point_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& position,
+                                                 double range, int face, int map_size) {
+  if (scene_bounds.empty() || face < 0 || face >= kPointFaces || map_size < 1) return std::nullopt;
+  double farthest = 0.0;
+  for (const glm::dvec3& c : box_corners(scene_bounds)) farthest = std::max(farthest, glm::length(c - position));
+  const glm::dvec3 closest = glm::clamp(position, scene_bounds.min, scene_bounds.max);
+  const double nearest = glm::length(closest - position);  // 0 with the light inside the bounds
+  constexpr double kMaxFarOverNear = 1.0e4;
+  double far_plane = farthest * 1.01 + 1e-6;
+  if (range > 0.0) far_plane = std::min(far_plane, range);
+  const double near_plane = std::max(far_plane / kMaxFarOverNear, 0.9 * std::min(nearest, far_plane / 2));
+  const int axis = face / 2, b = (axis + 1) % 3, c = (axis + 2) % 3;
+  const double sign = face % 2 == 0 ? 1.0 : -1.0;
+  const double scale = 1.0 + 4.0 / map_size;
+  // Column-major: m[column][row]. Rows: x = d[b] / scale, y = d[c] / scale, w = sign * d[axis],
+  // z = the usual perspective depth of w (-1 at near, +1 at far).
+  glm::dmat4 m(0.0);
+  m[b][0] = 1.0 / scale;
+  m[c][1] = 1.0 / scale;
+  m[axis][2] = sign * (far_plane + near_plane) / (far_plane - near_plane);
+  m[3][2] = -2.0 * far_plane * near_plane / (far_plane - near_plane);
+  m[axis][3] = sign;
+  ShadowProjection out;
+  out.view = glm::translate(glm::dmat4(1.0), -position);
+  out.projection = m;
+  out.perspective = true;
+  out.texel_world = 2.0 * scale / map_size;
+  return out;
+}
+
 }  // namespace flythrough

@@ -21,8 +21,7 @@
 
 namespace flythrough {
 
-// Shadows of KHR_lights_punctual directional and spot lights and of the default key light (point
-// lights cast none). The library default is off, so RendererOptions{} draws what it drew before
+// Shadows of KHR_lights_punctual directional, spot and point lights and of the default key light. The library default is off, so RendererOptions{} draws what it drew before
 // shadows existed; `render` and `view` turn them on unless `--shadows off`.
 struct ShadowOptions {
   bool enabled = false;
@@ -50,7 +49,7 @@ struct ShadowOptions {
 struct ShadowProjection {
   glm::dmat4 view{1.0};        // world to light eye (the light looks down its -Z)
   glm::dmat4 projection{1.0};  // light eye to clip, OpenGL conventions (depth -1 near, +1 far)
-  bool perspective = false;    // spot: perspective; directional: orthographic
+  bool perspective = false;    // spot and point faces: perspective; directional: orthographic
   // World size of one texel: at any depth (orthographic), or at distance 1 along the light's axis
   // (perspective; multiply by the distance).
   double texel_world = 0.0;
@@ -83,5 +82,24 @@ std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_b
 // for empty bounds, a zero direction, or bounds wholly behind the light.
 std::optional<ShadowProjection> fit_spot_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& position,
                                                 const glm::dvec3& direction, double outer_cone, int map_size);
+
+// A point light's shadow is 6 such maps, one 90-degree face per cube axis: face 2a + (d[a] < 0)
+// holds the directions d from the light whose major axis is a (0 x, 1 y, 2 z). Its view is the
+// translation to the light (world axes); its clip coordinates are x, y = d[a+1], d[a+2] (indices mod
+// 3) over the face's widening, w = |d[a]|, z the perspective depth of w, so the shader (given the
+// widening and depth terms) picks the face and its texel without a matrix per face.
+inline constexpr int kPointFaces = 6;
+
+// The face (0..5) that holds direction `d` (from the light), as shaders/shadows.glsl picks it: the
+// axis of d's largest component (ties: x before y before z), + 1 when that component is negative.
+int point_shadow_face(const glm::dvec3& d);
+
+// The `face` map (0..5) of a point light at `position` with range `range` (0: infinite). Each face
+// is widened by two texels on every side (tan of its half-angle 1 + 4 / map_size) so the filter's
+// taps at a face's edge stay inside it; near and far planes: the scene's bounds as the light sees
+// them (far also at most the range, past which the light is 0; far / near at most 10^4). nullopt
+// for empty bounds.
+std::optional<ShadowProjection> fit_point_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& position,
+                                                 double range, int face, int map_size);
 
 }  // namespace flythrough

@@ -15,7 +15,12 @@ namespace flythrough {
 
 namespace {
 
-bool casts_shadow(const Light& light) { return light.type != Light::Type::Point; }
+// Layers of a shadowed light: one map, or one per cube face.
+int light_layers(const Light& light) { return light.type == Light::Type::Point ? kPointFaces : 1; }
+
+int shadowed_lights(const ShadowOptions& options, const std::vector<Light>& lights) {
+  return options.enabled ? std::min(static_cast<int>(lights.size()), pbr::kShadowMaxLights) : 0;
+}
 
 // One entry of the Shadows block (shaders/shadows.glsl's struct ShadowMap), std140.
 struct ShadowStd140 {
@@ -41,19 +46,20 @@ Result<GlProgram> build_depth_program(GlContext& context, bool mask) {
 }  // namespace
 
 int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& lights) {
-  if (!options.enabled) return 0;
-  const int count = std::min(static_cast<int>(lights.size()), pbr::kShadowMaxLights);
-  for (int i = 0; i < count; ++i) {
-    if (casts_shadow(lights[static_cast<std::size_t>(i)])) return count;
-  }
-  return 0;
+  int layers = 0;
+  for (int i = 0; i < shadowed_lights(options, lights); ++i) layers += light_layers(lights[static_cast<std::size_t>(i)]);
+  return layers;
 }
 
 std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
                              bool software_rasterizer) {
   if (shadow_layer_count(options, lights) == 0) return 0u;
   const int taps = options.filter_taps > 0 ? options.filter_taps : software_rasterizer ? 1 : 4;
-  return taps > 1 ? kShadows | kShadowSoft : kShadows;
+  std::uint32_t bits = taps > 1 ? kShadows | kShadowSoft : kShadows;
+  for (int i = 0; i < shadowed_lights(options, lights); ++i) {
+    if (lights[static_cast<std::size_t>(i)].type == Light::Type::Point) bits |= kShadowPoint;
+  }
+  return bits;
 }
 
 Status ShadowMaps::build_programs(GlContext& context) {
@@ -148,24 +154,51 @@ void ShadowMaps::render_map(GlContext& context, const ShadowFrame& frame, int la
   }
 }
 
+void ShadowMaps::fit_layers(const ShadowFrame& frame, int size) {
+  const std::array<glm::dvec3, 8> view_corners = frustum_corners(frame.frustum);
+  projections_.assign(static_cast<std::size_t>(layers_), std::nullopt);
+  first_layer_.clear();
+  int layer = 0;
+  for (int k = 0; k < shadowed_lights(frame.options, frame.lights); ++k) {
+    const Light& light = frame.lights[static_cast<std::size_t>(k)];
+    first_layer_.push_back(layer);
+    const DoubleAabb& bounds = frame.gpu.world_bounds;
+    if (light.type == Light::Type::Directional) {
+      projections_[static_cast<std::size_t>(layer)] = fit_directional_shadow(bounds, light.direction, &view_corners, size);
+    } else if (light.type == Light::Type::Spot) {
+      projections_[static_cast<std::size_t>(layer)] =
+          fit_spot_shadow(bounds, light.position, light.direction, light.outer_cone_angle, size);
+    } else {
+      for (int face = 0; face < kPointFaces; ++face) {
+        projections_[static_cast<std::size_t>(layer + face)] = fit_point_shadow(bounds, light.position, light.range, face, size);
+      }
+    }
+    layer += light_layers(light);
+  }
+}
+
 void ShadowMaps::upload_block(GlContext& context, const ShadowFrame& frame) {
   std::array<ShadowStd140, pbr::kShadowMaxLights> block{};
   const glm::dmat4 eye_to_world = glm::inverse(frame.view);
   const ShadowOptions& o = frame.options;
-  for (int k = 0; k < layers_; ++k) {
-    const std::optional<ShadowProjection>& p = projections_[static_cast<std::size_t>(k)];
-    ShadowStd140& out = block[static_cast<std::size_t>(k)];
+  for (std::size_t k = 0; k < first_layer_.size(); ++k) {
+    const int first = first_layer_[k];
+    const std::optional<ShadowProjection>& p = projections_[static_cast<std::size_t>(first)];
+    ShadowStd140& out = block[k];
+    out.light_position[3] = static_cast<float>(first);  // the light's first layer (SHADOW_POINT programs)
     if (!p) {
       out.eye_to_map[15] = 1.0f;  // no map: every point maps to (0, 0, 0), which the border lights
       continue;
     }
-    const glm::mat4 m(kClipToMap * p->projection * p->view * eye_to_world);
+    const Light& light = frame.lights[k];
+    const bool point = light.type == Light::Type::Point;
+    // A point light's coordinates: the world-axes offset from the light; the shader picks the face.
+    const glm::mat4 m(point ? p->view * eye_to_world : kClipToMap * p->projection * p->view * eye_to_world);
     std::copy(&m[0][0], &m[0][0] + 16, out.eye_to_map);
     out.params[0] = static_cast<float>(p->texel_world);
-    out.params[1] = p->perspective ? 1.0f : 0.0f;
+    out.params[1] = point ? 2.0f : p->perspective ? 1.0f : 0.0f;
     out.params[2] = o.normal_offset_texels;
     out.params[3] = o.filter_radius_texels / static_cast<float>(size_);
-    const Light& light = frame.lights[static_cast<std::size_t>(k)];
     const glm::dvec3 eye = glm::dvec3(frame.view * glm::dvec4(glm::dvec3(light.position), 1.0));
     out.light_position[0] = static_cast<float>(eye.x);
     out.light_position[1] = static_cast<float>(eye.y);
@@ -175,6 +208,12 @@ void ShadowMaps::upload_block(GlContext& context, const ShadowFrame& frame) {
     out.light_direction[0] = static_cast<float>(dir.x);
     out.light_direction[1] = static_cast<float>(dir.y);
     out.light_direction[2] = static_cast<float>(dir.z);
+    if (point) {
+      // Face 0 (+x): the depth terms in row z, the widening in row x (shadow_fit.h).
+      out.light_direction[0] = static_cast<float>(p->projection[0][2]);
+      out.light_direction[1] = static_cast<float>(p->projection[3][2]);
+      out.light_direction[2] = static_cast<float>(p->projection[1][0]);
+    }
   }
   const GladGLContext& gl = context.gl();
   gl.BindBuffer(GL_UNIFORM_BUFFER, block_.id());
@@ -190,19 +229,12 @@ Status ShadowMaps::prepare(GlContext& context, const ShadowFrame& frame) {
   const int size = std::clamp(frame.options.map_size, 64, 8192);
   if (Status made = ensure_objects(context, size, layers); !made) return made;
   if (Status built = build_programs(context); !built) return built;
-  const std::array<glm::dvec3, 8> view_corners = frustum_corners(frame.frustum);
-  projections_.assign(static_cast<std::size_t>(layers), std::nullopt);
+  fit_layers(frame, size);
   const glm::vec2 bias(frame.options.slope_bias, frame.options.constant_bias);
   const GladGLContext& gl = context.gl();
   bool pass_started = false;
   for (int k = 0; k < layers; ++k) {
-    const Light& light = frame.lights[static_cast<std::size_t>(k)];
-    std::optional<ShadowProjection>& p = projections_[static_cast<std::size_t>(k)];
-    if (light.type == Light::Type::Directional) {
-      p = fit_directional_shadow(frame.gpu.world_bounds, light.direction, &view_corners, size);
-    } else if (light.type == Light::Type::Spot) {
-      p = fit_spot_shadow(frame.gpu.world_bounds, light.position, light.direction, light.outer_cone_angle, size);
-    }
+    const std::optional<ShadowProjection>& p = projections_[static_cast<std::size_t>(k)];
     if (!p) continue;
     const glm::dmat4 world_to_clip = p->projection * p->view;
     std::optional<glm::dmat4>& cached = cached_[static_cast<std::size_t>(k)];

@@ -1,5 +1,5 @@
-// The shadow maps of a frame: one depth layer per shadowed light (directional and spot lights among
-// the first pbr::kShadowMaxLights of the frame's lights; point lights cast none), rendered
+// The shadow maps of a frame: depth layers for each shadowed light (the first pbr::kShadowMaxLights
+// of the frame's lights: one layer for a directional or spot light, 6 cube faces for a point light), rendered
 // depth-only from opaque and MASK draws (MASK with its alpha test; BLEND casts no shadow) before
 // the scene pass, then bound for pbr.frag (shaders/shadows.glsl) as a sampler2DArrayShadow at
 // pbr::kShadowMapTextureUnit plus the Shadows uniform block. The fitting math is shadow_fit.h.
@@ -30,12 +30,13 @@
 
 namespace flythrough {
 
-// Layer k of the maps belongs to light k. The number of layers these lights and options need: 0
-// when shadows are off or none of the first pbr::kShadowMaxLights lights is directional or spot,
-// else min(lights, kShadowMaxLights) (a point light's layer stays unused).
+// The layer budget: the first pbr::kShadowMaxLights lights (counted in lights, whatever their type)
+// cast, each on consecutive layers in light order: 1 for a directional or spot light, kPointFaces (6)
+// for a point light. The number of layers these lights and options need: 0 when shadows are off or
+// there are no lights, else that sum (at most 24).
 int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& lights);
 
-// The PBR feature bits (pbr_program.h kShadows, kShadowSoft) the programs need for these lights
+// The PBR feature bits (pbr_program.h kShadows, kShadowSoft, kShadowPoint) the programs need for these lights
 // and options; `software_rasterizer` picks the automatic filter (ShadowOptions::filter_taps 0).
 std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
                              bool software_rasterizer);
@@ -68,6 +69,7 @@ class ShadowMaps {
   Status ensure_objects(GlContext& context, int size, int layers);
   Status build_programs(GlContext& context);
   void render_map(GlContext& context, const ShadowFrame& frame, int layer, const glm::dmat4& world_to_clip);
+  void fit_layers(const ShadowFrame& frame, int size);
   void upload_block(GlContext& context, const ShadowFrame& frame);
 
   struct DepthProgram {
@@ -83,6 +85,7 @@ class ShadowMaps {
   bool bound_ = false;
   std::size_t draw_calls_ = 0;
   std::vector<std::optional<ShadowProjection>> projections_;  // this frame's, per layer
+  std::vector<int> first_layer_;                              // this frame's, per shadowed light
   std::vector<std::optional<glm::dmat4>> cached_;             // world to clip each layer holds
   glm::vec2 cached_bias_{0.0f};                               // the polygon offset they were drawn with
 };
