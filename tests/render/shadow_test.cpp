@@ -2,9 +2,13 @@
 // every visible receiver inside the light's clip volume, snapping that keeps the projection while the
 // camera moves a little, the spot cone inside its frustum), and through OSMesa a floating cube over
 // a plane whose rendered shadow covers the pixels a ray cast says it should, with no acne on the lit
-// plane (it matches the shadows-off frame there).
+// plane (it matches the shadows-off frame there); point lights: the layer budget, each cube face
+// holding its directions, and a small cube between a point light and a plate along each of the 6
+// axes casting the square similar triangles give (a check that fails with the shadows off).
 #include "render/camera_view.h"
+#include "render/pbr_program.h"
 #include "render/shadow_fit.h"
+#include "render/shadow_maps.h"
 #include "scene_builders.h"
 
 #include <glm/common.hpp>
@@ -143,6 +147,59 @@ TEST(ShadowFit, SpotMapHoldsItsConeWithinTheScene) {
   EXPECT_FALSE(fit_spot_shadow(scene, {0, 10, 0}, {0, 1, 0}, outer, 1024)) << "scene wholly behind the light";
 }
 
+Light light_of(Light::Type type) {
+  Light light;
+  light.type = type;
+  return light;
+}
+
+// The budget is counted in lights (the first 4 cast), each taking 1 layer, or 6 for a point light.
+TEST(ShadowFit, LayerBudgetIsOnePerDirectionalOrSpotAndSixPerPointLight) {
+  const Light sun = light_of(Light::Type::Directional), spot = light_of(Light::Type::Spot);
+  const Light bulb = light_of(Light::Type::Point);
+  ShadowOptions on{.enabled = true};
+  EXPECT_EQ(shadow_layer_count(on, {sun, spot}), 2);
+  EXPECT_EQ(shadow_layer_count(on, {bulb}), 6);
+  EXPECT_EQ(shadow_layer_count(on, {sun, bulb, spot, bulb, bulb}), 1 + 6 + 1 + 6) << "the 5th light casts none";
+  EXPECT_EQ(shadow_layer_count(on, {}), 0);
+  EXPECT_EQ(shadow_layer_count(ShadowOptions{}, {bulb}), 0) << "shadows off";
+  EXPECT_EQ(shadow_feature(on, {sun, spot}, true) & kShadowPoint, 0u) << "no point light: the programs of before";
+  EXPECT_EQ(shadow_feature(on, {sun, spot, bulb}, true), kShadows | kShadowPoint);
+  EXPECT_EQ(shadow_feature(on, {sun, spot, sun, sun, bulb}, true), kShadows) << "a 5th light casts none";
+}
+
+// Every point of the scene lies in the clip volume of the face point_shadow_face (the shader's
+// choice) picks, inside the face's widened square, between its near and far planes.
+TEST(ShadowFit, PointFacesHoldTheirDirections) {
+  const DoubleAabb scene = box({-5, -3, -4}, {6, 4, 5});
+  const glm::dvec3 light(0.5, 0.5, -0.5);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int per_face[kPointFaces] = {};
+  for (int i = 0; i < 3000; ++i) {
+    const glm::dvec3 p = scene.min + (scene.max - scene.min) * glm::dvec3(u(rng), u(rng), u(rng));
+    if (glm::length(p - light) < 0.01) continue;
+    const int face = point_shadow_face(p - light);
+    ++per_face[face];
+    const auto fit = fit_point_shadow(scene, light, 0.0, face, 512);
+    ASSERT_TRUE(fit);
+    const glm::dvec3 c = to_clip(*fit, p);
+    // 1 / (1 + 4 / 512): the face is widened by 2 texels a side, so its own directions stay inside.
+    EXPECT_LE(std::max(std::abs(c.x), std::abs(c.y)), 1.0 / (1.0 + 4.0 / 512) + 1e-12) << i;
+    EXPECT_TRUE(inside_clip(c)) << i << " face " << face;
+  }
+  for (int face = 0; face < kPointFaces; ++face) EXPECT_GT(per_face[face], 50) << face;
+  EXPECT_EQ(point_shadow_face({1, 1, 1}), 0) << "ties: x first";
+  EXPECT_EQ(point_shadow_face({0, -2, 1}), 3);
+  EXPECT_EQ(point_shadow_face({0.1, 0.2, -0.3}), 5);
+  // A range shorter than the scene ends the far plane there (the light is 0 past it).
+  const auto ranged = fit_point_shadow(scene, light, 2.0, 0, 512);
+  ASSERT_TRUE(ranged);
+  EXPECT_NEAR(to_clip(*ranged, light + glm::dvec3(2, 0, 0)).z, 1.0, 1e-9);
+  EXPECT_FALSE(fit_point_shadow(DoubleAabb{}, light, 0.0, 0, 512));
+  EXPECT_FALSE(fit_point_shadow(scene, light, 0.0, 6, 512));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Through OSMesa: a floating unit cube over an 8 x 8 m plane under a slanting directional light.
 
@@ -235,6 +292,110 @@ TEST(ShadowRender, FloatingCubeShadowCoversTheRayCastPixelsAndTheLitPlaneHasNoAc
   for (int taps : {1, 4}) {
     SCOPED_TRACE(std::to_string(taps) + " filter taps");
     check_floating_cube_shadow(**context, taps);
+  }
+}
+
+// A point light at the origin, a cube of half-size 0.25 centred 1.5 m along `axis` and an 8 x 8 m
+// plate 3 m along it facing the light: by similar triangles the cube's face nearest the light (at
+// 1.25 m) throws a square of half-size 0.25 * 3 / 1.25 = 0.6 m centred on the axis (the rest of
+// the cube falls inside it). Returns the IoU of the dark plate pixels and that square; counts lit
+// plate pixels 0.15 m (3 pixels) or more outside the square that differ from `off` (acne).
+struct PointShadowCheck {
+  double iou = 0.0;
+  int shadow_pixels = 0, lit_checked = 0, acne = 0;
+};
+
+constexpr double kPlateDistance = 3.0, kCubeDistance = 1.5, kCubeHalf = 0.25;
+constexpr double kSquareHalf = kCubeHalf * kPlateDistance / (kCubeDistance - kCubeHalf);
+
+// Two unit vectors with (side, up, -axis) a right-handed frame: the plate's x, y and normal.
+std::pair<glm::dvec3, glm::dvec3> across(const glm::dvec3& axis) {
+  const glm::dvec3 helper = std::abs(axis.y) > 0.5 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 side = glm::normalize(glm::cross(helper, -axis));
+  return {side, glm::cross(-axis, side)};
+}
+
+ViewCamera point_camera(const glm::dvec3& axis) {
+  const auto [side, up] = across(axis);
+  // Behind the light and off the axis, so the cube hides little of its shadow; 90 degrees wide, so
+  // the plate's parts on the 4 neighbouring faces (past 3 m off the axis) show too.
+  const glm::dvec3 eye = -0.5 * axis + 1.2 * side + 0.9 * up;
+  return ViewCamera{eye, kPlateDistance * axis - eye, up, 90};
+}
+
+PointShadowCheck check_point_shadow(const Frame& on, const Frame& off, const glm::dvec3& axis) {
+  const auto [side, up] = across(axis);
+  const ViewCamera camera = point_camera(axis);
+  const glm::dvec3 cube_min = kCubeDistance * axis - glm::dvec3(kCubeHalf), cube_max = kCubeDistance * axis + glm::dvec3(kCubeHalf);
+  const glm::dmat3 eye_to_world = glm::transpose(glm::dmat3(view_matrix(camera)));
+  const double tan_half = std::tan(camera.fov_y_deg * M_PI / 360);
+  PointShadowCheck out;
+  int both = 0, either = 0;
+  for (int y = 0; y < on.height; ++y) {
+    for (int x = 0; x < on.width; ++x) {
+      const glm::dvec3 eye_dir(((x + 0.5) / on.width * 2 - 1) * tan_half * on.width / on.height,
+                               (1 - (y + 0.5) / on.height * 2) * tan_half, -1);
+      const glm::dvec3 dir = eye_to_world * eye_dir;
+      const double along = glm::dot(dir, axis);
+      if (along <= 0 || hits_box(camera.position, dir, cube_min, cube_max)) continue;  // not the plate
+      const glm::dvec3 p = camera.position + dir * ((kPlateDistance - glm::dot(camera.position, axis)) / along);
+      const double u = std::abs(glm::dot(p, side)), v = std::abs(glm::dot(p, up));
+      if (u > 4 || v > 4) continue;
+      const bool expected = u < kSquareHalf && v < kSquareHalf;
+      const bool dark = on.at(x, y).g < off.at(x, y).g / 2;  // below half the unshadowed value
+      both += expected && dark;
+      either += expected || dark;
+      out.shadow_pixels += expected;
+      if (std::max(u, v) > kSquareHalf + 0.15) {
+        ++out.lit_checked;
+        out.acne += max_channel_difference(on.at(x, y), off.at(x, y)) > 1;
+      }
+    }
+  }
+  out.iou = either > 0 ? double(both) / either : 0.0;
+  return out;
+}
+
+TEST(ShadowRender, PointLightCastsTheSimilarTrianglesSquareOnEachOfItsSixFaces) {
+  auto context = create_offscreen_context({});  // OSMesa
+  ASSERT_TRUE(context) << context.error().message();
+  const glm::dvec3 axes[kPointFaces] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int face = 0; face < kPointFaces; ++face) {
+    SCOPED_TRACE("face " + std::to_string(face));
+    const glm::dvec3 axis = axes[face];
+    ASSERT_EQ(point_shadow_face(axis), face);
+    const auto [side, up] = across(axis);
+    Scene scene;
+    const glm::mat4 plate(glm::dmat4(glm::dvec4(side, 0), glm::dvec4(up, 0), glm::dvec4(-axis, 0),
+                                     glm::dvec4(kPlateDistance * axis, 1)));
+    add_draw(scene, add_primitive(scene, make_quad({4, 4}), add_material(scene, matte_material(glm::vec3(0.8f)))), plate);
+    add_draw(scene, add_primitive(scene, make_cube(float(kCubeHalf)), add_material(scene, emissive_material({1, 0, 0}))),
+             glm::translate(glm::mat4(1.0f), glm::vec3(kCubeDistance * axis)));
+    Light bulb = light_of(Light::Type::Point);
+    bulb.intensity = 40.0f;
+    scene.lights.push_back(bulb);
+    RendererOptions options;
+    options.ambient = 0.0f;  // shadowed plate: black
+    options.shadows.enabled = true;
+    const ViewCamera camera = point_camera(axis);
+    const Frame on = render_scene(**context, scene, options, camera, 128, 128, 0, "point_shadow_" + std::to_string(face));
+    ASSERT_TRUE(on.ok()) << on.error;
+    options.shadows.enabled = false;
+    const Frame off = render_scene(**context, scene, options, camera, 128, 128, 0, "point_shadow_off");
+    ASSERT_TRUE(off.ok()) << off.error;
+    const PointShadowCheck check = check_point_shadow(on, off, axis);
+    std::cout << "face " << face << ": IoU " << check.iou << " over " << check.shadow_pixels << " shadow pixels, "
+              << check.acne << " of " << check.lit_checked << " lit pixels differ\n";
+    // About 22 x 22 shadow pixels of ~5.5 cm; the face's texels are ~3 mm, so only pixels whose
+    // centres lie within the PCF blur and normal offset (~1 cm) of the exact edge may flip: a few of
+    // the ~90 boundary pixels. A square one pixel off moves ~22 boundary pixels on each of two
+    // sides: IoU ~0.9, which fails the 0.95.
+    EXPECT_GT(check.shadow_pixels, 150);
+    EXPECT_GE(check.iou, 0.95);
+    EXPECT_GT(check.lit_checked, 3000);
+    EXPECT_EQ(check.acne, 0) << "lit plate (incl. the neighbouring faces past 45 degrees) must equal the shadows-off frame";
+    // Sensitivity: the same check on the frame without point shadows finds no square.
+    EXPECT_LT(check_point_shadow(off, off, axis).iou, 0.05);
   }
 }
 
