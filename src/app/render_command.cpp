@@ -58,6 +58,7 @@ struct RenderOptions {
   std::string variant;
   float exposure = 1.0f;
   std::string shadows = "on";
+  std::string point_shadows = "on";
   int threads = 0;
   bool skip_existing = false;
   bool clean = false;
@@ -182,6 +183,7 @@ RendererOptions renderer_options_for(const RenderOptions& options, const RenderP
   // EXR color: linear light before tone mapping.
   renderer_options.linear_output = plan.dataset.spec.format == ImageFormat::Exr;
   renderer_options.shadows.enabled = options.shadows == "on";
+  renderer_options.shadows.point_lights = options.point_shadows == "on";
   return renderer_options;
 }
 
@@ -408,7 +410,8 @@ void add_render_command(CLI::App& app, Command& command) {
   sub->add_option("--variant", o->variant, "KHR_materials_variants variant to draw (default: the default materials)")
       ->check(non_empty("leave --variant out for the default materials"));
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")->check(positive_number())->capture_default_str();
-  sub->add_option("--shadows", o->shadows, "Shadow maps of directional and spot lights and the default key light")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  sub->add_option("--shadows", o->shadows, "Shadow maps of directional, spot and point lights and the default key light")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  sub->add_option("--point-shadows", o->point_shadows, "With --shadows on: point lights cast too (off: only directional and spot lights)")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   // 256: past the cores of any machine this runs on; each thread holds a frame in flight (1280x720:
   // ~3.6 MB), and a thousand threads exhaust the process's thread limit on a default system.
   sub->add_option("--threads", o->threads, "PNG encoder threads, 0..256 (0, the default: one per core)")->check(integer_in(0, 256));

@@ -32,6 +32,7 @@ struct ViewOptions {
   std::vector<std::string> animations;
   float exposure = 1.0f;
   std::string shadows = "on";
+  std::string point_shadows = "on";
   int scene_index = -1;
   std::string variant;
   std::optional<double> fps;
@@ -69,6 +70,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.renderer.exposure = options.exposure;
   apply_lighting(lighting, viewer.renderer);
   viewer.renderer.shadows.enabled = options.shadows == "on";
+  viewer.renderer.shadows.point_lights = options.point_shadows == "on";
   viewer.start_frame = options.frame;
   if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
   viewer.screenshot_file = options.screenshot;
@@ -154,7 +156,9 @@ void add_view_command(CLI::App& app, Command& command) {
   sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
       ->check(positive_number())->capture_default_str();
   sub->add_option("--animation", o->animations, kAnimationOptionHelp);
-  sub->add_option("--shadows", o->shadows, "Shadow maps of directional and spot lights and the default key light (key G toggles)")
+  sub->add_option("--shadows", o->shadows, "Shadow maps of directional, spot and point lights and the default key light (key G toggles)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  sub->add_option("--point-shadows", o->point_shadows, "With --shadows on: point lights cast too (off: only directional and spot lights)")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
       ->check(integer_in(0, 1 << 30));

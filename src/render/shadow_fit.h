@@ -25,6 +25,9 @@ namespace flythrough {
 // shadows existed; `render` and `view` turn them on unless `--shadows off`.
 struct ShadowOptions {
   bool enabled = false;
+  // Point lights cast too (6 cube-face layers each); false: they cast none, the frames of before
+  // point shadows (`--point-shadows off`).
+  bool point_lights = true;
   // Texels per side of each light's square shadow map (64..8192). 2048 keeps a directional map over
   // a 10 m model at 5 mm per texel; each map is map_size^2 * 4 bytes (16 MiB at 2048).
   int map_size = 2048;

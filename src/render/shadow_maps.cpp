@@ -15,8 +15,15 @@ namespace flythrough {
 
 namespace {
 
-// Layers of a shadowed light: one map, or one per cube face.
-int light_layers(const Light& light) { return light.type == Light::Type::Point ? kPointFaces : 1; }
+bool casts(const ShadowOptions& options, const Light& light) {
+  return light.type != Light::Type::Point || options.point_lights;
+}
+
+// Layers of a shadowed light: one map, or one per cube face (a point light that casts none keeps
+// one unused layer, as before point shadows, so the other lights' layers do not move).
+int light_layers(const ShadowOptions& options, const Light& light) {
+  return light.type == Light::Type::Point && options.point_lights ? kPointFaces : 1;
+}
 
 int shadowed_lights(const ShadowOptions& options, const std::vector<Light>& lights) {
   return options.enabled ? std::min(static_cast<int>(lights.size()), pbr::kShadowMaxLights) : 0;
@@ -47,8 +54,13 @@ Result<GlProgram> build_depth_program(GlContext& context, bool mask) {
 
 int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& lights) {
   int layers = 0;
-  for (int i = 0; i < shadowed_lights(options, lights); ++i) layers += light_layers(lights[static_cast<std::size_t>(i)]);
-  return layers;
+  bool any = false;
+  for (int i = 0; i < shadowed_lights(options, lights); ++i) {
+    const Light& light = lights[static_cast<std::size_t>(i)];
+    layers += light_layers(options, light);
+    any = any || casts(options, light);
+  }
+  return any ? layers : 0;
 }
 
 std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
@@ -57,7 +69,8 @@ std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Lig
   const int taps = options.filter_taps > 0 ? options.filter_taps : software_rasterizer ? 1 : 4;
   std::uint32_t bits = taps > 1 ? kShadows | kShadowSoft : kShadows;
   for (int i = 0; i < shadowed_lights(options, lights); ++i) {
-    if (lights[static_cast<std::size_t>(i)].type == Light::Type::Point) bits |= kShadowPoint;
+    const Light& light = lights[static_cast<std::size_t>(i)];
+    if (light.type == Light::Type::Point && casts(options, light)) bits |= kShadowPoint;
   }
   return bits;
 }
@@ -168,12 +181,12 @@ void ShadowMaps::fit_layers(const ShadowFrame& frame, int size) {
     } else if (light.type == Light::Type::Spot) {
       projections_[static_cast<std::size_t>(layer)] =
           fit_spot_shadow(bounds, light.position, light.direction, light.outer_cone_angle, size);
-    } else {
+    } else if (casts(frame.options, light)) {
       for (int face = 0; face < kPointFaces; ++face) {
         projections_[static_cast<std::size_t>(layer + face)] = fit_point_shadow(bounds, light.position, light.range, face, size);
       }
     }
-    layer += light_layers(light);
+    layer += light_layers(frame.options, light);
   }
 }
 
@@ -191,7 +204,7 @@ void ShadowMaps::upload_block(GlContext& context, const ShadowFrame& frame) {
       continue;
     }
     const Light& light = frame.lights[k];
-    const bool point = light.type == Light::Type::Point;
+    const bool point = light.type == Light::Type::Point;  // with a map: casting
     // A point light's coordinates: the world-axes offset from the light; the shader picks the face.
     const glm::mat4 m(point ? p->view * eye_to_world : kClipToMap * p->projection * p->view * eye_to_world);
     std::copy(&m[0][0], &m[0][0] + 16, out.eye_to_map);

@@ -32,8 +32,9 @@ namespace flythrough {
 
 // The layer budget: the first pbr::kShadowMaxLights lights (counted in lights, whatever their type)
 // cast, each on consecutive layers in light order: 1 for a directional or spot light, kPointFaces (6)
-// for a point light. The number of layers these lights and options need: 0 when shadows are off or
-// there are no lights, else that sum (at most 24).
+// for a point light (1, unused, with ShadowOptions::point_lights false). The number of layers these
+// lights and options need: 0 when shadows are off or none of those lights casts, else that sum
+// (at most 24).
 int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& lights);
 
 // The PBR feature bits (pbr_program.h kShadows, kShadowSoft, kShadowPoint) the programs need for these lights

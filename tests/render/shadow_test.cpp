@@ -166,6 +166,11 @@ TEST(ShadowFit, LayerBudgetIsOnePerDirectionalOrSpotAndSixPerPointLight) {
   EXPECT_EQ(shadow_feature(on, {sun, spot}, true) & kShadowPoint, 0u) << "no point light: the programs of before";
   EXPECT_EQ(shadow_feature(on, {sun, spot, bulb}, true), kShadows | kShadowPoint);
   EXPECT_EQ(shadow_feature(on, {sun, spot, sun, sun, bulb}, true), kShadows) << "a 5th light casts none";
+  // --point-shadows off: as before point shadows, a point light keeps one unused layer and casts none.
+  const ShadowOptions no_point{.enabled = true, .point_lights = false};
+  EXPECT_EQ(shadow_layer_count(no_point, {bulb}), 0);
+  EXPECT_EQ(shadow_layer_count(no_point, {sun, bulb, spot}), 3);
+  EXPECT_EQ(shadow_feature(no_point, {sun, bulb}, true), kShadows);
 }
 
 // Every point of the scene lies in the clip volume of the face point_shadow_face (the shader's
