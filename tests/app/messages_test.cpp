@@ -84,6 +84,8 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
       {"view --fps -1", "--fps: must be a finite number > 0, got \"-1\""},
       {"render --shadows maybe" + out, "--shadows: maybe not in {on,off}"},
       {"view --shadows 1", "--shadows: 1 not in {on,off}"},
+      {"render --point-shadows yes" + out, "--point-shadows: yes not in {on,off}"},
+      {"view --point-shadows 0", "--point-shadows: 0 not in {on,off}"},
       {"render --environment-rotation nan" + out, "--environment-rotation: must be a number in -36000..36000, got \"nan\""},
       {"render --environment-intensity -1" + out, "--environment-intensity: must be a finite number >= 0, got \"-1\""},
       {"view --environment-intensity inf", "--environment-intensity: must be a finite number >= 0, got \"inf\""},
