@@ -41,6 +41,7 @@ Options:
                        threads1  --threads 1 (one PNG encoder thread)
                        threads4  --threads 4
                        noshadows --shadows off (shadows are on by default)
+                       nopointshadows --point-shadows off (point lights cast no shadow)
                        envnone   --environment none (today's key light and fill, no image-based lighting)
                        plain     --environment none --shadows off (the frames before lighting and shadows)
                        envhdr    --environment FLYTHROUGH_BENCH_HDR (default: ../shared/environments/*.hdr)
@@ -91,6 +92,7 @@ TICK = os.sysconf("SC_CLK_TCK")
 SETTINGS = {"base": ([], {}), "samples1": (["--samples", "1"], {}), "lp1": ([], {"LP_NUM_THREADS": "1"}),
             "threads1": (["--threads", "1"], {}), "threads4": (["--threads", "4"], {}),
             "noshadows": (["--shadows", "off"], {}),
+            "nopointshadows": (["--point-shadows", "off"], {}),
             "envnone": (["--environment", "none"], {}),
             "plain": (["--environment", "none", "--shadows", "off"], {}),
             "envhdr": (["--environment", os.environ.get("FLYTHROUGH_BENCH_HDR", os.path.join(
