@@ -1,5 +1,5 @@
 // Shadow-map projections, GL-free: the light view and projection a directional or spot light's
-// shadow map is rendered with, fitted to the scene's bounds (and, for directional lights, to the
+// shadow map (or each of a point light's 6 cube faces) is rendered with, fitted to the scene's bounds (and, for directional lights, to the
 // part of them the camera sees), plus the settings the shadow pass and the shader's filter use.
 // Pure math in double precision; shadow_maps.h renders the maps with it.
 //
@@ -21,8 +21,8 @@
 
 namespace flythrough {
 
-// Shadows of KHR_lights_punctual directional, spot and point lights and of the default key light. The library default is off, so RendererOptions{} draws what it drew before
-// shadows existed; `render` and `view` turn them on unless `--shadows off`.
+// Shadows of KHR_lights_punctual directional, spot and point lights and of the default key light.
+// The library default is off, so RendererOptions{} draws what it drew before shadows existed; `render` and `view` turn them on unless `--shadows off`.
 struct ShadowOptions {
   bool enabled = false;
   // Point lights cast too (6 cube-face layers each); false: they cast none, the frames of before

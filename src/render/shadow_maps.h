@@ -1,5 +1,5 @@
 // The shadow maps of a frame: depth layers for each shadowed light (the first pbr::kShadowMaxLights
-// of the frame's lights: one layer for a directional or spot light, 6 cube faces for a point light), rendered
+// of the frame's lights: one for a directional or spot light, 6 cube faces for a point light), rendered
 // depth-only from opaque and MASK draws (MASK with its alpha test; BLEND casts no shadow) before
 // the scene pass, then bound for pbr.frag (shaders/shadows.glsl) as a sampler2DArrayShadow at
 // pbr::kShadowMapTextureUnit plus the Shadows uniform block. The fitting math is shadow_fit.h.
