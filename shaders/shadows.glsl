@@ -40,8 +40,15 @@ layout(std140) uniform Shadows {
 #ifdef SHADOW_VERTEX_STAGE
 out vec4 v_shadow[SHADOW_SLOTS];  // map clip coordinates per light (w: 1 orthographic)
 
+// Half a texel toward the light, whatever the angle: the depth bias of surfaces the light meets
+// head-on (a floor under a straight-down sun), where the slope and normal offsets are 0 and
+// llvmpipe's polygon offset units do nothing on a float depth map (constant_bias 2 to 2000 left a
+// floor under a zenith light 70% shadowed; EnvironmentRenderTest.ASunAtTheZenithLightsTheFloor).
+const float kShadowLightwardTexels = 0.5;
+
 // Eye-space `position` with normal `normal` (need not be unit): moved along the normal, turned
-// toward the light, by normal-offset texels times sin(angle to the light), into each light's map.
+// toward the light, by normal-offset texels times sin(angle to the light), and toward the light by
+// kShadowLightwardTexels, into each light's map.
 void shadow_coordinates(vec3 position, vec3 normal) {
   float len = length(normal);
   for (int k = 0; k < SHADOW_SLOTS; ++k) {
@@ -54,7 +61,7 @@ void shadow_coordinates(vec3 position, vec3 normal) {
     n = cos_l < 0.0 ? -n : n;
     float sin_l = sqrt(max(1.0 - cos_l * cos_l, 0.0));
     float texel = perspective ? s.params.x * length(to_light) : s.params.x;
-    v_shadow[k] = s.eye_to_map * vec4(position + n * (s.params.z * texel * sin_l), 1.0);
+    v_shadow[k] = s.eye_to_map * vec4(position + (n * (s.params.z * sin_l) + l * kShadowLightwardTexels) * texel, 1.0);
   }
 }
 

@@ -28,6 +28,7 @@ constexpr FeatureName kFeatureNames[] = {
     {kMorphed, "MORPHED"},
     {kInstanced, "INSTANCED"},
     {kShadows, "SHADOWS"},
+    {kShadowSoft, "SHADOW_SOFT"},
     {kShadowPoint, "SHADOW_POINT"},
     {kClearcoat, "CLEARCOAT"},
     {kSheen, "SHEEN"},

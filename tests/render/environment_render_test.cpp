@@ -159,6 +159,41 @@ TEST_F(EnvironmentRenderTest, TheExtractedSunCastsAShadowAndLightsAsTheMapDid) {
   EXPECT_GT(kept.at(23, 32).r, shadow.r + 60);  // the sun left in the maps casts no shadow
 }
 
+// A sun straight overhead lights the floor around the cube's shadow. Surfaces the light meets
+// head-on get no slope bias, and before shadows.glsl's lightward offset rows of this floor came
+// out shadowed (stripes of 58 where 111 is lit). The scene above with a 3e3 sun (0.7 degrees: the
+// 512 x 256 map's top row) at the zenith: outside the region of the cube and its shadow
+// (x 20..44, y 14..40), every pixel matches the frame of the sun kept in the maps, which casts no
+// shadow, within the 4 codes above; under the cube it is dark.
+TEST_F(EnvironmentRenderTest, ASunAtTheZenithLightsTheFloor) {
+  Scene scene;
+  const int matte = add_material(scene, matte_material(glm::vec3(0.8f)));
+  add_draw(scene, add_primitive(scene, make_quad({3, 3}), matte),
+           glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+  add_draw(scene, add_primitive(scene, make_cube(0.25f), matte), glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)));
+  const HdrImage sky = filled(512, [](glm::vec3 d) { return glm::vec3(d.y > std::cos(glm::radians(1.0f)) ? 3e3f : 0.1f); });
+  RendererOptions options;
+  options.shadows.enabled = true;
+  options.environment = std::make_shared<const PrefilteredEnvironment>(
+      prefilter_environment(sky, {.width = 128, .levels = 5, .sun_threshold = 10.0f}));
+  const ViewCamera camera{{0, 4, 3}, glm::normalize(glm::vec3(0, -4, -3)), {0, 1, 0}, 40.0};
+  const Frame with_sun = render_scene(*context_, scene, options, camera, 64, 64, 0, "environment_sun_zenith");
+  options.environment = prefiltered(sky);
+  const Frame kept = render_scene(*context_, scene, options, camera, 64, 64);
+  ASSERT_TRUE(with_sun.ok() && kept.ok()) << with_sun.error << kept.error;
+  int off = 0, first_x = -1, first_y = -1;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      if (x >= 20 && x <= 44 && y >= 14 && y <= 40) continue;
+      const Rgba8 a = with_sun.at(x, y), b = kept.at(x, y);
+      if (std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}) <= 4) continue;
+      if (off++ == 0) first_x = x, first_y = y;
+    }
+  EXPECT_EQ(off, 0) << "first at (" << first_x << ", " << first_y << "): " << int(with_sun.at(first_x, first_y).r)
+                    << " vs unshadowed " << int(kept.at(first_x, first_y).r);
+  EXPECT_LT(with_sun.at(32, 32).r + 60, kept.at(32, 32).r);  // the cube's shadow, straight below it
+}
+
 // With an environment the default key light is off (it replaces it); scene lights stay.
 TEST(EnvironmentLighting, ReplacesTheDefaultKeyLightOnly) {
   DefaultLighting lighting;
