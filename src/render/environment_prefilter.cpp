@@ -152,13 +152,12 @@ PrefilteredEnvironment prefilter_environment(const HdrImage& source, const Prefi
   const int width = std::max(settings.width, 2 << levels);
   Pyramid pyramid;
   std::optional<EnvironmentSun> sun;
+  HdrImage clamped;  // the sun leaves the maps before any filtering spreads it
   if (settings.sun_threshold > 0.0f) {
-    HdrImage clamped = source;  // the sun leaves the maps before any filtering spreads it
+    clamped = source;
     sun = extract_sun(clamped, settings.sun_threshold);
-    pyramid.levels.push_back(resample_equirect(clamped, width));
-  } else {
-    pyramid.levels.push_back(resample_equirect(source, width));
   }
+  pyramid.levels.push_back(resample_equirect(sun ? clamped : source, width));
   while (pyramid.levels.back().width > 4) pyramid.levels.push_back(downsample_equirect(pyramid.levels.back()));
 
   PrefilteredEnvironment env;

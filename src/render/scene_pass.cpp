@@ -111,11 +111,10 @@ FrameCamera SceneRenderer::Impl::frame_camera(const ViewCamera& camera, int widt
 }
 
 // The Camera and Lights uniform blocks; fails when the programs fail to recompile for the lights.
-Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame) {
+Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame, const std::vector<Light>& lit_by) {
   const GladGLContext& gl = context->gl();
   gl.BindBuffer(GL_UNIFORM_BUFFER, camera_ubo.id());
   gl.BufferData(GL_UNIFORM_BUFFER, sizeof(glm::mat4), &frame.projection[0][0], GL_STREAM_DRAW);
-  const std::vector<Light> lit_by = frame_light_list();
   if (Status compiled = ensure_programs(lit_by); !compiled) return compiled;
   const HemisphereFill fill{options.ambient * options.ambient_sky_color,
                             options.ambient * options.ambient_ground_color};
@@ -285,8 +284,8 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
                       : options.tone_mapper == ToneMapper::Agx      ? 3
                                                                     : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
-  if (Status uploaded = upload_frame_uniforms(frame); !uploaded) return uploaded;
-  const std::vector<Light> lit_by = frame_light_list();
+  const std::vector<Light> lit_by = frame_light_list();  // once a frame: uniforms and shadow maps
+  if (Status uploaded = upload_frame_uniforms(frame, lit_by); !uploaded) return uploaded;
   if (Status shadowed = shadows.prepare(*context, {gpu, opaque, lit_by, frame.view, frame.frustum, options.shadows});
       !shadowed)
     return shadowed;

@@ -118,7 +118,7 @@ struct SceneRenderer::Impl {
   Status render_passes(GLuint destination, int width, int height, const ViewCamera& camera);
   void draw_pass_items(const FrameCamera& frame);
   FrameCamera frame_camera(const ViewCamera& camera, int width, int height, bool float_depth) const;
-  Status upload_frame_uniforms(const FrameCamera& frame);
+  Status upload_frame_uniforms(const FrameCamera& frame, const std::vector<Light>& lit_by);
   void begin_scene_pass(GLuint destination, int width, int height, bool reversed_z);
   void draw_opaque(const FrameCamera& frame);
   void draw_blend(const FrameCamera& frame);
