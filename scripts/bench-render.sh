@@ -33,7 +33,7 @@ Options:
   --build DIR        build folder with src/app/flythrough and bench/image/bench_image (default: build)
   --frames N         frames per run, the first N of each path (default 30)
   --repeat R         runs of each scene and setting; rows show each run (default 2)
-  --scenes LIST      of: default tri100k tri1m draws1k, or .gltf/.glb files (orbits) (default: all four)
+  --scenes LIST      of: default tri100k tri1m draws1k draws4k, or .gltf/.glb files (orbits) (default: the first four)
   --settings LIST    of (default: all):
                        base      --samples 4 (the default), llvmpipe's default threads, default encoders
                        samples1  --samples 1
@@ -194,12 +194,12 @@ jobs = []
 for scene in scenes.split():
     if scene == "default":
         inputs = []
-    elif scene in ("tri100k", "tri1m", "draws1k"):
+    elif scene in ("tri100k", "tri1m", "draws1k", "draws4k"):
         inputs = [os.path.join(scene_dir, scene + ".glb")]
     elif scene.endswith((".gltf", ".glb")) and os.path.isfile(scene):
         inputs = [scene]  # a model file: its automatic orbit
     else:
-        sys.exit("bench-render: unknown scene %s (default tri100k tri1m draws1k, or a .gltf/.glb file)" % scene)
+        sys.exit("bench-render: unknown scene %s (default tri100k tri1m draws1k draws4k, or a .gltf/.glb file)" % scene)
     for setting in settings.split():
         if setting not in SETTINGS:
             sys.exit("bench-render: unknown setting %s (%s)" % (setting, " ".join(SETTINGS)))

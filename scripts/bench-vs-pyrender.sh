@@ -10,7 +10,9 @@
 # compilation, every frame drawn, read back and written as PNG) as wall and CPU ms per frame; then
 # pyrender's per-frame mean from scripts/bench-pyrender.py (render + readback, loading and the first
 # frame left out) without and with writing PNGs, and the wall and CPU ms per frame of its whole
-# process. The 1-minute load average is printed before each row.
+# process. A second flythrough row renders `plain` (--environment none --shadows off: the lighting
+# the issue's reference figures were taken with), so both lightings meet pyrender in one run. The
+# 1-minute load average is printed before each row.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 python="${1:?usage: bench-vs-pyrender.sh VENV_PYTHON MODEL.gltf [FRAMES] [REPEAT] [FLYTHROUGH]}"
@@ -33,6 +35,8 @@ for r in $(seq "$repeat"); do
   load() { cut -d' ' -f1 /proc/loadavg; }
   rm -rf "$work/out"
   echo "run $r  load $(load)  flythrough render (defaults, whole command, $frames PNGs): $(per_frame "$(timed "$flythrough" render "$model" -o "$work/out" --frames "0-$((frames - 1))" --quiet)" "$frames")"
+  rm -rf "$work/out"
+  echo "run $r  load $(load)  flythrough render (plain: --environment none --shadows off, whole command, $frames PNGs): $(per_frame "$(timed "$flythrough" render "$model" -o "$work/out" --frames "0-$((frames - 1))" --quiet --environment none --shadows off)" "$frames")"
   for png in no yes; do
     extra=(); [ "$png" = yes ] && extra=(--png "$work/py")
     line="$(cd "$work" && /usr/bin/time -f "%e %U %S" -o "$work/time" "$python" "$here/scripts/bench-pyrender.py" "$model" "$work/cams/cameras.json" --frames "$((frames - 1))" "${extra[@]}" 2>/dev/null)"

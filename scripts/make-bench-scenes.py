@@ -3,17 +3,21 @@
 
 They are made at run time by scripts/bench-render.sh, not committed: 1M triangles is 20 MB.
 
-    python3 scripts/make-bench-scenes.py OUTDIR            # writes all three
+    python3 scripts/make-bench-scenes.py OUTDIR            # writes all four
     python3 scripts/make-bench-scenes.py OUTDIR --only tri100k
 
-Scenes (plain lit: one untextured metallic-roughness material per mesh, no lights, so the renderer
-adds its default key light; each is a closed object the automatic orbit of `flythrough render
-SCENE` circles):
+Scenes (plain lit: one untextured metallic-roughness material per mesh; no lights, so the renderer
+adds its default key light, except draws4k's sun; each is a closed object the automatic orbit of
+`flythrough render SCENE` circles):
   tri100k.glb  one UV sphere, 250 segments x 201 rings: 100,000 triangles, 50,702 vertices, 1 draw
   tri1m.glb    one UV sphere, 1000 x 501: 1,000,000 triangles, 502,502 vertices (32-bit indices), 1 draw
   draws1k.glb  1000 separate small spheres (10 x 6: 100 triangles each, every one its own mesh and
                buffer views) on a 10 x 10 x 10 grid, 10 materials: 1000 draws, 100,000 triangles,
                so it differs from tri100k only in the number of draw calls and state changes.
+  draws4k.glb  4096 small spheres (6 x 4: 36 triangles each, radius 0.25) on a 16 x 16 x 16 grid of
+               spacing 3, 10 materials, and one KHR_lights_punctual sun: 4096 draws covering a
+               small part of the frame, so the draw calls (and the sun's shadow pass, which draws
+               them all again) rather than the pixels set the frame's cost.
 
 Python 3 standard library only, deterministic (same bytes every run).
 """
@@ -112,6 +116,15 @@ class Glb:
             {"attributes": {"POSITION": pos, "NORMAL": nor}, "indices": ind, "material": material, "mode": 4}]})
         return len(self.doc["meshes"]) - 1
 
+    def sun(self, name, rotation):
+        """A KHR_lights_punctual directional light on its own node (rotation: a unit quaternion)."""
+        ext = self.doc.setdefault("extensions", {}).setdefault("KHR_lights_punctual", {"lights": []})
+        ext["lights"].append({"name": name, "type": "directional", "color": [1.0, 0.97, 0.92], "intensity": 3.0})
+        self.doc.setdefault("extensionsUsed", []).append("KHR_lights_punctual")
+        self.doc["nodes"].append({"name": name, "rotation": [float(v) for v in rotation],
+                                  "extensions": {"KHR_lights_punctual": {"light": len(ext["lights"]) - 1}}})
+        self.doc["scenes"][0]["nodes"].append(len(self.doc["nodes"]) - 1)
+
     def node(self, name, mesh, translation=None):
         n = {"name": name, "mesh": mesh}
         if translation is not None:
@@ -138,7 +151,7 @@ def one_sphere(segments, rings):
     return g.bytes()
 
 
-def many_spheres(per_side=10, segments=10, rings=6, spacing=3.0):
+def many_spheres(per_side=10, segments=10, rings=6, spacing=3.0, radius=1.0, sun=False):
     g = Glb("flythrough scripts/make-bench-scenes.py")
     materials = [g.material("m%d" % k, (0.25 + 0.07 * k, 0.9 - 0.06 * k, 0.3 + 0.05 * (k % 3)))
                  for k in range(10)]
@@ -147,10 +160,12 @@ def many_spheres(per_side=10, segments=10, rings=6, spacing=3.0):
         for y in range(per_side):
             for z in range(per_side):
                 # Each its own mesh and buffers: a VAO bind per draw, as in a real scene of parts.
-                p, n, i = uv_sphere(segments, rings, 1.0)
+                p, n, i = uv_sphere(segments, rings, radius)
                 name = "s%d_%d_%d" % (x, y, z)
                 mesh = g.mesh(name, p, n, i, materials[(x + y + z) % len(materials)])
                 g.node(name, mesh, ((x - half) * spacing, (y - half) * spacing, (z - half) * spacing))
+    if sun:
+        g.sun("sun", (-0.3696, 0.2391, 0.0990, 0.8924))  # from above and the side: pitch -45, yaw 30 degrees
     return g.bytes()
 
 
@@ -158,6 +173,7 @@ SCENES = {
     "tri100k": lambda: one_sphere(250, 201),
     "tri1m": lambda: one_sphere(1000, 501),
     "draws1k": lambda: many_spheres(),
+    "draws4k": lambda: many_spheres(per_side=16, segments=6, rings=4, radius=0.25, sun=True),
 }
 
 

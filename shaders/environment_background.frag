@@ -7,7 +7,8 @@
 const float PI = 3.14159265358979;
 
 uniform float u_exposure;      // as pbr.frag's
-uniform int u_tone_mapper;     // as pbr.frag's
+uniform int u_tone_mapper;     // 0 PBR Neutral, 1 ACES, 2 none (clamp), 3 AgX: one pass, so a uniform
+#define TONE_MAP_UNIFORM
 uniform vec2 u_viewport;       // destination size, pixels
 uniform vec2 u_tan_half_fov;   // tan of half the horizontal and vertical field of view
 uniform float u_lod;           // 0: sharp; the blurred level otherwise

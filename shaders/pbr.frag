@@ -33,7 +33,6 @@ layout(std140) uniform Lights {
 
 // Per frame (set when a program is first used in a frame).
 uniform float u_exposure;   // linear scale on radiance before tone mapping
-uniform int u_tone_mapper;  // 0 PBR Neutral, 1 ACES, 2 none (clamp)
 
 // Per material.
 uniform vec4 u_base_color_factor;

@@ -1,5 +1,7 @@
 // Tone mapping and sRGB encoding of the PBR fragment shader, included by pbr.frag (the C++ twins in
-// src/render/tone_map.cpp are the tests' reference). Uses u_exposure and u_tone_mapper of pbr.frag.
+// src/render/tone_map.cpp are the tests' reference). Uses u_exposure of the including shader. The
+// mapper is compiled in (TONE_MAP_ACES, TONE_MAP_AGX, TONE_MAP_NONE, else PBR Neutral: the PBR
+// programs' kToneMapFeatures), or with TONE_MAP_UNIFORM chosen by u_tone_mapper (the background).
 
 // Khronos PBR Neutral.
 vec3 pbr_neutral(vec3 color) {
@@ -60,8 +62,16 @@ vec3 srgb_encode(vec3 c) {
 
 vec3 display(vec3 linear) {
   vec3 c = max(linear, vec3(0.0)) * u_exposure;
+#if defined(TONE_MAP_UNIFORM)
   if (u_tone_mapper == 0) c = pbr_neutral(c);
   else if (u_tone_mapper == 1) c = aces_fitted(c);
   else if (u_tone_mapper == 3) c = agx(c);
+#elif defined(TONE_MAP_ACES)
+  c = aces_fitted(c);
+#elif defined(TONE_MAP_AGX)
+  c = agx(c);
+#elif !defined(TONE_MAP_NONE)
+  c = pbr_neutral(c);
+#endif
   return srgb_encode(c);
 }

@@ -200,8 +200,8 @@ void SceneRenderer::Impl::draw_pass_items(const FrameCamera& frame) {
 Status SceneRenderer::Impl::render_passes(GLuint destination, int width, int height, const ViewCamera& camera) {
   const GladGLContext& gl = context->gl();
   for (std::size_t i = pass_programs.size(); i < programs.size(); ++i) {
-    // Geometry only: no lights, so neither shadow lookups nor the environment.
-    const std::uint32_t features = programs[i].features & ~(kShadowFeatures | kEnvironmentLight);
+    // Geometry only: no lights, so neither shadow lookups nor the environment, nor tone mapping.
+    const std::uint32_t features = programs[i].features & ~(kFrameFeatures | kEnvironmentLight);
     Result<PbrProgram> built = build_pbr_program(*context, features, {}, shaders::kPassesFrag);
     if (!built) return fail(built.error());
     const GLint eye_to_world = built->program.uniform_location("u_passes_eye_to_world");

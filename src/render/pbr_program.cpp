@@ -38,6 +38,9 @@ constexpr FeatureName kFeatureNames[] = {
     {kIridescence, "IRIDESCENCE"},
     {kAnisotropy, "ANISOTROPY"},
     {kExtensionTangents, "HAS_TANGENTS"},
+    {kToneMapAces, "TONE_MAP_ACES"},
+    {kToneMapAgx, "TONE_MAP_AGX"},
+    {kToneMapNone, "TONE_MAP_NONE"},
     {kEnvironmentLight, "ENVIRONMENT_LIGHT"},
 };
 
@@ -67,7 +70,6 @@ void find_uniforms(PbrProgram& p) {
   p.uv_transform = g.uniform_location("u_uv_transform[0]");
   p.uv_set = g.uniform_location("u_uv_set[0]");
   p.exposure = g.uniform_location("u_exposure");
-  p.tone_mapper = g.uniform_location("u_tone_mapper");
   p.linear_output = g.uniform_location("u_linear_output");
   p.joint_base = g.uniform_location("u_joint_base");
   p.morph_count = g.uniform_location("u_morph_count");

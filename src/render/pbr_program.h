@@ -41,8 +41,17 @@ enum PbrFeature : std::uint32_t {
   kShadowPoint = 1u << 14, // with kShadows: a shadowed point light (6 cube-face layers, shadows.glsl)
   // Bits 16-24: the KHR_materials_* variants (material_extensions.h).
   kEnvironmentLight = 1u << 25,  // image-based lighting (environment_light.h); set by the renderer
+  // The tone mapper (tone_map.glsl), compiled in: none of these bits is PBR Neutral. llvmpipe runs
+  // both sides of every branch, so a uniform choosing among them cost each fragment all three
+  // mappers (15% of a lit fullscreen layer; docs/performance-lighting.md). Set by the renderer.
+  kToneMapAces = 1u << 26,
+  kToneMapAgx = 1u << 27,
+  kToneMapNone = 1u << 28,  // clamp only
 };
 inline constexpr std::uint32_t kShadowFeatures = kShadows | kShadowSoft | kShadowPoint;
+inline constexpr std::uint32_t kToneMapFeatures = kToneMapAces | kToneMapAgx | kToneMapNone;
+// The bits the renderer sets per frame (SceneRenderer's frame_features), not per draw.
+inline constexpr std::uint32_t kFrameFeatures = kShadowFeatures | kToneMapFeatures;
 inline constexpr std::uint32_t kAnyTexture =
     kBaseColorTexture | kMetallicRoughnessTexture | kNormalTexture | kOcclusionTexture | kEmissiveTexture;
 
@@ -83,7 +92,7 @@ struct PbrProgram {
   GLint base_color_factor = -1, metallic_factor = -1, roughness_factor = -1, normal_scale = -1;
   GLint occlusion_strength = -1, emissive = -1, alpha_cutoff = -1, double_sided = -1;
   GLint uv_transform = -1, uv_set = -1;
-  GLint exposure = -1, tone_mapper = -1;
+  GLint exposure = -1;
   GLint linear_output = -1;  // shaders/linear_output.glsl
   GLint joint_base = -1, morph_count = -1, morph_weight_base = -1, morph_vertex_count = -1, morph_slots = -1;
   MaterialExtensionUniforms mx;  // KHR_materials_* variants only

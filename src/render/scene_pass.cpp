@@ -52,7 +52,6 @@ void SceneRenderer::Impl::draw_items(const std::vector<const DrawItem*>& items, 
     if (item->program != state.program) {
       gl.UseProgram(program.program.id());
       gl.Uniform1f(program.exposure, options.exposure);
-      gl.Uniform1i(program.tone_mapper, tone_mapper_index);
       gl.Uniform1i(program.linear_output, options.linear_output ? 1 : 0);
       state.program = item->program;
       state.material = -1;  // material uniforms live in the program
@@ -279,10 +278,6 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
     deform.apply_pose(gl, has_pose ? &pose : nullptr, opaque, blend, gpu.world_bounds);
     pose_dirty = false;
   }
-  tone_mapper_index = options.tone_mapper == ToneMapper::PbrNeutral ? 0
-                      : options.tone_mapper == ToneMapper::Aces     ? 1
-                      : options.tone_mapper == ToneMapper::Agx      ? 3
-                                                                    : 2;
   const FrameCamera frame = frame_camera(camera, width, height, float_depth);
   const std::vector<Light> lit_by = frame_light_list();  // once a frame: uniforms and shadow maps
   if (Status uploaded = upload_frame_uniforms(frame, lit_by); !uploaded) return uploaded;
@@ -290,8 +285,13 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
       !shadowed)
     return shadowed;
   begin_scene_pass(destination, width, height, frame.reversed_z);
+  // The background's program picks the tone mapper by a uniform (one pass; the scene's compile it in).
+  const int background_tone_mapper = options.tone_mapper == ToneMapper::PbrNeutral ? 0
+                                     : options.tone_mapper == ToneMapper::Aces     ? 1
+                                     : options.tone_mapper == ToneMapper::Agx      ? 3
+                                                                                   : 2;
   if (environment.draws_background(options.environment_options, options.transparent))
-    environment.draw_background(gl, {width, height, camera.fov_y_deg, options.exposure, tone_mapper_index,
+    environment.draw_background(gl, {width, height, camera.fov_y_deg, options.exposure, background_tone_mapper,
                                      environment.background_lod(options.environment_options), empty_vao.id()});
   draw_opaque(frame);
   Status ok = draw_transmissive(frame, destination, width, height);

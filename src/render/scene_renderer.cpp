@@ -34,7 +34,7 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
   environment = std::move(*environment_light);
   const std::vector<Light> lit_by = frame_light_list();
   for (const Light& l : lit_by) program_light_types.push_back(light_type_index(l.type));
-  program_shadows = shadow_feature(options.shadows, lit_by, software_rasterizer);
+  program_frame_features = frame_features(lit_by);
   if (Status built = build_programs(scene); !built) return built;
   deform.apply_pose(context->gl(), nullptr, opaque, blend, gpu.world_bounds);
 
@@ -68,7 +68,7 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
     }
     auto [it, inserted] = program_index.try_emplace(variant.features, static_cast<int>(programs.size()));
     if (inserted) {
-      Result<PbrProgram> built = build_pbr_program(*context, variant.features | program_shadows, program_light_types);
+      Result<PbrProgram> built = build_pbr_program(*context, variant.features | program_frame_features, program_light_types);
       if (!built) return fail(built.error());
       programs.push_back(std::move(*built));
     }
@@ -102,18 +102,26 @@ std::vector<Light> SceneRenderer::Impl::frame_light_list() const {
   return lit_by;
 }
 
+std::uint32_t SceneRenderer::Impl::frame_features(const std::vector<Light>& frame) const {
+  const std::uint32_t tone_map = options.tone_mapper == ToneMapper::Aces  ? kToneMapAces
+                                 : options.tone_mapper == ToneMapper::Agx ? kToneMapAgx
+                                 : options.tone_mapper == ToneMapper::None ? kToneMapNone
+                                                                          : 0u;
+  return shadow_feature(options.shadows, frame, software_rasterizer) | tone_map;
+}
+
 Status SceneRenderer::Impl::ensure_programs(const std::vector<Light>& frame) {
   std::vector<int> types;
   for (const Light& l : frame) types.push_back(light_type_index(l.type));
-  const std::uint32_t shadowed = shadow_feature(options.shadows, frame, software_rasterizer);
-  if (types == program_light_types && shadowed == program_shadows) return {};
+  const std::uint32_t wanted = frame_features(frame);
+  if (types == program_light_types && wanted == program_frame_features) return {};
   for (PbrProgram& program : programs) {
-    Result<PbrProgram> built = build_pbr_program(*context, (program.features & ~kShadowFeatures) | shadowed, types);
+    Result<PbrProgram> built = build_pbr_program(*context, (program.features & ~kFrameFeatures) | wanted, types);
     if (!built) return fail("", "", built.error().message());
     program = std::move(*built);
   }
   program_light_types = std::move(types);
-  program_shadows = shadowed;
+  program_frame_features = wanted;
   return {};
 }
 

@@ -80,7 +80,7 @@ struct SceneRenderer::Impl {
   bool material_extensions_used = false;  // a program draws KHR_materials_* (their units to unbind)
   std::vector<Light> lights;
   std::vector<int> program_light_types;  // the lights the programs are compiled for
-  std::uint32_t program_shadows = 0;      // their kShadowFeatures bits (shadow maps, filter)
+  std::uint32_t program_frame_features = 0;  // their kShadowFeatures and kToneMapFeatures bits
   ShadowMaps shadows;
   EnvironmentLight environment;          // inactive without RendererOptions::environment
 
@@ -89,7 +89,6 @@ struct SceneRenderer::Impl {
   GlBuffer camera_ubo;
   GlBuffer lights_ubo;
   StagingBuffer staging;
-  int tone_mapper_index = 0;  // u_tone_mapper of the frame being drawn
 
   // Scratch, kept to avoid allocating every frame.
   std::vector<std::pair<double, const DrawItem*>> blend_order;
@@ -104,6 +103,8 @@ struct SceneRenderer::Impl {
   // Recompiles every program when the frame's light types or shadow feature (shadow_maps.h) differ
   // from the compiled ones.
   Status ensure_programs(const std::vector<Light>& frame);
+  // The programs' bits chosen per frame rather than per draw: shadows for `frame`, the tone mapper.
+  std::uint32_t frame_features(const std::vector<Light>& frame) const;
   // What lights this frame: the environment's sun first (so it gets a shadow slot), then the
   // scene's lights, or the default key light where neither an environment nor scene lights are.
   std::vector<Light> frame_light_list() const;

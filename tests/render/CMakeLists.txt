@@ -22,7 +22,7 @@ set_tests_properties(render.no_direct_gl_calls PROPERTIES LABELS render)
 # The scene renderer (src/render/scene_renderer.h) through OSMesa: scenes built in memory, the
 # default scene and, when ../shared/gltf-samples exists, a few Khronos sample models. Label "render".
 # FLYTHROUGH_TEST_IMAGE_DIR=<dir> makes it write every frame it renders as a PNG there.
-add_executable(scene_render_tests scene_render_test.cpp pass_outputs_test.cpp scene_pose_test.cpp shadow_test.cpp environment_render_test.cpp scene_builders.cpp triangle_scene.cpp)
+add_executable(scene_render_tests scene_render_test.cpp tone_map_render_test.cpp pass_outputs_test.cpp scene_pose_test.cpp shadow_test.cpp environment_render_test.cpp scene_builders.cpp triangle_scene.cpp)
 target_link_libraries(scene_render_tests PRIVATE flythrough_render flythrough_scene flythrough_image GTest::gtest_main)
 target_compile_definitions(scene_render_tests PRIVATE
   FLYTHROUGH_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/default.glb"
