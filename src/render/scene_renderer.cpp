@@ -68,7 +68,8 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
     }
     auto [it, inserted] = program_index.try_emplace(variant.features, static_cast<int>(programs.size()));
     if (inserted) {
-      Result<PbrProgram> built = build_pbr_program(*context, variant.features | program_frame_features, program_light_types);
+      Result<PbrProgram> built =
+          build_pbr_program(*context, variant.features | program_frame_features, program_light_types);
       if (!built) return fail(built.error());
       programs.push_back(std::move(*built));
     }

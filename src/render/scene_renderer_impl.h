@@ -100,8 +100,8 @@ struct SceneRenderer::Impl {
   Status build_programs(const Scene& scene);
   void apply_sampler_anisotropy();
   Status ensure_staging(int width, int height);
-  // Recompiles every program when the frame's light types or shadow feature (shadow_maps.h) differ
-  // from the compiled ones.
+  // Recompiles every program when the frame's light types or frame features (the shadow feature of
+  // shadow_maps.h, the tone mapper) differ from the compiled ones.
   Status ensure_programs(const std::vector<Light>& frame);
   // The programs' bits chosen per frame rather than per draw: shadows for `frame`, the tone mapper.
   std::uint32_t frame_features(const std::vector<Light>& frame) const;
