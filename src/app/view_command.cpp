@@ -59,6 +59,13 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.path = inputs.path.spec();
   viewer.path_name = inputs.path_name;
   viewer.path_file = files.path_file;
+  viewer.variant = options.variant;
+  if (!files.scene_file.empty() && !viewer.scene.variants.empty()) {
+    viewer.load_variant = [file = files.scene_file, index = options.scene_index,
+                           outside = options.allow_outside_links](const std::string& variant) {
+      return load_render_scene(file, index, true, outside, variant);
+    };
+  }
   viewer.save_file = !options.save_as.empty() ? options.save_as
                      : !files.path_file.empty() ? files.path_file
                                                 : "view.path.json";

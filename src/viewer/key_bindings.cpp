@@ -47,6 +47,7 @@ constexpr std::array kBindings = {
     KeyBinding{GLFW_KEY_I, Any, Any, false, ToggleHud, kView, kShowLine},
     KeyBinding{GLFW_KEY_H, Any, Any, false, ToggleHelp, kView, kShowLine},
     KeyBinding{GLFW_KEY_G, Any, Any, false, ToggleShadows, kView, "G\tshadows on / off"},
+    KeyBinding{GLFW_KEY_M, Any, Any, false, CycleVariant, kView, "M\tnext material variant, then the default ones"},
     KeyBinding{GLFW_KEY_S, NotHeld, Any, false, Screenshot, kView, "S\tscreenshot (flythrough_view_NNNNN.png)"},
     KeyBinding{GLFW_KEY_R, Any, Any, false, Reload, kView, "R\treload the path (the file is also watched)"},
     KeyBinding{GLFW_KEY_COMMA, Any, Any, true, TurnEnvironmentLeft, kView, kEnvironmentLine},

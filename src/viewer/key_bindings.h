@@ -22,7 +22,8 @@ enum class KeyAction {
   SelectNext, SelectPrevious, NudgeLeft, NudgeRight, NudgeForward, NudgeBack, NudgeUp, NudgeDown,
   InsertAtPathCamera, InsertAtFreeCamera, DeleteKnot, ToggleBroken, ResetTangents, CycleEase,
   CycleOrientation, Undo, Redo, Save, Escape,
-  TurnEnvironmentLeft, TurnEnvironmentRight  // the environment about +Y (render's --environment-rotation)
+  TurnEnvironmentLeft, TurnEnvironmentRight,  // the environment about +Y (render's --environment-rotation)
+  CycleVariant  // the next KHR_materials_variants variant (render's --variant)
 };
 
 // What a modifier must be for a binding to match.

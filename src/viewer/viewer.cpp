@@ -62,6 +62,7 @@ class Viewer {
   Status ensure_target(PixelSize size);
   Status draw_frame();
   void sync_environment_turn();
+  Status sync_variant();
   Status write_pending_screenshots(PixelSize size);
   void build_overlay(OverlayCanvas& canvas, PixelSize size) const;
   double render_fps() const;
@@ -255,6 +256,29 @@ void Viewer::sync_environment_turn() {
   renderer_->set_options(changed);
 }
 
+// The M key's variant: the scene loaded again with it and a renderer made for it, so the frame is
+// what `render --variant NAME` draws (the loader picks each primitive's material and its tangents).
+// A scene that fails to load keeps the one shown, with the error on the status line.
+Status Viewer::sync_variant() {
+  const int wanted = state_.variant();
+  const std::string name = wanted < 0 ? "" : state_.variant_names()[static_cast<std::size_t>(wanted)];
+  if (!options_.load_variant || name == options_.variant) return {};
+  Result<Scene> scene = options_.load_variant(name);
+  if (!scene) {
+    state_.message(scene.error().message(), true);
+    const auto& names = state_.variant_names();
+    const auto it = std::find(names.begin(), names.end(), options_.variant);
+    state_.set_variants(names, it == names.end() ? -1 : static_cast<int>(it - names.begin()));
+    return {};
+  }
+  auto renderer = SceneRenderer::create(*window_, *scene, renderer_->options());
+  if (!renderer) return fail(renderer.error());
+  renderer_ = std::move(*renderer);
+  options_.scene = std::move(*scene);
+  options_.variant = name;
+  return {};
+}
+
 Status Viewer::draw_frame() {
   const PixelSize size = window_->framebuffer_size();
   if (size.width <= 0 || size.height <= 0) return {};  // minimized
@@ -271,6 +295,7 @@ Status Viewer::draw_frame() {
     renderer_->set_options(changed);
   }
   sync_environment_turn();
+  if (Status switched = sync_variant(); !switched) return switched;
   if (Status drawn = renderer_->draw(*target_, state_.current_view()); !drawn) return drawn;
   OverlayCanvas canvas(ScreenProjector(state_.current_view(), size.width, size.height, state_.overlay_near()),
                        window_->content_scale());
@@ -318,6 +343,11 @@ ViewerOutcome Viewer::run() {
   state_.set_show_overlay(options_.overlay);
   state_.set_show_hud(options_.hud);
   state_.set_shadows(options_.renderer.shadows.enabled);
+  if (options_.load_variant) {
+    const auto& names = options_.scene.variants;
+    const auto it = std::find(names.begin(), names.end(), options_.variant);
+    state_.set_variants(names, it == names.end() ? -1 : static_cast<int>(it - names.begin()));
+  }
   state_.start_watching();
   const bool screenshot_run = !options_.screenshot_file.empty();
   if (options_.start_frame) state_.playback().go_to_frame(*options_.start_frame);

@@ -21,6 +21,7 @@
 #include "viewer/view_script.h"
 
 #include <atomic>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -40,6 +41,10 @@ struct ViewerOptions {
   int width = 1280, height = 720;  // framebuffer pixels
   int samples = 4;              // MSAA of the RenderTarget, as `render --samples`
   RendererOptions renderer;
+  // KHR_materials_variants: `scene` drawn with variant `variant` ("" = the default materials), and
+  // how to load it with another (M; the scene's names are Scene::variants); empty: no switching.
+  std::string variant;
+  std::function<Result<Scene>(const std::string& variant)> load_variant;
   std::optional<int> start_frame;  // start paused at this frame of the grid (else play from 0)
   std::string screenshot_file;     // write the first frame shown to this PNG and exit
   bool overlay = false, hud = false;

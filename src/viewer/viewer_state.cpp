@@ -238,6 +238,22 @@ void ViewerState::press_key(int key, int mods, bool repeat) {
   if (const KeyBinding* binding = find_key_binding(key, mods, repeat)) perform(binding->action, mods);
 }
 
+void ViewerState::set_variants(std::vector<std::string> names, int current) {
+  variant_names_ = std::move(names);
+  variant_ = current >= 0 && current < static_cast<int>(variant_names_.size()) ? current : -1;
+}
+
+// The default materials, then each variant in file order, then the default again.
+void ViewerState::cycle_variant() {
+  if (variant_names_.empty()) {
+    message("no material variants in this scene (KHR_materials_variants)");
+    return;
+  }
+  variant_ = variant_ + 1 < static_cast<int>(variant_names_.size()) ? variant_ + 1 : -1;
+  message(variant_ < 0 ? "variant: the default materials" : "variant: " + variant_names_[variant_]);
+  dirty_ = true;
+}
+
 void ViewerState::perform(KeyAction action, int mods) {
   switch (action) {
     case KeyAction::None: return;
@@ -258,6 +274,7 @@ void ViewerState::perform(KeyAction action, int mods) {
     case KeyAction::Escape: escape(); return;
     case KeyAction::TurnEnvironmentLeft: turn_environment((mods & GLFW_MOD_SHIFT) ? -90.0 : -15.0); return;
     case KeyAction::TurnEnvironmentRight: turn_environment((mods & GLFW_MOD_SHIFT) ? 90.0 : 15.0); return;
+    case KeyAction::CycleVariant: cycle_variant(); return;
     case KeyAction::NudgeLeft: nudge({-1, 0, 0}, mods); return;
     case KeyAction::NudgeRight: nudge({1, 0, 0}, mods); return;
     case KeyAction::NudgeForward: nudge({0, 0, -1}, mods); return;

@@ -110,6 +110,12 @@ class ViewerState {
   // Degrees the environment keys have turned it, added to --environment-rotation; in [0, 360).
   double environment_turn_deg() const { return environment_turn_deg_; }
   void turn_environment(double degrees);
+  // KHR_materials_variants (M): the scene's variant names and the one drawn (-1: the default
+  // materials); the window loads the scene again when variant() changes.
+  void set_variants(std::vector<std::string> names, int current);
+  int variant() const { return variant_; }
+  const std::vector<std::string>& variant_names() const { return variant_names_; }
+  void cycle_variant();
 
   // Something changed that the window should draw.
   bool dirty() const { return dirty_; }
@@ -186,6 +192,8 @@ class ViewerState {
   bool show_overlay_ = false, show_hud_ = false, show_help_ = false;
   bool shadows_ = true;
   double environment_turn_deg_ = 0.0;
+  std::vector<std::string> variant_names_;
+  int variant_ = -1;
   bool dirty_ = true;
   bool quit_armed_ = false;
   bool close_requested_ = false;

@@ -10,7 +10,7 @@ gtest_discover_tests(viewer_unit_tests TEST_PREFIX "viewer." PROPERTIES LABELS v
 # viewer_gui_tests: `flythrough view` in a real window. Each test runs under its own Xvfb server
 # (xvfb-run, from scripts/install-deps.sh); GLX there is Mesa's llvmpipe. They share a resource lock
 # because `xvfb-run -a` picks a free display number racily when two start at once.
-add_executable(viewer_gui_tests view_gui_test.cpp)
+add_executable(viewer_gui_tests view_gui_test.cpp view_variant_gui_test.cpp)
 target_link_libraries(viewer_gui_tests PRIVATE flythrough_viewer flythrough_image nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(viewer_gui_tests PRIVATE
@@ -23,6 +23,7 @@ add_dependencies(viewer_gui_tests flythrough)
 set(viewer_gui_test_names
   FrameMatchesRender
   AnimatedFrameMatchesRender
+  MSwitchesMaterialVariantsAsRenderDrawsThem
   WatchedPathReloadsKeepsTimeAndSurvivesABadFile
   KeysThroughTheXServerChangeWhatIsShown
   ScriptedDragSavedMovesTheKnotOnTheSampledCurve

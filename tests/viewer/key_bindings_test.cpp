@@ -40,6 +40,7 @@ TEST(KeyBindings, HelpTextIsUnchanged) {
       "right drag\tlook; with W A S D Q E: fly (Shift: faster)",
       "P  I  H\toverlay, HUD, this help",
       "G\tshadows on / off",
+      "M\tnext material variant, then the default ones",
       "S\tscreenshot (flythrough_view_NNNNN.png)",
       "R\treload the path (the file is also watched)",
       ",  .\tturn the environment 15 degrees (Shift: 90)",
@@ -74,7 +75,7 @@ TEST(KeyBindings, EveryBoundKeyAppearsInTheHelp) {
     const auto heading = std::find(help.begin(), help.end(), b.section);
     EXPECT_LT(heading - help.begin(), line - help.begin()) << b.help;
   }
-  EXPECT_EQ(keys, 46);
+  EXPECT_EQ(keys, 47);
 }
 
 TEST(KeyBindings, NoChordIsBoundTwice) {

@@ -128,6 +128,27 @@ TEST_F(StateTest, GTogglesShadowsAndTheHudSaysSo) {
   EXPECT_TRUE(state.hud_info(0, 0).shadows);
 }
 
+// M runs through the file's variants in order, then back to the default materials (-1); a scene
+// without variants says so and stays on its materials.
+TEST_F(StateTest, MCyclesTheMaterialVariants) {
+  state.press_key(GLFW_KEY_M, 0, false);
+  EXPECT_EQ(state.variant(), -1);
+  EXPECT_EQ(state.status(), "no material variants in this scene (KHR_materials_variants)");
+  state.set_variants({"beach", "midnight"}, 1);  // started with --variant midnight
+  EXPECT_EQ(state.variant(), 1);
+  state.press_key(GLFW_KEY_M, 0, false);
+  EXPECT_EQ(state.variant(), -1);
+  EXPECT_EQ(state.status(), "variant: the default materials");
+  state.press_key(GLFW_KEY_M, 0, false);
+  EXPECT_EQ(state.variant(), 0);
+  EXPECT_EQ(state.status(), "variant: beach");
+  state.press_key(GLFW_KEY_M, 0, false);
+  EXPECT_EQ(state.variant(), 1);
+  EXPECT_EQ(state.status(), "variant: midnight");
+  state.set_variants({"beach"}, 7);  // out of range: the default materials
+  EXPECT_EQ(state.variant(), -1);
+}
+
 TEST_F(StateTest, ScriptsRunTheSameActions) {
   ASSERT_TRUE(run("frame 3\ncamera free\nselect 1\ntranslate 1 0 1 0\nhud on\nkey ctrl+z\nquit\n"));
   EXPECT_EQ(state.playback().frame(), 3);
