@@ -23,6 +23,8 @@
 #include <chrono>
 #include <deque>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace flythrough {
 
@@ -39,6 +41,12 @@ ViewerStateOptions state_options(const ViewerOptions& options) {
 }
 
 Status failure(std::string what) { return fail("", "", std::move(what)); }
+
+// Where `name` is among `names`; -1 when it is not (the default materials: "").
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
 
 class Viewer {
  public:
@@ -266,9 +274,7 @@ Status Viewer::sync_variant() {
   Result<Scene> scene = options_.load_variant(name);
   if (!scene) {
     state_.message(scene.error().message(), true);
-    const auto& names = state_.variant_names();
-    const auto it = std::find(names.begin(), names.end(), options_.variant);
-    state_.set_variants(names, it == names.end() ? -1 : static_cast<int>(it - names.begin()));
+    state_.set_variants(state_.variant_names(), index_of(state_.variant_names(), options_.variant));
     return {};
   }
   auto renderer = SceneRenderer::create(*window_, *scene, renderer_->options());
@@ -343,11 +349,8 @@ ViewerOutcome Viewer::run() {
   state_.set_show_overlay(options_.overlay);
   state_.set_show_hud(options_.hud);
   state_.set_shadows(options_.renderer.shadows.enabled);
-  if (options_.load_variant) {
-    const auto& names = options_.scene.variants;
-    const auto it = std::find(names.begin(), names.end(), options_.variant);
-    state_.set_variants(names, it == names.end() ? -1 : static_cast<int>(it - names.begin()));
-  }
+  if (options_.load_variant)
+    state_.set_variants(options_.scene.variants, index_of(options_.scene.variants, options_.variant));
   state_.start_watching();
   const bool screenshot_run = !options_.screenshot_file.empty();
   if (options_.start_frame) state_.playback().go_to_frame(*options_.start_frame);
