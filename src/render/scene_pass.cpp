@@ -167,6 +167,10 @@ void SceneRenderer::Impl::begin_scene_pass(GLuint destination, int width, int he
   gl.VertexAttrib4f(pbr::kTexcoord1Attribute, 0.0f, 0.0f, 0.0f, 1.0f);
 }
 
+// u_tone_mapper of environment_background.frag (tone_map.glsl, TONE_MAP_UNIFORM).
+static_assert(static_cast<int>(ToneMapper::PbrNeutral) == 0 && static_cast<int>(ToneMapper::Aces) == 1 &&
+              static_cast<int>(ToneMapper::None) == 2 && static_cast<int>(ToneMapper::Agx) == 3);
+
 void SceneRenderer::Impl::draw_opaque(const FrameCamera& frame) {
   visible.clear();
   opaque_order.clear();
@@ -285,11 +289,9 @@ Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bo
       !shadowed)
     return shadowed;
   begin_scene_pass(destination, width, height, frame.reversed_z);
-  // The background's program picks the tone mapper by a uniform (one pass; the scene's compile it in).
-  const int background_tone_mapper = options.tone_mapper == ToneMapper::PbrNeutral ? 0
-                                     : options.tone_mapper == ToneMapper::Aces     ? 1
-                                     : options.tone_mapper == ToneMapper::Agx      ? 3
-                                                                                   : 2;
+  // The background's program picks the tone mapper by a uniform (one pass; the scene's compile it
+  // in), whose codes are ToneMapper's order (static_asserts above).
+  const int background_tone_mapper = static_cast<int>(options.tone_mapper);
   if (environment.draws_background(options.environment_options, options.transparent))
     environment.draw_background(gl, {width, height, camera.fov_y_deg, options.exposure, background_tone_mapper,
                                      environment.background_lod(options.environment_options), empty_vao.id()});
