@@ -83,13 +83,14 @@ UsageLine::UsageLine(std::string usage) : usage_(std::move(usage)) {}
 
 std::string UsageLine::make_usage(const CLI::App*, std::string) const { return "Usage: " + usage_ + "\n"; }
 
-int run_cli(int argc, char** argv) {
+int run_cli(int argc, char** argv, const CommandHooks& hooks) {
   CLI::App app{"flythrough: camera fly-throughs of glTF scenes along exact arc-length paths",
                "flythrough"};
   app.set_version_flag("--version", std::string("flythrough ") + FLYTHROUGH_VERSION);
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input, 130/143 interrupted.");
   Command command;
+  command.hooks = hooks;
   add_render_command(app, command);
   add_sample_command(app, command);
   add_path_command(app, command);
@@ -127,12 +128,12 @@ int run_cli(int argc, char** argv) {
   }
 }
 
-int run_cli(const std::vector<std::string>& args) {
+int run_cli(const std::vector<std::string>& args, const CommandHooks& hooks) {
   std::vector<std::string> copy = args;
   std::vector<char*> argv;
   for (auto& a : copy) argv.push_back(a.data());
   argv.push_back(nullptr);
-  return run_cli(static_cast<int>(copy.size()), argv.data());
+  return run_cli(static_cast<int>(copy.size()), argv.data(), hooks);
 }
 
 }  // namespace flythrough

@@ -4,12 +4,14 @@
 //   int code = flythrough::run_cli({"flythrough", "sample", "path.json", "--steps", "10"});
 #pragma once
 
+#include "app/command.h"
+
 #include <string>
 #include <vector>
 
 namespace flythrough {
 
-int run_cli(int argc, char** argv);
-int run_cli(const std::vector<std::string>& args);
+int run_cli(int argc, char** argv, const CommandHooks& hooks = {});
+int run_cli(const std::vector<std::string>& args, const CommandHooks& hooks = {});
 
 }  // namespace flythrough

@@ -9,8 +9,15 @@
 
 namespace flythrough {
 
+// Test-only seams: calls the product never makes (run_cli's caller passes none); the tests' own
+// binary, tests/app/flythrough_hooked.cpp, sets them to make rare moments happen on cue.
+struct CommandHooks {
+  std::function<void()> render_startup;  // render: after planning, just before cameras.json is written
+};
+
 struct Command {
   std::function<int()> run;  // returns the exit code
+  CommandHooks hooks;
 };
 
 // The usage line of a subcommand's help, written out ("flythrough render [SCENE] [PATH] -o OUTDIR

@@ -40,7 +40,7 @@ struct EncodeOptions {
 struct EncodeJob {
   std::vector<int> frames;
   int grid_frames = 1;
-  double fps = 30;
+  double fps = kDefaultFps;
   std::optional<ImageSize> size;  // sequence.json's, which every frame must have
 };
 
@@ -166,7 +166,7 @@ void add_encode_command(CLI::App& app, Command& command) {
   sub->formatter(std::make_shared<UsageLine>("flythrough encode FRAMES_DIR -o OUT.mp4 [OPTIONS]"));
   sub->add_option("frames_dir", o->dir, "Folder of frame_NNNNN.png (and sequence.json, when render wrote it)")->required();
   sub->add_option("-o,--output", o->out, "Video file: .mp4, .mkv, .mov or .webm (the extension picks the container)")->required();
-  sub->add_option("--fps", o->fps, "Frame rate (default: sequence.json's, else 30)")->check(positive_number());
+  sub->add_option("--fps", o->fps, "Frame rate (default: sequence.json's, else " + number_text(kDefaultFps) + ")")->check(positive_number());
   add_video_options(sub, o->video);
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->callback([&command, o] { command.run = [o] { return run_encode(*o); }; });

@@ -1,6 +1,7 @@
 // `flythrough export PATH.json --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F]
 // [--with-scene SCENE]`: the camera move, one pose per frame of the render grid, in another tool's
 // format (src/interop, docs/interop.md). Nothing is rendered.
+#include "app/camera_options.h"
 #include "app/cameras_json.h"
 #include "app/command.h"
 #include "app/exit_codes.h"
@@ -28,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ExportOptions {
-  std::string path_file, to, output, size = "1280x720", with_scene;
+  std::string path_file, to, output, size = default_size_text(), with_scene;
   std::optional<double> fps;
 };
 

@@ -55,7 +55,7 @@ class FrameSink {
 
 struct FrameLoopJob {
   const CameraPath& path;
-  double fps = 30;              // frame k shows the path at time k / fps
+  double fps = kDefaultFps;     // frame k shows the path at time k / fps
   std::span<const int> frames;  // drawn in this order
   // Polled before each frame; non-zero: draw no more, but finish the frames already drawn.
   const std::atomic<int>* stop = nullptr;

@@ -5,6 +5,7 @@
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 #include "app/frame_loop.h"
 #include "app/path_loading.h"
 #include "app/render_inputs.h"
@@ -42,9 +43,10 @@ void add_frames_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<FramesOptions>();
   CLI::App* sub = app.add_subcommand("frames", "Print the --frames spec of each of N chunks of a render job, one per line");
   sub->add_option("path", o->path_file, "Path file (.json); default: the embedded default path");
-  sub->add_option("--fps", o->fps, "Frame rate (default: the path's)")->check(CLI::PositiveNumber);
-  sub->add_option("--frames", o->frames, "The job's frame set, as render's --frames (default: all)");
-  sub->add_option("--chunks", o->chunks, "Number of chunks")->required()->check(CLI::Range(1, 1000000));
+  sub->add_option("--fps", o->fps, "Frame rate (default: the path's)")->check(positive_number());
+  sub->add_option("--frames", o->frames, "The job's frame set, as render's --frames (default: all)")
+      ->check(non_empty("leave --frames out for every frame"));
+  sub->add_option("--chunks", o->chunks, "Number of chunks")->required()->check(integer_in(1, 1000000));
   sub->callback([&command, o] { command.run = [o] { return run_frames(*o); }; });
 }
 

@@ -25,7 +25,7 @@ Result<PathSpec> gltf_camera_path(const std::string& scene_file, const std::stri
   const CameraFrame frame = frame_of(key.rotation);
   const double hair = 1e-6 * std::max(1.0, glm::length(key.position));
   PathSpec spec;
-  spec.fps = 30;
+  spec.fps = kDefaultFps;
   spec.duration = 0.5 / spec.fps;
   spec.fov = key.fov_deg;
   spec.curve.points = {KnotSpec{key.position, {}, {}}, KnotSpec{key.position + frame.forward * hair, {}, {}}};

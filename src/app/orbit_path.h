@@ -19,7 +19,7 @@ namespace flythrough {
 
 struct OrbitSettings {
   double duration = 12;  // seconds for the full turn
-  double fps = 30;
+  double fps = kDefaultFps;
   double fov_deg = 50;
   int knots = 36;           // Hermite knots, 10 degrees apart: slerped aims between them stay within ~5% of centered
   double elevation = 0.35;  // camera height above the center, in bounding-sphere radii at sphere fit

@@ -1,4 +1,4 @@
-// `flythrough path from-gltf SCENE [--camera N|NAME]`, `path from-nerfstudio camera_path.json
+// `flythrough path from-gltf SCENE [--camera gltf:N|NAME]`, `path from-nerfstudio camera_path.json
 // [--keyframes]` and `path from-transforms transforms.json`: a camera move of another tool becomes
 // a path file (format v1) through every key: knot-times timing at the key times, keyed orientation,
 // fov keys (src/interop, docs/interop.md). Printed, or written to -o FILE.
@@ -70,14 +70,16 @@ void add_path_import_commands(CLI::App& path, Command& command) {
   auto gltf = std::make_shared<ImportOptions>();
   CLI::App* from_gltf = add_import(
       path, command, "from-gltf", "Print a glTF scene's (animated) camera as a path through every key",
-      "flythrough path from-gltf SCENE [--camera N|NAME] [-o FILE]", "Scene file (.gltf or .glb)",
+      "flythrough path from-gltf SCENE [--camera gltf:N|gltf:NAME] [-o FILE]", "Scene file (.gltf or .glb)",
       [](const ImportOptions& o) -> Result<CameraTrack> {
         auto file = read_gltf_file(o.input);
         if (!file) return tl::unexpected(file.error());
-        return read_gltf_camera(*file, o.camera);
+        // gltf:N and gltf:NAME as on render and view; the bare N or NAME of earlier versions too.
+        const bool prefixed = o.camera.rfind("gltf:", 0) == 0;
+        return read_gltf_camera(*file, prefixed ? o.camera.substr(5) : o.camera);
       },
       gltf);
-  from_gltf->add_option("--camera", gltf->camera, "Camera index or node/camera name (default: the first animated camera)");
+  from_gltf->add_option("--camera", gltf->camera, "gltf:N or gltf:NAME: camera index or node/camera name, as on render (default: the first animated camera)");
 
   auto nerfstudio = std::make_shared<ImportOptions>();
   CLI::App* from_ns = add_import(

@@ -79,7 +79,7 @@ struct LoadedInputs {
   Scene scene;
   CameraPath path;
   std::string path_name;  // the path file, kDefaultPathName or "orbit of SCENE"
-  double fps = 30;        // of the frame grid
+  double fps = kDefaultFps;  // of the frame grid
   int frame_count = 0;    // frames in the grid
   // What sequence.json records of the inputs: names without folders and hashes of the bytes.
   InputIdentity scene_identity, path_identity;

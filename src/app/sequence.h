@@ -10,6 +10,7 @@
 #pragma once
 
 #include "base/error.h"
+#include "motion/path_spec.h"
 
 #include <cstdint>
 #include <span>
@@ -29,7 +30,7 @@ struct SequenceRecord {
   std::string frames;       // the job's frame set as a --frames spec, e.g. "0-900" or "0-900:30"
   long long frame_count = 0;  // frames in that set
   int grid_frames = 0;      // frames of the path at this fps (file names have max(5, digits) digits)
-  double fps = 30;
+  double fps = kDefaultFps;
   int width = 0, height = 0;
   int channels = 3;           // 3 RGB, 4 RGBA (transparent background)
   std::string format = "png";

@@ -8,6 +8,7 @@
 #include "app/command.h"
 #include "app/dataset_render.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 #include "app/render_job.h"
 #include "app/render_inputs.h"
 #include "app/sequence.h"
@@ -151,7 +152,7 @@ void add_verify_command(CLI::App& app, Command& command) {
   CLI::App* sub = app.add_subcommand("verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print a --frames spec of what to re-render");
   sub->add_option("outdir", o->out_dir, "The render's output folder")->required();
   sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")->expected(0, 2);
-  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")->check(CLI::NonNegativeNumber);
+  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")->check(integer_in(0, 1 << 30));
   sub->add_option("--animation", o->animations, "The --animation choices given to render (they frame a scene's orbit)");
   sub->callback([&command, o] { command.run = [o] { return run_verify(*o); }; });
 }

@@ -10,6 +10,7 @@
 #include "app/frame_loop.h"
 #include "app/progress.h"
 
+#include "motion/path_spec.h"
 #include "video/video_writer.h"
 
 #include <span>
@@ -37,7 +38,7 @@ class VideoFrameSink : public FrameSink {
 
 struct VideoRenderJob {
   const CameraPath& path;
-  double fps = 30;
+  double fps = kDefaultFps;
   std::span<const int> frames;  // drawn and encoded in this order
   int grid_frames = 0;          // frames in the path's grid (cameras.json's file names)
   std::string out;

@@ -1,8 +1,9 @@
 // `flythrough view [SCENE] [PATH]`: the interactive viewer (src/viewer/viewer.h). Inputs are read and
 // checked by the resolver `render` uses (render_inputs.h; exit 2 on bad input, before any window
-// opens); then the window plays the fly-through. `--frame K --screenshot OUT.png` shows frame K paused, writes what
-// the window shows and exits: the frame equals `render --frames K` at the same size and samples.
-#include "app/arc_length_option.h"
+// opens); then the window plays the fly-through. `--frames K --screenshot OUT.png` shows frame K
+// paused, writes what the window shows and exits: the frame equals `render --frames K` at the same
+// size and samples.
+#include "app/camera_options.h"
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
@@ -24,27 +25,15 @@ namespace flythrough {
 namespace {
 
 struct ViewOptions {
-  std::vector<std::string> inputs;
-  std::string size = "1280x720";
-  int samples = 4;
-  std::string background = "grey";
-  std::string arc_length;
-  std::vector<std::string> animations;
-  float exposure = 1.0f;
-  std::string shadows = "on";
-  std::string point_shadows = "on";
-  int scene_index = -1;
-  std::string variant;
-  std::optional<double> fps;
-  std::optional<int> frame;
+  CameraArguments camera;  // the options view shares with render (camera_options.h)
+  std::optional<int> frame;             // --frames K
+  std::optional<int> frame_old_spelling;  // --frame K
   std::string screenshot;
   bool overlay = false;
-  bool allow_outside_links = false;
   bool hud = false;
   std::string script;
   std::string save_as;
   bool no_vsync = false;
-  LightingArguments lighting;
 };
 
 // The viewer's settings from the resolved inputs and the options.
@@ -59,26 +48,23 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.path = inputs.path.spec();
   viewer.path_name = inputs.path_name;
   viewer.path_file = files.path_file;
-  viewer.variant = options.variant;
+  const CameraArguments& camera = options.camera;
+  viewer.variant = camera.variant;
   if (!files.scene_file.empty() && !viewer.scene.variants.empty()) {
-    viewer.load_variant = [file = files.scene_file, index = options.scene_index,
-                           outside = options.allow_outside_links](const std::string& variant) {
+    viewer.load_variant = [file = files.scene_file, index = camera.scene_index,
+                           outside = camera.allow_outside_links](const std::string& variant) {
       return load_render_scene(file, index, true, outside, variant);
     };
   }
   viewer.save_file = !options.save_as.empty() ? options.save_as
                      : !files.path_file.empty() ? files.path_file
                                                 : "view.path.json";
-  viewer.fps = options.fps;
+  viewer.fps = camera.fps;
   viewer.width = arguments.size.width;
   viewer.height = arguments.size.height;
-  viewer.samples = options.samples;
-  viewer.renderer.background_srgb = arguments.background.color;
-  viewer.renderer.exposure = options.exposure;
-  apply_lighting(lighting, viewer.renderer);
-  viewer.renderer.shadows.enabled = options.shadows == "on";
-  viewer.renderer.shadows.point_lights = options.point_shadows == "on";
-  viewer.start_frame = options.frame;
+  viewer.samples = camera.samples;
+  viewer.renderer = renderer_options(camera, arguments, lighting);
+  viewer.start_frame = options.frame ? options.frame : options.frame_old_spelling;
   if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
   viewer.screenshot_file = options.screenshot;
   viewer.overlay = options.overlay;
@@ -91,7 +77,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
 }
 
 int run_view(const ViewOptions& options) {
-  const auto arguments = check_arguments({options.inputs, options.size, options.background, true, options.arc_length});
+  const auto arguments = check_camera_arguments(options.camera, /*window=*/true);
   if (!arguments) {
     std::cerr << "flythrough: " << arguments.error().message() << "\n";
     return kExitBadInput;
@@ -105,22 +91,20 @@ int run_view(const ViewOptions& options) {
     }
     script = std::move(*loaded);
   }
-  const LoadOptions load{options.scene_index, options.fps, false, arguments->arc_length,
-                         options.allow_outside_links, double(arguments->size.width) / arguments->size.height,
-                         options.animations, options.variant};
-  auto inputs = load_inputs(arguments->files, load);
+  auto inputs = load_inputs(arguments->files, load_options(options.camera, *arguments));
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
   }
-  const auto lighting = resolve_lighting(options.lighting, arguments->background, path_file_environment(*inputs));
+  const auto lighting = resolve_lighting(options.camera.lighting, arguments->background, path_file_environment(*inputs));
   if (!lighting) {
     std::cerr << "flythrough: " << lighting.error().message() << "\n";
     return kExitBadInput;
   }
   const int frames = inputs->frame_count;
-  if (options.frame && *options.frame >= frames) {
-    std::cerr << "flythrough: --frame " << *options.frame << ": the path has " << frames << " frames (0.."
+  const std::optional<int> start = options.frame ? options.frame : options.frame_old_spelling;
+  if (start && *start >= frames) {
+    std::cerr << "flythrough: " << (options.frame ? "--frames " : "--frame ") << *start << ": the path has " << frames << " frames (0.."
               << frames - 1 << ") at " << inputs->fps << " fps\n";
     return kExitBadInput;
   }
@@ -151,36 +135,23 @@ void add_view_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* sub = app.add_subcommand("view", "Play the fly-through in a window; inspect and edit the path (H in the window lists the keys)");
   sub->formatter(std::make_shared<UsageLine>("flythrough view [SCENE] [PATH] [OPTIONS]"));
-  sub->add_option("inputs", o->inputs, "[SCENE.gltf|.glb] [PATH.json]; none: the embedded default scene and path; a scene alone: an orbit around it")
-      ->expected(0, 2);
-  sub->add_option("--size", o->size, "Framebuffer size WIDTHxHEIGHT (pixels; on HiDPI the window is smaller in screen units)")
-      ->capture_default_str();
-  sub->add_option("--samples", o->samples, "MSAA samples per pixel, as render --samples (1 = off)")
-      ->check(integer_in(1, 16))->capture_default_str();
-  sub->add_option("--background", o->background, "environment, blurred (the environment, rough), grey, black, white, #RRGGBB or R,G,B")->capture_default_str();
-  add_lighting_options(sub, o->lighting);
-  sub->add_option("--arc-length", o->arc_length, kArcLengthOptionHelp);
-  sub->add_option("--exposure", o->exposure, "Linear exposure multiplier before tone mapping")
-      ->check(positive_number())->capture_default_str();
-  sub->add_option("--animation", o->animations, kAnimationOptionHelp);
-  sub->add_option("--shadows", o->shadows, "Shadow maps of directional, spot and point lights and the default key light (key G toggles)")
-      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  sub->add_option("--point-shadows", o->point_shadows, "With --shadows on: point lights cast too (off: only directional and spot lights)")
-      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file (default: its default scene)")
-      ->check(integer_in(0, 1 << 30));
-  sub->add_option("--variant", o->variant, "KHR_materials_variants variant to draw (default: the default materials)")
-      ->check(non_empty("leave --variant out for the default materials"));
-  sub->add_option("--fps", o->fps, "Frame rate of the frame grid (default: the path's fps, else 30)")->check(positive_number());
-  sub->add_option("--frame", o->frame, "Start paused at frame K of the render frame grid")->check(integer_in(0, 1 << 30));
-  auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frame, default 0) to this PNG and exit");
-  sub->add_flag("--overlay", o->overlay, "Show the path overlay (P)");
-  sub->add_flag("--allow-outside-links", o->allow_outside_links, "Follow symbolic links in the scene folder that lead out of it");
-  sub->add_flag("--hud", o->hud, "Show the HUD (I)");
-  auto* script = sub->add_option("--script", o->script, "Run the viewer commands in FILE (see src/viewer/view_script.h)");
-  script->excludes(shot);
-  sub->add_option("--save-as", o->save_as, "Where Ctrl+S writes the path (default: PATH, else view.path.json)");
-  sub->add_flag("--no-vsync", o->no_vsync, "Draw as fast as possible instead of at the display's rate");
+  add_camera_options(sub, o->camera, CameraOptionsFor::View);
+  in_option_group(sub, "Window", [&] {
+    // --frames as on render, naming the one frame a window starts at; --frame, its first spelling,
+    // still works (hidden from the help; --frames wins if both are given) and messages name the
+    // spelling given.
+    sub->add_option("--frames", o->frame, "Start paused at frame K of the render frame grid")->check(integer_in(0, 1 << 30));
+    auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frames, default 0) to this PNG and exit");
+    sub->add_flag("--overlay", o->overlay, "Show the path overlay (P)");
+    sub->add_flag("--hud", o->hud, "Show the HUD (I)");
+    auto* script = sub->add_option("--script", o->script, "Run the viewer commands in FILE (see src/viewer/view_script.h)");
+    script->excludes(shot);
+    sub->add_option("--save-as", o->save_as, "Where Ctrl+S writes the path (default: PATH, else view.path.json)");
+    sub->add_flag("--no-vsync", o->no_vsync, "Draw as fast as possible instead of at the display's rate");
+  });
+  sub->add_option("--frame", o->frame_old_spelling, "Start paused at frame K (the old spelling of --frames)")
+      ->check(integer_in(0, 1 << 30))
+      ->group("");
   sub->callback([&command, o] { command.run = [o] { return run_view(*o); }; });
 }
 

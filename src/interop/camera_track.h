@@ -25,7 +25,7 @@ struct CameraKey {
 
 struct CameraTrack {
   std::vector<CameraKey> keys;  // times strictly increasing, the first at 0
-  double fps = 30;              // the frame rate the keys were baked at (or the file's)
+  double fps = kDefaultFps;     // the frame rate the keys were baked at (or the file's)
   bool closed = false;          // a loop: the move returns to keys[0] at `duration`
   double duration = 0;          // the move's length: the last key's time, or later for a loop
 };

@@ -319,7 +319,7 @@ Result<CameraTrack> read_gltf_camera(const GltfFile& file, const std::string& ca
     const double t0 = track.keys.front().t;
     for (CameraKey& key : track.keys) key.t -= t0;  // a path starts at 0
     track.duration = track.keys.back().t;
-    track.fps = track.keys.size() > 1 ? std::max(1e-3, std::round((track.keys.size() - 1) / track.duration * 1000) / 1000) : 30;
+    track.fps = track.keys.size() > 1 ? std::max(1e-3, std::round((track.keys.size() - 1) / track.duration * 1000) / 1000) : kDefaultFps;
     snap_to_frame_grid(track);
     return track;
   } catch (const Failure& f) {

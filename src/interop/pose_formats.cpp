@@ -109,7 +109,7 @@ CameraTrack nerfstudio_keyframes(const Json& doc) {
     if (i + 1 < keyframes.size() || track.closed) t += transition;
   }
   track.duration = t;
-  track.fps = doc.contains("fps") ? number(doc["fps"], "/fps") : 30;
+  track.fps = doc.contains("fps") ? number(doc["fps"], "/fps") : kDefaultFps;
   return track;
 }
 
@@ -208,9 +208,9 @@ Result<CameraTrack> read_transforms(std::string_view text, const std::string& fi
       track.keys.push_back(key);
     }
     if (!timed)
-      for (size_t i = 0; i < track.keys.size(); ++i) track.keys[i].t = double(i) / 30;
+      for (size_t i = 0; i < track.keys.size(); ++i) track.keys[i].t = double(i) / kDefaultFps;
     track.duration = track.keys.empty() ? 0 : track.keys.back().t;
-    track.fps = 30;
+    track.fps = kDefaultFps;
     snap_to_frame_grid(track);
     return track;
   });

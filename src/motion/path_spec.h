@@ -86,9 +86,12 @@ struct AnimationSpec {
   bool loop = true;               // false: each holds its last key after its end
 };
 
+// The frame rate of a path that names none, of the orbit, of imports without timing: said once.
+inline constexpr double kDefaultFps = 30;
+
 struct PathSpec {
   double duration = 0;               // seconds, > 0
-  double fps = 30;                   // frame rate of the render frame grid
+  double fps = kDefaultFps;          // frame rate of the render frame grid
   double fov = 60;                   // vertical fov in degrees when fov_keys is empty
   std::vector<ScalarKey> fov_keys;   // animated vertical fov in degrees, monotone cubic in time
   CurveSpec curve;

@@ -44,6 +44,10 @@
 
 namespace flythrough {
 
+// The frame `render` and `view` draw unless told otherwise (--size, --samples): said once.
+inline constexpr int kDefaultFrameWidth = 1280, kDefaultFrameHeight = 720;
+inline constexpr int kDefaultSamples = 4;  // 4x MSAA
+
 enum class DepthFormat {
   Depth24,   // GL_DEPTH_COMPONENT24: fixed point, what every driver has
   Depth32F,  // GL_DEPTH_COMPONENT32F: float, for reversed-Z (GL_ARB_clip_control) on large scenes

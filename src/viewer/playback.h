@@ -8,13 +8,15 @@
 //   CameraSample camera = path.at(playback.time());
 #pragma once
 
+#include "motion/path_spec.h"
+
 #include <array>
 
 namespace flythrough {
 
 struct PlaybackTimeline {
   double duration = 1;  // seconds, > 0
-  double fps = 30;      // frame grid rate, > 0
+  double fps = kDefaultFps;  // frame grid rate, > 0
   bool closed = false;  // a closed path's grid leaves out t = duration (it equals frame 0)
 };
 

@@ -15,6 +15,7 @@
 
 #include "base/error.h"
 #include "motion/path_spec.h"
+#include "render/render_target.h"
 #include "render/scene_renderer.h"
 #include "scene/animate.h"
 #include "scene/scene.h"
@@ -38,8 +39,8 @@ struct ViewerOptions {
   std::string path_file;        // watched (4 polls/s) and reloaded on change and on R; empty: none
   std::string save_file;        // where Ctrl+S and `save` write (format v1)
   std::optional<double> fps;    // the frame grid's rate; default: the path's
-  int width = 1280, height = 720;  // framebuffer pixels
-  int samples = 4;              // MSAA of the RenderTarget, as `render --samples`
+  int width = kDefaultFrameWidth, height = kDefaultFrameHeight;  // framebuffer pixels
+  int samples = kDefaultSamples;  // MSAA of the RenderTarget, as `render --samples`
   RendererOptions renderer;
   // KHR_materials_variants: `scene` drawn with variant `variant` ("" = the default materials), and
   // how to load it with another (M; the scene's names are Scene::variants); empty: no switching.

@@ -1,13 +1,17 @@
 # End-to-end tests of the flythrough command: they run the built binary as a user would.
 file(GLOB app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_app ${app_test_sources})
+# The CLI with its test-only hooks (src/app/command.h): tests/app/hooked/flythrough_hooked.cpp.
+add_executable(flythrough_hooked hooked/flythrough_hooked.cpp)
+target_link_libraries(flythrough_hooked PRIVATE flythrough_app)
 find_package(OpenEXR 3 REQUIRED CONFIG)  # dataset_test reads depth EXRs back through OpenEXR itself
 target_link_libraries(test_app PRIVATE flythrough_app flythrough_image nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_app PRIVATE
   FLYTHROUGH_EXE="$<TARGET_FILE:flythrough>"
+  FLYTHROUGH_HOOKED_EXE="$<TARGET_FILE:flythrough_hooked>"
   FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(test_app flythrough)
+add_dependencies(test_app flythrough flythrough_hooked)
 gtest_discover_tests(test_app PROPERTIES LABELS "app" DISCOVERY_TIMEOUT 60)
 
 # cmake --install into a temporary prefix, then render one frame with the installed binary.

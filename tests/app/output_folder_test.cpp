@@ -71,12 +71,12 @@ TEST(OutputFolder, SkipExistingRerendersTruncatedEmptyAndWrongSizedFrames) {
   fs::remove_all(dir);
 }
 
-// FLYTHROUGH_TEST_SIGNAL_AT_STARTUP raises the signal just before cameras.json is written, the
-// deterministic stand-in for a SIGTERM during a slow start-up: exit 143, no temporary, no frame.
+// flythrough_hooked --signal-at-startup N (the CLI's test-only hook) raises the signal just before
+// cameras.json is written, the deterministic stand-in for a SIGTERM during a slow start-up: exit 143, no temporary, no frame.
 TEST(OutputFolder, SigtermDuringStartupExits143AndLeavesNoTemporary) {
   const fs::path dir = fresh_dir("sigterm");
   for (const auto& [signal, code] : {std::pair{15, 143}, std::pair{2, 130}}) {
-    const std::string command = "FLYTHROUGH_TEST_SIGNAL_AT_STARTUP=" + std::to_string(signal) + " " + FLYTHROUGH_EXE +
+    const std::string command = std::string(FLYTHROUGH_HOOKED_EXE) + " --signal-at-startup " + std::to_string(signal) +
                                 " render -o " + dir.string() + kSmall + " --frames 0-3 2>/dev/null";
     const int status = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of exiting";

@@ -26,12 +26,12 @@ inline std::string slurp(const std::filesystem::path& file) {
   return ss.str();
 }
 
-// `args` is appended to the binary path as shell words; callers quote what needs it.
-inline CommandResult run_flythrough(const std::string& args) {
+// `args` is appended to the binary path `exe` as shell words; callers quote what needs it.
+inline CommandResult run_program(const std::string& exe, const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(std::rand());
   const auto out = dir / ("ft_out_" + tag), err = dir / ("ft_err_" + tag);
-  const std::string command = std::string(FLYTHROUGH_EXE) + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
+  const std::string command = exe + " " + args + " >" + out.string() + " 2>" + err.string() + " </dev/null";
   const int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -41,6 +41,8 @@ inline CommandResult run_flythrough(const std::string& args) {
   std::filesystem::remove(err);
   return result;
 }
+
+inline CommandResult run_flythrough(const std::string& args) { return run_program(FLYTHROUGH_EXE, args); }
 
 inline std::filesystem::path write_temp(const std::string& name, const std::string& text) {
   const auto file = std::filesystem::temp_directory_path() / ("ft_" + std::to_string(::getpid()) + "_" + name);

@@ -210,12 +210,10 @@ TEST_F(VideoRender, SigintMidRenderLeavesAPlayableShorterVideo) {
   fs::remove_all(dir);
 }
 
-// SIGTERM before the first frame (the deterministic start-up hook): exit 143 and no file at all.
+// SIGTERM before the first frame (the CLI's test-only start-up hook): exit 143 and no file at all.
 TEST_F(VideoRender, SigtermBeforeAnyFrameLeavesNoFile) {
   const fs::path dir = fresh_dir("ft_video", "sigterm");
-  ::setenv("FLYTHROUGH_TEST_SIGNAL_AT_STARTUP", "15", 1);
-  const auto r = run_flythrough("render -o " + (dir / "clip.mp4").string() + kTiny);
-  ::unsetenv("FLYTHROUGH_TEST_SIGNAL_AT_STARTUP");
+  const auto r = run_program(FLYTHROUGH_HOOKED_EXE, "--signal-at-startup 15 render -o " + (dir / "clip.mp4").string() + kTiny);
   EXPECT_EQ(r.exit_code, 143) << r.err;
   EXPECT_FALSE(fs::exists(dir / "clip.mp4"));
   EXPECT_FALSE(fs::exists(dir / "clip.cameras.json"));

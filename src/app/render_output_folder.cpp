@@ -1,0 +1,60 @@
+#include "app/render_output_folder.h"
+
+#include "app/cameras_json.h"
+#include "app/frame_files.h"
+#include "app/frame_spec.h"
+#include "app/render_job.h"
+
+#include "image/atomic_file.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace flythrough {
+
+namespace fs = std::filesystem;
+
+Status prepare_output_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    return fail(dir, "output folder", "cannot create: " + (ec ? ec.message() : "not a directory"));
+  const Status probe = write_file_atomically((fs::path(dir) / ".flythrough-write-test").string(), "");
+  if (!probe) return fail(dir, "output folder", "not writable: " + probe.error().what);
+  fs::remove(fs::path(dir) / ".flythrough-write-test", ec);
+  return {};
+}
+
+Status write_job_files(const std::string& out_dir, const RenderPlan& plan) {
+  const ImageSize size = plan.arguments.size;
+  SequenceRecord fresh = job_record(plan.inputs, plan.job, plan.arguments);
+  fresh.format = plan.dataset.spec.format_name();
+  fresh.passes = plan.dataset.spec.pass_names();
+  const SequenceRecord record = recorded_job(out_dir, fresh);
+  const Status sequence = write_file_atomically((fs::path(out_dir) / "sequence.json").string(), sequence_json(record));
+  if (!sequence) return sequence;
+  auto job = record_frames(record);
+  if (!job) return fail(job.error());
+  const Status cameras = write_file_atomically(
+      (fs::path(out_dir) / "cameras.json").string(),
+      cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job, plan.inputs.frame_count,
+                   dataset_fields(plan.dataset, plan.inputs.scene)));
+  if (!cameras) return cameras;
+  return write_split_files(out_dir, plan.dataset, plan.inputs, size.width, size.height, *job);
+}
+
+void report_stale_frames(const std::string& out_dir, int total, bool clean, bool quiet) {
+  if (clean) {
+    const int removed = remove_frames_past_the_grid(out_dir, total);
+    if (removed > 0 && !quiet)
+      std::cerr << "flythrough: " << one_line(out_dir) << ": removed " << removed
+                << " frames left from an earlier render (--clean)\n";
+    return;
+  }
+  const auto stale = frames_past_the_grid(out_dir, total);
+  if (!stale.empty() && !quiet)
+    std::cerr << "flythrough: warning: " << one_line(out_dir) << ": frames " << frame_ranges(stale)
+              << " are left from an earlier render (this path has " << total << " frames; --clean removes them)\n";
+}
+
+}  // namespace flythrough
