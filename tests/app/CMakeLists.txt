@@ -28,3 +28,9 @@ add_test(NAME app.orbit_coverage_samples
                  ${CMAKE_CURRENT_BINARY_DIR}/orbit_coverage_samples --floor EmissiveStrengthTest=0.4 --samples ${PROJECT_SOURCE_DIR}/../shared/gltf-samples)
 set_tests_properties(app.orbit_coverage_scenes app.orbit_coverage_samples PROPERTIES
                      LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900)
+# docs/cli.md holds every command's --help between markers; this fails with a diff (and the command
+# that regenerates it) when an option changed without the reference.
+add_test(NAME app.cli_doc_matches_help
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/gen-cli-doc.py --check $<TARGET_FILE:flythrough>
+                 ${PROJECT_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(app.cli_doc_matches_help PROPERTIES LABELS app TIMEOUT 60)
