@@ -125,20 +125,21 @@ int run_view(const ViewOptions& options) {
     return kExitBadInput;
   }
 
-  ViewerOutcome outcome;
+  Status viewed;
   {
-    SignalCapture capture;
-    outcome = run_viewer(viewer_options(options, *arguments, std::move(*inputs), std::move(script), *lighting), std::cerr);
-  }
-  switch (outcome.status) {
-    case ViewerOutcome::Status::Ok: break;
-    case ViewerOutcome::Status::NoDisplay:
-      std::cerr << "flythrough: view: no display to open a window on (" << outcome.error.message()
+    SignalCapture capture;  // around the window system's whole life, from init to terminate
+    auto display = GlfwLibrary::init();
+    if (!display) {
+      std::cerr << "flythrough: view: no display to open a window on (" << display.error().message()
                 << "); `flythrough render` renders the frames offscreen without one\n";
       return kExitRuntime;
-    case ViewerOutcome::Status::Failed:
-      std::cerr << "flythrough: view: " << outcome.error.message() << "\n";
-      return kExitRuntime;
+    }
+    viewed = run_viewer(**display, viewer_options(options, *arguments, std::move(*inputs), std::move(script), *lighting),
+                        std::cerr);
+  }
+  if (!viewed) {
+    std::cerr << "flythrough: view: " << viewed.error().message() << "\n";
+    return kExitRuntime;
   }
   if (received_signal().load() == SIGINT) return kExitInterrupted;
   if (received_signal().load() == SIGTERM) return kExitTerminated;

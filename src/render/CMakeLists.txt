@@ -60,6 +60,8 @@ target_sources(flythrough_render PRIVATE
   draw_pose.cpp
   shadow_fit.cpp
   shadow_maps.cpp
+  overlay_renderer.cpp
+  window_output.cpp
   ${flythrough_shader_header})
 target_include_directories(flythrough_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(flythrough_render PUBLIC flythrough_scene flythrough_motion flythrough_image flythrough_base)

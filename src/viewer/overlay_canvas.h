@@ -1,7 +1,7 @@
 // OverlayCanvas: the overlay and HUD as a list of 2D triangles in framebuffer pixels, built on the CPU
 // with no GL: lines of a given width (world lines clipped at the near plane and projected by a
 // ScreenProjector), filled squares and rectangles, and text in stb_easy_font's bitmap font (Debian
-// libstb-dev). OverlayRenderer (overlay_renderer.h) draws the list in one call.
+// libstb-dev). OverlayRenderer (render/overlay_renderer.h) draws the list in one call.
 //
 //   OverlayCanvas canvas(projector, /*pixel_scale=*/1.0);
 //   canvas.line3d(a, b, kCyan, 2);
@@ -9,6 +9,7 @@
 //   renderer.draw(canvas.triangles(), width, height);
 #pragma once
 
+#include "render/overlay_vertex.h"
 #include "viewer/screen_projection.h"
 
 #include <glm/vec2.hpp>
@@ -19,16 +20,6 @@
 #include <vector>
 
 namespace flythrough {
-
-// A display (sRGB-encoded) color with straight alpha, as the target already holds display values.
-struct Rgba8 {
-  std::uint8_t r = 255, g = 255, b = 255, a = 255;
-};
-
-struct OverlayVertex {
-  float x = 0, y = 0;  // framebuffer pixels, y down
-  Rgba8 color;
-};
 
 class OverlayCanvas {
  public:

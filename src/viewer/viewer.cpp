@@ -6,12 +6,13 @@
 #include "image/image.h"
 #include "image/png_io.h"
 #include "render/frame_view.h"
+#include "render/overlay_renderer.h"
 #include "render/render_target.h"
+#include "render/window_output.h"
 #include "viewer/glfw_window.h"
 #include "viewer/hud.h"
 #include "viewer/key_bindings.h"
 #include "viewer/overlay_canvas.h"
-#include "viewer/overlay_renderer.h"
 #include "viewer/path_overlay.h"
 #include "viewer/script_runner.h"
 #include "viewer/viewer_state.h"
@@ -50,12 +51,12 @@ int index_of(const std::vector<std::string>& names, const std::string& name) {
 
 class Viewer {
  public:
-  Viewer(ViewerOptions options, std::ostream& log)
-      : options_(std::move(options)), log_(log), state_(state_options(options_), log) {
+  Viewer(GlfwLibrary& display, ViewerOptions options, std::ostream& log)
+      : options_(std::move(options)), log_(log), state_(state_options(options_), log), glfw_(&display) {
     if (options_.script) script_.emplace(std::move(*options_.script), options_.script_name, options_.script_wait_timeout_s);
   }
 
-  ViewerOutcome run();
+  Status run();
 
  private:
   Viewport viewport() const {
@@ -64,7 +65,7 @@ class Viewer {
   }
   bool scripted() const { return script_.has_value(); }
 
-  ViewerOutcome open_window();
+  Status open_window();
   void install_callbacks();
   void install_mouse_callbacks();
   Status ensure_target(PixelSize size);
@@ -76,7 +77,7 @@ class Viewer {
   double render_fps() const;
   Status write_screenshot(const std::string& file, PixelSize size);
   void update_held_keys(double dt);
-  ViewerOutcome screenshot_warmup();
+  Status screenshot_warmup();
   void poll_events();
 
   ViewerOptions options_;
@@ -84,7 +85,7 @@ class Viewer {
   ViewerState state_;
   std::optional<ScriptRunner> script_;
 
-  std::unique_ptr<GlfwLibrary> glfw_;
+  GlfwLibrary* glfw_;
   std::unique_ptr<GlfwWindow> window_;
   std::optional<SceneRenderer> renderer_;
   std::optional<RenderTarget> target_;
@@ -107,23 +108,20 @@ void Viewer::update_held_keys(double dt) {
   state_.fly(direction, fast, dt);
 }
 
-ViewerOutcome Viewer::open_window() {
-  auto library = GlfwLibrary::init();
-  if (!library) return {ViewerOutcome::Status::NoDisplay, library.error()};
-  glfw_ = std::move(*library);
+Status Viewer::open_window() {
   WindowOptions window_options;
   window_options.width = options_.width;
   window_options.height = options_.height;
   window_options.title = "flythrough view - " + options_.scene_name + " - " + options_.path_name;
   window_options.vsync = options_.vsync;
   auto window = GlfwWindow::create(*glfw_, window_options);
-  if (!window) return {ViewerOutcome::Status::Failed, window.error()};
+  if (!window) return fail(window.error());
   window_ = std::move(*window);
   auto renderer = SceneRenderer::create(*window_, options_.scene, options_.renderer);
-  if (!renderer) return {ViewerOutcome::Status::Failed, renderer.error()};
+  if (!renderer) return fail(renderer.error());
   renderer_ = std::move(*renderer);
   auto overlay = OverlayRenderer::create(*window_);
-  if (!overlay) return {ViewerOutcome::Status::Failed, overlay.error()};
+  if (!overlay) return fail(overlay.error());
   overlay_ = std::move(*overlay);
   const PixelSize fb = window_->framebuffer_size();
   log_ << "flythrough: view: " << window_->renderer_string() << " (OpenGL " << window_->version_string() << ") via "
@@ -197,9 +195,9 @@ void Viewer::build_overlay(OverlayCanvas& canvas, PixelSize size) const {
     draw_path_overlay(canvas, state_.editor(), state_.path_camera(), state_.mode() == CameraMode::Free, style);
   }
   double top = 10 * canvas.pixel_scale();
-  if (!state_.path_error().empty()) {
+  if (state_.path_error()) {
     top += draw_panel(canvas, 10 * canvas.pixel_scale(), top,
-                      {"path error: " + state_.path_error(), "showing the last good path"}, kPanelText,
+                      {"path error: " + state_.path_error()->message(), "showing the last good path"}, kPanelText,
                       kErrorBackground) +
            6 * canvas.pixel_scale();
   }
@@ -220,20 +218,10 @@ void Viewer::build_overlay(OverlayCanvas& canvas, PixelSize size) const {
 }
 
 Status Viewer::write_screenshot(const std::string& file, PixelSize size) {
-  const GladGLContext& gl = window_->gl();
-  Image image = make_image(size.width, size.height, 3);
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  gl.ReadBuffer(GL_BACK);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t> rows(image.pixels.size());
-  gl.ReadPixels(0, 0, size.width, size.height, GL_RGB, GL_UNSIGNED_BYTE, rows.data());
-  const GLenum status = gl.GetError();
-  if (status != GL_NO_ERROR) return failure("screenshot " + file + ": reading the window failed: " + gl_error_name(status));
-  const size_t stride = size_t(size.width) * 3;
-  for (int y = 0; y < size.height; ++y)  // GL rows start at the bottom, PNG rows at the top
-    std::copy_n(rows.data() + size_t(size.height - 1 - y) * stride, stride, image.pixels.data() + size_t(y) * stride);
+  Result<Image> image = read_default_framebuffer(*window_, size.width, size.height);
+  if (!image) return failure("screenshot " + file + ": " + image.error().message());
   // One image, not a sequence: the smallest file is worth the encoder's extra ~0.3 s.
-  const Status written = write_png(file, image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
+  const Status written = write_png(file, *image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
   if (!written) return failure("screenshot: " + written.error().message());
   log_ << "flythrough: screenshot " << file << " (" << size.width << "x" << size.height << ", frame "
        << state_.playback().frame() << ", t " << state_.playback().time() << " s)\n" << std::flush;
@@ -311,11 +299,7 @@ Status Viewer::draw_frame() {
     overlay_->draw(canvas.triangles(), size.width, size.height);
   }
   target_->resolve();
-  const GladGLContext& gl = window_->gl();
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, target_->resolved_framebuffer());
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  gl.BlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  blit_to_default_framebuffer(*target_);
   if (auto written = write_pending_screenshots(size); !written) return written;
   window_->swap_buffers();
   draw_ms_ = 1000 * seconds_since(start);
@@ -326,9 +310,9 @@ Status Viewer::draw_frame() {
 
 // Before a --screenshot: the HUD reports the draw time and rate of earlier frames, so two are drawn
 // first for it to have real ones (the first includes compiling the shaders).
-ViewerOutcome Viewer::screenshot_warmup() {
+Status Viewer::screenshot_warmup() {
   for (int i = 0; i < 2 && state_.show_hud(); ++i)
-    if (auto drawn = draw_frame(); !drawn) return {ViewerOutcome::Status::Failed, drawn.error()};
+    if (Status drawn = draw_frame(); !drawn) return drawn;
   state_.pending_screenshots().push_back(options_.screenshot_file);
   const PixelSize size = window_->framebuffer_size();
   if (size.width != options_.width || size.height != options_.height)
@@ -344,8 +328,8 @@ void Viewer::poll_events() {
   else glfwWaitEventsTimeout(state_.controls().watch_interval_s);
 }
 
-ViewerOutcome Viewer::run() {
-  if (ViewerOutcome opened = open_window(); opened.status != ViewerOutcome::Status::Ok) return opened;
+Status Viewer::run() {
+  if (Status opened = open_window(); !opened) return opened;
   state_.set_show_overlay(options_.overlay);
   state_.set_show_hud(options_.hud);
   state_.set_shadows(options_.renderer.shadows.enabled);
@@ -356,7 +340,7 @@ ViewerOutcome Viewer::run() {
   if (options_.start_frame) state_.playback().go_to_frame(*options_.start_frame);
   else state_.playback().set_playing(!scripted() && !screenshot_run);
   if (screenshot_run)
-    if (ViewerOutcome warm = screenshot_warmup(); warm.status != ViewerOutcome::Status::Ok) return warm;
+    if (Status warm = screenshot_warmup(); !warm) return warm;
   auto last = Clock::now();
   const auto finished = [&] { return script_ && script_->finished(); };
   while (!window_->should_close() && !state_.close_requested() && !finished()) {
@@ -378,13 +362,12 @@ ViewerOutcome Viewer::run() {
     state_.expire_status(now);
     if (script_ && !script_->step(state_, viewport())) break;
     if (state_.take_dirty() || !state_.pending_screenshots().empty()) {
-      if (auto drawn = draw_frame(); !drawn) return {ViewerOutcome::Status::Failed, drawn.error()};
+      if (Status drawn = draw_frame(); !drawn) return drawn;
       if (screenshot_run) break;
     }
   }
   if (finished()) {
-    const Status& end = *script_->finished();
-    return end ? ViewerOutcome{} : ViewerOutcome{ViewerOutcome::Status::Failed, end.error()};
+    return *script_->finished();
   }
   if (state_.editor().modified()) log_ << "flythrough: note: unsaved edits of the path were not saved\n";
   return {};
@@ -392,8 +375,8 @@ ViewerOutcome Viewer::run() {
 
 }  // namespace
 
-ViewerOutcome run_viewer(ViewerOptions options, std::ostream& log) {
-  Viewer viewer(std::move(options), log);
+Status run_viewer(GlfwLibrary& display, ViewerOptions options, std::ostream& log) {
+  Viewer viewer(display, std::move(options), log);
   return viewer.run();
 }
 

@@ -10,7 +10,12 @@
 //   options.path_file = "tour.json";
 //   options.start_frame = 200;                 // paused at frame 200
 //   options.screenshot_file = "shot.png";      // ... write what the window shows and exit
-//   ViewerOutcome outcome = run_viewer(std::move(options), std::cerr);
+//   auto display = GlfwLibrary::init();        // fails when there is no display: say so apart
+//   if (!display) return no_display(display.error());
+//   Status viewed = run_viewer(**display, std::move(options), std::cerr);
+//
+// Two steps, so the one failure a caller words differently (no display: `render` works without
+// one) is the failure of its own call, and each step returns the one error shape (base/error.h).
 #pragma once
 
 #include "base/error.h"
@@ -18,6 +23,7 @@
 #include "render/scene_renderer.h"
 #include "scene/animate.h"
 #include "scene/scene.h"
+#include "viewer/glfw_window.h"
 #include "viewer/view_script.h"
 
 #include <atomic>
@@ -55,14 +61,9 @@ struct ViewerOptions {
   const std::atomic<int>* stop = nullptr;  // non-zero (a signal number): close the window
 };
 
-struct ViewerOutcome {
-  enum class Status { Ok, NoDisplay, Failed };
-  Status status = Status::Ok;
-  Error error;  // for Failed and NoDisplay: its message() is one line
-};
-
-// Runs until the window closes, the script quits or fails, a screenshot run is done or *stop is set.
-// Progress and problems go to `log` as "flythrough: ..." lines.
-ViewerOutcome run_viewer(ViewerOptions options, std::ostream& log);
+// Opens the window on `display` (GlfwLibrary::init's) and runs until the window closes, the script
+// quits or fails, a screenshot run is done or *stop is set. Progress and problems go to `log` as
+// "flythrough: ..." lines; the error (a window, GL, draw, screenshot or script failure) is one line.
+Status run_viewer(GlfwLibrary& display, ViewerOptions options, std::ostream& log);
 
 }  // namespace flythrough

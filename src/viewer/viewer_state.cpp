@@ -169,8 +169,7 @@ void ViewerState::reload(const char* why) {
   }
   Result<ParsedPath> result = load_path_file(options_.path_file);
   if (!result) {
-    path_error_ = result.error().message();
-    log_ << "flythrough: " << path_error_ << " (keeping the last good path)\n" << std::flush;
+    keep_last_good_path(result.error());
     dirty_ = true;
     return;
   }
@@ -179,15 +178,20 @@ void ViewerState::reload(const char* why) {
   try {
     const bool discarded = editor_.modified();
     editor_.reset(parsed.spec);
-    path_error_.clear();
+    path_error_.reset();
     edited();
     message(std::string("reloaded ") + options_.path_file + " (" + why + ")" +
             (discarded ? "; unsaved edits discarded" : ""));
   } catch (const std::invalid_argument& e) {
-    path_error_ = options_.path_file + ": (root): " + e.what();
-    log_ << "flythrough: " << path_error_ << " (keeping the last good path)\n" << std::flush;
+    keep_last_good_path({options_.path_file, "(root)", e.what()});
   }
   dirty_ = true;
+}
+
+// A reload that failed: logged, and shown over the frame until a load succeeds; the path stays.
+void ViewerState::keep_last_good_path(Error error) {
+  log_ << "flythrough: " << error.message() << " (keeping the last good path)\n" << std::flush;
+  path_error_ = std::move(error);
 }
 
 void ViewerState::check_watch() {

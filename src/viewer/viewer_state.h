@@ -10,6 +10,7 @@
 //   ViewCamera view = state.current_view();            // what the frame shows
 #pragma once
 
+#include "base/error.h"
 #include "motion/path_spec.h"
 #include "render/camera_view.h"
 #include "render/frame_view.h"
@@ -128,7 +129,9 @@ class ViewerState {
   bool status_showing(Clock::time_point now) const { return !status_.empty() && now < status_until_; }
   // Clears an expired message (and asks for a redraw).
   void expire_status(Clock::time_point now);
-  const std::string& path_error() const { return path_error_; }
+  // Why the watched path file last failed to load, while the last good path stays shown; none once
+  // a load succeeds. The window shows it over the frame.
+  const std::optional<Error>& path_error() const { return path_error_; }
   const std::string& path_file() const { return options_.path_file; }
   const std::string& path_name() const { return options_.path_name; }
   const std::string& save_file() const { return options_.save_file; }
@@ -179,6 +182,7 @@ class ViewerState {
   void queue_numbered_screenshot();
   void perform_playback(KeyAction action);
   void perform_edit(KeyAction action, int mods);
+  void keep_last_good_path(Error error);
 
   ViewerStateOptions options_;
   std::ostream& log_;
@@ -200,7 +204,7 @@ class ViewerState {
 
   FileWatch watch_;
   int reloads_ = 0;
-  std::string path_error_;
+  std::optional<Error> path_error_;
   std::string status_;
   bool status_is_error_ = false;
   Clock::time_point status_until_ = Clock::now();

@@ -7,6 +7,15 @@ add_executable(viewer_unit_tests path_editor_test.cpp viewer_model_test.cpp key_
 target_link_libraries(viewer_unit_tests PRIVATE flythrough_viewer flythrough_pathfile glfw GTest::gtest_main)
 gtest_discover_tests(viewer_unit_tests TEST_PREFIX "viewer." PROPERTIES LABELS viewer DISCOVERY_TIMEOUT 60)
 
+# Only src/render calls GL: the viewer library has no undefined gl* symbol (GLFW itself opens libGL
+# with dlopen, so no viewer binary links a GL library); calls through glad's table are caught in the
+# source by architecture.no_gl_outside_render.
+add_test(NAME viewer.no_direct_gl_symbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DSENTINEL=glfwInit
+          -DLIB=$<TARGET_FILE:flythrough_viewer> -DEXE=$<TARGET_FILE:viewer_unit_tests>
+          -P ${PROJECT_SOURCE_DIR}/tests/render/check_no_gl_link.cmake)
+set_tests_properties(viewer.no_direct_gl_symbols PROPERTIES LABELS viewer)
+
 # viewer_gui_tests: `flythrough view` in a real window. Each test runs under its own Xvfb server
 # (xvfb-run, from scripts/install-deps.sh); GLX there is Mesa's llvmpipe. They share a resource lock
 # because `xvfb-run -a` picks a free display number racily when two start at once.

@@ -1,4 +1,4 @@
-#include "viewer/overlay_renderer.h"
+#include "render/overlay_renderer.h"
 
 #include <cstddef>
 

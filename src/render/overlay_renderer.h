@@ -1,6 +1,6 @@
-// OverlayRenderer: draws an OverlayCanvas's triangles (framebuffer pixels, straight-alpha display
-// colors) over whatever framebuffer is bound, alpha-blended, in one draw call. Through context.gl()
-// like the rest of the GL code.
+// OverlayRenderer: draws 2D overlay triangles (OverlayVertex: framebuffer pixels, straight-alpha
+// display colors; the viewer's OverlayCanvas builds them) over whatever framebuffer is bound,
+// alpha-blended, in one draw call. Through context.gl() like the rest of the GL code.
 //
 //   auto overlay = OverlayRenderer::create(window);
 //   target.bind();
@@ -10,8 +10,7 @@
 #include "base/error.h"
 #include "render/gl_context.h"
 #include "render/gl_objects.h"
-#include "base/error.h"
-#include "viewer/overlay_canvas.h"
+#include "render/overlay_vertex.h"
 
 #include <span>
 
