@@ -1,5 +1,6 @@
-// run_viewer (viewer.h): the window, GL and event loop around a ViewerState (viewer_state.h) and,
-// with --script, a ScriptRunner (script_runner.h).
+// run_viewer (viewer.h): the window and event loop around a ViewerState (viewer_state.h) and, with
+// --script, a ScriptRunner (script_runner.h). It calls no GL itself: drawing goes through src/render
+// (SceneRenderer, OverlayRenderer, window_output.h).
 #include "viewer/viewer.h"
 
 #include "base/error.h"

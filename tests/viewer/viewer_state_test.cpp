@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace flythrough {
@@ -186,6 +188,29 @@ TEST_F(StateTest, WaitReloadCountsAReloadThatCameBeforeItStarted) {
   EXPECT_TRUE(*runner.finished()) << runner.finished()->error().message();
   // A wait-reload with no reload since the command before it still waits, and times out (1 s).
   EXPECT_FALSE(run("pause\nwait-reload\n"));
+}
+
+// A watched file that stops parsing keeps the last good path and holds the load's error (shown over
+// the frame) until a reload succeeds.
+TEST(ViewerStateReload, ABrokenFileKeepsTheLastGoodPathAndItsError) {
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "viewer_state_reload.json";
+  const auto write = [&](const std::string& text) { std::ofstream(file, std::ios::binary) << text; };
+  write(write_path_json(zigzag()));
+  std::ostringstream log;
+  ViewerState state({.path = zigzag(), .path_name = file.string(), .path_file = file.string()}, log);
+  const double length = state.editor().path().length();
+  write("{");
+  state.reload("R");
+  ASSERT_TRUE(state.path_error());
+  EXPECT_EQ(state.path_error()->file, file.string());
+  EXPECT_NE(log.str().find("flythrough: " + state.path_error()->message() + " (keeping the last good path)\n"),
+            std::string::npos) << log.str();
+  EXPECT_EQ(state.editor().path().length(), length);
+  write(write_path_json(zigzag(true)));
+  state.reload("R");
+  EXPECT_FALSE(state.path_error());
+  EXPECT_NE(state.editor().path().length(), length);
+  std::filesystem::remove(file);
 }
 
 TEST_F(StateTest, ScriptedDragMovesTheKnotItPicks) {
