@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -114,6 +115,37 @@ std::string command_list() {
   return list;
 }
 
+// One argument of kind `kind` (CommandSpec::arguments) into `command`; the problem, if any.
+std::optional<std::string> read_argument(char kind, const CommandSpec& spec, const std::string& arg,
+                                         ScriptCommand& command) {
+  switch (kind) {
+    case 'k':
+      if (!parse_index(arg, &command.knot)) return "expected a knot index (0, 1, ...), got \"" + arg + "\"";
+      break;
+    case 'K':
+      if (arg == "none") command.knot = -1;
+      else if (!parse_index(arg, &command.knot)) return "expected a knot index or none, got \"" + arg + "\"";
+      break;
+    case 'n': {
+      double value = 0;
+      if (!parse_number(arg, &value)) return "expected a number, got \"" + arg + "\"";
+      command.numbers.push_back(value);
+      break;
+    }
+    case 'c': {
+      const auto chord = parse_key_chord(arg);
+      if (!chord) return "unknown key \"" + arg + "\" (e.g. space, right, ctrl+s, shift+tab, [, plus)";
+      command.key = *chord;
+      break;
+    }
+    case 'w':
+      if (!word_allowed(spec.words, arg)) return "expected " + std::string(spec.words) + ", got \"" + arg + "\"";
+      command.word = arg;
+      break;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<ViewScript> parse_view_script(std::string_view text, const std::string& file_name) {
@@ -149,42 +181,15 @@ Result<ViewScript> parse_view_script(std::string_view text, const std::string& f
         if (optional) break;
         return bad_line("\"" + words[0] + "\" needs more arguments (usage: " + usage(*spec) + ")");
       }
-      const std::string& arg = words[next];
-      switch (kind) {
-        case 'k':
-          if (!parse_index(arg, &command.knot)) return bad_line("expected a knot index (0, 1, ...), got \"" + arg + "\"");
-          break;
-        case 'K':
-          if (arg == "none") command.knot = -1;
-          else if (!parse_index(arg, &command.knot)) return bad_line("expected a knot index or none, got \"" + arg + "\"");
-          break;
-        case 'n': {
-          double value = 0;
-          if (!parse_number(arg, &value)) return bad_line("expected a number, got \"" + arg + "\"");
-          command.numbers.push_back(value);
-          break;
-        }
-        case 'c': {
-          const auto chord = parse_key_chord(arg);
-          if (!chord) return bad_line("unknown key \"" + arg + "\" (e.g. space, right, ctrl+s, shift+tab, [, plus)");
-          command.key = *chord;
-          break;
-        }
-        case 'w':
-          if (!word_allowed(spec->words, arg))
-            return bad_line("expected " + std::string(spec->words) + ", got \"" + arg + "\"");
-          command.word = arg;
-          break;
-        case 'f':
-        case 'F': {
-          // A file name is the rest of the line, so it may contain spaces.
-          std::string rest = command.text.substr(command.text.find(words[0]) + words[0].size());
-          const size_t first = rest.find_first_not_of(" \t");
-          command.word = first == std::string::npos ? "" : rest.substr(first);
-          next = words.size();
-          continue;
-        }
+      if (kind == 'f' || kind == 'F') {
+        // A file name is the rest of the line, so it may contain spaces.
+        std::string rest = command.text.substr(command.text.find(words[0]) + words[0].size());
+        const size_t first = rest.find_first_not_of(" \t");
+        command.word = first == std::string::npos ? "" : rest.substr(first);
+        next = words.size();
+        continue;
       }
+      if (const auto problem = read_argument(kind, *spec, words[next], command)) return bad_line(*problem);
       ++next;
     }
     if (next < words.size())
