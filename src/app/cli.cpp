@@ -11,6 +11,7 @@
 #include <optional>
 #include <exception>
 #include <iostream>
+#include <sstream>
 
 #ifndef FLYTHROUGH_VERSION
 #define FLYTHROUGH_VERSION "0.0.0"
@@ -79,6 +80,47 @@ std::optional<std::string> unknown_command(const CLI::App& app, int argc, char**
 
 }  // namespace
 
+std::string HelpFormatter::make_option_opts(const CLI::Option* option) const {
+  std::string out;
+  if (option->get_type_size() == 0) return out;  // a flag
+  // "INT", "FLOAT", "TEXT": the value's kind, without the validator's text after the colon, unless
+  // that is a list of choices ("TEXT:{on,off}").
+  const std::string type = option->get_type_name();
+  const size_t colon = type.find(':');
+  const bool choices = colon != std::string::npos && type.compare(colon + 1, 1, "{") == 0;
+  if (!type.empty()) out += " " + (choices ? type.substr(colon + 1) : type.substr(0, colon));
+  if (!option->get_default_str().empty()) out += "=" + option->get_default_str();
+  if (option->get_expected_max() == CLI::detail::expected_max_vector_size) out += " ...";
+  if (option->get_required()) out += " REQUIRED";
+  return out;
+}
+
+// `text` broken into lines of at most kHelpWidth columns after CLI11's left column, which it pads
+// to get_column_width() and indents again after each '\n'.
+std::string HelpFormatter::wrapped(const std::string& text) const {
+  const size_t width = kHelpWidth > get_column_width() + 20 ? kHelpWidth - get_column_width() : 20;
+  std::string out, line;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  return out + line;
+}
+
+std::string HelpFormatter::make_option_desc(const CLI::Option* option) const {
+  return wrapped(option->get_description());
+}
+
+std::string HelpFormatter::make_subcommand(const CLI::App* sub) const {
+  std::stringstream out;
+  CLI::detail::format_help(out, sub->get_display_name(), wrapped(sub->get_description()), get_column_width());
+  return out.str();
+}
+
 UsageLine::UsageLine(std::string usage) : usage_(std::move(usage)) {}
 
 std::string UsageLine::make_usage(const CLI::App*, std::string) const { return "Usage: " + usage_ + "\n"; }
@@ -86,6 +128,7 @@ std::string UsageLine::make_usage(const CLI::App*, std::string) const { return "
 int run_cli(int argc, char** argv, const CommandHooks& hooks) {
   CLI::App app{"flythrough: camera fly-throughs of glTF scenes along exact arc-length paths",
                "flythrough"};
+  app.formatter(std::make_shared<HelpFormatter>());
   app.set_version_flag("--version", std::string("flythrough ") + FLYTHROUGH_VERSION);
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input, 130/143 interrupted.");

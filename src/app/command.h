@@ -20,9 +20,23 @@ struct Command {
   CommandHooks hooks;
 };
 
+// Every command's help: an option's kind of value, default and REQUIRED but not its validator's
+// text ("FLOAT", not "FLOAT:NUMBER in -36000..36000"; the description says what a value may be), and descriptions
+// wrapped so that no line passes kHelpWidth columns. Subcommands inherit it from the app.
+class HelpFormatter : public CLI::Formatter {
+ public:
+  static constexpr size_t kHelpWidth = 100;
+  std::string make_option_opts(const CLI::Option* option) const override;
+  std::string make_option_desc(const CLI::Option* option) const override;
+  std::string make_subcommand(const CLI::App* sub) const override;
+
+ private:
+  std::string wrapped(const std::string& text) const;
+};
+
 // The usage line of a subcommand's help, written out ("flythrough render [SCENE] [PATH] -o OUTDIR
 // [OPTIONS]") instead of CLI11's "[inputs...]":  sub->formatter(std::make_shared<UsageLine>("..."));
-class UsageLine : public CLI::Formatter {
+class UsageLine : public HelpFormatter {
  public:
   explicit UsageLine(std::string usage);
   std::string make_usage(const CLI::App* app, std::string name) const override;

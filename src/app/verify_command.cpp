@@ -149,7 +149,7 @@ int run_verify(const VerifyOptions& o) {
 
 void add_verify_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<VerifyOptions>();
-  CLI::App* sub = app.add_subcommand("verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print a --frames spec of what to re-render");
+  CLI::App* sub = app.add_subcommand("verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print what to re-render");
   sub->add_option("outdir", o->out_dir, "The render's output folder")->required();
   sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")->expected(0, 2);
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")->check(integer_in(0, 1 << 30));

@@ -51,6 +51,22 @@ TEST(OptionSet, RenderAndViewDeclareTheSharedOptionsOnce) {
   EXPECT_NE(help_line(render, "--size").find("=1280x720"), std::string::npos) << help_line(render, "--size");
 }
 
+TEST(OptionSet, HelpFitsIn100ColumnsWithoutValidatorText) {
+  for (const char* command : {"render", "view", "sample", "path orbit", "path from-gltf", "compare", "verify", "frames",
+                              "encode", "export"}) {
+    const std::string help = run_flythrough(std::string(command) + " --help").out;
+    std::istringstream lines(help);
+    for (std::string line; std::getline(lines, line);) {
+      // The usage lines are written out whole; everything else wraps.
+      if (line.rfind("Usage: ", 0) == 0) continue;
+      EXPECT_LE(line.size(), 100u) << command << ": " << line;
+      EXPECT_EQ(line.find(":NUMBER"), std::string::npos) << command << ": " << line;
+      EXPECT_EQ(line.find(":INTEGER"), std::string::npos) << command << ": " << line;
+    }
+  }
+  EXPECT_NE(help_line(run_flythrough("render --help").out, "--shadows").find("{on,off}=on"), std::string::npos);
+}
+
 TEST(OptionSet, ViewTakesTheSceneCameraAsRenderDoes) {
   // The same check runs for both: the embedded default scene has no camera.
   const std::string expected = "flythrough: --camera: needs a scene file (the embedded default scene has no camera)\n";

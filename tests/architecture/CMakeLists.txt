@@ -16,3 +16,11 @@ add_test(NAME architecture.no_gl_check_catches_violations
 set_tests_properties(architecture.layers architecture.layer_check_catches_violations
   architecture.file_and_function_length architecture.no_gl_outside_render
   architecture.no_gl_check_catches_violations PROPERTIES LABELS architecture)
+# Every C++ file as clang-format (Debian 12's, 14) makes it with .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME architecture.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  set_tests_properties(architecture.format PROPERTIES LABELS architecture)
+else()
+  message(WARNING "clang-format not found: architecture.format is not registered (scripts/install-deps.sh installs it)")
+endif()
