@@ -269,21 +269,22 @@ std::string check_animations(const Scene& scene) {
 Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOptions& options) {
   Verdict verdict;
   try {
-    const SceneLoadResult result = load_scene_from_memory(bytes, {}, kSceneName, options);
-    for (const SceneWarning& w : result.warnings) {
+    std::vector<Warning> warnings;
+    const Result<Scene> result = load_scene_from_memory(bytes, {}, kSceneName, options, &warnings);
+    for (const Warning& w : warnings) {
       if (!one_line(w.message())) return {bool(result), "warning is not one line: '" + w.message() + "'"};
     }
     if (!result) {
-      const Error& e = result.scene.error();
+      const Error& e = result.error();
       if (e.file != kSceneName || e.what.empty() || !one_line(e.message())) {
         verdict.problem = "malformed error: '" + e.message() + "'";
       }
       return verdict;
     }
     verdict.accepted = true;
-    verdict.problem = check_scene(*result.scene);
-    if (verdict.problem.empty()) verdict.problem = check_animations(*result.scene);
-    if (verdict.problem.empty() && describe(*result.scene).empty()) verdict.problem = "describe() is empty";
+    verdict.problem = check_scene(*result);
+    if (verdict.problem.empty()) verdict.problem = check_animations(*result);
+    if (verdict.problem.empty() && describe(*result).empty()) verdict.problem = "describe() is empty";
   } catch (const std::exception& e) {
     verdict.problem = std::string("exception: ") + e.what();
   } catch (...) {

@@ -91,12 +91,12 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  SceneLoadResult loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
+  Result<Scene> loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
   if (!loaded) {
-    std::fprintf(stderr, "scene_render_timing: %s\n", loaded.scene.error().message().c_str());
+    std::fprintf(stderr, "scene_render_timing: %s\n", loaded.error().message().c_str());
     return 1;
   }
-  auto renderer = SceneRenderer::create(ctx, *loaded.scene, {});
+  auto renderer = SceneRenderer::create(ctx, *loaded, {});
   if (!renderer) {
     std::fprintf(stderr, "scene_render_timing: %s\n", renderer.error().message().c_str());
     return 1;

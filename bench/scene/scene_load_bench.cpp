@@ -73,14 +73,14 @@ int main(int argc, char** argv) {
   double best = 1e9, sum = 0;
   for (int i = 0; i < runs; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    const flythrough::SceneLoadResult r = flythrough::load_scene(path);
+    const flythrough::Result<flythrough::Scene> r = flythrough::load_scene(path);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!r) {
-      std::fprintf(stderr, "load failed: %s\n", r.scene.error().message().c_str());
+      std::fprintf(stderr, "load failed: %s\n", r.error().message().c_str());
       std::filesystem::remove(path);
       return 1;
     }
-    if (i == 0) std::printf("%s", flythrough::describe(*r.scene).c_str());
+    if (i == 0) std::printf("%s", flythrough::describe(*r).c_str());
     best = std::min(best, s);
     sum += s;
   }

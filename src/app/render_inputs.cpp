@@ -246,14 +246,13 @@ Result<Scene> load_render_scene(const std::string& file, int scene_index, bool q
   if (!file.empty())
     if (Status kind = expect_input(file, probe_input(file), kExpectScene); !kind) return fail(kind.error());
   options.allow_outside_links = allow_outside_links;
-  SceneLoadResult result = file.empty()
-                               ? load_scene_from_memory(default_scene_glb(), {}, kDefaultSceneName, options)
-                               : load_scene(file, options);
+  std::vector<Warning> warnings;
+  Result<Scene> scene = file.empty()
+                            ? load_scene_from_memory(default_scene_glb(), {}, kDefaultSceneName, options, &warnings)
+                            : load_scene(file, options, &warnings);
   if (!quiet)
-    for (const auto& w : result.warnings)
-      std::cerr << "flythrough: warning: " << one_line(file.empty() ? kDefaultSceneName : file) << ": " << w.message() << "\n";
-  if (!result.scene) return fail(result.scene.error());
-  return std::move(*result.scene);
+    for (const Warning& w : warnings) std::cerr << "flythrough: warning: " << w.message() << "\n";
+  return scene;
 }
 
 }  // namespace flythrough

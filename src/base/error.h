@@ -88,4 +88,8 @@ inline tl::unexpected<Error> fail(std::string file, std::string where, std::stri
 }
 inline tl::unexpected<Error> fail(Error error) { return tl::unexpected<Error>(std::move(error)); }
 
+// A problem a call recovered from (a fallback texture, an ignored key): the same three parts as an
+// Error, printed after "warning: ". Calls that warn append to a std::vector<Warning>.
+using Warning = Error;
+
 }  // namespace flythrough

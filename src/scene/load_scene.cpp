@@ -10,6 +10,7 @@
 #include "scene/detail/tinygltf_shims.h"
 
 #include <chrono>
+#include <iterator>
 #include <limits>
 #include <new>
 
@@ -19,8 +20,8 @@ namespace {
 using detail::LoadContext;
 
 // The JSON of `bytes` (a .gltf, or the JSON chunk of a .glb, whose layout goes to `glb`), scanned
-// into `scan` and charged to the budget. False with ctx.error set when it is unusable.
-bool scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binary, GlbLayout& glb,
+// into `scan` and charged to the budget. An error when it is unusable.
+Status scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binary, GlbLayout& glb,
                std::span<const std::uint8_t>& json, detail::JsonScan& scan) {
   json = bytes;
   if (binary) {
@@ -43,8 +44,8 @@ bool scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binar
 }
 
 // Runs tinygltf over `json` (the whole .gltf, or the JSON of `glb` with its BIN chunk), reading files
-// only from `served` and handing images to `decoding`. False with ctx.error set on failure.
-bool run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binary, const GlbLayout& glb,
+// only from `served` and handing images to `decoding`.
+Status run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binary, const GlbLayout& glb,
                   std::span<const std::uint8_t> json, bool json_rewritten, detail::ServedFiles& served,
                   detail::ImageDecoding& decoding, tinygltf::Model& model) {
   tinygltf::TinyGLTF loader;
@@ -60,10 +61,10 @@ bool run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool bi
     ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(json.data()),
                                     static_cast<unsigned int>(json.size()), "");
   }
-  if (ctx.error) return false;  // our own callbacks failed first (memory limit)
+  if (decoding.error) return fail(*decoding.error);  // our own callback failed first (memory limit)
   for (const std::string& line : detail::tinygltf_warnings_to_keep(warn)) ctx.warn("glTF", line);
   if (!ok) return ctx.fail("", "glTF: " + detail::tinygltf_first_error_line(err));
-  return true;
+  return {};
 }
 
 template <typename T>
@@ -71,83 +72,89 @@ std::size_t bytes_of(const std::vector<T>& v) { return v.size() * sizeof(T); }
 
 // The renderer copies every vertex array and image to the GPU (with llvmpipe, to more host memory),
 // images with a mip chain of 1/3 more: counted now, before anything is uploaded.
-bool charge_gpu_upload(LoadContext& ctx, const Scene& scene) {
+Status charge_gpu_upload(LoadContext& ctx, const Scene& scene) {
   std::size_t vertices = 0, images = 0;
   for (const Primitive& p : scene.primitives) {
     vertices += bytes_of(p.positions) + bytes_of(p.normals) + bytes_of(p.tangents) + bytes_of(p.texcoords0) +
                 bytes_of(p.texcoords1) + bytes_of(p.colors0) + bytes_of(p.indices);
   }
   for (const SceneImage& image : scene.images) images += bytes_of(image.rgba8) / 3 * 4;
-  return ctx.charge(vertices, "", "the GPU copy of the meshes") && ctx.charge(images, "", "the GPU copy of the images");
+  if (Status s = ctx.charge(vertices, "", "the GPU copy of the meshes"); !s) return s;
+  return ctx.charge(images, "", "the GPU copy of the images");
 }
 
-void load_bytes(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
-                Scene& scene) {
+Status load_bytes(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
+                  Scene& scene) {
   const bool binary = is_glb(bytes);
   GlbLayout glb;
   std::span<const std::uint8_t> json;
   detail::JsonScan scan;
-  if (!scan_json(ctx, bytes, binary, glb, json, scan)) return;
+  if (Status s = scan_json(ctx, bytes, binary, glb, json, scan); !s) return s;
   detail::ServedFiles served;
   std::vector<bool> image_warned;
-  if (!detail::prepare(ctx, scan, binary, glb.bin.size(), base_dir, served, image_warned)) return;
+  if (Status s = detail::prepare(ctx, scan, binary, glb.bin.size(), base_dir, served, image_warned); !s) return s;
   std::string rewritten;
   if (scan.mentions_draco) {
     rewritten = detail::without_draco_indices(json);
     json = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(rewritten.data()), rewritten.size());
   }
-  detail::ImageDecoding decoding{&ctx, &image_warned, ctx.options.load_images, {}};
+  detail::ImageDecoding decoding{&ctx, &image_warned, ctx.options.load_images, {}, {}};
   tinygltf::Model model;
-  if (!run_tinygltf(ctx, bytes, binary, glb, json, scan.mentions_draco, served, decoding, model)) return;
+  if (Status s = run_tinygltf(ctx, bytes, binary, glb, json, scan.mentions_draco, served, decoding, model); !s) {
+    return s;
+  }
   detail::decode_images(ctx, decoding, model, image_warned);
-  if (detail::convert_model(ctx, model, image_warned, scene)) charge_gpu_upload(ctx, scene);
+  if (Status s = detail::convert_model(ctx, model, image_warned, scene); !s) return s;
+  return charge_gpu_upload(ctx, scene);
 }
 
-// Runs `body` so that no exception leaves the API, and packages the result.
+// Runs `body` so that no exception leaves the API, and hands the warnings so far (up to an error
+// too) to `warnings`.
 template <typename Body>
-SceneLoadResult guarded(LoadContext& ctx, Body&& body) {
+Result<Scene> guarded(LoadContext& ctx, std::vector<Warning>* warnings, Body&& body) {
   const auto start = std::chrono::steady_clock::now();
   Scene scene;
   scene.source = ctx.file;
+  Status status;
   try {
-    body(scene);
+    status = body(scene);
   } catch (const std::bad_alloc&) {
-    ctx.fail("", "out of memory while loading");
+    status = ctx.fail("", "out of memory while loading");
   } catch (const std::exception& e) {
-    ctx.fail("", std::string("internal error: ") + e.what());
+    status = ctx.fail("", std::string("internal error: ") + e.what());
   } catch (...) {
-    ctx.fail("", "internal error");
+    status = ctx.fail("", "internal error");
   }
-  SceneLoadResult result;
-  result.warnings = std::move(ctx.warnings);
-  if (ctx.error) {
-    result.scene = tl::unexpected<Error>(std::move(*ctx.error));
-  } else {
-    scene.stats.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.scene = std::move(scene);
+  if (warnings != nullptr) {
+    warnings->insert(warnings->end(), std::make_move_iterator(ctx.warnings.begin()),
+                     std::make_move_iterator(ctx.warnings.end()));
   }
-  return result;
+  if (!status) return fail(std::move(status.error()));
+  scene.stats.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return scene;
 }
 
 }  // namespace
 
-SceneLoadResult load_scene(const std::filesystem::path& path, const SceneLoadOptions& options) {
+Result<Scene> load_scene(const std::filesystem::path& path, const SceneLoadOptions& options,
+                         std::vector<Warning>* warnings) {
   LoadContext ctx(options, path.string());
-  return guarded(ctx, [&](Scene& scene) {
-    std::vector<unsigned char> bytes;
-    if (!detail::read_file(ctx, path, "", "scene file", std::nullopt, bytes)) return;
+  return guarded(ctx, warnings, [&](Scene& scene) -> Status {
+    const Result<std::vector<unsigned char>> bytes = detail::read_file(ctx, path, "", "scene file", std::nullopt);
+    if (!bytes) return fail(bytes.error());
     std::filesystem::path base = path.parent_path();
     if (base.empty()) base = ".";
-    load_bytes(ctx, bytes, base, scene);
+    return load_bytes(ctx, *bytes, base, scene);
   });
 }
 
-SceneLoadResult load_scene_from_memory(std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
-                                       const std::string& name, const SceneLoadOptions& options) {
+Result<Scene> load_scene_from_memory(std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
+                                     const std::string& name, const SceneLoadOptions& options,
+                                     std::vector<Warning>* warnings) {
   LoadContext ctx(options, name);
-  return guarded(ctx, [&](Scene& scene) {
-    if (!ctx.charge(bytes.size(), "", "scene data")) return;
-    load_bytes(ctx, bytes, base_dir, scene);
+  return guarded(ctx, warnings, [&](Scene& scene) -> Status {
+    if (Status s = ctx.charge(bytes.size(), "", "scene data"); !s) return s;
+    return load_bytes(ctx, bytes, base_dir, scene);
   });
 }
 

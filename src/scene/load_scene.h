@@ -1,15 +1,16 @@
 // Loading a glTF 2.0 file (.gltf with external or embedded data, or .glb) into a Scene. The input is
 // untrusted: every accessor, buffer view and index is bounds-checked, sizes are capped, URIs are kept
 // inside the file's folder (symbolic links that lead out of it are refused too), and any problem
-// comes back as an Error (file, where, what), never as a crash, an abort or an exception. Missing or undecodable images are warnings with a visible
-// fallback texture.
+// comes back as an Error (file, where, what), never as a crash, an abort or an exception. Missing or
+// undecodable images are warnings (base/error.h's Warning) with a visible fallback texture.
 //
 //   flythrough::SceneLoadOptions opts;
 //   opts.scene_index = 1;  // the file's second scene instead of its default
-//   flythrough::SceneLoadResult r = flythrough::load_scene("model/model.gltf", opts);
-//   if (!r) { std::cerr << r.scene.error().message() << "\n"; return 1; }
-//   for (const auto& w : r.warnings) std::cerr << "warning: " << w.message() << "\n";
-//   std::cout << flythrough::describe(*r.scene);
+//   std::vector<flythrough::Warning> warnings;
+//   flythrough::Result<flythrough::Scene> scene = flythrough::load_scene("model/model.gltf", opts, &warnings);
+//   for (const auto& w : warnings) std::cerr << "warning: " << w.message() << "\n";
+//   if (!scene) { std::cerr << scene.error().message() << "\n"; return 1; }
+//   std::cout << flythrough::describe(*scene);
 #pragma once
 
 #include "base/error.h"
@@ -39,32 +40,20 @@ struct SceneLoadOptions {
   std::string variant;                       // KHR_materials_variants name to draw; "" = the default materials
 };
 
-struct SceneWarning {
-  std::string where;
-  std::string what;
-
-  std::string message() const;  // "where: what"
-};
-
-// The scene, or where and why the load failed: the Error's `where` names the glTF object, e.g.
-// "accessors[3]" or "meshes[0].primitives[1].attributes.POSITION"; empty when the whole file is at
-// fault. The warnings sit beside the Result because they are also filled on failure, up to the error.
-struct SceneLoadResult {
-  Result<Scene> scene;
-  std::vector<SceneWarning> warnings;
-
-  explicit operator bool() const { return scene.has_value(); }
-};
+// Both loaders return the scene, or where and why the load failed: the Error's `where` names the
+// glTF object, e.g. "accessors[3]" or "meshes[0].primitives[1].attributes.POSITION"; empty when the
+// whole file is at fault. Warnings (their `file` is the Error's) are appended to `*warnings` when it
+// is given, on failure too (those found before the error): a caller prints them either way.
 
 // Loads `path` (.gltf or .glb, chosen by content). External URIs resolve against its folder.
-SceneLoadResult load_scene(const std::filesystem::path& path, const SceneLoadOptions& options = {});
+Result<Scene> load_scene(const std::filesystem::path& path, const SceneLoadOptions& options = {},
+                         std::vector<Warning>* warnings = nullptr);
 
 // Loads a glTF or GLB held in memory. External URIs resolve against `base_dir` (empty: any external
-// URI is an error); `name` is used as the file name in errors.
-SceneLoadResult load_scene_from_memory(std::span<const std::uint8_t> bytes,
-                                       const std::filesystem::path& base_dir,
-                                       const std::string& name,
-                                       const SceneLoadOptions& options = {});
+// URI is an error); `name` is used as the file name in errors and warnings.
+Result<Scene> load_scene_from_memory(std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
+                                     const std::string& name, const SceneLoadOptions& options = {},
+                                     std::vector<Warning>* warnings = nullptr);
 
 // A multi-line human-readable summary: counts, bounds, extensions, load time.
 std::string describe(const Scene& scene);

@@ -16,10 +16,6 @@ glm::mat3 texture_transform_matrix(const TextureTransform& t) {
                    glm::vec3(t.offset.x, t.offset.y, 1.0f));
 }
 
-std::string SceneWarning::message() const {
-  return where.empty() ? what : where + ": " + what;
-}
-
 std::string describe(const Scene& scene) {
   const SceneStats& s = scene.stats;
   std::ostringstream out;

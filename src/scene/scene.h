@@ -4,8 +4,8 @@
 // instances with world matrices; lights and cameras are in world space.
 //
 //   auto result = flythrough::load_scene("scenes/city/city.gltf", {});
-//   if (!result) { std::cerr << result.error->message() << "\n"; return 1; }
-//   const flythrough::Scene& scene = *result.scene;
+//   if (!result) { std::cerr << result.error().message() << "\n"; return 1; }
+//   const flythrough::Scene& scene = *result;
 //   for (const flythrough::DrawInstance& draw : scene.draws) {
 //     const flythrough::Primitive& prim = scene.primitives[draw.primitive];
 //     const flythrough::Material& mat = scene.materials[prim.material];  // always a valid index

@@ -249,7 +249,7 @@ struct SampleCase {
         gltf(file),
         nodes(gltf.doc["nodes"].size()),
         rest(gltf.worlds(std::vector<glm::mat4>(nodes, glm::mat4(1.0f)))) {}
-  SceneLoadResult loaded;
+  Result<Scene> loaded;
   Gltf gltf;
   std::size_t nodes;
   std::vector<glm::mat4> rest;
@@ -261,8 +261,8 @@ void check_skin(DeformTest& test, const std::string& model, const std::vector<st
   const fs::path file = sample(model);
   if (!fs::exists(file)) GTEST_SKIP() << file << " not found";
   const SampleCase c(file);
-  ASSERT_TRUE(c.loaded) << c.loaded.scene.error().message();
-  const Scene& scene = *c.loaded.scene;
+  ASSERT_TRUE(c.loaded) << c.loaded.error().message();
+  const Scene& scene = *c.loaded;
   const Gltf& g = c.gltf;
   const std::size_t n = c.nodes;
   const std::vector<glm::mat4>& rest = c.rest;
@@ -300,8 +300,8 @@ void check_morph(DeformTest& test, const std::string& model, glm::dvec3 directio
   const fs::path file = sample(model);
   if (!fs::exists(file)) GTEST_SKIP() << file << " not found";
   const SampleCase c(file);
-  ASSERT_TRUE(c.loaded) << c.loaded.scene.error().message();
-  const Scene& scene = *c.loaded.scene;
+  ASSERT_TRUE(c.loaded) << c.loaded.error().message();
+  const Scene& scene = *c.loaded;
   const View view = framing(scene, direction);
   const Gltf& g = c.gltf;
   const std::vector<glm::mat4>& world = c.rest;
@@ -338,16 +338,16 @@ TEST_F(DeformTest, EightInfluencesDrawLikeFour) {
     const std::string text = d.dump();
     return load_scene_from_memory({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "", "deform.gltf");
   };
-  const SceneLoadResult four = scene_of(doc);
-  ASSERT_TRUE(four) << four.scene.error().message();
+  const Result<Scene> four = scene_of(doc);
+  ASSERT_TRUE(four) << four.error().message();
   json& attributes = doc["meshes"][0]["primitives"][0]["attributes"];
   attributes["JOINTS_1"] = attributes["JOINTS_0"];
   attributes["WEIGHTS_1"] = attributes["WEIGHTS_0"];
-  const SceneLoadResult eight = scene_of(doc);
-  ASSERT_TRUE(eight) << eight.scene.error().message();
-  ASSERT_FALSE(eight.scene->primitives[0].joints1.empty());
+  const Result<Scene> eight = scene_of(doc);
+  ASSERT_TRUE(eight) << eight.error().message();
+  ASSERT_FALSE(eight->primitives[0].joints1.empty());
   const View view{{0, 1, 6}, {0, 1, 0}, 40};
-  const std::vector<std::uint8_t> a = render(*four.scene, view, nullptr), b = render(*eight.scene, view, nullptr);
+  const std::vector<std::uint8_t> a = render(*four, view, nullptr), b = render(*eight, view, nullptr);
   std::size_t covered = 0;
   for (std::uint8_t m : a) covered += m;
   EXPECT_GT(covered, 1000u);

@@ -871,10 +871,10 @@ ViewCamera look_at(glm::dvec3 eye, glm::dvec3 target, double fov = 60) {
 }
 
 TEST_F(SceneRenderTest, DefaultSceneIsDrawnFromSeveralPoses) {
-  SceneLoadResult loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
-  ASSERT_TRUE(loaded) << loaded.scene.error().message();
+  Result<Scene> loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
+  ASSERT_TRUE(loaded) << loaded.error().message();
   const RendererOptions options;  // the defaults are what `flythrough render` uses
-  auto renderer = SceneRenderer::create(*context_, *loaded.scene, options);
+  auto renderer = SceneRenderer::create(*context_, *loaded, options);
   ASSERT_TRUE(renderer) << renderer.error().message();
   EXPECT_TRUE(renderer->warnings().empty()) << renderer->warnings().front();
   auto target = RenderTarget::create(*context_, {.width = 160, .height = 90, .samples = 4});
@@ -937,9 +937,9 @@ TEST_F(SceneRenderTest, SampleModelsFramedByTheirBoundsAreNotEmpty) {
     const std::filesystem::path path = root / model;
     if (!std::filesystem::exists(path)) continue;
     SCOPED_TRACE(model);
-    SceneLoadResult loaded = load_scene(path);
-    ASSERT_TRUE(loaded) << loaded.scene.error().message();
-    const Aabb& b = loaded.scene->bounds;
+    Result<Scene> loaded = load_scene(path);
+    ASSERT_TRUE(loaded) << loaded.error().message();
+    const Aabb& b = loaded->bounds;
     ASSERT_FALSE(b.empty());
     // Framed: the bounding sphere fits the vertical field of view, seen from +Z and a little above.
     const double fov = 45;
@@ -949,7 +949,7 @@ TEST_F(SceneRenderTest, SampleModelsFramedByTheirBoundsAreNotEmpty) {
     const glm::dvec3 eye = center + distance * glm::normalize(glm::dvec3(0.0, 0.25, 1.0));
     RendererOptions options;
     const std::string name = std::filesystem::path(model).stem().string();
-    const Frame frame = render_scene(*context_, *loaded.scene, options, look_at(eye, center, fov), 96, 96, 0,
+    const Frame frame = render_scene(*context_, *loaded, options, look_at(eye, center, fov), 96, 96, 0,
                                      "sample_" + name);
     ASSERT_TRUE(frame.ok()) << frame.error;
     const ImageSummary s = summarize(frame, {128, 128, 128, 255});

@@ -32,7 +32,7 @@ void animate(GltfBuilder& b, int node, const std::string& path, const std::vecto
 
 // The load fails with one line at `where` whose WHAT contains `phrase`.
 void expect_error(const GltfBuilder& b, const std::string& where, const std::string& phrase) {
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_FALSE(r);
   EXPECT_EQ(error_text(r).find('\n'), std::string::npos);
   EXPECT_EQ(r.scene.error().where, where) << error_text(r);
@@ -42,7 +42,7 @@ void expect_error(const GltfBuilder& b, const std::string& where, const std::str
 TEST(AnimationLoad, NodesAndAChannel) {
   GltfBuilder b = animated_base();
   animate(b, 0, "translation", {0, 1, 2}, {1, 0, 0, 2, 0, 0, 3, 0, 0}, "VEC3");
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   const Scene& s = *r.scene;
@@ -103,7 +103,7 @@ TEST(AnimationLoad, ChannelOnAMatrixNodeIsDroppedWithAWarning) {
   const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", pos}})}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}})});
   animate(b, 0, "translation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3");
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_NE(warnings_text(r).find("has a matrix"), std::string::npos) << warnings_text(r);
   EXPECT_TRUE(r.scene->animations[0].channels.empty());
@@ -112,7 +112,7 @@ TEST(AnimationLoad, ChannelOnAMatrixNodeIsDroppedWithAWarning) {
 TEST(AnimationLoad, WeightsForTheWrongTargetCountAreDropped) {
   GltfBuilder b = animated_base();  // its mesh has no morph targets
   animate(b, 0, "weights", {0, 1}, {0, 1}, "SCALAR");
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_NE(warnings_text(r).find("1 morph weights but nodes[0] has 0 morph targets"), std::string::npos)
       << warnings_text(r);
@@ -127,7 +127,7 @@ TEST(AnimationLoad, AnimationPointerIsNamedOnce) {
   json pointer = {{"sampler", 0}, {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", "/materials/0/alphaCutoff"}}}}}}}};
   b.add("animations", {{"samplers", json::array({{{"input", in}, {"output", out}}})}, {"channels", json::array({pointer, pointer})}});
   b.doc["extensionsUsed"] = {"KHR_animation_pointer"};
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const std::string w = warnings_text(r);
   const auto first = w.find("KHR_animation_pointer");
@@ -140,7 +140,7 @@ TEST(AnimationLoad, TwoAnimationsOnOneNodeLowestIndexWins) {
   GltfBuilder b = animated_base();
   animate(b, 0, "translation", {0, 1}, {5, 0, 0, 5, 0, 0}, "VEC3");
   animate(b, 0, "translation", {0, 1}, {9, 0, 0, 9, 0, 0}, "VEC3");
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_EQ(evaluate_pose(*r.scene, all_animations(*r.scene), 0.5).node_world[0][3].x, 5.0f);
 }

@@ -4,6 +4,7 @@
 // length. Exact expectations: the values are small integers and halves, exact in float.
 #include "scene/deform.h"
 #include "scene/load_scene.h"
+#include "scene_loaded.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,20 +23,20 @@ json deform_doc() {
   return json::parse(in);
 }
 
-SceneLoadResult load(const json& doc) {
+Loaded load(const json& doc) {
   const std::string text = doc.dump();
-  return load_scene_from_memory({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "", "deform.gltf");
+  return loaded_scene_from_memory({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}, "", "deform.gltf");
 }
 
-bool warned(const SceneLoadResult& r, const std::string& phrase) {
-  for (const SceneWarning& w : r.warnings) {
+bool warned(const Loaded& r, const std::string& phrase) {
+  for (const Warning& w : r.warnings) {
     if (w.message().find(phrase) != std::string::npos) return true;
   }
   return false;
 }
 
 TEST(DeformLoad, SkinMorphAndInstancesAsWritten) {
-  const SceneLoadResult r = load(deform_doc());
+  const Loaded r = load(deform_doc());
   ASSERT_TRUE(r) << r.scene.error().message();
   const Scene& s = *r.scene;
   ASSERT_EQ(s.skins.size(), 1u);
@@ -69,7 +70,7 @@ TEST(DeformLoad, WeightsNotSummingToOneAreRenormalizedWithAWarning) {
   acc["normalized"] = true;
   doc["accessors"].push_back(acc);
   doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = doc["accessors"].size() - 1;
-  const SceneLoadResult r = load(doc);
+  const Loaded r = load(doc);
   ASSERT_TRUE(r) << r.scene.error().message();
   EXPECT_TRUE(warned(r, "do not sum to 1 (+-0.02); renormalized")) << (r.warnings.empty() ? "" : r.warnings[0].message());
   const Primitive& bar = r.scene->primitives[static_cast<std::size_t>(r.scene->draws[0].primitive)];
@@ -79,7 +80,7 @@ TEST(DeformLoad, WeightsNotSummingToOneAreRenormalizedWithAWarning) {
 TEST(DeformLoad, JointOutsideTheSceneWarnsAndKeepsTheIdentity) {
   json doc = deform_doc();
   doc["nodes"][0].erase("children");  // node 2 (joint 1) becomes a root the scene does not list
-  const SceneLoadResult r = load(doc);
+  const Loaded r = load(doc);
   ASSERT_TRUE(r) << r.scene.error().message();
   EXPECT_TRUE(warned(r, "skins[0]: 1 of 2 joints are not in the drawn scene"));
   EXPECT_EQ(r.scene->node_world[2], glm::mat4(1.0f));
@@ -88,7 +89,7 @@ TEST(DeformLoad, JointOutsideTheSceneWarnsAndKeepsTheIdentity) {
 TEST(DeformLoad, NodeWeightsOfTheWrongLengthArePadded) {
   json doc = deform_doc();
   doc["nodes"][3]["weights"] = {0.25, 0.75};
-  const SceneLoadResult r = load(doc);
+  const Loaded r = load(doc);
   ASSERT_TRUE(r) << r.scene.error().message();
   EXPECT_TRUE(warned(r, "nodes[3].weights: has 2 values for 1 morph targets"));
   EXPECT_EQ(r.scene->draws[1].weights, (std::vector<float>{0.25f}));
@@ -99,7 +100,7 @@ TEST(DeformLoad, PrimitivesWithDifferentTargetCountsAreAnError) {
   json second = doc["meshes"][1]["primitives"][0];
   second.erase("targets");
   doc["meshes"][1]["primitives"].push_back(second);
-  const SceneLoadResult r = load(doc);
+  const Loaded r = load(doc);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "meshes[1].primitives[1]");
   EXPECT_NE(r.scene.error().what.find("has 0 morph targets but primitives[0] has 1"), std::string::npos);

@@ -88,7 +88,7 @@ TEST(Draco, DecodesToTheEncodedTriangles) {
   const Encoded e = encode_grid();
   const GltfBuilder b = draco_scene(e);
   for (const bool glb : {false, true}) {
-    const SceneLoadResult r = glb ? load_scene_from_memory(b.glb(), {}, "draco.glb") : load(b);
+    const Loaded r = glb ? loaded_scene_from_memory(b.glb(), {}, "draco.glb") : load(b);
     ASSERT_TRUE(r) << error_text(r);
     EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
     ASSERT_EQ(r.scene->primitives.size(), 1u);
@@ -125,7 +125,7 @@ TEST(Draco, CorruptDataAndBadIdsAreErrors) {
   Encoded e = encode_grid();
   Encoded broken = e;
   broken.bytes.resize(broken.bytes.size() / 3);
-  SceneLoadResult r = load(draco_scene(broken));
+  Loaded r = load(draco_scene(broken));
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression");
   EXPECT_NE(r.scene.error().what.find("Draco decoding failed"), std::string::npos) << r.scene.error().message();
@@ -181,7 +181,7 @@ TEST(Draco, HugeDeclaredCountsAreRefusedBeforeDecoding) {
   const std::uint8_t huge[] = {0x80, 0x80, 0x80, 0x80, 0x01};  // 2^28
   e.bytes.erase(e.bytes.begin() + 11, e.bytes.begin() + 13);
   e.bytes.insert(e.bytes.begin() + 11, std::begin(huge), std::end(huge));
-  const SceneLoadResult r = load(draco_scene(e));
+  const Loaded r = load(draco_scene(e));
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression");
   EXPECT_NE(r.scene.error().what.find("Draco decoder (268435456 faces, 121 vertices declared) needs"),

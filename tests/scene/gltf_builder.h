@@ -4,11 +4,12 @@
 //   GltfBuilder b;
 //   int pos = b.floats({0,0,0, 1,0,0, 0,1,0}, "VEC3");
 //   b.scene({b.node({{"mesh", b.mesh({{"POSITION", pos}})}})});
-//   SceneLoadResult r = load(b);  // embedded .gltf through load_scene_from_memory
+//   Loaded r = load(b);  // embedded .gltf through load_scene_from_memory
 #pragma once
 
 #include "scene/detail/glb.h"
 #include "scene/load_scene.h"
+#include "scene_loaded.h"
 
 #include <nlohmann/json.hpp>
 #include <stb/stb_image_write.h>
@@ -170,22 +171,23 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-inline SceneLoadResult load_text(const std::string& gltf, const SceneLoadOptions& options = {},
-                                 const std::filesystem::path& base = {}) {
+inline Loaded load_text(const std::string& gltf, const SceneLoadOptions& options = {},
+                        const std::filesystem::path& base = {}) {
   const std::vector<std::uint8_t> b = bytes_of(gltf);
-  return load_scene_from_memory(b, base, "test.gltf", options);
+  return loaded_scene_from_memory(b, base, "test.gltf", options);
 }
 
-inline SceneLoadResult load(const GltfBuilder& b, const SceneLoadOptions& options = {}) {
+inline Loaded load(const GltfBuilder& b, const SceneLoadOptions& options = {}) {
   return load_text(b.gltf_embedded(), options);
 }
 
-inline std::string warnings_text(const SceneLoadResult& r) {
+inline std::string warnings_text(const Loaded& r) {
   std::string s;
-  for (const SceneWarning& w : r.warnings) s += w.message() + "\n";
+  // "WHERE: WHAT" per line, without the file every warning of one load shares.
+  for (const Warning& w : r.warnings) s += Error{"", w.where, w.what}.message() + "\n";
   return s;
 }
 
-inline std::string error_text(const SceneLoadResult& r) { return r.scene ? "(no error)" : r.scene.error().message(); }
+inline std::string error_text(const Loaded& r) { return r.scene ? "(no error)" : r.scene.error().message(); }
 
 }  // namespace flythrough::test

@@ -35,13 +35,13 @@ TEST(Hostile, LinkOutOfTheSceneFolderIsRefusedUnlessAllowed) {
   outside.write("real.bin", b.bin);
   std::filesystem::create_symlink(outside.path() / "real.bin", scene.path() / "model.bin");
   const std::filesystem::path file = scene.write("model.gltf", b.json_text("model.bin"));
-  const SceneLoadResult refused = load_scene(file);
+  const Loaded refused = loaded_scene(file);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.scene.error().where, "buffers[0]");
   EXPECT_NE(refused.scene.error().what.find("outside the scene folder"), std::string::npos) << error_text(refused);
   SceneLoadOptions allow;
   allow.allow_outside_links = true;
-  EXPECT_TRUE(load_scene(file, allow)) << error_text(load_scene(file, allow));
+  EXPECT_TRUE(loaded_scene(file, allow)) << error_text(loaded_scene(file, allow));
 }
 
 TEST(Hostile, LinkInsideTheSceneFolderIsFollowed) {
@@ -49,7 +49,7 @@ TEST(Hostile, LinkInsideTheSceneFolderIsFollowed) {
   GltfBuilder b = triangle_scene();
   scene.write("data/real.bin", b.bin);
   std::filesystem::create_symlink("data/real.bin", scene.path() / "model.bin");
-  const SceneLoadResult r = load_scene(scene.write("model.gltf", b.json_text("model.bin")));
+  const Loaded r = loaded_scene(scene.write("model.gltf", b.json_text("model.bin")));
   EXPECT_TRUE(r) << error_text(r);
 }
 
@@ -58,7 +58,7 @@ TEST(Hostile, ImageUriNamingADirectoryOrFifoSaysWhatItIs) {
   std::filesystem::create_directories(scene.path() / "folder");
   ASSERT_EQ(::mkfifo((scene.path() / "pipe").c_str(), 0600), 0);
   for (const auto& [uri, kind] : {std::pair{"folder", "is a directory"}, std::pair{"pipe", "is a FIFO"}}) {
-    const SceneLoadResult r = load_text(textured_text(uri), {}, scene.path());
+    const Loaded r = load_text(textured_text(uri), {}, scene.path());
     ASSERT_TRUE(r) << error_text(r);
     EXPECT_NE(warnings_text(r).find(kind), std::string::npos) << uri << ": " << warnings_text(r);
   }
@@ -75,7 +75,7 @@ std::vector<std::uint8_t> png_header(std::uint32_t w, std::uint32_t h) {
 
 TEST(Hostile, HugePngHeaderIsReportedAsTooLarge) {
   const std::vector<std::uint8_t> png = png_header(30000, 30000);
-  const SceneLoadResult r = load_text(textured_text("data:image/png;base64," + base64(png.data(), png.size())));
+  const Loaded r = load_text(textured_text("data:image/png;base64," + base64(png.data(), png.size())));
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_NE(warnings_text(r).find("30000x30000 pixels, too large"), std::string::npos) << warnings_text(r);
 }
@@ -85,7 +85,7 @@ TEST(Hostile, DecodedImageSizeIsChargedBeforeDecoding) {
   const std::vector<std::uint8_t> png = png_header(4000, 4000);
   SceneLoadOptions small;
   small.max_bytes = 128u << 20;
-  const SceneLoadResult r = load_text(textured_text("data:image/png;base64," + base64(png.data(), png.size())), small);
+  const Loaded r = load_text(textured_text("data:image/png;base64," + base64(png.data(), png.size())), small);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "images[0]");
   EXPECT_NE(r.scene.error().what.find("decoding image 4000x4000 needs 192000000 bytes"), std::string::npos)
@@ -105,7 +105,7 @@ TEST(Hostile, GpuCopyCountsAgainstTheSameBudget) {
     else low = mid + 1;
   }
   opts.max_bytes = low - 1;
-  const SceneLoadResult r = load_text(text, opts);
+  const Loaded r = load_text(text, opts);
   ASSERT_FALSE(r);
   EXPECT_NE(r.scene.error().what.find("the GPU copy of the meshes"), std::string::npos) << error_text(r);
 }
@@ -113,7 +113,7 @@ TEST(Hostile, GpuCopyCountsAgainstTheSameBudget) {
 TEST(Hostile, NodeScaleBeyondFloatIsAnError) {
   GltfBuilder b = triangle_scene();
   b.doc["nodes"][0]["scale"] = {1e300, 1, 1};
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "nodes[0]");
   EXPECT_NE(r.scene.error().what.find("entry of 1e+300"), std::string::npos) << error_text(r);
@@ -123,7 +123,7 @@ TEST(Hostile, CoordinatesBeyondWhatWeCanDrawAreAnError) {
   GltfBuilder b;
   const int pos = b.floats({-3e38f, 0, 0, 3e38f, 0, 0, 0, 3e38f, 0}, "VEC3");
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", pos}})}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "nodes[0]");
   EXPECT_NE(r.scene.error().what.find("beyond the +-1e18"), std::string::npos) << error_text(r);
@@ -133,7 +133,7 @@ TEST(Hostile, FactorsOutsideTheirRangeAreClampedWithAWarning) {
   GltfBuilder b = triangle_scene();
   b.add("materials", {{"pbrMetallicRoughness", {{"baseColorFactor", {1e300, 0.5, -2, 1}}}}});
   b.doc["meshes"][0]["primitives"][0]["material"] = 0;
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   // Exact: clamping to [0, 1] gives these floats.
   EXPECT_EQ(r.scene->materials[0].base_color_factor, glm::vec4(1, 0.5f, 0, 1));
@@ -148,7 +148,7 @@ TEST(Hostile, HugeTextureTransformIsIgnoredWithAWarning) {
   json info = {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {1e308, 1}}, {"offset", {0.5, 0}}}}}}};
   b.add("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", info}}}});
   b.doc["meshes"][0]["primitives"][0]["material"] = 0;
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const TextureTransform& tt = *r.scene->materials[0].base_color_texture.transform;
   EXPECT_EQ(tt.scale, glm::vec2(1, 1));     // the default: the huge value was dropped
@@ -163,7 +163,7 @@ TEST(Hostile, VersionsOtherThanTwoAreRefused) {
                                       {{{"version", "2.0"}, {"minVersion", "2.1"}}, "needs glTF 2.1"}}) {
     GltfBuilder b = triangle_scene();
     b.doc["asset"] = asset;
-    const SceneLoadResult r = load(b);
+    const Loaded r = load(b);
     ASSERT_FALSE(r) << asset.dump();
     EXPECT_NE(r.scene.error().what.find(phrase), std::string::npos) << error_text(r);
   }

@@ -38,12 +38,12 @@ TEST(LightingNotes, MetalRoughSpheresNoTexturesHasMetals) {
   const std::filesystem::path file = std::filesystem::path(FLYTHROUGH_GLTF_SAMPLES_DIR) /
                                      "MetalRoughSpheresNoTextures" / "glTF" / "MetalRoughSpheresNoTextures.gltf";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no sample model at " << file;
-  SceneLoadResult result = load_scene(file);
-  ASSERT_TRUE(result.scene.has_value());
+  Result<Scene> result = load_scene(file);
+  ASSERT_TRUE(result.has_value());
   // Its grid steps metallic from 0 to 1: only the materials at 1 are fully metallic.
-  const std::size_t metals = fully_metallic_materials(*result.scene);
+  const std::size_t metals = fully_metallic_materials(*result);
   EXPECT_GT(metals, 0u);
-  EXPECT_LT(metals, result.scene->materials.size());
+  EXPECT_LT(metals, result->materials.size());
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ const DrawInstance& draw_of_node(const Scene& s, int node) {
 TEST(Loader, SingleTriangleWithoutNormalsOrIndices) {
   GltfBuilder b;
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}})}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   const Scene& s = *r.scene;
@@ -66,7 +66,7 @@ TEST(Loader, TrsHierarchyMatchesClosedForm) {
   const int child = b.node({{"mesh", mesh}, {"translation", {1, 0, 0}}, {"scale", {2, 2, 2}}});
   const int parent = b.node({{"children", {child}}, {"translation", {1, 2, 3}}, {"rotation", {0, h, 0, h}}});
   b.scene({parent});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const DrawInstance& d = draw_of_node(*r.scene, child);
   // (1,0,0): S -> (2,0,0), T -> (3,0,0), R -> (0,0,-3), T -> (1,2,0).
@@ -88,7 +88,7 @@ TEST(Loader, MatrixNodesAreColumnMajorAndCompose) {
   const int child = b.node({{"mesh", mesh}, {"matrix", {3, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}}});
   const int parent = b.node({{"children", {child}}, {"translation", {0, 0, 10}}});
   b.scene({parent});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   expect_near(apply(draw_of_node(*r.scene, child).world, {1, 1, 1}), {8, 7, 18}, kEps, "matrix then parent");
 }
@@ -99,7 +99,7 @@ TEST(Loader, StripsAndFansBecomeTriangleLists) {
   const int strip = b.mesh({{"POSITION", pos}}, -1, 5);
   const int fan = b.mesh({{"POSITION", pos}}, b.indices({0, 1, 3, 4}), 6);
   b.scene({b.node({{"mesh", strip}}), b.node({{"mesh", fan}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.scene->primitives.size(), 2u);
   const Primitive& s = r.scene->primitives[0];
@@ -123,7 +123,7 @@ TEST(Loader, PointsAndLinesAreSkippedWithAWarning) {
   const int lines = b.mesh({{"POSITION", pos}}, -1, 3);
   const int tris = b.mesh({{"POSITION", pos}});
   b.scene({b.node({{"mesh", points}}), b.node({{"mesh", lines}}), b.node({{"mesh", tris}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_EQ(r.scene->stats.skipped_primitives, 2u);
   EXPECT_EQ(r.scene->primitives.size(), 1u);
@@ -147,7 +147,7 @@ TEST(Loader, NormalizedIntegerAttributesDecodeBySpecFormula) {
                         {"TEXCOORD_0", b.data(uv, kUByte, "VEC2", true)},
                         {"COLOR_0", b.accessor(cv, kUByte, 3, "VEC3", true)}});
   b.scene({b.node({{"mesh", m}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const Primitive& p = r.scene->primitives[0];
   EXPECT_EQ(p.positions[1], glm::vec3(1, 0, 0));
@@ -174,7 +174,7 @@ TEST(Loader, QuantizedPositionsWithNodeScale) {
   const int m = b.mesh({{"POSITION", b.accessor(pv, kShort, 3, "VEC3")}, {"TEXCOORD_0", b.data(uv, kUShort, "VEC2")}});
   const int n = b.node({{"mesh", m}, {"scale", {0.01, 0.01, 0.01}}});
   b.scene({n});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const Primitive& p = r.scene->primitives[0];
   EXPECT_EQ(p.positions[0], glm::vec3(100, -200, 300));
@@ -200,7 +200,7 @@ TEST(Loader, SparseAccessorsSubstituteValues) {
   const int m1 = b.mesh({{"POSITION", base}}, ind);
   const int m2 = b.mesh({{"POSITION", zeros}}, ind);
   b.scene({b.node({{"mesh", m1}}), b.node({{"mesh", m2}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   // Flat normals un-index, so read the substituted vertices through the original indices:
   // corners 1 and 4 were vertex 1, corner 4 of triangle 2 (index 3) is vertex 3.
@@ -225,7 +225,7 @@ TEST(Loader, InterleavedAttributesAndShortIndices) {
   const std::vector<std::uint16_t> idx = {0, 1, 2};
   const int m = b.mesh({{"POSITION", pos}, {"NORMAL", nrm}}, b.data(idx, kUShort, "SCALAR"));
   b.scene({b.node({{"mesh", m}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const Primitive& p = r.scene->primitives[0];
   EXPECT_EQ(p.positions[1], glm::vec3(1, 0, 0));
@@ -251,7 +251,7 @@ TEST(Loader, TangentsAreGeneratedForNormalMaps) {
   const int m = b.mesh({{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}, b.indices({0, 1, 2, 0, 2, 3}), 4, mat);
   const int plain = b.mesh({{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv}}, b.indices({0, 1, 2}));
   b.scene({b.node({{"mesh", m}}), b.node({{"mesh", plain}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   const Primitive& p = r.scene->primitives[0];
@@ -275,7 +275,7 @@ TEST(Loader, NegativeScaleFlipsWindingAndTwoFlipsCancel) {
   const int mirrored = b.node({{"mesh", mesh}, {"scale", {-1, 1, 1}}, {"children", {twice}}});
   const int plain = b.node({{"mesh", mesh}});
   b.scene({mirrored, plain});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(draw_of_node(*r.scene, mirrored).flips_winding);
   EXPECT_FALSE(draw_of_node(*r.scene, twice).flips_winding);
@@ -293,26 +293,26 @@ TEST(Loader, DefaultSceneAndSceneIndexOption) {
   b.scene({b.node({{"mesh", one}})});
   b.scene({b.node({{"mesh", two}})});
   b.doc["scene"] = 1;
-  const SceneLoadResult def = load(b);
+  const Loaded def = load(b);
   ASSERT_TRUE(def) << error_text(def);
   EXPECT_EQ(def.scene->scene_index, 1);
   EXPECT_EQ(def.scene->scene_count, 2);
   EXPECT_EQ(def.scene->stats.triangles, 2u);
   SceneLoadOptions o;
   o.scene_index = 0;
-  const SceneLoadResult first = load(b, o);
+  const Loaded first = load(b, o);
   ASSERT_TRUE(first);
   EXPECT_EQ(first.scene->stats.triangles, 1u);
   // Only the chosen scene's meshes are converted.
   EXPECT_EQ(first.scene->meshes.size(), 1u);
   o.scene_index = 2;
-  const SceneLoadResult none = load(b, o);
+  const Loaded none = load(b, o);
   ASSERT_FALSE(none);
   EXPECT_EQ(none.scene.error().where, "scenes");
   EXPECT_EQ(none.scene.error().what, "scene 2 was requested but the file has 2 scenes");
   // Without "scene", the first scene is the default.
   b.doc.erase("scene");
-  const SceneLoadResult implicit = load(b);
+  const Loaded implicit = load(b);
   ASSERT_TRUE(implicit);
   EXPECT_EQ(implicit.scene->scene_index, 0);
 }
@@ -332,7 +332,7 @@ TEST(Loader, PunctualLightsInWorldSpace) {
   const int sun = b.node({{"extensions", light(2)}});
   const int parent = b.node({{"rotation", {0, h, 0, h}}, {"children", {sun}}});
   b.scene({point, spot, parent, b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}})}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.scene->lights.size(), 3u);
   const Light& p = r.scene->lights[0];
@@ -363,7 +363,7 @@ TEST(Loader, CamerasInWorldSpace) {
   const int c0 = b.node({{"camera", 0}, {"translation", {0, 0, 5}}});
   const int c1 = b.node({{"camera", 1}, {"rotation", {0, h, 0, h}}});
   b.scene({c0, c1, b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}})}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.scene->cameras.size(), 2u);
   const SceneCamera& p = r.scene->cameras[0];
@@ -408,7 +408,7 @@ TEST(Loader, MaterialsAlphaModesEmissiveStrengthAndTextureTransform) {
   for (int m = 0; m < 3; ++m) prims.push_back({{"attributes", {{"POSITION", pos}}}, {"material", m}});
   const int mesh = b.add("meshes", {{"primitives", prims}});
   b.scene({b.node({{"mesh", mesh}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   ASSERT_EQ(r.scene->materials.size(), 3u);  // no default material needed
@@ -487,7 +487,7 @@ TEST(Loader, GlbAndExternalFilesGiveTheSameScene) {
   g.doc["images"][0] = {{"bufferView", g.view(png)}, {"mimeType", "image/png"}};
   const auto glb_path = dir.write("scene.glb", g.glb());
   for (const auto& path : {gltf_path, glb_path}) {
-    const SceneLoadResult r = load_scene(path);
+    const Loaded r = loaded_scene(path);
     ASSERT_TRUE(r) << error_text(r);
     EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
     EXPECT_EQ(r.scene->source, path.string());
@@ -508,7 +508,7 @@ TEST(Loader, FileWithoutScenesDrawsEveryRootNode) {
   const int child = b.node({{"mesh", mesh}});
   b.node({{"mesh", mesh}, {"children", {child}}});
   b.node({{"mesh", mesh}});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_EQ(r.scene->scene_index, -1);
   EXPECT_EQ(r.scene->draws.size(), 3u);
@@ -522,12 +522,12 @@ TEST(Loader, SkippingImagesGivesFallbacksWithoutWarnings) {
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}})}})});
   SceneLoadOptions o;
   o.load_images = false;
-  const SceneLoadResult r = load(b, o);
+  const Loaded r = load(b, o);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   ASSERT_EQ(r.scene->images.size(), 1u);
   EXPECT_TRUE(r.scene->images[0].is_fallback);
-  const SceneLoadResult decoded = load(b);
+  const Loaded decoded = load(b);
   ASSERT_TRUE(decoded);
   EXPECT_EQ(decoded.scene->images[0].rgba8, (std::vector<std::uint8_t>{1, 2, 3, 4}));
 }
@@ -535,7 +535,7 @@ TEST(Loader, SkippingImagesGivesFallbacksWithoutWarnings) {
 TEST(Loader, DescribeSummarizesTheScene) {
   GltfBuilder b;
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}})}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r);
   const std::string d = describe(*r.scene);
   EXPECT_NE(d.find("triangles 1 drawn"), std::string::npos) << d;

@@ -25,7 +25,7 @@ GltfBuilder valid() {
 }
 
 // Expects an error at `where` whose text contains `what`.
-void expect_error(const SceneLoadResult& r, const std::string& where, const std::string& what) {
+void expect_error(const Loaded& r, const std::string& where, const std::string& what) {
   ASSERT_FALSE(r) << "loaded, but expected an error at " << where;
   EXPECT_EQ(r.scene.error().where, where) << r.scene.error().message();
   EXPECT_NE(r.scene.error().what.find(what), std::string::npos) << r.scene.error().message();
@@ -35,7 +35,7 @@ void expect_error(const SceneLoadResult& r, const std::string& where, const std:
 TEST(Malformed, IndexBeyondTheVertices) {
   GltfBuilder b;
   b.scene({b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}}, b.indices({0, 1, 5}))}})});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   expect_error(r, "meshes[0].primitives[0]", "element 2 is 5, not below the vertex count 3");
   EXPECT_EQ(r.scene.error().file, "test.gltf");
 }
@@ -158,7 +158,7 @@ TEST(Malformed, VeryDeepHierarchyIsAcceptedWithoutRecursion) {
   }
   b.doc["nodes"] = std::move(nodes);
   b.scene({0});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.scene->draws.size(), 1u);
   EXPECT_EQ(r.scene->stats.nodes, std::size_t(kDepth));
@@ -172,21 +172,21 @@ TEST(Malformed, CycleAmongManyNodesIsReportedWithoutRecursion) {
   GltfBuilder b = valid();
   json& nodes = b.doc["nodes"];
   for (int i = 0; i < kLength; ++i) nodes.push_back({{"children", {1 + (i + 1) % kLength}}});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_FALSE(r);
   EXPECT_NE(r.scene.error().what.find("cycle in the node hierarchy"), std::string::npos) << r.scene.error().message();
 }
 
 TEST(Malformed, JsonErrorsGiveLineAndColumn) {
-  const SceneLoadResult r = load_text("{\n  \"asset\": {\"version\": \"2.0\"},\n  \"nodes\": [ }\n}");
+  const Loaded r = load_text("{\n  \"asset\": {\"version\": \"2.0\"},\n  \"nodes\": [ }\n}");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "JSON");
   EXPECT_NE(r.scene.error().what.find("line 3"), std::string::npos) << r.scene.error().message();
-  const SceneLoadResult empty = load_text("");
+  const Loaded empty = load_text("");
   ASSERT_FALSE(empty);
-  const SceneLoadResult array = load_text("[1, 2]");
+  const Loaded array = load_text("[1, 2]");
   ASSERT_FALSE(array);
-  const SceneLoadResult no_asset = load_text("{\"nodes\": []}");
+  const Loaded no_asset = load_text("{\"nodes\": []}");
   ASSERT_FALSE(no_asset);
   EXPECT_NE(no_asset.scene.error().what.find("asset"), std::string::npos) << no_asset.scene.error().message();
 }
@@ -195,7 +195,7 @@ TEST(Malformed, DeeplyNestedJsonIsRefusedBeforeParsing) {
   // tinygltf converts extras recursively; 100,000 nested arrays would overflow its stack.
   std::string deep = "{\"asset\": {\"version\": \"2.0\", \"extras\": ";
   deep += std::string(100000, '[') + std::string(100000, ']') + "}}";
-  const SceneLoadResult r = load_text(deep);
+  const Loaded r = load_text(deep);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "JSON");
   EXPECT_NE(r.scene.error().what.find("deeper than 256 levels"), std::string::npos) << r.scene.error().message();
@@ -208,7 +208,7 @@ TEST(Malformed, UnsupportedRequiredExtension) {
   expect_error(load(b), "extensionsRequired", "'EXT_meshopt_compression' is required but not supported");
   // Merely used, it is a warning.
   b.doc.erase("extensionsRequired");
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_NE(warnings_text(r).find("EXT_meshopt_compression"), std::string::npos);
 }
@@ -217,17 +217,17 @@ TEST(Malformed, MissingAndTruncatedBufferFiles) {
   GltfBuilder b = valid();
   TempDir dir;
   const auto missing = dir.write("missing.gltf", b.json_text("geometry.bin"));
-  SceneLoadResult r = load_scene(missing);
+  Loaded r = loaded_scene(missing);
   expect_error(r, "buffers[0]", "cannot open '" + (dir.path() / "geometry.bin").string() + "'");
   EXPECT_EQ(r.scene.error().file, missing.string());
   std::vector<std::uint8_t> short_bin(b.bin.begin(), b.bin.begin() + 20);
   dir.write("geometry.bin", short_bin);
-  r = load_scene(missing);
+  r = loaded_scene(missing);
   expect_error(r, "buffers[0]", "has 20 bytes but byteLength is 48 (truncated file?)");
-  const SceneLoadResult none = load_scene(dir.path() / "nothing-here.gltf");
+  const Loaded none = loaded_scene(dir.path() / "nothing-here.gltf");
   ASSERT_FALSE(none);
   EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: file: cannot open: "), std::string::npos) << none.scene.error().message();
-  const SceneLoadResult folder = load_scene(dir.path());
+  const Loaded folder = loaded_scene(dir.path());
   ASSERT_FALSE(folder);
   EXPECT_NE(folder.scene.error().what.find("is a directory"), std::string::npos) << folder.scene.error().message();
 }
@@ -252,11 +252,11 @@ TEST(Malformed, UrisOutsideTheSceneFolderAreRefused) {
   };
   for (const Case& c : cases) {
     const auto path = dir.write("scenes/scene.gltf", b.json_text(c.uri));
-    expect_error(load_scene(path), "buffers[0]", c.reason);
+    expect_error(loaded_scene(path), "buffers[0]", c.reason);
     // allow_outside_uris opens paths (not network schemes).
     SceneLoadOptions o;
     o.allow_outside_uris = true;
-    const SceneLoadResult r = load_scene(path, o);
+    const Loaded r = loaded_scene(path, o);
     if (c.reason == "scheme 'http:'" || c.reason == "home-relative") {
       EXPECT_FALSE(r) << c.uri;
     } else {
@@ -275,7 +275,7 @@ TEST(Malformed, TruncatedGlb) {
   const std::vector<std::uint8_t> glb = valid().glb();
   for (std::size_t cut : {std::size_t(1), std::size_t(10), glb.size() / 2, glb.size() - 13}) {
     const std::vector<std::uint8_t> part(glb.begin(), glb.end() - static_cast<std::ptrdiff_t>(cut));
-    const SceneLoadResult r = load_scene_from_memory(part, {}, "cut.glb");
+    const Loaded r = loaded_scene_from_memory(part, {}, "cut.glb");
     ASSERT_FALSE(r) << "cut " << cut;
     EXPECT_NE(r.scene.error().what.find("GLB truncated"), std::string::npos) << r.scene.error().message();
     EXPECT_EQ(r.scene.error().file, "cut.glb");
@@ -286,7 +286,7 @@ TEST(Malformed, TruncatedGlb) {
   bin.resize(24);
   const std::string json = b.json_text("", false);
   const std::vector<std::uint8_t> short_bin = write_glb(json, bin);
-  const SceneLoadResult r = load_scene_from_memory(short_bin, {}, "short.glb");
+  const Loaded r = loaded_scene_from_memory(short_bin, {}, "short.glb");
   expect_error(r, "buffers[0]", "exceeds the GLB BIN chunk (24 bytes)");
 }
 
@@ -311,7 +311,7 @@ TEST(Malformed, MemoryCapRefusesAbsurdSizesBeforeAllocating) {
   GltfBuilder z;
   const int huge = z.accessor(-1, kFloat, 200000000, "VEC3");
   z.scene({z.node({{"mesh", z.mesh({{"POSITION", huge}})}})});
-  const SceneLoadResult r = load_text(z.doc.dump());
+  const Loaded r = load_text(z.doc.dump());
   ASSERT_FALSE(r);
   EXPECT_NE(r.scene.error().what.find("load limit"), std::string::npos) << r.scene.error().message();
   // A document of a million tiny values: its DOM is counted before tinygltf builds it.
@@ -324,7 +324,7 @@ TEST(Malformed, MemoryCapRefusesAbsurdSizesBeforeAllocating) {
   // A tight cap on an ordinary file.
   SceneLoadOptions o;
   o.max_bytes = 100;
-  const SceneLoadResult capped = load(valid(), o);
+  const Loaded capped = load(valid(), o);
   ASSERT_FALSE(capped);
   EXPECT_NE(capped.scene.error().what.find("exceeds the 100-byte load limit"), std::string::npos) << capped.scene.error().message();
 }
@@ -337,7 +337,7 @@ TEST(Malformed, MissingImageIsAWarningWithAVisibleFallback) {
   b.doc["meshes"][0]["primitives"][0]["material"] = 0;
   TempDir dir;
   dir.write("geometry.bin", b.bin);
-  const SceneLoadResult r = load_scene(dir.write("scene.gltf", b.json_text("geometry.bin")));
+  const Loaded r = loaded_scene(dir.write("scene.gltf", b.json_text("geometry.bin")));
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.warnings.size(), 1u) << warnings_text(r);
   EXPECT_EQ(r.warnings[0].where, "images[0]");
@@ -363,7 +363,7 @@ TEST(Malformed, UndecodableImageIsAWarningWithAFallback) {
   const std::vector<std::uint8_t> junk = {'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'};
   const int image = b.add("images", {{"bufferView", b.view(junk)}, {"mimeType", "image/png"}});
   b.add("textures", {{"source", image}});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.warnings.size(), 1u) << warnings_text(r);
   EXPECT_EQ(r.warnings[0].where, "images[0]");
@@ -377,7 +377,7 @@ TEST(Malformed, UndecodableImageIsAWarningWithAFallback) {
 TEST(Malformed, TextureWithoutAnySupportedSource) {
   GltfBuilder b = valid();
   b.add("textures", {{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}});
-  const SceneLoadResult r = load(b);
+  const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_NE(warnings_text(r).find("textures[0]: has no image in a supported format (only KHR_texture_basisu)"),
             std::string::npos)
@@ -391,13 +391,13 @@ TEST(Malformed, GarbageNeverCrashes) {
   const std::vector<std::uint8_t> glb = valid().glb();
   const std::string text = valid().gltf_embedded();
   for (std::size_t n = 0; n < glb.size(); n += 3) {
-    (void)load_scene_from_memory(std::span<const std::uint8_t>(glb.data(), n), {}, "prefix.glb");
+    (void)loaded_scene_from_memory(std::span<const std::uint8_t>(glb.data(), n), {}, "prefix.glb");
   }
   for (std::size_t n = 0; n < text.size(); n += 7) (void)load_text(text.substr(0, n));
   std::vector<std::uint8_t> flipped = glb;
   for (std::size_t i = 0; i < flipped.size(); ++i) {
     flipped[i] ^= 0x5A;
-    (void)load_scene_from_memory(flipped, {}, "flipped.glb");
+    (void)loaded_scene_from_memory(flipped, {}, "flipped.glb");
     flipped[i] ^= 0x5A;
   }
   SUCCEED();

@@ -16,7 +16,7 @@ namespace {
 using namespace flythrough::test;
 
 // One triangle with UVs drawn with each material in `materials`; a 1x1 texture as textures[0].
-SceneLoadResult load_materials(const std::vector<json>& materials, const std::vector<std::string>& used) {
+Loaded load_materials(const std::vector<json>& materials, const std::vector<std::string>& used) {
   GltfBuilder b;
   b.doc["extensionsUsed"] = used;
   const std::vector<std::uint8_t> png = png_rgba(1, 1, {255, 255, 255, 255});
@@ -36,7 +36,7 @@ SceneLoadResult load_materials(const std::vector<json>& materials, const std::ve
 json ext(const char* name, json value) { return {{"extensions", {{name, std::move(value)}}}}; }
 
 TEST(MaterialExtensions, DefaultsOfEmptyExtensions) {
-  const SceneLoadResult r = load_materials(
+  const Loaded r = load_materials(
       {ext("KHR_materials_clearcoat", json::object()), ext("KHR_materials_specular", json::object()),
        ext("KHR_materials_sheen", json::object()), ext("KHR_materials_transmission", json::object()),
        ext("KHR_materials_volume", json::object()), ext("KHR_materials_ior", json::object()), json::object()},
@@ -88,7 +88,7 @@ TEST(MaterialExtensions, ValuesAndTextureSlots) {
        {{"thicknessFactor", 2.0}, {"thicknessTexture", tex}, {"attenuationDistance", 0.5},
         {"attenuationColor", {0.2, 0.4, 0.6}}}},
       {"KHR_materials_ior", {{"ior", 1.33}}}};
-  const SceneLoadResult r = load_materials({all}, {});
+  const Loaded r = load_materials({all}, {});
   ASSERT_TRUE(r) << error_text(r);
   const Material& m = r.scene->materials[0];
   EXPECT_EQ(m.clearcoat->factor, 0.8f);
@@ -116,7 +116,7 @@ TEST(MaterialExtensions, ValuesAndTextureSlots) {
   EXPECT_FALSE(r.scene->primitives[0].tangents.empty());
   // A slot's texCoord is kept.
   all["extensions"]["KHR_materials_sheen"]["sheenColorTexture"] = tex1;
-  const SceneLoadResult r1 = load_materials({all}, {});
+  const Loaded r1 = load_materials({all}, {});
   ASSERT_TRUE(r1) << error_text(r1);
   EXPECT_EQ(r1.scene->materials[0].sheen->color_texture.texcoord, 1);
 }
@@ -127,7 +127,7 @@ TEST(MaterialExtensions, OutOfRangeValuesAreClampedWithAWarning) {
                      {"KHR_materials_sheen", {{"sheenColorFactor", {2, -1, 0.5}}}},
                      {"KHR_materials_volume", {{"attenuationDistance", 0}, {"thicknessFactor", -2}}},
                      {"KHR_materials_ior", {{"ior", 0.5}}}};
-  const SceneLoadResult r = load_materials({m}, {});
+  const Loaded r = load_materials({m}, {});
   ASSERT_TRUE(r) << error_text(r);
   const Material& out = r.scene->materials[0];
   EXPECT_EQ(out.clearcoat->factor, 1.0f);
@@ -137,7 +137,7 @@ TEST(MaterialExtensions, OutOfRangeValuesAreClampedWithAWarning) {
   EXPECT_EQ(out.volume->thickness, 0.0f);
   EXPECT_EQ(out.ior, 1.0f);
   ASSERT_EQ(r.warnings.size(), 6u) << warnings_text(r);
-  for (const SceneWarning& w : r.warnings) {
+  for (const Warning& w : r.warnings) {
     EXPECT_NE(w.message().find("clamped"), std::string::npos) << w.message();
     EXPECT_EQ(w.message().find('\n'), std::string::npos);
   }
@@ -145,7 +145,7 @@ TEST(MaterialExtensions, OutOfRangeValuesAreClampedWithAWarning) {
 }
 
 TEST(MaterialExtensions, IorZeroIsAMirrorNotAClamp) {
-  const SceneLoadResult r = load_materials({ext("KHR_materials_ior", {{"ior", 0}})}, {});
+  const Loaded r = load_materials({ext("KHR_materials_ior", {{"ior", 0}})}, {});
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   EXPECT_EQ(r.scene->materials[0].ior, 0.0f);
@@ -156,7 +156,7 @@ TEST(MaterialExtensions, WrongTypesAreIgnoredWithAWarning) {
   m["extensions"] = {{"KHR_materials_clearcoat", {{"clearcoatFactor", "much"}, {"clearcoatTexture", 3}}},
                      {"KHR_materials_specular", {{"specularColorFactor", {1, 1}}}},
                      {"KHR_materials_sheen", 7}};
-  const SceneLoadResult r = load_materials({m}, {});
+  const Loaded r = load_materials({m}, {});
   ASSERT_TRUE(r) << error_text(r);
   const Material& out = r.scene->materials[0];
   EXPECT_EQ(out.clearcoat->factor, 0.0f);
@@ -168,7 +168,7 @@ TEST(MaterialExtensions, WrongTypesAreIgnoredWithAWarning) {
 }
 
 TEST(MaterialExtensions, AMissingTextureIsAnError) {
-  const SceneLoadResult r =
+  const Loaded r =
       load_materials({ext("KHR_materials_clearcoat", {{"clearcoatNormalTexture", {{"index", 5}}}})}, {});
   ASSERT_FALSE(r);
   const std::string message = r.scene.error().message();
@@ -181,7 +181,7 @@ TEST(MaterialExtensions, AMissingTextureIsAnError) {
 TEST(MaterialExtensions, UnimplementedExtensionsStillWarn) {
   json m = ext("KHR_materials_iridescence", {{"iridescenceFactor", 0.5}, {"iridescenceThicknessMaximum", 500}});
   m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", 2}, {"anisotropyRotation", 1.5}};
-  const SceneLoadResult r = load_materials(
+  const Loaded r = load_materials(
       {m}, {"KHR_materials_iridescence", "KHR_materials_anisotropy", "KHR_materials_dispersion"});
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.warnings.size(), 2u) << warnings_text(r);  // the clamp, and dispersion ignored
@@ -197,7 +197,7 @@ TEST(MaterialExtensions, UnimplementedExtensionsStillWarn) {
 }
 
 // Two materials, two variants: "red" maps material 1 onto the primitive, "blue" maps nothing.
-SceneLoadResult load_variants(const std::string& variant) {
+Loaded load_variants(const std::string& variant) {
   GltfBuilder b;
   b.doc["extensionsUsed"] = {"KHR_materials_variants"};
   b.doc["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "red"}}, {{"name", "blue"}}};
@@ -213,21 +213,21 @@ SceneLoadResult load_variants(const std::string& variant) {
 }
 
 TEST(MaterialsVariants, TheNamedVariantsMappingReplacesTheMaterial) {
-  const SceneLoadResult plain = load_variants("");
+  const Loaded plain = load_variants("");
   ASSERT_TRUE(plain) << error_text(plain);
   EXPECT_TRUE(plain.warnings.empty()) << warnings_text(plain);
   EXPECT_EQ(plain.scene->variants, (std::vector<std::string>{"red", "blue"}));
   EXPECT_EQ(plain.scene->primitives[0].material, 0);
-  const SceneLoadResult red = load_variants("red");
+  const Loaded red = load_variants("red");
   ASSERT_TRUE(red) << error_text(red);
   EXPECT_EQ(red.scene->primitives[0].material, 1);
-  const SceneLoadResult blue = load_variants("blue");  // no mapping for it: the primitive's own
+  const Loaded blue = load_variants("blue");  // no mapping for it: the primitive's own
   ASSERT_TRUE(blue) << error_text(blue);
   EXPECT_EQ(blue.scene->primitives[0].material, 0);
 }
 
 TEST(MaterialsVariants, AnUnknownNameIsAnErrorListingTheVariants) {
-  const SceneLoadResult r = load_variants("green");
+  const Loaded r = load_variants("green");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "extensions.KHR_materials_variants");
   EXPECT_EQ(r.scene.error().what, "no variant \"green\"; the file's variants: \"red\", \"blue\"");

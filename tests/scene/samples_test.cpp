@@ -2,6 +2,7 @@
 // about them hold. Skipped when ../shared/gltf-samples is absent.
 #include "scene/geometry.h"
 #include "scene/load_scene.h"
+#include "scene_loaded.h"
 
 #include <gtest/gtest.h>
 
@@ -22,11 +23,11 @@ const std::filesystem::path kSamples = FLYTHROUGH_GLTF_SAMPLES_DIR;
 
 // Image decoding dominates load time for the big-texture models (2048^2 PNGs), so only the tests
 // about images decode them.
-SceneLoadResult load_sample(const std::string& model, const std::string& variant, const std::string& file,
+Loaded load_sample(const std::string& model, const std::string& variant, const std::string& file,
                             bool images = false) {
   SceneLoadOptions o;
   o.load_images = images;
-  return load_scene(kSamples / model / variant / file, o);
+  return loaded_scene(kSamples / model / variant / file, o);
 }
 
 std::size_t drawn_triangles(const Scene& s) { return s.stats.triangles; }
@@ -39,12 +40,15 @@ TEST(Samples, EveryModelLoadsWithoutError) {
     if (!entry.is_regular_file() || (ext != ".gltf" && ext != ".glb")) continue;
     SceneLoadOptions o;
     o.load_images = false;
-    const SceneLoadResult r = load_scene(entry.path(), o);
+    const Loaded r = loaded_scene(entry.path(), o);
     EXPECT_TRUE(r) << entry.path() << ": " << (r.scene ? "" : r.scene.error().message());
     if (r) {
       EXPECT_GT(r.scene->draws.size(), 0u) << entry.path();
       EXPECT_FALSE(r.scene->bounds.empty()) << entry.path();
-      for (const SceneWarning& w : r.warnings) std::printf("  [warning] %s: %s\n", entry.path().filename().c_str(), w.message().c_str());
+      for (const Warning& w : r.warnings) {
+        const std::string text = Error{"", w.where, w.what}.message();  // without the path, said before it
+        std::printf("  [warning] %s: %s\n", entry.path().filename().c_str(), text.c_str());
+      }
     }
     ++loaded;
   }
@@ -55,7 +59,7 @@ TEST(Samples, BoxHasTwelveTrianglesInEveryVariant) {
   SKIP_WITHOUT_SAMPLES();
   for (const auto& [variant, file] : std::vector<std::pair<std::string, std::string>>{
            {"glTF", "Box.gltf"}, {"glTF-Binary", "Box.glb"}, {"glTF-Embedded", "Box.gltf"}}) {
-    const SceneLoadResult r = load_sample("Box", variant, file);
+    const Loaded r = load_sample("Box", variant, file);
     ASSERT_TRUE(r) << variant << ": " << r.scene.error().message();
     EXPECT_EQ(drawn_triangles(*r.scene), 12u) << variant;
     EXPECT_EQ(r.scene->primitives[0].vertex_count(), 24u) << variant;
@@ -69,9 +73,9 @@ TEST(Samples, BoxHasTwelveTrianglesInEveryVariant) {
 
 TEST(Samples, DracoAvocadoMatchesThePlainOne) {
   SKIP_WITHOUT_SAMPLES();
-  const SceneLoadResult plain = load_sample("Avocado", "glTF", "Avocado.gltf");
-  const SceneLoadResult draco = load_sample("Avocado", "glTF-Draco", "Avocado.gltf");
-  const SceneLoadResult quant = load_sample("Avocado", "glTF-Quantized", "Avocado.gltf");
+  const Loaded plain = load_sample("Avocado", "glTF", "Avocado.gltf");
+  const Loaded draco = load_sample("Avocado", "glTF-Draco", "Avocado.gltf");
+  const Loaded quant = load_sample("Avocado", "glTF-Quantized", "Avocado.gltf");
   ASSERT_TRUE(plain) << plain.scene.error().message();
   ASSERT_TRUE(draco) << draco.scene.error().message();
   ASSERT_TRUE(quant) << quant.scene.error().message();
@@ -80,7 +84,7 @@ TEST(Samples, DracoAvocadoMatchesThePlainOne) {
   // Draco quantizes positions (14 bits here) and KHR_mesh_quantization stores shorts: the bounds
   // agree to well under 1% of the ~6 cm model.
   const glm::vec3 size = plain.scene->bounds.size();
-  for (const SceneLoadResult* r : {&draco, &quant}) {
+  for (const Loaded* r : {&draco, &quant}) {
     for (int a = 0; a < 3; ++a) {
       EXPECT_NEAR(r->scene->bounds.min[a], plain.scene->bounds.min[a], 0.01f * size[a]);
       EXPECT_NEAR(r->scene->bounds.max[a], plain.scene->bounds.max[a], 0.01f * size[a]);
@@ -91,62 +95,62 @@ TEST(Samples, DracoAvocadoMatchesThePlainOne) {
 TEST(Samples, KnownFacts) {
   SKIP_WITHOUT_SAMPLES();
   {
-    const SceneLoadResult r = load_sample("Triangle", "glTF", "Triangle.gltf");
+    const Loaded r = load_sample("Triangle", "glTF", "Triangle.gltf");
     ASSERT_TRUE(r);
     EXPECT_EQ(drawn_triangles(*r.scene), 1u);
     EXPECT_TRUE(r.scene->primitives[0].normals_generated);
   }
   {
-    const SceneLoadResult r = load_sample("TriangleWithoutIndices", "glTF", "TriangleWithoutIndices.gltf");
+    const Loaded r = load_sample("TriangleWithoutIndices", "glTF", "TriangleWithoutIndices.gltf");
     ASSERT_TRUE(r);
     EXPECT_EQ(drawn_triangles(*r.scene), 1u);
   }
   {
     // "scene": 1 is the default; scene 0 is a triangle, scene 1 a square (2 triangles).
-    const SceneLoadResult def = load_sample("MultipleScenes", "glTF", "MultipleScenes.gltf");
+    const Loaded def = load_sample("MultipleScenes", "glTF", "MultipleScenes.gltf");
     ASSERT_TRUE(def);
     EXPECT_EQ(def.scene->scene_count, 2);
     EXPECT_EQ(def.scene->scene_index, 1);
     EXPECT_EQ(drawn_triangles(*def.scene), 2u);
     SceneLoadOptions o;
     o.scene_index = 0;
-    const SceneLoadResult first = load_scene(kSamples / "MultipleScenes/glTF/MultipleScenes.gltf", o);
+    const Loaded first = loaded_scene(kSamples / "MultipleScenes/glTF/MultipleScenes.gltf", o);
     ASSERT_TRUE(first);
     EXPECT_EQ(drawn_triangles(*first.scene), 1u);
     o.scene_index = 2;
-    const SceneLoadResult none = load_scene(kSamples / "MultipleScenes/glTF/MultipleScenes.gltf", o);
+    const Loaded none = loaded_scene(kSamples / "MultipleScenes/glTF/MultipleScenes.gltf", o);
     ASSERT_FALSE(none);
     EXPECT_NE(none.scene.error().message().find("scene 2"), std::string::npos) << none.scene.error().message();
   }
   {
-    const SceneLoadResult r = load_sample("NegativeScaleTest", "glTF", "NegativeScaleTest.gltf");
+    const Loaded r = load_sample("NegativeScaleTest", "glTF", "NegativeScaleTest.gltf");
     ASSERT_TRUE(r);
     EXPECT_TRUE(std::any_of(r.scene->draws.begin(), r.scene->draws.end(), [](const DrawInstance& d) { return d.flips_winding; }));
     EXPECT_TRUE(std::any_of(r.scene->draws.begin(), r.scene->draws.end(), [](const DrawInstance& d) { return !d.flips_winding; }));
   }
   {
-    const SceneLoadResult r = load_sample("LightsPunctualLamp", "glTF", "LightsPunctualLamp.gltf");
+    const Loaded r = load_sample("LightsPunctualLamp", "glTF", "LightsPunctualLamp.gltf");
     ASSERT_TRUE(r);
     EXPECT_GT(r.scene->lights.size(), 0u);
   }
   {
-    const SceneLoadResult r = load_sample("EmissiveStrengthTest", "glTF", "EmissiveStrengthTest.gltf");
+    const Loaded r = load_sample("EmissiveStrengthTest", "glTF", "EmissiveStrengthTest.gltf");
     ASSERT_TRUE(r);
     EXPECT_TRUE(std::any_of(r.scene->materials.begin(), r.scene->materials.end(), [](const Material& m) { return m.emissive_strength > 1; }));
   }
   {
-    const SceneLoadResult r = load_sample("TextureTransformTest", "glTF", "TextureTransformTest.gltf");
+    const Loaded r = load_sample("TextureTransformTest", "glTF", "TextureTransformTest.gltf");
     ASSERT_TRUE(r);
     EXPECT_TRUE(std::any_of(r.scene->materials.begin(), r.scene->materials.end(),
                             [](const Material& m) { return m.base_color_texture.transform.has_value(); }));
   }
   {
-    const SceneLoadResult r = load_sample("MeshPrimitiveModes", "glTF", "MeshPrimitiveModes.gltf");
+    const Loaded r = load_sample("MeshPrimitiveModes", "glTF", "MeshPrimitiveModes.gltf");
     ASSERT_TRUE(r);
     EXPECT_GT(r.scene->stats.skipped_primitives, 0u);  // points and lines
   }
   {
-    const SceneLoadResult r = load_sample("Cameras", "glTF", "Cameras.gltf");
+    const Loaded r = load_sample("Cameras", "glTF", "Cameras.gltf");
     ASSERT_TRUE(r);
     EXPECT_EQ(r.scene->cameras.size(), 2u);
   }
@@ -163,7 +167,7 @@ TEST(Samples, TexturedModelsDecodeTheirImages) {
       const std::string ext = entry.path().extension().string();
       if (ext != ".gltf" && ext != ".glb") continue;
       SceneLoadOptions o;
-      const SceneLoadResult r = load_scene(entry.path(), o);
+      const Loaded r = loaded_scene(entry.path(), o);
       ASSERT_TRUE(r) << entry.path() << ": " << r.scene.error().message();
       EXPECT_TRUE(r.warnings.empty()) << entry.path() << ": " << r.warnings[0].message();
       EXPECT_GT(r.scene->images.size(), 0u) << entry.path();
@@ -182,7 +186,7 @@ TEST(Samples, TexturedModelsDecodeTheirImages) {
 // creases) and handedness w on nearly all.
 TEST(Samples, GeneratedTangentsAgreeWithSuppliedOnes) {
   SKIP_WITHOUT_SAMPLES();
-  const SceneLoadResult r = load_sample("NormalTangentMirrorTest", "glTF", "NormalTangentMirrorTest.gltf");
+  const Loaded r = load_sample("NormalTangentMirrorTest", "glTF", "NormalTangentMirrorTest.gltf");
   ASSERT_TRUE(r);
   std::size_t total = 0, direction_ok = 0, sign_ok = 0;
   for (const Primitive& p : r.scene->primitives) {

@@ -25,7 +25,7 @@ std::string data_uri(const char* mime, const std::vector<std::uint8_t>& bytes) {
 }
 
 // A triangle whose material samples textures[0]; `textures` and `images` as given.
-SceneLoadResult load_textured(const json& images, const json& textures, const std::vector<std::string>& used) {
+Loaded load_textured(const json& images, const json& textures, const std::vector<std::string>& used) {
   GltfBuilder b;
   b.doc["extensionsUsed"] = used;
   b.doc["images"] = images;
@@ -42,7 +42,7 @@ const std::vector<std::uint8_t> kKtx2 = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xB
 TEST(TextureFormats, WebpDecodesExactly) {
   const std::vector<std::uint8_t> webp = checker_webp();
   ASSERT_EQ(webp.size(), 46u);
-  const SceneLoadResult r = load_textured({{{"uri", data_uri("application/octet-stream", webp)}, {"mimeType", "image/webp"}}},
+  const Loaded r = load_textured({{{"uri", data_uri("application/octet-stream", webp)}, {"mimeType", "image/webp"}}},
                                           {{{"extensions", {{"EXT_texture_webp", {{"source", 0}}}}}}},
                                           {"EXT_texture_webp"});
   ASSERT_TRUE(r) << error_text(r);
@@ -64,7 +64,7 @@ TEST(TextureFormats, WebpDecodesExactly) {
 
 TEST(TextureFormats, WebpSourceIsPreferredOverTheFallback) {
   const std::vector<std::uint8_t> png = png_rgba(1, 1, {0, 255, 0, 255});
-  const SceneLoadResult r = load_textured(
+  const Loaded r = load_textured(
       {{{"uri", data_uri("application/octet-stream", checker_webp())}}, {{"uri", data_uri("image/png", png)}}},
       {{{"source", 1}, {"extensions", {{"EXT_texture_webp", {{"source", 0}}}}}}}, {"EXT_texture_webp"});
   ASSERT_TRUE(r) << error_text(r);
@@ -74,7 +74,7 @@ TEST(TextureFormats, WebpSourceIsPreferredOverTheFallback) {
 TEST(TextureFormats, BasisuWarnsOnceAndDrawsTheFallbackSource) {
   const std::vector<std::uint8_t> png = png_rgba(1, 1, {0, 255, 0, 255});
   const json basisu = {{"KHR_texture_basisu", {{"source", 0}}}};
-  const SceneLoadResult r = load_textured(
+  const Loaded r = load_textured(
       {{{"uri", data_uri("application/octet-stream", kKtx2)}, {"mimeType", "image/ktx2"}}, {{"uri", data_uri("image/png", png)}}},
       {{{"source", 1}, {"extensions", basisu}}, {{"source", 1}, {"extensions", basisu}}}, {"KHR_texture_basisu"});
   ASSERT_TRUE(r) << error_text(r);
@@ -86,7 +86,7 @@ TEST(TextureFormats, BasisuWarnsOnceAndDrawsTheFallbackSource) {
 }
 
 TEST(TextureFormats, BasisuWithoutFallbackGetsTheChecker) {
-  const SceneLoadResult r = load_textured({{{"uri", data_uri("application/octet-stream", kKtx2)}}},
+  const Loaded r = load_textured({{{"uri", data_uri("application/octet-stream", kKtx2)}}},
                                           {{{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}}},
                                           {"KHR_texture_basisu"});
   ASSERT_TRUE(r) << error_text(r);

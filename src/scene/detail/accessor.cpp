@@ -268,8 +268,8 @@ float normalized_to_float(int component_type, std::int64_t v) {
   }
 }
 
-bool view_bytes(LoadContext& ctx, const tinygltf::Model& model, int view, const std::string& user,
-                std::span<const std::uint8_t>& out) {
+Result<std::span<const std::uint8_t>> view_bytes(const LoadContext& ctx, const tinygltf::Model& model, int view,
+                                                 const std::string& user) {
   if (view < 0 || static_cast<std::size_t>(view) >= model.bufferViews.size()) {
     return ctx.fail(user, "buffer view " + std::to_string(view) + " does not exist (" +
                               std::to_string(model.bufferViews.size()) + " buffer views)");
@@ -287,17 +287,17 @@ bool view_bytes(LoadContext& ctx, const tinygltf::Model& model, int view, const 
                                std::to_string(bv.buffer) + "] (" + std::to_string(data.size()) +
                                " bytes)");
   }
-  out = std::span<const std::uint8_t>(data.data() + bv.byteOffset, bv.byteLength);
-  return true;
+  return std::span<const std::uint8_t>(data.data() + bv.byteOffset, bv.byteLength);
 }
 
 namespace {
 
 // The accessor's elements inside its buffer view: sets out.data and out.stride.
-bool check_dense(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Accessor& acc,
-                 const std::string& where, const std::string& used, std::size_t elem, AccessorInfo& out) {
-  std::span<const std::uint8_t> bytes;
-  if (!view_bytes(ctx, model, acc.bufferView, where, bytes)) return false;
+Status check_dense(const LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Accessor& acc,
+                   const std::string& where, const std::string& used, std::size_t elem, AccessorInfo& out) {
+  const Result<std::span<const std::uint8_t>> viewed = view_bytes(ctx, model, acc.bufferView, where);
+  if (!viewed) return fail(viewed.error());
+  const std::span<const std::uint8_t> bytes = *viewed;
   const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
   const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : elem;
   if (stride < elem) {
@@ -317,12 +317,12 @@ bool check_dense(LoadContext& ctx, const tinygltf::Model& model, const tinygltf:
   }
   out.data = bytes.data() + acc.byteOffset;
   out.stride = stride;
-  return true;
+  return {};
 }
 
 // The sparse indices and values: inside their buffer views, indices below the accessor's count.
-bool check_sparse(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Accessor& acc,
-                  const std::string& where, const std::string& used, std::size_t elem) {
+Status check_sparse(const LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Accessor& acc,
+                    const std::string& where, const std::string& used, std::size_t elem) {
   const auto& sp = acc.sparse;
   const std::string swhere = where + ".sparse";
   if (sp.count < 1 || static_cast<std::size_t>(sp.count) > acc.count) {
@@ -336,24 +336,25 @@ bool check_sparse(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
                                              " must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT" + used);
   }
   const std::size_t isize = component_size(itype);
-  std::span<const std::uint8_t> ibytes, vbytes;
-  if (!view_bytes(ctx, model, sp.indices.bufferView, swhere + ".indices", ibytes)) return false;
-  if (!view_bytes(ctx, model, sp.values.bufferView, swhere + ".values", vbytes)) return false;
+  const auto ibytes = view_bytes(ctx, model, sp.indices.bufferView, swhere + ".indices");
+  if (!ibytes) return fail(ibytes.error());
+  const auto vbytes = view_bytes(ctx, model, sp.values.bufferView, swhere + ".values");
+  if (!vbytes) return fail(vbytes.error());
   if (sp.indices.byteOffset < 0 ||
-      !fits(static_cast<std::size_t>(sp.indices.byteOffset), n * isize, ibytes.size())) {
+      !fits(static_cast<std::size_t>(sp.indices.byteOffset), n * isize, ibytes->size())) {
     return ctx.fail(swhere + ".indices", std::to_string(n) + " indices at byteOffset " +
                                              std::to_string(sp.indices.byteOffset) +
                                              " run past the end of their buffer view (" +
-                                             std::to_string(ibytes.size()) + " bytes)" + used);
+                                             std::to_string(ibytes->size()) + " bytes)" + used);
   }
   if (sp.values.byteOffset < 0 ||
-      !fits(static_cast<std::size_t>(sp.values.byteOffset), n * elem, vbytes.size())) {
+      !fits(static_cast<std::size_t>(sp.values.byteOffset), n * elem, vbytes->size())) {
     return ctx.fail(swhere + ".values", std::to_string(n) + " values at byteOffset " +
                                             std::to_string(sp.values.byteOffset) +
                                             " run past the end of their buffer view (" +
-                                            std::to_string(vbytes.size()) + " bytes)" + used);
+                                            std::to_string(vbytes->size()) + " bytes)" + used);
   }
-  const std::uint8_t* ip = ibytes.data() + sp.indices.byteOffset;
+  const std::uint8_t* ip = ibytes->data() + sp.indices.byteOffset;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = load_index(ip + k * isize, itype);
     if (i >= acc.count) {
@@ -362,13 +363,13 @@ bool check_sparse(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
                                                std::to_string(acc.count) + used);
     }
   }
-  return true;
+  return {};
 }
 
 }  // namespace
 
-bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, AccessorUse use,
-                    const std::string& user, AccessorInfo& out) {
+Result<AccessorInfo> check_accessor(const LoadContext& ctx, const tinygltf::Model& model, int index, AccessorUse use,
+                                    const std::string& user) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
     return ctx.fail(user, "accessor " + std::to_string(index) + " does not exist (" +
                               std::to_string(model.accessors.size()) + " accessors)");
@@ -388,6 +389,7 @@ bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, A
   if (!format.empty()) return ctx.fail(where, format + used);
   if (acc.count == 0) return ctx.fail(where, "count is 0 (must be at least 1)" + used);
   const std::size_t elem = csize * static_cast<std::size_t>(comps);
+  AccessorInfo out;
   out.index = index;
   out.accessor = &acc;
   out.components = comps;
@@ -395,10 +397,12 @@ bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, A
   out.count = acc.count;
   out.data = nullptr;
   out.stride = elem;
-  if (acc.bufferView >= 0 && !check_dense(ctx, model, acc, where, used, elem, out)) return false;
+  if (acc.bufferView >= 0)
+    if (Status dense = check_dense(ctx, model, acc, where, used, elem, out); !dense) return fail(dense.error());
   // Without a buffer view the elements are zeros (then sparse substitution, if any).
-  if (acc.sparse.isSparse && !check_sparse(ctx, model, acc, where, used, elem)) return false;
-  return true;
+  if (acc.sparse.isSparse)
+    if (Status sparse = check_sparse(ctx, model, acc, where, used, elem); !sparse) return fail(sparse.error());
+  return out;
 }
 
 void decode_floats(const tinygltf::Model& model, const AccessorInfo& info, float* dst,

@@ -3,10 +3,10 @@
 // stride, offsets against the buffer view and buffer, sparse indices and values); the decode_*
 // functions then run without further checks.
 //
-//   AccessorInfo info;
-//   if (!check_accessor(ctx, model, prim.indices, AccessorUse::Indices, where, info)) return false;
-//   std::vector<std::uint32_t> idx(info.count);
-//   decode_indices(model, info, idx.data());
+//   Result<AccessorInfo> info = check_accessor(ctx, model, prim.indices, AccessorUse::Indices, where);
+//   if (!info) return fail(info.error());
+//   std::vector<std::uint32_t> idx(info->count);
+//   decode_indices(model, *info, idx.data());
 #pragma once
 
 #include "scene/detail/load_context.h"
@@ -38,12 +38,12 @@ struct AccessorInfo {
 };
 
 // Validates accessor `index` for `use`; `user` names what refers to it (for the error message).
-bool check_accessor(LoadContext& ctx, const tinygltf::Model& model, int index, AccessorUse use,
-                    const std::string& user, AccessorInfo& out);
+Result<AccessorInfo> check_accessor(const LoadContext& ctx, const tinygltf::Model& model, int index, AccessorUse use,
+                                    const std::string& user);
 
 // The bytes of buffer view `view`, bounds-checked against its buffer.
-bool view_bytes(LoadContext& ctx, const tinygltf::Model& model, int view, const std::string& user,
-                std::span<const std::uint8_t>& out);
+Result<std::span<const std::uint8_t>> view_bytes(const LoadContext& ctx, const tinygltf::Model& model, int view,
+                                                 const std::string& user);
 
 // Writes info.count elements of info.components floats each, `dst_components` apart (>=
 // components; the extra slots are left as they are), normalizing integers when the accessor says so

@@ -100,13 +100,13 @@ static std::optional<std::pair<long, long>> version_numbers(const std::string& t
 
 // glTF 2.0 only: a 1.0 file has another layout that tinygltf would half-read; a minVersion above 2.0
 // says the file needs features of a later 2.x that we do not know.
-bool Converter::asset() {
+Status Converter::asset() {
   const auto version = version_numbers(model_.asset.version);
   if (!version) return ctx_.fail("asset.version", "must be MAJOR.MINOR, got " + quoted(model_.asset.version));
   if (version->first != 2) {
     return ctx_.fail("asset.version", "glTF " + model_.asset.version + " is not supported (only 2.x)");
   }
-  if (model_.asset.minVersion.empty()) return true;
+  if (model_.asset.minVersion.empty()) return {};
   const auto min = version_numbers(model_.asset.minVersion);
   if (!min) return ctx_.fail("asset.minVersion", "must be MAJOR.MINOR, got " + quoted(model_.asset.minVersion));
   if (*min > std::pair<long, long>(2, 0)) {
@@ -115,10 +115,10 @@ bool Converter::asset() {
   if (*min > *version) {
     return ctx_.fail("asset.minVersion", model_.asset.minVersion + " is above asset.version " + model_.asset.version);
   }
-  return true;
+  return {};
 }
 
-bool Converter::extensions() {
+Status Converter::extensions() {
   scene_.stats.extensions_used = model_.extensionsUsed;
   scene_.stats.extensions_required = model_.extensionsRequired;
   for (const std::string& e : model_.extensionsRequired) {
@@ -132,10 +132,10 @@ bool Converter::extensions() {
     if (!supported_extensions().count(e) && e != "KHR_texture_basisu") ignored += (ignored.empty() ? "" : ", ") + e;
   }
   if (!ignored.empty()) ctx_.warn("extensionsUsed", "not supported, ignored: " + ignored);
-  return true;
+  return {};
 }
 
-bool Converter::images() {
+Status Converter::images() {
   scene_.images.reserve(model_.images.size());
   for (std::size_t i = 0; i < model_.images.size(); ++i) {
     tinygltf::Image& im = model_.images[i];
@@ -158,7 +158,7 @@ bool Converter::images() {
       scene_.images.push_back(fallback_image(std::move(name)));
     }
   }
-  return true;
+  return {};
 }
 
 int Converter::shared_fallback_image() {
@@ -169,8 +169,8 @@ int Converter::shared_fallback_image() {
   return fallback_index_;
 }
 
-bool Converter::sampler(int index, const std::string& user, Sampler& out) {
-  if (index < 0) return true;
+Status Converter::sampler(int index, const std::string& user, Sampler& out) {
+  if (index < 0) return {};
   if (static_cast<std::size_t>(index) >= model_.samplers.size()) {
     return ctx_.fail(user, "sampler " + std::to_string(index) + " does not exist (" +
                                std::to_string(model_.samplers.size()) + " samplers)");
@@ -190,18 +190,17 @@ bool Converter::sampler(int index, const std::string& user, Sampler& out) {
     if (auto f = to_filter(s.magFilter, false)) out.mag_filter = *f;
     else ctx_.warn(where, "magFilter " + std::to_string(s.magFilter) + " is not a filter; using the default");
   }
-  return true;
+  return {};
 }
 
-bool Converter::textures() {
+Status Converter::textures() {
   scene_.textures.reserve(model_.textures.size());
   for (std::size_t i = 0; i < model_.textures.size(); ++i) {
     const tinygltf::Texture& t = model_.textures[i];
     const std::string where = indexed("textures", i);
     Texture out;
     out.name = t.name.empty() ? where : t.name;
-    int source = t.source;
-    if (!texture_source_extensions(t, where, source)) return false;
+    const int source = texture_source(t, where);
     if (source < 0) {
       std::string exts;
       for (const auto& [k, v] : t.extensions) exts += (exts.empty() ? "" : ", ") + k;
@@ -214,19 +213,19 @@ bool Converter::textures() {
     } else {
       out.image = source;
     }
-    if (!sampler(t.sampler, where, out.sampler)) return false;
+    if (Status s = sampler(t.sampler, where, out.sampler); !s) return s;
     scene_.textures.push_back(std::move(out));
   }
-  return true;
+  return {};
 }
 
-bool Converter::finish() {
+Status Converter::finish() {
   SceneStats& s = scene_.stats;
   for (const DrawInstance& d : scene_.draws) {
     const Primitive& p = scene_.primitives[static_cast<std::size_t>(d.primitive)];
     s.triangles += p.triangle_count() * std::max<std::size_t>(1, d.instances.size());
     if (d.skin >= 0 || !d.instances.empty() || !d.weights.empty()) {
-      if (!deformed_scene_bounds(d)) return false;
+      if (Status bounded = deformed_scene_bounds(d); !bounded) return bounded;
       continue;
     }
     // World box of the local box's corners: exact for translation, scale and right-angle
@@ -259,13 +258,13 @@ bool Converter::finish() {
   s.draws = scene_.draws.size();
   s.lights = scene_.lights.size();
   s.cameras = scene_.cameras.size();
-  return true;
+  return {};
 }
 
 // A skinned, morphed or instanced draw's rest-pose bounds (scene/deform.h), checked like the rest.
-bool Converter::deformed_scene_bounds(const DrawInstance& d) {
+Status Converter::deformed_scene_bounds(const DrawInstance& d) {
   const Aabb box = deformed_bounds(scene_, d, scene_.node_world, {});
-  if (box.empty()) return true;
+  if (box.empty()) return {};
   for (int k = 0; k < 3; ++k) {
     if (!(std::abs(box.min[k]) <= kMaxWorldCoordinate) || !(std::abs(box.max[k]) <= kMaxWorldCoordinate)) {
       return ctx_.fail(indexed("nodes", static_cast<std::size_t>(std::max(d.node, 0))),
@@ -273,7 +272,7 @@ bool Converter::deformed_scene_bounds(const DrawInstance& d) {
     }
   }
   scene_.bounds.add(box);
-  return true;
+  return {};
 }
 
 SceneImage fallback_image(std::string name) {
@@ -296,8 +295,8 @@ SceneImage fallback_image(std::string name) {
   return img;
 }
 
-bool convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
-                   Scene& scene) {
+Status convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
+                     Scene& scene) {
   return Converter(ctx, model, image_warned, scene).run();
 }
 

@@ -4,9 +4,10 @@
 // textures, lights, cameras, bounds and statistics.
 //
 //   Scene scene;
-//   if (!convert_model(ctx, model, image_warned, scene)) return;  // ctx.error says why
+//   if (Status s = convert_model(ctx, model, image_warned, scene); !s) return s;
 #pragma once
 
+#include "base/error.h"
 #include "scene/detail/load_context.h"
 #include "scene/scene.h"
 #include "scene/detail/tinygltf_config.h"
@@ -17,8 +18,8 @@ namespace flythrough::detail {
 
 // `image_warned[i]` is true when image i was already reported (missing file, undecodable), so it
 // gets its fallback without a second warning. The model's pixel buffers are moved into the scene.
-bool convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
-                   Scene& scene);
+Status convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
+                     Scene& scene);
 
 // The stand-in for a missing image: 8x8 pixels, magenta and black in 2x2 cells.
 SceneImage fallback_image(std::string name);

@@ -42,10 +42,14 @@ std::size_t target_count(const tinygltf::Model& model, int mesh) {
 
 }  // namespace
 
-bool Converter::sampler_times(const tinygltf::AnimationSampler& s, const std::string& where, AnimationSampler& out) {
-  AccessorInfo info;
-  if (!check_accessor(ctx_, model_, s.input, AccessorUse::AnimationInput, where + ".input", info)) return false;
-  if (!ctx_.charge(info.count * sizeof(float), where + ".input", "animation key times")) return false;
+Status Converter::sampler_times(const tinygltf::AnimationSampler& s, const std::string& where, AnimationSampler& out) {
+  const Result<AccessorInfo> checked =
+      check_accessor(ctx_, model_, s.input, AccessorUse::AnimationInput, where + ".input");
+  if (!checked) return fail(checked.error());
+  const AccessorInfo& info = *checked;
+  if (Status charged = ctx_.charge(info.count * sizeof(float), where + ".input", "animation key times"); !charged) {
+    return charged;
+  }
   out.times.resize(info.count);
   decode_floats(model_, info, out.times.data(), 1);
   for (std::size_t k = 0; k < out.times.size(); ++k) {
@@ -58,19 +62,21 @@ bool Converter::sampler_times(const tinygltf::AnimationSampler& s, const std::st
                                              std::to_string(k - 1) + " (" + short_number(out.times[k - 1]) + ")");
     }
   }
-  return true;
+  return {};
 }
 
 // Decodes sampler `s` for a channel of `path`; `where` is "animations[i].samplers[j]".
-bool Converter::animation_sampler(const tinygltf::AnimationSampler& s, AnimationPath path, const std::string& where,
-                                  AnimationSampler& out) {
+Result<AnimationSampler> Converter::animation_sampler(const tinygltf::AnimationSampler& s, AnimationPath path,
+                                                     const std::string& where) {
+  AnimationSampler out;
   if (s.interpolation == "LINEAR" || s.interpolation.empty()) out.interpolation = Interpolation::Linear;
   else if (s.interpolation == "STEP") out.interpolation = Interpolation::Step;
   else if (s.interpolation == "CUBICSPLINE") out.interpolation = Interpolation::CubicSpline;
   else return ctx_.fail(where + ".interpolation", "must be LINEAR, STEP or CUBICSPLINE, got " + quoted(s.interpolation));
-  if (!sampler_times(s, where, out)) return false;
-  AccessorInfo info;
-  if (!check_accessor(ctx_, model_, s.output, output_use(path), where + ".output", info)) return false;
+  if (Status times = sampler_times(s, where, out); !times) return fail(std::move(times.error()));
+  const Result<AccessorInfo> checked = check_accessor(ctx_, model_, s.output, output_use(path), where + ".output");
+  if (!checked) return fail(checked.error());
+  const AccessorInfo& info = *checked;
   const std::size_t per_key = out.interpolation == Interpolation::CubicSpline ? 3 : 1;
   const std::size_t keys = out.times.size();
   const std::size_t elements = info.count * static_cast<std::size_t>(info.components);
@@ -88,20 +94,20 @@ bool Converter::animation_sampler(const tinygltf::AnimationSampler& s, Animation
                                               (per_key == 3 ? ": in-tangent, value, out-tangent per key)" : ")"));
     }
   }
-  if (!ctx_.charge(elements * sizeof(float), where + ".output", "animation values")) return false;
+  if (Status charged = ctx_.charge(elements * sizeof(float), where + ".output", "animation values"); !charged) {
+    return fail(std::move(charged.error()));
+  }
   out.values.resize(elements);
   decode_floats(model_, info, out.values.data(), info.components);
   // The node rule (convert_nodes.cpp): a transform entry past 1e15 leaves no precision to draw with.
   for (float v : out.values)
     if (!(std::abs(v) <= 1e15f))
       return ctx_.fail(where + ".output", "has a value of " + short_number(v) + " (not finite, or past the limit of 1e15)");
-  return true;
+  return out;
 }
 
-// False on an error; `keep` false (with a warning) for a channel that is dropped.
-bool Converter::check_channel(const tinygltf::AnimationChannel& c, std::size_t a, const std::string& where,
-                              bool& keep) {
-  keep = false;
+// Whether to keep the channel: false (with a warning) for a channel that is dropped.
+Result<bool> Converter::check_channel(const tinygltf::AnimationChannel& c, std::size_t a, const std::string& where) {
   const tinygltf::Animation& anim = model_.animations[a];
   if (c.sampler < 0 || static_cast<std::size_t>(c.sampler) >= anim.samplers.size()) {
     return ctx_.fail(where + ".sampler", "sampler " + std::to_string(c.sampler) + " does not exist (" +
@@ -113,7 +119,7 @@ bool Converter::check_channel(const tinygltf::AnimationChannel& c, std::size_t a
     const bool declared = std::find(used.begin(), used.end(), "KHR_animation_pointer") != used.end();
     if (!warned_pointer_ && !declared) ctx_.warn(where, "KHR_animation_pointer is not supported; its channels are ignored");
     warned_pointer_ = true;
-    return true;
+    return false;
   }
   if (!to_path(c.target_path)) {
     return ctx_.fail(where + ".target.path", "must be translation, rotation, scale or weights, got " + quoted(c.target_path));
@@ -125,13 +131,12 @@ bool Converter::check_channel(const tinygltf::AnimationChannel& c, std::size_t a
   if (!model_.nodes[static_cast<std::size_t>(c.target_node)].matrix.empty()) {
     ctx_.warn(where, "targets nodes[" + std::to_string(c.target_node) +
                          "], which has a matrix (glTF forbids animating it); channel ignored");
-    return true;
+    return false;
   }
-  keep = true;
   return true;
 }
 
-bool Converter::animation(std::size_t a) {
+Status Converter::animation(std::size_t a) {
   const tinygltf::Animation& anim = model_.animations[a];
   const std::string where = indexed("animations", a);
   Animation out;
@@ -141,17 +146,18 @@ bool Converter::animation(std::size_t a) {
   for (std::size_t k = 0; k < anim.channels.size(); ++k) {
     const tinygltf::AnimationChannel& c = anim.channels[k];
     const std::string cwhere = where + ".channels[" + std::to_string(k) + "]";
-    bool keep = false;
-    if (!check_channel(c, a, cwhere, keep)) return false;
-    if (!keep) continue;
+    const Result<bool> keep = check_channel(c, a, cwhere);
+    if (!keep) return fail(keep.error());
+    if (!*keep) continue;
     const AnimationPath path = *to_path(c.target_path);
     const std::size_t j = static_cast<std::size_t>(c.sampler);
     int& mapped = sampler_map[j * 4 + static_cast<std::size_t>(path)];
     if (mapped < 0) {
-      AnimationSampler sampler;
-      if (!animation_sampler(anim.samplers[j], path, where + ".samplers[" + std::to_string(j) + "]", sampler)) return false;
+      const std::string swhere = where + ".samplers[" + std::to_string(j) + "]";
+      Result<AnimationSampler> sampler = animation_sampler(anim.samplers[j], path, swhere);
+      if (!sampler) return fail(std::move(sampler.error()));
       mapped = static_cast<int>(out.samplers.size());
-      out.samplers.push_back(std::move(sampler));
+      out.samplers.push_back(std::move(*sampler));
     }
     const AnimationSampler& sampler = out.samplers[static_cast<std::size_t>(mapped)];
     const int node = c.target_node;
@@ -170,15 +176,15 @@ bool Converter::animation(std::size_t a) {
     out.channels.push_back({mapped, node, path});
   }
   scene_.animations.push_back(std::move(out));
-  return true;
+  return {};
 }
 
-bool Converter::animations() {
+Status Converter::animations() {
   scene_.animations.reserve(model_.animations.size());
   for (std::size_t a = 0; a < model_.animations.size(); ++a)
-    if (!animation(a)) return false;
+    if (Status s = animation(a); !s) return s;
   scene_.stats.animations = scene_.animations.size();
-  return true;
+  return {};
 }
 
 }  // namespace flythrough::detail

@@ -59,15 +59,15 @@ void Converter::ext_color(const tinygltf::Value& ext, const char* key, double hi
 }
 
 // A textureInfo object at `key` (index, texCoord, KHR_texture_transform), read like the core slots.
-bool Converter::ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where,
+Status Converter::ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where,
                             TextureSlot& out, float* scale) {
   const tinygltf::Value* v = member(ext, key);
-  if (v == nullptr) return true;
+  if (v == nullptr) return {};
   const std::string twhere = where + "." + key;
   const std::optional<int> index = integer(member(*v, "index"));
   if (!v->IsObject() || !index || *index < 0) {
     ctx_.warn(twhere, "must be an object with an index >= 0; ignored");
-    return true;
+    return {};
   }
   tinygltf::TextureInfo info;
   info.index = *index;
@@ -82,52 +82,46 @@ bool Converter::ext_texture(const tinygltf::Value& ext, const char* key, const s
   return slot(info, twhere, out);
 }
 
-bool Converter::clearcoat(const tinygltf::Value& x, const std::string& w, Material& out) {
+Status Converter::clearcoat(const tinygltf::Value& x, const std::string& w, Material& out) {
   Clearcoat c;
   ext_number(x, "clearcoatFactor", 0, 1, w, c.factor);
   ext_number(x, "clearcoatRoughnessFactor", 0, 1, w, c.roughness);
-  if (!ext_texture(x, "clearcoatTexture", w, c.texture) ||
-      !ext_texture(x, "clearcoatRoughnessTexture", w, c.roughness_texture) ||
-      !ext_texture(x, "clearcoatNormalTexture", w, c.normal_texture, &c.normal_scale)) {
-    return false;
-  }
+  if (Status s = ext_texture(x, "clearcoatTexture", w, c.texture); !s) return s;
+  if (Status s = ext_texture(x, "clearcoatRoughnessTexture", w, c.roughness_texture); !s) return s;
+  if (Status s = ext_texture(x, "clearcoatNormalTexture", w, c.normal_texture, &c.normal_scale); !s) return s;
   out.clearcoat = c;
-  return true;
+  return {};
 }
 
-bool Converter::specular(const tinygltf::Value& x, const std::string& w, Material& out) {
-  Specular s;
-  ext_number(x, "specularFactor", 0, 1, w, s.factor);
-  ext_color(x, "specularColorFactor", kMaxOpenFactor, w, s.color);
-  if (!ext_texture(x, "specularTexture", w, s.texture) ||
-      !ext_texture(x, "specularColorTexture", w, s.color_texture)) {
-    return false;
-  }
-  out.specular = s;
-  return true;
+Status Converter::specular(const tinygltf::Value& x, const std::string& w, Material& out) {
+  Specular sp;
+  ext_number(x, "specularFactor", 0, 1, w, sp.factor);
+  ext_color(x, "specularColorFactor", kMaxOpenFactor, w, sp.color);
+  if (Status s = ext_texture(x, "specularTexture", w, sp.texture); !s) return s;
+  if (Status s = ext_texture(x, "specularColorTexture", w, sp.color_texture); !s) return s;
+  out.specular = sp;
+  return {};
 }
 
-bool Converter::sheen(const tinygltf::Value& x, const std::string& w, Material& out) {
-  Sheen s;
-  ext_color(x, "sheenColorFactor", 1, w, s.color);
-  ext_number(x, "sheenRoughnessFactor", 0, 1, w, s.roughness);
-  if (!ext_texture(x, "sheenColorTexture", w, s.color_texture) ||
-      !ext_texture(x, "sheenRoughnessTexture", w, s.roughness_texture)) {
-    return false;
-  }
-  out.sheen = s;
-  return true;
+Status Converter::sheen(const tinygltf::Value& x, const std::string& w, Material& out) {
+  Sheen sh;
+  ext_color(x, "sheenColorFactor", 1, w, sh.color);
+  ext_number(x, "sheenRoughnessFactor", 0, 1, w, sh.roughness);
+  if (Status s = ext_texture(x, "sheenColorTexture", w, sh.color_texture); !s) return s;
+  if (Status s = ext_texture(x, "sheenRoughnessTexture", w, sh.roughness_texture); !s) return s;
+  out.sheen = sh;
+  return {};
 }
 
-bool Converter::transmission(const tinygltf::Value& x, const std::string& w, Material& out) {
+Status Converter::transmission(const tinygltf::Value& x, const std::string& w, Material& out) {
   Transmission t;
   ext_number(x, "transmissionFactor", 0, 1, w, t.factor);
-  if (!ext_texture(x, "transmissionTexture", w, t.texture)) return false;
+  if (Status s = ext_texture(x, "transmissionTexture", w, t.texture); !s) return s;
   out.transmission = t;
-  return true;
+  return {};
 }
 
-bool Converter::volume(const tinygltf::Value& x, const std::string& w, Material& out) {
+Status Converter::volume(const tinygltf::Value& x, const std::string& w, Material& out) {
   Volume v;
   ext_number(x, "thicknessFactor", 0, kMaxOpenFactor, w, v.thickness);
   ext_color(x, "attenuationColor", 1, w, v.attenuation_color);
@@ -137,36 +131,34 @@ bool Converter::volume(const tinygltf::Value& x, const std::string& w, Material&
     ext_number(x, "attenuationDistance", 1e-6, kInf, w, d);
     v.attenuation_distance = d;
   }
-  if (!ext_texture(x, "thicknessTexture", w, v.thickness_texture)) return false;
+  if (Status s = ext_texture(x, "thicknessTexture", w, v.thickness_texture); !s) return s;
   out.volume = v;
-  return true;
+  return {};
 }
 
-bool Converter::iridescence(const tinygltf::Value& x, const std::string& w, Material& out) {
+Status Converter::iridescence(const tinygltf::Value& x, const std::string& w, Material& out) {
   Iridescence i;
   ext_number(x, "iridescenceFactor", 0, 1, w, i.factor);
   ext_number(x, "iridescenceIor", 1, kMaxOpenFactor, w, i.ior);
   ext_number(x, "iridescenceThicknessMinimum", 0, kMaxOpenFactor, w, i.thickness_min);
   ext_number(x, "iridescenceThicknessMaximum", 0, kMaxOpenFactor, w, i.thickness_max);
-  if (!ext_texture(x, "iridescenceTexture", w, i.texture) ||
-      !ext_texture(x, "iridescenceThicknessTexture", w, i.thickness_texture)) {
-    return false;
-  }
+  if (Status s = ext_texture(x, "iridescenceTexture", w, i.texture); !s) return s;
+  if (Status s = ext_texture(x, "iridescenceThicknessTexture", w, i.thickness_texture); !s) return s;
   out.iridescence = i;
-  return true;
+  return {};
 }
 
-bool Converter::anisotropy(const tinygltf::Value& x, const std::string& w, Material& out) {
+Status Converter::anisotropy(const tinygltf::Value& x, const std::string& w, Material& out) {
   Anisotropy a;
   ext_number(x, "anisotropyStrength", 0, 1, w, a.strength);
   ext_number(x, "anisotropyRotation", -kMaxOpenFactor, kMaxOpenFactor, w, a.rotation);
-  if (!ext_texture(x, "anisotropyTexture", w, a.texture)) return false;
+  if (Status s = ext_texture(x, "anisotropyTexture", w, a.texture); !s) return s;
   out.anisotropy = a;
-  return true;
+  return {};
 }
 
-bool Converter::material_extensions(const tinygltf::Material& m, const std::string& where, Material& out) {
-  using Reader = bool (Converter::*)(const tinygltf::Value&, const std::string&, Material&);
+Status Converter::material_extensions(const tinygltf::Material& m, const std::string& where, Material& out) {
+  using Reader = Status (Converter::*)(const tinygltf::Value&, const std::string&, Material&);
   struct Known {
     const char* name;
     Reader read;
@@ -185,7 +177,7 @@ bool Converter::material_extensions(const tinygltf::Material& m, const std::stri
       ctx_.warn(w, "must be an object; ignored");
       continue;
     }
-    if (!(this->*k.read)(it->second, w, out)) return false;
+    if (Status s = (this->*k.read)(it->second, w, out); !s) return s;
   }
   if (const auto it = m.extensions.find("KHR_materials_ior"); it != m.extensions.end()) {
     const std::string w = where + ".extensions.KHR_materials_ior";
@@ -195,7 +187,7 @@ bool Converter::material_extensions(const tinygltf::Material& m, const std::stri
     if (ior && *ior == 0.0) out.ior = 0.0f;
     else ext_number(it->second, "ior", 1, kMaxOpenFactor, w, out.ior);
   }
-  return true;
+  return {};
 }
 
 }  // namespace flythrough::detail

@@ -12,8 +12,8 @@ constexpr double kMaxTextureTransform = 1e6;
 }  // namespace
 
 template <typename Info>
-bool Converter::slot(const Info& info, const std::string& where, TextureSlot& out) {
-  if (info.index < 0) return true;
+Status Converter::slot(const Info& info, const std::string& where, TextureSlot& out) {
+  if (info.index < 0) return {};
   if (static_cast<std::size_t>(info.index) >= model_.textures.size()) {
     return ctx_.fail(where, "texture " + std::to_string(info.index) + " does not exist (" +
                                 std::to_string(model_.textures.size()) + " textures)");
@@ -55,11 +55,11 @@ bool Converter::slot(const Info& info, const std::string& where, TextureSlot& ou
     ctx_.warn(where, "uses TEXCOORD_" + std::to_string(out.texcoord) + "; only sets 0 and 1 are supported, texture ignored");
     out = TextureSlot{};
   }
-  return true;
+  return {};
 }
 
-bool Converter::factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst) {
-  if (v.empty()) return true;  // default
+Status Converter::factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst) {
+  if (v.empty()) return {};  // default
   if (v.size() != n) {
     return ctx_.fail(where, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(n));
   }
@@ -71,10 +71,25 @@ bool Converter::factors(const std::vector<double>& v, std::size_t n, const std::
     dst[i] = static_cast<float>(c);
   }
   if (clamped) ctx_.warn(where, "values outside [0, 1] clamped to that range");
-  return true;
+  return {};
 }
 
-bool Converter::materials() {
+// The five texture slots of the core material, in the order their errors are looked for.
+Status Converter::core_slots(const tinygltf::Material& m, const std::string& where, Material& out) {
+  const std::string pbr = where + ".pbrMetallicRoughness";
+  if (Status s = slot(m.pbrMetallicRoughness.baseColorTexture, pbr + ".baseColorTexture", out.base_color_texture); !s)
+    return s;
+  if (Status s = slot(m.pbrMetallicRoughness.metallicRoughnessTexture, pbr + ".metallicRoughnessTexture",
+                      out.metallic_roughness_texture);
+      !s) {
+    return s;
+  }
+  if (Status s = slot(m.normalTexture, where + ".normalTexture", out.normal_texture); !s) return s;
+  if (Status s = slot(m.occlusionTexture, where + ".occlusionTexture", out.occlusion_texture); !s) return s;
+  return slot(m.emissiveTexture, where + ".emissiveTexture", out.emissive_texture);
+}
+
+Status Converter::materials() {
   scene_.materials.reserve(model_.materials.size() + 1);
   for (std::size_t i = 0; i < model_.materials.size(); ++i) {
     const tinygltf::Material& m = model_.materials[i];
@@ -82,10 +97,12 @@ bool Converter::materials() {
     const std::string pbr = where + ".pbrMetallicRoughness";
     Material out;
     out.name = m.name.empty() ? where : m.name;
-    if (!factors(m.pbrMetallicRoughness.baseColorFactor, 4, pbr + ".baseColorFactor", &out.base_color_factor.x) ||
-        !factors(m.emissiveFactor, 3, where + ".emissiveFactor", &out.emissive_factor.x)) {
-      return false;
+    if (Status s = factors(m.pbrMetallicRoughness.baseColorFactor, 4, pbr + ".baseColorFactor",
+                           &out.base_color_factor.x);
+        !s) {
+      return s;
     }
+    if (Status s = factors(m.emissiveFactor, 3, where + ".emissiveFactor", &out.emissive_factor.x); !s) return s;
     out.metallic_factor = static_cast<float>(m.pbrMetallicRoughness.metallicFactor);
     out.roughness_factor = static_cast<float>(m.pbrMetallicRoughness.roughnessFactor);
     out.normal_scale = static_cast<float>(m.normalTexture.scale);
@@ -96,14 +113,7 @@ bool Converter::materials() {
     else if (m.alphaMode == "MASK") out.alpha_mode = AlphaMode::Mask;
     else if (m.alphaMode == "BLEND") out.alpha_mode = AlphaMode::Blend;
     else ctx_.warn(where, "alphaMode '" + m.alphaMode + "' is not OPAQUE, MASK or BLEND; using OPAQUE");
-    if (!slot(m.pbrMetallicRoughness.baseColorTexture, pbr + ".baseColorTexture", out.base_color_texture) ||
-        !slot(m.pbrMetallicRoughness.metallicRoughnessTexture, pbr + ".metallicRoughnessTexture",
-              out.metallic_roughness_texture) ||
-        !slot(m.normalTexture, where + ".normalTexture", out.normal_texture) ||
-        !slot(m.occlusionTexture, where + ".occlusionTexture", out.occlusion_texture) ||
-        !slot(m.emissiveTexture, where + ".emissiveTexture", out.emissive_texture)) {
-      return false;
-    }
+    if (Status s = core_slots(m, where, out); !s) return s;
     const auto es = m.extensions.find("KHR_materials_emissive_strength");
     if (es != m.extensions.end()) {
       const std::optional<double> s = number(member(es->second, "emissiveStrength"));
@@ -112,10 +122,10 @@ bool Converter::materials() {
         ctx_.warn(where, "KHR_materials_emissive_strength.emissiveStrength must be a number >= 0; ignored");
     }
     out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
-    if (!material_extensions(m, where, out)) return false;
+    if (Status s = material_extensions(m, where, out); !s) return s;
     scene_.materials.push_back(std::move(out));
   }
-  return true;
+  return {};
 }
 
 int Converter::default_material() {

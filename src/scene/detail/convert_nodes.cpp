@@ -9,17 +9,17 @@
 
 namespace flythrough::detail {
 
-bool Converter::local_matrix(std::size_t i, glm::dmat4& out) {
+Result<glm::dmat4> Converter::local_matrix(std::size_t i) {
   const tinygltf::Node& n = model_.nodes[i];
   const std::string where = indexed("nodes", i);
   if (!n.matrix.empty()) {
     if (n.matrix.size() != 16) {
       return ctx_.fail(where, "matrix has " + std::to_string(n.matrix.size()) + " values, expected 16");
     }
-    out = glm::make_mat4(n.matrix.data());  // glTF stores column-major, as glm does
+    const glm::dmat4 out = glm::make_mat4(n.matrix.data());  // glTF stores column-major, as glm does
     scene_.nodes[i].has_matrix = true;
     scene_.nodes[i].matrix = out;
-    return true;
+    return out;
   }
   glm::dvec3 t(0), s(1);
   glm::dquat q(1, 0, 0, 0);
@@ -42,18 +42,17 @@ bool Converter::local_matrix(std::size_t i, glm::dmat4& out) {
     if (n.scale.size() != 3) return ctx_.fail(where, "scale must have 3 values");
     s = glm::dvec3(n.scale[0], n.scale[1], n.scale[2]);
   }
-  out = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), s);
   SceneNode& node = scene_.nodes[i];
   node.translation = t;
   node.rotation = q;
   node.scale = s;
-  return true;
+  return glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(q) * glm::scale(glm::dmat4(1.0), s);
 }
 
 // parent[i]: the node listing node i as a child, or -1; fails on bad, self or second parents.
-bool Converter::link_parents(std::vector<int>& parent) {
+Result<std::vector<int>> Converter::link_parents() {
   const std::size_t n = model_.nodes.size();
-  parent.assign(n, -1);
+  std::vector<int> parent(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     const std::vector<int>& children = model_.nodes[i].children;
     for (std::size_t k = 0; k < children.size(); ++k) {
@@ -73,10 +72,10 @@ bool Converter::link_parents(std::vector<int>& parent) {
       parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
     }
   }
-  return true;
+  return parent;
 }
 
-bool Converter::check_acyclic(const std::vector<int>& parent) {
+Status Converter::check_acyclic(const std::vector<int>& parent) {
   const std::size_t n = model_.nodes.size();
   // With single parents, a cycle is a parent chain that never reaches a root. Walk each chain
   // once (iteratively), marking nodes known to reach a root.
@@ -101,12 +100,13 @@ bool Converter::check_acyclic(const std::vector<int>& parent) {
     }
     for (std::size_t w : walk) state[w] = 2;
   }
-  return true;
+  return {};
 }
 
 // The root nodes to draw: the chosen scene's, or every root when the file has no scenes.
-bool Converter::choose_roots(const std::vector<int>& parent, std::vector<int>& roots) {
+Result<std::vector<int>> Converter::choose_roots(const std::vector<int>& parent) {
   const std::size_t n = model_.nodes.size();
+  std::vector<int> roots;
   const int scene_count = static_cast<int>(model_.scenes.size());
   scene_.scene_count = scene_count;
   const int requested = ctx_.options.scene_index;
@@ -140,10 +140,10 @@ bool Converter::choose_roots(const std::vector<int>& parent, std::vector<int>& r
       roots.push_back(r);
     }
   }
-  return true;
+  return roots;
 }
 
-bool Converter::walk_nodes(const std::vector<int>& roots) {
+Status Converter::walk_nodes(const std::vector<int>& roots) {
   const std::size_t n = model_.nodes.size();
   // Depth-first, iteratively (hierarchies may be arbitrarily deep): world = parent world * local.
   mesh_map_.assign(model_.meshes.size(), kNotConverted);
@@ -156,26 +156,28 @@ bool Converter::walk_nodes(const std::vector<int>& roots) {
                        "lists nodes[" + std::to_string(r) + "] more than once");
     }
     reached[static_cast<std::size_t>(r)] = 1;
-    if (!local_matrix(static_cast<std::size_t>(r), world[static_cast<std::size_t>(r)])) return false;
+    const Result<glm::dmat4> local = local_matrix(static_cast<std::size_t>(r));
+    if (!local) return fail(local.error());
+    world[static_cast<std::size_t>(r)] = *local;
   }
   while (!stack.empty()) {
     const std::size_t i = static_cast<std::size_t>(stack.back());
     stack.pop_back();
     ++scene_.stats.nodes;
     if (!finite(world[i])) return ctx_.fail(indexed("nodes", i), "world transform is not finite");
-    if (!visit(i, world[i])) return false;
+    if (Status s = visit(i, world[i]); !s) return s;
     scene_.nodes[i].reached = true;  // visit() has set node_world[i]
     const std::vector<int>& children = model_.nodes[i].children;
     for (auto it = children.rbegin(); it != children.rend(); ++it) {
       const std::size_t c = static_cast<std::size_t>(*it);
       reached[c] = 1;
-      glm::dmat4 local;
-      if (!local_matrix(c, local)) return false;
-      world[c] = world[i] * local;
+      const Result<glm::dmat4> local = local_matrix(c);
+      if (!local) return fail(local.error());
+      world[c] = world[i] * *local;
       stack.push_back(*it);
     }
   }
-  return true;
+  return {};
 }
 
 // Scene::nodes before the walk fills their transforms: names, links and meshes.
@@ -193,17 +195,19 @@ void Converter::record_nodes(const std::vector<int>& parent) {
   }
 }
 
-bool Converter::hierarchy() {
-  std::vector<int> parent;
-  std::vector<int> roots;
-  if (!link_parents(parent) || !check_acyclic(parent) || !choose_roots(parent, roots)) return false;
-  record_nodes(parent);  // also the rest pose's node_world, identity until the walk reaches a node
+Status Converter::hierarchy() {
+  const Result<std::vector<int>> parent = link_parents();
+  if (!parent) return fail(parent.error());
+  if (Status s = check_acyclic(*parent); !s) return s;
+  const Result<std::vector<int>> roots = choose_roots(*parent);
+  if (!roots) return fail(roots.error());
+  record_nodes(*parent);  // also the rest pose's node_world, identity until the walk reaches a node
   visited_.assign(model_.nodes.size(), 0);
-  scene_.root_nodes = roots;
-  return walk_nodes(roots);
+  scene_.root_nodes = *roots;
+  return walk_nodes(*roots);
 }
 
-bool Converter::visit(std::size_t i, const glm::dmat4& world) {
+Status Converter::visit(std::size_t i, const glm::dmat4& world) {
   const tinygltf::Node& node = model_.nodes[i];
   const std::string where = indexed("nodes", i);
   scene_.node_world[i] = glm::mat4(world);
@@ -222,12 +226,12 @@ bool Converter::visit(std::size_t i, const glm::dmat4& world) {
       return ctx_.fail(where + ".mesh", "mesh " + std::to_string(node.mesh) + " does not exist (" +
                                             std::to_string(model_.meshes.size()) + " meshes)");
     }
-    int mesh = -1;
-    if (!convert_mesh(static_cast<std::size_t>(node.mesh), mesh)) return false;
+    const Result<int> mesh = convert_mesh(static_cast<std::size_t>(node.mesh));
+    if (!mesh) return fail(mesh.error());
     const bool flips = glm::determinant(world) < 0;
-    std::vector<glm::mat4> instances;
-    if (!node_instances(i, instances)) return false;
-    const Mesh& converted = scene_.meshes[static_cast<std::size_t>(mesh)];
+    const Result<std::vector<glm::mat4>> instances = node_instances(i);
+    if (!instances) return fail(instances.error());
+    const Mesh& converted = scene_.meshes[static_cast<std::size_t>(*mesh)];
     for (int p : converted.primitives) {
       DrawInstance d;
       d.primitive = p;
@@ -235,18 +239,19 @@ bool Converter::visit(std::size_t i, const glm::dmat4& world) {
       d.node_name = node.name;
       d.world = glm::mat4(world);
       d.flips_winding = flips;
-      d.instances = instances;
-      if (!deform_draw(i, converted, d)) return false;
+      d.instances = *instances;
+      if (Status s = deform_draw(i, converted, d); !s) return s;
       scene_.draws.push_back(std::move(d));
     }
   }
-  if (node.camera >= 0 && !camera(i, world)) return false;
+  if (node.camera >= 0)
+    if (Status s = camera(i, world); !s) return s;
   const auto lp = node.extensions.find("KHR_lights_punctual");
-  if (lp != node.extensions.end() && !light(i, lp->second, world)) return false;
-  return true;
+  if (lp != node.extensions.end()) return light(i, lp->second, world);
+  return {};
 }
 
-bool Converter::camera(std::size_t i, const glm::dmat4& world) {
+Status Converter::camera(std::size_t i, const glm::dmat4& world) {
   const tinygltf::Node& node = model_.nodes[i];
   const std::string where = indexed("nodes", i) + ".camera";
   if (static_cast<std::size_t>(node.camera) >= model_.cameras.size()) {
@@ -270,7 +275,7 @@ bool Converter::camera(std::size_t i, const glm::dmat4& world) {
     out.zfar = static_cast<float>(c.orthographic.zfar);
   } else {
     ctx_.warn(indexed("cameras", static_cast<std::size_t>(node.camera)), "type '" + c.type + "' is not supported; camera ignored");
-    return true;
+    return {};
   }
   out.world = glm::mat4(world);
   out.position = glm::vec3(world[3]);
@@ -279,10 +284,10 @@ bool Converter::camera(std::size_t i, const glm::dmat4& world) {
   const glm::dvec3 up = basis * glm::dvec3(0, 1, 0);
   out.up = unit_or(up - glm::dvec3(out.forward) * glm::dot(up, glm::dvec3(out.forward)), glm::vec3(0, 1, 0));
   scene_.cameras.push_back(std::move(out));
-  return true;
+  return {};
 }
 
-bool Converter::light(std::size_t i, const tinygltf::Value& ext, const glm::dmat4& world) {
+Status Converter::light(std::size_t i, const tinygltf::Value& ext, const glm::dmat4& world) {
   const std::string where = indexed("nodes", i) + ".extensions.KHR_lights_punctual";
   const std::optional<int> index = integer(member(ext, "light"));
   if (!index) return ctx_.fail(where, "light must be an integer index");
@@ -300,7 +305,7 @@ bool Converter::light(std::size_t i, const tinygltf::Value& ext, const glm::dmat
   else if (l.type == "directional") out.type = Light::Type::Directional;
   else {
     ctx_.warn(lwhere, "type '" + l.type + "' is not point, spot or directional; light ignored");
-    return true;
+    return {};
   }
   if (l.color.size() == 3) out.color = glm::vec3(l.color[0], l.color[1], l.color[2]);
   else if (!l.color.empty()) ctx_.warn(lwhere, "color must have 3 values; using white");
@@ -311,6 +316,6 @@ bool Converter::light(std::size_t i, const tinygltf::Value& ext, const glm::dmat
   out.position = glm::vec3(world[3]);
   out.direction = unit_or(glm::dmat3(world) * glm::dvec3(0, 0, -1), glm::vec3(0, 0, -1));
   scene_.lights.push_back(std::move(out));
-  return true;
+  return {};
 }
 }  // namespace flythrough::detail

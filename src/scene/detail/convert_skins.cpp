@@ -27,24 +27,27 @@ constexpr float kWeightSumTolerance = 0.02f;
 
 }  // namespace
 
-// Reads `accessor` for `use` as `components` floats per element into `out`; `count` 0 = any count.
-bool Converter::read_floats(int accessor, AccessorUse use, const std::string& user, std::size_t count,
-                            int components, std::vector<float>& out) {
-  AccessorInfo info;
-  if (!check_accessor(ctx_, model_, accessor, use, user, info)) return false;
+// Reads `accessor` for `use` as `components` floats per element; `count` 0 = any count.
+Result<std::vector<float>> Converter::read_floats(int accessor, AccessorUse use, const std::string& user,
+                                                  std::size_t count, int components) {
+  const Result<AccessorInfo> checked = check_accessor(ctx_, model_, accessor, use, user);
+  if (!checked) return fail(checked.error());
+  const AccessorInfo& info = *checked;
   if (count != 0 && info.count != count) {
     return ctx_.fail(user, "has " + std::to_string(info.count) + " elements, expected " + std::to_string(count));
   }
-  if (!ctx_.charge(info.count * static_cast<std::size_t>(components) * sizeof(float), user, "decoded accessor")) {
-    return false;
+  if (Status charged = ctx_.charge(info.count * static_cast<std::size_t>(components) * sizeof(float), user,
+                                   "decoded accessor");
+      !charged) {
+    return fail(std::move(charged.error()));
   }
-  out.assign(info.count * static_cast<std::size_t>(components), 0.0f);
+  std::vector<float> out(info.count * static_cast<std::size_t>(components), 0.0f);
   decode_floats(model_, info, out.data(), components);
-  return true;
+  return out;
 }
 
 // Renormalizes the 8 weights of each vertex (rules at the top of the file).
-bool Converter::normalize_weights(const std::string& where, Primitive& prim) {
+Status Converter::normalize_weights(const std::string& where, Primitive& prim) {
   const std::size_t n = prim.weights0.size();
   const bool two = !prim.weights1.empty();
   std::size_t off = 0, zero = 0;
@@ -86,10 +89,10 @@ bool Converter::normalize_weights(const std::string& where, Primitive& prim) {
     ctx_.warn(where, std::to_string(zero) + " of " + std::to_string(n) +
                          " vertices have all skin weights 0; bound to their first joint");
   }
-  return true;
+  return {};
 }
 
-bool Converter::skin_attributes(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
+Status Converter::skin_attributes(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
                                 const DracoGeometry* draco, Primitive& prim) {
   for (int set = 0; set < 2; ++set) {
     const std::string joints = "JOINTS_" + std::to_string(set), weights = "WEIGHTS_" + std::to_string(set);
@@ -103,18 +106,19 @@ bool Converter::skin_attributes(const tinygltf::Primitive& tp, const std::string
     if (set == 1 && prim.joints0.empty()) return ctx_.fail(where + ".attributes", "has JOINTS_1 without JOINTS_0");
     std::vector<glm::vec4> j;
     std::vector<glm::vec4>& w = set == 0 ? prim.weights0 : prim.weights1;
-    if (!read_attribute(tp, joints.c_str(), AccessorUse::Joints, vertex_count, where, j, draco) ||
-        !read_attribute(tp, weights.c_str(), AccessorUse::Weights, vertex_count, where, w, draco)) {
-      return false;
+    if (Status s = read_attribute(tp, joints.c_str(), AccessorUse::Joints, vertex_count, where, j, draco); !s) return s;
+    if (Status s = read_attribute(tp, weights.c_str(), AccessorUse::Weights, vertex_count, where, w, draco); !s) {
+      return s;
     }
     std::vector<glm::u16vec4>& out = set == 0 ? prim.joints0 : prim.joints1;
     out.resize(j.size());
     for (std::size_t v = 0; v < j.size(); ++v) out[v] = glm::u16vec4(glm::clamp(j[v], 0.0f, 65535.0f));
   }
-  return prim.joints0.empty() || normalize_weights(where, prim);
+  if (prim.joints0.empty()) return {};
+  return normalize_weights(where, prim);
 }
 
-bool Converter::morph_targets(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
+Status Converter::morph_targets(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
                               Primitive& prim) {
   prim.targets.resize(tp.targets.size());
   for (std::size_t t = 0; t < tp.targets.size(); ++t) {
@@ -126,8 +130,9 @@ bool Converter::morph_targets(const tinygltf::Primitive& tp, const std::string& 
                                                         : nullptr;
       if (dst == nullptr) continue;  // TEXCOORD_n / COLOR_n targets: not drawn
       const std::string user = where + ".targets[" + std::to_string(t) + "]." + name;
-      std::vector<float> values;
-      if (!read_floats(accessor, AccessorUse::MorphDelta, user, 0, 3, values)) return false;
+      const Result<std::vector<float>> read = read_floats(accessor, AccessorUse::MorphDelta, user, 0, 3);
+      if (!read) return fail(read.error());
+      const std::vector<float>& values = *read;
       if (values.size() / 3 != vertex_count) {
         return ctx_.fail(user, "has " + std::to_string(values.size() / 3) + " elements but POSITION has " +
                                    std::to_string(vertex_count));
@@ -142,11 +147,11 @@ bool Converter::morph_targets(const tinygltf::Primitive& tp, const std::string& 
       }
     }
   }
-  return true;
+  return {};
 }
 
 // The default weights of mesh `m` (one per target; checked against every primitive's targets).
-bool Converter::mesh_weights(std::size_t m, Mesh& mesh) {
+Status Converter::mesh_weights(std::size_t m, Mesh& mesh) {
   const tinygltf::Mesh& tm = model_.meshes[m];
   const std::string where = indexed("meshes", m);
   std::size_t targets = 0;
@@ -160,7 +165,7 @@ bool Converter::mesh_weights(std::size_t m, Mesh& mesh) {
     targets = here;
   }
   mesh.weights = fitted_weights(tm.weights, targets, where + ".weights", {});
-  return true;
+  return {};
 }
 
 std::vector<float> Converter::fitted_weights(const std::vector<double>& given, std::size_t targets,
@@ -178,10 +183,10 @@ std::vector<float> Converter::fitted_weights(const std::vector<double>& given, s
 }
 
 // EXT_mesh_gpu_instancing on node `i`: one T * R * S matrix per instance.
-bool Converter::node_instances(std::size_t i, std::vector<glm::mat4>& out) {
+Result<std::vector<glm::mat4>> Converter::node_instances(std::size_t i) {
   const tinygltf::Node& node = model_.nodes[i];
   const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
-  if (ext == node.extensions.end()) return true;
+  if (ext == node.extensions.end()) return std::vector<glm::mat4>();
   const std::string where = indexed("nodes", i) + ".extensions.EXT_mesh_gpu_instancing";
   const tinygltf::Value* attributes = member(ext->second, "attributes");
   if (attributes == nullptr || !attributes->IsObject()) return ctx_.fail(where, "has no attributes object");
@@ -200,11 +205,13 @@ bool Converter::node_instances(std::size_t i, std::vector<glm::mat4>& out) {
     const std::optional<int> index = integer(a);
     const std::string user = where + ".attributes." + part.name;
     if (!index) return ctx_.fail(user, "must be an accessor index");
-    if (!read_floats(*index, part.use, user, count, part.components, part.values)) return false;
+    Result<std::vector<float>> values = read_floats(*index, part.use, user, count, part.components);
+    if (!values) return fail(std::move(values.error()));
+    part.values = std::move(*values);
     count = part.values.size() / static_cast<std::size_t>(part.components);
   }
   if (count == 0) return ctx_.fail(where + ".attributes", "has none of TRANSLATION, ROTATION, SCALE");
-  out.resize(count);
+  std::vector<glm::mat4> out(count);
   for (std::size_t k = 0; k < count; ++k) {
     glm::vec3 t(0), s(1);
     glm::quat q(1, 0, 0, 0);
@@ -219,14 +226,15 @@ bool Converter::node_instances(std::size_t i, std::vector<glm::mat4>& out) {
     out[k] = glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), s);
     if (!finite(glm::dmat4(out[k]))) return ctx_.fail(where, "instance " + std::to_string(k) + " is not finite");
   }
-  return true;
+  return out;
 }
 
 // One glTF skin: joints checked against the nodes, inverse bind matrices (identity when absent).
-bool Converter::skin(std::size_t s, const std::vector<std::uint8_t>& reached, Skin& out) {
+Result<Skin> Converter::skin(std::size_t s, const std::vector<std::uint8_t>& reached) {
   const tinygltf::Skin& ts = model_.skins[s];
   const std::string where = indexed("skins", s);
   const std::size_t n = model_.nodes.size();
+  Skin out;
   out.name = ts.name.empty() ? where : ts.name;
   if (ts.joints.empty()) return ctx_.fail(where + ".joints", "is empty (a skin needs at least one joint)");
   std::size_t outside = 0;
@@ -249,10 +257,11 @@ bool Converter::skin(std::size_t s, const std::vector<std::uint8_t>& reached, Sk
   }
   out.skeleton = ts.skeleton;
   out.inverse_bind.assign(out.joints.size(), glm::mat4(1.0f));
-  if (ts.inverseBindMatrices < 0) return true;
-  std::vector<float> m;
+  if (ts.inverseBindMatrices < 0) return out;
   const std::string user = where + ".inverseBindMatrices";
-  if (!read_floats(ts.inverseBindMatrices, AccessorUse::InverseBind, user, 0, 16, m)) return false;
+  const Result<std::vector<float>> read = read_floats(ts.inverseBindMatrices, AccessorUse::InverseBind, user, 0, 16);
+  if (!read) return fail(read.error());
+  const std::vector<float>& m = *read;
   if (m.size() / 16 < out.joints.size()) {
     return ctx_.fail(user, "has " + std::to_string(m.size() / 16) + " matrices for " +
                                std::to_string(out.joints.size()) + " joints");
@@ -263,18 +272,18 @@ bool Converter::skin(std::size_t s, const std::vector<std::uint8_t>& reached, Sk
       return ctx_.fail(user, "matrix " + std::to_string(k) + " is not finite");
     }
   }
-  return true;
+  return out;
 }
 
 // Every joint index a skinned draw uses with a non-zero weight is below its skin's joint count.
-bool Converter::check_draw_joints(DrawInstance& d) {
+Status Converter::check_draw_joints(DrawInstance& d) {
   const Primitive& p = scene_.primitives[static_cast<std::size_t>(d.primitive)];
   const std::size_t count = scene_.skins[static_cast<std::size_t>(d.skin)].joints.size();
   const std::string where = indexed("nodes", static_cast<std::size_t>(d.node));
   if (p.joints0.empty()) {
     ctx_.warn(where, "has a skin but " + p.name + " has no JOINTS_0/WEIGHTS_0; drawn unskinned at the origin");
     d.skin = -1;
-    return true;
+    return {};
   }
   for (int set = 0; set < 2; ++set) {
     const std::vector<glm::u16vec4>& joints = set == 0 ? p.joints0 : p.joints1;
@@ -287,25 +296,26 @@ bool Converter::check_draw_joints(DrawInstance& d) {
       }
     }
   }
-  return true;
+  return {};
 }
 
-bool Converter::skins() {
+Status Converter::skins() {
   std::vector<std::uint8_t> reached(model_.nodes.size(), 0);
   for (std::size_t i = 0; i < reached.size(); ++i) reached[i] = visited_[i];
   for (std::size_t s = 0; s < model_.skins.size(); ++s) {
-    Skin out;
-    if (!skin(s, reached, out)) return false;
-    scene_.skins.push_back(std::move(out));
+    Result<Skin> out = skin(s, reached);
+    if (!out) return fail(std::move(out.error()));
+    scene_.skins.push_back(std::move(*out));
   }
   for (DrawInstance& d : scene_.draws) {
-    if (d.skin >= 0 && !check_draw_joints(d)) return false;
+    if (d.skin < 0) continue;
+    if (Status checked = check_draw_joints(d); !checked) return checked;
   }
-  return true;
+  return {};
 }
 
 // The skin and morph weights of a draw of node `i` (called by visit for each primitive).
-bool Converter::deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d) {
+Status Converter::deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d) {
   const tinygltf::Node& node = model_.nodes[i];
   const std::string where = indexed("nodes", i);
   if (node.skin >= 0) {
@@ -318,7 +328,7 @@ bool Converter::deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d) {
     d.flips_winding = false;
   }
   if (!mesh.weights.empty()) d.weights = fitted_weights(node.weights, mesh.weights.size(), where + ".weights", mesh.weights);
-  return true;
+  return {};
 }
 
 }  // namespace flythrough::detail

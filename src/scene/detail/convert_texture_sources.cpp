@@ -6,14 +6,14 @@
 
 namespace flythrough::detail {
 
-bool Converter::texture_source_extensions(const tinygltf::Texture& t, const std::string& where, int& source) {
+// The image texture `t` draws: EXT_texture_webp's source when valid, else the core source.
+int Converter::texture_source(const tinygltf::Texture& t, const std::string& where) {
   if (const auto webp = t.extensions.find("EXT_texture_webp"); webp != t.extensions.end()) {
     const std::optional<int> s = integer(member(webp->second, "source"));
     if (!s || *s < 0) {
       ctx_.warn(where + ".extensions.EXT_texture_webp", "source must be an image index; ignored");
     } else {
-      source = *s;  // checked against the images by the caller
-      return true;
+      return *s;  // checked against the images by the caller
     }
   }
   if (t.extensions.count("KHR_texture_basisu") != 0 && !warned_basisu_) {
@@ -22,7 +22,7 @@ bool Converter::texture_source_extensions(const tinygltf::Texture& t, const std:
               "KTX2 / Basis Universal images cannot be decoded (no Debian 12 library); textures draw their "
               "fallback source image where the file gives one (said once per file)");
   }
-  return true;
+  return t.source;
 }
 
 }  // namespace flythrough::detail

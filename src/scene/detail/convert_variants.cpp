@@ -5,7 +5,7 @@
 
 namespace flythrough::detail {
 
-bool Converter::variants() {
+Status Converter::variants() {
   const std::string where = "extensions.KHR_materials_variants";
   const auto it = model_.extensions.find("KHR_materials_variants");
   if (it != model_.extensions.end()) {
@@ -21,11 +21,11 @@ bool Converter::variants() {
     }
   }
   const std::string& wanted = ctx_.options.variant;
-  if (wanted.empty()) return true;
+  if (wanted.empty()) return {};
   for (std::size_t i = 0; i < scene_.variants.size(); ++i) {
     if (scene_.variants[i] == wanted) {
       variant_ = static_cast<int>(i);
-      return true;
+      return {};
     }
   }
   if (scene_.variants.empty()) return ctx_.fail(where, "no variant " + quoted(wanted) + ": the file has no variants");
@@ -34,11 +34,12 @@ bool Converter::variants() {
   return ctx_.fail(where, "no variant " + quoted(wanted) + "; the file's variants: " + names);
 }
 
-bool Converter::variant_material(const tinygltf::Primitive& tp, const std::string& where, int& material) {
+// The material of primitive `tp` under the chosen variant: its mapping's, else `material`.
+Result<int> Converter::variant_material(const tinygltf::Primitive& tp, const std::string& where, int material) {
   const auto it = tp.extensions.find("KHR_materials_variants");
-  if (it == tp.extensions.end()) return true;
+  if (it == tp.extensions.end()) return material;
   const tinygltf::Value* mappings = member(it->second, "mappings");
-  if (mappings == nullptr || !mappings->IsArray()) return true;
+  if (mappings == nullptr || !mappings->IsArray()) return material;
   const std::string mwhere = where + ".extensions.KHR_materials_variants.mappings";
   // Every mapping is checked, chosen or not: a file is valid or not whatever --variant says.
   int chosen = -1;
@@ -55,8 +56,7 @@ bool Converter::variant_material(const tinygltf::Primitive& tp, const std::strin
       if (integer(&list->Get(static_cast<int>(k))) == variant_) chosen = *m;
     }
   }
-  if (chosen >= 0) material = chosen;
-  return true;
+  return chosen >= 0 ? chosen : material;
 }
 
 }  // namespace flythrough::detail

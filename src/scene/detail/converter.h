@@ -2,12 +2,14 @@
 // tinygltf::Model into our Scene, stage by stage. Its methods live in convert.cpp (extensions, images,
 // textures, totals), convert_materials.cpp, convert_material_extensions.cpp (KHR_materials_*),
 // convert_nodes.cpp (hierarchy, cameras, lights), convert_meshes.cpp (primitives), convert_skins.cpp
-// and convert_animations.cpp. Every stage records the first error in the LoadContext and returns false.
+// and convert_animations.cpp. Every stage returns a Status (or a Result where it makes a value) and
+// stops at its first error, which the caller returns as it is.
 //
 //   Converter converter(ctx, model, image_warned, scene);
-//   if (!converter.run()) return;  // ctx.error says why
+//   if (Status s = converter.run(); !s) return s;
 #pragma once
 
+#include "base/error.h"
 #include "scene/detail/accessor.h"
 #include "scene/detail/draco.h"
 #include "scene/detail/load_context.h"
@@ -42,9 +44,15 @@ class Converter {
   Converter(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned, Scene& scene)
       : ctx_(ctx), model_(model), image_warned_(image_warned), scene_(scene) {}
 
-  bool run() {
-    return asset() && extensions() && variants() && images() && textures() && materials() && hierarchy() &&
-           skins() && animations() && finish();
+  // The stages in order; the first that fails ends the conversion.
+  Status run() {
+    for (Status (Converter::*stage)() : {&Converter::asset, &Converter::extensions, &Converter::variants,
+                                         &Converter::images, &Converter::textures, &Converter::materials,
+                                         &Converter::hierarchy, &Converter::skins, &Converter::animations,
+                                         &Converter::finish}) {
+      if (Status s = (this->*stage)(); !s) return s;
+    }
+    return {};
   }
 
  private:
@@ -56,98 +64,97 @@ class Converter {
   };
 
   // convert.cpp
-  bool asset();
-  bool extensions();
-  bool images();
+  Status asset();
+  Status extensions();
+  Status images();
   int shared_fallback_image();
-  bool sampler(int index, const std::string& user, Sampler& out);
-  bool textures();
-  bool finish();
-  bool deformed_scene_bounds(const DrawInstance& d);
+  Status sampler(int index, const std::string& user, Sampler& out);
+  Status textures();
+  Status finish();
+  Status deformed_scene_bounds(const DrawInstance& d);
 
   // convert_materials.cpp
   template <typename Info>
-  bool slot(const Info& info, const std::string& where, TextureSlot& out);
-  bool factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst);
-  bool materials();
+  Status slot(const Info& info, const std::string& where, TextureSlot& out);
+  Status factors(const std::vector<double>& v, std::size_t n, const std::string& where, float* dst);
+  Status core_slots(const tinygltf::Material& m, const std::string& where, Material& out);
+  Status materials();
   int default_material();
 
   // convert_material_extensions.cpp
   void ext_number(const tinygltf::Value& ext, const char* key, double lo, double hi, const std::string& where,
                   float& value);
   void ext_color(const tinygltf::Value& ext, const char* key, double hi, const std::string& where, glm::vec3& value);
-  bool ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where, TextureSlot& out,
-                   float* scale = nullptr);
-  bool clearcoat(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool specular(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool sheen(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool transmission(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool volume(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool iridescence(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool anisotropy(const tinygltf::Value& x, const std::string& where, Material& out);
-  bool material_extensions(const tinygltf::Material& m, const std::string& where, Material& out);
+  Status ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where, TextureSlot& out,
+                     float* scale = nullptr);
+  Status clearcoat(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status specular(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status sheen(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status transmission(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status volume(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status iridescence(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status anisotropy(const tinygltf::Value& x, const std::string& where, Material& out);
+  Status material_extensions(const tinygltf::Material& m, const std::string& where, Material& out);
 
   // convert_texture_sources.cpp
-  bool texture_source_extensions(const tinygltf::Texture& t, const std::string& where, int& source);
+  int texture_source(const tinygltf::Texture& t, const std::string& where);
 
   // convert_variants.cpp
-  bool variants();
-  bool variant_material(const tinygltf::Primitive& tp, const std::string& where, int& material);
+  Status variants();
+  Result<int> variant_material(const tinygltf::Primitive& tp, const std::string& where, int material);
 
   // convert_nodes.cpp
-  bool local_matrix(std::size_t i, glm::dmat4& out);
-  bool link_parents(std::vector<int>& parent);
-  bool check_acyclic(const std::vector<int>& parent);
-  bool choose_roots(const std::vector<int>& parent, std::vector<int>& roots);
-  bool walk_nodes(const std::vector<int>& roots);
+  Result<glm::dmat4> local_matrix(std::size_t i);
+  Result<std::vector<int>> link_parents();
+  Status check_acyclic(const std::vector<int>& parent);
+  Result<std::vector<int>> choose_roots(const std::vector<int>& parent);
+  Status walk_nodes(const std::vector<int>& roots);
   void record_nodes(const std::vector<int>& parent);
-  bool hierarchy();
-  bool visit(std::size_t i, const glm::dmat4& world);
-  bool camera(std::size_t i, const glm::dmat4& world);
-  bool light(std::size_t i, const tinygltf::Value& ext, const glm::dmat4& world);
+  Status hierarchy();
+  Status visit(std::size_t i, const glm::dmat4& world);
+  Status camera(std::size_t i, const glm::dmat4& world);
+  Status light(std::size_t i, const tinygltf::Value& ext, const glm::dmat4& world);
 
   // convert_animations.cpp
-  bool sampler_times(const tinygltf::AnimationSampler& s, const std::string& where, AnimationSampler& out);
-  bool animation_sampler(const tinygltf::AnimationSampler& s, AnimationPath path, const std::string& where,
-                         AnimationSampler& out);
-  bool check_channel(const tinygltf::AnimationChannel& c, std::size_t a, const std::string& where, bool& keep);
-  bool animation(std::size_t a);
-  bool animations();
+  Status sampler_times(const tinygltf::AnimationSampler& s, const std::string& where, AnimationSampler& out);
+  Result<AnimationSampler> animation_sampler(const tinygltf::AnimationSampler& s, AnimationPath path,
+                                             const std::string& where);
+  Result<bool> check_channel(const tinygltf::AnimationChannel& c, std::size_t a, const std::string& where);
+  Status animation(std::size_t a);
+  Status animations();
 
   // convert_meshes.cpp
   static constexpr int kNotConverted = -2;
-  bool convert_mesh(std::size_t m, int& out);
+  Result<int> convert_mesh(std::size_t m);
   template <int N>
-  bool read_attribute(const tinygltf::Primitive& tp, const char* name, AccessorUse use, std::size_t vertex_count,
-                      const std::string& where, std::vector<glm::vec<N, float>>& out,
-                      const DracoGeometry* draco);
-  bool primitive_topology(const tinygltf::Primitive& tp, const std::string& where, Topology& topology,
-                          bool& skipped);
-  bool primitive_source(const tinygltf::Primitive& tp, const std::string& where, PrimitiveSource& source,
-                        bool& skipped);
-  bool primitive_attributes(const tinygltf::Primitive& tp, const std::string& where, const PrimitiveSource& source,
-                            Primitive& prim);
-  bool primitive_indices(const tinygltf::Primitive& tp, const std::string& where, Topology topology,
-                         PrimitiveSource& source, Primitive& prim);
-  bool primitive_shading(const std::string& where, Primitive& prim);
-  bool convert_primitive(std::size_t m, std::size_t p, const std::string& mesh_name, int& out_index);
+  Status read_attribute(const tinygltf::Primitive& tp, const char* name, AccessorUse use, std::size_t vertex_count,
+                        const std::string& where, std::vector<glm::vec<N, float>>& out,
+                        const DracoGeometry* draco);
+  Result<std::optional<Topology>> primitive_topology(const tinygltf::Primitive& tp, const std::string& where);
+  Result<std::optional<PrimitiveSource>> primitive_source(const tinygltf::Primitive& tp, const std::string& where);
+  Status primitive_attributes(const tinygltf::Primitive& tp, const std::string& where, const PrimitiveSource& source,
+                              Primitive& prim);
+  Status primitive_indices(const tinygltf::Primitive& tp, const std::string& where, Topology topology,
+                           PrimitiveSource& source, Primitive& prim);
+  Status primitive_shading(const std::string& where, Primitive& prim);
+  Result<int> convert_primitive(std::size_t m, std::size_t p, const std::string& mesh_name);
 
   // convert_skins.cpp
-  bool read_floats(int accessor, AccessorUse use, const std::string& user, std::size_t count, int components,
-                   std::vector<float>& out);
-  bool normalize_weights(const std::string& where, Primitive& prim);
-  bool skin_attributes(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
-                       const DracoGeometry* draco, Primitive& prim);
-  bool morph_targets(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
-                     Primitive& prim);
-  bool mesh_weights(std::size_t m, Mesh& mesh);
+  Result<std::vector<float>> read_floats(int accessor, AccessorUse use, const std::string& user, std::size_t count,
+                                         int components);
+  Status normalize_weights(const std::string& where, Primitive& prim);
+  Status skin_attributes(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
+                         const DracoGeometry* draco, Primitive& prim);
+  Status morph_targets(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
+                       Primitive& prim);
+  Status mesh_weights(std::size_t m, Mesh& mesh);
   std::vector<float> fitted_weights(const std::vector<double>& given, std::size_t targets, const std::string& where,
                                     const std::vector<float>& fallback);
-  bool node_instances(std::size_t i, std::vector<glm::mat4>& out);
-  bool skin(std::size_t s, const std::vector<std::uint8_t>& reached, Skin& out);
-  bool check_draw_joints(DrawInstance& d);
-  bool skins();
-  bool deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d);
+  Result<std::vector<glm::mat4>> node_instances(std::size_t i);
+  Result<Skin> skin(std::size_t s, const std::vector<std::uint8_t>& reached);
+  Status check_draw_joints(DrawInstance& d);
+  Status skins();
+  Status deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d);
 
   LoadContext& ctx_;
   tinygltf::Model& model_;

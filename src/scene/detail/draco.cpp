@@ -37,7 +37,7 @@ constexpr std::size_t kDracoBytesPerVertex = 16;
 
 // Charges what the stream's declared counts make libdraco allocate, before it runs: a 1 KB stream
 // may declare 2^28 faces.
-bool charge_declared_counts(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::string& where) {
+Status charge_declared_counts(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::string& where) {
   const Result<DracoCounts> counts = read_draco_counts(bytes);
   if (!counts) return ctx.fail(where, counts.error().what);
   const std::uint64_t declared = counts->faces * kDracoBytesPerFace + counts->vertices * kDracoBytesPerVertex;
@@ -48,8 +48,8 @@ bool charge_declared_counts(LoadContext& ctx, std::span<const std::uint8_t> byte
 
 }  // namespace
 
-bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
-                  const tinygltf::Value& ext, const std::string& where, DracoGeometry& out) {
+Result<DracoGeometry> decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                   const tinygltf::Value& ext, const std::string& where) {
   const std::string ewhere = where + ".extensions.KHR_draco_mesh_compression";
   if (!ext.IsObject() || !ext.Has("bufferView") || !ext.Get("bufferView").IsInt() ||
       !ext.Has("attributes") || !ext.Get("attributes").IsObject()) {
@@ -59,10 +59,10 @@ bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
     return ctx.fail(where, "Draco-compressed primitives must be TRIANGLES (mode " +
                                std::to_string(prim.mode) + ")");
   }
-  std::span<const std::uint8_t> bytes;
-  if (!view_bytes(ctx, model, ext.Get("bufferView").GetNumberAsInt(), ewhere, bytes)) return false;
-
-  if (!charge_declared_counts(ctx, bytes, ewhere)) return false;
+  const auto viewed = view_bytes(ctx, model, ext.Get("bufferView").GetNumberAsInt(), ewhere);
+  if (!viewed) return fail(viewed.error());
+  const std::span<const std::uint8_t> bytes = *viewed;
+  if (Status charged = charge_declared_counts(ctx, bytes, ewhere); !charged) return fail(charged.error());
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   draco::Decoder decoder;
@@ -75,7 +75,8 @@ bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
   const std::size_t faces = mesh->num_faces();
   if (points == 0 || faces == 0) return ctx.fail(ewhere, "Draco mesh has no points or no faces");
   if (points > UINT32_MAX || faces > SIZE_MAX / 12) return ctx.fail(ewhere, "Draco mesh is too large");
-  if (!ctx.charge(faces * 12, ewhere, "Draco indices")) return false;
+  if (Status charged = ctx.charge(faces * 12, ewhere, "Draco indices"); !charged) return fail(charged.error());
+  DracoGeometry out;
   out.vertex_count = points;
   out.indices.resize(faces * 3);
   for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f) {
@@ -107,7 +108,10 @@ bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
     if (attr == nullptr) {
       return ctx.fail(awhere, "Draco mesh has no attribute with id " + std::to_string(id.GetNumberAsInt()));
     }
-    if (!ctx.charge(points * static_cast<std::size_t>(comps) * 4, awhere, "decoded Draco attribute")) return false;
+    if (Status charged = ctx.charge(points * static_cast<std::size_t>(comps) * 4, awhere, "decoded Draco attribute");
+        !charged) {
+      return fail(charged.error());
+    }
     DracoAttribute& a = out.attributes[name];
     a.components = comps;
     a.values.resize(points * static_cast<std::size_t>(comps));
@@ -125,7 +129,7 @@ bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf
       if (!std::isfinite(v)) return ctx.fail(awhere, "Draco attribute has a non-finite value");
     }
   }
-  return true;
+  return out;
 }
 
 }  // namespace flythrough::detail

@@ -2,9 +2,9 @@
 // The glTF accessors named by the primitive's attributes still give each attribute's element type
 // and normalization; the compressed buffer view gives the data.
 //
-//   DracoGeometry g;
-//   if (!decode_draco(ctx, model, prim, ext, where, g)) return false;
-//   // g.vertex_count, g.indices (triangle list), g.attributes["POSITION"].values ...
+//   Result<DracoGeometry> g = decode_draco(ctx, model, prim, ext, where);
+//   if (!g) return fail(g.error());
+//   // g->vertex_count, g->indices (triangle list), g->attributes["POSITION"].values ...
 #pragma once
 
 #include "scene/detail/load_context.h"
@@ -30,7 +30,7 @@ struct DracoGeometry {
 
 // `ext` is the primitive's KHR_draco_mesh_compression object. Decodes the attributes among
 // POSITION, NORMAL, TANGENT, TEXCOORD_0, TEXCOORD_1 and COLOR_0 that the extension lists.
-bool decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
-                  const tinygltf::Value& ext, const std::string& where, DracoGeometry& out);
+Result<DracoGeometry> decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                   const tinygltf::Value& ext, const std::string& where);
 
 }  // namespace flythrough::detail

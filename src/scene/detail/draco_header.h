@@ -7,7 +7,7 @@
 //
 //   Result<DracoCounts> counts = read_draco_counts(bytes);
 //   if (!counts) return ctx.fail(where, counts.error().what);
-//   if (!ctx.charge(counts->faces * kBytesPerFace + ..., where, "Draco decoder")) return false;
+//   if (Status s = ctx.charge(counts->faces * kBytesPerFace + ..., where, "Draco decoder"); !s) return s;
 #pragma once
 
 #include "base/error.h"

@@ -115,9 +115,11 @@ bool queue_image(tinygltf::Image* image, const int index, std::string* err, std:
   // Counted three times before decoding: stb_image's working buffers (a JPEG's component planes, a
   // PNG's inflated rows) and its output are alive while we copy the output into the kept pixels,
   // and images decode in parallel, so the transient peak is charged as if it lasted.
-  if (!d.ctx->charge(static_cast<std::size_t>(pixels) * 4 * kDecodePeakFactor, where,
-                     "decoding image " + std::to_string(w) + "x" + std::to_string(h))) {
-    if (err) *err += d.ctx->error->what;
+  Status charged = d.ctx->charge(static_cast<std::size_t>(pixels) * 4 * kDecodePeakFactor, where,
+                                 "decoding image " + std::to_string(w) + "x" + std::to_string(h));
+  if (!charged) {
+    if (err) *err += charged.error().what;
+    if (!d.error) d.error = std::move(charged.error());
     return false;
   }
   PendingImage p;

@@ -2,15 +2,17 @@
 // queue_image, which checks the header and charges the decoded size; decode_images then decodes them
 // all in parallel with stb_image and stores the pixels in the model, warning about any that fail.
 //
-//   ImageDecoding decoding{&ctx, &image_warned, ctx.options.load_images, {}};
+//   ImageDecoding decoding{&ctx, &image_warned, ctx.options.load_images, {}, {}};
 //   loader.SetImageLoader(&queue_image, &decoding);
 //   ... loader.LoadASCIIFromString(&model, ...) ...
+//   if (decoding.error) return fail(*decoding.error);  // the budget refused an image
 //   decode_images(ctx, decoding, model, image_warned);
 #pragma once
 
 #include "scene/detail/load_context.h"
 #include "scene/detail/tinygltf_config.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,9 @@ struct ImageDecoding {
   std::vector<bool>* warned = nullptr;
   bool decode = true;
   std::vector<PendingImage> pending;
+  // Why queue_image refused an image (the memory budget), kept here because tinygltf's callback
+  // can hand back only a bool and text; the first refusal stops tinygltf's load.
+  std::optional<Error> error;
 };
 
 // tinygltf's image hook (`user` is an ImageDecoding). An undecodable image is a warning (the

@@ -14,23 +14,22 @@ LoadContext::LoadContext(const SceneLoadOptions& opts, std::string file_name)
 
 // Messages quote names and decoder reasons taken from the file (stb_image's reason copies raw PNG
 // chunk bytes): one_line escapes control bytes so that every message stays on one line.
-bool LoadContext::fail(std::string where, std::string what) {
-  if (!error) error = Error{file, one_line(std::move(where)), one_line(std::move(what))};
-  return false;
+tl::unexpected<Error> LoadContext::fail(std::string where, std::string what) const {
+  return flythrough::fail(file, one_line(std::move(where)), one_line(std::move(what)));
 }
 
 void LoadContext::warn(std::string where, std::string what) {
-  warnings.push_back(SceneWarning{one_line(std::move(where)), one_line(std::move(what))});
+  warnings.push_back(Warning{file, one_line(std::move(where)), one_line(std::move(what))});
 }
 
-bool LoadContext::charge(std::size_t bytes, const std::string& where, const std::string& purpose) {
+Status LoadContext::charge(std::size_t bytes, const std::string& where, const std::string& purpose) {
   if (bytes > options.max_bytes || bytes_charged > options.max_bytes - bytes) {
     return fail(where, purpose + " needs " + std::to_string(bytes) + " bytes, which exceeds the " +
                            std::to_string(options.max_bytes) + "-byte load limit (" +
                            std::to_string(bytes_charged) + " already used)");
   }
   bytes_charged += bytes;
-  return true;
+  return {};
 }
 
 std::string indexed(const char* name, std::size_t i) {

@@ -1,13 +1,15 @@
 // LoadContext: what one load threads through its stages (internal to src/scene): the options with
-// defaults filled in, the memory budget, the warnings so far, and the first error.
+// defaults filled in, the memory budget and the warnings so far. Errors are not stored: every stage
+// returns a Status or Result, and the first failure returns at once.
 //
 //   LoadContext ctx(options, "scene.gltf");
-//   if (!ctx.charge(n * 12, "accessors[3]", "decoded positions")) return false;  // ctx.error set
+//   if (Status s = ctx.charge(n * 12, "accessors[3]", "decoded positions"); !s) return s;
+//   if (bad) return ctx.fail("accessors[3]", "count is 0");  // an Error naming ctx.file
 #pragma once
 
+#include "base/error.h"
 #include "scene/load_scene.h"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,16 +20,15 @@ struct LoadContext {
 
   SceneLoadOptions options;  // zero fields replaced by their defaults
   std::string file;
-  std::vector<SceneWarning> warnings;
-  std::optional<Error> error;  // the first one
+  std::vector<Warning> warnings;
   std::size_t bytes_charged = 0;
 
-  // Records the first error and returns false, so callers can `return ctx.fail(...)`.
-  bool fail(std::string where, std::string what);
+  // The failure of a load of `file`, so callers can `return ctx.fail(...)` from any Status or Result.
+  tl::unexpected<Error> fail(std::string where, std::string what) const;
   void warn(std::string where, std::string what);
-  // Counts `bytes` against options.max_bytes before they are allocated; false (and an error naming
-  // `where` and `purpose`) when the total would exceed it.
-  bool charge(std::size_t bytes, const std::string& where, const std::string& purpose);
+  // Counts `bytes` against options.max_bytes before they are allocated; an error naming `where` and
+  // `purpose` when the total would exceed it.
+  Status charge(std::size_t bytes, const std::string& where, const std::string& purpose);
 };
 
 // "name[i]", the way errors name glTF objects.

@@ -20,7 +20,7 @@ std::string over_data_uri_limit(std::size_t decoded, std::size_t limit) {
 }
 
 // A buffer held in a data: URI: its decoded size must match byteLength and fit the limits.
-bool prepare_data_buffer(LoadContext& ctx, const std::string& uri, std::size_t length, const std::string& where) {
+Status prepare_data_buffer(LoadContext& ctx, const std::string& uri, std::size_t length, const std::string& where) {
   if (!is_tinygltf_data_uri(uri)) {
     return ctx.fail(where, "data URI '" + shortened(uri) + "' is not base64 application/octet-stream or gltf-buffer");
   }
@@ -48,22 +48,22 @@ std::string kind_of(std::filesystem::file_type type) {
 
 // Symlinks (of the file or of a folder on the way) are resolved, and the real file must lie inside
 // the real scene folder, so that a link cannot serve a file from anywhere; the options opt out.
-bool inside_scene_folder(LoadContext& ctx, const std::filesystem::path& file, const std::filesystem::path& base_dir,
-                         const std::string& where) {
-  if (ctx.options.allow_outside_uris || ctx.options.allow_outside_links) return true;
+Status inside_scene_folder(const LoadContext& ctx, const std::filesystem::path& file,
+                           const std::filesystem::path& base_dir, const std::string& where) {
+  if (ctx.options.allow_outside_uris || ctx.options.allow_outside_links) return {};
   std::error_code ec;
   const std::filesystem::path real = std::filesystem::weakly_canonical(file, ec);
-  if (ec) return true;  // cannot be resolved: reading it reports why
+  if (ec) return {};  // cannot be resolved: reading it reports why
   const std::filesystem::path root = std::filesystem::canonical(base_dir, ec);
-  if (ec) return true;
+  if (ec) return {};
   const auto [root_end, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
-  if (root_end == root.end()) return true;
+  if (root_end == root.end()) return {};
   std::string what(1, '\'');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "x" + string
   what.append(file.string()).append("' resolves (through a symbolic link) to '").append(real.string());
   return ctx.fail(where, what.append("', outside the scene folder; --allow-outside-links follows such links"));
 }
 
-bool prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, bool binary, std::size_t bin_size,
+Status prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, bool binary, std::size_t bin_size,
                     const std::filesystem::path& base_dir, ServedFiles& served) {
   const SceneLoadOptions& opt = ctx.options;
   const std::string where = indexed("buffers", i);
@@ -88,14 +88,14 @@ bool prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, boo
   if (is_data_uri(uri)) return prepare_data_buffer(ctx, uri, length, where);
   const Result<std::filesystem::path> r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
   if (!r) return ctx.fail(where, r.error().what);
-  if (!inside_scene_folder(ctx, *r, base_dir, where)) return false;
-  std::vector<unsigned char> bytes;
-  if (!read_file(ctx, *r, where, "buffer", length, bytes)) return false;
-  serve(served, uri, std::move(bytes));
-  return true;
+  if (Status inside = inside_scene_folder(ctx, *r, base_dir, where); !inside) return inside;
+  Result<std::vector<unsigned char>> bytes = read_file(ctx, *r, where, "buffer", length);
+  if (!bytes) return fail(std::move(bytes.error()));
+  serve(served, uri, std::move(*bytes));
+  return {};
 }
 
-bool prepare_view(LoadContext& ctx, const JsonScan& scan, std::size_t i) {
+Status prepare_view(const LoadContext& ctx, const JsonScan& scan, std::size_t i) {
   const ScannedView& v = scan.views[i];
   const std::string where = indexed("bufferViews", i);
   if (!v.buffer.present || !v.buffer.valid) return ctx.fail(where, "buffer must be a non-negative integer");
@@ -114,10 +114,10 @@ bool prepare_view(LoadContext& ctx, const JsonScan& scan, std::size_t i) {
                                " is past the end of buffers[" + std::to_string(v.buffer.value) + "] (" +
                                std::to_string(buffer_length) + " bytes)");
   }
-  return true;
+  return {};
 }
 
-bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const std::filesystem::path& base_dir,
+Status prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const std::filesystem::path& base_dir,
                    ServedFiles& served, std::vector<bool>& image_warned) {
   const SceneLoadOptions& opt = ctx.options;
   const ScannedImage& im = scan.images[i];
@@ -127,9 +127,9 @@ bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const 
       return ctx.fail(where, "bufferView " + std::to_string(im.buffer_view.value) + " does not exist (" +
                                  std::to_string(scan.views.size()) + " buffer views)");
     }
-    return true;
+    return {};
   }
-  if (!im.uri) return true;  // tinygltf reports an image with neither uri nor bufferView
+  if (!im.uri) return {};  // tinygltf reports an image with neither uri nor bufferView
   const std::string& uri = *im.uri;
   if (is_data_uri(uri)) {
     const std::size_t decoded = data_uri_decoded_size(uri);
@@ -138,34 +138,34 @@ bool prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const 
       ctx.warn(where, "data URI '" + shortened(uri) + "' is not a supported image type; using the fallback checker");
       image_warned[i] = true;
     }
-    return true;
+    return {};
   }
   const Result<std::filesystem::path> r = resolve_file_uri(uri, base_dir, opt.allow_outside_uris);
   if (!r) return ctx.fail(where, r.error().what);
   if (!opt.load_images) {
     image_warned[i] = true;
-    return true;
+    return {};
   }
-  if (!inside_scene_folder(ctx, *r, base_dir, where)) return false;
+  if (Status inside = inside_scene_folder(ctx, *r, base_dir, where); !inside) return inside;
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(*r, ec);
   if (!std::filesystem::is_regular_file(status)) {
     const std::string what = std::filesystem::exists(status) ? "is " + kind_of(status.type()) : "not found";
     ctx.warn(where, "image file '" + r->string() + "' " + what + "; using the fallback checker");
     image_warned[i] = true;
-    return true;
+    return {};
   }
-  std::vector<unsigned char> bytes;
-  if (!read_file(ctx, *r, where, "image file", std::nullopt, bytes)) return false;
-  serve(served, uri, std::move(bytes));
-  return true;
+  Result<std::vector<unsigned char>> bytes = read_file(ctx, *r, where, "image file", std::nullopt);
+  if (!bytes) return fail(std::move(bytes.error()));
+  serve(served, uri, std::move(*bytes));
+  return {};
 }
 
 }  // namespace
 
-bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::string& where,
-               const std::string& purpose, std::optional<std::size_t> limit,
-               std::vector<unsigned char>& out) {
+Result<std::vector<unsigned char>> read_file(LoadContext& ctx, const std::filesystem::path& path,
+                                             const std::string& where, const std::string& purpose,
+                                             std::optional<std::size_t> limit) {
   // The scene file itself is the message's FILE, so its I/O errors say "file" for WHERE (as path
   // files do) and leave the name out; a buffer or image names its own path, made one line.
   const bool itself = where.empty();
@@ -185,31 +185,34 @@ bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::s
   }
   const std::uintmax_t wanted = limit ? *limit : size;
   if (wanted > std::numeric_limits<std::size_t>::max()) return ctx.fail(where, "file too large");
-  if (!ctx.charge(static_cast<std::size_t>(wanted), where, purpose)) return false;
+  if (Status charged = ctx.charge(static_cast<std::size_t>(wanted), where, purpose); !charged) {
+    return fail(std::move(charged.error()));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return ctx.fail(at, "cannot open" + named);
+  std::vector<unsigned char> out;
   out.resize(static_cast<std::size_t>(wanted));
   in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(wanted));
   if (static_cast<std::uintmax_t>(in.gcount()) != wanted) {
     return ctx.fail(where, "could only read " + std::to_string(in.gcount()) + " of " + std::to_string(wanted) +
                                " bytes from '" + one_line(path.string()) + "'");
   }
-  return true;
+  return out;
 }
 
-bool prepare(LoadContext& ctx, const JsonScan& scan, bool binary, std::size_t bin_size,
-             const std::filesystem::path& base_dir, ServedFiles& served, std::vector<bool>& image_warned) {
+Status prepare(LoadContext& ctx, const JsonScan& scan, bool binary, std::size_t bin_size,
+               const std::filesystem::path& base_dir, ServedFiles& served, std::vector<bool>& image_warned) {
   for (std::size_t i = 0; i < scan.buffers.size(); ++i) {
-    if (!prepare_buffer(ctx, scan.buffers[i], i, binary, bin_size, base_dir, served)) return false;
+    if (Status s = prepare_buffer(ctx, scan.buffers[i], i, binary, bin_size, base_dir, served); !s) return s;
   }
   for (std::size_t i = 0; i < scan.views.size(); ++i) {
-    if (!prepare_view(ctx, scan, i)) return false;
+    if (Status s = prepare_view(ctx, scan, i); !s) return s;
   }
   image_warned.assign(scan.images.size(), false);
   for (std::size_t i = 0; i < scan.images.size(); ++i) {
-    if (!prepare_image(ctx, scan, i, base_dir, served, image_warned)) return false;
+    if (Status s = prepare_image(ctx, scan, i, base_dir, served, image_warned); !s) return s;
   }
-  return true;
+  return {};
 }
 
 }  // namespace flythrough::detail

@@ -4,7 +4,7 @@
 //
 //   ServedFiles served;
 //   std::vector<bool> image_warned;
-//   if (!prepare(ctx, scan, binary, glb.bin.size(), base_dir, served, image_warned)) return;  // ctx.error
+//   if (Status s = prepare(ctx, scan, binary, glb.bin.size(), base_dir, served, image_warned); !s) return s;
 #pragma once
 
 #include "scene/detail/json_scan.h"
@@ -20,14 +20,14 @@
 namespace flythrough::detail {
 
 // Reads `path` whole, or only its first `limit` bytes when given; size-checked and charged to the
-// budget before allocating. False (ctx.error set, naming `where`) on failure.
-bool read_file(LoadContext& ctx, const std::filesystem::path& path, const std::string& where,
-               const std::string& purpose, std::optional<std::size_t> limit,
-               std::vector<unsigned char>& out);
+// budget before allocating. The error names `where` on failure.
+Result<std::vector<unsigned char>> read_file(LoadContext& ctx, const std::filesystem::path& path,
+                                             const std::string& where, const std::string& purpose,
+                                             std::optional<std::size_t> limit);
 
 // `binary`: the file is a GLB whose BIN chunk has `bin_size` bytes. `image_warned[i]` is set for
 // images already reported (or skipped), so that they get the fallback without a second warning.
-bool prepare(LoadContext& ctx, const JsonScan& scan, bool binary, std::size_t bin_size,
-             const std::filesystem::path& base_dir, ServedFiles& served, std::vector<bool>& image_warned);
+Status prepare(LoadContext& ctx, const JsonScan& scan, bool binary, std::size_t bin_size,
+               const std::filesystem::path& base_dir, ServedFiles& served, std::vector<bool>& image_warned);
 
 }  // namespace flythrough::detail
