@@ -46,6 +46,21 @@ Status charge_declared_counts(LoadContext& ctx, std::span<const std::uint8_t> by
                         std::to_string(counts->vertices) + " vertices declared)");
 }
 
+// The mesh's faces into out.indices (a triangle list), each corner checked against the point count.
+Status read_faces(const LoadContext& ctx, const draco::Mesh& mesh, const std::string& ewhere, DracoGeometry& out) {
+  const std::size_t points = mesh.num_points();
+  out.indices.resize(std::size_t(mesh.num_faces()) * 3);
+  for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+    const draco::Mesh::Face& face = mesh.face(f);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t v = face[k].value();
+      if (v >= points) return ctx.fail(ewhere, "Draco face refers to point " + std::to_string(v) + " of " + std::to_string(points));
+      out.indices[f.value() * 3 + static_cast<std::size_t>(k)] = v;
+    }
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<DracoGeometry> decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
@@ -78,15 +93,7 @@ Result<DracoGeometry> decode_draco(LoadContext& ctx, const tinygltf::Model& mode
   if (Status charged = ctx.charge(faces * 12, ewhere, "Draco indices"); !charged) return fail(charged.error());
   DracoGeometry out;
   out.vertex_count = points;
-  out.indices.resize(faces * 3);
-  for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f) {
-    const draco::Mesh::Face& face = mesh->face(f);
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t v = face[k].value();
-      if (v >= points) return ctx.fail(ewhere, "Draco face refers to point " + std::to_string(v) + " of " + std::to_string(points));
-      out.indices[f.value() * 3 + static_cast<std::size_t>(k)] = v;
-    }
-  }
+  if (Status read = read_faces(ctx, *mesh, ewhere, out); !read) return fail(std::move(read.error()));
 
   const tinygltf::Value& attrs = ext.Get("attributes");
   for (const char* name : {"POSITION", "NORMAL", "TANGENT", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0"}) {

@@ -6,7 +6,7 @@
 //   ServedFiles served;
 //   serve(served, "tex%20a.png", bytes);           // keyed by the name tinygltf will ask for
 //   loader.SetFsCallbacks(served_file_callbacks(served));
-//   if (!ok) ctx.fail("", "glTF: " + tinygltf_first_error_line(err));
+//   if (!ok) return ctx.fail("", "glTF: " + tinygltf_first_error_line(err));
 //   for (const std::string& w : tinygltf_warnings_to_keep(warn)) ctx.warn("glTF", w);
 #pragma once
 
