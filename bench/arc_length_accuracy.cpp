@@ -50,7 +50,7 @@ TestPath straight_path() {
   std::vector<KnotSpec> knots{{p0, {}, 0.2 * chord}, {p0 + chord, 3.0 * chord, {}}};
   const double L = 130;
   return {"(a) straight", "2 knots, a line of length 130 with end tangents 0.2 and 3 times the chord",
-          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false), L,
+          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), L,
           [L](double u) { u = std::clamp(u, 0.0, 1.0); return L * (1.2 * u * u * u - 0.4 * u * u + 0.2 * u); }};
 }
 
@@ -61,7 +61,7 @@ TestPath stop_path() {
   std::vector<KnotSpec> knots{{p0, {}, 3.0 * chord}, {p0 + chord, 3.0 * chord, {}}};
   const double L = 130;
   return {"(e) stop", "2 knots, a line of length 130 with both end tangents 3 times the chord: speed 0 at u = 1/2",
-          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false), L,
+          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), L,
           [L](double u) { u = std::clamp(u, 0.0, 1.0); return L * (4 * (u - 0.5) * (u - 0.5) * (u - 0.5) + 0.5); }};
 }
 
@@ -74,7 +74,7 @@ TestPath helix_path() {
     knots.push_back({{10 * std::cos(angle), 2.0 * i / 8, 10 * std::sin(angle)}, {}, {}});
   }
   return {"(b) helix", "81 knots on a helix (radius 10, pitch 2, 8 knots a turn, 10 turns), uniform Catmull-Rom",
-          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false), std::nullopt, {}};
+          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), std::nullopt, {}};
 }
 
 // (c) Centripetal, knots 0.1, 10, 0.3, 25, 1, 40 apart, turning 90-120 degrees at every knot.
@@ -84,7 +84,7 @@ TestPath uneven_path() {
   std::vector<KnotSpec> knots{{{0, 0, 0}, {}, {}}};
   for (int i = 0; i < 6; ++i) knots.push_back({knots.back().p + spacing[i] * direction[i], {}, {}});
   return {"(c) uneven", "7 knots spaced 0.1, 10, 0.3, 25, 1, 40 apart, turning 90-120 degrees at each, centripetal",
-          MotionCurve::from_knots(knots, TangentRule::Centripetal, false), std::nullopt, {}};
+          MotionCurve::from_knots(knots, TangentRule::Centripetal, false).value(), std::nullopt, {}};
 }
 
 // (d) The 1000-knot wandering path of bench_motion.cpp (same generator and seed).
@@ -100,7 +100,7 @@ std::vector<KnotSpec> random_knots(int count) {
 
 TestPath random_path() {
   return {"(d) random", "1000 knots wandering around a spiral with +-3 jitter (bench_motion's path), centripetal",
-          MotionCurve::from_knots(random_knots(1000), TangentRule::Centripetal, false), std::nullopt, {}};
+          MotionCurve::from_knots(random_knots(1000), TangentRule::Centripetal, false).value(), std::nullopt, {}};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -301,7 +301,7 @@ MotionCurve random_uneven_curve(std::mt19937& rng, int repeats) {
       direction /= std::sqrt(direction.x * direction.x + direction.y * direction.y + direction.z * direction.z);
       knots.push_back({knots.back().p + d * direction, {}, {}});
     }
-  return MotionCurve::from_knots(knots, TangentRule::Centripetal, false);
+  return MotionCurve::from_knots(knots, TangentRule::Centripetal, false).value();
 }
 
 double frame_speed_error(const MotionCurve& curve, const ReferenceArcLength& ref, const ArcLengthSettings& settings) {

@@ -41,7 +41,7 @@ const char* kMethodNames[] = {"chord-table/200", "chord-table/100000", "adaptive
                               "gauss/8x4", "adaptive-gauss(default)"};
 
 void BM_TableBuild(benchmark::State& state) {
-  const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false);
+  const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false).value();
   const auto settings = method_settings(int(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(make_arc_length(curve, settings));
   state.SetLabel(kMethodNames[state.range(0)]);
@@ -49,7 +49,7 @@ void BM_TableBuild(benchmark::State& state) {
 BENCHMARK(BM_TableBuild)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 void BM_InverseQuery(benchmark::State& state) {
-  const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false);
+  const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false).value();
   const auto arc = make_arc_length(curve, method_settings(int(state.range(0))));
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> s(0, arc->length());
@@ -59,7 +59,7 @@ void BM_InverseQuery(benchmark::State& state) {
 BENCHMARK(BM_InverseQuery)->DenseRange(0, 4);
 
 void BM_ForwardQuery(benchmark::State& state) {
-  const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false);
+  const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false).value();
   const auto arc = make_arc_length(curve, method_settings(int(state.range(0))));
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> param(0, curve.param_end());
@@ -79,7 +79,7 @@ void BM_CameraSample(benchmark::State& state) {
   PathSpec spec = long_path(1000);
   spec.timing.ease.kind = EaseKind::Sine;
   spec.orientation.mode = static_cast<OrientationMode>(state.range(0));
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> t(0, spec.duration);
   for (auto _ : state) benchmark::DoNotOptimize(path.at(t(rng)));

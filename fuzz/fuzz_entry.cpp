@@ -88,7 +88,9 @@ std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& setti
     return "write_path_json -> parse_path -> write_path_json changed the text";
   }
 
-  const CameraPath path = CameraPath::build(spec);
+  const Result<CameraPath> built = CameraPath::build(spec);
+  if (!built) return "CameraPath::build refused a parsed spec: " + built.error().what;
+  const CameraPath& path = *built;
   if (!(path.length() > 0) || !std::isfinite(path.length())) return "path length " + str(path.length());
   const double tol = settings.orthonormal_tolerance;
   std::vector<double> times = step_times(path.duration(), std::max(1, settings.samples - 1));

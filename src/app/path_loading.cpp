@@ -16,12 +16,10 @@ Result<CameraPath> build_path(Result<ParsedPath> result, const std::string& file
   auto& parsed = *result;
   apply_arc_length(parsed.spec, arc_length);
   for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
-  try {
-    return CameraPath::build(parsed.spec);
-  } catch (const std::invalid_argument& e) {
-    // The parser should have caught it; still a bad file, not a crash.
-    return fail(file, "(root)", e.what());
-  }
+  Result<CameraPath> path = CameraPath::build(parsed.spec);
+  // The parser should have caught it; still a bad file, not a crash.
+  if (!path) return fail(file, "(root)", path.error().what);
+  return path;
 }
 
 }  // namespace

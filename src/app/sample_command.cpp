@@ -40,8 +40,12 @@ int run_comparison(const PathSpec& spec, bool json) {
   const std::string own = describe(spec.arc_length);
   if (std::none_of(methods.begin(), methods.end(), [&](const auto& m) { return describe(m) == own; }))
     methods.push_back(spec.arc_length);
-  const MethodComparison table = compare_methods(spec, methods);
-  const std::string text = json ? comparison_json(table) : comparison_text(table);
+  const Result<MethodComparison> table = compare_methods(spec, methods);
+  if (!table) {  // unreachable: spec is that of a path that built
+    std::cerr << "flythrough: " << table.error().message() << "\n";
+    return kExitBadInput;
+  }
+  const std::string text = json ? comparison_json(*table) : comparison_text(*table);
   if (std::fputs(text.c_str(), stdout) < 0 || std::fflush(stdout) != 0) {
     std::cerr << "flythrough: sample: cannot write to standard output\n";
     return kExitRuntime;

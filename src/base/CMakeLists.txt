@@ -2,7 +2,7 @@
 #   flythrough_src_root  includes are written relative to src/ ("motion/curve.h"), and GLM is
 #                        configured once (x/y/z/w members only; gtx headers allowed);
 #   flythrough_base      the header-only base layer: the one error shape (error.h, tl::expected from
-#                        Debian's libexpected-dev). Every layer but src/motion uses it.
+#                        Debian's libexpected-dev). Every layer uses it.
 # Which layer may include which is checked by tests/architecture (docs/architecture.md).
 add_library(flythrough_src_root INTERFACE)
 target_include_directories(flythrough_src_root INTERFACE ${PROJECT_SOURCE_DIR}/src)

@@ -1,8 +1,9 @@
-// The one error shape of flythrough: every fallible call outside src/motion returns a Result<T>,
+// The one error shape of flythrough: every fallible call returns a Result<T>,
 // either a value or an Error {file, where, what} that prints as one line "FILE: WHERE: WHAT" (the CLI
 // puts "flythrough: " in front and picks the exit code). Exceptions appear only where a library
 // forces them (nlohmann-json, CLI11, std::bad_alloc) and are caught at the edge of the file that
-// calls it. src/motion does not include this header: its few error paths stay in its own types.
+// calls it (base/read_failure.h is the readers' one internal exception). src/motion uses this header
+// too, so that a path it cannot build is the same Error as a file that does not parse.
 //
 //   flythrough::Result<Image> decode(const std::string& path) {
 //     if (!exists) return flythrough::fail(path, "", "cannot open: No such file or directory");

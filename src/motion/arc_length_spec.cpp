@@ -42,9 +42,8 @@ std::string number_text(double x) {
 }
 
 // The user's text in quotes for a message. Text with a control byte is not echoed, so a message
-// stays one line without a second escaping scheme (the app's is one_line() in src/base, which
-// src/motion may not include).
-std::string quoted(std::string_view text) {
+// stays one line; base's quoted() escapes instead, but these messages keep the text they always had.
+std::string quoted_text(std::string_view text) {
   const auto control = [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; };
   if (std::any_of(text.begin(), text.end(), control)) return "a text with a control character";
   std::string out;  // appended, not "\"" + text + "\"", which GCC 12 wrongly flags (-Wrestrict)
@@ -64,42 +63,41 @@ std::string names_of(const std::array<T, N>& values) {
 
 std::string got(const ArcLengthValue& value) {
   if (const double* x = std::get_if<double>(&value)) return "got " + number_text(*x);
-  return "got " + quoted(std::get<std::string>(value));
+  return "got " + quoted_text(std::get<std::string>(value));
 }
 
-// A whole number in [lo, hi] into `out`, or the reason it is not one.
-std::optional<ArcLengthSpecError> whole_number(std::string_view key, const ArcLengthValue& value, int lo, int hi,
-                                               int& out) {
+// The failure of `key`: WHERE is the key, so a reader can prefix its own location.
+tl::unexpected<Error> key_error(std::string_view key, std::string what) {
+  return fail("", std::string(key), std::move(what));
+}
+
+// A whole number in [lo, hi], or the reason it is not one.
+Result<int> whole_number(std::string_view key, const ArcLengthValue& value, int lo, int hi) {
   const double* x = std::get_if<double>(&value);
   if (!x || !(*x >= lo && *x <= hi) || std::floor(*x) != *x)
-    return ArcLengthSpecError{std::string(key), "must be a whole number from " + std::to_string(lo) + " to " +
-                                                    std::to_string(hi) + ", " + got(value)};
-  out = static_cast<int>(*x);
-  return std::nullopt;
+    return key_error(key, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", " +
+                              got(value));
+  return static_cast<int>(*x);
 }
 
-std::optional<ArcLengthSpecError> tolerance(std::string_view key, const ArcLengthValue& value, double lo, double hi,
-                                            double& out) {
+Result<double> tolerance(std::string_view key, const ArcLengthValue& value, double lo, double hi) {
   const double* x = std::get_if<double>(&value);
   if (!x || !std::isfinite(*x) || !(*x >= lo && *x <= hi))
-    return ArcLengthSpecError{std::string(key), "must be a number from " + number_text(lo) + " to " +
-                                                    number_text(hi) + ", " + got(value)};
-  out = *x;
-  return std::nullopt;
+    return key_error(key, "must be a number from " + number_text(lo) + " to " + number_text(hi) + ", " + got(value));
+  return *x;
 }
 
 template <class E, size_t N>
-std::optional<ArcLengthSpecError> name(std::string_view key, const ArcLengthValue& value,
-                                       std::optional<E> (*lookup)(std::string_view), const std::array<E, N>& all,
-                                       E& out) {
+Result<E> name(std::string_view key, const ArcLengthValue& value, std::optional<E> (*lookup)(std::string_view),
+               const std::array<E, N>& all) {
   const std::string* text = std::get_if<std::string>(&value);
   const std::optional<E> found = text ? lookup(*text) : std::nullopt;
   if (!found)
-    return ArcLengthSpecError{std::string(key), (text ? "unknown value " + quoted(*text) : "expected a name, " + got(value)) +
-                                                    " (allowed: " + names_of(all) + ")"};
-  out = *found;
-  return std::nullopt;
+    return key_error(key, (text ? "unknown value " + quoted_text(*text) : "expected a name, " + got(value)) +
+                              " (allowed: " + names_of(all) + ")");
+  return *found;
 }
+
 
 bool takes_key(ArcLengthMethod method, std::string_view key) {
   for (const std::string_view k : arc_length_keys(method))
@@ -114,8 +112,6 @@ std::string key_list(ArcLengthMethod method) {
 }
 
 }  // namespace
-
-std::string ArcLengthSpecError::message() const { return key.empty() ? what : key + ": " + what; }
 
 std::span<const std::string_view> arc_length_keys(ArcLengthMethod method) {
   switch (method) {
@@ -147,27 +143,33 @@ std::optional<RootFinder> root_finder_named(std::string_view name) {
 
 std::string to_string(TableLookup lookup) { return lookup == TableLookup::Round ? "round" : "linear"; }
 
-std::optional<ArcLengthSpecError> set_arc_length_field(ArcLengthSettings& s, std::string_view key,
-                                                       const ArcLengthValue& value) {
+Result<ArcLengthSettings> with_arc_length_field(ArcLengthSettings s, std::string_view key,
+                                                const ArcLengthValue& value) {
   if (!takes_key(s.method, key)) {
-    std::string why = "unknown key " + quoted(key) + " for " + to_string(s.method) + " (allowed: " +
+    std::string why = "unknown key " + quoted_text(key) + " for " + to_string(s.method) + " (allowed: " +
                       key_list(s.method) + ")";
     if (key == "inverse") why += "; chord tables interpolate both ways, no root finder";
-    return ArcLengthSpecError{std::string(key), why};
+    return key_error(key, why);
   }
+  // The checked value into its field of s; s, or the failure.
+  const auto set = [&s](auto& field, auto checked) -> Result<ArcLengthSettings> {
+    if (!checked) return fail(checked.error());
+    field = *checked;
+    return s;
+  };
   const bool adaptive = s.method == ArcLengthMethod::AdaptiveGauss;
-  if (key == "samples") return whole_number(key, value, 1, kMaxChordSamples, s.chord_samples);
+  if (key == "samples") return set(s.chord_samples, whole_number(key, value, 1, kMaxChordSamples));
   if (key == "lookup") {
     constexpr std::array<TableLookup, 2> kLookups{TableLookup::Round, TableLookup::Linear};
-    return name(key, value, &table_lookup_named, kLookups, s.lookup);
+    return set(s.lookup, name(key, value, &table_lookup_named, kLookups));
   }
   if (key == "tolerance")
-    return adaptive ? tolerance(key, value, kMinGaussTolerance, kMaxGaussTolerance, s.tolerance)
-                    : tolerance(key, value, kMinChordTolerance, kMaxChordTolerance, s.chord_tolerance);
+    return adaptive ? set(s.tolerance, tolerance(key, value, kMinGaussTolerance, kMaxGaussTolerance))
+                    : set(s.chord_tolerance, tolerance(key, value, kMinChordTolerance, kMaxChordTolerance));
   if (key == "order")
-    return whole_number(key, value, adaptive ? kMinAdaptiveGaussOrder : 1, kMaxGaussOrder, s.gauss_order);
-  if (key == "pieces") return whole_number(key, value, 1, kMaxGaussPieces, s.gauss_intervals);
-  return name(key, value, &root_finder_named, kFinders, s.root_finder);  // "inverse", the last key
+    return set(s.gauss_order, whole_number(key, value, adaptive ? kMinAdaptiveGaussOrder : 1, kMaxGaussOrder));
+  if (key == "pieces") return set(s.gauss_intervals, whole_number(key, value, 1, kMaxGaussPieces));
+  return set(s.root_finder, name(key, value, &root_finder_named, kFinders));  // "inverse", the last key
 }
 
 namespace {
@@ -203,24 +205,25 @@ std::string shape(ArcLengthMethod method) {
 
 }  // namespace
 
-std::variant<ArcLengthSettings, ArcLengthSpecError> arc_length_from_fields(std::span<const ArcLengthField> fields) {
+Result<ArcLengthSettings> arc_length_from_fields(std::span<const ArcLengthField> fields) {
   const auto method = std::find_if(fields.begin(), fields.end(), [](const auto& f) { return f.key == "method"; });
-  if (method == fields.end())
-    return ArcLengthSpecError{"method", "missing required key (allowed: " + names_of(kMethods) + ")"};
-  ArcLengthSettings s;
-  if (auto error = name("method", method->value, &arc_length_method_named, kMethods, s.method)) return *error;
+  if (method == fields.end()) return key_error("method", "missing required key (allowed: " + names_of(kMethods) + ")");
+  const Result<ArcLengthMethod> named = name("method", method->value, &arc_length_method_named, kMethods);
+  if (!named) return fail(named.error());
+  Result<ArcLengthSettings> s = ArcLengthSettings{};
+  s->method = *named;
   std::vector<std::string_view> seen;
   for (const ArcLengthField& field : fields) {
-    if (std::find(seen.begin(), seen.end(), field.key) != seen.end())
-      return ArcLengthSpecError{std::string(field.key), "given twice"};
+    if (std::find(seen.begin(), seen.end(), field.key) != seen.end()) return key_error(field.key, "given twice");
     seen.push_back(field.key);
     if (field.key == "method") continue;
-    if (auto error = set_arc_length_field(s, field.key, field.value)) return *error;
+    s = with_arc_length_field(std::move(*s), field.key, field.value);
+    if (!s) return s;
   }
   return s;
 }
 
-std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text) {
+Result<ArcLengthSettings> parse_arc_length_spec(std::string_view text) {
   const std::vector<std::string_view> options = split(text, ',');
   const std::vector<std::string_view> positional = split(options[0], ':');
   std::vector<ArcLengthField> fields{{"method", std::string(positional[0])}};
@@ -228,13 +231,13 @@ std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::s
     const auto keys = arc_length_keys(*method);
     const size_t slots = keys.size() - (keys.back() == "inverse" ? 1 : 0);
     if (positional.size() - 1 > slots)
-      return ArcLengthSpecError{"", "too many values in " + quoted(options[0]) + " (the form is " + shape(*method) + ")"};
+      return key_error("", "too many values in " + quoted_text(options[0]) + " (the form is " + shape(*method) + ")");
     for (size_t i = 1; i < positional.size(); ++i) fields.push_back({keys[i - 1], text_value(positional[i])});
   }
   for (const std::string_view option : std::span(options).subspan(1)) {
     const size_t eq = option.find('=');
     if (eq == std::string_view::npos)
-      return ArcLengthSpecError{"", "expected KEY=VALUE after ',', got " + quoted(option)};
+      return key_error("", "expected KEY=VALUE after ',', got " + quoted_text(option));
     fields.push_back({option.substr(0, eq), text_value(option.substr(eq + 1))});
   }
   return arc_length_from_fields(fields);  // an unknown method fails there, before any value

@@ -2,10 +2,12 @@
 // fields of a path file's "arc_length" object, both read into ArcLengthSettings with the same
 // validation, and written back canonically. One table of keys per method serves both forms.
 //
-//   auto parsed = parse_arc_length_spec("chord-table:200:linear");   // three.js's getPointAt scheme
-//   if (const auto* error = std::get_if<ArcLengthSpecError>(&parsed)) puts(error->message().c_str());
-//   ArcLengthSettings settings = std::get<ArcLengthSettings>(parsed);
-//   describe(settings);                                             // "chord-table:200:linear"
+//   Result<ArcLengthSettings> parsed = parse_arc_length_spec("chord-table:200:linear");  // three.js's getPointAt
+//   if (!parsed) puts(parsed.error().message().c_str());            // "samples: must be a whole number ..."
+//   describe(*parsed);                                              // "chord-table:200:linear"
+//
+// A failure is an Error whose `where` is the key at fault ("method", "samples", "inverse", ...; ""
+// for the text form's syntax) and whose file is empty: the reader that knows the file fills it in.
 //
 // Text form: METHOD[:V1[:V2]][,KEY=VALUE]...; positional values fill the method's keys in order,
 // omitted ones keep the defaults of ArcLengthSettings:
@@ -17,6 +19,7 @@
 // Path file: {"method": "gauss", "order": 8, "pieces": 4, "inverse": "newton"}, the same keys.
 #pragma once
 
+#include "base/error.h"
 #include "motion/arc_length.h"
 
 #include <optional>
@@ -52,12 +55,6 @@ inline constexpr int kMaxGaussPieces = 1024;
 // A value for one key: a number (samples, order, pieces, tolerance) or a name (lookup, inverse).
 using ArcLengthValue = std::variant<double, std::string>;
 
-struct ArcLengthSpecError {
-  std::string key;   // the field at fault: "method", "samples", "inverse", ...; "" for the whole text
-  std::string what;  // one line, e.g. "must be a whole number from 1 to 1000000, got 0"
-  std::string message() const;  // "KEY: WHAT", or WHAT when key is empty
-};
-
 // The keys `method` reads, in positional order of the text form ("inverse" last where it applies).
 std::span<const std::string_view> arc_length_keys(ArcLengthMethod method);
 
@@ -67,10 +64,10 @@ std::optional<TableLookup> table_lookup_named(std::string_view name);
 std::optional<RootFinder> root_finder_named(std::string_view name);
 std::string to_string(TableLookup lookup);
 
-// Sets `key` of settings.method from value, checking its type and range (one key at a time, for
-// a reader that needs it; arc_length_from_fields calls it for every key but "method").
-std::optional<ArcLengthSpecError> set_arc_length_field(ArcLengthSettings& settings, std::string_view key,
-                                                       const ArcLengthValue& value);
+// settings with `key` of settings.method set from value, checking its type and range (one key at a
+// time, for a reader that needs it; arc_length_from_fields calls it for every key but "method").
+Result<ArcLengthSettings> with_arc_length_field(ArcLengthSettings settings, std::string_view key,
+                                                const ArcLengthValue& value);
 
 // One field of the "arc_length" object: numbers as double, names as text.
 struct ArcLengthField {
@@ -80,12 +77,12 @@ struct ArcLengthField {
 
 // The path file's "arc_length" object, its members in any order: "method" is required, every other
 // key must be one that method reads, none twice; keys not given keep ArcLengthSettings' defaults.
-// The path-file reader turns the JSON members into fields and puts "/arc_length/" + error.key in
-// front of a failure (error.key is "" only for text-form syntax, which fields cannot have).
-std::variant<ArcLengthSettings, ArcLengthSpecError> arc_length_from_fields(std::span<const ArcLengthField> fields);
+// The path-file reader turns the JSON members into fields and puts "/arc_length/" + error.where in
+// front of a failure (error.where is "" only for text-form syntax, which fields cannot have).
+Result<ArcLengthSettings> arc_length_from_fields(std::span<const ArcLengthField> fields);
 
 // The text form, validated the same way (it is read into fields first).
-std::variant<ArcLengthSettings, ArcLengthSpecError> parse_arc_length_spec(std::string_view text);
+Result<ArcLengthSettings> parse_arc_length_spec(std::string_view text);
 // The canonical object, for the path-file writer: "method" first, then every key the method reads
 // ("inverse" only when it is not newton-bisection). arc_length_from_fields reads it back.
 std::vector<ArcLengthField> arc_length_fields(const ArcLengthSettings& settings);

@@ -2,41 +2,67 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace flythrough {
 
-CameraPath CameraPath::build(const PathSpec& spec, const MotionSettings& settings) {
-  if (!(spec.duration > 0) || !(spec.fps > 0)) throw std::invalid_argument("CameraPath: bad duration or fps");
-  // A NaN or infinite knot (an orbit of an overflowing box) would make every tolerance NaN.
+namespace {
+
+// A NaN or infinite knot (an orbit of an overflowing box) would make every tolerance NaN.
+Status check_spec(const PathSpec& spec) {
+  if (!(spec.duration > 0) || !(spec.fps > 0)) return fail("", "", "CameraPath: bad duration or fps");
   const auto finite = [](const dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
   for (const KnotSpec& k : spec.curve.points) {
     if (!finite(k.p) || (k.in && !finite(*k.in)) || (k.out && !finite(*k.out)))
-      throw std::invalid_argument("CameraPath: a knot or tangent is not finite");
+      return fail("", "", "CameraPath: a knot or tangent is not finite");
   }
+  return {};
+}
+
+// Knot-times timing: the curve parameter as a function of time, knot i at times[i].
+Result<MonotoneCubic> knot_time_curve(const PathSpec& spec) {
+  const size_t knots = spec.curve.points.size() + (spec.curve.closed ? 1 : 0);
+  if (spec.timing.times.size() != knots) return fail("", "", "CameraPath: times count");
+  std::vector<double> params(knots);
+  for (size_t i = 0; i < knots; ++i) params[i] = double(i);
+  return MonotoneCubic::from_keys(spec.timing.times, std::move(params));
+}
+
+Result<MonotoneCubic> fov_curve(const PathSpec& spec) {
+  std::vector<double> ts, degrees;
+  for (const auto& key : spec.fov_keys) {
+    ts.push_back(key.t);
+    degrees.push_back(key.value);
+  }
+  return MonotoneCubic::from_keys(std::move(ts), std::move(degrees));
+}
+
+}  // namespace
+
+Result<CameraPath> CameraPath::build(const PathSpec& spec, const MotionSettings& settings) {
+  if (Status checked = check_spec(spec); !checked) return fail(checked.error());
+  Result<MotionCurve> curve = MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed);
+  if (!curve) return fail(curve.error());
   CameraPath path;
   path.spec_ = spec;
-  path.curve_ = std::make_shared<const MotionCurve>(
-      MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed));
+  path.curve_ = std::make_shared<const MotionCurve>(std::move(*curve));
   path.arc_ = make_arc_length(*path.curve_, spec.arc_length);
   if (!(path.arc_->length() > 0) || !std::isfinite(path.arc_->length()))
-    throw std::invalid_argument("CameraPath: curve has no length");
-  path.orientation_ = Orientation::build(path.curve_, path.arc_, spec.orientation, settings.frames);
-  path.ease_ = Ease::from_spec(spec.timing.ease);
+    return fail("", "", "CameraPath: curve has no length");
+  Result<Orientation> orientation = Orientation::build(path.curve_, path.arc_, spec.orientation, settings.frames);
+  if (!orientation) return fail(orientation.error());
+  path.orientation_ = std::move(*orientation);
+  Result<Ease> ease = Ease::from_spec(spec.timing.ease);
+  if (!ease) return fail(ease.error());
+  path.ease_ = std::move(*ease);
   if (spec.timing.mode == TimingMode::KnotTimes) {
-    const size_t knots = spec.curve.points.size() + (spec.curve.closed ? 1 : 0);
-    if (spec.timing.times.size() != knots) throw std::invalid_argument("CameraPath: times count");
-    std::vector<double> params(knots);
-    for (size_t i = 0; i < knots; ++i) params[i] = double(i);
-    path.knot_time_.emplace(spec.timing.times, std::move(params));
+    Result<MonotoneCubic> knot_time = knot_time_curve(spec);
+    if (!knot_time) return fail(knot_time.error());
+    path.knot_time_ = std::move(*knot_time);
   }
   if (!spec.fov_keys.empty()) {
-    std::vector<double> ts, degrees;
-    for (const auto& key : spec.fov_keys) {
-      ts.push_back(key.t);
-      degrees.push_back(key.value);
-    }
-    path.fov_.emplace(std::move(ts), std::move(degrees));
+    Result<MonotoneCubic> fov = fov_curve(spec);
+    if (!fov) return fail(fov.error());
+    path.fov_ = std::move(*fov);
   }
   return path;
 }

@@ -2,11 +2,13 @@
 // position P(param(s(t))), the orientation frame, and the vertical fov. Built once (arc-length and
 // frame tables), then queried at any time from any thread.
 //
-//   CameraPath path = CameraPath::build(spec);
-//   for (double t : frame_times(path.duration(), path.fps(), path.closed()))
-//     CameraSample camera = path.at(t);
+//   Result<CameraPath> path = CameraPath::build(spec);
+//   if (!path) return fail(file, "(root)", path.error().what);   // what: "CameraPath: times count"
+//   for (double t : frame_times(path->duration(), path->fps(), path->closed()))
+//     CameraSample camera = path->at(t);
 #pragma once
 
+#include "base/error.h"
 #include "motion/arc_length.h"
 #include "motion/curve.h"
 #include "motion/ease.h"
@@ -36,8 +38,9 @@ struct MotionSettings {
 
 class CameraPath {
  public:
-  // spec must be valid (the path parser guarantees it); throws std::invalid_argument otherwise.
-  static CameraPath build(const PathSpec& spec, const MotionSettings& settings = {});
+  // spec should be valid (the path parser guarantees it); what it cannot build from is an Error
+  // with only `what` set ("CameraPath: curve has no length"), for the caller to place.
+  static Result<CameraPath> build(const PathSpec& spec, const MotionSettings& settings = {});
 
   CameraSample at(double t) const;  // t clamped into [0, duration]
 

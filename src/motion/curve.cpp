@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace flythrough {
 
@@ -26,10 +25,9 @@ KnotTangents catmull_rom_tangents(const dvec3& p0, const dvec3& p1, const dvec3&
   return {d01 * global, d12 * global};
 }
 
-MotionCurve MotionCurve::from_knots(std::span<const KnotSpec> knots, TangentRule rule,
-                                    bool closed) {
+Result<MotionCurve> MotionCurve::from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed) {
   const size_t n = knots.size();
-  if (n < 2 || (closed && n < 3)) throw std::invalid_argument("MotionCurve: too few knots");
+  if (n < 2 || (closed && n < 3)) return fail("", "", "MotionCurve: too few knots");
   const double alpha = tangent_alpha(rule);
   auto point = [&](long i) -> dvec3 {
     if (closed) return knots[static_cast<size_t>((i % long(n) + long(n)) % long(n))].p;
@@ -54,9 +52,13 @@ MotionCurve MotionCurve::from_knots(std::span<const KnotSpec> knots, TangentRule
   return MotionCurve(std::move(segments), closed);
 }
 
+Result<MotionCurve> MotionCurve::from_segments(std::vector<HermiteSegment> segments, bool closed) {
+  if (segments.empty()) return fail("", "", "MotionCurve: no segments");
+  return MotionCurve(std::move(segments), closed);
+}
+
 MotionCurve::MotionCurve(std::vector<HermiteSegment> segments, bool closed)
     : segments_(std::move(segments)), closed_(closed) {
-  if (segments_.empty()) throw std::invalid_argument("MotionCurve: no segments");
   double scale = 0;
   for (const auto& s : segments_)
     for (int k = 0; k < 3; ++k) scale = std::max({scale, std::abs(s.p0[k]), std::abs(s.p1[k])});

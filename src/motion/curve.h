@@ -2,10 +2,11 @@
 // knots (closed: also last to first). The global parameter `param` runs from 0 to segment_count();
 // segment i covers [i, i + 1] with its own local parameter u = param - i.
 //
-//   auto curve = MotionCurve::from_knots(spec.points, TangentRule::Centripetal, /*closed=*/false);
-//   dvec3 p = curve.position(1.5);   // halfway (in u) along the second segment
+//   Result<MotionCurve> curve = MotionCurve::from_knots(spec.points, TangentRule::Centripetal, /*closed=*/false);
+//   dvec3 p = curve->position(1.5);   // halfway (in u) along the second segment
 #pragma once
 
+#include "base/error.h"
 #include "motion/hermite.h"
 #include "motion/path_spec.h"
 
@@ -24,9 +25,10 @@ class MotionCurve {
  public:
   // Tangents not given by a knot come from the Catmull-Rom family picked by `rule`; open ends use
   // the phantom points 2 P0 - P1 and 2 P[n-1] - P[n-2]. Needs >= 2 knots (closed: >= 3) and no
-  // consecutive duplicates: callers validate (the path parser does).
-  static MotionCurve from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed);
-  explicit MotionCurve(std::vector<HermiteSegment> segments, bool closed);
+  // consecutive duplicates: callers validate (the path parser does); too few knots is an Error.
+  static Result<MotionCurve> from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed);
+  // The segments as given; none is an Error.
+  static Result<MotionCurve> from_segments(std::vector<HermiteSegment> segments, bool closed);
 
   int segment_count() const { return static_cast<int>(segments_.size()); }
   const HermiteSegment& segment(int i) const { return segments_[static_cast<size_t>(i)]; }
@@ -47,6 +49,8 @@ class MotionCurve {
   double scale() const { return scale_; }
 
  private:
+  MotionCurve(std::vector<HermiteSegment> segments, bool closed);  // segments not empty
+
   std::vector<HermiteSegment> segments_;
   bool closed_ = false;
   double scale_ = 1;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace flythrough {
 
@@ -31,15 +30,18 @@ namespace {
 constexpr auto key_time = [](const ScalarKey& key) { return key.t; };
 }  // namespace
 
-VelocityEase::VelocityEase(std::vector<ScalarKey> samples) : samples_(std::move(samples)) {
-  if (samples_.size() < 2) throw std::invalid_argument("VelocityEase: needs two samples");
-  cumulative_.push_back(0);
-  for (size_t i = 1; i < samples_.size(); ++i) {
-    const auto& a = samples_[i - 1];
-    const auto& b = samples_[i];
-    cumulative_.push_back(cumulative_.back() + 0.5 * (a.value + b.value) * (b.t - a.t));
+Result<VelocityEase> VelocityEase::from_samples(std::vector<ScalarKey> samples) {
+  if (samples.size() < 2) return fail("", "", "VelocityEase: needs two samples");
+  VelocityEase ease;
+  ease.samples_ = std::move(samples);
+  ease.cumulative_.push_back(0);
+  for (size_t i = 1; i < ease.samples_.size(); ++i) {
+    const auto& a = ease.samples_[i - 1];
+    const auto& b = ease.samples_[i];
+    ease.cumulative_.push_back(ease.cumulative_.back() + 0.5 * (a.value + b.value) * (b.t - a.t));
   }
-  if (!(cumulative_.back() > 0)) throw std::invalid_argument("VelocityEase: zero total distance");
+  if (!(ease.cumulative_.back() > 0)) return fail("", "", "VelocityEase: zero total distance");
+  return ease;
 }
 
 double VelocityEase::speed(double t) const {
@@ -63,10 +65,14 @@ double VelocityEase::operator()(double t) const {
   return std::min(1.0, (cumulative_[j] + partial) / cumulative_.back());
 }
 
-Ease Ease::from_spec(const EaseSpec& spec) {
+Result<Ease> Ease::from_spec(const EaseSpec& spec) {
   Ease ease;
   ease.spec_ = spec;
-  if (spec.kind == EaseKind::Velocity) ease.velocity_.emplace_back(spec.velocity);
+  if (spec.kind == EaseKind::Velocity) {
+    Result<VelocityEase> velocity = VelocityEase::from_samples(spec.velocity);
+    if (!velocity) return fail(velocity.error());
+    ease.velocity_.push_back(std::move(*velocity));
+  }
   return ease;
 }
 

@@ -2,10 +2,11 @@
 // ease(1) = 1, continuous with a continuous first derivative. Arc-length timing is
 // s(t) = L * ease(t / duration). Each family is one function with its formula.
 //
-//   Ease ease = Ease::from_spec(spec.timing.ease);
-//   double fraction = ease(0.25);   // share of the path covered a quarter of the way in
+//   Result<Ease> ease = Ease::from_spec(spec.timing.ease);
+//   double fraction = (*ease)(0.25);   // share of the path covered a quarter of the way in
 #pragma once
 
+#include "base/error.h"
 #include "motion/path_spec.h"
 
 #include <vector>
@@ -33,11 +34,14 @@ double ease_parabolic(double t, double t1, double t2);
 // ease(t) = integral_0^t v / integral_0^1 v, so the distance travelled is exactly the path length.
 class VelocityEase {
  public:
-  explicit VelocityEase(std::vector<ScalarKey> samples);
+  // Fewer than two samples, or no distance travelled, is an Error.
+  static Result<VelocityEase> from_samples(std::vector<ScalarKey> samples);
   double operator()(double t) const;
   double speed(double t) const;  // d ease / dt
 
  private:
+  VelocityEase() = default;
+
   std::vector<ScalarKey> samples_;
   std::vector<double> cumulative_;  // integral of v from 0 to samples_[i].t
 };
@@ -45,7 +49,8 @@ class VelocityEase {
 // Any of the families, chosen by a path's EaseSpec.
 class Ease {
  public:
-  static Ease from_spec(const EaseSpec& spec);
+  // An Error only for a velocity ease that VelocityEase::from_samples refuses.
+  static Result<Ease> from_spec(const EaseSpec& spec);
   double operator()(double t) const;  // t clamped into [0, 1]
 
  private:

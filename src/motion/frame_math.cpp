@@ -75,7 +75,9 @@ std::optional<MonotoneCubic> roll_curve(const std::vector<ScalarKey>& keys) {
     ts.push_back(key.t);
     angles.push_back(key.value * std::numbers::pi / 180);
   }
-  return MonotoneCubic(std::move(ts), std::move(angles));
+  Result<MonotoneCubic> curve = MonotoneCubic::from_keys(std::move(ts), std::move(angles));
+  if (!curve) return std::nullopt;  // unreachable: one angle per key, and keys is not empty
+  return std::move(*curve);
 }
 
 CameraFrame rolled(const CameraFrame& frame, double angle) {

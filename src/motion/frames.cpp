@@ -4,13 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace flythrough {
 
-Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
-                               std::shared_ptr<const ArcLength> arc, const OrientationSpec& spec,
-                               const FrameSettings& settings) {
+Result<Orientation> Orientation::build(std::shared_ptr<const MotionCurve> curve, std::shared_ptr<const ArcLength> arc,
+                                       const OrientationSpec& spec, const FrameSettings& settings) {
   Orientation o;
   o.curve_ = std::move(curve);
   o.arc_ = std::move(arc);
@@ -23,7 +21,7 @@ Orientation Orientation::build(std::shared_ptr<const MotionCurve> curve,
   o.roll_ = roll_curve(spec.roll);
   if (o.mode_ == OrientationMode::Keyed) {
     const std::size_t knots = std::size_t(o.curve_->segment_count()) + (o.curve_->closed() ? 0 : 1);
-    if (spec.rotations.size() != knots) throw std::invalid_argument("Orientation: keyed needs one rotation per knot");
+    if (spec.rotations.size() != knots) return fail("", "", "Orientation: keyed needs one rotation per knot");
     for (const dquat& q : spec.rotations) o.rotations_.push_back(glm::normalize(q));
     return o;  // no table: a keyed frame is a function of param alone
   }

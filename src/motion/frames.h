@@ -17,10 +17,11 @@
 // history is defined on a table of samples in arc length, so a frame is a pure function of s and
 // t; the table itself is not kept (a few hundred bytes per knot, see "No table" below).
 //
-//   Orientation orientation = Orientation::build(curve, arc, spec.orientation);
-//   CameraFrame frame = orientation.frame_at(s, arc->param_at(s), t);
+//   Result<Orientation> orientation = Orientation::build(curve, arc, spec.orientation);
+//   CameraFrame frame = orientation->frame_at(s, arc->param_at(s), t);
 #pragma once
 
+#include "base/error.h"
 #include "motion/arc_length.h"
 #include "motion/curve.h"
 #include "motion/frame_math.h"
@@ -49,9 +50,9 @@ struct FrameSettings {
 
 class Orientation {
  public:
-  static Orientation build(std::shared_ptr<const MotionCurve> curve,
-                           std::shared_ptr<const ArcLength> arc, const OrientationSpec& spec,
-                           const FrameSettings& settings = {});
+  // An Error when keyed mode has not one rotation per knot.
+  static Result<Orientation> build(std::shared_ptr<const MotionCurve> curve, std::shared_ptr<const ArcLength> arc,
+                                   const OrientationSpec& spec, const FrameSettings& settings = {});
 
   // The frame at arc length s (param = arc.param_at(s), passed in since the caller has it) and
   // time t (for roll).

@@ -42,12 +42,13 @@ std::vector<ArcLengthSettings> default_comparison_methods() {
   return list;
 }
 
-FrameTargets path_frame_targets(const PathSpec& spec, double length, double reference_length) {
+Result<FrameTargets> path_frame_targets(const PathSpec& spec, double length, double reference_length) {
   FrameTargets frames;
-  const Ease ease = Ease::from_spec(spec.timing.ease);
+  const Result<Ease> ease = Ease::from_spec(spec.timing.ease);
+  if (!ease) return fail(ease.error());
   std::vector<double> fractions;
   for (const double t : frame_times(spec.duration, spec.fps, spec.curve.closed))
-    fractions.push_back(ease(std::min(t, spec.duration) / spec.duration));  // CameraPath::at clamps t
+    fractions.push_back((*ease)(std::min(t, spec.duration) / spec.duration));  // CameraPath::at clamps t
   for (size_t k = 0; k < fractions.size(); ++k) {
     frames.s.push_back(length * fractions[k]);
     if (k > 0) frames.intended.push_back(reference_length * (fractions[k] - fractions[k - 1]));
@@ -134,9 +135,11 @@ ReferenceSummary summarize(const MotionCurve& curve, const ReferenceArcLength& r
 
 }  // namespace
 
-MethodComparison compare_methods(const PathSpec& spec, std::span<const ArcLengthSettings> methods,
-                                 const ComparisonSettings& settings) {
-  const MotionCurve curve = MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed);
+Result<MethodComparison> compare_methods(const PathSpec& spec, std::span<const ArcLengthSettings> methods,
+                                         const ComparisonSettings& settings) {
+  const Result<MotionCurve> built = MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed);
+  if (!built) return fail(built.error());
+  const MotionCurve& curve = *built;
   const ReferenceArcLength ref(curve, settings.reference_order, settings.reference_pieces);
   MethodComparison table{summarize(curve, ref, settings), 0, spec.duration, spec.fps, {}};
   const bool arc_length_timing = spec.timing.mode == TimingMode::ArcLength;
@@ -150,15 +153,18 @@ MethodComparison compare_methods(const PathSpec& spec, std::span<const ArcLength
     row.entries = arc->table_size();
     row.length_error = (arc->length() - ref.length()) / ref.length();
     row.inverse_error = worst_inverse_error(*arc, ref, settings.s_grid);
-    if (arc_length_timing)
-      row.frame_speed_error = worst_frame_speed_error(*arc, ref, path_frame_targets(spec, arc->length(), ref.length()));
+    if (arc_length_timing) {
+      const Result<FrameTargets> frames = path_frame_targets(spec, arc->length(), ref.length());
+      if (!frames) return fail(frames.error());
+      row.frame_speed_error = worst_frame_speed_error(*arc, ref, *frames);
+    }
     if (settings.timings) time_method(curve, *arc, row);
     table.rows.push_back(std::move(row));
   }
   return table;
 }
 
-MethodComparison compare_methods(const PathSpec& spec) {
+Result<MethodComparison> compare_methods(const PathSpec& spec) {
   const std::vector<ArcLengthSettings> methods = default_comparison_methods();
   return compare_methods(spec, methods);
 }

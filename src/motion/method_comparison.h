@@ -4,11 +4,12 @@
 // computed independently to near machine precision (reference_arc_length.h). The measures are those
 // of bench/arc_length_accuracy and docs/arc-length.md, which use the same functions.
 //
-//   MethodComparison table = compare_methods(spec);            // default_comparison_methods()
-//   for (const MethodRow& row : table.rows) use(row.spec, row.inverse_error);
-//   std::string text = comparison_text(table);                 // method_comparison_format.h
+//   Result<MethodComparison> table = compare_methods(spec);    // default_comparison_methods()
+//   for (const MethodRow& row : table->rows) use(row.spec, row.inverse_error);
+//   std::string text = comparison_text(*table);                // method_comparison_format.h
 #pragma once
 
+#include "base/error.h"
 #include "motion/arc_length.h"
 #include "motion/curve.h"
 #include "motion/path_spec.h"
@@ -35,8 +36,9 @@ struct FrameTargets {
 
 // The camera of a path with arc-length timing: frames at frame_times(duration, fps, closed),
 // s_k = length * ease(t_k / duration) and intended_k = L_ref (ease(t_k+1 / D) - ease(t_k / D)).
-// For a linear ease every intended step is the mean, as in docs/arc-length.md.
-FrameTargets path_frame_targets(const PathSpec& spec, double length, double reference_length);
+// For a linear ease every intended step is the mean, as in docs/arc-length.md. An Error when the
+// spec's ease cannot be built (Ease::from_spec).
+Result<FrameTargets> path_frame_targets(const PathSpec& spec, double length, double reference_length);
 
 // max over k of |s_ref(u(s_k+1)) - s_ref(u(s_k)) - intended_k| / mean_step; 0 with under 2 frames.
 double worst_frame_speed_error(const ArcLength& arc, const ReferenceArcLength& ref, const FrameTargets& frames);
@@ -78,9 +80,9 @@ struct MethodComparison {
   std::vector<MethodRow> rows;
 };
 
-// spec must be valid (the path parser guarantees it), as for CameraPath::build.
-MethodComparison compare_methods(const PathSpec& spec, std::span<const ArcLengthSettings> methods,
-                                 const ComparisonSettings& settings = {});
-MethodComparison compare_methods(const PathSpec& spec);  // default_comparison_methods()
+// spec should be valid (the path parser guarantees it); an Error where CameraPath::build would fail.
+Result<MethodComparison> compare_methods(const PathSpec& spec, std::span<const ArcLengthSettings> methods,
+                                         const ComparisonSettings& settings = {});
+Result<MethodComparison> compare_methods(const PathSpec& spec);  // default_comparison_methods()
 
 }  // namespace flythrough

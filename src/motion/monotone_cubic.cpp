@@ -3,14 +3,17 @@
 #include "motion/interval_search.h"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace flythrough {
+
+Result<MonotoneCubic> MonotoneCubic::from_keys(std::vector<double> xs, std::vector<double> ys) {
+  if (xs.empty() || ys.size() != xs.size()) return fail("", "", "MonotoneCubic: bad keys");
+  return MonotoneCubic(std::move(xs), std::move(ys));
+}
 
 MonotoneCubic::MonotoneCubic(std::vector<double> xs, std::vector<double> ys)
     : xs_(std::move(xs)), ys_(std::move(ys)) {
   const size_t n = xs_.size();
-  if (n == 0 || ys_.size() != n) throw std::invalid_argument("MonotoneCubic: bad keys");
   slopes_.assign(n, 0.0);
   if (n == 1) return;
   std::vector<double> secant(n - 1);

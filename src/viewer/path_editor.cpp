@@ -19,6 +19,14 @@ tl::unexpected<Error> refused(std::string why) { return fail("", "", std::move(w
 
 std::string knot_label(int knot) { return "knot " + std::to_string(knot); }
 
+// The CameraPath of a spec known to build (the constructor's precondition, an undo snapshot): a
+// failure is a bug in the caller, not bad input, so it ends the command as an internal error.
+CameraPath build_known_good(const PathSpec& spec, const MotionSettings& motion) {
+  Result<CameraPath> path = CameraPath::build(spec, motion);
+  if (!path) throw std::logic_error(path.error().what);
+  return std::move(*path);
+}
+
 // Unit vectors a and b point the same way within `tolerance` (sin of the angle); zero counts as any.
 bool same_direction(const dvec3& a, const dvec3& b, double tolerance) {
   const double la = glm::length(a), lb = glm::length(b);
@@ -94,19 +102,21 @@ double nearest_param(const MotionCurve& curve, const dvec3& position, int sample
 }
 
 PathEditor::PathEditor(PathSpec spec, const PathEditorSettings& settings)
-    : settings_(settings), spec_(std::move(spec)), path_(CameraPath::build(spec_, settings.motion)),
+    : settings_(settings), spec_(std::move(spec)), path_(build_known_good(spec_, settings.motion)),
       broken_(spec_.curve.points.size(), false) {}
 
-void PathEditor::reset(PathSpec spec) {
-  CameraPath path = CameraPath::build(spec, settings_.motion);  // may throw: leave *this untouched
+Status PathEditor::reset(PathSpec spec) {
+  Result<CameraPath> path = CameraPath::build(spec, settings_.motion);
+  if (!path) return fail(path.error());  // *this untouched
   spec_ = std::move(spec);
-  path_ = std::move(path);
+  path_ = std::move(*path);
   broken_.assign(spec_.curve.points.size(), false);
   if (selection_ && !valid_knot(*selection_)) selection_.reset();
   undo_.clear();
   redo_.clear();
   drag_start_.reset();
   modified_ = false;
+  return {};
 }
 
 std::optional<int> PathEditor::segment_out_of(int knot) const {
@@ -163,12 +173,8 @@ EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std:
   Result<ParsedPath> parsed = parse_path(write_path_json(candidate), "edit");
   if (!parsed) return refused(what + " refused: " + parsed.error().where + ": " + parsed.error().what);
   PathSpec spec = std::move(*parsed).spec;
-  std::optional<CameraPath> path;
-  try {
-    path = CameraPath::build(spec, settings_.motion);
-  } catch (const std::invalid_argument& e) {
-    return refused(what + " refused: " + e.what());
-  }
+  Result<CameraPath> path = CameraPath::build(spec, settings_.motion);
+  if (!path) return refused(what + " refused: " + path.error().what);
   if (!drag_start_) {
     undo_.push_back(snapshot());
     if (undo_.size() > size_t(std::max(1, settings_.undo_limit))) undo_.erase(undo_.begin());
@@ -184,7 +190,7 @@ EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std:
 }
 
 void PathEditor::restore(Snapshot s) {
-  path_ = CameraPath::build(s.spec, settings_.motion);  // a snapshot was valid when taken
+  path_ = build_known_good(s.spec, settings_.motion);  // a snapshot was valid when taken
   spec_ = std::move(s.spec);
   broken_ = std::move(s.broken);
   selection_ = s.selection;

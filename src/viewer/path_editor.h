@@ -49,7 +49,8 @@ struct PathEditorSettings {
 
 class PathEditor {
  public:
-  // `spec` must be valid (as parse_path returns it); throws std::invalid_argument otherwise.
+  // `spec` must build (as parse_path returns it, or a built CameraPath's spec()): one that does not
+  // is a bug in the caller, thrown as std::logic_error and reported as an internal error.
   explicit PathEditor(PathSpec spec, const PathEditorSettings& settings = {});
 
   const PathSpec& spec() const { return spec_; }
@@ -111,8 +112,8 @@ class PathEditor {
   bool modified() const { return modified_; }
   void mark_saved() { modified_ = false; }
   // Replaces the document (a path file reloaded from disk): clears history, keeps the selection
-  // when it is still in range. Same precondition as the constructor.
-  void reset(PathSpec spec);
+  // when it is still in range. A spec CameraPath::build refuses is its Error, and changes nothing.
+  Status reset(PathSpec spec);
 
  private:
   struct Snapshot {

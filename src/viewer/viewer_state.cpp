@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
-#include <stdexcept>
 #include <variant>
 
 namespace flythrough {
@@ -176,16 +175,15 @@ void ViewerState::reload(const char* why) {
   }
   const auto& parsed = *result;
   for (const auto& w : parsed.warnings) log_ << "flythrough: warning: " << w << "\n";
-  try {
-    const bool discarded = editor_.modified();
-    editor_.reset(parsed.spec);
+  const bool discarded = editor_.modified();
+  if (Status reset = editor_.reset(parsed.spec); !reset) {
+    path_error_ = options_.path_file + ": (root): " + reset.error().what;
+    log_ << "flythrough: " << path_error_ << " (keeping the last good path)\n" << std::flush;
+  } else {
     path_error_.clear();
     edited();
     message(std::string("reloaded ") + options_.path_file + " (" + why + ")" +
             (discarded ? "; unsaved edits discarded" : ""));
-  } catch (const std::invalid_argument& e) {
-    path_error_ = options_.path_file + ": (root): " + e.what();
-    log_ << "flythrough: " << path_error_ << " (keeping the last good path)\n" << std::flush;
   }
   dirty_ = true;
 }

@@ -50,7 +50,7 @@ PathSpec straight_down_minus_z() {
 
 TEST(CamerasJson, NerfLayoutWithClosedFormIntrinsicsAndPoses) {
   const PathSpec spec = straight_down_minus_z();
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const auto json = nlohmann::json::parse(cameras_json(path, 4, 200, 100, std::vector<int>{0, 1, 2, 3, 4}, 5));
   // fov_y = 90 deg: fl_y = h/2 / tan(45 deg) = 50; fl_x = fl_y; angle_x = 2 atan(100 / 50).
   EXPECT_NEAR(json["fl_y"].get<double>(), 50, 1e-12);
@@ -73,7 +73,7 @@ TEST(CamerasJson, AnimatedFovGoesIntoEachFrame) {
   spec.duration = 1;
   spec.fov_keys = {{0, 40}, {1, 80}};
   spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{5, 0, 0}, {}, {}}};
-  const auto json = nlohmann::json::parse(cameras_json(CameraPath::build(spec), 2, 64, 64, std::vector<int>{0, 1, 2}, 3));
+  const auto json = nlohmann::json::parse(cameras_json(CameraPath::build(spec).value(), 2, 64, 64, std::vector<int>{0, 1, 2}, 3));
   EXPECT_FALSE(json.contains("fl_x"));
   ASSERT_EQ(json["frames"].size(), 3u);
   EXPECT_NEAR(json["frames"][0]["fl_y"].get<double>(), 32 / std::tan(20 * M_PI / 180), 1e-9);
@@ -112,12 +112,12 @@ TEST(CamerasJson, ExactBytes) {
                                "  \"h\": 100,\n"
                                "  \"frames\": [" +
                                frame_text('0', "0", "0") + "," + frame_text('1', "1", "-10") + "\n  ]\n}\n";
-  EXPECT_EQ(cameras_json(CameraPath::build(spec), 1, 200, 100, std::vector<int>{0, 1}, 2), expected);
+  EXPECT_EQ(cameras_json(CameraPath::build(spec).value(), 1, 200, 100, std::vector<int>{0, 1}, 2), expected);
 }
 
 // cameras.json lists the job's frames only, each at its own time, named with the grid's digits.
 TEST(CamerasJson, ListsOnlyTheGivenFrames) {
-  const CameraPath path = CameraPath::build(straight_down_minus_z());
+  const CameraPath path = CameraPath::build(straight_down_minus_z()).value();
   const auto json = nlohmann::json::parse(cameras_json(path, 4, 200, 100, std::vector<int>{1, 3}, 5));
   ASSERT_EQ(json["frames"].size(), 2u);
   EXPECT_EQ(json["frames"][0]["file_path"], "frame_00001.png");

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace flythrough {
 namespace {
@@ -26,7 +25,7 @@ TEST(OrbitOverflow, HugeFiniteBoxGivesAFiniteOrbit) {
     EXPECT_TRUE(finite(k.p));
     EXPECT_TRUE(k.out && finite(*k.out));
   }
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   EXPECT_TRUE(std::isfinite(path.length()));
   EXPECT_TRUE(finite(path.at(0.5 * path.duration()).position));
 }
@@ -34,7 +33,9 @@ TEST(OrbitOverflow, HugeFiniteBoxGivesAFiniteOrbit) {
 TEST(OrbitOverflow, NonFiniteKnotsAreRefusedBeforeTheArcLengthBuild) {
   PathSpec spec = orbit_path(Aabb{});
   spec.curve.points[1].p.x = std::nan("");
-  EXPECT_THROW(CameraPath::build(spec), std::invalid_argument);
+  const Result<CameraPath> path = CameraPath::build(spec);
+  ASSERT_FALSE(path);
+  EXPECT_EQ(path.error().what, "CameraPath: a knot or tangent is not finite");
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ Framing measure(const std::vector<FramingPoint>& points, double aspect, std::vec
   OrbitSettings settings;
   settings.aspect = aspect;
   const Aabb bounds = box_of(points);
-  const CameraPath path = CameraPath::build(orbit_path(OrbitTarget{bounds, points}, settings));
+  const CameraPath path = CameraPath::build(orbit_path(OrbitTarget{bounds, points}, settings)).value();
   const double tan_half = std::tan(0.5 * settings.fov_deg * std::numbers::pi / 180);
   Framing framing;
   for (int k = 0; k < 360; ++k) {
@@ -112,7 +112,7 @@ TEST(OrbitPath, AOneSidedWallSeenFromBehindIsNotFramed) {
 TEST(OrbitPath, APointLikeSceneStillGetsAnOrbit) {
   Aabb point;
   point.add(glm::vec3(2));
-  const CameraPath path = CameraPath::build(orbit_path(point));
+  const CameraPath path = CameraPath::build(orbit_path(point)).value();
   const CameraSample camera = path.at(1.0);
   EXPECT_TRUE(std::isfinite(camera.position.x) && std::isfinite(camera.frame.forward.x));
   EXPECT_GT(glm::length(camera.position - dvec3(2)), 0.0);

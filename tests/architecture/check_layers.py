@@ -2,9 +2,9 @@
 """Keeps the layer rules of docs/architecture.md: which src/ folder may include which.
 
 Reads every #include in src/ (the generated glad loader aside) and fails, naming file:line and the
-rule, when a layer reaches one it may not: src/motion includes only motion/, GLM and the standard
-library; libraries never include src/app; only src/viewer includes GLFW (src/render draws without a
-window); only src/render includes the GL loader and the GL/EGL/OSMesa headers; nlohmann-json, CLI11
+rule, when a layer reaches one it may not: src/motion includes only motion/, base/, GLM and the
+standard library; libraries never include src/app; only src/viewer includes GLFW (src/render draws
+without a window); only src/render includes the GL loader and the GL/EGL/OSMesa headers; nlohmann-json, CLI11
 and tinygltf stay in the layers that parse files or arguments.
 
     python3 tests/architecture/check_layers.py [SRC_DIR]
@@ -16,7 +16,7 @@ import sys
 # Project layers each layer may include ("layer/..." in quotes).
 ALLOWED_LAYERS = {
     "base": {"base"},
-    "motion": {"motion"},
+    "motion": {"motion", "base"},  # base: header-only, the one error shape
     "pathfile": {"pathfile", "motion", "base"},
     "interop": {"interop", "pathfile", "motion", "base"},
     "image": {"image", "base"},
@@ -72,7 +72,7 @@ def check(src: pathlib.Path) -> list[str]:
                     problems.append(f"{where}: {layer} may include only {sorted(ALLOWED_LAYERS[layer])}")
                 continue
             if layer == "motion" and not MOTION_SYSTEM.match(header):
-                problems.append(f"{where}: src/motion includes only motion/, glm and the standard library")
+                problems.append(f"{where}: src/motion includes only motion/, base/, glm and the standard library")
             for pattern, layers, why in SYSTEM_RULES:
                 if pattern.match(header) and layer not in layers:
                     problems.append(f"{where}: {why}")

@@ -135,7 +135,7 @@ TEST(Nerfstudio, BakedPosesReadBackExactly) {
   spec.duration = 2;
   spec.fps = 10;
   spec.curve.points = {KnotSpec{{0, 1, 0}, {}, {}}, KnotSpec{{4, 1, -2}, {}, {}}, KnotSpec{{8, 2, 0}, {}, {}}};
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const CameraTrack track = bake_track(path, 10);
   const std::string text = nerfstudio_camera_path(path, track, 640, 480);
   const auto back = read_nerfstudio(text, "camera_path.json", false);

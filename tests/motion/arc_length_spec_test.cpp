@@ -10,18 +10,18 @@ namespace flythrough {
 namespace {
 
 ArcLengthSettings parsed(const std::string& text) {
-  auto result = parse_arc_length_spec(text);
-  if (const auto* error = std::get_if<ArcLengthSpecError>(&result)) {
-    ADD_FAILURE() << text << ": " << error->message();
+  const Result<ArcLengthSettings> result = parse_arc_length_spec(text);
+  if (!result) {
+    ADD_FAILURE() << text << ": " << result.error().message();
     return {};
   }
-  return std::get<ArcLengthSettings>(result);
+  return *result;
 }
 
 std::string error_of(const std::string& text) {
-  auto result = parse_arc_length_spec(text);
-  if (const auto* error = std::get_if<ArcLengthSpecError>(&result)) return error->message();
-  ADD_FAILURE() << text << " was accepted as " << describe(std::get<ArcLengthSettings>(result));
+  const Result<ArcLengthSettings> result = parse_arc_length_spec(text);
+  if (!result) return result.error().message();
+  ADD_FAILURE() << text << " was accepted as " << describe(*result);
   return "";
 }
 
@@ -143,35 +143,35 @@ TEST(ArcLengthSpec, FieldsAreThePathFileObject) {
 
   ArcLengthSettings s;
   s.method = ArcLengthMethod::ChordTable;
-  const auto wrong_type = set_arc_length_field(s, "samples", std::string("200"));
-  ASSERT_TRUE(wrong_type);
-  EXPECT_EQ(wrong_type->message(), "samples: must be a whole number from 1 to 1000000, got \"200\"");
-  const auto wrong_name = set_arc_length_field(s, "lookup", 1.0);
-  ASSERT_TRUE(wrong_name);
-  EXPECT_EQ(wrong_name->message(), "lookup: expected a name, got 1 (allowed: round, linear)");
-  EXPECT_FALSE(set_arc_length_field(s, "samples", 1e3));
-  EXPECT_EQ(s.chord_samples, 1000);
+  const auto wrong_type = with_arc_length_field(s, "samples", std::string("200"));
+  ASSERT_FALSE(wrong_type);
+  EXPECT_EQ(wrong_type.error().message(), "samples: must be a whole number from 1 to 1000000, got \"200\"");
+  const auto wrong_name = with_arc_length_field(s, "lookup", 1.0);
+  ASSERT_FALSE(wrong_name);
+  EXPECT_EQ(wrong_name.error().message(), "lookup: expected a name, got 1 (allowed: round, linear)");
+  const auto set = with_arc_length_field(s, "samples", 1e3);
+  ASSERT_TRUE(set);
+  EXPECT_EQ(set->chord_samples, 1000);
   EXPECT_EQ(arc_length_keys(ArcLengthMethod::AdaptiveGauss).size(), 3u);
 }
 
 std::string from_fields_error(std::vector<ArcLengthField> fields) {
-  auto result = arc_length_from_fields(fields);
-  const auto* error = std::get_if<ArcLengthSpecError>(&result);
-  return error ? error->message() : "accepted";
+  const Result<ArcLengthSettings> result = arc_length_from_fields(fields);
+  return result ? "accepted" : result.error().message();
 }
 
 TEST(ArcLengthSpec, ObjectFieldsInAnyOrderWithTheMethodRequired) {
   // The examples, members in another order than the canonical one.
   auto result = arc_length_from_fields(std::vector<ArcLengthField>{
       {"inverse", std::string("newton")}, {"pieces", 4.0}, {"method", std::string("gauss")}, {"order", 8.0}});
-  ASSERT_TRUE(std::holds_alternative<ArcLengthSettings>(result));
-  EXPECT_EQ(describe(std::get<ArcLengthSettings>(result)), "gauss:8:4,inverse=newton");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(describe(*result), "gauss:8:4,inverse=newton");
   for (const char* text : {"chord-table:200:linear", "adaptive-chord:1e-6", "gauss:8:4", "adaptive-gauss:1e-13:8",
                            "adaptive-gauss:1e-10:4,inverse=bisection"}) {
     const auto fields = arc_length_fields(parsed(text));  // what the writer saves reads back the same
     auto back = arc_length_from_fields(fields);
-    ASSERT_TRUE(std::holds_alternative<ArcLengthSettings>(back)) << text;
-    EXPECT_EQ(describe(std::get<ArcLengthSettings>(back)), text);
+    ASSERT_TRUE(back) << text;
+    EXPECT_EQ(describe(*back), text);
   }
   EXPECT_EQ(from_fields_error({{"samples", 200.0}}),
             "method: missing required key (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)");

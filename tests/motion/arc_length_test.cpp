@@ -15,7 +15,7 @@ namespace {
 // polynomial, the closed form the notes say is hopeless in general.
 MotionCurve perfect_square_segment(double k) {
   HermiteSegment seg{{0, 0, 0}, {k * 2.0 / 3.0, k, 0}, {k, 0, 0}, {0, 2 * k, 0}};
-  return MotionCurve({seg}, false);
+  return MotionCurve::from_segments({seg}, false).value();
 }
 double perfect_square_s(double k, double u) { return k * (u + u * u * u / 3); }
 
@@ -69,7 +69,7 @@ std::string describe(const ArcLengthSettings& s) {
 
 TEST(ArcLength, StraightSegmentIsExactForEveryMethod) {
   const auto curve = MotionCurve::from_knots(std::vector{knot(1, 2, 3), knot(4, 6, 3)},
-                                             TangentRule::CatmullRom, false);
+                                             TangentRule::CatmullRom, false).value();
   for (const auto& settings : all_methods()) {
     const auto arc = make_arc_length(curve, settings);
     // A straight line with phantom-point tangents moves at constant speed 5: s = 5 u.
@@ -118,7 +118,7 @@ TEST(ArcLength, AccuracySweepMeetsWhatWasAsked) {
   // kurbo-style contract test: for each requested tolerance, the error stays below it.
   const auto curve = MotionCurve::from_knots(
       std::vector{knot(0, 0, 0), knot(1, 3, 0), knot(5, -1, 2), knot(6, 6, 6), knot(-3, 2, 1)},
-      TangentRule::Centripetal, false);
+      TangentRule::Centripetal, false).value();
   const double L = reference_s(curve, curve.param_end());
   for (double tol : {1e-6, 1e-9, 1e-12}) {
     ArcLengthSettings settings;
@@ -137,7 +137,7 @@ TEST(ArcLength, DefaultContractOnLongHelixAgainstBruteForce) {
   const auto points = helix_points(10, 2, 8, 10);
   std::vector<KnotSpec> knots;
   for (const auto& p : points) knots.push_back({p, {}, {}});
-  const auto curve = MotionCurve::from_knots(knots, TangentRule::CatmullRom, false);
+  const auto curve = MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value();
   const auto arc = make_arc_length(curve);
   const double L = reference_s(curve, curve.param_end());
   EXPECT_NEAR(arc->length(), L, 1e-12 * L);
@@ -157,7 +157,7 @@ TEST(ArcLength, UnevenCentripetalPerFrameSpeedIsExact) {
   const auto curve = MotionCurve::from_knots(
       std::vector{knot(0, 0, 0), knot(0.1, 0, 0), knot(10, 0, 1), knot(10, 0.3, 1.1),
                   knot(-15, 0, 20), knot(-15, 1, 21), knot(25, 0, 25)},
-      TangentRule::Centripetal, false);
+      TangentRule::Centripetal, false).value();
   const auto exact = make_arc_length(curve);
   ArcLengthSettings coarse;
   coarse.method = ArcLengthMethod::ChordTable;
@@ -182,7 +182,7 @@ TEST(ArcLength, UnevenCentripetalPerFrameSpeedIsExact) {
 TEST(ArcLength, InverseIsMonotoneAndClamped) {
   const auto curve = MotionCurve::from_knots(
       std::vector{knot(0, 0, 0), knot(2, 1, 0), knot(2, 1, 5), knot(0, 0, 0.5)},
-      TangentRule::Chordal, true);
+      TangentRule::Chordal, true).value();
   for (const auto& settings : all_methods()) {
     const auto arc = make_arc_length(curve, settings);
     double previous = -1;
@@ -200,7 +200,7 @@ TEST(ArcLength, InverseIsMonotoneAndClamped) {
 TEST(ArcLength, CuspWithZeroTangentStaysFinite) {
   // A knot with a zero tangent: speed vanishes there, Newton alone would divide by zero.
   std::vector<KnotSpec> knots{knot(0, 0, 0), KnotSpec{{3, 0, 0}, dvec3(0), dvec3(0)}, knot(3, 4, 0)};
-  const auto curve = MotionCurve::from_knots(knots, TangentRule::CatmullRom, false);
+  const auto curve = MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value();
   const auto arc = make_arc_length(curve);
   const double L = reference_s(curve, curve.param_end());
   for (int i = 0; i <= 400; ++i) {
@@ -222,7 +222,7 @@ namespace {
 // has no slope at the stop.
 MotionCurve stopping_line() {
   const dvec3 p0(1, 2, 3), chord(30, 40, 120);
-  return MotionCurve({HermiteSegment{p0, p0 + chord, 3.0 * chord, 3.0 * chord}}, false);
+  return MotionCurve::from_segments({HermiteSegment{p0, p0 + chord, 3.0 * chord, 3.0 * chord}}, false).value();
 }
 double stopping_s(double u) { return 130 * (4 * std::pow(u - 0.5, 3) + 0.5); }
 

@@ -33,7 +33,7 @@ TEST(FrameGrid, StepsIncludeBothEnds) {
 TEST(Timing, LinearArcLengthIsConstantSpeed) {
   PathSpec spec = path_through({{0, 0, 0}, {1, 5, 0}, {8, 5, 2}, {9, -3, 4}}, 8);
   spec.curve.type = TangentRule::Chordal;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const double L = path.length();
   for (int k = 0; k <= 80; ++k) {
     const double t = 0.1 * k;
@@ -47,7 +47,7 @@ TEST(Timing, LinearArcLengthIsConstantSpeed) {
 TEST(Timing, EasedArcLengthFollowsTheEase) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}, {10, 0, 10}}, 4);
   spec.timing.ease.kind = EaseKind::Sine;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   EXPECT_NEAR(path.at(1).s, path.length() * (std::sin(M_PI * 0.25 - M_PI / 2) + 1) / 2, 1e-12 * path.length());
   EXPECT_NEAR(path.at(2).s, path.length() / 2, 1e-12 * path.length());
 }
@@ -56,7 +56,7 @@ TEST(Timing, KnotTimesHitEveryKnotAndNeverGoBack) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}, {10, 0, 1}, {30, 0, 1}}, 9);
   spec.timing.mode = TimingMode::KnotTimes;
   spec.timing.times = {0, 1, 7, 9};
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   for (size_t i = 0; i < spec.timing.times.size(); ++i) {
     const CameraSample c = path.at(spec.timing.times[i]);
     EXPECT_NEAR(c.param, double(i), 1e-12) << "knot " << i;
@@ -74,7 +74,7 @@ TEST(Timing, ClosedKnotTimesReturnToTheStart) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}, {5, 0, 8}}, 6, true);
   spec.timing.mode = TimingMode::KnotTimes;
   spec.timing.times = {0, 2, 3, 6};
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   EXPECT_NEAR(path.at(6).param, 3.0, 1e-12);
   EXPECT_NEAR(glm::distance(path.at(6).position, dvec3(0)), 0.0, 1e-12);
   EXPECT_NEAR(path.at(6).s, path.length(), 1e-12 * path.length());
@@ -83,9 +83,9 @@ TEST(Timing, ClosedKnotTimesReturnToTheStart) {
 TEST(Fov, ConstantOrKeyedAndHeld) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}}, 10);
   spec.fov = 45;
-  EXPECT_EQ(CameraPath::build(spec).at(3).fov_deg, 45);
+  EXPECT_EQ(CameraPath::build(spec).value().at(3).fov_deg, 45);
   spec.fov_keys = {{2, 30}, {4, 60}, {8, 50}};
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   EXPECT_EQ(path.at(0).fov_deg, 30);   // held before the first key
   EXPECT_EQ(path.at(4).fov_deg, 60);
   EXPECT_EQ(path.at(10).fov_deg, 50);  // held after the last
@@ -103,12 +103,12 @@ TEST(Scale, TinyAndHugePathsGiveTheSameFramesAndNoNaN) {
     PathSpec base = path_through(unit, 5);
     base.orientation.mode = mode;
     base.orientation.center = {1, 5, 1};
-    const CameraPath reference = CameraPath::build(base);
+    const CameraPath reference = CameraPath::build(base).value();
     for (double scale : {1e-80, 1e-20, 1e20, 1e80}) {
       PathSpec spec = base;
       for (auto& k : spec.curve.points) k.p *= scale;
       spec.orientation.center *= scale;
-      const CameraPath path = CameraPath::build(spec);
+      const CameraPath path = CameraPath::build(spec).value();
       for (int k = 0; k <= 50; ++k) {
         const double t = 0.1 * k;
         const CameraSample a = reference.at(t), b = path.at(t);

@@ -20,7 +20,7 @@ struct NamedEase {
 
 std::vector<NamedEase> all_eases() {
   std::vector<NamedEase> all;
-  all.push_back({"linear", [](double t) { return Ease::from_spec({})(t); }});
+  all.push_back({"linear", [](double t) { return Ease::from_spec({}).value()(t); }});
   all.push_back({"sine", ease_sine});
   for (auto [k1, k2] : {std::pair{0.2, 0.8}, {0.05, 0.1}, {0.5, 0.9}})
     all.push_back({"sine-line-sine " + std::to_string(k1) + "," + std::to_string(k2),
@@ -31,7 +31,7 @@ std::vector<NamedEase> all_eases() {
   EaseSpec velocity;
   velocity.kind = EaseKind::Velocity;
   velocity.velocity = {{0, 0}, {0.3, 2}, {0.5, 0}, {0.6, 0}, {1, 1}};
-  all.push_back({"velocity", [e = Ease::from_spec(velocity)](double t) { return e(t); }});
+  all.push_back({"velocity", [e = Ease::from_spec(velocity).value()](double t) { return e(t); }});
   return all;
 }
 
@@ -88,20 +88,20 @@ TEST(Ease, VelocityIntegratesExactly) {
   EaseSpec spec;
   spec.kind = EaseKind::Velocity;
   spec.velocity = {{0, 0}, {1, 2}};
-  const Ease ease = Ease::from_spec(spec);
+  const Ease ease = Ease::from_spec(spec).value();
   for (double t : {0.0, 0.1, 0.33, 0.5, 0.9, 1.0}) EXPECT_NEAR(ease(t), t * t, 1e-15) << "t=" << t;
   // A stop: zero speed between 0.4 and 0.6 holds the distance.
   spec.velocity = {{0, 1}, {0.4, 1}, {0.4000001, 0}, {0.6, 0}, {0.6000001, 1}, {1, 1}};
-  const Ease stop = Ease::from_spec(spec);
+  const Ease stop = Ease::from_spec(spec).value();
   EXPECT_NEAR(stop(0.45), stop(0.55), 1e-15);
   // Constant relative speed is linear whatever its level: the distance is always the path length.
   spec.velocity = {{0, 7}, {1, 7}};
-  EXPECT_NEAR(Ease::from_spec(spec)(0.3), 0.3, 1e-15);
+  EXPECT_NEAR(Ease::from_spec(spec).value()(0.3), 0.3, 1e-15);
 }
 
 TEST(MonotoneCubic, InterpolatesHoldsAndNeverOvershoots) {
   const std::vector<double> xs{0, 1, 2, 3, 4, 5}, ys{0, 0, 1, 1.1, 5, 5};
-  const MonotoneCubic m(xs, ys);
+  const MonotoneCubic m = MonotoneCubic::from_keys(xs, ys).value();
   for (size_t i = 0; i < xs.size(); ++i) EXPECT_DOUBLE_EQ(m(xs[i]), ys[i]);
   EXPECT_EQ(m(-3), 0.0);
   EXPECT_EQ(m(99), 5.0);
@@ -129,7 +129,7 @@ TEST(MonotoneCubic, FritschCarlsonConstraint) {
       xs.push_back(xs.back() + step(rng));
       ys.push_back(ys.back() + (i % 3 == 0 ? 0 : rise(rng)));
     }
-    const MonotoneCubic m(xs, ys);
+    const MonotoneCubic m = MonotoneCubic::from_keys(xs, ys).value();
     for (size_t i = 0; i + 1 < xs.size(); ++i) {
       const double secant = (ys[i + 1] - ys[i]) / (xs[i + 1] - xs[i]);
       if (secant == 0) continue;
@@ -145,7 +145,7 @@ TEST(MonotoneCubic, FritschCarlsonConstraint) {
 
 TEST(MonotoneCubic, InitialSlopesAreMeanSecants) {
   // Keys where the limiter does not bite: interior slope = mean of the neighbouring secants.
-  const MonotoneCubic m({0, 1, 3}, {0, 1, 2});
+  const MonotoneCubic m = MonotoneCubic::from_keys({0, 1, 3}, {0, 1, 2}).value();
   EXPECT_DOUBLE_EQ(m.slopes()[0], 1.0);
   EXPECT_DOUBLE_EQ(m.slopes()[1], 0.75);
   EXPECT_DOUBLE_EQ(m.slopes()[2], 0.5);

@@ -25,7 +25,7 @@ using std::numbers::pi;
 int count_differences(const PathSpec& spec, int spacing, const std::string& context) {
   MotionSettings settings;
   settings.frames.transport_checkpoint_spacing = spacing;
-  const CameraPath path = CameraPath::build(spec, settings);
+  const CameraPath path = CameraPath::build(spec, settings).value();
   const FrameTableReference table(path.curve(), path.arc_length(), spec.orientation, settings.frames);
   if (!table.usable()) {
     ADD_FAILURE() << context << ": straight everywhere (frenet is follow); not a table case";
@@ -117,7 +117,7 @@ TEST(FrameTable, FrenetSignsFlipOnThisPath) {
   for (int i = 0; i <= 12; ++i) wave.push_back({i, 0, 3 * std::sin(i * 0.9)});
   PathSpec spec = path_through(wave);
   spec.orientation.mode = OrientationMode::Frenet;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   int flips = 0;
   for (int i = 0; i <= 1000; ++i) {
     const double s = path.length() * i / 1000, param = path.arc_length().param_at(s);

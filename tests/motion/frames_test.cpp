@@ -56,7 +56,7 @@ TEST(Frames, OrthonormalAndFiniteOnRandomPathsInEveryMode) {
       spec.curve.type = static_cast<TangentRule>(trial % 3);
       spec.orientation.mode = mode;
       spec.orientation.center = {1, 2, 3};
-      const CameraPath path = CameraPath::build(spec);
+      const CameraPath path = CameraPath::build(spec).value();
       for (int k = 0; k <= 500; ++k) {
         const CameraSample c = path.at(10.0 * k / 500);
         const std::string context = std::string(name(mode)) + " trial " + std::to_string(trial) + " k " + std::to_string(k);
@@ -69,7 +69,7 @@ TEST(Frames, OrthonormalAndFiniteOnRandomPathsInEveryMode) {
 
 TEST(Frames, FollowIsLevelAndAlongTheTangent) {
   PathSpec spec = path_through(circle_points(10, 8, 2), 10, true);
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   for (int k = 0; k < 100; ++k) {
     const CameraSample c = path.at(0.1 * k);
     const dvec3 tangent = glm::normalize(path.curve().derivative(c.param));
@@ -82,7 +82,7 @@ TEST(Frames, FollowIsLevelAndAlongTheTangent) {
 TEST(Frames, FrenetUpPointsAwayFromTheCentreOnALevelTurn) {
   PathSpec spec = path_through(circle_points(10, 16), 10, true);
   spec.orientation.mode = OrientationMode::Frenet;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   for (int k = 0; k < 100; ++k) {
     const CameraSample c = path.at(0.1 * k);
     const dvec3 outward = glm::normalize(dvec3(c.position.x, 0, c.position.z));
@@ -96,7 +96,7 @@ TEST(Frenet, StartSignFollowsWorldUpAndNeverFlips) {
   // An S-curve in a vertical plane: bends up, then down (an inflection in the middle).
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}, {20, 4, 0}, {30, 4, 0}, {40, 0, 0}, {50, 0, 0}});
   spec.orientation.mode = OrientationMode::Frenet;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   CameraFrame previous = path.at(0).frame;
   EXPECT_GE(glm::dot(previous.up, dvec3(0, 1, 0)), 0.0);
   for (int k = 1; k <= 4000; ++k) {
@@ -116,7 +116,7 @@ TEST(Frenet, StraightSpanInterpolatesBetweenTheFramesAround) {
   spec.duration = 10;
   spec.curve.points = knots;
   spec.orientation.mode = OrientationMode::Frenet;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const double s0 = path.arc_length().s_at(1), s1 = path.arc_length().s_at(2);
   auto frame_at_s = [&](double s) {
     const double param = path.arc_length().param_at(s);
@@ -138,9 +138,9 @@ TEST(Frenet, StraightSpanInterpolatesBetweenTheFramesAround) {
 TEST(Frenet, StraightEverywhereIsFollow) {
   PathSpec spec = path_through({{0, 0, 0}, {3, 1, 0}, {6, 2, 0}});
   spec.orientation.mode = OrientationMode::Frenet;
-  const CameraPath frenet = CameraPath::build(spec);
+  const CameraPath frenet = CameraPath::build(spec).value();
   spec.orientation.mode = OrientationMode::Follow;
-  const CameraPath follow = CameraPath::build(spec);
+  const CameraPath follow = CameraPath::build(spec).value();
   for (double t : {0.0, 2.5, 7.0, 10.0})
     EXPECT_NEAR(glm::distance(frenet.at(t).frame.up, follow.at(t).frame.up), 0.0, 1e-12) << "t=" << t;
 }
@@ -149,7 +149,7 @@ TEST(RotationMinimizing, PlanarCurveKeepsThePlaneNormal) {
   // On a level curve the plane normal is transported unchanged (no twist about the tangent).
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 3}, {14, 0, 12}, {5, 0, 20}, {-6, 0, 15}});
   spec.orientation.mode = OrientationMode::RotationMinimizing;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   for (int k = 0; k <= 200; ++k) {
     const CameraSample c = path.at(10.0 * k / 200);
     // Double reflection is exact for this case up to rounding.
@@ -160,7 +160,7 @@ TEST(RotationMinimizing, PlanarCurveKeepsThePlaneNormal) {
 TEST(RotationMinimizing, NoTwistAboutTheTangentOnAHelix) {
   PathSpec spec = path_through(helix_points(5, 6, 8, 3), 10);
   spec.orientation.mode = OrientationMode::RotationMinimizing;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const double L = path.length(), ds = L * 1e-5;
   for (int k = 1; k < 100; ++k) {
     const double s = L * k / 100;
@@ -179,7 +179,7 @@ TEST(RotationMinimizing, NoTwistAboutTheTangentOnAHelix) {
 TEST(RotationMinimizing, ClosedPathHasNoSeam) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 3, 0}, {10, 6, 10}, {0, 1, 10}, {-5, 8, 5}}, 10, true);
   spec.orientation.mode = OrientationMode::RotationMinimizing;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const CameraFrame start = path.at(0).frame, end = path.at(10).frame;
   EXPECT_NEAR(glm::distance(start.up, end.up), 0.0, 1e-9);
   EXPECT_NEAR(glm::distance(start.forward, end.forward), 0.0, 1e-9);
@@ -189,7 +189,7 @@ TEST(Frames, CenterOfInterestClosedForm) {
   PathSpec spec = path_through({{10, 2, 0}, {0, 4, 10}, {-10, 2, 0}});
   spec.orientation.mode = OrientationMode::CenterOfInterest;
   spec.orientation.center = {0, 1, 0};
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   for (int k = 0; k <= 50; ++k) {
     const CameraSample c = path.at(10.0 * k / 50);
     const dvec3 w = glm::normalize(spec.orientation.center - c.position);
@@ -206,7 +206,7 @@ TEST(Frames, LookAheadAimsAlongThePathAndPastItsEnd) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}, {10, 0, 10}});
   spec.orientation.mode = OrientationMode::LookAhead;
   spec.orientation.distance = 3.0;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const double L = path.length();
   for (double s : {0.0, 5.0, 12.0}) {
     const double param = path.arc_length().param_at(s);
@@ -228,7 +228,7 @@ TEST(Frames, LookAheadWrapsOnClosedPaths) {
   PathSpec spec = path_through(circle_points(10, 6), 10, true);
   spec.orientation.mode = OrientationMode::LookAhead;
   spec.orientation.distance = 5.0;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const double L = path.length(), s = L - 2;
   const double param = path.arc_length().param_at(s);
   const dvec3 aim = path.curve().position(path.arc_length().param_at(3.0));
@@ -241,7 +241,7 @@ TEST(Degenerate, VerticalPathUsesPlusZThenKeepsIt) {
   PathSpec spec = path_through({{0, 0, 0}, {0, 10, 0}});
   for (OrientationMode mode : {OrientationMode::Follow, OrientationMode::Frenet, OrientationMode::RotationMinimizing}) {
     spec.orientation.mode = mode;
-    const CameraPath path = CameraPath::build(spec);
+    const CameraPath path = CameraPath::build(spec).value();
     for (double t : {0.0, 3.0, 10.0}) {
       const CameraSample c = path.at(t);
       EXPECT_NEAR(glm::distance(c.frame.forward, dvec3(0, 1, 0)), 0.0, 1e-12) << name(mode);
@@ -251,7 +251,7 @@ TEST(Degenerate, VerticalPathUsesPlusZThenKeepsIt) {
   // Along Z with world up Z: +X.
   spec = path_through({{0, 0, 0}, {0, 0, 10}});
   spec.orientation.up = {0, 0, 1};
-  const CameraPath along_z = CameraPath::build(spec);
+  const CameraPath along_z = CameraPath::build(spec).value();
   EXPECT_NEAR(glm::distance(along_z.at(5).frame.up, dvec3(1, 0, 0)), 0.0, 1e-12);
 }
 
@@ -262,7 +262,7 @@ TEST(Degenerate, TurningVerticalKeepsThePreviousUp) {
   PathSpec spec;
   spec.duration = 10;
   spec.curve.points = knots;
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const CameraSample before = path.at(2), vertical = path.at(8);
   EXPECT_NEAR(glm::distance(before.frame.up, dvec3(0, 1, 0)), 0.0, 1e-12);
   EXPECT_NEAR(glm::distance(vertical.frame.forward, dvec3(0, 1, 0)), 0.0, 1e-12);
@@ -277,7 +277,7 @@ TEST(Degenerate, CameraOnTheCenterKeepsItsForward) {
   PathSpec spec = path_through({{-10, 0, 0}, {0, 0, 0}, {10, 0, 0}});
   spec.orientation.mode = OrientationMode::CenterOfInterest;
   spec.orientation.center = {0, 0, 0};
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const CameraSample on = path.at(5);  // symmetric path, linear ease: the middle knot at t = 5
   ASSERT_NEAR(glm::length(on.position), 0.0, 1e-9);
   EXPECT_TRUE(finite(on.frame.forward));
@@ -285,7 +285,7 @@ TEST(Degenerate, CameraOnTheCenterKeepsItsForward) {
   EXPECT_NEAR(glm::distance(on.frame.forward, dvec3(1, 0, 0)), 0.0, 1e-9);
   // Starting on the center: the first frame uses the tangent.
   spec.orientation.center = {-10, 0, 0};
-  EXPECT_NEAR(glm::distance(CameraPath::build(spec).at(0).frame.forward, dvec3(1, 0, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(glm::distance(CameraPath::build(spec).value().at(0).frame.forward, dvec3(1, 0, 0)), 0.0, 1e-12);
 }
 
 TEST(Degenerate, CuspUsesTheLimitTangent) {
@@ -298,13 +298,13 @@ TEST(Degenerate, CuspUsesTheLimitTangent) {
   for (OrientationMode mode : kAllModes) {
     spec.orientation.mode = mode;
     spec.orientation.center = {100, 50, 0};
-    const CameraPath path = CameraPath::build(spec);
+    const CameraPath path = CameraPath::build(spec).value();
     const double s = path.arc_length().s_at(1.0);
     const CameraFrame f = path.orientation().frame_at(s, 1.0, 0);
     EXPECT_TRUE(finite(f.forward) && finite(f.up)) << name(mode);
     expect_orthonormal(f, name(mode));
   }
-  const auto curve = MotionCurve::from_knots(knots, TangentRule::CatmullRom, false);
+  const auto curve = MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value();
   // Leaving the cusp, P'(u) ~ P''(0) u with P''(0) = 6 (p1 - p0) - 2 m1 = (0, 0, 30) - 2 m1.
   const dvec3 d2 = curve.segment(1).second_derivative(0);
   EXPECT_NEAR(glm::distance(curve.unit_tangent(1.0), glm::normalize(d2)), 0.0, 1e-12);
@@ -313,8 +313,8 @@ TEST(Degenerate, CuspUsesTheLimitTangent) {
 TEST(Frames, RollTurnsUpTowardRight) {
   PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}});
   spec.orientation.roll = {{0, 0}, {10, 90}};
-  const CameraPath path = CameraPath::build(spec);
-  const CameraFrame unrolled = CameraPath::build(path_through({{0, 0, 0}, {10, 0, 0}})).at(10).frame;
+  const CameraPath path = CameraPath::build(spec).value();
+  const CameraFrame unrolled = CameraPath::build(path_through({{0, 0, 0}, {10, 0, 0}})).value().at(10).frame;
   const CameraFrame rolled = path.at(10).frame;
   EXPECT_NEAR(glm::distance(rolled.up, unrolled.right()), 0.0, 1e-12);
   EXPECT_NEAR(glm::distance(path.at(0).frame.up, dvec3(0, 1, 0)), 0.0, 1e-12);
@@ -326,7 +326,7 @@ TEST(Frames, PureFunctionOfTime) {
     PathSpec spec = path_through(helix_points(4, 3, 5, 2), 12);
     spec.orientation.mode = mode;
     spec.orientation.center = {0, 10, 0};
-    const CameraPath path = CameraPath::build(spec);
+    const CameraPath path = CameraPath::build(spec).value();
     const auto coarse = step_times(12, 100), fine = step_times(12, 1000);
     for (size_t k = 0; k < coarse.size(); ++k) {
       const CameraSample a = path.at(coarse[k]), b = path.at(fine[10 * k]);
@@ -353,7 +353,7 @@ PathSpec keyed_square() {
 }
 
 TEST(Keyed, ExactAtTheKnotsAndSlerpedBetween) {
-  const CameraPath path = CameraPath::build(keyed_square());
+  const CameraPath path = CameraPath::build(keyed_square()).value();
   for (int i = 0; i < 4; ++i) {
     // At knot i (time 2i) forward is -Z turned by i * 90 degrees about +Y: rounding of sin/cos only.
     const double a = i * pi / 2;
@@ -374,7 +374,9 @@ TEST(Keyed, ExactAtTheKnotsAndSlerpedBetween) {
 TEST(Keyed, NeedsOneRotationPerKnot) {
   PathSpec spec = keyed_square();
   spec.orientation.rotations.pop_back();
-  EXPECT_THROW(CameraPath::build(spec), std::invalid_argument);
+  const Result<CameraPath> path = CameraPath::build(spec);
+  ASSERT_FALSE(path);
+  EXPECT_EQ(path.error().what, "Orientation: keyed needs one rotation per knot");
 }
 
 }  // namespace

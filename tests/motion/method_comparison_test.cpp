@@ -38,16 +38,16 @@ PathSpec stop_line() {
 double stop_s(double u) { return kL * (4 * std::pow(u - 0.5, 3) + 0.5); }
 
 ArcLengthSettings spec_of(const char* text) {
-  auto parsed = parse_arc_length_spec(text);
-  EXPECT_TRUE(std::holds_alternative<ArcLengthSettings>(parsed)) << text;
-  return std::holds_alternative<ArcLengthSettings>(parsed) ? std::get<ArcLengthSettings>(parsed) : ArcLengthSettings{};
+  const Result<ArcLengthSettings> parsed = parse_arc_length_spec(text);
+  EXPECT_TRUE(parsed) << text;
+  return parsed.value_or(ArcLengthSettings{});
 }
 
 MethodRow measure(const PathSpec& spec, const char* text) {
   const std::vector<ArcLengthSettings> methods{spec_of(text)};
   ComparisonSettings settings;
   settings.timings = false;  // informational only; never asserted
-  return compare_methods(spec, methods, settings).rows.at(0);
+  return compare_methods(spec, methods, settings).value().rows.at(0);
 }
 
 // The widest entry of a 200-chord table (entries at u = k / 200) of s(u), relative to L.
@@ -60,7 +60,7 @@ double widest_entry(S&& s) {
 
 TEST(MethodComparison, ClosedFormReferenceOnBothLines) {
   for (const auto& [spec, s] : {std::pair{varying_line(), &varying_s}, std::pair{stop_line(), &stop_s}}) {
-    const MotionCurve curve = MotionCurve::from_knots(spec.curve.points, spec.curve.type, false);
+    const MotionCurve curve = MotionCurve::from_knots(spec.curve.points, spec.curve.type, false).value();
     const ReferenceArcLength ref(curve);
     // Polynomial speed (degree 2) is integrated exactly: only rounding is left, ~1e-16 L.
     EXPECT_NEAR(ref.length(), kL, 1e-13);
@@ -133,7 +133,7 @@ TEST(MethodComparison, ClosedLoopOnItsOwnFrameGrid) {
   ComparisonSettings quick;
   quick.timings = false;
   const std::vector<ArcLengthSettings> methods{spec_of("chord-table:200:linear"), ArcLengthSettings{}};
-  const MethodComparison table = compare_methods(spec, methods, quick);
+  const MethodComparison table = compare_methods(spec, methods, quick).value();
   EXPECT_EQ(table.frames, 176);
   EXPECT_LE(table.reference.check_s, 1e-14);  // the reference agrees with its finer check
   const MethodRow& chords = table.rows[0];
@@ -160,13 +160,13 @@ TEST(MethodComparison, DefaultListCoversTheNotes) {
 
 TEST(MethodComparison, FrameTargetsFollowThePathsGrid) {
   PathSpec spec = varying_line();
-  const FrameTargets linear = path_frame_targets(spec, 100, 130);
+  const FrameTargets linear = path_frame_targets(spec, 100, 130).value();
   ASSERT_EQ(linear.s.size(), size_t(frame_count(spec.duration, spec.fps, false)));  // 301
   EXPECT_EQ(linear.s.back(), 100);
   for (double step : linear.intended) EXPECT_NEAR(step, linear.mean_step, 1e-13);  // linear ease
   EXPECT_NEAR(linear.mean_step, 130.0 / 300, 1e-15);
   spec.timing.ease.kind = EaseKind::Sine;  // eased: steps vary, their mean does not
-  const FrameTargets eased = path_frame_targets(spec, 100, 130);
+  const FrameTargets eased = path_frame_targets(spec, 100, 130).value();
   EXPECT_NEAR(eased.mean_step, 130.0 / 300, 1e-13);
   EXPECT_LT(eased.intended.front(), 0.01 * eased.mean_step);
   spec.timing.mode = TimingMode::KnotTimes;  // the camera never asks for u(s)
@@ -174,7 +174,7 @@ TEST(MethodComparison, FrameTargetsFollowThePathsGrid) {
   ComparisonSettings quick;
   quick.timings = false;
   quick.check_reference = false;
-  const auto table = compare_methods(spec, default_comparison_methods(), quick);
+  const auto table = compare_methods(spec, default_comparison_methods(), quick).value();
   EXPECT_EQ(table.frames, 0);
   EXPECT_FALSE(table.rows.at(0).frame_speed_error);
   EXPECT_NE(comparison_json(table).find("\"max_frame_speed_error\": null"), std::string::npos);
@@ -183,7 +183,7 @@ TEST(MethodComparison, FrameTargetsFollowThePathsGrid) {
 TEST(MethodComparison, TextAndJson) {
   ComparisonSettings quick;
   quick.timings = false;
-  const auto table = compare_methods(varying_line(), default_comparison_methods(), quick);
+  const auto table = compare_methods(varying_line(), default_comparison_methods(), quick).value();
   EXPECT_EQ(table.reference.check_order, kCheckOrder);
   EXPECT_LE(table.reference.check_s, 1e-15);  // both references are exact on polynomial speed
   const std::string text = comparison_text(table);

@@ -30,7 +30,7 @@ std::vector<fs::path> path_files() {
 
 // Differing frame components over 601 times; 0 also when frenet has no table (straight: follow).
 int differences(const PathSpec& spec) {
-  const CameraPath path = CameraPath::build(spec);
+  const CameraPath path = CameraPath::build(spec).value();
   const FrameTableReference table(path.curve(), path.arc_length(), spec.orientation);
   if (!table.usable()) return 0;
   int differ = 0;

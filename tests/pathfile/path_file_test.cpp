@@ -691,7 +691,7 @@ TEST(RoundTrip, ArcLengthObject) {
                            "adaptive-gauss:1e-13:8,inverse=secant"}) {
     SCOPED_TRACE(text);
     PathSpec spec = parse_ok(doc_with("")).spec;
-    spec.arc_length = std::get<ArcLengthSettings>(parse_arc_length_spec(text));
+    spec.arc_length = parse_arc_length_spec(text).value();
     const std::string written = write_path_json(spec);
     EXPECT_NE(written.find("\"arc_length\""), std::string::npos) << written;
     const PathSpec again = parse_ok(written, "written.json").spec;
@@ -728,17 +728,14 @@ bool finite(const dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) &&
 
 // Builds the path and samples it; returns what went wrong, or "" if every sample is finite.
 std::string camera_path_problem(const PathSpec& spec) {
-  try {
-    const CameraPath path = CameraPath::build(spec);
-    for (int i = 0; i <= 8; ++i) {
-      const CameraSample sample = path.at(spec.duration * i / 8);
-      if (!finite(sample.position) || !finite(sample.frame.forward) || !finite(sample.frame.up) ||
-          !std::isfinite(sample.fov_deg)) {
-        return "non-finite sample at t = " + std::to_string(sample.t);
-      }
+  const Result<CameraPath> path = CameraPath::build(spec);
+  if (!path) return "CameraPath::build refused it: " + path.error().what;
+  for (int i = 0; i <= 8; ++i) {
+    const CameraSample sample = path->at(spec.duration * i / 8);
+    if (!finite(sample.position) || !finite(sample.frame.forward) || !finite(sample.frame.up) ||
+        !std::isfinite(sample.fov_deg)) {
+      return "non-finite sample at t = " + std::to_string(sample.t);
     }
-  } catch (const std::exception& e) {
-    return std::string("CameraPath::build threw: ") + e.what();
   }
   return "";
 }

@@ -27,7 +27,7 @@ void expect_loadable(const PathEditor& editor) {
   ASSERT_TRUE(parsed) << parsed.error().message() << "\n" << json;
   EXPECT_EQ(write_path_json(parsed->spec), json);
   // The editor's CameraPath is the one a fresh load builds: timing follows the edit exactly.
-  const CameraPath fresh = CameraPath::build(parsed->spec);
+  const CameraPath fresh = CameraPath::build(parsed->spec).value();
   EXPECT_EQ(fresh.length(), editor.path().length());
   for (double t : {0.0, 1.7, 5.0, 9.99}) EXPECT_EQ(fresh.at(t).position, editor.path().at(t).position) << "t " << t;
 }
@@ -292,7 +292,7 @@ TEST(PathEditor, SelectionWrapsAndSurvivesReset) {
   EXPECT_FALSE(editor.selection().has_value());
   editor.select(3);
   ASSERT_TRUE(editor.move_knot(3, {12, 3, 3}).has_value());
-  editor.reset(zigzag());
+  ASSERT_TRUE(editor.reset(zigzag()));
   EXPECT_EQ(editor.selection(), 3);
   EXPECT_FALSE(editor.modified());
   EXPECT_FALSE(editor.can_undo());

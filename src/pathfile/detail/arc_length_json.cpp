@@ -22,11 +22,12 @@ ArcLengthSettings read_arc_length(const Json& value, const std::string& pointer)
       fail(child(pointer, key), std::string("expected a number or a name, got ") + member.type_name());
     }
   }
-  auto settings = arc_length_from_fields(fields);
-  if (const auto* error = std::get_if<ArcLengthSpecError>(&settings)) {
-    fail(error->key.empty() ? pointer : child(pointer, error->key), error->what);
+  Result<ArcLengthSettings> settings = arc_length_from_fields(fields);
+  if (!settings) {
+    const Error& error = settings.error();
+    fail(error.where.empty() ? pointer : child(pointer, error.where), error.what);
   }
-  return std::get<ArcLengthSettings>(settings);
+  return *settings;
 }
 
 std::optional<Json> arc_length_json(const ArcLengthSettings& settings) {
