@@ -1,6 +1,6 @@
 #include "interop/gltf_camera_reader.h"
 
-#include "interop/reader_failure.h"
+#include "base/read_failure.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -22,8 +22,8 @@ namespace {
 
 using Json = GltfJson;
 
-using interop_detail::Failure;
-using interop_detail::fail_at;
+using read_detail::Failure;
+using read_detail::fail_at;
 
 // One sampler's keys: times and `components` values per key (CUBICSPLINE: in-tangent, value, out-tangent).
 struct Sampler {

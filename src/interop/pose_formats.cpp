@@ -1,7 +1,7 @@
 #include "interop/pose_formats.h"
 
+#include "base/read_failure.h"
 #include "interop/gltf_camera.h"
-#include "interop/reader_failure.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -16,8 +16,8 @@ namespace {
 
 using Json = GltfJson;
 
-using interop_detail::Failure;
-using interop_detail::fail_at;
+using read_detail::Failure;
+using read_detail::fail_at;
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 double radians(double degrees) { return degrees * std::numbers::pi / 180; }

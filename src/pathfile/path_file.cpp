@@ -15,13 +15,11 @@
 namespace flythrough {
 
 Result<ParsedPath> parse_path(std::string_view json_text, const std::string& file_name) {
-  pathfile::Json doc;
-  if (const std::optional<pathfile::Failure> failure = pathfile::parse_document(json_text, doc)) {
-    return fail(file_name, failure->where, failure->what);
-  }
+  const Result<pathfile::Json> doc = pathfile::parse_document(json_text, file_name);
+  if (!doc) return fail(doc.error());
   try {
     ParsedPath parsed;
-    parsed.spec = pathfile::read_path_spec(doc, file_name, parsed.warnings);
+    parsed.spec = pathfile::read_path_spec(*doc, file_name, parsed.warnings);
     return parsed;
   } catch (const pathfile::Failure& failure) {
     return fail(file_name, failure.where, failure.what);

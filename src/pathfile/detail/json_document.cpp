@@ -41,7 +41,7 @@ std::string syntax_message(std::string_view what) {
 // duplicate keys (which nlohmann silently overwrites) and records the first error.
 class DocumentBuilder {
  public:
-  explicit DocumentBuilder(std::string_view text) : text_(text) {}
+  DocumentBuilder(std::string_view text, const std::string& file_name) : text_(text), file_name_(file_name) {}
 
   bool null() { return add(Json(nullptr)); }
   bool boolean(bool value) { return add(Json(value)); }
@@ -59,20 +59,19 @@ class DocumentBuilder {
   bool key(Json::string_t& key) {
     Frame& frame = frames_.back();
     if (!frame.keys.insert(key).second) {
-      failure_ = Failure{where_of(child(pointer(), key)), "duplicate key " + flythrough::quoted(key)};
-      return false;
+      return refuse(where_of(child(pointer(), key)), "duplicate key " + flythrough::quoted(key));
     }
     frame.pending_key = std::move(key);
     return true;
   }
 
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
-    failure_ = Failure{line_column(text_, position), syntax_message(e.what())};
-    return false;
+    return refuse(line_column(text_, position), syntax_message(e.what()));
   }
 
   Json& document() { return root_; }
-  const std::optional<Failure>& failure() const { return failure_; }
+  // Success until the first error, which is kept.
+  const Status& status() const { return status_; }
 
  private:
   struct Frame {
@@ -112,9 +111,8 @@ class DocumentBuilder {
     // top-level member that holds the nest (its own pointer would be thousands of "/0").
     if (frames_.size() >= kMaxDepth) {
       const bool in_member = frames_.front().value->is_object() && frames_.size() > 1;
-      failure_ = Failure{in_member ? child("", frames_[1].token) : "(root)",
-                         "nested deeper than " + std::to_string(kMaxDepth) + " levels"};
-      return false;
+      return refuse(in_member ? child("", frames_[1].token) : "(root)",
+                    "nested deeper than " + std::to_string(kMaxDepth) + " levels");
     }
     auto [slot, token] = insert(std::move(container));
     frames_.push_back(Frame{slot, std::move(token), {}, {}});
@@ -126,6 +124,11 @@ class DocumentBuilder {
     return true;
   }
 
+  bool refuse(std::string where, std::string what) {
+    status_ = flythrough::fail(file_name_, std::move(where), std::move(what));
+    return false;  // stops the SAX parse
+  }
+
   std::string pointer() const {
     std::string result;
     for (std::size_t i = 1; i < frames_.size(); ++i) result = child(result, frames_[i].token);
@@ -135,19 +138,20 @@ class DocumentBuilder {
   static constexpr std::size_t kMaxDepth = 64;
 
   std::string_view text_;
+  const std::string& file_name_;
   Json root_;
   std::vector<Frame> frames_;
-  std::optional<Failure> failure_;
+  Status status_;
 };
 
 }  // namespace
 
-std::optional<Failure> parse_document(std::string_view text, Json& doc) {
-  DocumentBuilder builder(text);
+Result<Json> parse_document(std::string_view text, const std::string& file_name) {
+  DocumentBuilder builder(text, file_name);
   const bool parsed = Json::sax_parse(text, &builder);
-  if (!parsed || builder.failure()) return builder.failure().value_or(Failure{"(root)", "invalid JSON"});
-  doc = std::move(builder.document());
-  return std::nullopt;
+  if (!builder.status()) return flythrough::fail(builder.status().error());
+  if (!parsed) return flythrough::fail(file_name, "(root)", "invalid JSON");
+  return std::move(builder.document());
 }
 
 }  // namespace flythrough::pathfile

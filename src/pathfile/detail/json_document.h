@@ -2,18 +2,20 @@
 // nlohmann's own parser, but rejecting duplicate keys (which nlohmann silently overwrites) and
 // reporting the first syntax error as "L:C" with nlohmann's reason.
 //
-//   Json doc;
-//   if (std::optional<Failure> failure = parse_document(text, doc)) return fail(file, failure->where, failure->what);
+//   Result<Json> doc = parse_document(text, "tour.json");
+//   if (!doc) return fail(doc.error());   // "tour.json: 3:7: duplicate key \"fps\""
 #pragma once
 
+#include "base/error.h"
 #include "pathfile/detail/path_json.h"
 
-#include <optional>
+#include <string>
 #include <string_view>
 
 namespace flythrough::pathfile {
 
-// Fills `doc`; the failure, if the text is not one valid JSON document without duplicate keys.
-std::optional<Failure> parse_document(std::string_view text, Json& doc);
+// The document, or why the text is not one valid JSON document without duplicate keys; `file_name`
+// only labels the Error.
+Result<Json> parse_document(std::string_view text, const std::string& file_name);
 
 }  // namespace flythrough::pathfile

@@ -32,7 +32,7 @@ std::string child(const std::string& pointer, std::size_t index) {
 }
 
 [[noreturn]] void fail(const std::string& pointer, std::string what) {
-  throw Failure{where_of(pointer), std::move(what)};
+  read_detail::fail_at(where_of(pointer), std::move(what));
 }
 
 }  // namespace flythrough::pathfile

@@ -1,10 +1,12 @@
 // What the path-file reader and writer share (internal to src/pathfile): the JSON type, JSON pointers
-// for messages, the Failure that ends validation, shortest round-trip numbers and the enum names.
+// for messages, fail() that ends validation (a base/read_failure.h Failure), shortest round-trip
+// numbers and the enum names.
 //
 //   fail(child("/curve/points", 3), "must be an array of 3 numbers");  // throws Failure
 //   name_of(kEaseKinds, EaseKind::Sine) == "sine"
 #pragma once
 
+#include "base/read_failure.h"
 #include "motion/path_spec.h"
 
 #include <nlohmann/json.hpp>
@@ -19,11 +21,8 @@ namespace flythrough::pathfile {
 // Keeps document order, so the first unknown key reported is the first one in the file.
 using Json = nlohmann::ordered_json;
 
-// The first error ends validation; thrown only inside this file and caught in parse_path.
-struct Failure {
-  std::string where;
-  std::string what;
-};
+// The first error ends validation; thrown only inside src/pathfile's reader and caught in parse_path.
+using read_detail::Failure;
 
 // Shortest text that reads back to the same double.
 std::string number_text(double x);
