@@ -177,7 +177,7 @@ FrameTargets constant_speed_frames(double L, double L_ref) {
   return frames;
 }
 
-struct Result {
+struct Measurement {
   size_t table_size = 0;
   double length_error = 0;  // (length() - L_ref) / L_ref, signed
   double inverse_error = 0; // max |s_ref(param_at(s)) - s| / L_ref
@@ -221,8 +221,8 @@ Timing time_per_call(F&& work, double round_s) {
 
 volatile double g_sink = 0;  // keeps timed results observable so the optimizer cannot drop them
 
-Result measure(const TestPath& path, const ReferenceArcLength& ref, const ArcLengthSettings& settings) {
-  Result r;
+Measurement measure(const TestPath& path, const ReferenceArcLength& ref, const ArcLengthSettings& settings) {
+  Measurement r;
   const auto arc = make_arc_length(path.curve, settings);
   const double L_ref = ref.length(), L = arc->length();
   r.table_size = arc->table_size();
@@ -411,7 +411,7 @@ int main(int argc, char** argv) {
                 "max frame speed err %% | build ms | param_at ns |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& config : list) {
-      const Result r = measure(paths[p], refs[p], config.settings);
+      const Measurement r = measure(paths[p], refs[p], config.settings);
       std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %.0f |\n", config.method.c_str(),
                   config.setting.c_str(), r.table_size, sci(r.length_error).c_str(),
                   sci(r.inverse_error).c_str(), sci(r.forward_error).c_str(),

@@ -18,6 +18,8 @@ struct Failure {
   std::string what;   // as Error::what
 };
 
-[[noreturn]] inline void fail_at(std::string where, std::string what) { throw Failure{std::move(where), std::move(what)}; }
+[[noreturn]] inline void fail_at(std::string where, std::string what) {
+  throw Failure{std::move(where), std::move(what)};
+}
 
 }  // namespace flythrough::read_detail

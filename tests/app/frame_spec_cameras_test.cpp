@@ -73,7 +73,8 @@ TEST(CamerasJson, AnimatedFovGoesIntoEachFrame) {
   spec.duration = 1;
   spec.fov_keys = {{0, 40}, {1, 80}};
   spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{5, 0, 0}, {}, {}}};
-  const auto json = nlohmann::json::parse(cameras_json(CameraPath::build(spec).value(), 2, 64, 64, std::vector<int>{0, 1, 2}, 3));
+  const CameraPath path = CameraPath::build(spec).value();
+  const auto json = nlohmann::json::parse(cameras_json(path, 2, 64, 64, std::vector<int>{0, 1, 2}, 3));
   EXPECT_FALSE(json.contains("fl_x"));
   ASSERT_EQ(json["frames"].size(), 3u);
   EXPECT_NEAR(json["frames"][0]["fl_y"].get<double>(), 32 / std::tan(20 * M_PI / 180), 1e-9);

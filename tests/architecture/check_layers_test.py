@@ -18,9 +18,10 @@ def problems_for(layer: str, text: str) -> list[str]:
 
 
 class LayerRules(unittest.TestCase):
-    def test_motion_includes_only_motion_glm_and_std(self):
+    def test_motion_includes_only_motion_base_glm_and_std(self):
         self.assertEqual(problems_for("motion", '#include "motion/a.h"\n#include <glm/vec3.hpp>\n#include <vector>\n'), [])
-        self.assertEqual(len(problems_for("motion", '#include "base/error.h"\n')), 1)
+        self.assertEqual(problems_for("motion", '#include "base/error.h"\n'), [])  # the one error shape
+        self.assertEqual(len(problems_for("motion", '#include "pathfile/path_file.h"\n')), 1)
         self.assertEqual(len(problems_for("motion", "#include <tl/expected.hpp>\n")), 2)
 
     def test_libraries_never_reach_app(self):
