@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
-#include <stdexcept>
 #include <variant>
 
 namespace flythrough {
@@ -175,15 +174,14 @@ void ViewerState::reload(const char* why) {
   }
   const auto& parsed = *result;
   for (const auto& w : parsed.warnings) log_ << "flythrough: warning: " << w << "\n";
-  try {
-    const bool discarded = editor_.modified();
-    editor_.reset(parsed.spec);
+  const bool discarded = editor_.modified();
+  if (Status reset = editor_.reset(parsed.spec); !reset) {
+    keep_last_good_path({options_.path_file, "(root)", reset.error().what});
+  } else {
     path_error_.reset();
     edited();
     message(std::string("reloaded ") + options_.path_file + " (" + why + ")" +
             (discarded ? "; unsaved edits discarded" : ""));
-  } catch (const std::invalid_argument& e) {
-    keep_last_good_path({options_.path_file, "(root)", e.what()});
   }
   dirty_ = true;
 }
