@@ -12,6 +12,10 @@ namespace flythrough {
 
 Result<std::vector<int>> frames_of_chunk(const std::vector<int>& job, const ChunkArguments& arguments,
                                          const EnvLookup& env) {
+  // --chunks counts the chunks only where the scheduler gives just an index; elsewhere it would be
+  // silently ignored, and a job meant to be split would render whole in every task.
+  if (arguments.chunks && arguments.chunk != "auto")
+    return fail("", "--chunks", "only with --chunk auto (I/N names the count itself; without --chunk the whole job renders)");
   if (arguments.chunk.empty()) {
     const std::string present = scheduler_variables_present(env);
     if (!present.empty() && !arguments.quiet)

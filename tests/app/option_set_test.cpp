@@ -89,6 +89,15 @@ TEST(OptionSet, ViewStartsAtFramesAndKeepsItsOldSpelling) {
   EXPECT_EQ(run_flythrough("view --help").out.find("--frame "), std::string::npos) << "the old spelling is hidden";
 }
 
+TEST(OptionSet, ChunksWithoutChunkAutoIsRefusedNotIgnored) {
+  const auto out = std::filesystem::temp_directory_path() / "ft_chunks_unused";
+  const std::string expected =
+      "flythrough: --chunks: only with --chunk auto (I/N names the count itself; without --chunk the whole job renders)\n";
+  EXPECT_EQ(refusal("render --chunks 4 -o " + out.string()), expected);
+  EXPECT_EQ(refusal("render --chunk 1/4 --chunks 4 -o " + out.string()), expected);
+  EXPECT_FALSE(std::filesystem::exists(out)) << "refused before the output folder is made";
+}
+
 TEST(OptionSet, FramesAndVerifyCheckNumbersAsEveryCommandDoes) {
   EXPECT_EQ(refusal("frames --chunks 0"),
             "flythrough: --chunks: must be an integer in 1..1000000, got \"0\" (see flythrough --help)\n");
