@@ -39,8 +39,8 @@ struct TestPath {
   std::string name;
   std::string description;
   MotionCurve curve;
-  std::optional<double> closed_length;                   // exact length, when known
-  std::function<double(double)> closed_s;                // exact s(param), when known
+  std::optional<double> closed_length;     // exact length, when known
+  std::function<double(double)> closed_s;  // exact s(param), when known
 };
 
 // (a) A straight line with explicit end tangents 0.2 and 3 times the chord: the speed varies by a
@@ -50,8 +50,10 @@ TestPath straight_path() {
   std::vector<KnotSpec> knots{{p0, {}, 0.2 * chord}, {p0 + chord, 3.0 * chord, {}}};
   const double L = 130;
   return {"(a) straight", "2 knots, a line of length 130 with end tangents 0.2 and 3 times the chord",
-          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), L,
-          [L](double u) { u = std::clamp(u, 0.0, 1.0); return L * (1.2 * u * u * u - 0.4 * u * u + 0.2 * u); }};
+          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), L, [L](double u) {
+            u = std::clamp(u, 0.0, 1.0);
+            return L * (1.2 * u * u * u - 0.4 * u * u + 0.2 * u);
+          }};
 }
 
 // (e) The same line with both end tangents 3 times the chord: P(u) = P0 + (4 (u - 1/2)^3 + 1/2) chord,
@@ -61,8 +63,10 @@ TestPath stop_path() {
   std::vector<KnotSpec> knots{{p0, {}, 3.0 * chord}, {p0 + chord, 3.0 * chord, {}}};
   const double L = 130;
   return {"(e) stop", "2 knots, a line of length 130 with both end tangents 3 times the chord: speed 0 at u = 1/2",
-          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), L,
-          [L](double u) { u = std::clamp(u, 0.0, 1.0); return L * (4 * (u - 0.5) * (u - 0.5) * (u - 0.5) + 0.5); }};
+          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), L, [L](double u) {
+            u = std::clamp(u, 0.0, 1.0);
+            return L * (4 * (u - 0.5) * (u - 0.5) * (u - 0.5) + 0.5);
+          }};
 }
 
 // (b) Knots on a helix of radius 10 and pitch 2, 8 knots per turn, 10 turns, uniform Catmull-Rom.
@@ -73,8 +77,11 @@ TestPath helix_path() {
     const double angle = 2 * pi * i / 8;
     knots.push_back({{10 * std::cos(angle), 2.0 * i / 8, 10 * std::sin(angle)}, {}, {}});
   }
-  return {"(b) helix", "81 knots on a helix (radius 10, pitch 2, 8 knots a turn, 10 turns), uniform Catmull-Rom",
-          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(), std::nullopt, {}};
+  return {"(b) helix",
+          "81 knots on a helix (radius 10, pitch 2, 8 knots a turn, 10 turns), uniform Catmull-Rom",
+          MotionCurve::from_knots(knots, TangentRule::CatmullRom, false).value(),
+          std::nullopt,
+          {}};
 }
 
 // (c) Centripetal, knots 0.1, 10, 0.3, 25, 1, 40 apart, turning 90-120 degrees at every knot.
@@ -83,8 +90,11 @@ TestPath uneven_path() {
   const dvec3 direction[] = {{1, 0, 0}, {0, 1, 0}, {-0.6, 0, 0.8}, {0.6, 0.8, 0}, {0, -0.6, 0.8}, {1, 0, 0}};
   std::vector<KnotSpec> knots{{{0, 0, 0}, {}, {}}};
   for (int i = 0; i < 6; ++i) knots.push_back({knots.back().p + spacing[i] * direction[i], {}, {}});
-  return {"(c) uneven", "7 knots spaced 0.1, 10, 0.3, 25, 1, 40 apart, turning 90-120 degrees at each, centripetal",
-          MotionCurve::from_knots(knots, TangentRule::Centripetal, false).value(), std::nullopt, {}};
+  return {"(c) uneven",
+          "7 knots spaced 0.1, 10, 0.3, 25, 1, 40 apart, turning 90-120 degrees at each, centripetal",
+          MotionCurve::from_knots(knots, TangentRule::Centripetal, false).value(),
+          std::nullopt,
+          {}};
 }
 
 // (d) The 1000-knot wandering path of bench_motion.cpp (same generator and seed).
@@ -93,14 +103,17 @@ std::vector<KnotSpec> random_knots(int count) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-3, 3);
   for (int i = 0; i < count; ++i)
-    knots.push_back(KnotSpec{{10 * std::cos(i * 0.1) + jitter(rng), 0.5 * i + jitter(rng),
-                              10 * std::sin(i * 0.1) + jitter(rng)}, {}, {}});
+    knots.push_back(KnotSpec{
+        {10 * std::cos(i * 0.1) + jitter(rng), 0.5 * i + jitter(rng), 10 * std::sin(i * 0.1) + jitter(rng)}, {}, {}});
   return knots;
 }
 
 TestPath random_path() {
-  return {"(d) random", "1000 knots wandering around a spiral with +-3 jitter (bench_motion's path), centripetal",
-          MotionCurve::from_knots(random_knots(1000), TangentRule::Centripetal, false).value(), std::nullopt, {}};
+  return {"(d) random",
+          "1000 knots wandering around a spiral with +-3 jitter (bench_motion's path), centripetal",
+          MotionCurve::from_knots(random_knots(1000), TangentRule::Centripetal, false).value(),
+          std::nullopt,
+          {}};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -149,8 +162,8 @@ std::vector<Config> configs() {
     s.gauss_order = order;
     list.push_back({"adaptive-gauss", "tol 1e-13, order " + std::to_string(order) + ", newton-bisection", s});
   }
-  for (RootFinder finder : {RootFinder::Bisection, RootFinder::Newton, RootFinder::Secant,
-                            RootFinder::NewtonBisection}) {
+  for (RootFinder finder :
+       {RootFinder::Bisection, RootFinder::Newton, RootFinder::Secant, RootFinder::NewtonBisection}) {
     ArcLengthSettings s;  // the default tolerance 1e-13, order 8
     s.root_finder = finder;
     const bool is_default = finder == RootFinder::NewtonBisection;
@@ -162,8 +175,8 @@ std::vector<Config> configs() {
 // ---------------------------------------------------------------------------------------------
 // Measurements.
 
-constexpr int kSGrid = 20000;   // 20,001 evenly spaced s (and params) in [0, L]
-constexpr int kFrames = 600;    // 20 s at 30 fps
+constexpr int kSGrid = 20000;  // 20,001 evenly spaced s (and params) in [0, L]
+constexpr int kFrames = 600;   // 20 s at 30 fps
 // Reference resolution: kReferenceOrder x kReferencePieces, checked against kCheckOrder x
 // kCheckPieces (reference_arc_length.h says why those).
 
@@ -179,10 +192,10 @@ FrameTargets constant_speed_frames(double L, double L_ref) {
 
 struct Measurement {
   size_t table_size = 0;
-  double length_error = 0;  // (length() - L_ref) / L_ref, signed
-  double inverse_error = 0; // max |s_ref(param_at(s)) - s| / L_ref
-  double forward_error = 0; // max |s_at(param) - s_ref(param)| / L_ref
-  double speed_error = 0;   // max |travelled - L_ref/600| / (L_ref/600)
+  double length_error = 0;                 // (length() - L_ref) / L_ref, signed
+  double inverse_error = 0;                // max |s_ref(param_at(s)) - s| / L_ref
+  double forward_error = 0;                // max |s_at(param) - s_ref(param)| / L_ref
+  double speed_error = 0;                  // max |travelled - L_ref/600| / (L_ref/600)
   double build_ms = 0, build_wall_ms = 0;  // CPU time; wall clock
   double query_ns = 0, query_wall_ns = 0;  // param_at
 };
@@ -233,18 +246,21 @@ Measurement measure(const TestPath& path, const ReferenceArcLength& ref, const A
     r.forward_error = std::max(r.forward_error, std::abs(arc->s_at(param) - ref.s_at(param)) / L_ref);
   }
   r.speed_error = worst_frame_speed_error(*arc, ref, constant_speed_frames(L, L_ref));
-  const Timing build = time_per_call([&] { g_sink = g_sink + double(make_arc_length(path.curve, settings)->table_size()); }, 0.01);
+  const Timing build =
+      time_per_call([&] { g_sink = g_sink + double(make_arc_length(path.curve, settings)->table_size()); }, 0.01);
   r.build_ms = 1e3 * build.cpu;
   r.build_wall_ms = 1e3 * build.wall;
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> uniform(0, L);
   std::vector<double> queries(4096);
   for (double& q : queries) q = uniform(rng);
-  const Timing per_batch = time_per_call([&] {
-    double sum = 0;
-    for (double q : queries) sum += arc->param_at(q);
-    g_sink = g_sink + sum;
-  }, 0.005);
+  const Timing per_batch = time_per_call(
+      [&] {
+        double sum = 0;
+        for (double q : queries) sum += arc->param_at(q);
+        g_sink = g_sink + sum;
+      },
+      0.005);
   r.query_ns = 1e9 * per_batch.cpu / double(queries.size());
   r.query_wall_ns = 1e9 * per_batch.wall / double(queries.size());
   return r;
@@ -281,11 +297,11 @@ void print_reference_check(const TestPath& path, const ReferenceArcLength& ref) 
     diff = std::max(diff, std::abs(ref.s_at(param) - fine.s_at(param)));
     if (path.closed_s) closed = std::max(closed, std::abs(ref.s_at(param) - path.closed_s(param)));
   }
-  std::printf("| %s | %d | %.10g | %s | %s | %s |\n", path.name.c_str(), path.curve.segment_count(),
-              ref.length(), sci(std::abs(fine.length() - ref.length()) / ref.length()).c_str(),
-              sci(diff / ref.length()).c_str(),
+  std::printf("| %s | %d | %.10g | %s | %s | %s |\n", path.name.c_str(), path.curve.segment_count(), ref.length(),
+              sci(std::abs(fine.length() - ref.length()) / ref.length()).c_str(), sci(diff / ref.length()).c_str(),
               path.closed_length ? (sci(std::abs(ref.length() - *path.closed_length) / *path.closed_length) +
-                                    ", s(u): " + sci(closed / ref.length())).c_str()
+                                    ", s(u): " + sci(closed / ref.length()))
+                                       .c_str()
                                  : "-");
 }
 
@@ -317,11 +333,13 @@ void print_sensitivity() {
   table10000.chord_samples = 10000;
   const ArcLengthSettings defaults;
   std::printf("### Sensitivity: the spacing pattern of (c) with random turns\n\n");
-  std::printf("%d random paths per row: the knot spacings 0.1, 10, 0.3, 25, 1, 40 repeated, each step in a random "
-              "direction (seed 3), centripetal. Max per-frame speed error (600 frames), median / 90th percentile / "
-              "worst over the paths; last column: the default's worst max \\|s(u(s)) - s\\| / L over 2,001 s per path.\n\n",
-              kTrials);
-  std::printf("| pattern repeats | segments | chord-table 200, linear | chord-table 10000, linear | adaptive-gauss default | default s error |\n");
+  std::printf(
+      "%d random paths per row: the knot spacings 0.1, 10, 0.3, 25, 1, 40 repeated, each step in a random "
+      "direction (seed 3), centripetal. Max per-frame speed error (600 frames), median / 90th percentile / "
+      "worst over the paths; last column: the default's worst max \\|s(u(s)) - s\\| / L over 2,001 s per path.\n\n",
+      kTrials);
+  std::printf(
+      "| pattern repeats | segments | chord-table 200, linear | chord-table 10000, linear | adaptive-gauss default | default s error |\n");
   std::printf("|---:|---:|---|---|---|---:|\n");
   std::mt19937 rng(3);
   for (int repeats : {1, 2, 4}) {
@@ -382,7 +400,9 @@ int main(int argc, char** argv) {
       write_path_file(argv[++i]);
       return 0;
     } else {
-      std::fprintf(stderr, "arc_length_accuracy: unknown argument '%s' (usage: arc_length_accuracy [--write-path FILE])\n", argv[i]);
+      std::fprintf(stderr,
+                   "arc_length_accuracy: unknown argument '%s' (usage: arc_length_accuracy [--write-path FILE])\n",
+                   argv[i]);
       return 2;
     }
   }
@@ -394,9 +414,10 @@ int main(int argc, char** argv) {
   for (const auto& path : paths) refs.emplace_back(path.curve, kReferenceOrder, kReferencePieces);
 
   std::printf("### Paths and reference\n\n");
-  std::printf("Reference: composite Gauss-Legendre, %d points on %d equal pieces per segment (own nodes and "
-              "Hermite derivative). Checked against %d points on %d pieces, and against the closed form on (a) and (e).\n\n",
-              kReferenceOrder, kReferencePieces, kCheckOrder, kCheckPieces);
+  std::printf(
+      "Reference: composite Gauss-Legendre, %d points on %d equal pieces per segment (own nodes and "
+      "Hermite derivative). Checked against %d points on %d pieces, and against the closed form on (a) and (e).\n\n",
+      kReferenceOrder, kReferencePieces, kCheckOrder, kCheckPieces);
   std::printf("| path | segments | L_ref | length vs check | max \\|s_ref - s_fine\\| / L | vs closed form |\n");
   std::printf("|---|---:|---:|---:|---:|---|\n");
   for (size_t p = 0; p < paths.size(); ++p) print_reference_check(paths[p], refs[p]);
@@ -407,14 +428,14 @@ int main(int argc, char** argv) {
   const auto list = configs();
   for (size_t p = 0; p < paths.size(); ++p) {
     std::printf("### %s\n\n", paths[p].name.c_str());
-    std::printf("| method | setting | entries | length err | max \\|s(u(s)) - s\\| / L | max \\|s_at - s\\| / L | "
-                "max frame speed err %% | build ms | param_at ns |\n");
+    std::printf(
+        "| method | setting | entries | length err | max \\|s(u(s)) - s\\| / L | max \\|s_at - s\\| / L | "
+        "max frame speed err %% | build ms | param_at ns |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const auto& config : list) {
       const Measurement r = measure(paths[p], refs[p], config.settings);
-      std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %.0f |\n", config.method.c_str(),
-                  config.setting.c_str(), r.table_size, sci(r.length_error).c_str(),
-                  sci(r.inverse_error).c_str(), sci(r.forward_error).c_str(),
+      std::printf("| %s | %s | %zu | %s | %s | %s | %s | %s | %.0f |\n", config.method.c_str(), config.setting.c_str(),
+                  r.table_size, sci(r.length_error).c_str(), sci(r.inverse_error).c_str(), sci(r.forward_error).c_str(),
                   percent(r.speed_error).c_str(), fixed_3(r.build_ms).c_str(), r.query_ns);
       std::fflush(stdout);
       if (r.query_ns > 0) wall_over_cpu.push_back(r.query_wall_ns / r.query_ns);
@@ -424,10 +445,11 @@ int main(int argc, char** argv) {
   }
   print_sensitivity();
   std::sort(wall_over_cpu.begin(), wall_over_cpu.end());
-  std::printf("Timings are process CPU time (std::clock), fastest of 7 rounds; the wall clock (std::chrono) "
-              "of the same rounds was %.2f times that in the median (%.2f to %.2f). Load average at start: %s; "
-              "at end: %s. Total run time: %.1f s.\n",
-              wall_over_cpu[wall_over_cpu.size() / 2], wall_over_cpu.front(), wall_over_cpu.back(),
-              load_at_start.c_str(), load_average().c_str(), seconds_since(start));
+  std::printf(
+      "Timings are process CPU time (std::clock), fastest of 7 rounds; the wall clock (std::chrono) "
+      "of the same rounds was %.2f times that in the median (%.2f to %.2f). Load average at start: %s; "
+      "at end: %s. Total run time: %.1f s.\n",
+      wall_over_cpu[wall_over_cpu.size() / 2], wall_over_cpu.front(), wall_over_cpu.back(), load_at_start.c_str(),
+      load_average().c_str(), seconds_since(start));
   return 0;
 }

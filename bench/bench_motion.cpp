@@ -19,8 +19,8 @@ PathSpec long_path(int knots) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> jitter(-3, 3);
   for (int i = 0; i < knots; ++i)
-    spec.curve.points.push_back(KnotSpec{{10 * std::cos(i * 0.1) + jitter(rng), 0.5 * i + jitter(rng),
-                                          10 * std::sin(i * 0.1) + jitter(rng)}, {}, {}});
+    spec.curve.points.push_back(KnotSpec{
+        {10 * std::cos(i * 0.1) + jitter(rng), 0.5 * i + jitter(rng), 10 * std::sin(i * 0.1) + jitter(rng)}, {}, {}});
   spec.curve.type = TangentRule::Centripetal;
   return spec;
 }
@@ -28,17 +28,30 @@ PathSpec long_path(int knots) {
 ArcLengthSettings method_settings(int index) {
   ArcLengthSettings s;
   switch (index) {
-    case 0: s.method = ArcLengthMethod::ChordTable; s.chord_samples = 200; break;
-    case 1: s.method = ArcLengthMethod::ChordTable; s.chord_samples = 100000; break;
-    case 2: s.method = ArcLengthMethod::AdaptiveChord; s.chord_tolerance = 1e-8; break;
-    case 3: s.method = ArcLengthMethod::Gauss; s.gauss_order = 8; s.gauss_intervals = 4; break;
+    case 0:
+      s.method = ArcLengthMethod::ChordTable;
+      s.chord_samples = 200;
+      break;
+    case 1:
+      s.method = ArcLengthMethod::ChordTable;
+      s.chord_samples = 100000;
+      break;
+    case 2:
+      s.method = ArcLengthMethod::AdaptiveChord;
+      s.chord_tolerance = 1e-8;
+      break;
+    case 3:
+      s.method = ArcLengthMethod::Gauss;
+      s.gauss_order = 8;
+      s.gauss_intervals = 4;
+      break;
     default: break;  // the default: adaptive Gauss with newton-bisection
   }
   return s;
 }
 
-const char* kMethodNames[] = {"chord-table/200", "chord-table/100000", "adaptive-chord/1e-8",
-                              "gauss/8x4", "adaptive-gauss(default)"};
+const char* kMethodNames[] = {"chord-table/200", "chord-table/100000", "adaptive-chord/1e-8", "gauss/8x4",
+                              "adaptive-gauss(default)"};
 
 void BM_TableBuild(benchmark::State& state) {
   const auto curve = MotionCurve::from_knots(long_path(1000).curve.points, TangentRule::Centripetal, false).value();

@@ -129,8 +129,8 @@ std::string check_primitive(const Scene& scene, std::size_t k) {
   if (n == 0) return where + "no positions";
   if (!index_ok(p.material, scene.materials)) return where + "material " + std::to_string(p.material) + " out of range";
   if (!index_ok(p.mesh, scene.meshes)) return where + "mesh " + std::to_string(p.mesh) + " out of range";
-  if (p.normals.size() != n || !size_ok(p.tangents, n) || !size_ok(p.texcoords0, n) ||
-      !size_ok(p.texcoords1, n) || !size_ok(p.colors0, n)) {
+  if (p.normals.size() != n || !size_ok(p.tangents, n) || !size_ok(p.texcoords0, n) || !size_ok(p.texcoords1, n) ||
+      !size_ok(p.colors0, n)) {
     return where + "attribute array lengths differ from the vertex count " + std::to_string(n);
   }
   if (p.indices.empty() || p.indices.size() % 3 != 0) {
@@ -153,7 +153,8 @@ std::string check_primitive(const Scene& scene, std::size_t k) {
 
 std::string check_slot(const Scene& scene, const TextureSlot& slot, const std::string& where) {
   if (!slot.present()) return "";
-  if (!index_ok(slot.texture, scene.textures)) return where + " texture " + std::to_string(slot.texture) + " out of range";
+  if (!index_ok(slot.texture, scene.textures))
+    return where + " texture " + std::to_string(slot.texture) + " out of range";
   if (slot.texcoord != 0 && slot.texcoord != 1) return where + " texcoord " + std::to_string(slot.texcoord);
   return "";
 }
@@ -176,11 +177,11 @@ std::string check_scene(const Scene& scene) {
     }
   }
   for (std::size_t t = 0; t < scene.textures.size(); ++t)
-    if (!index_ok(scene.textures[t].image, scene.images)) return "textures[" + std::to_string(t) + "] image out of range";
+    if (!index_ok(scene.textures[t].image, scene.images))
+      return "textures[" + std::to_string(t) + "] image out of range";
   for (std::size_t i = 0; i < scene.images.size(); ++i) {
     const SceneImage& im = scene.images[i];
-    if (im.width <= 0 || im.height <= 0 ||
-        im.rgba8.size() != std::size_t(im.width) * std::size_t(im.height) * 4) {
+    if (im.width <= 0 || im.height <= 0 || im.rgba8.size() != std::size_t(im.width) * std::size_t(im.height) * 4) {
       return "images[" + std::to_string(i) + "] " + std::to_string(im.width) + "x" + std::to_string(im.height) +
              " with " + std::to_string(im.rgba8.size()) + " bytes";
     }

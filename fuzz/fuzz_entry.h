@@ -46,7 +46,6 @@ SceneLoadOptions fuzz_scene_options();
 // load_scene_from_memory(bytes, no base dir, "fuzz-input", options) (.gltf or .glb by content); if
 // it loads: every index the renderer follows is in range, attribute arrays match, geometry and
 // transforms are finite; errors and warnings are one line.
-Verdict check_scene_input(std::span<const std::uint8_t> bytes,
-                          const SceneLoadOptions& options = fuzz_scene_options());
+Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOptions& options = fuzz_scene_options());
 
 }  // namespace flythrough::fuzz

@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
       {"scenes", {{{"nodes", {0}}}}},
       {"scene", 0}};
   const std::vector<std::uint8_t> bytes = glb(doc.dump(), bin);
-  std::ofstream(argv[1], std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                 static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(argv[1], std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   std::printf("make_draco_seed: %zu points, %zu faces, %zu bytes -> %s\n", points, faces, bytes.size(), argv[1]);
   return 0;
 }

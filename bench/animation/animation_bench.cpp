@@ -24,7 +24,8 @@ AnimationSampler make_sampler(Interpolation interpolation, int components, int s
   for (int k = 0; k < kKeys; ++k) {
     s.times.push_back(0.1f * float(k));
     for (int e = 0; e < per_key; ++e)
-      for (int c = 0; c < components; ++c) s.values.push_back(std::sin(0.37f * float(k + c + seed)) + (c == 3 ? 2.0f : 0.0f));
+      for (int c = 0; c < components; ++c)
+        s.values.push_back(std::sin(0.37f * float(k + c + seed)) + (c == 3 ? 2.0f : 0.0f));
   }
   return s;
 }

@@ -36,8 +36,10 @@ Image render_like_frame(int channels) {
   std::mt19937 random(42);
   std::uniform_real_distribution<double> texture_noise(-4, 4);
   const int horizon = kHeight * 2 / 5;
-  const struct { double x, y, r; double rgb[3]; } spheres[] = {
-      {300, 420, 120, {200, 60, 50}}, {760, 470, 90, {60, 170, 80}}, {1050, 380, 60, {70, 90, 210}}};
+  const struct {
+    double x, y, r;
+    double rgb[3];
+  } spheres[] = {{300, 420, 120, {200, 60, 50}}, {760, 470, 90, {60, 170, 80}}, {1050, 380, 60, {70, 90, 210}}};
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) {
       double rgb[3];
@@ -190,8 +192,8 @@ void BM_FrameWriter(benchmark::State& state) {
     }
   }
   std::filesystem::remove_all(dir);
-  state.counters["frames_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * frames_per_iteration), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * frames_per_iteration), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FrameWriter)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

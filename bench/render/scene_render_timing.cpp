@@ -40,7 +40,7 @@ struct Timing {
 // Draws `frames` frames, the camera moving along poses(i), and times each (draw + glFinish).
 template <class PoseFn>
 flythrough::Status time_frames(flythrough::GlContext& context, flythrough::SceneRenderer& renderer,
-                 flythrough::RenderTarget& target, int frames, PoseFn pose, Timing& out) {
+                               flythrough::RenderTarget& target, int frames, PoseFn pose, Timing& out) {
   const GladGLContext& gl = context.gl();
   // Warm-up over the whole path: llvmpipe compiles a shader variant for each new state on first use.
   for (int i = 0; i < frames; ++i) {
@@ -111,10 +111,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "scene_render_timing: %s\n", timed.error().message().c_str());
     return 1;
   }
-  std::printf("default scene %dx%d, %d samples: %.1f ms mean (min %.1f, max %.1f), %.1f ms CPU; last frame %zu draws, "
-              "%zu triangles\n",
-              width, height, target->samples(), t.mean_ms, t.min_ms, t.max_ms, t.cpu_ms, t.stats.draw_calls,
-              t.stats.triangles);
+  std::printf(
+      "default scene %dx%d, %d samples: %.1f ms mean (min %.1f, max %.1f), %.1f ms CPU; last frame %zu draws, "
+      "%zu triangles\n",
+      width, height, target->samples(), t.mean_ms, t.min_ms, t.max_ms, t.cpu_ms, t.stats.draw_calls, t.stats.triangles);
 
   // Many draws: a 40 x 50 grid of small cubes in 8 materials, all in view.
   Scene grid;
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "scene_render_timing: %s\n", timed.error().message().c_str());
     return 1;
   }
-  std::printf("2000-draw grid %dx%d: %.1f ms mean (min %.1f), %.1f ms CPU, %zu draws, %zu triangles\n", width,
-              height, t.mean_ms, t.min_ms, t.cpu_ms, t.stats.draw_calls, t.stats.triangles);
+  std::printf("2000-draw grid %dx%d: %.1f ms mean (min %.1f), %.1f ms CPU, %zu draws, %zu triangles\n", width, height,
+              t.mean_ms, t.min_ms, t.cpu_ms, t.stats.draw_calls, t.stats.triangles);
   return 0;
 }

@@ -24,13 +24,14 @@ Result<int> resolve_choice(const Scene& scene, const std::string& scene_name, co
   const auto [end, ec] = std::from_chars(choice.data(), choice.data() + choice.size(), index);
   if (ec == std::errc() && end == choice.data() + choice.size() && choice[0] != '-') {
     if (index < count) return index;
-    return fail("", "--animation", "animation " + choice + " does not exist in " + one_line(scene_name) + " (" +
-                                      std::to_string(count) + " animation" + (count == 1 ? "" : "s") + ")");
+    return fail("", "--animation",
+                "animation " + choice + " does not exist in " + one_line(scene_name) + " (" + std::to_string(count) +
+                    " animation" + (count == 1 ? "" : "s") + ")");
   }
   for (int i = 0; i < count; ++i)
     if (scene.animations[static_cast<std::size_t>(i)].name == choice) return i;
-  return fail("", "--animation", "no animation named " + quoted(choice) + " in " + one_line(scene_name) + " (" +
-                                    names_of(scene) + ")");
+  return fail("", "--animation",
+              "no animation named " + quoted(choice) + " in " + one_line(scene_name) + " (" + names_of(scene) + ")");
 }
 
 }  // namespace

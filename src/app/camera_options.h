@@ -44,12 +44,12 @@ struct CameraArguments {
   float exposure = 1.0f;
   std::string shadows = "on";
   std::string point_shadows = "on";
-  int scene_index = -1;                // --scene; -1: the file's default scene
-  std::string variant;                 // --variant; "": the default materials
-  std::optional<double> fps;           // --fps; unset: the path's, else kDefaultFps
-  std::string camera;                  // --camera gltf:N|gltf:NAME
+  int scene_index = -1;       // --scene; -1: the file's default scene
+  std::string variant;        // --variant; "": the default materials
+  std::optional<double> fps;  // --fps; unset: the path's, else kDefaultFps
+  std::string camera;         // --camera gltf:N|gltf:NAME
   bool allow_outside_links = false;
-  bool quiet = false;                  // no progress, summary or scene warnings
+  bool quiet = false;  // no progress, summary or scene warnings
 };
 
 // Where the options go: a window shows no transparent background and has keys for some options.

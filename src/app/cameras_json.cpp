@@ -47,9 +47,8 @@ void write(std::string& out, const Json& value, const std::string& indent) {
     out += value.dump();
     return;
   }
-  const bool flat = value.is_array() && !value.empty() && std::none_of(value.begin(), value.end(), [](const Json& item) {
-                      return item.is_structured();
-                    });
+  const bool flat = value.is_array() && !value.empty() &&
+                    std::none_of(value.begin(), value.end(), [](const Json& item) { return item.is_structured(); });
   if (flat) {
     out += '[';
     for (size_t i = 0; i < value.size(); ++i) {
@@ -97,10 +96,9 @@ std::string cameras_json(const CameraPath& path, double fps, int width, int heig
       if (!dataset.blender) frame[file.key] = frame_file_name(k, count, file.suffix);
     if (animated_fov) add_intrinsics(frame, c.fov_deg, width, height);
     frame["time"] = c.t;
-    frame["transform_matrix"] = Json::array({Json::array({right.x, up.x, back.x, c.position.x}),
-                                             Json::array({right.y, up.y, back.y, c.position.y}),
-                                             Json::array({right.z, up.z, back.z, c.position.z}),
-                                             Json::array({0.0, 0.0, 0.0, 1.0})});
+    frame["transform_matrix"] = Json::array(
+        {Json::array({right.x, up.x, back.x, c.position.x}), Json::array({right.y, up.y, back.y, c.position.y}),
+         Json::array({right.z, up.z, back.z, c.position.z}), Json::array({0.0, 0.0, 0.0, 1.0})});
     frames.push_back(std::move(frame));
   }
   std::string out;

@@ -54,8 +54,9 @@ Result<AutoChunk> chunk_from_environment(std::optional<int> chunks, const EnvLoo
     if (!chunk) return fail("", "", source + ": " + chunk.error().what);
     return AutoChunk{*chunk, source + ", --chunks " + std::to_string(*chunks)};
   }
-  return fail("", "", "--chunk auto: none of SLURM_ARRAY_TASK_ID + SLURM_ARRAY_TASK_COUNT or "
-                      "JOB_COMPLETION_INDEX is set");
+  return fail("", "",
+              "--chunk auto: none of SLURM_ARRAY_TASK_ID + SLURM_ARRAY_TASK_COUNT or "
+              "JOB_COMPLETION_INDEX is set");
 }
 
 std::string scheduler_variables_present(const EnvLookup& env) {

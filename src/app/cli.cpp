@@ -126,8 +126,7 @@ UsageLine::UsageLine(std::string usage) : usage_(std::move(usage)) {}
 std::string UsageLine::make_usage(const CLI::App*, std::string) const { return "Usage: " + usage_ + "\n"; }
 
 int run_cli(int argc, char** argv, const CommandHooks& hooks) {
-  CLI::App app{"flythrough: camera fly-throughs of glTF scenes along exact arc-length paths",
-               "flythrough"};
+  CLI::App app{"flythrough: camera fly-throughs of glTF scenes along exact arc-length paths", "flythrough"};
   app.formatter(std::make_shared<HelpFormatter>());
   app.set_version_flag("--version", std::string("flythrough ") + FLYTHROUGH_VERSION);
   app.require_subcommand(1);

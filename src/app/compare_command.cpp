@@ -51,20 +51,27 @@ int run_compare(const CompareOptions& o) {
 
 void add_compare_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<CompareOptions>();
-  CLI::App* sub = app.add_subcommand("compare", "Compare two PNG images (exit 0 within limits, 1 different, 2 cannot compare)");
+  CLI::App* sub =
+      app.add_subcommand("compare", "Compare two PNG images (exit 0 within limits, 1 different, 2 cannot compare)");
   sub->add_option("expected", o->expected, "Expected (golden) image")->required();
   sub->add_option("actual", o->actual, "Actual image")->required();
   sub->add_option("--diff", o->diff, "Write a difference image here");
-  sub->add_option("--pixel-threshold", o->limits.pixel_threshold, "A pixel differs when a channel differs by more than this (0-255)")
-      ->check(integer_in(0, 255))->capture_default_str();
+  sub->add_option("--pixel-threshold", o->limits.pixel_threshold,
+                  "A pixel differs when a channel differs by more than this (0-255)")
+      ->check(integer_in(0, 255))
+      ->capture_default_str();
   sub->add_option("--max-difference", o->limits.max_difference, "Fail above this largest per-pixel difference (0-255)")
-      ->check(integer_in(0, 255))->capture_default_str();
+      ->check(integer_in(0, 255))
+      ->capture_default_str();
   sub->add_option("--max-mean", o->limits.max_mean, "Fail above this mean per-channel difference (0-255 units)")
-      ->check(number_in(0, 255))->capture_default_str();
+      ->check(number_in(0, 255))
+      ->capture_default_str();
   sub->add_option("--max-percent", o->limits.max_percent_over, "Fail when more than this percentage of pixels differ")
-      ->check(number_in(0, 100))->capture_default_str();
+      ->check(number_in(0, 100))
+      ->capture_default_str();
   sub->add_option("--min-psnr", o->limits.min_psnr, "Fail below this PSNR in dB (0: no limit)")
-      ->check(non_negative_number())->capture_default_str();
+      ->check(non_negative_number())
+      ->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "Print nothing; the exit code says it");
   sub->callback([&command, o] { command.run = [o] { return run_compare(*o); }; });
 }

@@ -62,8 +62,9 @@ Status write_split_files(const std::string& out_dir, const DatasetPlan& plan, co
 }
 
 Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& context, SceneRenderer& renderer,
-                                                                     const DatasetPlan& plan, const PassStepSetup& setup,
-                                                                     FrameWriter& writer, Progress& progress) {
+                                                                     const DatasetPlan& plan,
+                                                                     const PassStepSetup& setup, FrameWriter& writer,
+                                                                     Progress& progress) {
   const bool exr = plan.spec.format == ImageFormat::Exr;
   if (!exr && !plan.spec.geometry()) return std::function<Status(int, const ViewCamera&)>();
   auto target = PassTarget::create(context, {setup.width, setup.height, setup.samples, exr, plan.spec.geometry()});
@@ -87,8 +88,9 @@ std::string color_problem(const std::string& file, const OutputSpec& spec, int w
                           bool cheap) {
   const auto size_problem = [&](int w, int h, int c) -> std::string {
     if (w == width && h == height && c == channels) return "";
-    return "is " + std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(c) + " channels, the job is " +
-           std::to_string(width) + "x" + std::to_string(height) + " with " + std::to_string(channels);
+    return "is " + std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(c) +
+           " channels, the job is " + std::to_string(width) + "x" + std::to_string(height) + " with " +
+           std::to_string(channels);
   };
   if (spec.format == ImageFormat::Exr) {
     auto size = read_exr_size(file);

@@ -63,8 +63,9 @@ struct PassStepSetup {
 // The frame loop's per-frame pass step (FrameLoopJob::passes), or an empty function when the plan
 // needs none (PNG or JPEG color alone). It owns its PassTarget; with EXR color it ticks `progress`.
 Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& context, SceneRenderer& renderer,
-                                                                     const DatasetPlan& plan, const PassStepSetup& setup,
-                                                                     FrameWriter& writer, Progress& progress);
+                                                                     const DatasetPlan& plan,
+                                                                     const PassStepSetup& setup, FrameWriter& writer,
+                                                                     Progress& progress);
 
 // Why frame `k`'s files in `out_dir` are not a finished frame of this shape, or "" when they are:
 // the color file decodes (PNG, JPEG) or is a whole EXR of the size, and every pass file exists (all

@@ -1,11 +1,10 @@
 #include "app/default_assets.h"
 
 // The assembler copies the files in at build time (CMake lists them as OBJECT_DEPENDS).
-#define FLYTHROUGH_INCBIN(name, file)                                        \
-  __asm__(".section .rodata\n.balign 16\n.global " #name "_begin\n" #name    \
-          "_begin:\n.incbin \"" file "\"\n.global " #name "_end\n" #name     \
-          "_end:\n.byte 0\n.previous\n");                                    \
-  extern "C" const std::uint8_t name##_begin[];                              \
+#define FLYTHROUGH_INCBIN(name, file)                                                                \
+  __asm__(".section .rodata\n.balign 16\n.global " #name "_begin\n" #name "_begin:\n.incbin \"" file \
+          "\"\n.global " #name "_end\n" #name "_end:\n.byte 0\n.previous\n");                        \
+  extern "C" const std::uint8_t name##_begin[];                                                      \
   extern "C" const std::uint8_t name##_end[];
 
 FLYTHROUGH_INCBIN(flythrough_default_glb, FLYTHROUGH_SOURCE_DIR "/scenes/default.glb")
@@ -13,9 +12,7 @@ FLYTHROUGH_INCBIN(flythrough_default_path, FLYTHROUGH_SOURCE_DIR "/scenes/defaul
 
 namespace flythrough {
 
-std::span<const std::uint8_t> default_scene_glb() {
-  return {flythrough_default_glb_begin, flythrough_default_glb_end};
-}
+std::span<const std::uint8_t> default_scene_glb() { return {flythrough_default_glb_begin, flythrough_default_glb_end}; }
 
 std::string_view default_path_json() {
   return {reinterpret_cast<const char*>(flythrough_default_path_begin),

@@ -84,10 +84,11 @@ Status check_no_gap(const EncodeOptions& o, const EncodeJob& job) {
   for (int k : job.frames)
     if (!fs::is_regular_file(frame_path(o, job, k))) missing.push_back(k);
   if (missing.empty()) return {};
-  return fail(o.dir, "frames", frame_file_name(int(missing.front()), job.grid_frames) + " is missing, the first gap (" +
-                                   std::to_string(missing.size()) + " of " + std::to_string(job.frames.size()) +
-                                   " frames missing: " + frame_ranges(missing) + "); render them into " + one_line(o.dir) +
-                                   " with --frames and --skip-existing");
+  return fail(o.dir, "frames",
+              frame_file_name(int(missing.front()), job.grid_frames) + " is missing, the first gap (" +
+                  std::to_string(missing.size()) + " of " + std::to_string(job.frames.size()) +
+                  " frames missing: " + frame_ranges(missing) + "); render them into " + one_line(o.dir) +
+                  " with --frames and --skip-existing");
 }
 
 // A frame as the video takes it: readable, RGB (a video has no alpha), of the video's size.
@@ -95,10 +96,12 @@ Result<Image> read_frame(const std::string& file, std::optional<ImageSize> size)
   auto image = read_png(file);
   if (!image) return fail(image.error());
   if (image->channels != 3)
-    return fail(file, "", "has an alpha channel (a transparent background); a video has none: render with --background COLOR");
+    return fail(file, "",
+                "has an alpha channel (a transparent background); a video has none: render with --background COLOR");
   if (size && (image->width != size->width || image->height != size->height))
-    return fail(file, "", "is " + std::to_string(image->width) + "x" + std::to_string(image->height) + ", the video " +
-                              std::to_string(size->width) + "x" + std::to_string(size->height));
+    return fail(file, "",
+                "is " + std::to_string(image->width) + "x" + std::to_string(image->height) + ", the video " +
+                    std::to_string(size->width) + "x" + std::to_string(size->height));
   return image;
 }
 
@@ -123,9 +126,11 @@ int run_encode(const EncodeOptions& o) {
   SignalCapture capture;
   auto job = find_job(o);
   Status ready = job ? check_no_gap(o, *job) : Status(fail(job.error()));
-  Result<Image> first = ready ? read_frame(frame_path(o, *job, job->frames.front()), job->size) : Result<Image>(fail(ready.error()));
+  Result<Image> first =
+      ready ? read_frame(frame_path(o, *job, job->frames.front()), job->size) : Result<Image>(fail(ready.error()));
   const ImageSize size = first ? ImageSize{first->width, first->height} : ImageSize{};
-  auto settings = first ? video_settings_for(o.out, o.video, size, job->fps) : Result<VideoSettings>(fail(first.error()));
+  auto settings =
+      first ? video_settings_for(o.out, o.video, size, job->fps) : Result<VideoSettings>(fail(first.error()));
   if (settings)
     if (Status output = prepare_video_output(o.out); !output) settings = fail(output.error());
   if (!settings) {
@@ -164,9 +169,12 @@ void add_encode_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<EncodeOptions>();
   CLI::App* sub = app.add_subcommand("encode", "Make a video of a folder of rendered frames (frame_NNNNN.png)");
   sub->formatter(std::make_shared<UsageLine>("flythrough encode FRAMES_DIR -o OUT.mp4 [OPTIONS]"));
-  sub->add_option("frames_dir", o->dir, "Folder of frame_NNNNN.png (and sequence.json, when render wrote it)")->required();
-  sub->add_option("-o,--output", o->out, "Video file: .mp4, .mkv, .mov or .webm (the extension picks the container)")->required();
-  sub->add_option("--fps", o->fps, "Frame rate (default: sequence.json's, else " + number_text(kDefaultFps) + ")")->check(positive_number());
+  sub->add_option("frames_dir", o->dir, "Folder of frame_NNNNN.png (and sequence.json, when render wrote it)")
+      ->required();
+  sub->add_option("-o,--output", o->out, "Video file: .mp4, .mkv, .mov or .webm (the extension picks the container)")
+      ->required();
+  sub->add_option("--fps", o->fps, "Frame rate (default: sequence.json's, else " + number_text(kDefaultFps) + ")")
+      ->check(positive_number());
   add_video_options(sub, o->video);
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->callback([&command, o] { command.run = [o] { return run_encode(*o); }; });

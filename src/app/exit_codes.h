@@ -4,8 +4,8 @@
 namespace flythrough {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitRuntime = 1;    // no GL context, disk full, ...: retrying may help
-inline constexpr int kExitBadInput = 2;   // bad scene, path, arguments or output folder
+inline constexpr int kExitRuntime = 1;        // no GL context, disk full, ...: retrying may help
+inline constexpr int kExitBadInput = 2;       // bad scene, path, arguments or output folder
 inline constexpr int kExitInterrupted = 130;  // SIGINT
 inline constexpr int kExitTerminated = 143;   // SIGTERM
 

@@ -72,7 +72,9 @@ Result<std::vector<uint8_t>> gltf_bytes(const ExportOptions& o, const CameraTrac
     auto scene = read_gltf_file(o.with_scene);
     if (!scene) return fail(scene.error());
     if (scene->glb != glb)
-      return fail(o.output, "-o", std::string("a ") + (scene->glb ? ".glb" : ".gltf") + " scene is written as " + (scene->glb ? ".glb" : ".gltf"));
+      return fail(o.output, "-o",
+                  std::string("a ") + (scene->glb ? ".glb" : ".gltf") + " scene is written as " +
+                      (scene->glb ? ".glb" : ".gltf"));
     doc = std::move(scene->doc);
     const size_t buffers = doc.contains("buffers") && doc["buffers"].is_array() ? doc["buffers"].size() : 0;
     buffer = int(buffers);
@@ -97,7 +99,8 @@ Status write_colmap(const std::string& folder, const CameraTrack& track, ImageSi
   fs::create_directories(folder, ec);
   if (ec) return fail(folder, "file", "cannot create the folder: " + ec.message());  // exit 1 (run_export)
   const ColmapModel model = colmap_model(track, size.width, size.height);
-  for (const auto& [name, text] : {std::pair{"cameras.txt", &model.cameras}, {"images.txt", &model.images}, {"points3D.txt", &model.points3D}}) {
+  for (const auto& [name, text] :
+       {std::pair{"cameras.txt", &model.cameras}, {"images.txt", &model.images}, {"points3D.txt", &model.points3D}}) {
     if (Status ok = write_file_atomically((fs::path(folder) / name).string(), *text); !ok) return ok;
   }
   return {};
@@ -111,7 +114,8 @@ Status export_to(const ExportOptions& o, const CameraPath& path, double fps, Ima
     if (!bytes) return fail(bytes.error());
     return write_file_atomically(o.output, *bytes);
   }
-  if (o.to == "nerfstudio") return write_file_atomically(o.output, nerfstudio_camera_path(path, track, size.width, size.height));
+  if (o.to == "nerfstudio")
+    return write_file_atomically(o.output, nerfstudio_camera_path(path, track, size.width, size.height));
   if (o.to == "colmap") return write_colmap(o.output, track, size);
   std::vector<int> frames(track.keys.size());
   std::iota(frames.begin(), frames.end(), 0);
@@ -136,7 +140,8 @@ int run_export(const ExportOptions& o) {
   if (Status written = export_to(o, *path, fps, *size); !written) {
     std::cerr << "flythrough: " << written.error().message() << "\n";
     // Writing may fail for reasons a retry fixes; anything else is the input's fault.
-    const bool io = written.error().what.rfind("cannot write", 0) == 0 || written.error().what.rfind("cannot create", 0) == 0;
+    const bool io =
+        written.error().what.rfind("cannot write", 0) == 0 || written.error().what.rfind("cannot create", 0) == 0;
     return io ? kExitRuntime : kExitBadInput;
   }
   return kExitOk;
@@ -146,12 +151,16 @@ int run_export(const ExportOptions& o) {
 
 void add_export_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<ExportOptions>();
-  CLI::App* sub = app.add_subcommand("export", "Write the camera move (one pose per frame) as glTF, nerfstudio, COLMAP or transforms.json");
+  CLI::App* sub = app.add_subcommand(
+      "export", "Write the camera move (one pose per frame) as glTF, nerfstudio, COLMAP or transforms.json");
   sub->formatter(std::make_shared<UsageLine>(
       "flythrough export PATH --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F] [--with-scene SCENE]"));
   sub->add_option("path", o->path_file, "Camera path file (format v1)")->required();
-  sub->add_option("--to", o->to, "Format")->required()->check(CLI::IsMember({"gltf", "nerfstudio", "colmap", "transforms"}));
-  sub->add_option("-o,--output", o->output, "Output file (.gltf/.glb, camera_path.json, transforms.json) or folder (colmap)")
+  sub->add_option("--to", o->to, "Format")
+      ->required()
+      ->check(CLI::IsMember({"gltf", "nerfstudio", "colmap", "transforms"}));
+  sub->add_option("-o,--output", o->output,
+                  "Output file (.gltf/.glb, camera_path.json, transforms.json) or folder (colmap)")
       ->required()
       ->check(non_empty("-o names the output"));
   sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT (aspect and intrinsics)")->capture_default_str();

@@ -72,14 +72,16 @@ Result<FolderFrames> frames_in_folder(const std::string& dir) {
   FolderFrames found;
   if (names.empty()) return found;
   const size_t digits = frame_name_digits(names.front());
-  if (digits > 9) return fail(dir, "frames", "frame numbers of " + std::to_string(digits) + " digits are past the largest grid");
+  if (digits > 9)
+    return fail(dir, "frames", "frame numbers of " + std::to_string(digits) + " digits are past the largest grid");
   // The smallest grid whose names have `digits` digits: 10^(digits-1) + 1 frames.
   int grid = 1;
   for (size_t d = 1; d < digits; ++d) grid *= 10;
   found.grid_frames = grid + 1;
   for (const auto& name : names) {
     if (frame_name_digits(name) != digits)
-      return fail(dir, "frames", "frame files of two digit counts (" + names.front() + ", " + name + "); move one set away");
+      return fail(dir, "frames",
+                  "frame files of two digit counts (" + names.front() + ", " + name + "); move one set away");
     if (const auto index = frame_index(name, found.grid_frames)) found.frames.push_back(int(*index));
   }
   std::sort(found.frames.begin(), found.frames.end());

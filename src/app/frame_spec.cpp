@@ -34,7 +34,8 @@ Result<std::vector<int>> parse_frame_spec(std::string_view spec, int frame_count
       b = a;
     } else {
       const size_t colon = item.find(':', dash);
-      const std::string_view end_text = item.substr(dash + 1, colon == std::string_view::npos ? std::string_view::npos : colon - dash - 1);
+      const std::string_view end_text =
+          item.substr(dash + 1, colon == std::string_view::npos ? std::string_view::npos : colon - dash - 1);
       if (!parse_int(item.substr(0, dash), a) || !parse_int(end_text, b))
         return fail("", "", quoted + ": expected N, A-B or A-B:STEP with non-negative integers");
       if (colon != std::string_view::npos && (!parse_int(item.substr(colon + 1), step) || step < 1))

@@ -41,7 +41,8 @@ int run_frames(const FramesOptions& o) {
 
 void add_frames_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<FramesOptions>();
-  CLI::App* sub = app.add_subcommand("frames", "Print the --frames spec of each of N chunks of a render job, one per line");
+  CLI::App* sub =
+      app.add_subcommand("frames", "Print the --frames spec of each of N chunks of a render job, one per line");
   sub->add_option("path", o->path_file, "Path file (.json); default: the embedded default path");
   sub->add_option("--fps", o->fps, "Frame rate (default: the path's)")->check(positive_number());
   sub->add_option("--frames", o->frames, "The job's frame set, as render's --frames (default: all)")

@@ -83,7 +83,9 @@ InputProbe probe_bytes(std::string_view bytes) {
     if (sax.object_at_top && (has("curve") || ((has("$schema") || has("version")) &&
                                                (has("duration") || has("orientation") || has("timing")))))
       return {InputKind::Path, "a camera path file"};
-    if (sax.object_at_top) return {InputKind::OtherJson, "a JSON object that is neither a glTF scene (no \"asset\") nor a camera path (no \"curve\")"};
+    if (sax.object_at_top)
+      return {InputKind::OtherJson,
+              "a JSON object that is neither a glTF scene (no \"asset\") nor a camera path (no \"curve\")"};
     return {InputKind::OtherJson, "JSON that is not an object"};
   }
   if (bytes.substr(0, 8) == "\x89PNG\r\n\x1a\n") return {InputKind::Other, "a PNG image"};

@@ -27,8 +27,9 @@ Result<std::shared_ptr<const PrefilteredEnvironment>> load_environment(const std
   Result<HdrImage> image = read_hdr_image(spec);
   if (!image) return fail(image.error());
   if (!two_to_one(*image))
-    return fail(spec, "", "an equirectangular environment is twice as wide as high, this one is " +
-                              std::to_string(image->width) + "x" + std::to_string(image->height));
+    return fail(spec, "",
+                "an equirectangular environment is twice as wide as high, this one is " + std::to_string(image->width) +
+                    "x" + std::to_string(image->height));
   auto env = std::make_shared<PrefilteredEnvironment>(prefilter_environment(*image, {.sun_threshold = sun_threshold}));
   env->name = spec;
   return std::shared_ptr<const PrefilteredEnvironment>(std::move(env));
@@ -43,13 +44,16 @@ void add_lighting_options(CLI::App* sub, LightingArguments& a) {
       ->check(non_empty("--environment none turns it off"));
   sub->add_option("--environment-rotation", a.rotation_deg,
                   "Turn the environment about +Y by DEG degrees (counter-clockwise seen from above)")
-      ->check(number_in(-36000, 36000))->capture_default_str();
+      ->check(number_in(-36000, 36000))
+      ->capture_default_str();
   sub->add_option("--environment-intensity", a.intensity, "Linear scale of the environment's light")
-      ->check(non_negative_number())->capture_default_str();
+      ->check(non_negative_number())
+      ->capture_default_str();
   sub->add_option("--environment-sun-threshold", a.sun_threshold,
                   "Radiance above X (the image's own units) leaves the environment map and lights as a "
                   "shadow-casting sun, as EEVEE's sun threshold; 0 keeps it in the map (no environment shadow)")
-      ->check(non_negative_number())->capture_default_str();
+      ->check(non_negative_number())
+      ->capture_default_str();
   sub->add_option("--tone-map", a.tone_map, "Tone mapper: neutral (Khronos PBR Neutral), aces, agx or none (clamp)")
       ->capture_default_str();
 }
@@ -69,8 +73,8 @@ std::shared_ptr<const PrefilteredEnvironment> studio_prefiltered(float sun_thres
   auto& studio = by_threshold[sun_threshold];
   if (!studio) {
     // 512 wide is sharp enough for soft panels and halves the prefiltering of 1024.
-    auto env = std::make_shared<PrefilteredEnvironment>(prefilter_environment(
-        studio_environment(512), {.width = 512, .levels = 6, .sun_threshold = sun_threshold}));
+    auto env = std::make_shared<PrefilteredEnvironment>(
+        prefilter_environment(studio_environment(512), {.width = 512, .levels = 6, .sun_threshold = sun_threshold}));
     env->name = "studio";
     studio = std::move(env);
   }
@@ -83,7 +87,7 @@ Result<ResolvedLighting> resolve_lighting(const LightingArguments& arguments, co
   const auto mapper = parse_tone_map(arguments.tone_map);
   if (!mapper) return fail("", "--tone-map", "expected neutral, aces, agx or none, got " + quoted(arguments.tone_map));
   r.tone_mapper = *mapper;
-  const std::string spec = arguments.environment    ? *arguments.environment
+  const std::string spec = arguments.environment            ? *arguments.environment
                            : !path_file_environment.empty() ? path_file_environment
                                                             : std::string("studio");
   auto env = load_environment(spec, arguments.sun_threshold);

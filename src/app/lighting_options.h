@@ -26,11 +26,11 @@
 namespace flythrough {
 
 struct LightingArguments {
-  std::optional<std::string> environment;  // --environment; unset: the path file's, else studio
-  float rotation_deg = 0.0f;               // --environment-rotation
-  float intensity = 1.0f;                  // --environment-intensity
+  std::optional<std::string> environment;      // --environment; unset: the path file's, else studio
+  float rotation_deg = 0.0f;                   // --environment-rotation
+  float intensity = 1.0f;                      // --environment-intensity
   float sun_threshold = kDefaultSunThreshold;  // --environment-sun-threshold; 0 keeps the sun in the map
-  std::string tone_map = "neutral";        // --tone-map
+  std::string tone_map = "neutral";            // --tone-map
 };
 
 void add_lighting_options(CLI::App* sub, LightingArguments& arguments);

@@ -13,7 +13,8 @@ namespace {
 std::optional<double> parse_finite(const std::string& text) {
   double value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
   return value;
 }
 
@@ -22,8 +23,7 @@ CLI::Validator number_check(std::string description, std::string rule, double mi
   return CLI::Validator(
       [rule, min, max, open_min](std::string& text) -> std::string {
         const auto value = parse_finite(text);
-        if (!value || (open_min ? *value <= min : *value < min) || *value > max)
-          return rule + ", got " + quoted(text);
+        if (!value || (open_min ? *value <= min : *value < min) || *value > max) return rule + ", got " + quoted(text);
         return "";
       },
       std::move(description));

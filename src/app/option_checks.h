@@ -13,9 +13,9 @@
 
 namespace flythrough {
 
-CLI::Validator positive_number();               // finite, > 0
-CLI::Validator non_negative_number();           // finite, >= 0
-CLI::Validator number_in(double min, double max);  // finite, min <= x <= max
+CLI::Validator positive_number();                         // finite, > 0
+CLI::Validator non_negative_number();                     // finite, >= 0
+CLI::Validator number_in(double min, double max);         // finite, min <= x <= max
 CLI::Validator integer_in(long long min, long long max);  // a whole decimal number in min..max
 // Any text but "": an empty value would otherwise read as the option left out.
 CLI::Validator non_empty(std::string leave_out_means);  // e.g. "leave --frames out for every frame"

@@ -40,7 +40,8 @@ struct Lattice {
     FramingPoint point;
     point.normal = code_normal(static_cast<std::uint32_t>(key % 126));
     key /= 126;
-    for (int a = 2; a >= 0; --a, key /= grid) point.position[a] = origin[a] + (static_cast<double>(key % grid) + 0.5) * cell[a];
+    for (int a = 2; a >= 0; --a, key /= grid)
+      point.position[a] = origin[a] + (static_cast<double>(key % grid) + 0.5) * cell[a];
     return point;
   }
 };

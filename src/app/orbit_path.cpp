@@ -36,7 +36,8 @@ struct Lens {
 
 // The points seen from eye, into `seen` (reused: this runs thousands of times per orbit):
 // double-sided ones, and single-sided ones from their front.
-const std::vector<dvec3>& seen_from(const std::vector<FramingPoint>& points, const dvec3& eye, std::vector<dvec3>& seen) {
+const std::vector<dvec3>& seen_from(const std::vector<FramingPoint>& points, const dvec3& eye,
+                                    std::vector<dvec3>& seen) {
   seen.clear();
   for (const FramingPoint& p : points)
     if (p.normal == dvec3(0) || glm::dot(eye - p.position, p.normal) > 0) seen.push_back(p.position);
@@ -60,7 +61,8 @@ Aim centered_aim(const std::vector<dvec3>& seen, const dvec3& eye, const dvec3& 
       x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
     }
     if (!(x0 <= x1)) break;
-    aim = look_along(aim.forward + aim.right * (0.5 * (x0 + x1) * lens.tan_x) + aim.up * (0.5 * (y0 + y1) * lens.tan_y));
+    aim =
+        look_along(aim.forward + aim.right * (0.5 * (x0 + x1) * lens.tan_x) + aim.up * (0.5 * (y0 + y1) * lens.tan_y));
   }
   return aim;
 }
@@ -90,8 +92,8 @@ double least_scale(const std::vector<dvec3>& seen, const dvec3& center, const dv
 // the points ask for, f(s), depends on s: the answer is the least s with f(s) <= s. From the
 // sphere's scale, step to f(s) while that is valid; where the visible set changes on the way (the
 // eye crossing the plane of a one-sided face) bisect between the last valid and the invalid scale.
-double view_scale(const std::vector<FramingPoint>& points, const dvec3& center, const dvec3& offset,
-                  const Lens& lens, double fill) {
+double view_scale(const std::vector<FramingPoint>& points, const dvec3& center, const dvec3& offset, const Lens& lens,
+                  double fill) {
   std::vector<dvec3> buffer;
   auto wanted = [&](double scale) {
     const dvec3 eye = center + scale * offset;
@@ -99,7 +101,7 @@ double view_scale(const std::vector<FramingPoint>& points, const dvec3& center, 
     return least_scale(seen, center, offset, centered_aim(seen, eye, center, lens), lens, fill);
   };
   constexpr double kTolerance = 1e-3;  // relative: a thousandth of the distance is far below a pixel's worth of fill
-  constexpr double kFloor = 0.1;  // never nearer than a tenth of the sphere fit (a model flat to nearly a point)
+  constexpr double kFloor = 0.1;       // never nearer than a tenth of the sphere fit (a model flat to nearly a point)
   double valid = 1, wanted_at_valid = wanted(1);
   if (wanted_at_valid == 0) return 1;  // everything at the center: any distance fits; keep the sphere's
   for (int i = 0; i < 60 && wanted_at_valid > valid; ++i) wanted_at_valid = wanted(valid *= 2);
@@ -124,7 +126,8 @@ std::vector<FramingPoint> box_corners(const Aabb& bounds, const dvec3& center) {
   if (bounds.empty()) return {FramingPoint{center, dvec3(0)}};
   const dvec3 lo(bounds.min), hi(bounds.max);
   std::vector<FramingPoint> corners;
-  for (int i = 0; i < 8; ++i) corners.push_back({dvec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z), dvec3(0)});
+  for (int i = 0; i < 8; ++i)
+    corners.push_back({dvec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z), dvec3(0)});
   return corners;
 }
 
@@ -141,7 +144,9 @@ struct Ring {
 Aim aim_of(const dquat& q) { return {q * dvec3(0, 0, -1), q * dvec3(1, 0, 0), q * dvec3(0, 1, 0)}; }
 
 // Camera-to-world, glTF camera axes: right, up, and the view down local -Z.
-dquat rotation_of(const Aim& aim) { return glm::normalize(glm::quat_cast(glm::dmat3(aim.right, aim.up, -aim.forward))); }
+dquat rotation_of(const Aim& aim) {
+  return glm::normalize(glm::quat_cast(glm::dmat3(aim.right, aim.up, -aim.forward)));
+}
 
 // Knot scales and aims. First each knot's scale fits its own views from halfway to the knot before
 // to halfway to the knot after (5 directions, each aimed at the middle of what it sees), and its
@@ -152,7 +157,8 @@ void fit_knots(const std::vector<FramingPoint>& points, const Ring& ring, double
   const double step = ring.step();
   for (int i = 0; i < n; ++i) {
     double scale = 0;
-    for (int j = -2; j <= 2; ++j) scale = std::max(scale, view_scale(points, ring.center, ring.offset(step * (i + j / 4.0)), ring.lens, fill));
+    for (int j = -2; j <= 2; ++j)
+      scale = std::max(scale, view_scale(points, ring.center, ring.offset(step * (i + j / 4.0)), ring.lens, fill));
     scales.push_back(scale);
   }
   for (int i = 0; i < n; ++i) {
@@ -203,7 +209,8 @@ void fit_between_knots(const std::vector<FramingPoint>& points, const Ring& ring
         const double t = static_cast<double>(v) / kViews;
         const dvec3 offset = hermite(knots[i], knots[k], t) - ring.center;  // the eye at scale 1
         const Aim aim = aim_of(glm::slerp(rotations[i], rotations[k], t));
-        factor = std::max(factor, least_scale(seen_from(points, ring.center + offset, seen), ring.center, offset, aim, ring.lens, fill));
+        factor = std::max(factor, least_scale(seen_from(points, ring.center + offset, seen), ring.center, offset, aim,
+                                              ring.lens, fill));
       }
       scales[i] *= factor, scales[k] *= factor;
     }

@@ -21,10 +21,10 @@ struct OrbitSettings {
   double duration = 12;  // seconds for the full turn
   double fps = kDefaultFps;
   double fov_deg = 50;
-  int knots = 36;           // Hermite knots, 10 degrees apart: slerped aims between them stay within ~5% of centered
-  double elevation = 0.35;  // camera height above the center, in bounding-sphere radii at sphere fit
-  double fill = 0.8;        // largest |NDC| of a visible point on the worst view (1 = frame edge)
-  double aspect = 16.0 / 9; // image width / height it is framed for (render's default 1280x720)
+  int knots = 36;            // Hermite knots, 10 degrees apart: slerped aims between them stay within ~5% of centered
+  double elevation = 0.35;   // camera height above the center, in bounding-sphere radii at sphere fit
+  double fill = 0.8;         // largest |NDC| of a visible point on the worst view (1 = frame edge)
+  double aspect = 16.0 / 9;  // image width / height it is framed for (render's default 1280x720)
 };
 
 // A point the orbit must keep in the frame. A zero normal: seen from every side; else seen only

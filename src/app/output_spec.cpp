@@ -23,8 +23,11 @@ namespace {
 Status add_pass(OutputSpec& spec, const std::string& name, std::set<std::string>& seen) {
   if (!seen.insert(name).second) return fail("", "--passes", quoted(name) + " is listed twice");
   if (name == "color") return {};
-  bool* flag = name == "depth" ? &spec.depth : name == "normal" ? &spec.normal : name == "mask" ? &spec.mask
-               : name == "id"  ? &spec.id : nullptr;
+  bool* flag = name == "depth"    ? &spec.depth
+               : name == "normal" ? &spec.normal
+               : name == "mask"   ? &spec.mask
+               : name == "id"     ? &spec.id
+                                  : nullptr;
   if (flag == nullptr)
     return fail("", "--passes", "unknown pass " + quoted(name) + " (the passes are color, depth, normal, mask, id)");
   *flag = true;
@@ -65,7 +68,7 @@ std::vector<FrameFile> frame_files(const OutputSpec& spec) {
 }
 
 const std::vector<std::string>& all_frame_suffixes() {
-  static const std::vector<std::string> suffixes{".png",        ".jpg",        ".exr",       ".depth.exr", ".depth.png",
+  static const std::vector<std::string> suffixes{".png",        ".jpg",        ".exr",      ".depth.exr", ".depth.png",
                                                  ".normal.exr", ".normal.png", ".mask.png", ".id.png"};
   return suffixes;
 }

@@ -85,22 +85,31 @@ Status write_mask_or_id(const std::string& file, const PassFrame& f, bool id) {
 }  // namespace
 
 PassWriter::PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer)
-    : spec_(spec), out_dir_(std::move(out_dir)), frame_count_(frame_count), depth_scale_(depth_scale), writer_(writer) {}
+    : spec_(spec),
+      out_dir_(std::move(out_dir)),
+      frame_count_(frame_count),
+      depth_scale_(depth_scale),
+      writer_(writer) {}
 
 Status PassWriter::take(int frame, PassFrame&& pixels) {
   const Frame f = std::make_shared<const PassFrame>(std::move(pixels));
   const bool exr = spec_.format == ImageFormat::Exr;
   const double scale = depth_scale_;
   for (const FrameFile& file : frame_files(spec_)) {
-    const std::string path = (std::filesystem::path(out_dir_) / frame_file_name(frame, frame_count_, file.suffix)).string();
+    const std::string path =
+        (std::filesystem::path(out_dir_) / frame_file_name(frame, frame_count_, file.suffix)).string();
     std::function<Status()> write;
     if (file.key == "file_path" && exr) {
       write = [path, f] { return write_exr(path, f->color, {"R", "G", "B", "A"}, ExrPixel::Half); };
     } else if (file.key == "depth_file_path") {
-      write = exr ? std::function<Status()>([path, f] { return write_exr(path, channels_of(f->normal_depth, 3, 1), {"Z"}, ExrPixel::Float); })
+      write = exr ? std::function<Status()>([path, f] {
+        return write_exr(path, channels_of(f->normal_depth, 3, 1), {"Z"}, ExrPixel::Float);
+      })
                   : [path, f, scale] { return write_depth_png(path, *f, scale); };
     } else if (file.key == "normal_file_path") {
-      write = exr ? std::function<Status()>([path, f] { return write_exr(path, channels_of(f->normal_depth, 0, 3), {"R", "G", "B"}, ExrPixel::Float); })
+      write = exr ? std::function<Status()>([path, f] {
+        return write_exr(path, channels_of(f->normal_depth, 0, 3), {"R", "G", "B"}, ExrPixel::Float);
+      })
                   : [path, f] { return write_normal_png(path, *f); };
     } else if (file.key == "mask_path" || file.key == "id_file_path") {
       const bool id = file.key == "id_file_path";

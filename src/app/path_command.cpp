@@ -17,14 +17,16 @@ namespace flythrough {
 void add_path_command(CLI::App& app, Command& command) {
   CLI::App* sub = app.add_subcommand("path", "Make camera path files");
   sub->require_subcommand(1);
-  CLI::App* orbit = sub->add_subcommand("orbit", "Print the orbit path framed to a scene's bounds (the path render uses for a scene alone)");
+  CLI::App* orbit = sub->add_subcommand(
+      "orbit", "Print the orbit path framed to a scene's bounds (the path render uses for a scene alone)");
   orbit->formatter(std::make_shared<UsageLine>("flythrough path orbit [SCENE] [--scene N]"));
   auto scene_file = std::make_shared<std::string>();
   auto scene_index = std::make_shared<int>(-1);
   orbit->add_option("scene", *scene_file, "Scene file (.gltf or .glb); default: the embedded default scene");
   orbit->add_option("--scene", *scene_index, "Which scene of the glTF file")->check(integer_in(0, 1 << 30));
   auto outside_links = std::make_shared<bool>(false);
-  orbit->add_flag("--allow-outside-links", *outside_links, "Follow symbolic links in the scene folder that lead out of it");
+  orbit->add_flag("--allow-outside-links", *outside_links,
+                  "Follow symbolic links in the scene folder that lead out of it");
   orbit->callback([&command, scene_file, scene_index, outside_links] {
     command.run = [scene_file, scene_index, outside_links] {
       auto scene = load_render_scene(*scene_file, *scene_index, false, *outside_links);

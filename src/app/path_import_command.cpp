@@ -79,20 +79,26 @@ void add_path_import_commands(CLI::App& path, Command& command) {
         return read_gltf_camera(*file, prefixed ? o.camera.substr(5) : o.camera);
       },
       gltf);
-  from_gltf->add_option("--camera", gltf->camera, "gltf:N or gltf:NAME: camera index or node/camera name, as on render (default: the first animated camera)");
+  from_gltf->add_option(
+      "--camera", gltf->camera,
+      "gltf:N or gltf:NAME: camera index or node/camera name, as on render (default: the first animated camera)");
 
   auto nerfstudio = std::make_shared<ImportOptions>();
-  CLI::App* from_ns = add_import(
-      path, command, "from-nerfstudio", "Print a nerfstudio camera_path.json as a path (its baked poses, or --keyframes)",
-      "flythrough path from-nerfstudio camera_path.json [--keyframes] [-o FILE]", "nerfstudio camera path (camera_path.json)",
-      text_reader([](const std::string& text, const ImportOptions& o) { return read_nerfstudio(text, o.input, o.keyframes); }),
-      nerfstudio);
+  CLI::App* from_ns = add_import(path, command, "from-nerfstudio",
+                                 "Print a nerfstudio camera_path.json as a path (its baked poses, or --keyframes)",
+                                 "flythrough path from-nerfstudio camera_path.json [--keyframes] [-o FILE]",
+                                 "nerfstudio camera path (camera_path.json)",
+                                 text_reader([](const std::string& text, const ImportOptions& o) {
+                                   return read_nerfstudio(text, o.input, o.keyframes);
+                                 }),
+                                 nerfstudio);
   from_ns->add_flag("--keyframes", nerfstudio->keyframes,
                     "Use the keyframes (transitions become knot times) instead of the baked camera_path");
 
   auto transforms = std::make_shared<ImportOptions>();
   add_import(
-      path, command, "from-transforms", "Print the poses of a transforms.json (cameras.json) as a path through them, in order",
+      path, command, "from-transforms",
+      "Print the poses of a transforms.json (cameras.json) as a path through them, in order",
       "flythrough path from-transforms transforms.json [-o FILE]", "NeRF transforms.json or a render's cameras.json",
       text_reader([](const std::string& text, const ImportOptions& o) { return read_transforms(text, o.input); }),
       transforms);

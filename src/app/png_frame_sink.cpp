@@ -29,8 +29,13 @@ Image to_output_image(std::span<const std::uint8_t> rgba, int width, int height,
 
 ImageFrameSink::ImageFrameSink(std::string out_dir, int frame_count, bool keep_alpha, FrameWriter& writer,
                                Progress& progress, ImageFormat format, int quality)
-    : out_dir_(std::move(out_dir)), frame_count_(frame_count), keep_alpha_(keep_alpha), format_(format),
-      quality_(quality), writer_(writer), progress_(progress) {}
+    : out_dir_(std::move(out_dir)),
+      frame_count_(frame_count),
+      keep_alpha_(keep_alpha),
+      format_(format),
+      quality_(quality),
+      writer_(writer),
+      progress_(progress) {}
 
 Status ImageFrameSink::take(const FramePixels& pixels) {
   const auto seconds_since = [](std::chrono::steady_clock::time_point t0) {
@@ -44,9 +49,8 @@ Status ImageFrameSink::take(const FramePixels& pixels) {
   std::string path =
       (std::filesystem::path(out_dir_) / frame_file_name(pixels.frame, frame_count_, jpeg ? ".jpg" : ".png")).string();
   const Status submitted =
-      jpeg ? writer_.submit_task(path, [path, quality = quality_, frame = std::move(image)] {
-        return write_jpeg(path, frame, quality);
-      })
+      jpeg ? writer_.submit_task(path, [path, quality = quality_,
+                                        frame = std::move(image)] { return write_jpeg(path, frame, quality); })
            : writer_.submit(std::move(path), std::move(image));
   queue_seconds_ += seconds_since(t0);
   // The image layer's message is already the whole line.

@@ -8,8 +8,11 @@
 namespace flythrough {
 
 Progress::Progress(int total, bool quiet)
-    : total_(total), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+    : total_(total),
+      quiet_(quiet),
+      terminal_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
 
 void Progress::frame_done() {
   ++done_;
@@ -32,8 +35,8 @@ void Progress::print(bool) {
   const double fps = elapsed > 0 ? done_ / elapsed : 0;
   const double eta = fps > 0 ? (total_ - done_) / fps : 0;
   char numbers[160];
-  std::snprintf(numbers, sizeof numbers, "%d/%d frames  %.1f fps  elapsed %.0f s  ETA %.0f s", done_, total_,
-                fps, elapsed, eta);
+  std::snprintf(numbers, sizeof numbers, "%d/%d frames  %.1f fps  elapsed %.0f s  ETA %.0f s", done_, total_, fps,
+                elapsed, eta);
   if (terminal_) {
     const int width = 30, filled = total_ > 0 ? width * done_ / total_ : width;
     std::string bar(1, '[');  // appends: GCC 12 warns falsely on "[" + string

@@ -84,10 +84,10 @@ void log_lighting(const RenderPlan& plan) {
   if (const auto& env = plan.lighting.environment) {
     char line[160];
     std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s (%.2f s of CPU)",
-                  int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds,
-                  env->cpu_seconds);
+                  int(env->levels.size()), env->levels[0].width, env->levels[0].height, env->seconds, env->cpu_seconds);
     std::cerr << "flythrough: environment " << quoted(env->name) << ": " << line << "\n";
-    if (env->sun) std::cerr << "flythrough: environment " << quoted(env->name) << ": " << describe_sun(*env->sun) << "\n";
+    if (env->sun)
+      std::cerr << "flythrough: environment " << quoted(env->name) << ": " << describe_sun(*env->sun) << "\n";
   }
   auto note = metal_without_environment_note(plan.inputs.scene);
   if (note && !plan.lighting.environment)
@@ -120,23 +120,24 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   const int total = plan.inputs.frame_count;
   if (!options.camera.quiet) {
     std::cerr << "flythrough: " << (*context)->renderer_string() << " via " << (*context)->backend() << ", "
-              << size.width << "x" << size.height << ", " << target->samples() << "x MSAA, "
-              << frames.size() << " of " << total << " frames to render\n";
+              << size.width << "x" << size.height << ", " << target->samples() << "x MSAA, " << frames.size() << " of "
+              << total << " frames to render\n";
     log_lighting(plan);
   }
 
   if (plan.video)
     return render_to_video(*renderer, *target,
-                           {plan.inputs.path, plan.inputs.fps, frames, total, options.out_dir, *plan.video, options.camera.quiet,
-                            &plan.inputs.scene, &plan.inputs.animation});
+                           {plan.inputs.path, plan.inputs.fps, frames, total, options.out_dir, *plan.video,
+                            options.camera.quiet, &plan.inputs.scene, &plan.inputs.animation});
   FrameWriterOptions writer_options;
   writer_options.threads = options.threads;
   FrameWriter writer(writer_options);
   Progress progress(static_cast<int>(frames.size()), options.camera.quiet);
   ImageFrameSink sink(options.out_dir, total, plan.arguments.background.transparent, writer, progress,
                       plan.dataset.spec.format, plan.dataset.spec.quality);
-  auto pass_step = make_pass_step(**context, *renderer, plan.dataset,
-                                  {options.out_dir, total, size.width, size.height, options.camera.samples}, writer, progress);
+  auto pass_step =
+      make_pass_step(**context, *renderer, plan.dataset,
+                     {options.out_dir, total, size.width, size.height, options.camera.samples}, writer, progress);
   if (!pass_step) {
     std::cerr << "flythrough: " << pass_step.error().message() << "\n";
     return kExitRuntime;
@@ -159,7 +160,8 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
   // Whole frames: the writer counts files, and a frame is a file per pass.
   const unsigned long long written = writer.counts().written / frame_files(plan.dataset.spec).size();
   const int code = finish_code(outcome, received_signal().load(), written);
-  if (!options.camera.quiet && code == kExitOk) print_summary(writer, written, seconds, frames.size(), loop_times, sink);
+  if (!options.camera.quiet && code == kExitOk)
+    print_summary(writer, written, seconds, frames.size(), loop_times, sink);
   return code;
 }
 
@@ -174,8 +176,8 @@ std::optional<int> stopped_during_startup() {
 int render_video_plan(const RenderOptions& options, const RenderPlan& plan) {
   if (plan.frames.empty()) {
     if (!options.camera.quiet)
-      std::cerr << "flythrough: note: --frames " << options.frames << " selects no frame of the " << plan.inputs.frame_count
-                << " in this path; no video written\n";
+      std::cerr << "flythrough: note: --frames " << options.frames << " selects no frame of the "
+                << plan.inputs.frame_count << " in this path; no video written\n";
     return kExitOk;
   }
   return render_offscreen(options, plan, plan.frames);
@@ -221,41 +223,58 @@ int run_render(const RenderOptions& options, const CommandHooks& hooks) {
 
 // The dataset options (docs/dataset.md); checked in plan_dataset, so bad values exit 2 before GL.
 void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
-  sub.add_option("--format", o.output.format, "Color frame format: png, jpeg, or exr (linear light before tone mapping, half float RGBA)")
+  sub.add_option("--format", o.output.format,
+                 "Color frame format: png, jpeg, or exr (linear light before tone mapping, half float RGBA)")
       ->capture_default_str();
-  sub.add_option("--quality", o.output.quality, "JPEG quality 1..100")->check(integer_in(1, 100))->capture_default_str();
+  sub.add_option("--quality", o.output.quality, "JPEG quality 1..100")
+      ->check(integer_in(1, 100))
+      ->capture_default_str();
   sub.add_option("--passes", o.output.passes, "Files per frame, from color,depth,normal,mask,id (color required)")
       ->capture_default_str();
   sub.add_option("--split", o.split, "Write transforms_train/_val/_test.json: e.g. train=0.8,val=0.1,test=0.1")
       ->check(non_empty("leave --split out for no split files"));
   sub.add_option("--split-seed", o.split_seed, "Seed of the --split assignment (docs/dataset.md states the rule)")
-      ->check(integer_in(0, 2147483647))->capture_default_str();
+      ->check(integer_in(0, 2147483647))
+      ->capture_default_str();
 }
 
 // Where the frames go and which: -o, --frames, resuming, the encoders and the GL backend.
 void add_output_options(CLI::App* sub, RenderOptions& o) {
-  sub->add_option("-o,--output", o.out_dir, "Output folder (created if missing), or a video file: .mp4, .mkv, .mov, .webm")->required();
+  sub->add_option("-o,--output", o.out_dir,
+                  "Output folder (created if missing), or a video file: .mp4, .mkv, .mov, .webm")
+      ->required();
   sub->add_option("--frames", o.frames, "Frames to render: N, A-B, A-B:STEP, comma lists (default: all)")
       ->check(non_empty("leave --frames out to render every frame"));
-  sub->add_flag("--skip-existing", o.skip_existing, "Keep frames already in OUTDIR that are whole PNGs of this size (resume an interrupted render)");
-  sub->add_flag("--clean", o.clean, "Remove frame_NNNNN.png files past this path's last frame, left by an earlier longer render (nothing else)");
+  sub->add_flag("--skip-existing", o.skip_existing,
+                "Keep frames already in OUTDIR that are whole PNGs of this size (resume an interrupted render)");
+  sub->add_flag(
+      "--clean", o.clean,
+      "Remove frame_NNNNN.png files past this path's last frame, left by an earlier longer render (nothing else)");
   // 256: past the cores of any machine this runs on; each thread holds a frame in flight (1280x720:
   // ~3.6 MB), and a thousand threads exhaust the process's thread limit on a default system.
-  sub->add_option("--threads", o.threads, "PNG encoder threads, 0..256 (0, the default: one per core)")->check(integer_in(0, 256));
-  sub->add_option("--backend", o.backend, "Offscreen GL backend")->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
+  sub->add_option("--threads", o.threads, "PNG encoder threads, 0..256 (0, the default: one per core)")
+      ->check(integer_in(0, 256));
+  sub->add_option("--backend", o.backend, "Offscreen GL backend")
+      ->check(CLI::IsMember({"osmesa", "egl"}))
+      ->capture_default_str();
 }
 
 void add_farm_options(CLI::App* sub, RenderOptions& o) {
-  sub->add_option("--chunk", o.chunk, "Render part I of N (0-based) of the frame set, or auto: from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX");
-  sub->add_option("--chunks", o.chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")->check(integer_in(1, 1000000));
-  sub->add_flag("--deterministic", o.deterministic, "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
+  sub->add_option(
+      "--chunk", o.chunk,
+      "Render part I of N (0-based) of the frame set, or auto: from SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX");
+  sub->add_option("--chunks", o.chunks, "Number of chunks for --chunk auto with JOB_COMPLETION_INDEX")
+      ->check(integer_in(1, 1000000));
+  sub->add_flag("--deterministic", o.deterministic,
+                "Same pixels on every x86-64 CPU: pin llvmpipe to SSE4.1 code at 128-bit vectors");
 }
 
 }  // namespace
 
 void add_render_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* sub = app.add_subcommand("render", "Render the fly-through offscreen to OUTDIR/frame_NNNNN.png and cameras.json, or to a video");
+  CLI::App* sub = app.add_subcommand(
+      "render", "Render the fly-through offscreen to OUTDIR/frame_NNNNN.png and cameras.json, or to a video");
   sub->formatter(std::make_shared<UsageLine>("flythrough render [SCENE] [PATH] -o OUTDIR|OUT.mp4 [OPTIONS]"));
   add_camera_options(sub, o->camera, CameraOptionsFor::Render);
   in_option_group(sub, "Output", [&] { add_output_options(sub, *o); });

@@ -66,8 +66,9 @@ std::optional<Background> parse_background(const std::string& text) {
   if (text == "black") return Background{glm::vec3(0), false};
   if (text == "white") return Background{glm::vec3(1), false};
   // from_chars alone would take "#-1-1-1" (a sign is no hex digit): every digit is checked.
-  if (text.size() == 7 && text[0] == '#' &&
-      std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; })) {
+  if (text.size() == 7 && text[0] == '#' && std::all_of(text.begin() + 1, text.end(), [](char c) {
+        return std::isxdigit(static_cast<unsigned char>(c)) != 0;
+      })) {
     for (int i = 0; i < 3; ++i) {
       int v = 0;
       const auto [ptr, ec] = std::from_chars(text.data() + 1 + 2 * i, text.data() + 3 + 2 * i, v, 16);
@@ -101,13 +102,13 @@ Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs) {
 
 Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
   const auto size = parse_size(arguments.size);
-  if (!size)
-    return fail("", "--size", "expected WIDTHxHEIGHT with 1..16384 each, got \"" + arguments.size + "\"");
+  if (!size) return fail("", "--size", "expected WIDTHxHEIGHT with 1..16384 each, got \"" + arguments.size + "\"");
   const auto background = parse_background(arguments.background);
   if (!arguments.window && !background)
-    return fail("", "--background",
-                "expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
-                    arguments.background + "\"");
+    return fail(
+        "", "--background",
+        "expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
+            arguments.background + "\"");
   if (arguments.window && (!background || background->transparent))
     return fail("", "--background",
                 std::string("expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
@@ -172,7 +173,8 @@ Status identify_inputs(const InputFiles& files, const std::string& orbit_json, L
 
 Result<InputFiles> resolve_kinds(const InputFiles& files) {
   if (!files.scene_file.empty() && !files.path_file.empty()) {
-    if (Status s = expect_input(files.scene_file, probe_input(files.scene_file), kExpectScene); !s) return fail(s.error());
+    if (Status s = expect_input(files.scene_file, probe_input(files.scene_file), kExpectScene); !s)
+      return fail(s.error());
     if (Status p = expect_input(files.path_file, probe_input(files.path_file), kExpectPath); !p) return fail(p.error());
     return files;
   }
@@ -200,7 +202,8 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   std::string path_name;
   std::string orbit_json;  // the generated orbit (or glTF camera) as a path file: what sequence.json hashes
   if (!files.gltf_camera.empty()) {
-    if (!files.path_file.empty()) return fail(files.path_file, "", "--camera gltf:... is the path; give no path file with it");
+    if (!files.path_file.empty())
+      return fail(files.path_file, "", "--camera gltf:... is the path; give no path file with it");
     auto spec = gltf_camera_path(files.scene_file, files.gltf_camera);
     if (!spec) return fail(spec.error());
     apply_arc_length(*spec, options.arc_length);
@@ -232,7 +235,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   const double fps = options.fps.value_or(path->fps());
   const Result<int> frames = checked_frame_count(*path, fps, path_name);
   if (!frames) return fail(frames.error());
-  LoadedInputs loaded{std::move(*scene), std::move(*path), std::move(path_name), fps, *frames, {}, {},
+  LoadedInputs loaded{std::move(*scene),    std::move(*path), std::move(path_name), fps, *frames, {}, {},
                       std::move(*animation)};
   if (Status identified = identify_inputs(files, orbit_json, loaded); !identified) return fail(identified.error());
   return loaded;

@@ -40,8 +40,8 @@ struct Background {
 std::optional<Background> parse_background(const std::string& text);
 
 struct InputFiles {
-  std::string scene_file;  // empty: the embedded default scene
-  std::string path_file;   // empty: the embedded default path, or an orbit around a given scene
+  std::string scene_file;   // empty: the embedded default scene
+  std::string path_file;    // empty: the embedded default path, or an orbit around a given scene
   std::string gltf_camera;  // render --camera gltf:N|NAME: the scene's own camera is the path
 };
 // [SCENE.gltf|.glb] [PATH.json] by position (a lone .json argument is a first guess at a path for
@@ -66,21 +66,21 @@ struct CheckedArguments {
 Result<CheckedArguments> check_arguments(const InputArguments& arguments);
 
 struct LoadOptions {
-  int scene_index = -1;       // --scene; -1: the file's default scene
-  std::optional<double> fps;  // --fps; default: the path's
-  bool quiet = false;         // no scene warnings
+  int scene_index = -1;                         // --scene; -1: the file's default scene
+  std::optional<double> fps;                    // --fps; default: the path's
+  bool quiet = false;                           // no scene warnings
   std::optional<ArcLengthSettings> arc_length;  // --arc-length; replaces the path's (orbit included)
-  bool allow_outside_links = false;  // --allow-outside-links: follow links out of the scene folder
-  double aspect = 16.0 / 9;   // image width / height: what the orbit of a scene alone is framed for
-  std::vector<std::string> animations;  // --animation, as typed (animation_option.h); empty: all
-  std::string variant;        // --variant: a KHR_materials_variants name; "" = the default materials
+  bool allow_outside_links = false;             // --allow-outside-links: follow links out of the scene folder
+  double aspect = 16.0 / 9;                     // image width / height: what the orbit of a scene alone is framed for
+  std::vector<std::string> animations;          // --animation, as typed (animation_option.h); empty: all
+  std::string variant;                          // --variant: a KHR_materials_variants name; "" = the default materials
 };
 struct LoadedInputs {
   Scene scene;
   CameraPath path;
-  std::string path_name;  // the path file, kDefaultPathName or "orbit of SCENE"
+  std::string path_name;     // the path file, kDefaultPathName or "orbit of SCENE"
   double fps = kDefaultFps;  // of the frame grid
-  int frame_count = 0;    // frames in the grid
+  int frame_count = 0;       // frames in the grid
   // What sequence.json records of the inputs: names without folders and hashes of the bytes.
   InputIdentity scene_identity, path_identity;
   AnimationSelection animation;  // what plays (--animation); the orbit frames the scene over it
@@ -100,7 +100,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& opt
 // Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)
 // to stderr. The error is the scene's message line; a file that is not a glTF scene is refused
 // first, from its content ("README.md: file: expected a glTF scene (.gltf or .glb), found ...").
-Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet,
-                                bool allow_outside_links = false, const std::string& variant = "");
+Result<Scene> load_render_scene(const std::string& file, int scene_index, bool quiet, bool allow_outside_links = false,
+                                const std::string& variant = "");
 
 }  // namespace flythrough

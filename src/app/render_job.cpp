@@ -15,7 +15,8 @@ Result<std::vector<int>> frames_of_chunk(const std::vector<int>& job, const Chun
   // --chunks counts the chunks only where the scheduler gives just an index; elsewhere it would be
   // silently ignored, and a job meant to be split would render whole in every task.
   if (arguments.chunks && arguments.chunk != "auto")
-    return fail("", "--chunks", "only with --chunk auto (I/N names the count itself; without --chunk the whole job renders)");
+    return fail("", "--chunks",
+                "only with --chunk auto (I/N names the count itself; without --chunk the whole job renders)");
   if (arguments.chunk.empty()) {
     const std::string present = scheduler_variables_present(env);
     if (!present.empty() && !arguments.quiet)
@@ -27,8 +28,8 @@ Result<std::vector<int>> frames_of_chunk(const std::vector<int>& job, const Chun
     auto found = chunk_from_environment(arguments.chunks, env);
     if (!found) return fail("", "--chunk", found.error().what);
     if (!arguments.quiet)
-      std::cerr << "flythrough: chunk " << found->chunk.index << "/" << found->chunk.count << " from "
-                << found->source << "\n";
+      std::cerr << "flythrough: chunk " << found->chunk.index << "/" << found->chunk.count << " from " << found->source
+                << "\n";
     return chunk_frames(job, found->chunk);
   }
   auto chunk = parse_chunk(arguments.chunk);

@@ -35,10 +35,10 @@ Status write_job_files(const std::string& out_dir, const RenderPlan& plan) {
   if (!sequence) return sequence;
   auto job = record_frames(record);
   if (!job) return fail(job.error());
-  const Status cameras = write_file_atomically(
-      (fs::path(out_dir) / "cameras.json").string(),
-      cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job, plan.inputs.frame_count,
-                   dataset_fields(plan.dataset, plan.inputs.scene)));
+  const Status cameras =
+      write_file_atomically((fs::path(out_dir) / "cameras.json").string(),
+                            cameras_json(plan.inputs.path, plan.inputs.fps, size.width, size.height, *job,
+                                         plan.inputs.frame_count, dataset_fields(plan.dataset, plan.inputs.scene)));
   if (!cameras) return cameras;
   return write_split_files(out_dir, plan.dataset, plan.inputs, size.width, size.height, *job);
 }

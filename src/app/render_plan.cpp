@@ -15,13 +15,20 @@ Status check_video_render(const RenderOptions& o) {
     return fail("", option, "not with a video output: " + why);
   };
   if (!o.chunk.empty() || o.chunks)
-    return refuse(o.chunk.empty() ? "--chunks" : "--chunk", "a video is made in one run; render the chunks into a folder, then `flythrough encode FOLDER -o OUT.mp4`");
-  if (o.skip_existing) return refuse("--skip-existing", "an encoded video cannot be resumed; render a clip with --frames instead");
+    return refuse(
+        o.chunk.empty() ? "--chunks" : "--chunk",
+        "a video is made in one run; render the chunks into a folder, then `flythrough encode FOLDER -o OUT.mp4`");
+  if (o.skip_existing)
+    return refuse("--skip-existing", "an encoded video cannot be resumed; render a clip with --frames instead");
   if (o.clean) return refuse("--clean", "it removes frame files from an output folder");
-  if (o.threads != 0) return refuse("--threads", "it sets PNG encoder threads (the video has one encoder thread of its own)");
-  if (o.camera.background == "transparent") return refuse("--background", "a video has no alpha channel; give a color, or render PNG frames");
-  if (o.dataset.output.format != "png") return refuse("--format", "a video is its own format; render image frames into a folder");
-  if (o.dataset.output.passes != "color") return refuse("--passes", "a video holds the color frames only; render the passes into a folder");
+  if (o.threads != 0)
+    return refuse("--threads", "it sets PNG encoder threads (the video has one encoder thread of its own)");
+  if (o.camera.background == "transparent")
+    return refuse("--background", "a video has no alpha channel; give a color, or render PNG frames");
+  if (o.dataset.output.format != "png")
+    return refuse("--format", "a video is its own format; render image frames into a folder");
+  if (o.dataset.output.passes != "color")
+    return refuse("--passes", "a video holds the color frames only; render the passes into a folder");
   if (!o.dataset.split.empty()) return refuse("--split", "dataset splits name image files; render into a folder");
   return prepare_video_output(o.out_dir);
 }
@@ -54,8 +61,8 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   } else if (Status folder = prepare_output_folder(options.out_dir); !folder) {
     return fail(folder.error());
   }
-  return RenderPlan{std::move(*arguments), std::move(*inputs), std::move(*job), std::move(*frames), std::move(*dataset),
-                    std::move(settings), std::move(*lighting)};
+  return RenderPlan{std::move(*arguments), std::move(*inputs),  std::move(*job),     std::move(*frames),
+                    std::move(*dataset),   std::move(settings), std::move(*lighting)};
 }
 
 }  // namespace flythrough

@@ -26,7 +26,7 @@ struct RenderOptions {
   std::string out_dir;     // -o: a folder, or a video file
   std::string frames;      // --frames; "": every frame
   std::string backend = "osmesa";
-  int threads = 0;         // --threads: PNG encoder threads; 0: one per core
+  int threads = 0;  // --threads: PNG encoder threads; 0: one per core
   bool skip_existing = false;
   bool clean = false;
   std::string chunk;

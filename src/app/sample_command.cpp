@@ -93,16 +93,16 @@ int run_sample(const SampleOptions& options) {
 
 void add_sample_command(CLI::App& app, Command& command) {
   auto options = std::make_shared<SampleOptions>();
-  CLI::App* sub = app.add_subcommand("sample", "Print the camera (time, arc length, position, frame, fov) along a path");
+  CLI::App* sub =
+      app.add_subcommand("sample", "Print the camera (time, arc length, position, frame, fov) along a path");
   sub->formatter(std::make_shared<UsageLine>("flythrough sample PATH [--steps N | --fps F] [--format csv|json]"));
   sub->add_option("path", options->path_file, "Camera path file (format v1)")->required();
-  auto* steps = sub->add_option("--steps", options->steps, "N + 1 rows at t = duration * k / N")
-                    ->check(integer_in(1, 1 << 30));
+  auto* steps =
+      sub->add_option("--steps", options->steps, "N + 1 rows at t = duration * k / N")->check(integer_in(1, 1 << 30));
   auto* fps = sub->add_option("--fps", options->fps, "Frame rate of the render frame grid (default: the path's fps)")
                   ->check(positive_number());
   steps->excludes(fps);
-  sub->add_option("--format", options->format, "Output format")
-      ->check(CLI::IsMember({"csv", "json"}));
+  sub->add_option("--format", options->format, "Output format")->check(CLI::IsMember({"csv", "json"}));
   sub->add_option("--arc-length", options->arc_length, kArcLengthOptionHelp);
   auto* compare = sub->add_flag("--compare-methods", options->compare_methods,
                                 "Instead of samples, measure every arc-length method on this path and its frame grid "

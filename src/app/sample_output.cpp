@@ -21,9 +21,19 @@ constexpr std::array<const char*, 14> kKeys = {"frame", "time", "s",  "param", "
                                                "fx",    "fy",   "fz", "ux",    "uy", "uz", "fov"};
 
 void append_row(std::string& out, int frame, const CameraSample& c, SampleFormat format) {
-  const std::array<double, 13> values = {c.t, c.s, c.param, c.position.x, c.position.y, c.position.z,
-                                         c.frame.forward.x, c.frame.forward.y, c.frame.forward.z,
-                                         c.frame.up.x, c.frame.up.y, c.frame.up.z, c.fov_deg};
+  const std::array<double, 13> values = {c.t,
+                                         c.s,
+                                         c.param,
+                                         c.position.x,
+                                         c.position.y,
+                                         c.position.z,
+                                         c.frame.forward.x,
+                                         c.frame.forward.y,
+                                         c.frame.forward.z,
+                                         c.frame.up.x,
+                                         c.frame.up.y,
+                                         c.frame.up.z,
+                                         c.fov_deg};
   std::array<char, 16> index;
   const auto end = std::to_chars(index.data(), index.data() + index.size(), frame).ptr;
   if (format == SampleFormat::Csv) {
@@ -48,8 +58,7 @@ void append_row(std::string& out, int frame, const CameraSample& c, SampleFormat
 
 }  // namespace
 
-Status write_samples(const CameraPath& path, const std::vector<double>& times, SampleFormat format,
-                     std::FILE* out) {
+Status write_samples(const CameraPath& path, const std::vector<double>& times, SampleFormat format, std::FILE* out) {
   const auto failed = [] { return fail("", "sample", "cannot write to standard output"); };
   // Rows are independent (CameraPath::at is a pure const function), so blocks of rows are sampled
   // and formatted on all cores and written in order: a million rows take about half the time.

@@ -77,14 +77,16 @@ Result<SequenceRecord> read_sequence_json(const std::string& file) {
   std::string text(static_cast<size_t>(kMaxSequenceBytes) + 1, '\0');
   in.read(text.data(), kMaxSequenceBytes + 1);
   text.resize(static_cast<size_t>(in.gcount()));
-  if (static_cast<std::streamsize>(text.size()) > kMaxSequenceBytes) return fail(file, "", "larger than 1 MiB: not a sequence.json");
+  if (static_cast<std::streamsize>(text.size()) > kMaxSequenceBytes)
+    return fail(file, "", "larger than 1 MiB: not a sequence.json");
   const Json root = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (root.is_discarded() || !root.is_object()) return fail(file, "(root)", "not a JSON object");
   Reader read{root, file, std::nullopt};
   SequenceRecord r;
   const int version = read.get<int>("/flythrough_sequence");
   if (!read.error && version != kSequenceFormatVersion)
-    return fail(file, "/flythrough_sequence", "version " + std::to_string(version) + " is not supported (this flythrough writes 1)");
+    return fail(file, "/flythrough_sequence",
+                "version " + std::to_string(version) + " is not supported (this flythrough writes 1)");
   r.frames = read.get<std::string>("/frames");
   r.frame_count = read.get<long long>("/frame_count");
   r.grid_frames = read.get<int>("/grid_frames");

@@ -27,12 +27,12 @@ struct InputIdentity {
 };
 
 struct SequenceRecord {
-  std::string frames;       // the job's frame set as a --frames spec, e.g. "0-900" or "0-900:30"
+  std::string frames;         // the job's frame set as a --frames spec, e.g. "0-900" or "0-900:30"
   long long frame_count = 0;  // frames in that set
-  int grid_frames = 0;      // frames of the path at this fps (file names have max(5, digits) digits)
+  int grid_frames = 0;        // frames of the path at this fps (file names have max(5, digits) digits)
   double fps = kDefaultFps;
   int width = 0, height = 0;
-  int channels = 3;           // 3 RGB, 4 RGBA (transparent background)
+  int channels = 3;  // 3 RGB, 4 RGBA (transparent background)
   std::string format = "png";
   std::vector<std::string> passes{"color"};
   InputIdentity scene, path;

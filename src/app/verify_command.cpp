@@ -13,7 +13,6 @@
 #include "app/render_inputs.h"
 #include "app/sequence.h"
 
-
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -76,8 +75,8 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std
   auto arguments = check_arguments({o.inputs, size, "grey", false, record.arc_length});
   // The job's aspect: an orbit of a scene alone is framed for the size it was rendered at.
   const double aspect = double(record.width) / record.height;
-  const LoadOptions load{o.scene_index, record.fps, true, arguments ? arguments->arc_length : std::nullopt,
-                         false, aspect, o.animations, ""};
+  const LoadOptions load{o.scene_index, record.fps, true,         arguments ? arguments->arc_length : std::nullopt,
+                         false,         aspect,     o.animations, ""};
   auto inputs = arguments ? load_inputs(arguments->files, load) : Result<LoadedInputs>(fail(arguments.error()));
   if (!inputs) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
@@ -99,9 +98,9 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std
     return kExitBadInput;
   }
   if (inputs->frame_count != record.grid_frames ||
-      slurp(fs::path(o.out_dir) / "cameras.json") !=
-          cameras_json(inputs->path, record.fps, record.width, record.height, job, record.grid_frames,
-                       dataset_fields(*dataset, inputs->scene))) {
+      slurp(fs::path(o.out_dir) / "cameras.json") != cameras_json(inputs->path, record.fps, record.width, record.height,
+                                                                  job, record.grid_frames,
+                                                                  dataset_fields(*dataset, inputs->scene))) {
     std::cerr << "flythrough: " << (fs::path(o.out_dir) / "cameras.json").string()
               << ": does not match what these inputs give\n";
     return kExitRuntime;
@@ -118,7 +117,8 @@ int run_verify(const VerifyOptions& o) {
   }
   auto job = record_frames(*record);
   if (!job || static_cast<long long>(job->size()) != record->frame_count) {
-    std::cerr << "flythrough: " << record_file << ": /frames: " << (job ? "does not hold frame_count frames" : job.error().what) << "\n";
+    std::cerr << "flythrough: " << record_file
+              << ": /frames: " << (job ? "does not hold frame_count frames" : job.error().what) << "\n";
     return kExitBadInput;
   }
   const auto spec = record_spec(*record);
@@ -149,10 +149,13 @@ int run_verify(const VerifyOptions& o) {
 
 void add_verify_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<VerifyOptions>();
-  CLI::App* sub = app.add_subcommand("verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print what to re-render");
+  CLI::App* sub = app.add_subcommand(
+      "verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print what to re-render");
   sub->add_option("outdir", o->out_dir, "The render's output folder")->required();
-  sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")->expected(0, 2);
-  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")->check(integer_in(0, 1 << 30));
+  sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")
+      ->expected(0, 2);
+  sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")
+      ->check(integer_in(0, 1 << 30));
   sub->add_option("--animation", o->animations, "The --animation choices given to render (they frame a scene's orbit)");
   sub->callback([&command, o] { command.run = [o] { return run_verify(*o); }; });
 }

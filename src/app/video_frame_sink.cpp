@@ -42,9 +42,8 @@ int render_to_video(SceneRenderer& renderer, RenderTarget& target, const VideoRe
   Progress progress(static_cast<int>(job.frames.size()), job.quiet);
   VideoFrameSink sink(**writer, progress);
   const auto start = std::chrono::steady_clock::now();
-  auto times = run_frame_loop(renderer, target,
-                              {job.path, job.fps, job.frames, &received_signal(), {}, true, job.scene, job.animation},
-                              sink);
+  auto times = run_frame_loop(
+      renderer, target, {job.path, job.fps, job.frames, &received_signal(), {}, true, job.scene, job.animation}, sink);
   progress.finish();
   VideoEnd end;
   end.out = job.out;

@@ -27,7 +27,7 @@ class VideoFrameSink : public FrameSink {
 
   const std::vector<int>& frames() const { return frames_; }  // handed to the writer, in order
   double convert_seconds() const { return convert_seconds_; }
-  double queue_seconds() const { return queue_seconds_; }    // blocked on the encoder's full queue
+  double queue_seconds() const { return queue_seconds_; }  // blocked on the encoder's full queue
 
  private:
   VideoWriter& writer_;
@@ -44,7 +44,7 @@ struct VideoRenderJob {
   std::string out;
   VideoSettings settings;
   bool quiet = false;
-  const Scene* scene = nullptr;                  // with animation: posed per frame (frame_loop.h)
+  const Scene* scene = nullptr;  // with animation: posed per frame (frame_loop.h)
   const AnimationSelection* animation = nullptr;
 };
 

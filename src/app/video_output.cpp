@@ -15,11 +15,17 @@ namespace flythrough {
 namespace fs = std::filesystem;
 
 void add_video_options(CLI::App* command, VideoArguments& a) {
-  command->add_option("--codec", a.codec, "Video codec: h264 (default; vp9 for .webm), hevc, vp9, av1, prores, ffv1 (lossless RGB)")
+  command
+      ->add_option("--codec", a.codec,
+                   "Video codec: h264 (default; vp9 for .webm), hevc, vp9, av1, prores, ffv1 (lossless RGB)")
       ->check(non_empty("leave --codec out for h264"));
-  command->add_option("--crf", a.crf, "Video quality, lower is better: h264/hevc 0-51 (default 18), vp9/av1 0-63 (default 30)")
+  command
+      ->add_option("--crf", a.crf,
+                   "Video quality, lower is better: h264/hevc 0-51 (default 18), vp9/av1 0-63 (default 30)")
       ->check(integer_in(0, 63));
-  command->add_option("--preset", a.preset, "x264/x265 speed preset for h264/hevc: ultrafast ... medium (default) ... veryslow")
+  command
+      ->add_option("--preset", a.preset,
+                   "x264/x265 speed preset for h264/hevc: ultrafast ... medium (default) ... veryslow")
       ->check(non_empty("leave --preset out for medium"));
 }
 
@@ -33,10 +39,12 @@ std::string video_option_given(const VideoArguments& a) {
 namespace {
 
 Status check_quality_options(const VideoArguments& a, const VideoCodec& codec) {
-  if (a.crf && !codec.has_crf) return fail("", "--crf", codec.name + " has no constant-quality factor; leave --crf out");
+  if (a.crf && !codec.has_crf)
+    return fail("", "--crf", codec.name + " has no constant-quality factor; leave --crf out");
   if (a.crf && *a.crf > codec.max_crf)
-    return fail("", "--crf", "must be in 0.." + std::to_string(codec.max_crf) + " for " + codec.name + ", got " +
-                                 std::to_string(*a.crf));
+    return fail(
+        "", "--crf",
+        "must be in 0.." + std::to_string(codec.max_crf) + " for " + codec.name + ", got " + std::to_string(*a.crf));
   if (!a.preset.empty() && !codec.has_preset)
     return fail("", "--preset", "applies to h264 and hevc (x264/x265 presets), not " + codec.name);
   if (a.preset.empty()) return {};
@@ -60,9 +68,9 @@ Result<VideoSettings> video_settings_for(const std::string& out, const VideoArgu
   if (Status holds = check_container_holds(*container, *codec); !holds) return fail(holds.error());
   if (Status quality = check_quality_options(a, *codec); !quality) return fail(quality.error());
   if (codec->even_size && (size.width % 2 != 0 || size.height % 2 != 0))
-    return fail("", "--size", codec->name + " in " + codec->pixel_format + " needs an even width and height, got " +
-                                  std::to_string(size.width) + "x" + std::to_string(size.height) +
-                                  " (ffv1 takes any size)");
+    return fail("", "--size",
+                codec->name + " in " + codec->pixel_format + " needs an even width and height, got " +
+                    std::to_string(size.width) + "x" + std::to_string(size.height) + " (ffv1 takes any size)");
   VideoSettings settings;
   settings.codec = *codec;
   settings.container = *container;
@@ -102,8 +110,7 @@ namespace {
 
 int interrupted_code(int signal, std::int64_t frames, const std::string& out) {
   std::cerr << "flythrough: " << (signal == SIGINT ? "interrupted" : "terminated") << "; ";
-  if (frames == 0)
-    std::cerr << "no frame was encoded, so no video was written\n";
+  if (frames == 0) std::cerr << "no frame was encoded, so no video was written\n";
   else
     std::cerr << "the " << frames << " frames encoded so far are finished into " << one_line(out)
               << " (a playable, shorter video)\n";

@@ -21,9 +21,9 @@
 namespace flythrough {
 
 struct VideoArguments {
-  std::string codec;        // --codec; "": h264 (vp9 for .webm)
-  std::optional<int> crf;   // --crf; the codec's default when absent
-  std::string preset;       // --preset; "": medium
+  std::string codec;       // --codec; "": h264 (vp9 for .webm)
+  std::optional<int> crf;  // --crf; the codec's default when absent
+  std::string preset;      // --preset; "": medium
 };
 
 void add_video_options(CLI::App* command, VideoArguments& arguments);
@@ -46,7 +46,7 @@ std::string video_cameras_path(const std::string& out);
 
 struct VideoEnd {
   std::string out;
-  Status outcome;  // the loop's or reader's failure, if any (exit 1 unless bad_input)
+  Status outcome;          // the loop's or reader's failure, if any (exit 1 unless bad_input)
   bool bad_input = false;  // the failure was a bad frame file (exit 2)
   // cameras.json text for the first N frames encoded; no function, or "": none is written.
   std::function<std::string(std::int64_t frames)> cameras;

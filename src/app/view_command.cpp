@@ -25,8 +25,8 @@ namespace flythrough {
 namespace {
 
 struct ViewOptions {
-  CameraArguments camera;  // the options view shares with render (camera_options.h)
-  std::optional<int> frame;             // --frames K
+  CameraArguments camera;                 // the options view shares with render (camera_options.h)
+  std::optional<int> frame;               // --frames K
   std::optional<int> frame_old_spelling;  // --frame K
   std::string screenshot;
   bool overlay = false;
@@ -56,7 +56,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
       return load_render_scene(file, index, true, outside, variant);
     };
   }
-  viewer.save_file = !options.save_as.empty() ? options.save_as
+  viewer.save_file = !options.save_as.empty()   ? options.save_as
                      : !files.path_file.empty() ? files.path_file
                                                 : "view.path.json";
   viewer.fps = camera.fps;
@@ -96,7 +96,8 @@ int run_view(const ViewOptions& options) {
     std::cerr << "flythrough: " << inputs.error().message() << "\n";
     return kExitBadInput;
   }
-  const auto lighting = resolve_lighting(options.camera.lighting, arguments->background, path_file_environment(*inputs));
+  const auto lighting =
+      resolve_lighting(options.camera.lighting, arguments->background, path_file_environment(*inputs));
   if (!lighting) {
     std::cerr << "flythrough: " << lighting.error().message() << "\n";
     return kExitBadInput;
@@ -104,8 +105,8 @@ int run_view(const ViewOptions& options) {
   const int frames = inputs->frame_count;
   const std::optional<int> start = options.frame ? options.frame : options.frame_old_spelling;
   if (start && *start >= frames) {
-    std::cerr << "flythrough: " << (options.frame ? "--frames " : "--frame ") << *start << ": the path has " << frames << " frames (0.."
-              << frames - 1 << ") at " << inputs->fps << " fps\n";
+    std::cerr << "flythrough: " << (options.frame ? "--frames " : "--frame ") << *start << ": the path has " << frames
+              << " frames (0.." << frames - 1 << ") at " << inputs->fps << " fps\n";
     return kExitBadInput;
   }
 
@@ -118,8 +119,8 @@ int run_view(const ViewOptions& options) {
                 << "); `flythrough render` renders the frames offscreen without one\n";
       return kExitRuntime;
     }
-    viewed = run_viewer(**display, viewer_options(options, *arguments, std::move(*inputs), std::move(script), *lighting),
-                        std::cerr);
+    viewed = run_viewer(
+        **display, viewer_options(options, *arguments, std::move(*inputs), std::move(script), *lighting), std::cerr);
   }
   if (!viewed) {
     std::cerr << "flythrough: view: " << viewed.error().message() << "\n";
@@ -134,18 +135,22 @@ int run_view(const ViewOptions& options) {
 
 void add_view_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<ViewOptions>();
-  CLI::App* sub = app.add_subcommand("view", "Play the fly-through in a window; inspect and edit the path (H in the window lists the keys)");
+  CLI::App* sub = app.add_subcommand(
+      "view", "Play the fly-through in a window; inspect and edit the path (H in the window lists the keys)");
   sub->formatter(std::make_shared<UsageLine>("flythrough view [SCENE] [PATH] [OPTIONS]"));
   add_camera_options(sub, o->camera, CameraOptionsFor::View);
   in_option_group(sub, "Window", [&] {
     // --frames as on render, naming the one frame a window starts at; --frame, its first spelling,
     // still works (hidden from the help; --frames wins if both are given) and messages name the
     // spelling given.
-    sub->add_option("--frames", o->frame, "Start paused at frame K of the render frame grid")->check(integer_in(0, 1 << 30));
-    auto* shot = sub->add_option("--screenshot", o->screenshot, "Write what the window shows (frame --frames, default 0) to this PNG and exit");
+    sub->add_option("--frames", o->frame, "Start paused at frame K of the render frame grid")
+        ->check(integer_in(0, 1 << 30));
+    auto* shot = sub->add_option("--screenshot", o->screenshot,
+                                 "Write what the window shows (frame --frames, default 0) to this PNG and exit");
     sub->add_flag("--overlay", o->overlay, "Show the path overlay (P)");
     sub->add_flag("--hud", o->hud, "Show the HUD (I)");
-    auto* script = sub->add_option("--script", o->script, "Run the viewer commands in FILE (see src/viewer/view_script.h)");
+    auto* script =
+        sub->add_option("--script", o->script, "Run the viewer commands in FILE (see src/viewer/view_script.h)");
     script->excludes(shot);
     sub->add_option("--save-as", o->save_as, "Where Ctrl+S writes the path (default: PATH, else view.path.json)");
     sub->add_flag("--no-vsync", o->no_vsync, "Draw as fast as possible instead of at the display's rate");

@@ -79,11 +79,9 @@ std::string temporary_path_for(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
-Status write_file_atomically(const std::string& path, std::span<const uint8_t> bytes,
-                             const FileWriteOptions& options) {
+Status write_file_atomically(const std::string& path, std::span<const uint8_t> bytes, const FileWriteOptions& options) {
   if (path.empty()) return fail("", "", "cannot write a file with an empty path");
-  if (std::filesystem::path(path).filename().empty())
-    return cannot_write(path, "the path names a folder, not a file");
+  if (std::filesystem::path(path).filename().empty()) return cannot_write(path, "the path names a folder, not a file");
 
   if (const std::string blocked = not_replaceable(path); !blocked.empty()) return cannot_write(path, blocked);
 
@@ -124,8 +122,7 @@ Status write_file_atomically(const std::string& path, std::span<const uint8_t> b
 
 Result<StreamingFile> StreamingFile::create(const std::string& path) {
   if (path.empty()) return fail("", "", "cannot write a file with an empty path");
-  if (std::filesystem::path(path).filename().empty())
-    return cannot_write(path, "the path names a folder, not a file");
+  if (std::filesystem::path(path).filename().empty()) return cannot_write(path, "the path names a folder, not a file");
   if (const std::string blocked = not_replaceable(path); !blocked.empty()) return cannot_write(path, blocked);
   std::string temp = temporary_path_for(path);
   const int fd = create_temporary(temp);
@@ -179,11 +176,9 @@ void StreamingFile::discard() {
   temporary_.clear();
 }
 
-Status write_file_atomically(const std::string& path, std::string_view text,
-                             const FileWriteOptions& options) {
+Status write_file_atomically(const std::string& path, std::string_view text, const FileWriteOptions& options) {
   return write_file_atomically(
-      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()),
-      options);
+      path, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()), options);
 }
 
 }  // namespace flythrough

@@ -29,7 +29,8 @@ CompareReport compare_images(const Image& expected, const Image& actual, const C
   r.width = expected.width;
   r.height = expected.height;
   if (!image_problem(expected).empty() || !image_problem(actual).empty()) {
-    r.problem = !image_problem(expected).empty() ? "expected: " + image_problem(expected) : "actual: " + image_problem(actual);
+    r.problem =
+        !image_problem(expected).empty() ? "expected: " + image_problem(expected) : "actual: " + image_problem(actual);
     return r;
   }
   if (expected.width != actual.width || expected.height != actual.height) {
@@ -67,7 +68,8 @@ CompareReport compare_images(const Image& expected, const Image& actual, const C
   if (r.mean_difference > limits.max_mean)
     r.failures.push_back(format("mean difference %.4g > %.4g", r.mean_difference, limits.max_mean));
   if (r.percent_over > limits.max_percent_over)
-    r.failures.push_back(format("%.4g%% of pixels over the threshold > %.4g%%", r.percent_over, limits.max_percent_over));
+    r.failures.push_back(
+        format("%.4g%% of pixels over the threshold > %.4g%%", r.percent_over, limits.max_percent_over));
   if (limits.min_psnr > 0 && r.psnr < limits.min_psnr)
     r.failures.push_back(format("PSNR %.2f dB < %.2f dB", r.psnr, limits.min_psnr));
   r.passed = r.failures.empty();
@@ -94,7 +96,8 @@ Image difference_image(const Image& expected, const Image& actual, int pixel_thr
   const size_t pixels = size_t(expected.width) * size_t(expected.height);
   for (size_t i = 0; i < pixels; ++i) {
     int worst = 0;
-    for (int c = 0; c < channels; ++c) worst = std::max(worst, std::abs(channel(expected, i, c) - channel(actual, i, c)));
+    for (int c = 0; c < channels; ++c)
+      worst = std::max(worst, std::abs(channel(expected, i, c) - channel(actual, i, c)));
     uint8_t* out = &diff.pixels[3 * i];
     if (worst > pixel_threshold) {
       // Red for a difference just over the threshold, to yellow for a complete change.

@@ -35,12 +35,12 @@ struct CompareReport {
   bool comparable = false;  // same size; channel counts 3 or 4
   std::string problem;      // why not comparable
   int width = 0, height = 0;
-  int max_difference = 0;   // 0..255
-  int max_x = 0, max_y = 0; // where (first such pixel, row-major from the top-left)
+  int max_difference = 0;      // 0..255
+  int max_x = 0, max_y = 0;    // where (first such pixel, row-major from the top-left)
   double mean_difference = 0;  // per channel, 0..255
   double percent_over = 0;     // pixels over pixel_threshold, %
   long long pixels_over = 0;
-  double psnr = 0;             // dB; infinity when identical
+  double psnr = 0;  // dB; infinity when identical
   bool passed = false;
   std::vector<std::string> failures;  // each limit exceeded, e.g. "mean difference 2.31 > 0.5"
 };

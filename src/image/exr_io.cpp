@@ -70,8 +70,8 @@ Result<std::vector<std::uint8_t>> encode_exr(const FloatImage& image, const std:
   }
 }
 
-Status write_exr(const std::string& path, const FloatImage& image, const std::vector<std::string>& names, ExrPixel pixel,
-                 const FileWriteOptions& file_options) {
+Status write_exr(const std::string& path, const FloatImage& image, const std::vector<std::string>& names,
+                 ExrPixel pixel, const FileWriteOptions& file_options) {
   auto bytes = encode_exr(image, names, pixel);
   if (!bytes) return cannot_write(path, bytes.error().what);
   return write_file_atomically(path, *bytes, file_options);

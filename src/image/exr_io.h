@@ -25,8 +25,8 @@ enum class ExrPixel { Half, Float };
 
 // The file's bytes; `names` has one name per channel of `image`, in pixel order. An Error has only
 // `what` (the image or names at fault, or OpenEXR's message).
-[[nodiscard]] Result<std::vector<std::uint8_t>> encode_exr(const FloatImage& image, const std::vector<std::string>& names,
-                                                           ExrPixel pixel);
+[[nodiscard]] Result<std::vector<std::uint8_t>> encode_exr(const FloatImage& image,
+                                                           const std::vector<std::string>& names, ExrPixel pixel);
 
 // Encodes and writes atomically; errors name `path` ("out/f.exr: file: cannot write: ...").
 [[nodiscard]] Status write_exr(const std::string& path, const FloatImage& image, const std::vector<std::string>& names,

@@ -26,8 +26,7 @@ FrameWriter::~FrameWriter() { (void)finish(); }
 
 Status FrameWriter::submit(std::string path, Image&& image) {
   if (std::string problem = image_problem(image); !problem.empty()) return cannot_write(path, problem);
-  if (std::string problem = png_options_problem(options_.png); !problem.empty())
-    return cannot_write(path, problem);
+  if (std::string problem = png_options_problem(options_.png); !problem.empty()) return cannot_write(path, problem);
   Job job{0, std::move(path), std::move(image), {}};
   const Status queued = queue_job(job);
   if (!queued) image = std::move(job.image);  // a refused frame stays with the caller
@@ -41,9 +40,7 @@ Status FrameWriter::submit_task(std::string path, std::function<Status()> write)
 
 Status FrameWriter::queue_job(Job& job) {
   std::unique_lock lock(mutex_);
-  has_space_.wait(lock, [&] {
-    return failed_ || closing_ || queue_.size() < static_cast<size_t>(queue_capacity_);
-  });
+  has_space_.wait(lock, [&] { return failed_ || closing_ || queue_.size() < static_cast<size_t>(queue_capacity_); });
   if (failed_) return fail("", "", "frame " + job.path + " not written: an earlier frame failed: " + first_failure_);
   if (closing_) return fail("", "", "frame " + job.path + " not written: the frame writer was already finished");
   job.sequence = counts_.submitted++;

@@ -79,7 +79,7 @@ class FrameWriter {
 
   void run_encoder();
   void record_failure(uint64_t sequence, std::string error);  // needs mutex_ held
-  Status finish_status() const;  // first_failure_ as a Status; needs mutex_ held
+  Status finish_status() const;                               // first_failure_ as a Status; needs mutex_ held
 
   const FrameWriterOptions options_;
   const int thread_count_;

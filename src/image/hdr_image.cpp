@@ -25,14 +25,16 @@ std::string lower_extension(const std::string& path) {
 
 Status check_pixels(const std::string& path, const HdrImage& image) {
   if (image.width < 1 || image.height < 1 || image.width > kMaxSide || image.height > kMaxSide)
-    return fail(path, "", "image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                              ", expected each side 1.." + std::to_string(kMaxSide));
+    return fail(path, "",
+                "image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    ", expected each side 1.." + std::to_string(kMaxSide));
   for (std::size_t i = 0; i < image.rgb.size(); ++i) {
     const float v = image.rgb[i];
     if (!std::isfinite(v) || v < 0.0f) {
       const std::size_t pixel = i / 3;
-      return fail(path, "pixel (" + std::to_string(pixel % std::size_t(image.width)) + ", " +
-                            std::to_string(pixel / std::size_t(image.width)) + ")",
+      return fail(path,
+                  "pixel (" + std::to_string(pixel % std::size_t(image.width)) + ", " +
+                      std::to_string(pixel / std::size_t(image.width)) + ")",
                   "radiance " + std::to_string(v) + " is not finite and non-negative");
     }
   }
@@ -64,8 +66,9 @@ Result<HdrImage> read_exr(const std::string& path) {
     const Imath::Box2i window = file.dataWindow();
     const long w = long(window.max.x) - window.min.x + 1, h = long(window.max.y) - window.min.y + 1;
     if (w < 1 || h < 1 || w > kMaxSide || h > kMaxSide)
-      return fail(path, "", "image is " + std::to_string(w) + "x" + std::to_string(h) +
-                                ", expected each side 1.." + std::to_string(kMaxSide));
+      return fail(path, "",
+                  "image is " + std::to_string(w) + "x" + std::to_string(h) + ", expected each side 1.." +
+                      std::to_string(kMaxSide));
     Imf::Array2D<Imf::Rgba> pixels(h, w);
     file.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * w, 1, std::size_t(w));
     file.readPixels(window.min.y, window.max.y);
@@ -91,8 +94,8 @@ Result<HdrImage> read_exr(const std::string& path) {
 Result<HdrImage> read_hdr_image(const std::string& path) {
   const std::string ext = lower_extension(path);
   Result<HdrImage> image = ext == ".hdr"   ? read_hdr(path)
-                             : ext == ".exr" ? read_exr(path)
-                                             : Result<HdrImage>(fail(path, "", "expected a .hdr or .exr file"));
+                           : ext == ".exr" ? read_exr(path)
+                                           : Result<HdrImage>(fail(path, "", "expected a .hdr or .exr file"));
   if (!image) return image;
   if (Status ok = check_pixels(path, *image); !ok) return fail(ok.error());
   return image;

@@ -21,13 +21,12 @@ std::string image_problem(const Image& image) {
     return "image is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
            ", expected a positive width and height";
   if (image.channels != 3 && image.channels != 4)
-    return "image has " + std::to_string(image.channels) +
-           " channels, expected 3 (RGB) or 4 (RGBA)";
+    return "image has " + std::to_string(image.channels) + " channels, expected 3 (RGB) or 4 (RGBA)";
   const size_t expected = image_byte_size(image.width, image.height, image.channels);
   if (image.pixels.size() != expected)
-    return "image holds " + std::to_string(image.pixels.size()) + " bytes, expected " +
-           std::to_string(expected) + " for " + std::to_string(image.width) + "x" +
-           std::to_string(image.height) + "x" + std::to_string(image.channels);
+    return "image holds " + std::to_string(image.pixels.size()) + " bytes, expected " + std::to_string(expected) +
+           " for " + std::to_string(image.width) + "x" + std::to_string(image.height) + "x" +
+           std::to_string(image.channels);
   return {};
 }
 

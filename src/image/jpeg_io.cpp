@@ -83,7 +83,8 @@ bool run_jpeg_decoder(jpeg_decompress_struct* dinfo, JpegError* error, const uns
 Result<std::vector<std::uint8_t>> encode_jpeg(const Image& image, int quality) {
   if (std::string problem = image_problem(image); !problem.empty()) return fail("", "", problem);
   if (image.channels != 3) return fail("", "", "JPEG holds RGB only; the image has alpha");
-  if (quality < 1 || quality > 100) return fail("", "", "JPEG quality " + std::to_string(quality) + " is outside 1..100");
+  if (quality < 1 || quality > 100)
+    return fail("", "", "JPEG quality " + std::to_string(quality) + " is outside 1..100");
   jpeg_compress_struct cinfo{};
   JpegError error{};
   cinfo.err = jpeg_std_error(&error.manager);

@@ -30,9 +30,9 @@ bool read_exactly(int fd, unsigned char* out, size_t size, off_t offset) {
 bool header_matches(const unsigned char* head, const PngShape& shape) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   const int color_type = shape.channels == 4 ? 6 : 2;
-  return std::memcmp(head, kSignature, 8) == 0 && big_endian(head + 8) == 13 && std::memcmp(head + 12, "IHDR", 4) == 0 &&
-         big_endian(head + 16) == uint32_t(shape.width) && big_endian(head + 20) == uint32_t(shape.height) &&
-         head[24] == 8 && head[25] == color_type;
+  return std::memcmp(head, kSignature, 8) == 0 && big_endian(head + 8) == 13 &&
+         std::memcmp(head + 12, "IHDR", 4) == 0 && big_endian(head + 16) == uint32_t(shape.width) &&
+         big_endian(head + 20) == uint32_t(shape.height) && head[24] == 8 && head[25] == color_type;
 }
 
 }  // namespace

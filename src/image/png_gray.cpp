@@ -58,7 +58,8 @@ Result<GrayImage16> read_png_gray16(const std::string& path) {
   std::vector<std::uint8_t> eight;
   image.format = sixteen ? PNG_FORMAT_LINEAR_Y : PNG_FORMAT_GRAY;
   const std::size_t count = std::size_t(image.width) * image.height;
-  if (sixteen) out.pixels.resize(count); else eight.resize(count);
+  if (sixteen) out.pixels.resize(count);
+  else eight.resize(count);
   void* buffer = sixteen ? static_cast<void*>(out.pixels.data()) : static_cast<void*>(eight.data());
   if (!png_image_finish_read(&image, nullptr, buffer, 0, nullptr))
     return fail(path, "", std::string("corrupt PNG: ") + image.message);

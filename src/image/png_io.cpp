@@ -19,12 +19,12 @@ namespace {
 // State shared with libpng's callbacks. Trivially destructible on purpose: it lives in the caller
 // of the setjmp functions and is touched by code that longjmps.
 struct PngContext {
-  char message[512] = {};  // libpng's error text, copied before the longjmp
+  char message[512] = {};   // libpng's error text, copied before the longjmp
   char warnings[256] = {};  // warnings issued at warnings_pos, e.g. why IHDR is "Invalid IHDR data"
   size_t warnings_pos = 0;
   const uint8_t* input = nullptr;  // decoding: the whole file
   size_t input_size = 0;
-  size_t input_pos = 0;            // where the next read starts: the "near byte" of errors
+  size_t input_pos = 0;                    // where the next read starts: the "near byte" of errors
   std::vector<uint8_t>* output = nullptr;  // encoding
 };
 
@@ -34,8 +34,7 @@ struct PngContext {
   // IHDR data"); those issued at the same read position belong to this error.
   if (context->warnings[0] != '\0' && context->warnings_pos == context->input_pos)
     std::snprintf(context->message, sizeof context->message, "%s (%s)", message, context->warnings);
-  else
-    std::snprintf(context->message, sizeof context->message, "%s", message);
+  else std::snprintf(context->message, sizeof context->message, "%s", message);
   png_longjmp(png, 1);
 }
 
@@ -101,14 +100,13 @@ int zlib_strategy(PngStrategy strategy) {
 
 // libpng reports errors by longjmp back to this setjmp, so no object with a destructor may live in
 // this frame; the caller owns all of them and sees `false` with context->message set.
-bool run_png_encoder(png_structp png, png_infop info, PngContext* context, const Image* image,
-                     png_bytepp rows, int level, int filter_mask, int strategy) {
+bool run_png_encoder(png_structp png, png_infop info, PngContext* context, const Image* image, png_bytepp rows,
+                     int level, int filter_mask, int strategy) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, context, append_png_bytes, flush_nothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image->width),
-               static_cast<png_uint_32>(image->height), 8,
-               image->channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image->width), static_cast<png_uint_32>(image->height), 8,
+               image->channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, level);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, filter_mask);
   if (strategy >= 0) png_set_compression_strategy(png, strategy);
@@ -140,8 +138,7 @@ bool run_png_header_reader(png_structp png, png_infop info, PngLayout* layout) {
   if (color_key) png_set_tRNS_to_alpha(png);
   if (depth == 16) png_set_scale_16(png);  // rounds (v * 255 / 65535), unlike strip_16's truncation
   if ((color & PNG_COLOR_MASK_COLOR) == 0) png_set_gray_to_rgb(png);
-  if (!stays_rgb8 && (color & PNG_COLOR_MASK_ALPHA) == 0 && !color_key)
-    png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+  if (!stays_rgb8 && (color & PNG_COLOR_MASK_ALPHA) == 0 && !color_key) png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
   layout->width = png_get_image_width(png, info);
@@ -208,12 +205,11 @@ Result<std::vector<uint8_t>> encode_png(const Image& image, const PngOptions& op
     for (size_t y = 0; y < rows.size(); ++y) rows[y] = first + y * stride;
 
     PngWriteStructs structs;
-    structs.png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, on_png_error, on_png_warning);
+    structs.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, on_png_error, on_png_warning);
     if (structs.png) structs.info = png_create_info_struct(structs.png);
     if (!structs.png || !structs.info) return encode_failure("out of memory creating a PNG encoder");
-    if (!run_png_encoder(structs.png, structs.info, &context, &image, rows.data(),
-                         options.compression_level, filter_mask, strategy))
+    if (!run_png_encoder(structs.png, structs.info, &context, &image, rows.data(), options.compression_level,
+                         filter_mask, strategy))
       return encode_failure(std::string("PNG encoder failed: ") + context.message);
     return bytes;
   } catch (const std::bad_alloc&) {
@@ -229,8 +225,7 @@ Status write_png(const std::string& path, const Image& image, const PngOptions& 
   return write_file_atomically(path, *encoded, file_options);
 }
 
-Result<Image> decode_png(std::span<const uint8_t> bytes, const std::string& name,
-                         const PngReadLimits& limits) {
+Result<Image> decode_png(std::span<const uint8_t> bytes, const std::string& name, const PngReadLimits& limits) {
   if (bytes.empty()) return read_failure(name, "empty file, expected a PNG");
   if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0)
     return read_failure(name, "not a PNG file (it does not start with the PNG signature)");
@@ -240,30 +235,26 @@ Result<Image> decode_png(std::span<const uint8_t> bytes, const std::string& name
     context.input = bytes.data();
     context.input_size = bytes.size();
     PngReadStructs structs;
-    structs.png =
-        png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, on_png_error, on_png_warning);
+    structs.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, on_png_error, on_png_warning);
     if (structs.png) structs.info = png_create_info_struct(structs.png);
     if (!structs.png || !structs.info) return read_failure(name, "out of memory creating a PNG decoder");
     png_set_read_fn(structs.png, &context, read_png_bytes);
     png_set_user_limits(structs.png, limits.max_width, limits.max_height);
 
     const auto corrupt = [&] {
-      return read_failure(name, "corrupt PNG near byte " + std::to_string(context.input_pos) +
-                                    ": " + context.message);
+      return read_failure(name, "corrupt PNG near byte " + std::to_string(context.input_pos) + ": " + context.message);
     };
     PngLayout layout;
     if (!run_png_header_reader(structs.png, structs.info, &layout)) return corrupt();
     const uint64_t pixels = uint64_t{layout.width} * layout.height;
     if (pixels > limits.max_pixels)
-      return read_failure(name, "image is " + std::to_string(layout.width) + "x" +
-                                    std::to_string(layout.height) + ", more than the limit of " +
-                                    std::to_string(limits.max_pixels) + " pixels");
+      return read_failure(name, "image is " + std::to_string(layout.width) + "x" + std::to_string(layout.height) +
+                                    ", more than the limit of " + std::to_string(limits.max_pixels) + " pixels");
     // Our own invariant: the transforms above always yield 8-bit RGB or RGBA rows.
     if ((layout.channels != 3 && layout.channels != 4) ||
         layout.row_bytes != size_t{layout.width} * static_cast<size_t>(layout.channels))
-      return read_failure(name, "unsupported PNG layout (" + std::to_string(layout.channels) +
-                                    " channels, " + std::to_string(layout.row_bytes) +
-                                    " bytes per row after conversion)");
+      return read_failure(name, "unsupported PNG layout (" + std::to_string(layout.channels) + " channels, " +
+                                    std::to_string(layout.row_bytes) + " bytes per row after conversion)");
 
     Image image;
     image.width = static_cast<int>(layout.width);
@@ -290,8 +281,8 @@ static std::string not_a_png_file(mode_t mode) {
 Result<Image> read_png(const std::string& path, const PngReadLimits& limits) {
   // I/O failures are about the file as a whole: WHERE is "file", as the path reader says it.
   const auto io_failure = [&](const char* step, int error) {
-    return read_failure(path, "file: " + std::string(step) + ": " +
-                                  std::error_code(error, std::generic_category()).message());
+    return read_failure(
+        path, "file: " + std::string(step) + ": " + std::error_code(error, std::generic_category()).message());
   };
   // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused just below.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);

@@ -50,7 +50,7 @@ inline constexpr PngOptions kLibpngDefaultOptions{6, PngFilter::Adaptive, PngStr
 
 // Untrusted input limits for decoding, so a corrupt or hostile header cannot demand gigabytes.
 struct PngReadLimits {
-  uint32_t max_width = 1u << 16;   // PNG allows 2^31-1; nothing we render or compare is wider
+  uint32_t max_width = 1u << 16;  // PNG allows 2^31-1; nothing we render or compare is wider
   uint32_t max_height = 1u << 16;
   uint64_t max_pixels = 1u << 27;  // 128 Mpixel = 512 MiB as RGBA8 (8K UHD is 33 Mpixel)
   // read_png: bigger files are refused before reading. The largest PNG within max_pixels, stored
@@ -69,8 +69,7 @@ std::string png_options_problem(const PngOptions& options);
 // Encodes and writes atomically (see atomic_file.h): the file is complete or absent. Errors name
 // `path` and say what failed, e.g. "out/f.png: file: cannot write: writing out/.f.png.tmp-12-12: File too
 // large".
-[[nodiscard]] Status write_png(const std::string& path, const Image& image,
-                               const PngOptions& options = {},
+[[nodiscard]] Status write_png(const std::string& path, const Image& image, const PngOptions& options = {},
                                const FileWriteOptions& file_options = {});
 
 // Decodes any valid PNG. 8-bit RGB stays RGB8 (3 channels) and 8-bit RGBA stays RGBA8; every other
@@ -79,7 +78,7 @@ std::string png_options_problem(const PngOptions& options);
 // no gamma correction (the stored values, as a golden comparison needs). `name` is used in errors:
 // "<name>: corrupt PNG near byte 1234: IDAT: CRC error" (Error{name, "", what}).
 [[nodiscard]] Result<Image> decode_png(std::span<const uint8_t> bytes, const std::string& name,
-                         const PngReadLimits& limits = {});
+                                       const PngReadLimits& limits = {});
 
 // Reads the file and decodes it as decode_png does; errors begin with `path`.
 [[nodiscard]] Result<Image> read_png(const std::string& path, const PngReadLimits& limits = {});

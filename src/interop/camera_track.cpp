@@ -65,8 +65,9 @@ constexpr double kSamePlace = 1e-9;
 Status check_track(const CameraTrack& track, const std::string& file) {
   const size_t need = track.closed ? 3 : 2;
   if (track.keys.size() < need) {
-    return fail(file, "", "the camera has " + std::to_string(track.keys.size()) + " key(s); a path needs at least " +
-                              std::to_string(need) + " (an animated camera)");
+    return fail(file, "",
+                "the camera has " + std::to_string(track.keys.size()) + " key(s); a path needs at least " +
+                    std::to_string(need) + " (an animated camera)");
   }
   dvec3 lo = track.keys[0].position, hi = lo;
   for (const CameraKey& key : track.keys) {
@@ -80,15 +81,18 @@ Status check_track(const CameraTrack& track, const std::string& file) {
     if (!std::isfinite(key.t) || !std::isfinite(glm::length(key.position)) || !std::isfinite(glm::length(key.rotation)))
       return fail(file, where, "a key time, position or rotation is not finite");
     if (!(glm::length(key.rotation) > 0)) return fail(file, where, "the rotation is zero");
-    if (!(key.fov_deg > 0 && key.fov_deg < 180)) return fail(file, where, "the vertical fov must be in (0, 180) degrees");
+    if (!(key.fov_deg > 0 && key.fov_deg < 180))
+      return fail(file, where, "the vertical fov must be in (0, 180) degrees");
     if (i == 0) continue;
     if (!(key.t > track.keys[i - 1].t)) return fail(file, where, "key times must be strictly increasing");
     if (glm::length(key.position - track.keys[i - 1].position) <= kSamePlace * extent) {
-      return fail(file, where, "the camera stays where key " + std::to_string(i - 1) +
-                                   " put it; a path needs a new position at every key (moves that only turn are not paths)");
+      return fail(file, where,
+                  "the camera stays where key " + std::to_string(i - 1) +
+                      " put it; a path needs a new position at every key (moves that only turn are not paths)");
     }
   }
-  if (track.closed && !(track.duration > track.keys.back().t)) return fail(file, "", "a loop must end after its last key");
+  if (track.closed && !(track.duration > track.keys.back().t))
+    return fail(file, "", "a loop must end after its last key");
   return {};
 }
 
@@ -120,7 +124,9 @@ Result<PathSpec> path_from_track(const CameraTrack& track, const std::string& fi
   }
   // The written file is what users get: it must read back (the reader's rules are the contract).
   auto parsed = parse_path(write_path_json(spec), file);
-  if (!parsed) return fail(file, "", "the imported camera makes no valid path: " + parsed.error().where + ": " + parsed.error().what);
+  if (!parsed)
+    return fail(file, "",
+                "the imported camera makes no valid path: " + parsed.error().where + ": " + parsed.error().what);
   return spec;
 }
 

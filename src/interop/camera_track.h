@@ -17,10 +17,10 @@
 namespace flythrough {
 
 struct CameraKey {
-  double t = 0;         // seconds
+  double t = 0;  // seconds
   dvec3 position{0};
   dquat rotation{1, 0, 0, 0};  // camera-to-world, glTF camera: looks down local -Z, +Y up
-  double fov_deg = 60;  // vertical
+  double fov_deg = 60;         // vertical
 };
 
 struct CameraTrack {

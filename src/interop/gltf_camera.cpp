@@ -23,8 +23,10 @@ int add_accessor(Json& doc, std::vector<uint8_t>& bin, int buffer, const std::ve
   Json& views = doc["bufferViews"];
   if (!views.is_array()) views = Json::array();
   views.push_back({{"buffer", buffer}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(float)}});
-  Json accessor = {{"bufferView", views.size() - 1}, {"componentType", kFloat},
-                   {"count", values.size() / size_t(components)}, {"type", type}};
+  Json accessor = {{"bufferView", views.size() - 1},
+                   {"componentType", kFloat},
+                   {"count", values.size() / size_t(components)},
+                   {"type", type}};
   if (min_max) {
     // Scalars only here (the time input, which glTF requires bounds for).
     accessor["min"] = {*std::min_element(values.begin(), values.end())};
@@ -83,9 +85,10 @@ int append_camera_animation(Json& doc, std::vector<uint8_t>& bin, int buffer, co
   }
   Json& cameras = array_at(doc, "cameras");
   const int camera = int(cameras.size());
-  cameras.push_back({{"name", options.name},
-                     {"type", "perspective"},
-                     {"perspective", {{"aspectRatio", options.aspect}, {"yfov", yfovs.front()}, {"znear", options.znear}}}});
+  cameras.push_back(
+      {{"name", options.name},
+       {"type", "perspective"},
+       {"perspective", {{"aspectRatio", options.aspect}, {"yfov", yfovs.front()}, {"znear", options.znear}}}});
   Json& nodes = array_at(doc, "nodes");
   const int node = int(nodes.size());
   nodes.push_back({{"name", options.name},
@@ -96,20 +99,25 @@ int append_camera_animation(Json& doc, std::vector<uint8_t>& bin, int buffer, co
 
   const int input = add_accessor(doc, bin, buffer, times, 1, "SCALAR", true);
   Json samplers = Json::array(), channels = Json::array();
-  samplers.push_back({{"input", input}, {"interpolation", "LINEAR"},
+  samplers.push_back({{"input", input},
+                      {"interpolation", "LINEAR"},
                       {"output", add_accessor(doc, bin, buffer, translations, 3, "VEC3", false)}});
   channels.push_back(channel(0, node, "translation"));
-  samplers.push_back({{"input", input}, {"interpolation", "LINEAR"},
+  samplers.push_back({{"input", input},
+                      {"interpolation", "LINEAR"},
                       {"output", add_accessor(doc, bin, buffer, rotations, 4, "VEC4", false)}});
   channels.push_back(channel(1, node, "rotation"));
   if (animated_fov) {
-    samplers.push_back({{"input", input}, {"interpolation", "LINEAR"},
+    samplers.push_back({{"input", input},
+                        {"interpolation", "LINEAR"},
                         {"output", add_accessor(doc, bin, buffer, yfovs, 1, "SCALAR", false)}});
     const std::string pointer = "/cameras/" + std::to_string(camera) + "/perspective/yfov";
-    channels.push_back({{"sampler", 2},
-                        {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}}}});
+    channels.push_back(
+        {{"sampler", 2},
+         {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}}}});
     Json& used = array_at(doc, "extensionsUsed");
-    if (std::find(used.begin(), used.end(), "KHR_animation_pointer") == used.end()) used.push_back("KHR_animation_pointer");
+    if (std::find(used.begin(), used.end(), "KHR_animation_pointer") == used.end())
+      used.push_back("KHR_animation_pointer");
   }
   array_at(doc, "animations").push_back({{"name", "flythrough"}, {"samplers", samplers}, {"channels", channels}});
   return node;

@@ -22,8 +22,8 @@ namespace {
 
 using Json = GltfJson;
 
-using read_detail::Failure;
 using read_detail::fail_at;
+using read_detail::Failure;
 
 // One sampler's keys: times and `components` values per key (CUBICSPLINE: in-tangent, value, out-tangent).
 struct Sampler {
@@ -46,7 +46,8 @@ class Reader {
     const int camera = n["camera"].get<int>();
     const Json& cam = at(doc_, "cameras", camera);
     if (cam.value("type", "") != "perspective" || !cam.contains("perspective"))
-      fail_at("/cameras/" + std::to_string(camera), "only perspective cameras become paths (this one is " + cam.value("type", "untyped") + ")");
+      fail_at("/cameras/" + std::to_string(camera),
+              "only perspective cameras become paths (this one is " + cam.value("type", "untyped") + ")");
     const double yfov = number(cam["perspective"], "yfov", "/cameras/" + std::to_string(camera) + "/perspective/yfov");
     const glm::dmat4 parent = parent_matrix(node);
     const Channels channels = node_channels(node, camera);
@@ -81,7 +82,8 @@ class Reader {
     const Json& nodes = doc_.contains("nodes") && doc_["nodes"].is_array() ? doc_["nodes"] : empty;
     std::vector<int> camera_nodes;
     for (size_t i = 0; i < nodes.size(); ++i)
-      if (nodes[i].is_object() && nodes[i].contains("camera") && nodes[i]["camera"].is_number_integer()) camera_nodes.push_back(int(i));
+      if (nodes[i].is_object() && nodes[i].contains("camera") && nodes[i]["camera"].is_number_integer())
+        camera_nodes.push_back(int(i));
     if (camera_nodes.empty()) fail_at("/nodes", "no node holds a camera");
     if (selector.empty()) {
       for (const int node : camera_nodes)
@@ -95,12 +97,14 @@ class Reader {
       const Json& n = nodes[size_t(node)];
       const int camera = n["camera"].get<int>();
       if (numeric && camera == index) return node;
-      if (!numeric && (n.value("name", "") == selector || (camera >= 0 && doc_.contains("cameras") && doc_["cameras"].is_array() &&
-                                                           size_t(camera) < doc_["cameras"].size() &&
-                                                           doc_["cameras"][size_t(camera)].value("name", "") == selector)))
+      if (!numeric &&
+          (n.value("name", "") == selector ||
+           (camera >= 0 && doc_.contains("cameras") && doc_["cameras"].is_array() &&
+            size_t(camera) < doc_["cameras"].size() && doc_["cameras"][size_t(camera)].value("name", "") == selector)))
         return node;
     }
-    fail_at("--camera " + selector, numeric ? "no node holds camera " + selector : "no camera node or camera is named " + quoted(selector));
+    fail_at("--camera " + selector,
+            numeric ? "no node holds camera " + selector : "no camera node or camera is named " + quoted(selector));
   }
 
   bool animated(int node) const {
@@ -108,7 +112,8 @@ class Reader {
     for (const Json& animation : doc_["animations"]) {
       if (!animation.is_object() || !animation.contains("channels") || !animation["channels"].is_array()) continue;
       for (const Json& channel : animation["channels"])
-        if (channel.is_object() && channel.contains("target") && channel["target"].value("node", -1) == node) return true;
+        if (channel.is_object() && channel.contains("target") && channel["target"].value("node", -1) == node)
+          return true;
     }
     return false;
   }
@@ -168,7 +173,9 @@ class Reader {
       }
       if (parent < 0) return m;
       if (!seen.insert(parent).second) fail_at("/nodes/" + std::to_string(parent), "the node hierarchy has a cycle");
-      if (animated(parent)) fail_at("/nodes/" + std::to_string(parent), "a parent of the camera node is animated (only the camera node's own animation is read)");
+      if (animated(parent))
+        fail_at("/nodes/" + std::to_string(parent),
+                "a parent of the camera node is animated (only the camera node's own animation is read)");
       m = local_matrix(nodes[size_t(parent)], "/nodes/" + std::to_string(parent)) * m;
       child = parent;
     }
@@ -188,9 +195,13 @@ class Reader {
         const std::string path = target.value("path", "");
         std::optional<Sampler>* slot = nullptr;
         if (target.value("node", -1) == node) {
-          slot = path == "translation" ? &out.translation : path == "rotation" ? &out.rotation : path == "scale" ? &out.scale : nullptr;
+          slot = path == "translation" ? &out.translation
+                 : path == "rotation"  ? &out.rotation
+                 : path == "scale"     ? &out.scale
+                                       : nullptr;
         } else if (path == "pointer" && target.contains("extensions") &&
-                   target["extensions"].value("KHR_animation_pointer", Json::object()).value("pointer", "") == yfov_pointer) {
+                   target["extensions"].value("KHR_animation_pointer", Json::object()).value("pointer", "") ==
+                       yfov_pointer) {
           slot = &out.yfov;
         }
         if (!slot) continue;
@@ -205,7 +216,8 @@ class Reader {
 
   Sampler sampler(const Json& animation, int index, int components, const std::string& where) {
     const std::string at_s = where + "/samplers/" + std::to_string(index);
-    if (!animation.contains("samplers") || !animation["samplers"].is_array() || index < 0 || size_t(index) >= animation["samplers"].size())
+    if (!animation.contains("samplers") || !animation["samplers"].is_array() || index < 0 ||
+        size_t(index) >= animation["samplers"].size())
       fail_at(at_s, "does not exist");
     const Json& s = animation["samplers"][size_t(index)];
     Sampler out;
@@ -236,8 +248,10 @@ class Reader {
     const Json& a = at(doc_, "accessors", index);
     static const std::map<std::string, int> kTypes{{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}};
     const auto type = kTypes.find(a.value("type", ""));
-    if (type == kTypes.end() || type->second != components) fail_at(where + "/type", "expected " + std::to_string(components) + " components");
-    if (a.value("componentType", 0) != 5126) fail_at(where + "/componentType", "only float (5126) animation data is read");
+    if (type == kTypes.end() || type->second != components)
+      fail_at(where + "/type", "expected " + std::to_string(components) + " components");
+    if (a.value("componentType", 0) != 5126)
+      fail_at(where + "/componentType", "only float (5126) animation data is read");
     if (a.contains("sparse")) fail_at(where + "/sparse", "sparse accessors are not read");
     const Json& view = at(doc_, "bufferViews", a.value("bufferView", -1));
     const size_t count = a.value("count", size_t(0)), element = size_t(components) * 4;
@@ -248,7 +262,8 @@ class Reader {
     if (count == 0 || stride < element || begin + stride * (count - 1) + element > std::min(view_end, bytes.size()))
       fail_at(where, "its data runs past its bufferView or buffer");
     std::vector<float> out(count * size_t(components));
-    for (size_t k = 0; k < count; ++k) std::memcpy(out.data() + k * size_t(components), bytes.data() + begin + k * stride, element);
+    for (size_t k = 0; k < count; ++k)
+      std::memcpy(out.data() + k * size_t(components), bytes.data() + begin + k * stride, element);
     for (const float v : out)
       if (!std::isfinite(v)) fail_at(where, "holds a value that is not finite");
     return out;
@@ -273,7 +288,8 @@ class Reader {
       const std::vector<double> ta = value(k, 2), tb = value(k + 1, 0);
       const double u2 = u * u, u3 = u2 * u;
       for (size_t i = 0; i < c; ++i)
-        out[i] = (2 * u3 - 3 * u2 + 1) * a[i] + (u3 - 2 * u2 + u) * dt * ta[i] + (-2 * u3 + 3 * u2) * b[i] + (u3 - u2) * dt * tb[i];
+        out[i] = (2 * u3 - 3 * u2 + 1) * a[i] + (u3 - 2 * u2 + u) * dt * ta[i] + (-2 * u3 + 3 * u2) * b[i] +
+                 (u3 - u2) * dt * tb[i];
     } else if (c == 4) {
       const dquat q = glm::slerp(dquat(a[3], a[0], a[1], a[2]), dquat(b[3], b[0], b[1], b[2]), u);
       out = {q.x, q.y, q.z, q.w};
@@ -287,13 +303,23 @@ class Reader {
     dvec3 translation = vec(n, "translation", 3, {0, 0, 0, 0}, "/nodes");
     glm::dvec4 rotation = vec4(n, "rotation", {0, 0, 0, 1}, "/nodes");
     dvec3 scale = vec(n, "scale", 3, {1, 1, 1, 0}, "/nodes");
-    if (ch.translation) { const auto v = eval(*ch.translation, t); translation = {v[0], v[1], v[2]}; }
-    if (ch.rotation) { const auto v = eval(*ch.rotation, t); rotation = {v[0], v[1], v[2], v[3]}; }
-    if (ch.scale) { const auto v = eval(*ch.scale, t); scale = {v[0], v[1], v[2]}; }
+    if (ch.translation) {
+      const auto v = eval(*ch.translation, t);
+      translation = {v[0], v[1], v[2]};
+    }
+    if (ch.rotation) {
+      const auto v = eval(*ch.rotation, t);
+      rotation = {v[0], v[1], v[2], v[3]};
+    }
+    if (ch.scale) {
+      const auto v = eval(*ch.scale, t);
+      scale = {v[0], v[1], v[2]};
+    }
     if (ch.yfov) yfov = eval(*ch.yfov, t)[0];
     const glm::dmat4 local = n.contains("matrix") && !ch.translation && !ch.rotation
                                  ? local_matrix(n, "/nodes")
-                                 : glm::translate(glm::dmat4(1), translation) * glm::mat4_cast(glm::normalize(quat(rotation))) *
+                                 : glm::translate(glm::dmat4(1), translation) *
+                                       glm::mat4_cast(glm::normalize(quat(rotation))) *
                                        glm::scale(glm::dmat4(1), scale);
     const glm::dmat4 world = parent * local;
     // Scale and shear aside: the camera turns by the world matrix's normalized columns.
@@ -319,7 +345,9 @@ Result<CameraTrack> read_gltf_camera(const GltfFile& file, const std::string& ca
     const double t0 = track.keys.front().t;
     for (CameraKey& key : track.keys) key.t -= t0;  // a path starts at 0
     track.duration = track.keys.back().t;
-    track.fps = track.keys.size() > 1 ? std::max(1e-3, std::round((track.keys.size() - 1) / track.duration * 1000) / 1000) : kDefaultFps;
+    track.fps = track.keys.size() > 1
+                    ? std::max(1e-3, std::round((track.keys.size() - 1) / track.duration * 1000) / 1000)
+                    : kDefaultFps;
     snap_to_frame_grid(track);
     return track;
   } catch (const Failure& f) {

@@ -43,7 +43,8 @@ Status parse_glb(const std::vector<uint8_t>& bytes, GltfFile& out) {
   bool have_json = false;
   while (at + 8 <= length) {
     const size_t chunk = read_u32(bytes, at), type = read_u32(bytes, at + 4);
-    if (chunk > length - at - 8) return fail(out.name, "GLB chunk at byte " + std::to_string(at), "runs past the end of the file");
+    if (chunk > length - at - 8)
+      return fail(out.name, "GLB chunk at byte " + std::to_string(at), "runs past the end of the file");
     const auto begin = bytes.begin() + long(at + 8);
     if (type == kJsonChunk && !have_json) {
       try {
@@ -106,7 +107,8 @@ Result<GltfFile> read_gltf_file(const std::string& file) {
       return fail(file, "JSON", std::string("not a glTF file (neither GLB nor JSON): ") + e.what());
     }
   }
-  if (!out.doc.is_object() || !out.doc.contains("asset")) return fail(file, "(root)", "not a glTF document (no \"asset\")");
+  if (!out.doc.is_object() || !out.doc.contains("asset"))
+    return fail(file, "(root)", "not a glTF document (no \"asset\")");
   return out;
 }
 

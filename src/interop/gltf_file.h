@@ -18,12 +18,12 @@
 namespace flythrough {
 
 struct GltfFile {
-  std::string name;                // as given, for messages
-  std::filesystem::path folder;    // relative URIs resolve against it
+  std::string name;              // as given, for messages
+  std::filesystem::path folder;  // relative URIs resolve against it
   bool glb = false;
-  bool has_bin = false;            // a GLB with a BIN chunk
+  bool has_bin = false;  // a GLB with a BIN chunk
   GltfJson doc;
-  std::vector<uint8_t> bin;        // the BIN chunk
+  std::vector<uint8_t> bin;  // the BIN chunk
 };
 
 // Files larger than this are refused (a scene of gigabytes is not edited in memory).

@@ -16,8 +16,8 @@ namespace {
 
 using Json = GltfJson;
 
-using read_detail::Failure;
 using read_detail::fail_at;
+using read_detail::Failure;
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 double radians(double degrees) { return degrees * std::numbers::pi / 180; }
@@ -58,7 +58,8 @@ std::vector<double> flat16(const Json& v, const std::string& where) {
   if (v.is_array() && v.size() == 4) {  // transforms.json: [[...], [...], [...], [...]]
     for (size_t r = 0; r < 4; ++r) {
       if (!v[r].is_array() || v[r].size() != 4) fail_at(where + "/" + std::to_string(r), "expected a row of 4 numbers");
-      for (size_t c = 0; c < 4; ++c) out.push_back(number(v[r][c], where + "/" + std::to_string(r) + "/" + std::to_string(c)));
+      for (size_t c = 0; c < 4; ++c)
+        out.push_back(number(v[r][c], where + "/" + std::to_string(r) + "/" + std::to_string(c)));
     }
     return out;
   }
@@ -91,7 +92,8 @@ Result<CameraTrack> guarded(const std::string& file, std::string_view text, F&& 
 CameraTrack nerfstudio_keyframes(const Json& doc) {
   const Json& keyframes = member(doc, "keyframes", "");
   if (!keyframes.is_array()) fail_at("/keyframes", "expected an array");
-  const double default_transition = doc.contains("default_transition_sec") ? number(doc["default_transition_sec"], "/default_transition_sec") : 2.0;
+  const double default_transition =
+      doc.contains("default_transition_sec") ? number(doc["default_transition_sec"], "/default_transition_sec") : 2.0;
   CameraTrack track;
   track.closed = doc.value("is_cycle", false);
   double t = 0;
@@ -103,7 +105,8 @@ CameraTrack nerfstudio_keyframes(const Json& doc) {
     key.fov_deg = fov_at(k, where);
     track.keys.push_back(key);
     double transition = default_transition;
-    if (k.value("override_transition_enabled", false) && k.contains("override_transition_sec") && !k["override_transition_sec"].is_null())
+    if (k.value("override_transition_enabled", false) && k.contains("override_transition_sec") &&
+        !k["override_transition_sec"].is_null())
       transition = number(k["override_transition_sec"], where + "/override_transition_sec");
     if (!(transition > 0)) fail_at(where, "the transition to the next keyframe must last > 0 s");
     if (i + 1 < keyframes.size() || track.closed) t += transition;
@@ -122,7 +125,8 @@ CameraTrack nerfstudio_baked(const Json& doc) {
   track.closed = doc.value("is_cycle", false);
   for (size_t i = 0; i < poses.size(); ++i) {
     const std::string where = "/camera_path/" + std::to_string(i);
-    CameraKey key = key_from_rows(flat16(member(poses[i], "camera_to_world", where), where + "/camera_to_world"), where);
+    CameraKey key =
+        key_from_rows(flat16(member(poses[i], "camera_to_world", where), where + "/camera_to_world"), where);
     key.t = double(i) / track.fps;
     key.fov_deg = fov_at(poses[i], where);
     track.keys.push_back(key);
@@ -156,7 +160,8 @@ std::string nerfstudio_camera_path(const CameraPath& path, const CameraTrack& tr
                          {"override_transition_sec", has_next ? Json(times[i + 1] - times[i]) : Json(nullptr)}});
   }
   Json poses = Json::array();
-  for (const CameraKey& key : track.keys) poses.push_back({{"camera_to_world", c2w_rows(key)}, {"fov", key.fov_deg}, {"aspect", aspect}});
+  for (const CameraKey& key : track.keys)
+    poses.push_back({{"camera_to_world", c2w_rows(key)}, {"fov", key.fov_deg}, {"aspect", aspect}});
   Json doc = {{"camera_type", "perspective"},
               {"render_height", height},
               {"render_width", width},
@@ -189,10 +194,12 @@ Result<CameraTrack> read_transforms(std::string_view text, const std::string& fi
     if (!frames.is_array()) fail_at("/frames", "expected an array");
     CameraTrack track;
     auto fov_of = [](const Json& o, double fallback, const std::string& where) {
-      if (o.contains("fl_y") && o.contains("h")) return degrees(2 * std::atan(0.5 * number(o["h"], where + "/h") / number(o["fl_y"], where + "/fl_y")));
+      if (o.contains("fl_y") && o.contains("h"))
+        return degrees(2 * std::atan(0.5 * number(o["h"], where + "/h") / number(o["fl_y"], where + "/fl_y")));
       if (o.contains("camera_angle_x")) {
         const double ax = number(o["camera_angle_x"], where + "/camera_angle_x");
-        const double aspect = o.contains("w") && o.contains("h") ? number(o["w"], where + "/w") / number(o["h"], where + "/h") : 1.0;
+        const double aspect =
+            o.contains("w") && o.contains("h") ? number(o["w"], where + "/w") / number(o["h"], where + "/h") : 1.0;
         return degrees(2 * std::atan(std::tan(0.5 * ax) / aspect));
       }
       return fallback;
@@ -201,7 +208,8 @@ Result<CameraTrack> read_transforms(std::string_view text, const std::string& fi
     bool timed = true;
     for (size_t i = 0; i < frames.size(); ++i) {
       const std::string where = "/frames/" + std::to_string(i);
-      CameraKey key = key_from_rows(flat16(member(frames[i], "transform_matrix", where), where + "/transform_matrix"), where + "/transform_matrix");
+      CameraKey key = key_from_rows(flat16(member(frames[i], "transform_matrix", where), where + "/transform_matrix"),
+                                    where + "/transform_matrix");
       timed = timed && frames[i].contains("time");
       key.t = frames[i].contains("time") ? number(frames[i]["time"], where + "/time") : 0;
       key.fov_deg = fov_of(frames[i], top_fov, where);
@@ -231,28 +239,32 @@ ColmapModel colmap_model(const CameraTrack& track, int width, int height) {
   for (const CameraKey& key : track.keys) same_fov = same_fov && key.fov_deg == track.keys.front().fov_deg;
   model.cameras = "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n";
   model.cameras += "# Number of cameras: " + std::to_string(same_fov ? 1 : track.keys.size()) + "\n";
-  model.images = "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
-                 "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: " + std::to_string(track.keys.size()) + "\n";
+  model.images =
+      "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
+      "#   POINTS2D[] as (X, Y, POINT3D_ID)\n# Number of images: " +
+      std::to_string(track.keys.size()) + "\n";
   const int digits = std::max(5, int(std::to_string(std::max<size_t>(1, track.keys.size()) - 1).size()));
   for (size_t k = 0; k < track.keys.size(); ++k) {
     const CameraKey& key = track.keys[k];
     const size_t camera = same_fov ? 1 : k + 1;
     if (!same_fov || k == 0) {
       const double f = 0.5 * height / std::tan(0.5 * radians(key.fov_deg));
-      model.cameras += std::to_string(camera) + " PINHOLE " + std::to_string(width) + " " + std::to_string(height) + " " +
-                       shortest(f) + " " + shortest(f) + " " + shortest(width / 2.0) + " " + shortest(height / 2.0) + "\n";
+      model.cameras += std::to_string(camera) + " PINHOLE " + std::to_string(width) + " " + std::to_string(height) +
+                       " " + shortest(f) + " " + shortest(f) + " " + shortest(width / 2.0) + " " +
+                       shortest(height / 2.0) + "\n";
     }
     dquat q;
     dvec3 t;
     colmap_pose(key, q, t);
     std::string number = std::to_string(k);
     number.insert(0, size_t(std::max(0, digits - int(number.size()))), '0');
-    model.images += std::to_string(k + 1) + " " + shortest(q.w) + " " + shortest(q.x) + " " + shortest(q.y) + " " + shortest(q.z) +
-                    " " + shortest(t.x) + " " + shortest(t.y) + " " + shortest(t.z) + " " + std::to_string(camera) + " frame_" +
-                    number + ".png\n\n";
+    model.images += std::to_string(k + 1) + " " + shortest(q.w) + " " + shortest(q.x) + " " + shortest(q.y) + " " +
+                    shortest(q.z) + " " + shortest(t.x) + " " + shortest(t.y) + " " + shortest(t.z) + " " +
+                    std::to_string(camera) + " frame_" + number + ".png\n\n";
   }
-  model.points3D = "# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[]\n"
-                   "# Number of points: 0\n";
+  model.points3D =
+      "# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[]\n"
+      "# Number of points: 0\n";
   return model;
 }
 

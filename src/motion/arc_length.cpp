@@ -10,9 +10,7 @@
 
 namespace flythrough {
 
-double segment_speed(const HermiteSegment& segment, double u) {
-  return glm::length(segment.derivative(u));
-}
+double segment_speed(const HermiteSegment& segment, double u) { return glm::length(segment.derivative(u)); }
 
 std::string to_string(ArcLengthMethod method) {
   switch (method) {
@@ -74,7 +72,10 @@ class QuadratureArcLength final : public ArcLength {
  public:
   QuadratureArcLength(const MotionCurve& curve, std::vector<double> params, std::vector<double> s,
                       const ArcLengthSettings& settings)
-      : curve_(curve), params_(std::move(params)), s_(std::move(s)), settings_(settings),
+      : curve_(curve),
+        params_(std::move(params)),
+        s_(std::move(s)),
+        settings_(settings),
         rule_(gauss_legendre_rule(settings.gauss_order)) {}
 
   double length() const override { return s_.back(); }
@@ -119,7 +120,8 @@ class QuadratureArcLength final : public ArcLength {
     return partial_on(curve_.segment(index), index, a, param);
   }
   double partial_on(const HermiteSegment& seg, int index, double a, double param) const {
-    return integrate(rule_, [&](double p) { return segment_speed(seg, p - index); }, a, param);
+    return integrate(
+        rule_, [&](double p) { return segment_speed(seg, p - index); }, a, param);
   }
 
   MotionCurve curve_;
@@ -136,10 +138,12 @@ double chord(const MotionCurve& curve, double a, double b) {
 // tolerance * reference * width (so length errors add up to about tolerance * reference) and its
 // midpoint in param is within tolerance * reference of its midpoint in length; appends interval
 // end points to params/s.
-void adaptive_chords(const MotionCurve& curve, double a, double b, double reference,
-                     const ArcLengthSettings& settings, std::vector<double>& params,
-                     std::vector<double>& s) {
-  struct Pending { double a, b; int depth; };
+void adaptive_chords(const MotionCurve& curve, double a, double b, double reference, const ArcLengthSettings& settings,
+                     std::vector<double>& params, std::vector<double>& s) {
+  struct Pending {
+    double a, b;
+    int depth;
+  };
   std::vector<Pending> stack{{a, b, 0}};
   while (!stack.empty()) {
     const Pending p = stack.back();
@@ -167,8 +171,7 @@ void adaptive_chords(const MotionCurve& curve, double a, double b, double refere
 
 }  // namespace
 
-std::unique_ptr<const ArcLength> make_arc_length(const MotionCurve& curve,
-                                                 const ArcLengthSettings& settings) {
+std::unique_ptr<const ArcLength> make_arc_length(const MotionCurve& curve, const ArcLengthSettings& settings) {
   const int segments = curve.segment_count();
   std::vector<double> params{0.0}, s{0.0};
   switch (settings.method) {
@@ -200,7 +203,8 @@ std::unique_ptr<const ArcLength> make_arc_length(const MotionCurve& curve,
         const HermiteSegment& seg = curve.segment(i);
         for (int k = 0; k < n; ++k) {
           const double a = double(k) / n, b = double(k + 1) / n;
-          s.push_back(s.back() + integrate(rule, [&](double u) { return segment_speed(seg, u); }, a, b));
+          s.push_back(s.back() + integrate(
+                                     rule, [&](double u) { return segment_speed(seg, u); }, a, b));
           params.push_back(k + 1 == n ? i + 1.0 : i + b);
         }
       }
@@ -213,8 +217,7 @@ std::unique_ptr<const ArcLength> make_arc_length(const MotionCurve& curve,
         auto speed = [&](double u) { return segment_speed(seg, u); };
         // Error budget relative to the segment's own length, so tiny and huge paths behave alike.
         const double estimate = integrate(coarse, speed, 0.0, 1.0);
-        const AdaptiveQuadratureSettings qs{settings.gauss_order, settings.tolerance * estimate,
-                                            settings.max_depth};
+        const AdaptiveQuadratureSettings qs{settings.gauss_order, settings.tolerance * estimate, settings.max_depth};
         for (const auto& interval : adaptive_intervals(speed, 0.0, 1.0, qs)) {
           s.push_back(s.back() + interval.value);
           params.push_back(interval.b == 1.0 ? i + 1.0 : i + interval.b);

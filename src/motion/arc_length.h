@@ -40,8 +40,7 @@ class ArcLength {
   virtual size_t table_size() const = 0;
 };
 
-std::unique_ptr<const ArcLength> make_arc_length(const MotionCurve& curve,
-                                                 const ArcLengthSettings& settings = {});
+std::unique_ptr<const ArcLength> make_arc_length(const MotionCurve& curve, const ArcLengthSettings& settings = {});
 
 // Names used by the CLI, benchmarks and docs: "chord-table", "adaptive-chord", "gauss",
 // "adaptive-gauss"; "bisection", "newton", "secant", "newton-bisection".

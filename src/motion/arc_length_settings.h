@@ -23,10 +23,10 @@ struct ArcLengthSettings {
   double chord_tolerance = 1e-6;  // allowed chord-sum change on halving, relative to the segment
   int chord_max_depth = 24;
   // Gauss, AdaptiveGauss
-  int gauss_order = 8;             // points per interval (exact for degree-15 polynomials)
-  int gauss_intervals = 1;         // Gauss: equal intervals per segment
-  double tolerance = 1e-13;        // AdaptiveGauss: relative error per segment
-  int max_depth = 40;              // AdaptiveGauss: halvings of a segment
+  int gauss_order = 8;       // points per interval (exact for degree-15 polynomials)
+  int gauss_intervals = 1;   // Gauss: equal intervals per segment
+  double tolerance = 1e-13;  // AdaptiveGauss: relative error per segment
+  int max_depth = 40;        // AdaptiveGauss: halvings of a segment
   RootFinder root_finder = RootFinder::NewtonBisection;
   double inverse_tolerance = 1e-12;  // |s(param(s)) - s| <= this * L
   int max_iterations = 100;          // root-finder iterations per inverse

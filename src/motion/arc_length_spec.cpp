@@ -75,8 +75,8 @@ tl::unexpected<Error> key_error(std::string_view key, std::string what) {
 Result<int> whole_number(std::string_view key, const ArcLengthValue& value, int lo, int hi) {
   const double* x = std::get_if<double>(&value);
   if (!x || !(*x >= lo && *x <= hi) || std::floor(*x) != *x)
-    return key_error(key, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", " +
-                              got(value));
+    return key_error(
+        key, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", " + got(value));
   return static_cast<int>(*x);
 }
 
@@ -97,7 +97,6 @@ Result<E> name(std::string_view key, const ArcLengthValue& value, std::optional<
                               " (allowed: " + names_of(all) + ")");
   return *found;
 }
-
 
 bool takes_key(ArcLengthMethod method, std::string_view key) {
   for (const std::string_view k : arc_length_keys(method))
@@ -146,8 +145,8 @@ std::string to_string(TableLookup lookup) { return lookup == TableLookup::Round 
 Result<ArcLengthSettings> with_arc_length_field(ArcLengthSettings s, std::string_view key,
                                                 const ArcLengthValue& value) {
   if (!takes_key(s.method, key)) {
-    std::string why = "unknown key " + quoted_text(key) + " for " + to_string(s.method) + " (allowed: " +
-                      key_list(s.method) + ")";
+    std::string why =
+        "unknown key " + quoted_text(key) + " for " + to_string(s.method) + " (allowed: " + key_list(s.method) + ")";
     if (key == "inverse") why += "; chord tables interpolate both ways, no root finder";
     return key_error(key, why);
   }
@@ -236,8 +235,7 @@ Result<ArcLengthSettings> parse_arc_length_spec(std::string_view text) {
   }
   for (const std::string_view option : std::span(options).subspan(1)) {
     const size_t eq = option.find('=');
-    if (eq == std::string_view::npos)
-      return key_error("", "expected KEY=VALUE after ',', got " + quoted_text(option));
+    if (eq == std::string_view::npos) return key_error("", "expected KEY=VALUE after ',', got " + quoted_text(option));
     fields.push_back({option.substr(0, eq), text_value(option.substr(eq + 1))});
   }
   return arc_length_from_fields(fields);  // an unknown method fails there, before any value
@@ -273,8 +271,8 @@ std::string describe(const ArcLengthSettings& settings) {
 bool is_default(const ArcLengthSettings& s) {
   const ArcLengthSettings d;
   return s.method == d.method && s.tolerance == d.tolerance && s.gauss_order == d.gauss_order &&
-         s.max_depth == d.max_depth && s.root_finder == d.root_finder &&
-         s.inverse_tolerance == d.inverse_tolerance && s.max_iterations == d.max_iterations;
+         s.max_depth == d.max_depth && s.root_finder == d.root_finder && s.inverse_tolerance == d.inverse_tolerance &&
+         s.max_iterations == d.max_iterations;
 }
 
 }  // namespace flythrough

@@ -94,8 +94,8 @@ dvec3 MotionCurve::unit_tangent(double param) const {
   const dvec3 d1 = seg.derivative(u);
   const double len1 = glm::length(d1);
   // Relative to the segment's size: below this the first derivative carries no direction.
-  const double tiny = 1e-12 * std::max({glm::length(seg.p1 - seg.p0), glm::length(seg.m0),
-                                        glm::length(seg.m1), 1e-300});
+  const double tiny =
+      1e-12 * std::max({glm::length(seg.p1 - seg.p0), glm::length(seg.m0), glm::length(seg.m1), 1e-300});
   if (len1 > tiny) return d1 / len1;
   // Cusp: P'(u) ~ P''(u0) (u - u0), so the direction is +P'' leaving and -P'' arriving. We take the
   // side the segment continues into (leaving, except at the segment's very end).

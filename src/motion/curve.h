@@ -40,7 +40,7 @@ class MotionCurve {
   SegmentPoint locate(double param) const;
 
   dvec3 position(double param) const;
-  dvec3 derivative(double param) const;         // dP/dparam (= dP/du of the segment)
+  dvec3 derivative(double param) const;  // dP/dparam (= dP/du of the segment)
   dvec3 second_derivative(double param) const;
   // Unit tangent; at a cusp (P' = 0) the limit direction of the tangent, from P'' or P'''.
   dvec3 unit_tangent(double param) const;

@@ -151,9 +151,8 @@ CameraFrame Orientation::direct_or_fallback(double s, double param, const Camera
   if (auto aim = aim_point(s)) {
     const dvec3 w = *aim - curve_->position(param);
     // The camera sits on what it looks at: keep looking where it looked.
-    forward = glm::length(w) > 1e-12 * std::max(curve_->scale(), glm::length(*aim))
-                  ? glm::normalize(w)
-                  : before.forward;
+    forward =
+        glm::length(w) > 1e-12 * std::max(curve_->scale(), glm::length(*aim)) ? glm::normalize(w) : before.forward;
   }
   auto up = perpendicular_unit(world_up_, forward, tol);
   if (!up) up = perpendicular_unit(before.up, forward, tol);

@@ -103,12 +103,12 @@ class Orientation {
   double length_ = 0;
   double seam_twist_ = 0;  // rotation-minimizing on a closed path: twist spread over L
   FrameSettings settings_;
-  std::vector<double> knot_s_;  // arc length at each knot (every mode but keyed)
+  std::vector<double> knot_s_;                                   // arc length at each knot (every mode but keyed)
   std::vector<std::pair<size_t, CameraFrame>> fallback_frames_;  // direct modes: sample 0 and
                                                                  // degenerate samples, by index
-  std::vector<bool> frenet_flipped_;  // frenet: the sign rule negated sample k's up
-  std::vector<std::pair<size_t, size_t>> straight_runs_;  // frenet: [first, end) sample runs
-  std::vector<dvec3> checkpoint_ups_;  // rotation-minimizing: up at every spacing-th sample
+  std::vector<bool> frenet_flipped_;                             // frenet: the sign rule negated sample k's up
+  std::vector<std::pair<size_t, size_t>> straight_runs_;         // frenet: [first, end) sample runs
+  std::vector<dvec3> checkpoint_ups_;                            // rotation-minimizing: up at every spacing-th sample
   std::optional<MonotoneCubic> roll_;
   std::vector<dquat> rotations_;  // keyed: one per knot
 };

@@ -71,7 +71,8 @@ CameraFrame Orientation::frenet_frame(double s, double param, size_t k) const {
   // Sign from the nearest usable sample, so the frame never flips between samples.
   const bool next_usable = k + 1 < sample_count() && !straight_run(k + 1);
   const long before = usable_at_or_before(k);
-  const long ref = !straight_run(k) ? long(k) : next_usable ? long(k + 1)
+  const long ref = !straight_run(k) ? long(k)
+                   : next_usable    ? long(k + 1)
                    : before >= 0    ? before
                                     : usable_at_or_after(k);
   dvec3 up = *frenet;

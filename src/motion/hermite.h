@@ -21,8 +21,7 @@ struct HermiteSegment {
 
   dvec3 position(double u) const {
     const double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 +
-           (u3 - u2) * m1;
+    return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * m1;
   }
   dvec3 derivative(double u) const { return (3 * u * u) * a() + (2 * u) * b() + m0; }
   dvec3 second_derivative(double u) const { return (6 * u) * a() + 2.0 * b(); }

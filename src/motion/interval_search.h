@@ -38,10 +38,9 @@ namespace flythrough {
 namespace detail {
 // u - 1 where u counts the breakpoints <= x (see above): -1 when x is before the first.
 template <class T, class Key>
-std::ptrdiff_t index_of_last_break_at_or_before(const std::vector<T>& breaks, double x,
-                                                Key key) {
-  const auto it = std::upper_bound(breaks.begin(), breaks.end(), x,
-                                   [&key](double value, const T& b) { return value < key(b); });
+std::ptrdiff_t index_of_last_break_at_or_before(const std::vector<T>& breaks, double x, Key key) {
+  const auto it =
+      std::upper_bound(breaks.begin(), breaks.end(), x, [&key](double value, const T& b) { return value < key(b); });
   return (it - breaks.begin()) - 1;
 }
 }  // namespace detail

@@ -111,15 +111,18 @@ void time_method(const MotionCurve& curve, const ArcLength& arc, MethodRow& row)
   std::uniform_real_distribution<double> uniform(0, arc.length());
   std::vector<double> queries(4096);
   for (double& q : queries) q = uniform(rng);
-  const double per_batch = seconds_per_call([&] {
-    double sum = 0;
-    for (const double q : queries) sum += arc.param_at(q);
-    g_sink = g_sink + sum;
-  }, 0.002);
+  const double per_batch = seconds_per_call(
+      [&] {
+        double sum = 0;
+        for (const double q : queries) sum += arc.param_at(q);
+        g_sink = g_sink + sum;
+      },
+      0.002);
   row.lookup_ns = 1e9 * per_batch / double(queries.size());
 }
 
-ReferenceSummary summarize(const MotionCurve& curve, const ReferenceArcLength& ref, const ComparisonSettings& settings) {
+ReferenceSummary summarize(const MotionCurve& curve, const ReferenceArcLength& ref,
+                           const ComparisonSettings& settings) {
   ReferenceSummary summary{curve.segment_count(), settings.reference_order, settings.reference_pieces, ref.length()};
   if (!settings.check_reference) return summary;
   const ReferenceArcLength check(curve, kCheckOrder, kCheckPieces);

@@ -47,7 +47,7 @@ double worst_frame_speed_error(const ArcLength& arc, const ReferenceArcLength& r
 double worst_inverse_error(const ArcLength& arc, const ReferenceArcLength& ref, int grid);
 
 struct ComparisonSettings {
-  int s_grid = 20000;           // 20,001 s for the inverse error, as the bench
+  int s_grid = 20000;  // 20,001 s for the inverse error, as the bench
   int reference_order = kReferenceOrder, reference_pieces = kReferencePieces;
   bool check_reference = true;  // also build the 20 x 2048 reference and report the agreement
   bool timings = true;          // build and lookup times (steady_clock; off in tests: informational)
@@ -64,7 +64,7 @@ struct ReferenceSummary {
 
 struct MethodRow {
   ArcLengthSettings settings;
-  std::string spec;                         // describe(settings): "chord-table:200:linear"
+  std::string spec;  // describe(settings): "chord-table:200:linear"
   bool is_default = false;
   size_t entries = 0;                       // table_size()
   double length_error = 0;                  // (length() - L_ref) / L_ref, signed
@@ -75,7 +75,7 @@ struct MethodRow {
 
 struct MethodComparison {
   ReferenceSummary reference;
-  int frames = 0;           // frames in the path's grid (0: knot-times timing, not measured)
+  int frames = 0;  // frames in the path's grid (0: knot-times timing, not measured)
   double duration = 0, fps = 0;
   std::vector<MethodRow> rows;
 };

@@ -61,8 +61,7 @@ std::string json_fields(const ArcLengthSettings& settings) {
 
 std::string json_row(const MethodRow& row) {
   return "{\"spec\": " + json_string(row.spec) + ", \"arc_length\": " + json_fields(row.settings) +
-         ", \"default\": " + (row.is_default ? "true" : "false") +
-         ", \"entries\": " + std::to_string(row.entries) +
+         ", \"default\": " + (row.is_default ? "true" : "false") + ", \"entries\": " + std::to_string(row.entries) +
          ", \"length_error\": " + json_number(row.length_error) +
          ", \"max_inverse_error\": " + json_number(row.inverse_error) +
          ", \"max_frame_speed_error\": " + (row.frame_speed_error ? json_number(*row.frame_speed_error) : "null") +
@@ -70,11 +69,11 @@ std::string json_row(const MethodRow& row) {
 }
 
 std::string json_reference(const ReferenceSummary& r) {
-  const std::string check =
-      r.check_order == 0 ? "null"
-                         : "{\"order\": " + std::to_string(r.check_order) + ", \"pieces\": " +
-                               std::to_string(r.check_pieces) + ", \"length_difference\": " +
-                               json_number(r.check_length) + ", \"max_s_difference\": " + json_number(r.check_s) + "}";
+  const std::string check = r.check_order == 0 ? "null"
+                                               : "{\"order\": " + std::to_string(r.check_order) +
+                                                     ", \"pieces\": " + std::to_string(r.check_pieces) +
+                                                     ", \"length_difference\": " + json_number(r.check_length) +
+                                                     ", \"max_s_difference\": " + json_number(r.check_s) + "}";
   return "{\"segments\": " + std::to_string(r.segments) + ", \"order\": " + std::to_string(r.order) +
          ", \"pieces\": " + std::to_string(r.pieces) + ", \"length\": " + json_number(r.length) +
          ", \"check\": " + check + "}";
@@ -94,22 +93,22 @@ std::string comparison_text(const MethodComparison& c) {
   if (c.frames > 0)
     out += "Frames: " + std::to_string(c.frames) + " at " + printed("%g", c.fps) + " fps over " +
            printed("%g", c.duration) + " s; speed error per frame relative to the mean frame step.\n\n";
-  else
-    out += "Frames: knot-times timing, the camera does not go through u(s): no speed error.\n\n";
-  out += "| method | entries | length err | max \\|s(u(s)) - s\\| / L | max frame speed err % | build ms | "
-         "param_at ns |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  else out += "Frames: knot-times timing, the camera does not go through u(s): no speed error.\n\n";
+  out +=
+      "| method | entries | length err | max \\|s(u(s)) - s\\| / L | max frame speed err % | build ms | "
+      "param_at ns |\n|---|---:|---:|---:|---:|---:|---:|\n";
   for (const MethodRow& row : c.rows)
-    out += "| " + row.spec + (row.is_default ? " **(default)**" : "") + " | " + std::to_string(row.entries) +
-           " | " + error_text(row.length_error) + " | " + error_text(row.inverse_error) + " | " +
-           percent_text(row.frame_speed_error) + " | " + time_text(row.build_ms) + " | " +
-           time_text(row.lookup_ns) + " |\n";
+    out += "| " + row.spec + (row.is_default ? " **(default)**" : "") + " | " + std::to_string(row.entries) + " | " +
+           error_text(row.length_error) + " | " + error_text(row.inverse_error) + " | " +
+           percent_text(row.frame_speed_error) + " | " + time_text(row.build_ms) + " | " + time_text(row.lookup_ns) +
+           " |\n";
   return out;
 }
 
 std::string comparison_json(const MethodComparison& c) {
-  std::string out = "{\"reference\": " + json_reference(c.reference) + ",\n \"frames\": {\"count\": " +
-                    std::to_string(c.frames) + ", \"fps\": " + json_number(c.fps) + ", \"duration\": " +
-                    json_number(c.duration) + "},\n \"methods\": [";
+  std::string out = "{\"reference\": " + json_reference(c.reference) +
+                    ",\n \"frames\": {\"count\": " + std::to_string(c.frames) + ", \"fps\": " + json_number(c.fps) +
+                    ", \"duration\": " + json_number(c.duration) + "},\n \"methods\": [";
   for (size_t i = 0; i < c.rows.size(); ++i) out += (i ? ",\n  " : "\n  ") + json_row(c.rows[i]);
   return out + "\n]}\n";
 }

@@ -11,8 +11,7 @@ Result<MonotoneCubic> MonotoneCubic::from_keys(std::vector<double> xs, std::vect
   return MonotoneCubic(std::move(xs), std::move(ys));
 }
 
-MonotoneCubic::MonotoneCubic(std::vector<double> xs, std::vector<double> ys)
-    : xs_(std::move(xs)), ys_(std::move(ys)) {
+MonotoneCubic::MonotoneCubic(std::vector<double> xs, std::vector<double> ys) : xs_(std::move(xs)), ys_(std::move(ys)) {
   const size_t n = xs_.size();
   slopes_.assign(n, 0.0);
   if (n == 1) return;
@@ -55,8 +54,9 @@ double MonotoneCubic::derivative(double x) const {
   const size_t i = interval_index(xs_, x);
   const double h = xs_[i + 1] - xs_[i], s = (x - xs_[i]) / h;
   const double s2 = s * s;
-  return ((6 * s2 - 6 * s) * ys_[i] + (3 * s2 - 4 * s + 1) * h * slopes_[i] +
-          (-6 * s2 + 6 * s) * ys_[i + 1] + (3 * s2 - 2 * s) * h * slopes_[i + 1]) / h;
+  return ((6 * s2 - 6 * s) * ys_[i] + (3 * s2 - 4 * s + 1) * h * slopes_[i] + (-6 * s2 + 6 * s) * ys_[i + 1] +
+          (3 * s2 - 2 * s) * h * slopes_[i + 1]) /
+         h;
 }
 
 }  // namespace flythrough

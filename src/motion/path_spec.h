@@ -90,14 +90,14 @@ struct AnimationSpec {
 inline constexpr double kDefaultFps = 30;
 
 struct PathSpec {
-  double duration = 0;               // seconds, > 0
-  double fps = kDefaultFps;          // frame rate of the render frame grid
-  double fov = 60;                   // vertical fov in degrees when fov_keys is empty
-  std::vector<ScalarKey> fov_keys;   // animated vertical fov in degrees, monotone cubic in time
+  double duration = 0;              // seconds, > 0
+  double fps = kDefaultFps;         // frame rate of the render frame grid
+  double fov = 60;                  // vertical fov in degrees when fov_keys is empty
+  std::vector<ScalarKey> fov_keys;  // animated vertical fov in degrees, monotone cubic in time
   CurveSpec curve;
   TimingSpec timing;
   OrientationSpec orientation;
-  ArcLengthSettings arc_length;      // the file's "arc_length" object; default when absent
+  ArcLengthSettings arc_length;            // the file's "arc_length" object; default when absent
   std::optional<AnimationSpec> animation;  // the file's "animation" object, when present
   // The file's "environment" (image-based lighting, not motion): FILE.hdr|.exr relative to the
   // path file, "studio" or "none"; empty when absent. --environment overrides it.

@@ -48,7 +48,10 @@ template <class F>
 std::vector<QuadratureInterval> adaptive_intervals(F&& f, double a, double b,
                                                    const AdaptiveQuadratureSettings& settings) {
   const GaussLegendreRule& rule = gauss_legendre_rule(settings.order);
-  struct Pending { double a, b, whole; int depth; };
+  struct Pending {
+    double a, b, whole;
+    int depth;
+  };
   std::vector<QuadratureInterval> done;
   std::vector<Pending> stack{{a, b, integrate(rule, f, a, b), 0}};
   while (!stack.empty()) {
@@ -56,8 +59,7 @@ std::vector<QuadratureInterval> adaptive_intervals(F&& f, double a, double b,
     stack.pop_back();
     const double m = 0.5 * (p.a + p.b);
     const double left = integrate(rule, f, p.a, m), right = integrate(rule, f, m, p.b);
-    if (std::abs(left + right - p.whole) <= settings.tolerance * (p.b - p.a) ||
-        p.depth >= settings.max_depth) {
+    if (std::abs(left + right - p.whole) <= settings.tolerance * (p.b - p.a) || p.depth >= settings.max_depth) {
       done.push_back({p.a, p.b, left + right});
       continue;
     }

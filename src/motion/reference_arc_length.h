@@ -33,8 +33,7 @@ double reference_speed(const HermiteSegment& segment, double u);
 // sum of the whole pieces before param plus one more rule application on the last partial piece.
 class ReferenceArcLength {
  public:
-  explicit ReferenceArcLength(const MotionCurve& curve, int order = kReferenceOrder,
-                              int pieces = kReferencePieces);
+  explicit ReferenceArcLength(const MotionCurve& curve, int order = kReferenceOrder, int pieces = kReferencePieces);
 
   double length() const { return length_; }
   double s_at(double param) const;  // param clamped into [0, param_end]

@@ -35,7 +35,12 @@ Root bisection(F&& f, double a, double b, const RootSettings& settings) {
     const double m = 0.5 * (a + b), fm = f(m);
     // m == a or m == b: the bracket is down to adjacent doubles, nothing finer exists.
     if (std::abs(fm) <= settings.f_tolerance || m == a || m == b) return {m, i, true};
-    if ((fa < 0) == (fm < 0)) { a = m; fa = fm; } else { b = m; }
+    if ((fa < 0) == (fm < 0)) {
+      a = m;
+      fa = fm;
+    } else {
+      b = m;
+    }
   }
   return {0.5 * (a + b), settings.max_iterations, false};
 }
@@ -72,11 +77,13 @@ Root secant(F&& f, double a, double b, const RootSettings& settings) {
     const double fx = f(x);
     if (std::abs(fx) <= settings.f_tolerance || x == a || x == b) return {x, i, true};
     if ((fx < 0) == (fa < 0)) {
-      a = x; fa = fx;
+      a = x;
+      fa = fx;
       if (stale_side == 1) fb *= 0.5;
       stale_side = 1;
     } else {
-      b = x; fb = fx;
+      b = x;
+      fb = fx;
       if (stale_side == -1) fa *= 0.5;
       stale_side = -1;
     }
@@ -88,8 +95,7 @@ Root secant(F&& f, double a, double b, const RootSettings& settings) {
 // |f|, is replaced by a bisection step. Never leaves [a, b].
 // fa = f(a), fb = f(b) when the caller knows them (an arc-length table does): saves two calls.
 template <class F, class DF>
-Root newton_bisection(F&& f, DF&& df, double a, double b, double fa, double fb,
-                      const RootSettings& settings) {
+Root newton_bisection(F&& f, DF&& df, double a, double b, double fa, double fb, const RootSettings& settings) {
   if (std::abs(fa) <= settings.f_tolerance) return {a, 0, true};
   if (std::abs(fb) <= settings.f_tolerance) return {b, 0, true};
   double x = (std::abs(fb - fa) > 0) ? std::clamp(a - fa * (b - a) / (fb - fa), a, b) : 0.5 * (a + b);
@@ -97,7 +103,13 @@ Root newton_bisection(F&& f, DF&& df, double a, double b, double fa, double fb,
   for (int i = 1; i <= settings.max_iterations; ++i) {
     const double fx = f(x);
     if (std::abs(fx) <= settings.f_tolerance) return {x, i, true};
-    if ((fa < 0) == (fx < 0)) { a = x; fa = fx; } else { b = x; fb = fx; }
+    if ((fa < 0) == (fx < 0)) {
+      a = x;
+      fa = fx;
+    } else {
+      b = x;
+      fb = fx;
+    }
     const double d = df(x);
     double next = (d > 0 && std::isfinite(d)) ? x - fx / d : a - 1;
     if (!(next > a && next < b) || std::abs(fx) > 0.5 * previous_f) next = 0.5 * (a + b);

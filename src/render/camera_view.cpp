@@ -20,8 +20,8 @@ glm::dvec3 unit_forward(const glm::dvec3& forward) {
 // The 8 corners of a non-empty box, in double.
 void box_corners(const Aabb& box, glm::dvec3 (&corners)[8]) {
   for (int i = 0; i < 8; ++i) {
-    corners[i] = glm::dvec3((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y,
-                            (i & 4) ? box.max.z : box.min.z);
+    corners[i] =
+        glm::dvec3((i & 1) ? box.max.x : box.min.x, (i & 2) ? box.max.y : box.min.y, (i & 4) ? box.max.z : box.min.z);
   }
 }
 
@@ -30,8 +30,7 @@ void box_corners(const Aabb& box, glm::dvec3 (&corners)[8]) {
 ClipPlanes clip_planes(const Aabb& scene_bounds, const ViewCamera& camera, const ClipPlaneOptions& options) {
   const double ratio = options.max_far_over_near > 1.0 ? options.max_far_over_near : kDepth24FarOverNear;
   const double far_margin = options.far_margin >= 1.0 ? options.far_margin : 1.01;
-  const double near_margin =
-      options.near_margin > 0.0 && options.near_margin <= 1.0 ? options.near_margin : 0.9;
+  const double near_margin = options.near_margin > 0.0 && options.near_margin <= 1.0 ? options.near_margin : 0.9;
   if (scene_bounds.empty()) return {0.1, 1000.0};
 
   const glm::dvec3 forward = unit_forward(camera.forward);

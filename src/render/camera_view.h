@@ -70,8 +70,7 @@ struct ClipPlaneOptions {
 // eye (max d <= 0, nothing visible) give far = distance to the farthest corner * far_margin (1 when
 // that is 0) and near = far / max_far_over_near. Option values out of range (ratio <= 1, far_margin
 // < 1, near_margin outside (0, 1]) mean their defaults.
-ClipPlanes clip_planes(const Aabb& scene_bounds, const ViewCamera& camera,
-                       const ClipPlaneOptions& options = {});
+ClipPlanes clip_planes(const Aabb& scene_bounds, const ViewCamera& camera, const ClipPlaneOptions& options = {});
 
 // World-to-eye matrix, right-handed: the camera at the origin looking down -Z with +Y up (OpenGL).
 // forward and up are normalized and orthogonalized (up keeps only its part perpendicular to

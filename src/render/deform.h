@@ -27,28 +27,28 @@
 namespace flythrough {
 
 struct GpuMorph {
-  GlTexture deltas;             // texel (target * slots + slot) * vertex_count + vertex
+  GlTexture deltas;  // texel (target * slots + slot) * vertex_count + vertex
   int targets = 0;
   int vertex_count = 0;
   glm::ivec4 slots{-1, -1, -1, 0};  // POSITION, NORMAL, TANGENT slot (-1 none), slots per target
 };
 
 struct DeformedDraw {
-  DrawInstance draw;       // the scene's draw (skin, default weights, instances, node)
-  int joint_base = -1;     // first texel of its joint matrices in the data texture
-  int weight_base = -1;    // first texel of its morph weights
+  DrawInstance draw;         // the scene's draw (skin, default weights, instances, node)
+  int joint_base = -1;       // first texel of its joint matrices in the data texture
+  int weight_base = -1;      // first texel of its morph weights
   int instance_buffer = -1;  // into GpuDeform::instance_buffers
 };
 
 struct GpuDeform {
   Scene shapes;  // the scene's skins, node_world and primitives' bounds only (no vertex data), for bounds
-  std::vector<DeformedDraw> draws;    // DrawItem::deform indexes these
-  std::vector<GpuMorph> morphs;       // by primitive (targets 0: none)
-  std::vector<GlBuffer> skin_buffers; // JOINTS/WEIGHTS of the skinned primitives
+  std::vector<DeformedDraw> draws;     // DrawItem::deform indexes these
+  std::vector<GpuMorph> morphs;        // by primitive (targets 0: none)
+  std::vector<GlBuffer> skin_buffers;  // JOINTS/WEIGHTS of the skinned primitives
   std::vector<GlBuffer> instance_buffers;
-  GlTexture data;                     // joint matrices (4 texels: the rows) and weights of the pose
+  GlTexture data;  // joint matrices (4 texels: the rows) and weights of the pose
   int data_texels = 0;
-  std::vector<glm::vec4> texels;      // scratch for the data texture
+  std::vector<glm::vec4> texels;  // scratch for the data texture
 
   static GpuDeform upload(GlContext& context, const Scene& scene, GpuScene& gpu, std::vector<std::string>& warnings);
 

@@ -33,7 +33,8 @@ void DrawPose::place(const ScenePose& pose, const std::vector<DoubleAabb>& primi
   const DoubleAabb& lb = primitive_bounds[static_cast<std::size_t>(rest.primitive)];
   item.bounds = DoubleAabb{};
   for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 corner((c & 1) ? lb.max.x : lb.min.x, (c & 2) ? lb.max.y : lb.min.y, (c & 4) ? lb.max.z : lb.min.z);
+    const glm::dvec3 corner((c & 1) ? lb.max.x : lb.min.x, (c & 2) ? lb.max.y : lb.min.y,
+                            (c & 4) ? lb.max.z : lb.min.z);
     item.bounds.add(glm::dvec3(item.world * glm::dvec4(corner, 1.0)));
   }
   item.center = (item.bounds.min + item.bounds.max) * 0.5;

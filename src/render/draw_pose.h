@@ -31,7 +31,7 @@ class DrawPose {
   static void place(const ScenePose& pose, const std::vector<DoubleAabb>& primitive_bounds, const DrawItem& rest,
                     DrawItem& item);
 
-  bool posed_ = false;                    // the rest copies below are taken
+  bool posed_ = false;  // the rest copies below are taken
   std::vector<DrawItem> rest_opaque_, rest_blend_;
   DoubleAabb rest_world_bounds_;
   std::vector<Light> rest_lights_;

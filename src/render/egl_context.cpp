@@ -72,8 +72,7 @@ bool has_extension(const char* list, std::string_view name) {
 
 class EglContext final : public GlContext {
  public:
-  EglContext(SharedLibrary library, const EglApi& api, EGLDisplay display, EGLContext context,
-             std::string how)
+  EglContext(SharedLibrary library, const EglApi& api, EGLDisplay display, EGLContext context, std::string how)
       : library_(std::move(library)), api_(api), display_(display), context_(context), how_(std::move(how)) {}
 
   ~EglContext() override {
@@ -95,9 +94,7 @@ class EglContext final : public GlContext {
     if (api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE) return {};
     return fail("", "", "egl: eglMakeCurrent failed: " + egl_error_name(api_.get_error()));
   }
-  void unbind_current() override {
-    api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  }
+  void unbind_current() override { api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
 
  private:
   SharedLibrary library_;
@@ -143,8 +140,8 @@ EGLContext create_on(const EglApi& api, const Candidate& c, EGLDisplay* display_
   }
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!has_extension(extensions, "EGL_KHR_no_config_context")) {
-    const std::array<EGLint, 5> config_attribs{EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
-                                               EGL_DONT_CARE, EGL_NONE};
+    const std::array<EGLint, 5> config_attribs{EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_DONT_CARE,
+                                               EGL_NONE};
     EGLint count = 0;
     if (api.choose_config(display, config_attribs.data(), &config, 1, &count) != EGL_TRUE || count < 1) {
       *why = c.label + ": no EGLConfig renders OpenGL";
@@ -205,17 +202,17 @@ Result<ClientPlatforms> load_client_extensions(EglApi& api, const std::string& f
     return fail("", "", "egl: " + file + " has no EGL_EXT_platform_base, so no display without a window system");
   }
   if (!has_extension(client, "EGL_KHR_client_get_all_proc_addresses")) {
-    return fail("", "", "egl: " + file +
-                        " has no EGL_KHR_client_get_all_proc_addresses, so eglGetProcAddress "
-                        "cannot load core OpenGL");
+    return fail("", "",
+                "egl: " + file +
+                    " has no EGL_KHR_client_get_all_proc_addresses, so eglGetProcAddress "
+                    "cannot load core OpenGL");
   }
   api.get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(api.get_proc_address("eglGetPlatformDisplayEXT"));
   ClientPlatforms platforms;
   platforms.surfaceless = has_extension(client, "EGL_MESA_platform_surfaceless");
   platforms.devices = has_extension(client, "EGL_EXT_device_enumeration") &&
-                      has_extension(client, "EGL_EXT_platform_device") &&
-                      has_extension(client, "EGL_EXT_device_query");
+                      has_extension(client, "EGL_EXT_platform_device") && has_extension(client, "EGL_EXT_device_query");
   if (platforms.devices) {
     api.query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(api.get_proc_address("eglQueryDevicesEXT"));
     api.query_device_string =
@@ -265,10 +262,10 @@ Result<std::vector<Candidate>> choose_candidates(EglPlatform platform, const Cli
       candidates = found.gpus;
       candidates.insert(candidates.end(), found.software.begin(), found.software.end());
       if (candidates.empty()) {
-        return fail("", "",
-                    "egl: no EGL device (" + file +
-                        (client.devices ? " enumerates none)"
-                                        : " lacks EGL_EXT_device_enumeration/EGL_EXT_platform_device)"));
+        return fail(
+            "", "",
+            "egl: no EGL device (" + file +
+                (client.devices ? " enumerates none)" : " lacks EGL_EXT_device_enumeration/EGL_EXT_platform_device)"));
       }
       break;
     case EglPlatform::Surfaceless:

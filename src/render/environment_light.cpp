@@ -36,8 +36,7 @@ void upload_chain(const GladGLContext& gl, const PrefilteredEnvironment& env) {
     // mapper's inf / inf a black NaN pixel where a mirror reflects it or the background shows it.
     clamped.assign(level.rgb.begin(), level.rgb.end());
     for (float& c : clamped) c = std::min(c, kHalfMax);
-    gl.TexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGB16F, level.width, level.height, 0, GL_RGB, GL_FLOAT,
-                  clamped.data());
+    gl.TexImage2D(GL_TEXTURE_2D, GLint(k), GL_RGB16F, level.width, level.height, 0, GL_RGB, GL_FLOAT, clamped.data());
   }
   // u wraps round the horizon; v stops at the poles.
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -125,8 +124,8 @@ Result<EnvironmentLight> EnvironmentLight::create(GlContext& context,
   light.exposure_ = light.background_.uniform_location("u_exposure");
   light.tone_mapper_ = light.background_.uniform_location("u_tone_mapper");
   if (const GLenum error = gl.GetError(); error != GL_NO_ERROR) {
-    return fail("", "", "environment \"" + environment->name + "\": uploading to the GPU failed: " +
-                            gl_error_name(error));
+    return fail("", "",
+                "environment \"" + environment->name + "\": uploading to the GPU failed: " + gl_error_name(error));
   }
   light.environment_ = std::move(environment);
   return light;

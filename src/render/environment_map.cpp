@@ -38,7 +38,7 @@ glm::vec2 equirect_uv(glm::vec3 d) {
 
 glm::vec3 equirect_direction(glm::vec2 uv) {
   const float phi = (uv.x - 0.5f) * 2.0f * kPi;  // atan2(z, x)
-  const float theta = uv.y * kPi;                 // from +Y
+  const float theta = uv.y * kPi;                // from +Y
   const float s = std::sin(theta);
   return {s * std::cos(phi), std::cos(theta), s * std::sin(phi)};
 }

@@ -64,21 +64,21 @@ std::vector<glm::vec2> specular_brdf_table(int size, int samples);
 inline constexpr int kIrradianceMapWidth = 64;
 
 struct PrefilterSettings {
-  int width = 1024;  // level 0 (mirror reflection, the background): width x width / 2
-  int levels = 7;    // level k: half the size of k - 1, GGX roughness k / (levels - 1)
-  int samples = 64;  // importance samples per texel of the roughest levels (fewer for sharp ones)
-  int threads = 0;   // 0: std::thread::hardware_concurrency
+  int width = 1024;            // level 0 (mirror reflection, the background): width x width / 2
+  int levels = 7;              // level k: half the size of k - 1, GGX roughness k / (levels - 1)
+  int samples = 64;            // importance samples per texel of the roughest levels (fewer for sharp ones)
+  int threads = 0;             // 0: std::thread::hardware_concurrency
   float sun_threshold = 0.0f;  // > 0: radiance above it becomes PrefilteredEnvironment::sun (environment_sun.h)
 };
 
 // What the renderer lights with; prefilter once per process and share it (it is immutable).
 struct PrefilteredEnvironment {
-  std::string name;               // for messages: the file or "studio"
-  std::vector<HdrImage> levels;  // specular chain: level k has roughness k / (levels - 1)
-  HdrImage irradiance;             // irradiance_map of a 128-wide copy, kIrradianceMapWidth wide
+  std::string name;                   // for messages: the file or "studio"
+  std::vector<HdrImage> levels;       // specular chain: level k has roughness k / (levels - 1)
+  HdrImage irradiance;                // irradiance_map of a 128-wide copy, kIrradianceMapWidth wide
   std::optional<EnvironmentSun> sun;  // what the maps were clamped of (PrefilterSettings::sun_threshold)
-  double seconds = 0.0;      // the prefiltering's wall time
-  double cpu_seconds = 0.0;  // and the CPU time of all its threads (the process's, while it ran)
+  double seconds = 0.0;               // the prefiltering's wall time
+  double cpu_seconds = 0.0;           // and the CPU time of all its threads (the process's, while it ran)
 };
 
 // Filtered importance sampling (Krivanek & Colbert 2008): each GGX sample reads a box-filtered

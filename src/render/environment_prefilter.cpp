@@ -181,10 +181,9 @@ PrefilteredEnvironment prefilter_environment(const HdrImage& source, const Prefi
     for (std::thread& w : workers) w.join();
     env.levels.push_back(std::move(out));
   }
-  const auto small = std::find_if(pyramid.levels.begin(), pyramid.levels.end(),
-                                  [](const HdrImage& l) { return l.width <= 128; });
-  env.irradiance =
-      irradiance_map(small == pyramid.levels.end() ? pyramid.levels.back() : *small, kIrradianceMapWidth);
+  const auto small =
+      std::find_if(pyramid.levels.begin(), pyramid.levels.end(), [](const HdrImage& l) { return l.width <= 128; });
+  env.irradiance = irradiance_map(small == pyramid.levels.end() ? pyramid.levels.back() : *small, kIrradianceMapWidth);
   env.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   env.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return env;

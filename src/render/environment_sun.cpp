@@ -34,8 +34,8 @@ std::optional<EnvironmentSun> extract_sun(HdrImage& image, float threshold) {
                              std::max(0.0f, px[2] - threshold));
       if (excess == glm::vec3(0.0f)) continue;
       for (int c = 0; c < 3; ++c) px[c] = std::min(px[c], threshold);
-      const glm::vec3 d = equirect_direction({(float(x) + 0.5f) / float(image.width),
-                                              (float(y) + 0.5f) / float(image.height)});
+      const glm::vec3 d =
+          equirect_direction({(float(x) + 0.5f) / float(image.width), (float(y) + 0.5f) / float(image.height)});
       const double w = double(luminance(excess)) * solid_angle;
       irradiance += glm::dvec3(excess) * solid_angle;
       weighted_direction += glm::dvec3(d) * w;

@@ -27,7 +27,7 @@ struct DefaultLighting {
   // on +Z looking down -Z, so a +Y-up model facing +Z (glTF's front) gets a lit top, front and left.
   glm::vec3 key_direction{0.35f, -0.8f, -0.5f};
   glm::vec3 key_color{1.0f, 0.96f, 0.9f};  // linear RGB, slightly warm like daylight
-  float key_illuminance = 3.0f;             // lux; 3 gives white (albedo 0.8) surfaces facing it ~0.76
+  float key_illuminance = 3.0f;            // lux; 3 gives white (albedo 0.8) surfaces facing it ~0.76
 };
 
 // Light types as the shader numbers them (LIGHT_TYPES and direction_type.w): 0 point, 1 spot,

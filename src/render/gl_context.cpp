@@ -26,15 +26,14 @@ Result<GlVersion> load_gl(GladGLContext& gl, GLADloadfunc get_proc_address) {
   gl = GladGLContext{};
   const int loaded = gladLoadGLContext(&gl, get_proc_address);
   if (loaded == 0 || gl.GetString == nullptr) {
-    return fail("", "",
-        "cannot load OpenGL functions (no current context, or glGetString/GL_VERSION failed)");
+    return fail("", "", "cannot load OpenGL functions (no current context, or glGetString/GL_VERSION failed)");
   }
   const GlVersion version{GLAD_VERSION_MAJOR(loaded), GLAD_VERSION_MINOR(loaded)};
   if (version < kMinGlVersion) {
     return fail("", "",
-        "OpenGL " + std::to_string(version.major) + "." + std::to_string(version.minor) + " (\"" +
-        gl_string(gl, GL_VERSION) + "\") is too old: need " + std::to_string(kMinGlVersion.major) +
-        "." + std::to_string(kMinGlVersion.minor) + " core or newer");
+                "OpenGL " + std::to_string(version.major) + "." + std::to_string(version.minor) + " (\"" +
+                    gl_string(gl, GL_VERSION) + "\") is too old: need " + std::to_string(kMinGlVersion.major) + "." +
+                    std::to_string(kMinGlVersion.minor) + " core or newer");
   }
   return version;
 }
@@ -44,17 +43,11 @@ GlContext::~GlContext() {
   if (t_current == this) t_current = nullptr;
 }
 
-std::string GlContext::renderer_string() {
-  return make_current() ? gl_string(gl_, GL_RENDERER) : std::string();
-}
+std::string GlContext::renderer_string() { return make_current() ? gl_string(gl_, GL_RENDERER) : std::string(); }
 
-std::string GlContext::version_string() {
-  return make_current() ? gl_string(gl_, GL_VERSION) : std::string();
-}
+std::string GlContext::version_string() { return make_current() ? gl_string(gl_, GL_VERSION) : std::string(); }
 
-std::string GlContext::vendor_string() {
-  return make_current() ? gl_string(gl_, GL_VENDOR) : std::string();
-}
+std::string GlContext::vendor_string() { return make_current() ? gl_string(gl_, GL_VENDOR) : std::string(); }
 
 Status GlContext::make_current() {
   if (t_current == this) return {};
@@ -94,8 +87,7 @@ Result<std::unique_ptr<GlContext>> create_offscreen_context(const OffscreenConte
   if (backend != "osmesa" && backend != "egl") {
     std::string names;
     for (std::string_view n : kBackendNames) names += (names.empty() ? "" : ", ") + std::string(n);
-    return fail("", "", "unknown GL backend \"" + std::string(backend) +
-                        "\" (expected one of: " + names + ")");
+    return fail("", "", "unknown GL backend \"" + std::string(backend) + "\" (expected one of: " + names + ")");
   }
   // A library creating a context may look at the current one, which may belong to another library.
   GlContext* previous = t_current;

@@ -41,8 +41,7 @@ const char* stage_name(GLenum type) {
 
 // A driver log as one line: trailing blanks and NULs dropped, line breaks replaced by " | ".
 std::string join_log_lines(std::string log) {
-  while (!log.empty() && (log.back() == '\0' || log.back() == '\n' || log.back() == '\r' ||
-                          log.back() == ' ')) {
+  while (!log.empty() && (log.back() == '\0' || log.back() == '\n' || log.back() == '\r' || log.back() == ' ')) {
     log.pop_back();
   }
   std::string out;
@@ -142,11 +141,9 @@ GLint GlProgram::attrib_location(const char* name) const {
   return context_->gl().GetAttribLocation(id_, name);
 }
 
-Result<GlProgram> build_program(GlContext& context, std::string_view name,
-                                  std::span<const ShaderStage> stages) {
+Result<GlProgram> build_program(GlContext& context, std::string_view name, std::span<const ShaderStage> stages) {
   const std::string label = "program \"" + std::string(name) + "\"";
-  if (Status current = context.make_current(); !current)
-    return fail("", "", label + ": " + current.error().message());
+  if (Status current = context.make_current(); !current) return fail("", "", label + ": " + current.error().message());
   if (stages.empty()) return fail("", "", label + ": no shader stages");
   const GladGLContext& gl = context.gl();
 
@@ -155,8 +152,9 @@ Result<GlProgram> build_program(GlContext& context, std::string_view name,
   for (const ShaderStage& stage : stages) {
     const GLuint shader = gl.CreateShader(stage.type);
     if (shader == 0) {
-      return fail("", "", label + ": " + stage_name(stage.type) + ": glCreateShader failed (" +
-                          gl_error_name(gl.GetError()) + ")");
+      return fail(
+          "", "",
+          label + ": " + stage_name(stage.type) + ": glCreateShader failed (" + gl_error_name(gl.GetError()) + ")");
     }
     const GLchar* text = stage.source.data();
     const auto length = static_cast<GLint>(stage.source.size());
@@ -186,8 +184,7 @@ GLint gl_get_integer(const GladGLContext& gl, GLenum name) {
 }
 
 void drain_gl_errors(const GladGLContext& gl, int max_errors) {
-  for (int i = 0; i < max_errors && gl.GetError() != GL_NO_ERROR; ++i) {
-  }
+  for (int i = 0; i < max_errors && gl.GetError() != GL_NO_ERROR; ++i) {}
 }
 
 std::string gl_error_name(GLenum code) {

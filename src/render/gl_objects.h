@@ -97,8 +97,7 @@ class GlProgram {
 //   program "pbr": fragment shader: compile failed: 0:12(3): error: `colr' undeclared
 // The driver's log is kept whole, its lines joined with " | " (join_log_lines) so the message stays
 // one line.
-Result<GlProgram> build_program(GlContext& context, std::string_view name,
-                                  std::span<const ShaderStage> stages);
+Result<GlProgram> build_program(GlContext& context, std::string_view name, std::span<const ShaderStage> stages);
 
 // glGetIntegerv of one value.
 GLint gl_get_integer(const GladGLContext& gl, GLenum name);

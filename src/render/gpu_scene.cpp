@@ -88,8 +88,8 @@ void upload_textures(GlContext& context, const Scene& scene, ImageUses& uses, st
       scaled = image.rgba8;
       while (w > max_texture || h > max_texture) halve_image(w, h, scaled);
       pixels = scaled.data();
-      warnings.push_back("images[" + std::to_string(key.first) + "] \"" + image.name + "\": " +
-                         std::to_string(image.width) + "x" + std::to_string(image.height) +
+      warnings.push_back("images[" + std::to_string(key.first) + "] \"" + image.name +
+                         "\": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
                          " is larger than GL_MAX_TEXTURE_SIZE " + std::to_string(max_texture) + ", drawn at " +
                          std::to_string(w) + "x" + std::to_string(h));
     }
@@ -115,9 +115,9 @@ std::vector<int> upload_samplers(GlContext& context, const Scene& scene, GpuScen
   std::vector<int> texture_sampler(scene.textures.size(), 0);
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const Sampler& s = scene.textures[i].sampler;
-    const auto key = std::make_tuple(static_cast<std::uint32_t>(s.wrap_s), static_cast<std::uint32_t>(s.wrap_t),
-                                     static_cast<std::uint32_t>(s.min_filter),
-                                     static_cast<std::uint32_t>(s.mag_filter));
+    const auto key =
+        std::make_tuple(static_cast<std::uint32_t>(s.wrap_s), static_cast<std::uint32_t>(s.wrap_t),
+                        static_cast<std::uint32_t>(s.min_filter), static_cast<std::uint32_t>(s.mag_filter));
     auto [it, inserted] = sampler_index.try_emplace(key, static_cast<int>(gpu.samplers.size()));
     if (inserted) {
       GlSampler sampler(context);
@@ -187,8 +187,10 @@ GpuPrimitive upload_primitive(GlContext& context, const Primitive& p) {
   std::vector<Block> blocks = {{pbr::kPositionAttribute, 3, p.positions.data(), n * sizeof(glm::vec3)},
                                {pbr::kNormalAttribute, 3, p.normals.data(), n * sizeof(glm::vec3)}};
   if (!p.tangents.empty()) blocks.push_back({pbr::kTangentAttribute, 4, p.tangents.data(), n * sizeof(glm::vec4)});
-  if (!p.texcoords0.empty()) blocks.push_back({pbr::kTexcoord0Attribute, 2, p.texcoords0.data(), n * sizeof(glm::vec2)});
-  if (!p.texcoords1.empty()) blocks.push_back({pbr::kTexcoord1Attribute, 2, p.texcoords1.data(), n * sizeof(glm::vec2)});
+  if (!p.texcoords0.empty())
+    blocks.push_back({pbr::kTexcoord0Attribute, 2, p.texcoords0.data(), n * sizeof(glm::vec2)});
+  if (!p.texcoords1.empty())
+    blocks.push_back({pbr::kTexcoord1Attribute, 2, p.texcoords1.data(), n * sizeof(glm::vec2)});
   if (!p.colors0.empty()) blocks.push_back({pbr::kColor0Attribute, 4, p.colors0.data(), n * sizeof(glm::vec4)});
   std::size_t total = 0;
   for (const Block& b : blocks) total += b.bytes;
@@ -263,7 +265,8 @@ GpuScene GpuScene::upload(GlContext& context, const Scene& scene, std::vector<st
   ImageUses uses = find_image_uses(scene);
   upload_textures(context, scene, uses, gpu.textures, warnings);
   const std::vector<int> texture_sampler = upload_samplers(context, scene, gpu);
-  for (const Material& m : scene.materials) gpu.materials.push_back(make_material(scene, m, gpu, uses, texture_sampler));
+  for (const Material& m : scene.materials)
+    gpu.materials.push_back(make_material(scene, m, gpu, uses, texture_sampler));
   for (const Primitive& p : scene.primitives) gpu.primitives.push_back(upload_primitive(context, p));
   make_draw_items(scene, gpu);
   return gpu;

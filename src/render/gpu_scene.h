@@ -68,19 +68,19 @@ struct DrawItem {
   DoubleAabb bounds;  // world space, from the vertices the indices use
   glm::dvec3 center{0.0};
   std::size_t triangles = 0;
-  int scene_draw = -1;               // index into Scene::draws
-  int deform = -1;                   // index into GpuDeform::draws (render/deform.h); -1: not deformed
-  std::uint32_t deform_features = 0; // kSkinned / kMorphed / kInstanced (pbr_program.h)
+  int scene_draw = -1;                // index into Scene::draws
+  int deform = -1;                    // index into GpuDeform::draws (render/deform.h); -1: not deformed
+  std::uint32_t deform_features = 0;  // kSkinned / kMorphed / kInstanced (pbr_program.h)
 };
 
 struct GpuScene {
-  std::vector<GpuPrimitive> primitives;  // by scene primitive index
-  std::vector<GlTexture> textures;       // by (image, sRGB) as created
-  std::vector<GlSampler> samplers;       // one per distinct glTF sampler
-  std::vector<bool> sampler_mipmapped;   // per sampler: its min filter reads mip levels
-  std::vector<GpuMaterial> materials;    // by scene material index
-  std::vector<DrawItem> draws;           // scene.draws order; draws of empty primitives left out
-  DoubleAabb world_bounds;               // of all draws
+  std::vector<GpuPrimitive> primitives;      // by scene primitive index
+  std::vector<GlTexture> textures;           // by (image, sRGB) as created
+  std::vector<GlSampler> samplers;           // one per distinct glTF sampler
+  std::vector<bool> sampler_mipmapped;       // per sampler: its min filter reads mip levels
+  std::vector<GpuMaterial> materials;        // by scene material index
+  std::vector<DrawItem> draws;               // scene.draws order; draws of empty primitives left out
+  DoubleAabb world_bounds;                   // of all draws
   std::vector<DoubleAabb> primitive_bounds;  // local, by primitive: of the vertices its indices use
 
   // Uploads `scene`, which must pass validate_scene (scene/validate_scene.h), on `context` (current):

@@ -153,7 +153,8 @@ Status TransmissionBackground::capture(GlContext& context, GLuint source, int wi
     color_ = GlTexture(context);
     gl.BindTexture(GL_TEXTURE_2D, color_.id());
     const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(width, height))));
-    for (int level = 0, w = width, h = height; level < levels; ++level, w = std::max(1, w / 2), h = std::max(1, h / 2)) {
+    for (int level = 0, w = width, h = height; level < levels;
+         ++level, w = std::max(1, w / 2), h = std::max(1, h / 2)) {
       gl.TexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     }
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -166,8 +167,9 @@ Status TransmissionBackground::capture(GlContext& context, GLuint source, int wi
     const GLenum error = gl.GetError();
     if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
       fbo_ = GlFramebuffer();
-      return fail("", "", "renderer: transmission background " + std::to_string(width) + "x" + std::to_string(height) +
-                              " failed: " + (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete framebuffer"));
+      return fail("", "",
+                  "renderer: transmission background " + std::to_string(width) + "x" + std::to_string(height) +
+                      " failed: " + (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete framebuffer"));
     }
     width_ = width;
     height_ = height;

@@ -30,9 +30,9 @@ namespace flythrough {
 enum MaterialExtensionFeature : std::uint32_t {
   kClearcoat = 1u << 16,
   kSheen = 1u << 17,
-  kSpecularIor = 1u << 18,     // KHR_materials_specular and/or KHR_materials_ior
+  kSpecularIor = 1u << 18,  // KHR_materials_specular and/or KHR_materials_ior
   kTransmission = 1u << 19,
-  kVolume = 1u << 20,          // only with kTransmission
+  kVolume = 1u << 20,             // only with kTransmission
   kExtensionTextures = 1u << 21,  // an extension slot holds a texture: the variant needs UVs
   kExtensionTangents = 1u << 22,  // the clearcoat normal map or the anisotropy needs the tangent frame
   kIridescence = 1u << 23,
@@ -55,16 +55,16 @@ struct GpuMaterialExtensions {
   std::array<glm::mat3, pbr::kMaterialExtensionSlotCount> uv_transforms{};
   std::array<GLint, pbr::kMaterialExtensionSlotCount> uv_sets{};
   GLint texture_mask = 0;
-  glm::vec4 clearcoat{0.0f, 0.0f, 1.0f, 0.0f};    // factor, roughness, normal scale
-  glm::vec4 specular{1.0f};                       // color, factor
+  glm::vec4 clearcoat{0.0f, 0.0f, 1.0f, 0.0f};  // factor, roughness, normal scale
+  glm::vec4 specular{1.0f};                     // color, factor
   float ior = 1.5f;
-  glm::vec4 sheen{0.0f};                          // color, roughness
+  glm::vec4 sheen{0.0f};  // color, roughness
   float transmission = 0.0f;
   glm::vec4 attenuation{1.0f, 1.0f, 1.0f, 0.0f};  // color, distance (0: none)
   float thickness = 0.0f;
   glm::vec4 iridescence{0.0f, 1.3f, 100.0f, 400.0f};  // factor, ior, thickness min, max (nm)
-  glm::vec3 anisotropy{1.0f, 0.0f, 0.0f};              // cos rotation, sin rotation, strength
-  bool transmits = false;                         // drawn after the opaque frame is captured
+  glm::vec3 anisotropy{1.0f, 0.0f, 0.0f};             // cos rotation, sin rotation, strength
+  bool transmits = false;                             // drawn after the opaque frame is captured
 };
 
 // The (GL texture, GL sampler) that `slot` samples with color space `srgb` (GpuScene's upload knows).

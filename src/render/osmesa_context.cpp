@@ -66,16 +66,16 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextO
   if (!library) return fail("", "", "osmesa: " + library.error().message() + " (Debian package libosmesa6)");
 
   OsMesaApi api;
-  api.create_context_attribs =
-      library->symbol<decltype(api.create_context_attribs)>("OSMesaCreateContextAttribs");
+  api.create_context_attribs = library->symbol<decltype(api.create_context_attribs)>("OSMesaCreateContextAttribs");
   api.destroy_context = library->symbol<decltype(api.destroy_context)>("OSMesaDestroyContext");
   api.make_current = library->symbol<decltype(api.make_current)>("OSMesaMakeCurrent");
   api.get_proc_address = library->symbol<decltype(api.get_proc_address)>("OSMesaGetProcAddress");
-  if (api.create_context_attribs == nullptr || api.destroy_context == nullptr ||
-      api.make_current == nullptr || api.get_proc_address == nullptr) {
-    return fail("", "", "osmesa: " + file +
-                        " lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress "
-                        "(need Mesa 12 or newer)");
+  if (api.create_context_attribs == nullptr || api.destroy_context == nullptr || api.make_current == nullptr ||
+      api.get_proc_address == nullptr) {
+    return fail("", "",
+                "osmesa: " + file +
+                    " lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress "
+                    "(need Mesa 12 or newer)");
   }
 
   // No depth or stencil in the 1x1 default buffer: RenderTarget attachments carry them. Asking for
@@ -95,9 +95,9 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const OffscreenContextO
                                     0};
   OSMesaContext raw = api.create_context_attribs(attribs.data(), nullptr);
   if (raw == nullptr) {
-    return fail("", "", "osmesa: OSMesaCreateContextAttribs refused an OpenGL " +
-                        std::to_string(kMinGlVersion.major) + "." +
-                        std::to_string(kMinGlVersion.minor) + " core-profile context");
+    return fail("", "",
+                "osmesa: OSMesaCreateContextAttribs refused an OpenGL " + std::to_string(kMinGlVersion.major) + "." +
+                    std::to_string(kMinGlVersion.minor) + " core-profile context");
   }
   auto context = std::make_unique<OsMesaContext>(std::move(*library), api, raw);
   if (Status loaded = context->init(); !loaded) {

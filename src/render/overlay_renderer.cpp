@@ -26,7 +26,10 @@ void main() { frag_color = v_color; }
 }  // namespace
 
 OverlayRenderer::OverlayRenderer(GlContext& context, GlProgram program, GlVertexArray vao, GlBuffer vbo)
-    : context_(&context), program_(std::move(program)), vao_(std::move(vao)), vbo_(std::move(vbo)),
+    : context_(&context),
+      program_(std::move(program)),
+      vao_(std::move(vao)),
+      vbo_(std::move(vbo)),
       viewport_location_(program_.uniform_location("viewport")) {}
 
 Result<OverlayRenderer> OverlayRenderer::create(GlContext& context) {
@@ -47,8 +50,7 @@ Result<OverlayRenderer> OverlayRenderer::create(GlContext& context) {
   gl.BindVertexArray(0);
   gl.BindBuffer(GL_ARRAY_BUFFER, 0);
   const GLenum status = gl.GetError();
-  if (status != GL_NO_ERROR)
-    return fail("", "", "overlay: vertex setup failed: " + gl_error_name(status));
+  if (status != GL_NO_ERROR) return fail("", "", "overlay: vertex setup failed: " + gl_error_name(status));
   return OverlayRenderer(context, std::move(*program), std::move(vao), std::move(vbo));
 }
 

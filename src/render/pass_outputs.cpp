@@ -12,9 +12,7 @@
 
 namespace flythrough {
 
-glm::vec3 linear_background(glm::vec3 srgb) {
-  return {srgb_decode(srgb.x), srgb_decode(srgb.y), srgb_decode(srgb.z)};
-}
+glm::vec3 linear_background(glm::vec3 srgb) { return {srgb_decode(srgb.x), srgb_decode(srgb.y), srgb_decode(srgb.z)}; }
 
 namespace {
 
@@ -32,9 +30,10 @@ Status complete(const GladGLContext& gl, GLuint fbo, const char* which, const Pa
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   const GLenum error = gl.GetError();
   if (status == GL_FRAMEBUFFER_COMPLETE && error == GL_NO_ERROR) return {};
-  return fail("", "", std::string("pass target: ") + which + " framebuffer " + std::to_string(desc.width) + "x" +
-                          std::to_string(desc.height) + " failed: " +
-                          (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete (status " + std::to_string(status) + ")"));
+  return fail("", "",
+              std::string("pass target: ") + which + " framebuffer " + std::to_string(desc.width) + "x" +
+                  std::to_string(desc.height) + " failed: " +
+                  (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete (status " + std::to_string(status) + ")"));
 }
 
 // glReadPixels of one attachment into `image` (`channels` of GL_RGBA or GL_RED), rows flipped to top first.
@@ -97,8 +96,9 @@ Status PassTarget::create_geometry() {
 
 Result<PassTarget> PassTarget::create(GlContext& context, const PassTargetDesc& desc) {
   if (desc.width <= 0 || desc.height <= 0)
-    return fail("", "", "pass target: size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                            " is not positive");
+    return fail(
+        "", "",
+        "pass target: size " + std::to_string(desc.width) + "x" + std::to_string(desc.height) + " is not positive");
   if (Status current = context.make_current(); !current) return fail(current.error());
   PassTarget t;
   t.context_ = &context;
@@ -142,7 +142,8 @@ Status PassTarget::read(PassFrame& frame) {
   drain_gl_errors(gl, kRendererMaxErrorsDrained);
   const int w = desc_.width, h = desc_.height;
   if (desc_.linear_color)
-    read_attachment(gl, samples_ > 1 ? resolved_fbo_.id() : color_fbo_.id(), GL_COLOR_ATTACHMENT0, 4, frame.color, w, h);
+    read_attachment(gl, samples_ > 1 ? resolved_fbo_.id() : color_fbo_.id(), GL_COLOR_ATTACHMENT0, 4, frame.color, w,
+                    h);
   if (desc_.geometry) {
     read_attachment(gl, geometry_fbo_.id(), GL_COLOR_ATTACHMENT0, 4, frame.normal_depth, w, h);
     read_attachment(gl, geometry_fbo_.id(), GL_COLOR_ATTACHMENT1, 1, frame.object, w, h);

@@ -45,9 +45,9 @@ constexpr FeatureName kFeatureNames[] = {
 };
 
 // The sampler uniform of each material slot, in slot (= texture unit) order.
-constexpr const char* kSlotSamplers[pbr::kMaterialSlotCount] = {
-    "u_base_color_texture", "u_metallic_roughness_texture", "u_normal_texture", "u_occlusion_texture",
-    "u_emissive_texture"};
+constexpr const char* kSlotSamplers[pbr::kMaterialSlotCount] = {"u_base_color_texture", "u_metallic_roughness_texture",
+                                                                "u_normal_texture", "u_occlusion_texture",
+                                                                "u_emissive_texture"};
 
 void bind_block(const GladGLContext& gl, GLuint program, const char* block, GLuint binding) {
   const GLuint index = gl.GetUniformBlockIndex(program, block);
@@ -172,8 +172,7 @@ std::string piece_text(std::string_view name, bool nested) {
   int number = 0;
   const shaders::ShaderFile* file = nested ? nullptr : find_shader_file(name, &number);
   if (!file) {
-    return std::string("#error ") + (nested ? "nested #include of " : "unknown #include ") +
-           std::string(name) + "\n";
+    return std::string("#error ") + (nested ? "nested #include of " : "unknown #include ") + std::string(name) + "\n";
   }
   std::string text = "#line 1 " + std::to_string(number) + "\n";
   for (std::string_view rest = file->text; !rest.empty();) {
@@ -208,8 +207,8 @@ std::string expand_includes(std::string_view source) {
   return out;
 }
 
-Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
-                                     const std::vector<int>& light_types, std::string_view fragment) {
+Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features, const std::vector<int>& light_types,
+                                     std::string_view fragment) {
   const std::string defines = pbr_variant_defines(features, light_types);
   const std::string vs = with_defines(expand_includes(shaders::kPbrVert), defines);
   const std::string fs = with_defines(expand_includes(fragment.empty() ? shaders::kPbrFrag : fragment), defines);

@@ -33,12 +33,12 @@ enum PbrFeature : std::uint32_t {
   kAlphaMask = 1u << 6,
   kAlphaBlend = 1u << 7,
   kUnlit = 1u << 8,
-  kSkinned = 1u << 9,    // shaders/skinning.glsl: joints and weights, joint matrices from a texture
-  kMorphed = 1u << 10,   // morph target deltas and weights from textures
-  kInstanced = 1u << 11, // EXT_mesh_gpu_instancing: a per-instance matrix attribute
-  kShadows = 1u << 12,     // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
-  kShadowSoft = 1u << 13,  // with kShadows: 4 filter lookups instead of 1
-  kShadowPoint = 1u << 14, // with kShadows: a shadowed point light (6 cube-face layers, shadows.glsl)
+  kSkinned = 1u << 9,       // shaders/skinning.glsl: joints and weights, joint matrices from a texture
+  kMorphed = 1u << 10,      // morph target deltas and weights from textures
+  kInstanced = 1u << 11,    // EXT_mesh_gpu_instancing: a per-instance matrix attribute
+  kShadows = 1u << 12,      // shadow maps (shadow_maps.h); set per frame by the renderer, not by pbr_variant
+  kShadowSoft = 1u << 13,   // with kShadows: 4 filter lookups instead of 1
+  kShadowPoint = 1u << 14,  // with kShadows: a shadowed point light (6 cube-face layers, shadows.glsl)
   // Bits 16-24: the KHR_materials_* variants (material_extensions.h).
   kEnvironmentLight = 1u << 25,  // image-based lighting (environment_light.h); set by the renderer
   // The tone mapper (tone_map.glsl), compiled in: none of these bits is PBR Neutral. llvmpipe runs
@@ -101,8 +101,8 @@ struct PbrProgram {
 // Compiles shaders/pbr.vert + pbr.frag (embedded) for `features` and `light_types`, binds the
 // uniform blocks and the material samplers to pbr_shader_interface.h's binding points and units.
 // `fragment`: another embedded fragment stage in place of pbr.frag (the dataset passes' passes.frag).
-Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features,
-                                     const std::vector<int>& light_types, std::string_view fragment = {});
+Result<PbrProgram> build_pbr_program(GlContext& context, std::uint32_t features, const std::vector<int>& light_types,
+                                     std::string_view fragment = {});
 
 // The transparent-output pass (shaders/fullscreen.vert + unpremultiply.frag), reading the frame
 // from texture unit pbr::kStagingTextureUnit.

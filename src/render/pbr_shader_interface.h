@@ -29,8 +29,8 @@ inline constexpr GLuint kWeights1Attribute = 9;   // vec4; constant 0 without JO
 inline constexpr GLuint kInstanceAttribute = 10;  // mat4 per instance: locations 10..13, divisor 1
 
 // Uniform block binding points (GLSL 330 has no layout(binding), so the program is told at build).
-inline constexpr GLuint kCameraBlockBinding = 0;  // block Camera: the projection
-inline constexpr GLuint kLightsBlockBinding = 1;  // block Lights: fill light and punctual lights
+inline constexpr GLuint kCameraBlockBinding = 0;       // block Camera: the projection
+inline constexpr GLuint kLightsBlockBinding = 1;       // block Lights: fill light and punctual lights
 inline constexpr GLuint kEnvironmentBlockBinding = 2;  // block Environment (shaders/environment.glsl)
 
 // Material texture slots, in TextureSlot order (base color, metallic-roughness, normal, occlusion,
@@ -61,9 +61,19 @@ inline constexpr int kShadowMaxLights = 4;
 // order; slot k samples unit kMaterialExtensionUnit0 + k. Units from 16 leave the ones below to
 // the core slots and the lighting passes.
 enum MaterialExtensionSlot : int {
-  kClearcoatSlot, kClearcoatRoughnessSlot, kClearcoatNormalSlot, kSpecularSlot, kSpecularColorSlot,
-  kSheenColorSlot, kSheenRoughnessSlot, kTransmissionSlot, kThicknessSlot, kIridescenceSlot,
-  kIridescenceThicknessSlot, kAnisotropySlot, kMaterialExtensionSlotCount
+  kClearcoatSlot,
+  kClearcoatRoughnessSlot,
+  kClearcoatNormalSlot,
+  kSpecularSlot,
+  kSpecularColorSlot,
+  kSheenColorSlot,
+  kSheenRoughnessSlot,
+  kTransmissionSlot,
+  kThicknessSlot,
+  kIridescenceSlot,
+  kIridescenceThicknessSlot,
+  kAnisotropySlot,
+  kMaterialExtensionSlotCount
 };
 inline constexpr GLuint kMaterialExtensionUnit0 = 16;
 // The copy of the opaque frame that KHR_materials_transmission refracts (after the extension slots).

@@ -50,22 +50,25 @@ Status check_limits(const GladGLContext& gl, const RenderTargetDesc& desc) {
   const GLint max_samples = gl_get_integer(gl, GL_MAX_SAMPLES);
 
   if (desc.width < 1 || desc.width > max_width) {
-    return fail("", "", "render target: width " + std::to_string(desc.width) + " is outside 1.." +
-                        std::to_string(max_width) + " (this context's limit)");
+    return fail("", "",
+                "render target: width " + std::to_string(desc.width) + " is outside 1.." + std::to_string(max_width) +
+                    " (this context's limit)");
   }
   if (desc.height < 1 || desc.height > max_height) {
-    return fail("", "", "render target: height " + std::to_string(desc.height) + " is outside 1.." +
-                        std::to_string(max_height) + " (this context's limit)");
+    return fail("", "",
+                "render target: height " + std::to_string(desc.height) + " is outside 1.." +
+                    std::to_string(max_height) + " (this context's limit)");
   }
   if (desc.samples < 0 || requested_samples(desc) > max_samples) {
-    return fail("", "", "render target: samples " + std::to_string(desc.samples) + " is outside 0.." +
-                        std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
+    return fail("", "",
+                "render target: samples " + std::to_string(desc.samples) + " is outside 0.." +
+                    std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)");
   }
   const int slots = requested_slots(desc);
   if (slots < 1 || slots > kMaxReadbackSlots) {
-    return fail("", "", "render target: readback_slots " + std::to_string(desc.readback_slots) +
-                        " is outside 1.." + std::to_string(kMaxReadbackSlots) + " (0 means " +
-                        std::to_string(kDefaultReadbackSlots) + ")");
+    return fail("", "",
+                "render target: readback_slots " + std::to_string(desc.readback_slots) + " is outside 1.." +
+                    std::to_string(kMaxReadbackSlots) + " (0 means " + std::to_string(kDefaultReadbackSlots) + ")");
   }
   return {};
 }
@@ -87,8 +90,9 @@ Result<RenderTarget> RenderTarget::create(GlContext& context, const RenderTarget
 
   const GLenum gl_error = gl.GetError();
   if (gl_error != GL_NO_ERROR) {
-    return fail("", "", "render target: " + std::to_string(t.width_) + "x" + std::to_string(t.height_) +
-                        " with " + std::to_string(samples) + " samples failed: " + gl_error_name(gl_error));
+    return fail("", "",
+                "render target: " + std::to_string(t.width_) + "x" + std::to_string(t.height_) + " with " +
+                    std::to_string(samples) + " samples failed: " + gl_error_name(gl_error));
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
   return t;
@@ -144,8 +148,9 @@ Status RenderTarget::check_complete() const {
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
       const char* which = fbo == msaa_fbo_.id() ? "multisampled" : "resolved";
-      return fail("", "", "render target: " + std::string(which) + " framebuffer " + std::to_string(width_) +
-                          "x" + std::to_string(height_) + " is incomplete: " + framebuffer_status_name(status));
+      return fail("", "",
+                  "render target: " + std::string(which) + " framebuffer " + std::to_string(width_) + "x" +
+                      std::to_string(height_) + " is incomplete: " + framebuffer_status_name(status));
     }
   }
   return {};
@@ -286,16 +291,17 @@ bool RenderTarget::finish_readback(std::span<std::uint8_t> rgba) {
 
 Result<std::vector<std::uint8_t>> RenderTarget::read_rgba8() {
   if (pending_ != 0) {
-    return fail("", "", "render target: read_rgba8 with " + std::to_string(pending_) +
-                        " readbacks pending (finish them first)");
+    return fail(
+        "", "",
+        "render target: read_rgba8 with " + std::to_string(pending_) + " readbacks pending (finish them first)");
   }
   if (Status current = context_->make_current(); !current)
     return fail("", "", "render target: " + current.error().message());
   if (!start_readback()) return fail("", "", "render target: cannot start a readback");
   std::vector<std::uint8_t> rgba(frame_bytes());
   if (!finish_readback(rgba)) {
-    return fail("", "", "render target: mapping the pixel-pack buffer failed: " +
-                        gl_error_name(context_->gl().GetError()));
+    return fail("", "",
+                "render target: mapping the pixel-pack buffer failed: " + gl_error_name(context_->gl().GetError()));
   }
   return rgba;
 }

@@ -55,8 +55,8 @@ enum class DepthFormat {
 
 // A zero field means the documented default.
 struct RenderTargetDesc {
-  int width = 0;   // pixels, >= 1 and at most the context's GL_MAX_RENDERBUFFER_SIZE / texture size
-  int height = 0;  // pixels, likewise
+  int width = 0;    // pixels, >= 1 and at most the context's GL_MAX_RENDERBUFFER_SIZE / texture size
+  int height = 0;   // pixels, likewise
   int samples = 0;  // MSAA samples per pixel; 0 or 1: none. At most the context's GL_MAX_SAMPLES
   DepthFormat depth = DepthFormat::Depth24;
   int readback_slots = 0;  // PBOs, i.e. readbacks that may be pending at once; 0: 2; at most 8

@@ -38,7 +38,8 @@ void SceneRenderer::Impl::bind_material(const PbrProgram& program, const GpuMate
   if (program.features & kAnyMaterialExtension) bind_material_extensions(gl, program.mx, m.ext);
   const int want_cull = m.double_sided ? 0 : 1;
   if (want_cull != state.cull) {
-    if (want_cull) gl.Enable(GL_CULL_FACE); else gl.Disable(GL_CULL_FACE);
+    if (want_cull) gl.Enable(GL_CULL_FACE);
+    else gl.Disable(GL_CULL_FACE);
     state.cull = want_cull;
   }
 }
@@ -86,8 +87,7 @@ void SceneRenderer::Impl::draw_items(const std::vector<const DrawItem*>& items, 
   }
 }
 
-FrameCamera SceneRenderer::Impl::frame_camera(const ViewCamera& camera, int width, int height,
-                                              bool float_depth) const {
+FrameCamera SceneRenderer::Impl::frame_camera(const ViewCamera& camera, int width, int height, bool float_depth) const {
   FrameCamera frame;
   // Reversed-Z needs float depth: fixed point would keep its precision at the near plane again.
   frame.reversed_z = options.reversed_z && clip_control && float_depth;
@@ -103,8 +103,8 @@ FrameCamera SceneRenderer::Impl::frame_camera(const ViewCamera& camera, int widt
   const ClipPlanes clip = clip_planes(bounds, camera, clip_options);
   frame.view = view_matrix(camera);
   const glm::dmat4 cull_projection = projection_matrix(camera.fov_y_deg, aspect, clip);
-  frame.projection = glm::mat4(frame.reversed_z ? projection_matrix_reversed_z(camera.fov_y_deg, aspect, clip)
-                                                : cull_projection);
+  frame.projection =
+      glm::mat4(frame.reversed_z ? projection_matrix_reversed_z(camera.fov_y_deg, aspect, clip) : cull_projection);
   frame.frustum = frustum_planes(cull_projection * frame.view);
   return frame;
 }
@@ -119,8 +119,8 @@ Status SceneRenderer::Impl::upload_frame_uniforms(const FrameCamera& frame, cons
                             options.ambient * options.ambient_ground_color};
   pack_light_block(lit_by, frame.view, fill, light_data);
   gl.BindBuffer(GL_UNIFORM_BUFFER, lights_ubo.id());
-  gl.BufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(light_data.size() * sizeof(LightStd140)),
-                light_data.data(), GL_STREAM_DRAW);
+  gl.BufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(light_data.size() * sizeof(LightStd140)), light_data.data(),
+                GL_STREAM_DRAW);
   gl.BindBuffer(GL_UNIFORM_BUFFER, 0);
   gl.BindBufferBase(GL_UNIFORM_BUFFER, pbr::kCameraBlockBinding, camera_ubo.id());
   gl.BindBufferBase(GL_UNIFORM_BUFFER, pbr::kLightsBlockBinding, lights_ubo.id());
@@ -275,7 +275,7 @@ Status SceneRenderer::Impl::unpremultiply_pass(GLuint destination, int width, in
 }
 
 Status SceneRenderer::Impl::render(GLuint destination, int width, int height, bool float_depth,
-                                 const ViewCamera& camera) {
+                                   const ViewCamera& camera) {
   const GladGLContext& gl = context->gl();
   stats = {};
   if (pose_dirty) {

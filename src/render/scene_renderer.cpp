@@ -63,8 +63,8 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
     variant.features |= item.deform_features;
     if (environment.active() && !m.unlit) variant.features |= kEnvironmentLight;
     if (variant.normal_map_dropped) {
-      warnings.push_back("primitives[" + std::to_string(item.primitive) + "] \"" + p.name + "\": material \"" +
-                         m.name + "\" has a normal map but the primitive has no tangents; drawn without it");
+      warnings.push_back("primitives[" + std::to_string(item.primitive) + "] \"" + p.name + "\": material \"" + m.name +
+                         "\" has a normal map but the primitive has no tangents; drawn without it");
     }
     auto [it, inserted] = program_index.try_emplace(variant.features, static_cast<int>(programs.size()));
     if (inserted) {
@@ -75,7 +75,9 @@ Status SceneRenderer::Impl::build_programs(const Scene& scene) {
     }
     item.program = it->second;
     material_extensions_used = material_extensions_used || (variant.features & kAnyMaterialExtension) != 0;
-    (m.alpha_mode == AlphaMode::Blend ? blend : gpu.materials[item.material].ext.transmits ? transmissive : opaque)
+    (m.alpha_mode == AlphaMode::Blend             ? blend
+     : gpu.materials[item.material].ext.transmits ? transmissive
+                                                  : opaque)
         .push_back(item);
   }
   // State order (program, material, mesh): the per-frame near-to-far sort is stable, so draws at
@@ -96,7 +98,8 @@ void SceneRenderer::Impl::apply_sampler_anisotropy() {
 
 std::vector<Light> SceneRenderer::Impl::frame_light_list() const {
   // An environment replaces the default key light; its sun (when it has one) casts a shadow.
-  std::vector<Light> lit_by = frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
+  std::vector<Light> lit_by =
+      frame_lights(lights, default_lighting_beside(options.default_lighting, environment.active()));
   const auto& map = environment.environment();
   if (map && map->sun && options.environment_options.intensity > 0.0f)
     lit_by.insert(lit_by.begin(), environment_sun_light(*map->sun, options.environment_options));
@@ -104,10 +107,10 @@ std::vector<Light> SceneRenderer::Impl::frame_light_list() const {
 }
 
 std::uint32_t SceneRenderer::Impl::frame_features(const std::vector<Light>& frame) const {
-  const std::uint32_t tone_map = options.tone_mapper == ToneMapper::Aces  ? kToneMapAces
-                                 : options.tone_mapper == ToneMapper::Agx ? kToneMapAgx
+  const std::uint32_t tone_map = options.tone_mapper == ToneMapper::Aces   ? kToneMapAces
+                                 : options.tone_mapper == ToneMapper::Agx  ? kToneMapAgx
                                  : options.tone_mapper == ToneMapper::None ? kToneMapNone
-                                                                          : 0u;
+                                                                           : 0u;
   return shadow_feature(options.shadows, frame, software_rasterizer) | tone_map;
 }
 
@@ -146,10 +149,11 @@ Status SceneRenderer::Impl::ensure_staging(int width, int height) {
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   const GLenum error = gl.GetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
-    return fail("", "", "renderer: staging framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                            " for transparent output failed: " +
-                            (error != GL_NO_ERROR ? gl_error_name(error)
-                                                  : "incomplete (status " + std::to_string(status) + ")"));
+    return fail(
+        "", "",
+        "renderer: staging framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+            " for transparent output failed: " +
+            (error != GL_NO_ERROR ? gl_error_name(error) : "incomplete (status " + std::to_string(status) + ")"));
   }
   staging = std::move(b);
   return {};
@@ -184,8 +188,8 @@ Result<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& sce
     impl->max_anisotropy_supported = max_aniso;
   }
   const std::string renderer_name = context.renderer_string();
-  impl->software_rasterizer = renderer_name.find("llvmpipe") != std::string::npos ||
-                              renderer_name.find("softpipe") != std::string::npos;
+  impl->software_rasterizer =
+      renderer_name.find("llvmpipe") != std::string::npos || renderer_name.find("softpipe") != std::string::npos;
   if (Status uploaded = impl->upload(scene); !uploaded) {
     return fail("", "", label + ": " + uploaded.error().message());
   }
@@ -198,8 +202,8 @@ Status SceneRenderer::draw(RenderTarget& target, const ViewCamera& camera) {
     return fail("", "", "renderer: the render target belongs to another GL context than the renderer");
   if (Status current = r.context->make_current(); !current) return current;
   target.bind();
-  const Status ok = r.render(target.framebuffer(), target.width(), target.height(),
-                           target.depth() == DepthFormat::Depth32F, camera);
+  const Status ok =
+      r.render(target.framebuffer(), target.width(), target.height(), target.depth() == DepthFormat::Depth32F, camera);
   target.bind();
   return ok;
 }
@@ -207,8 +211,9 @@ Status SceneRenderer::draw(RenderTarget& target, const ViewCamera& camera) {
 Status SceneRenderer::draw_to_bound_framebuffer(int width, int height, const ViewCamera& camera) {
   Impl& r = *impl_;
   if (width <= 0 || height <= 0) {
-    return fail("", "", "renderer: framebuffer size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " is not positive");
+    return fail(
+        "", "",
+        "renderer: framebuffer size " + std::to_string(width) + "x" + std::to_string(height) + " is not positive");
   }
   if (Status current = r.context->make_current(); !current) return current;
   const GladGLContext& gl = r.context->gl();

@@ -97,7 +97,7 @@ struct RendererOptions {
   // The defaults put the sky fill (0.25 * 0.9) at about a quarter of what the default 3-lux key gives
   // a surface facing it (3 / pi = 0.95), like a clear day, so sides turned from the sun keep shape.
   float ambient = 0.25f;
-  glm::vec3 ambient_sky_color{0.80f, 0.90f, 1.10f};    // linear RGB, bluish sky
+  glm::vec3 ambient_sky_color{0.80f, 0.90f, 1.10f};     // linear RGB, bluish sky
   glm::vec3 ambient_ground_color{0.50f, 0.45f, 0.40f};  // linear RGB, warm ground bounce
   // Largest anisotropy for textures whose samplers use mipmaps (GL_ARB/EXT_texture_filter_anisotropic
   // when present), which keeps a ground plane seen at a grazing angle sharp. 1 disables it; 0 means
@@ -126,8 +126,7 @@ class SceneRenderer {
   // makes sampler objects and compiles the embedded shader variants the scene's materials use.
   // Makes `context` current. Errors are one line, e.g.
   //   scene "box.glb": primitives[0]: indices[5] = 9 is out of range (8 vertices)
-  static Result<SceneRenderer> create(GlContext& context, const Scene& scene,
-                                        const RendererOptions& options);
+  static Result<SceneRenderer> create(GlContext& context, const Scene& scene, const RendererOptions& options);
 
   SceneRenderer(SceneRenderer&&) noexcept;
   SceneRenderer& operator=(SceneRenderer&&) noexcept;
@@ -169,7 +168,6 @@ class SceneRenderer {
   // default light on or off recompiles the shaders then.
   const RendererOptions& options() const;
   void set_options(const RendererOptions& options);
-
 
   // What the scene asked for that is not drawn as asked (more lights than max_lights, an image
   // scaled down to fit, a normal map on a primitive without tangents), one line each.

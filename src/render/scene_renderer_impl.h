@@ -67,22 +67,22 @@ struct SceneRenderer::Impl {
   Stats stats;
 
   GpuScene gpu;
-  GpuDeform deform;       // skins, morph targets, instancing (render/deform.h)
-  ScenePose pose;         // set_pose's; drawn when has_pose
+  GpuDeform deform;  // skins, morph targets, instancing (render/deform.h)
+  ScenePose pose;    // set_pose's; drawn when has_pose
   bool has_pose = false;
   bool pose_dirty = false;
-  DrawPose draw_pose;     // rigid node animation: moves the draws below (set_pose)
+  DrawPose draw_pose;  // rigid node animation: moves the draws below (set_pose)
   std::vector<PbrProgram> programs;
   std::vector<DrawItem> opaque;  // opaque and MASK, in state-sorted order
   std::vector<DrawItem> blend;
-  std::vector<DrawItem> transmissive;  // KHR_materials_transmission, not BLEND: drawn after `background`
-  TransmissionBackground background;   // the opaque frame they refract
+  std::vector<DrawItem> transmissive;     // KHR_materials_transmission, not BLEND: drawn after `background`
+  TransmissionBackground background;      // the opaque frame they refract
   bool material_extensions_used = false;  // a program draws KHR_materials_* (their units to unbind)
   std::vector<Light> lights;
-  std::vector<int> program_light_types;  // the lights the programs are compiled for
+  std::vector<int> program_light_types;      // the lights the programs are compiled for
   std::uint32_t program_frame_features = 0;  // their kShadowFeatures and kToneMapFeatures bits
   ShadowMaps shadows;
-  EnvironmentLight environment;          // inactive without RendererOptions::environment
+  EnvironmentLight environment;  // inactive without RendererOptions::environment
 
   GlProgram unpremultiply;
   GlVertexArray empty_vao;

@@ -120,8 +120,7 @@ std::array<glm::dvec3, 8> frustum_corners(const FrustumPlanes& planes) {
 }
 
 std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& direction,
-                                                       const std::array<glm::dvec3, 8>* view_corners,
-                                                       int map_size) {
+                                                       const std::array<glm::dvec3, 8>* view_corners, int map_size) {
   if (scene_bounds.empty() || !(glm::length(direction) > 0.0) || map_size < 1) return std::nullopt;
   ShadowProjection out;
   // Rotation only (eye at the world origin): the snapping grid below is then fixed in the world.
@@ -131,7 +130,8 @@ std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_b
   if (view_corners) {
     // The part of the scene the camera can see, as light-space extents (nothing seen: the whole).
     DoubleAabb seen;
-    for (const glm::dvec3& p : view_in_bounds(*view_corners, scene_bounds)) seen.add(glm::dvec3(out.view * glm::dvec4(p, 1.0)));
+    for (const glm::dvec3& p : view_in_bounds(*view_corners, scene_bounds))
+      seen.add(glm::dvec3(out.view * glm::dvec4(p, 1.0)));
     if (!seen.empty()) {
       x0 = std::max(x0, seen.min.x), x1 = std::min(x1, seen.max.x);
       y0 = std::max(y0, seen.min.y), y1 = std::min(y1, seen.max.y);

@@ -75,8 +75,7 @@ std::vector<glm::dvec3> view_in_bounds(const std::array<glm::dvec3, 8>& view_cor
 // grid of 1/8 of that side in light space, so the map stays put while the camera moves a little
 // (no shimmering edges, and the map can be reused). nullopt for empty bounds or a zero direction.
 std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& direction,
-                                                       const std::array<glm::dvec3, 8>* view_corners,
-                                                       int map_size);
+                                                       const std::array<glm::dvec3, 8>* view_corners, int map_size);
 
 // Perspective shadow of a spot light at `position` pointing along `direction` with outer cone
 // half-angle `outer_cone` (radians): a square frustum whose inscribed cone is the outer cone (at

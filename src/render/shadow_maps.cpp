@@ -39,8 +39,8 @@ struct ShadowStd140 {
 static_assert(sizeof(ShadowStd140) == 112);
 
 // Clip space [-1, 1] to texture coordinates and window depth [0, 1].
-const glm::dmat4 kClipToMap = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) *
-                              glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
+const glm::dmat4 kClipToMap =
+    glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
 
 Result<GlProgram> build_depth_program(GlContext& context, bool mask) {
   const std::string defines = pbr::pbr_interface_defines() + (mask ? "#define ALPHA_MASK\n" : "");
@@ -63,8 +63,7 @@ int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& l
   return any ? layers : 0;
 }
 
-std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
-                             bool software_rasterizer) {
+std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights, bool software_rasterizer) {
   if (shadow_layer_count(options, lights) == 0) return 0u;
   const int taps = options.filter_taps > 0 ? options.filter_taps : software_rasterizer ? 1 : 4;
   std::uint32_t bits = taps > 1 ? kShadows | kShadowSoft : kShadows;
@@ -124,8 +123,9 @@ Status ShadowMaps::ensure_objects(GlContext& context, int size, int layers) {
   const GLenum error = gl.GetError();
   if (error != GL_NO_ERROR) {
     maps_ = GlTexture();
-    return fail("", "", "renderer: shadow maps " + std::to_string(size) + "x" + std::to_string(size) + "x" +
-                            std::to_string(layers) + " failed: " + gl_error_name(error));
+    return fail("", "",
+                "renderer: shadow maps " + std::to_string(size) + "x" + std::to_string(size) + "x" +
+                    std::to_string(layers) + " failed: " + gl_error_name(error));
   }
   size_ = size;
   layers_ = layers;
@@ -177,13 +177,15 @@ void ShadowMaps::fit_layers(const ShadowFrame& frame, int size) {
     first_layer_.push_back(layer);
     const DoubleAabb& bounds = frame.gpu.world_bounds;
     if (light.type == Light::Type::Directional) {
-      projections_[static_cast<std::size_t>(layer)] = fit_directional_shadow(bounds, light.direction, &view_corners, size);
+      projections_[static_cast<std::size_t>(layer)] =
+          fit_directional_shadow(bounds, light.direction, &view_corners, size);
     } else if (light.type == Light::Type::Spot) {
       projections_[static_cast<std::size_t>(layer)] =
           fit_spot_shadow(bounds, light.position, light.direction, light.outer_cone_angle, size);
     } else if (casts(frame.options, light)) {
       for (int face = 0; face < kPointFaces; ++face) {
-        projections_[static_cast<std::size_t>(layer + face)] = fit_point_shadow(bounds, light.position, light.range, face, size);
+        projections_[static_cast<std::size_t>(layer + face)] =
+            fit_point_shadow(bounds, light.position, light.range, face, size);
       }
     }
     layer += light_layers(frame.options, light);

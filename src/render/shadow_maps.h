@@ -39,8 +39,7 @@ int shadow_layer_count(const ShadowOptions& options, const std::vector<Light>& l
 
 // The PBR feature bits (pbr_program.h kShadows, kShadowSoft, kShadowPoint) the programs need for these lights
 // and options; `software_rasterizer` picks the automatic filter (ShadowOptions::filter_taps 0).
-std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights,
-                             bool software_rasterizer);
+std::uint32_t shadow_feature(const ShadowOptions& options, const std::vector<Light>& lights, bool software_rasterizer);
 
 struct ShadowFrame {
   const GpuScene& gpu;

@@ -11,8 +11,7 @@ Result<SharedLibrary> SharedLibrary::open(const std::string& file_name) {
   void* handle = dlopen(file_name.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (handle == nullptr) {
     const char* why = dlerror();
-    return fail("", "", "cannot load " + file_name + ": " +
-                        (why != nullptr ? why : "unknown dlopen error"));
+    return fail("", "", "cannot load " + file_name + ": " + (why != nullptr ? why : "unknown dlopen error"));
   }
   return SharedLibrary(handle, file_name);
 }
@@ -33,8 +32,6 @@ SharedLibrary::~SharedLibrary() {
   if (handle_ != nullptr) dlclose(handle_);
 }
 
-void* SharedLibrary::raw_symbol(const char* name) const {
-  return handle_ != nullptr ? dlsym(handle_, name) : nullptr;
-}
+void* SharedLibrary::raw_symbol(const char* name) const { return handle_ != nullptr ? dlsym(handle_, name) : nullptr; }
 
 }  // namespace flythrough

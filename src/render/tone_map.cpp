@@ -25,10 +25,9 @@ glm::vec3 tone_map_pbr_neutral(glm::vec3 color) {
 
 glm::vec3 tone_map_aces(glm::vec3 linear) {
   // Column-major, as in GLSL: the first three numbers are the first column.
-  const glm::mat3 aces_input(0.59719f, 0.07600f, 0.02840f, 0.35458f, 0.90834f, 0.13383f, 0.04823f,
-                             0.01566f, 0.83777f);
-  const glm::mat3 aces_output(1.60475f, -0.10208f, -0.00327f, -0.53108f, 1.10813f, -0.07276f,
-                              -0.07367f, -0.00605f, 1.07602f);
+  const glm::mat3 aces_input(0.59719f, 0.07600f, 0.02840f, 0.35458f, 0.90834f, 0.13383f, 0.04823f, 0.01566f, 0.83777f);
+  const glm::mat3 aces_output(1.60475f, -0.10208f, -0.00327f, -0.53108f, 1.10813f, -0.07276f, -0.07367f, -0.00605f,
+                              1.07602f);
   glm::vec3 v = aces_input * (linear / 0.6f);
   const glm::vec3 a = v * (v + 0.0245786f) - 0.000090537f;
   const glm::vec3 b = v * (0.983729f * v + 0.4329510f) + 0.238081f;
@@ -45,14 +44,15 @@ glm::vec3 tone_map_agx(glm::vec3 color) {
                         0.761241990602591f, 0.0767994186031903f, 0.0482516061458583f, 0.101439036467562f,
                         0.811302368396859f);
   const glm::mat3 outset(1.1271005818144368f, -0.1413297634984383f, -0.14132976349843826f, -0.11060664309660323f,
-                         1.157823702216272f, -0.11060664309660294f, -0.016493938717834573f,
-                         -0.016493938717834257f, 1.2519364065950405f);
+                         1.157823702216272f, -0.11060664309660294f, -0.016493938717834573f, -0.016493938717834257f,
+                         1.2519364065950405f);
   const float min_ev = -12.47393f, max_ev = 4.026069f;
   color = inset * (srgb_to_rec2020 * color);
   for (int i = 0; i < 3; ++i) {
     const float x = std::clamp((std::log2(std::max(color[i], 1e-10f)) - min_ev) / (max_ev - min_ev), 0.0f, 1.0f);
     const float x2 = x * x, x4 = x2 * x2;
-    color[i] = 15.5f * x4 * x2 - 40.14f * x4 * x + 31.96f * x4 - 6.868f * x2 * x + 0.4298f * x2 + 0.1191f * x - 0.00232f;
+    color[i] =
+        15.5f * x4 * x2 - 40.14f * x4 * x + 31.96f * x4 - 6.868f * x2 * x + 0.4298f * x2 + 0.1191f * x - 0.00232f;
   }
   color = outset * color;
   for (int i = 0; i < 3; ++i) color[i] = std::pow(std::max(color[i], 0.0f), 2.2f);
@@ -61,14 +61,10 @@ glm::vec3 tone_map_agx(glm::vec3 color) {
 
 glm::vec3 tone_map(ToneMapper mapper, glm::vec3 linear) {
   switch (mapper) {
-    case ToneMapper::PbrNeutral:
-      return glm::clamp(tone_map_pbr_neutral(linear), 0.0f, 1.0f);
-    case ToneMapper::Aces:
-      return tone_map_aces(linear);
-    case ToneMapper::Agx:
-      return tone_map_agx(linear);
-    case ToneMapper::None:
-      break;
+    case ToneMapper::PbrNeutral: return glm::clamp(tone_map_pbr_neutral(linear), 0.0f, 1.0f);
+    case ToneMapper::Aces: return tone_map_aces(linear);
+    case ToneMapper::Agx: return tone_map_agx(linear);
+    case ToneMapper::None: break;
   }
   return glm::clamp(linear, 0.0f, 1.0f);
 }

@@ -33,7 +33,8 @@ Result<Image> read_default_framebuffer(GlContext& context, int width, int height
   if (status != GL_NO_ERROR) return fail("", "", "reading the window failed: " + gl_error_name(status));
   const std::size_t stride = std::size_t(width) * 3;
   for (int y = 0; y < height; ++y)  // GL rows start at the bottom, image rows at the top
-    std::copy_n(rows.data() + std::size_t(height - 1 - y) * stride, stride, image.pixels.data() + std::size_t(y) * stride);
+    std::copy_n(rows.data() + std::size_t(height - 1 - y) * stride, stride,
+                image.pixels.data() + std::size_t(y) * stride);
   return image;
 }
 

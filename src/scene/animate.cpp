@@ -73,7 +73,8 @@ void sample(const AnimationSampler& s, double t, bool rotation, std::span<double
   } else if (t >= s.times.back()) {
     copy_key(s, keys - 1, out);
   } else {
-    const std::size_t k = static_cast<std::size_t>(std::upper_bound(s.times.begin(), s.times.end(), t) - s.times.begin()) - 1;
+    const std::size_t k =
+        static_cast<std::size_t>(std::upper_bound(s.times.begin(), s.times.end(), t) - s.times.begin()) - 1;
     const double t0 = s.times[k], t1 = s.times[k + 1];
     const double u = (t - t0) / (t1 - t0);
     if (s.interpolation == Interpolation::Step) {
@@ -149,14 +150,16 @@ void apply_channel(const AnimationChannel& c, const AnimationSampler& s, double 
 void evaluate_pose(const Scene& scene, const AnimationSelection& selection, double t, ScenePose& out) {
   const std::size_t n = scene.nodes.size();
   std::vector<LocalTrs> local(n);
-  for (std::size_t i = 0; i < n; ++i) local[i] = {scene.nodes[i].translation, scene.nodes[i].rotation, scene.nodes[i].scale};
+  for (std::size_t i = 0; i < n; ++i)
+    local[i] = {scene.nodes[i].translation, scene.nodes[i].rotation, scene.nodes[i].scale};
   out.node_world.assign(n, glm::mat4(1.0f));
   out.node_weights.resize(n);
   for (std::vector<float>& w : out.node_weights) w.clear();
   // Bit k of written[node]: path k already set by a lower-indexed animation.
   std::vector<std::uint8_t> written(n, 0);
   AnimationSelection order = selection;
-  std::stable_sort(order.begin(), order.end(), [](const AnimationPlay& a, const AnimationPlay& b) { return a.animation < b.animation; });
+  std::stable_sort(order.begin(), order.end(),
+                   [](const AnimationPlay& a, const AnimationPlay& b) { return a.animation < b.animation; });
   for (const AnimationPlay& play : order) {
     if (play.animation < 0 || static_cast<std::size_t>(play.animation) >= scene.animations.size()) continue;
     const Animation& a = scene.animations[static_cast<std::size_t>(play.animation)];

@@ -26,10 +26,10 @@
 namespace flythrough {
 
 struct AnimationPlay {
-  int animation = 0;    // index into Scene::animations
-  double offset = 0;    // scene time (s) at which it starts; before it, its first pose
-  double speed = 1;     // > 0: animation seconds per scene second
-  bool loop = true;     // false: hold the last key after end_time
+  int animation = 0;  // index into Scene::animations
+  double offset = 0;  // scene time (s) at which it starts; before it, its first pose
+  double speed = 1;   // > 0: animation seconds per scene second
+  bool loop = true;   // false: hold the last key after end_time
 };
 using AnimationSelection = std::vector<AnimationPlay>;
 

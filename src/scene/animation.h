@@ -20,16 +20,16 @@ namespace flythrough {
 
 // A glTF node: its local transform (TRS, or a matrix), parent and children.
 struct SceneNode {
-  std::string name;                 // the glTF name, else "nodes[i]"
-  int parent = -1;                  // glTF node index, -1 for a root
-  std::vector<int> children;        // glTF node indices
-  bool has_matrix = false;          // the file gives `matrix` (then TRS is unused, and not animated)
+  std::string name;           // the glTF name, else "nodes[i]"
+  int parent = -1;            // glTF node index, -1 for a root
+  std::vector<int> children;  // glTF node indices
+  bool has_matrix = false;    // the file gives `matrix` (then TRS is unused, and not animated)
   glm::dmat4 matrix{1.0};
   glm::dvec3 translation{0.0};
   glm::dquat rotation{1.0, 0.0, 0.0, 0.0};  // unit (normalized at load)
   glm::dvec3 scale{1.0};
-  int mesh = -1;                    // glTF mesh index, -1 for none
-  bool reached = false;             // drawn: reached from the loaded scene's roots
+  int mesh = -1;         // glTF mesh index, -1 for none
+  bool reached = false;  // drawn: reached from the loaded scene's roots
 };
 
 enum class AnimationPath { Translation, Rotation, Scale, Weights };
@@ -41,21 +41,21 @@ enum class Interpolation { Linear, Step, CubicSpline };
 struct AnimationSampler {
   std::vector<float> times;  // strictly increasing, at least one
   std::vector<float> values;
-  int components = 0;        // 3 (translation, scale), 4 (rotation), the morph target count (weights)
+  int components = 0;  // 3 (translation, scale), 4 (rotation), the morph target count (weights)
   Interpolation interpolation = Interpolation::Linear;
 };
 
 struct AnimationChannel {
-  int sampler = 0;           // index into Animation::samplers
-  int node = 0;              // glTF node index, always valid
+  int sampler = 0;  // index into Animation::samplers
+  int node = 0;     // glTF node index, always valid
   AnimationPath path = AnimationPath::Translation;
 };
 
 struct Animation {
-  std::string name;          // the glTF name, else "animations[i]"
+  std::string name;  // the glTF name, else "animations[i]"
   std::vector<AnimationSampler> samplers;
   std::vector<AnimationChannel> channels;  // channels the loader dropped (warned) are not here
-  double end_time = 0;       // the last key time over all samplers: the length of one loop
+  double end_time = 0;                     // the last key time over all samplers: the length of one loop
 };
 
 }  // namespace flythrough

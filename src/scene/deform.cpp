@@ -91,21 +91,24 @@ Status validate_skinned_primitive(const Primitive& p, const std::string& where) 
 Status validate_deformed_draw(const Scene& scene, const DrawInstance& d, const std::string& where) {
   const Primitive& p = scene.primitives[static_cast<std::size_t>(d.primitive)];
   if (!d.weights.empty() && d.weights.size() != p.targets.size()) {
-    return fail("", where, std::to_string(d.weights.size()) + " morph weights for " +
-                               std::to_string(p.targets.size()) + " targets");
+    return fail(
+        "", where,
+        std::to_string(d.weights.size()) + " morph weights for " + std::to_string(p.targets.size()) + " targets");
   }
   if (d.skin < 0) return {};
   if (static_cast<std::size_t>(d.skin) >= scene.skins.size()) {
-    return fail("", where, "skin " + std::to_string(d.skin) + " is out of range (" +
-                               std::to_string(scene.skins.size()) + " skins)");
+    return fail(
+        "", where,
+        "skin " + std::to_string(d.skin) + " is out of range (" + std::to_string(scene.skins.size()) + " skins)");
   }
   const std::size_t count = scene.skins[static_cast<std::size_t>(d.skin)].joints.size();
   if (p.joints0.empty()) return fail("", where, "has a skin but its primitive has no joints");
   for (const std::vector<glm::u16vec4>* set : {&p.joints0, &p.joints1}) {
     for (const glm::u16vec4& j : *set) {
       if (std::max({j.x, j.y, j.z, j.w}) >= count) {
-        return fail("", where, "uses joint " + std::to_string(std::max({j.x, j.y, j.z, j.w})) + " of a skin with " +
-                                   std::to_string(count) + " joints");
+        return fail("", where,
+                    "uses joint " + std::to_string(std::max({j.x, j.y, j.z, j.w})) + " of a skin with " +
+                        std::to_string(count) + " joints");
       }
     }
   }

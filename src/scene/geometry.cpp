@@ -73,8 +73,8 @@ void compute_flat_normals(Primitive& prim) {
   const std::size_t n = prim.positions.size();
   prim.normals.assign(n, glm::vec3(0, 0, 1));
   for (std::size_t i = 0; i + 2 < n; i += 3) {
-    const glm::vec3 c = glm::cross(prim.positions[i + 1] - prim.positions[i],
-                                   prim.positions[i + 2] - prim.positions[i]);
+    const glm::vec3 c =
+        glm::cross(prim.positions[i + 1] - prim.positions[i], prim.positions[i + 2] - prim.positions[i]);
     const float len = glm::length(c);
     if (len > 0 && std::isfinite(len)) {
       const glm::vec3 normal = c / len;

@@ -22,7 +22,7 @@ using detail::LoadContext;
 // The JSON of `bytes` (a .gltf, or the JSON chunk of a .glb, whose layout goes to `glb`), scanned
 // into `scan` and charged to the budget. An error when it is unusable.
 Status scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binary, GlbLayout& glb,
-               std::span<const std::uint8_t>& json, detail::JsonScan& scan) {
+                 std::span<const std::uint8_t>& json, detail::JsonScan& scan) {
   json = bytes;
   if (binary) {
     Result<GlbLayout> layout = parse_glb(bytes);
@@ -46,8 +46,8 @@ Status scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool bin
 // Runs tinygltf over `json` (the whole .gltf, or the JSON of `glb` with its BIN chunk), reading files
 // only from `served` and handing images to `decoding`.
 Status run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool binary, const GlbLayout& glb,
-                  std::span<const std::uint8_t> json, bool json_rewritten, detail::ServedFiles& served,
-                  detail::ImageDecoding& decoding, tinygltf::Model& model) {
+                    std::span<const std::uint8_t> json, bool json_rewritten, detail::ServedFiles& served,
+                    detail::ImageDecoding& decoding, tinygltf::Model& model) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&detail::queue_image, &decoding);
   loader.SetFsCallbacks(detail::served_file_callbacks(served));
@@ -55,7 +55,8 @@ Status run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool 
   bool ok = false;
   if (binary) {
     const std::vector<std::uint8_t> rebuilt = detail::glb_for_tinygltf(glb, json, json_rewritten);
-    const std::span<const std::uint8_t> input = rebuilt.empty() ? bytes.first(glb.length) : std::span<const std::uint8_t>(rebuilt);
+    const std::span<const std::uint8_t> input =
+        rebuilt.empty() ? bytes.first(glb.length) : std::span<const std::uint8_t>(rebuilt);
     ok = loader.LoadBinaryFromMemory(&model, &err, &warn, input.data(), static_cast<unsigned int>(input.size()), "");
   } else {
     ok = loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(json.data()),
@@ -68,7 +69,9 @@ Status run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool 
 }
 
 template <typename T>
-std::size_t bytes_of(const std::vector<T>& v) { return v.size() * sizeof(T); }
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.size() * sizeof(T);
+}
 
 // The renderer copies every vertex array and image to the GPU (with llvmpipe, to more host memory),
 // images with a mip chain of 1/3 more: counted now, before anything is uploaded.

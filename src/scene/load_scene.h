@@ -28,16 +28,16 @@ namespace flythrough {
 
 // Fields left at zero mean the documented default (so `{}` and a zeroed struct behave alike).
 struct SceneLoadOptions {
-  int scene_index = -1;                      // -1: the file's default scene (0 if none); else that one
-  std::size_t max_bytes = std::size_t(2) << 30;  // cap on file, buffer, image and decoded data, summed
+  int scene_index = -1;                                     // -1: the file's default scene (0 if none); else that one
+  std::size_t max_bytes = std::size_t(2) << 30;             // cap on file, buffer, image and decoded data, summed
   std::size_t max_data_uri_bytes = std::size_t(256) << 20;  // cap on one decoded data: URI
-  bool allow_outside_uris = false;           // true: allow absolute paths and ../ escapes (not schemes)
-  bool allow_outside_links = false;          // true: follow symlinks in the scene folder that lead out of it
-  bool load_images = true;                   // false: skip decoding, every texture gets the fallback
-  bool generate_tangents = true;             // compute tangents for normal-mapped primitives lacking them
-  int max_json_depth = 256;                  // deeper JSON nesting is refused (bounds parser recursion)
-  int image_threads = 0;                     // threads decoding images; 0 = one per hardware thread
-  std::string variant;                       // KHR_materials_variants name to draw; "" = the default materials
+  bool allow_outside_uris = false;                          // true: allow absolute paths and ../ escapes (not schemes)
+  bool allow_outside_links = false;  // true: follow symlinks in the scene folder that lead out of it
+  bool load_images = true;           // false: skip decoding, every texture gets the fallback
+  bool generate_tangents = true;     // compute tangents for normal-mapped primitives lacking them
+  int max_json_depth = 256;          // deeper JSON nesting is refused (bounds parser recursion)
+  int image_threads = 0;             // threads decoding images; 0 = one per hardware thread
+  std::string variant;               // KHR_materials_variants name to draw; "" = the default materials
 };
 
 // Both loaders return the scene, or where and why the load failed: the Error's `where` names the

@@ -17,8 +17,9 @@
 namespace flythrough {
 
 struct ScenePose {
-  std::vector<glm::mat4> node_world;              // world matrix per glTF node index (size = glTF node count)
-  std::vector<std::vector<float>> node_weights;   // morph weights per glTF node index; empty inner vector = the mesh's/node's defaults
+  std::vector<glm::mat4> node_world;  // world matrix per glTF node index (size = glTF node count)
+  std::vector<std::vector<float>>
+      node_weights;  // morph weights per glTF node index; empty inner vector = the mesh's/node's defaults
 };
 
 }  // namespace flythrough

@@ -11,8 +11,7 @@ glm::mat3 texture_transform_matrix(const TextureTransform& t) {
   const float c = std::cos(t.rotation);
   const float s = std::sin(t.rotation);
   // Column-major: the columns of T * R * S.
-  return glm::mat3(glm::vec3(c * t.scale.x, -s * t.scale.x, 0.0f),
-                   glm::vec3(s * t.scale.y, c * t.scale.y, 0.0f),
+  return glm::mat3(glm::vec3(c * t.scale.x, -s * t.scale.x, 0.0f), glm::vec3(s * t.scale.y, c * t.scale.y, 0.0f),
                    glm::vec3(t.offset.x, t.offset.y, 1.0f));
 }
 
@@ -20,10 +19,10 @@ std::string describe(const Scene& scene) {
   const SceneStats& s = scene.stats;
   std::ostringstream out;
   out << scene.source << ": scene " << scene.scene_index << " of " << scene.scene_count << "\n";
-  out << "  nodes " << s.nodes << ", meshes " << s.meshes << ", primitives " << s.primitives
-      << ", draws " << s.draws << "\n";
-  out << "  triangles " << s.triangles << " drawn (" << s.unique_triangles << " stored), vertices "
-      << s.vertices << "\n";
+  out << "  nodes " << s.nodes << ", meshes " << s.meshes << ", primitives " << s.primitives << ", draws " << s.draws
+      << "\n";
+  out << "  triangles " << s.triangles << " drawn (" << s.unique_triangles << " stored), vertices " << s.vertices
+      << "\n";
   out << "  materials " << s.materials << ", textures " << s.textures << ", images " << s.images;
   if (s.fallback_images) out << " (" << s.fallback_images << " missing: fallback checker)";
   out << "\n  lights " << s.lights << ", cameras " << s.cameras;
@@ -33,9 +32,8 @@ std::string describe(const Scene& scene) {
     out << "  bounds: empty\n";
   } else {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "  bounds: (%g, %g, %g) .. (%g, %g, %g)\n", scene.bounds.min.x,
-                  scene.bounds.min.y, scene.bounds.min.z, scene.bounds.max.x, scene.bounds.max.y,
-                  scene.bounds.max.z);
+    std::snprintf(buf, sizeof buf, "  bounds: (%g, %g, %g) .. (%g, %g, %g)\n", scene.bounds.min.x, scene.bounds.min.y,
+                  scene.bounds.min.z, scene.bounds.max.x, scene.bounds.max.y, scene.bounds.max.z);
     out << buf;
   }
   auto list = [&out](const char* label, const std::vector<std::string>& items) {

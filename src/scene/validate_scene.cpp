@@ -21,8 +21,7 @@ bool valid_filter(Filter f) {
     case Filter::NearestMipmapNearest:
     case Filter::LinearMipmapNearest:
     case Filter::NearestMipmapLinear:
-    case Filter::LinearMipmapLinear:
-      return true;
+    case Filter::LinearMipmapLinear: return true;
   }
   return false;
 }
@@ -51,8 +50,9 @@ Status validate_textures(const Scene& scene) {
     const Texture& t = scene.textures[i];
     const std::string where = indexed("textures", i);
     if (t.image < 0 || t.image >= static_cast<int>(scene.images.size())) {
-      return fail("", where, "image " + std::to_string(t.image) + " is out of range (" +
-                                 std::to_string(scene.images.size()) + " images)");
+      return fail(
+          "", where,
+          "image " + std::to_string(t.image) + " is out of range (" + std::to_string(scene.images.size()) + " images)");
     }
     if (!valid_wrap(t.sampler.wrap_s) || !valid_wrap(t.sampler.wrap_t)) {
       return fail("", where + ".sampler", "wrap mode is not REPEAT, CLAMP_TO_EDGE or MIRRORED_REPEAT");
@@ -66,8 +66,9 @@ Status validate_textures(const Scene& scene) {
 
 Status validate_slot(const Scene& scene, const TextureSlot& slot, const std::string& where) {
   if (slot.texture < -1 || slot.texture >= static_cast<int>(scene.textures.size())) {
-    return fail("", where, "texture " + std::to_string(slot.texture) + " is out of range (" +
-                               std::to_string(scene.textures.size()) + " textures)");
+    return fail("", where,
+                "texture " + std::to_string(slot.texture) + " is out of range (" +
+                    std::to_string(scene.textures.size()) + " textures)");
   }
   if (slot.texcoord != 0 && slot.texcoord != 1) {
     return fail("", where, "texcoord " + std::to_string(slot.texcoord) + " is not 0 or 1");
@@ -95,26 +96,30 @@ Status validate_materials(const Scene& scene) {
 Status validate_primitive(const Scene& scene, const Primitive& p, const std::string& where) {
   const std::size_t n = p.positions.size();
   if (p.material < 0 || p.material >= static_cast<int>(scene.materials.size())) {
-    return fail("", where, "material " + std::to_string(p.material) + " is out of range (" +
-                               std::to_string(scene.materials.size()) + " materials)");
+    return fail("", where,
+                "material " + std::to_string(p.material) + " is out of range (" +
+                    std::to_string(scene.materials.size()) + " materials)");
   }
   if (n > std::numeric_limits<std::uint32_t>::max()) return fail("", where, "too many vertices");
-  const std::tuple<std::size_t, const char*, bool> arrays[] = {
-      {p.normals.size(), "normals", false},       {p.tangents.size(), "tangents", true},
-      {p.texcoords0.size(), "texcoords0", true}, {p.texcoords1.size(), "texcoords1", true},
-      {p.colors0.size(), "colors0", true}};
+  const std::tuple<std::size_t, const char*, bool> arrays[] = {{p.normals.size(), "normals", false},
+                                                               {p.tangents.size(), "tangents", true},
+                                                               {p.texcoords0.size(), "texcoords0", true},
+                                                               {p.texcoords1.size(), "texcoords1", true},
+                                                               {p.colors0.size(), "colors0", true}};
   for (const auto& [count, name, optional] : arrays) {
     if (count == n || (optional && count == 0)) continue;
-    return fail("", where, std::string(name) + " has " + std::to_string(count) + " entries, expected " +
-                               std::to_string(n) + " (one per position)");
+    return fail("", where,
+                std::string(name) + " has " + std::to_string(count) + " entries, expected " + std::to_string(n) +
+                    " (one per position)");
   }
   if (p.indices.size() % 3 != 0) {
     return fail("", where, std::to_string(p.indices.size()) + " indices is not a multiple of 3");
   }
   for (std::size_t k = 0; k < p.indices.size(); ++k) {
     if (p.indices[k] >= n) {
-      return fail("", where, "indices[" + std::to_string(k) + "] = " + std::to_string(p.indices[k]) +
-                                 " is out of range (" + std::to_string(n) + " vertices)");
+      return fail("", where,
+                  "indices[" + std::to_string(k) + "] = " + std::to_string(p.indices[k]) + " is out of range (" +
+                      std::to_string(n) + " vertices)");
     }
   }
   return {};
@@ -124,8 +129,9 @@ Status validate_draws(const Scene& scene) {
   for (std::size_t i = 0; i < scene.draws.size(); ++i) {
     const DrawInstance& d = scene.draws[i];
     if (d.primitive < 0 || d.primitive >= static_cast<int>(scene.primitives.size())) {
-      return fail("", indexed("draws", i), "primitive " + std::to_string(d.primitive) + " is out of range (" +
-                                               std::to_string(scene.primitives.size()) + " primitives)");
+      return fail("", indexed("draws", i),
+                  "primitive " + std::to_string(d.primitive) + " is out of range (" +
+                      std::to_string(scene.primitives.size()) + " primitives)");
     }
   }
   return {};

@@ -37,7 +37,8 @@ struct ContainerRow {
   const char* extension;
   const char* muxer;
 };
-constexpr std::array<ContainerRow, 4> kContainers{{{"mp4", "mp4"}, {"mkv", "matroska"}, {"mov", "mov"}, {"webm", "webm"}}};
+constexpr std::array<ContainerRow, 4> kContainers{
+    {{"mp4", "mp4"}, {"mkv", "matroska"}, {"mov", "mov"}, {"webm", "webm"}}};
 
 // "a, b or c"
 std::string joined(const std::vector<std::string>& names, const char* last = " or ") {
@@ -71,20 +72,22 @@ std::vector<std::string> available_video_codecs(const EncoderLookup& has) {
 }
 
 Result<VideoCodec> find_video_codec(const std::string& name, const EncoderLookup& has) {
-  const auto row = std::find_if(codec_table().begin(), codec_table().end(),
-                                [&](const CodecRow& r) { return r.codec.name == name; });
+  const auto row =
+      std::find_if(codec_table().begin(), codec_table().end(), [&](const CodecRow& r) { return r.codec.name == name; });
   const std::string available = joined(available_video_codecs(has));
-  const std::string choices = available.empty() ? "this libavcodec has none of them" : "available: " + joined(available_video_codecs(has), ", ");
+  const std::string choices = available.empty() ? "this libavcodec has none of them"
+                                                : "available: " + joined(available_video_codecs(has), ", ");
   if (row == codec_table().end())
-    return fail("", "--codec", "unknown codec " + quoted(name) + " (codecs: " + joined(video_codec_names(), ", ") + "); " + choices);
+    return fail("", "--codec",
+                "unknown codec " + quoted(name) + " (codecs: " + joined(video_codec_names(), ", ") + "); " + choices);
   for (const auto& encoder : row->encoders) {
     if (!has(encoder)) continue;
     VideoCodec codec = row->codec;
     codec.encoder = encoder;
     return codec;
   }
-  return fail("", "--codec", name + " is not available: this libavcodec has no " + joined(row->encoders) +
-                                 " encoder; " + choices);
+  return fail("", "--codec",
+              name + " is not available: this libavcodec has no " + joined(row->encoders) + " encoder; " + choices);
 }
 
 std::optional<std::string> video_container_for(const std::string& file) {
@@ -117,12 +120,13 @@ Status check_container_holds(const std::string& container, const VideoCodec& cod
     if (holds(row.muxer)) can.push_back(std::string(".") + row.extension);
     if (container == row.muxer) extension = row.extension;
   }
-  return fail("", "--codec", "." + extension + " cannot hold " + codec.name + "; use " +
-                                 (can.empty() ? std::string("another codec") : joined(can)) + " for " + codec.name);
+  return fail("", "--codec",
+              "." + extension + " cannot hold " + codec.name + "; use " +
+                  (can.empty() ? std::string("another codec") : joined(can)) + " for " + codec.name);
 }
 
 const std::vector<std::string>& video_presets() {
-  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+  static const std::vector<std::string> presets = {"ultrafast", "superfast", "veryfast", "faster",   "fast",
                                                    "medium",    "slow",      "slower",   "veryslow", "placebo"};
   return presets;
 }

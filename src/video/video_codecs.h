@@ -25,8 +25,8 @@ struct VideoCodec {
   bool rgb = false;          // coded as RGB (no YUV matrix): lossless ffv1
   bool has_crf = false;      // --crf applies (a constant-quality factor)
   int default_crf = 0, max_crf = 0;
-  bool has_preset = false;   // --preset applies (x264 / x265 speed presets)
-  bool even_size = false;    // chroma subsampling needs an even width and height
+  bool has_preset = false;  // --preset applies (x264 / x265 speed presets)
+  bool even_size = false;   // chroma subsampling needs an even width and height
 };
 
 // The --codec names in the order they are documented: h264 hevc vp9 av1 prores ffv1.

@@ -194,7 +194,8 @@ Status VideoEncoder::State::convert(const Image& image) {
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     sws_setColorspaceDetails(scale, bt709, 1, bt709, settings.codec.full_range ? 1 : 0, 0, 1 << 16, 1 << 16);
   }
-  if (const int writable = av_frame_make_writable(frame); writable < 0) return failure("cannot reuse the frame", writable);
+  if (const int writable = av_frame_make_writable(frame); writable < 0)
+    return failure("cannot reuse the frame", writable);
   const uint8_t* planes[1] = {image.pixels.data()};
   const int strides[1] = {image.width * image.channels};
   sws_scale(scale, planes, strides, 0, image.height, frame->data, frame->linesize);
@@ -221,10 +222,12 @@ Result<std::unique_ptr<VideoEncoder>> VideoEncoder::open(int fd, const std::stri
 Status VideoEncoder::add(const Image& image) {
   State& s = *state_;
   if (s.finished) return fail(s.file, "video", "a frame after the end");
-  if (image.width != s.settings.width || image.height != s.settings.height || (image.channels != 3 && image.channels != 4))
-    return fail(s.file, "video", "frame " + std::to_string(s.frames) + " is " + std::to_string(image.width) + "x" +
-                                     std::to_string(image.height) + ", the video " + std::to_string(s.settings.width) +
-                                     "x" + std::to_string(s.settings.height));
+  if (image.width != s.settings.width || image.height != s.settings.height ||
+      (image.channels != 3 && image.channels != 4))
+    return fail(s.file, "video",
+                "frame " + std::to_string(s.frames) + " is " + std::to_string(image.width) + "x" +
+                    std::to_string(image.height) + ", the video " + std::to_string(s.settings.width) + "x" +
+                    std::to_string(s.settings.height));
   if (Status converted = s.convert(image); !converted) return converted;
   s.frame->pts = s.frames;
   if (const int sent = avcodec_send_frame(s.codec, s.frame); sent < 0) return s.failure("encoding failed", sent);

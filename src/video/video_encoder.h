@@ -26,8 +26,8 @@ namespace flythrough {
 struct VideoSettings {
   VideoCodec codec;
   std::string container = "mp4";  // a libavformat muxer: video_container_for()
-  int crf = 18;                    // used when codec.has_crf
-  std::string preset = "medium";   // used when codec.has_preset
+  int crf = 18;                   // used when codec.has_crf
+  std::string preset = "medium";  // used when codec.has_preset
   double fps = 30;
   int width = 0, height = 0;
 };

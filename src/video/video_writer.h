@@ -31,7 +31,8 @@ class VideoWriter {
  public:
   // Creates the temporary file and opens the encoder (errors: the file cannot be created, the
   // encoder refuses the settings). Frames then go through the queue.
-  [[nodiscard]] static Result<std::unique_ptr<VideoWriter>> create(const std::string& path, const VideoSettings& settings,
+  [[nodiscard]] static Result<std::unique_ptr<VideoWriter>> create(const std::string& path,
+                                                                   const VideoSettings& settings,
                                                                    int queue_capacity = 4);
   ~VideoWriter();  // stops the thread and removes the temporary unless finish() committed it
   VideoWriter(const VideoWriter&) = delete;

@@ -43,8 +43,8 @@ Result<std::unique_ptr<GlfwWindow>> GlfwWindow::create(GlfwLibrary&, const Windo
   GLFWwindow* handle = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (handle == nullptr) {
     return fail("", "",
-        "glfw: cannot create a window with an OpenGL " + std::to_string(kMinGlVersion.major) + "." +
-            std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
+                "glfw: cannot create a window with an OpenGL " + std::to_string(kMinGlVersion.major) + "." +
+                    std::to_string(kMinGlVersion.minor) + " core context: " + glfw_last_error());
   }
   std::unique_ptr<GlfwWindow> window(new GlfwWindow(handle));
   if (Status loaded = window->load(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress)); !loaded)
@@ -59,9 +59,7 @@ GlfwWindow::~GlfwWindow() {
   destroy_released([this] { glfwDestroyWindow(window_); });
 }
 
-std::string GlfwWindow::description() const {
-  return std::string("glfw (GLFW ") + glfwGetVersionString() + ")";
-}
+std::string GlfwWindow::description() const { return std::string("glfw (GLFW ") + glfwGetVersionString() + ")"; }
 
 Status GlfwWindow::bind_current() {
   glfwMakeContextCurrent(window_);

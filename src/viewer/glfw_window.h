@@ -35,7 +35,7 @@ class GlfwLibrary {
 };
 
 struct WindowOptions {
-  int width = 1280;   // framebuffer pixels wanted (the window's size follows the content scale)
+  int width = 1280;  // framebuffer pixels wanted (the window's size follows the content scale)
   int height = 720;
   std::string title = "flythrough";
   bool vsync = true;  // swap interval 1

@@ -26,8 +26,8 @@ std::vector<std::string> hud_lines(const HudInfo& info) {
                        : info.render_fps > 0 ? format("render %.1f fps (%.1f ms)", info.render_fps, info.draw_ms)
                                              : format("render %.1f ms", info.draw_ms);
   lines.push_back("camera " + info.camera + "   " + render + (info.shadows ? "   shadows" : "   no shadows"));
-  std::string path_line = "path " + info.path_name + (info.modified ? " (modified)" : "") + "   " +
-                          std::to_string(info.knots) + " knots";
+  std::string path_line =
+      "path " + info.path_name + (info.modified ? " (modified)" : "") + "   " + std::to_string(info.knots) + " knots";
   if (info.selected) path_line += ", knot " + std::to_string(*info.selected) + " selected";
   lines.push_back(path_line);
   // The default is exact to the eye; any other method changes the motion, so it is named.

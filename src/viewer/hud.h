@@ -22,10 +22,10 @@ struct HudInfo {
   double speed = 0;           // ds/dt, scene units per second
   double playback_speed = 1;  // x real time
   bool playing = false, looping = false;
-  std::string camera;         // "path", "free", "orbit"
-  double render_fps = 0;      // frames drawn per second recently (0: not measured yet)
-  double draw_ms = 0;         // CPU + GPU time of the last frame's draw
-  bool shadows = false;       // shadow maps on (G)
+  std::string camera;     // "path", "free", "orbit"
+  double render_fps = 0;  // frames drawn per second recently (0: not measured yet)
+  double draw_ms = 0;     // CPU + GPU time of the last frame's draw
+  bool shadows = false;   // shadow maps on (G)
   std::string path_name;
   bool modified = false;
   std::string ease, orientation;

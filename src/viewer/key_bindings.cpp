@@ -79,9 +79,7 @@ constexpr std::array kBindings = {
     KeyBinding{GLFW_KEY_ESCAPE, Any, Any, false, Escape, kEdit, "Esc\tdeselect; quit"},
 };
 
-bool satisfies(ModifierRule rule, bool held) {
-  return rule == Any || (rule == Held) == held;
-}
+bool satisfies(ModifierRule rule, bool held) { return rule == Any || (rule == Held) == held; }
 
 }  // namespace
 

@@ -17,13 +17,46 @@ namespace flythrough {
 
 enum class KeyAction {
   None,  // a help line for the mouse: no key
-  TogglePlaying, PreviousFrame, NextFrame, ScrubBack, ScrubForward, Faster, Slower, Home, End, ToggleLooping,
-  ToggleCamera, ToggleOrbit, ToggleOverlay, ToggleHud, ToggleHelp, ToggleShadows, Screenshot, Reload,
-  SelectNext, SelectPrevious, NudgeLeft, NudgeRight, NudgeForward, NudgeBack, NudgeUp, NudgeDown,
-  InsertAtPathCamera, InsertAtFreeCamera, DeleteKnot, ToggleBroken, ResetTangents, CycleEase,
-  CycleOrientation, Undo, Redo, Save, Escape,
-  TurnEnvironmentLeft, TurnEnvironmentRight,  // the environment about +Y (render's --environment-rotation)
-  CycleVariant  // the next KHR_materials_variants variant (render's --variant)
+  TogglePlaying,
+  PreviousFrame,
+  NextFrame,
+  ScrubBack,
+  ScrubForward,
+  Faster,
+  Slower,
+  Home,
+  End,
+  ToggleLooping,
+  ToggleCamera,
+  ToggleOrbit,
+  ToggleOverlay,
+  ToggleHud,
+  ToggleHelp,
+  ToggleShadows,
+  Screenshot,
+  Reload,
+  SelectNext,
+  SelectPrevious,
+  NudgeLeft,
+  NudgeRight,
+  NudgeForward,
+  NudgeBack,
+  NudgeUp,
+  NudgeDown,
+  InsertAtPathCamera,
+  InsertAtFreeCamera,
+  DeleteKnot,
+  ToggleBroken,
+  ResetTangents,
+  CycleEase,
+  CycleOrientation,
+  Undo,
+  Redo,
+  Save,
+  Escape,
+  TurnEnvironmentLeft,
+  TurnEnvironmentRight,  // the environment about +Y (render's --environment-rotation)
+  CycleVariant           // the next KHR_materials_variants variant (render's --variant)
 };
 
 // What a modifier must be for a binding to match.

@@ -120,7 +120,8 @@ std::string key_chord_name(const KeyChord& chord) {
   if (chord.mods & GLFW_MOD_SUPER) name += "super+";
   if (chord.key >= GLFW_KEY_A && chord.key <= GLFW_KEY_Z) return name + char('a' + (chord.key - GLFW_KEY_A));
   if (chord.key >= GLFW_KEY_0 && chord.key <= GLFW_KEY_9) return name + char('0' + (chord.key - GLFW_KEY_0));
-  if (chord.key >= GLFW_KEY_F1 && chord.key <= GLFW_KEY_F12) return name + "f" + std::to_string(chord.key - GLFW_KEY_F1 + 1);
+  if (chord.key >= GLFW_KEY_F1 && chord.key <= GLFW_KEY_F12)
+    return name + "f" + std::to_string(chord.key - GLFW_KEY_F1 + 1);
   for (const auto& k : kNamedKeys)
     if (k.key == chord.key) return name + std::string(k.name);
   return name + "key" + std::to_string(chord.key);

@@ -102,7 +102,9 @@ double nearest_param(const MotionCurve& curve, const dvec3& position, int sample
 }
 
 PathEditor::PathEditor(PathSpec spec, const PathEditorSettings& settings)
-    : settings_(settings), spec_(std::move(spec)), path_(build_known_good(spec_, settings.motion)),
+    : settings_(settings),
+      spec_(std::move(spec)),
+      path_(build_known_good(spec_, settings.motion)),
       broken_(spec_.curve.points.size(), false) {}
 
 Status PathEditor::reset(PathSpec spec) {
@@ -155,13 +157,9 @@ bool PathEditor::is_broken(int knot) const {
   return broken_[size_t(knot)] || !same_direction(t.in, t.out, settings_.joined_tolerance);
 }
 
-void PathEditor::select(std::optional<int> knot) {
-  selection_ = knot && valid_knot(*knot) ? knot : std::nullopt;
-}
+void PathEditor::select(std::optional<int> knot) { selection_ = knot && valid_knot(*knot) ? knot : std::nullopt; }
 
-void PathEditor::select_next() {
-  selection_ = selection_ ? (*selection_ + 1) % knot_count() : 0;
-}
+void PathEditor::select_next() { selection_ = selection_ ? (*selection_ + 1) % knot_count() : 0; }
 
 void PathEditor::select_previous() {
   selection_ = selection_ ? (*selection_ + knot_count() - 1) % knot_count() : knot_count() - 1;
@@ -269,7 +267,8 @@ EditResult PathEditor::insert_at_point(const dvec3& position) {
   candidate.curve.points.insert(candidate.curve.points.begin() + index, KnotSpec{position, {}, {}});
   if (candidate.timing.mode == TimingMode::KnotTimes) {
     if (index == 0 || index == n)
-      return refused("insert refused: knot-times paths take new knots only between two knots (the first time is 0, the last the duration)");
+      return refused(
+          "insert refused: knot-times paths take new knots only between two knots (the first time is 0, the last the duration)");
     auto& times = candidate.timing.times;
     const double t = time_at_param(param);
     if (!(t > times[size_t(index - 1)] && t < times[size_t(index)]))
@@ -287,7 +286,7 @@ EditResult PathEditor::delete_knot(int knot) {
   const int least = spec_.curve.closed ? 3 : 2;
   if (knot_count() <= least)
     return refused("delete refused: a" + std::string(spec_.curve.closed ? " closed" : "n open") +
-                       " curve needs at least " + std::to_string(least) + " knots");
+                   " curve needs at least " + std::to_string(least) + " knots");
   PathSpec candidate = spec_;
   candidate.curve.points.erase(candidate.curve.points.begin() + knot);
   auto& rotations = candidate.orientation.rotations;  // keyed: each knot's own rotation goes with it
@@ -296,14 +295,13 @@ EditResult PathEditor::delete_knot(int knot) {
     auto& times = candidate.timing.times;
     const bool last_of_open = !spec_.curve.closed && knot == knot_count() - 1;
     times.erase(times.begin() + knot);
-    if (knot == 0) times.front() = 0;                      // the camera starts at the new first knot
+    if (knot == 0) times.front() = 0;                     // the camera starts at the new first knot
     if (last_of_open) times.back() = candidate.duration;  // and ends at the new last one
   }
   std::vector<bool> broken = broken_;
   broken.erase(broken.begin() + knot);
   const int remaining = knot_count() - 1;
-  return commit(std::move(candidate), std::move(broken), std::min(knot, remaining - 1),
-                "deleted " + knot_label(knot));
+  return commit(std::move(candidate), std::move(broken), std::min(knot, remaining - 1), "deleted " + knot_label(knot));
 }
 
 EditResult PathEditor::set_tangent(int knot, TangentHandle handle, const dvec3& tangent) {
@@ -369,7 +367,8 @@ EditResult PathEditor::reset_tangents(int knot) {
 
 EditResult PathEditor::cycle_ease() {
   if (spec_.timing.mode == TimingMode::KnotTimes)
-    return refused("ease refused: this path times its knots (timing mode knot-times); ease applies to arc-length timing");
+    return refused(
+        "ease refused: this path times its knots (timing mode knot-times); ease applies to arc-length timing");
   PathSpec candidate = spec_;
   EaseKind& kind = candidate.timing.ease.kind;
   switch (kind) {

@@ -36,8 +36,8 @@ using EditResult = Result<std::string>;
 inline std::string edit_message(const EditResult& result) { return result ? *result : result.error().message(); }
 
 struct PathEditorSettings {
-  MotionSettings motion;      // frame tables of the rebuilt CameraPath (its arc length is the spec's)
-  int undo_limit = 200;       // snapshots kept; the oldest are dropped beyond this
+  MotionSettings motion;  // frame tables of the rebuilt CameraPath (its arc length is the spec's)
+  int undo_limit = 200;   // snapshots kept; the oldest are dropped beyond this
   // An insertion closer than this (in local u) to an existing knot is refused: it would duplicate it.
   double min_insert_u = 1e-6;
   // sin of the angle under which incoming and outgoing tangents count as one direction (joined).
@@ -122,13 +122,12 @@ class PathEditor {
     std::optional<int> selection;
   };
 
-  EditResult commit(PathSpec candidate, std::vector<bool> broken, std::optional<int> selection,
-                    std::string what);
+  EditResult commit(PathSpec candidate, std::vector<bool> broken, std::optional<int> selection, std::string what);
   Snapshot snapshot() const { return {spec_, broken_, selection_}; }
   void restore(Snapshot s);
   bool valid_knot(int knot) const { return knot >= 0 && knot < knot_count(); }
   double time_at_param(double param) const;
-  std::optional<int> segment_into(int knot) const;   // the segment arriving at knot
+  std::optional<int> segment_into(int knot) const;    // the segment arriving at knot
   std::optional<int> segment_out_of(int knot) const;  // the segment leaving knot
 
   PathEditorSettings settings_;

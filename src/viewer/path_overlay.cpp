@@ -15,8 +15,8 @@ void draw_axes(OverlayCanvas& canvas, const dvec3& p, const CameraFrame& frame, 
 
 }  // namespace
 
-void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera,
-                       bool show_camera, const PathOverlayStyle& style) {
+void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera, bool show_camera,
+                       const PathOverlayStyle& style) {
   const CameraPath& path = editor.path();
   const MotionCurve& curve = path.curve();
   const int per_segment = std::max(1, style.curve_samples_per_segment);

@@ -38,19 +38,19 @@ struct PathOverlayStyle {
   double line_width = 2;               // pixels (times the canvas's pixel scale)
   double knot_size = 4;                // half size of a knot's square, pixels
   double handle_size = 3;
-  bool handles_for_all_knots = true;   // false: only the selected knot's
+  bool handles_for_all_knots = true;  // false: only the selected knot's
 };
 
 // `camera` is the path camera at the playback time; `show_camera` draws it (off while looking
 // through it, where it would sit on the eye).
-void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera,
-                       bool show_camera, const PathOverlayStyle& style);
+void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera, bool show_camera,
+                       const PathOverlayStyle& style);
 
 // Lines of text on a filled rectangle with its top-left corner at (x, y) (negative x: from the right
 // edge, negative y: from the bottom edge). A tab in a line starts a second, aligned column. Returns
 // the rectangle's height.
-double draw_panel(OverlayCanvas& canvas, double x, double y, const std::vector<std::string>& lines,
-                  Rgba8 text, Rgba8 background, double size = 2);
+double draw_panel(OverlayCanvas& canvas, double x, double y, const std::vector<std::string>& lines, Rgba8 text,
+                  Rgba8 background, double size = 2);
 // The rectangle draw_panel would fill: (width, height) in pixels.
 glm::dvec2 panel_size(const OverlayCanvas& canvas, const std::vector<std::string>& lines, double size = 2);
 

@@ -15,9 +15,9 @@
 namespace flythrough {
 
 struct PlaybackTimeline {
-  double duration = 1;  // seconds, > 0
+  double duration = 1;       // seconds, > 0
   double fps = kDefaultFps;  // frame grid rate, > 0
-  bool closed = false;  // a closed path's grid leaves out t = duration (it equals frame 0)
+  bool closed = false;       // a closed path's grid leaves out t = duration (it equals frame 0)
 };
 
 // Playback speed factors that + and - step through.

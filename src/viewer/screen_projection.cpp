@@ -8,13 +8,14 @@
 namespace flythrough {
 
 ScreenProjector::ScreenProjector(const ViewCamera& camera, double width, double height, double near_plane)
-    : camera_(camera), view_(view_matrix(camera)), width_(width), height_(height),
+    : camera_(camera),
+      view_(view_matrix(camera)),
+      width_(width),
+      height_(height),
       near_(near_plane > 0 ? near_plane : 1e-3),
       focal_(1.0 / std::tan(camera.fov_y_deg * std::numbers::pi / 360.0)) {}
 
-glm::dvec3 ScreenProjector::to_eye(const glm::dvec3& world) const {
-  return glm::dvec3(view_ * glm::dvec4(world, 1.0));
-}
+glm::dvec3 ScreenProjector::to_eye(const glm::dvec3& world) const { return glm::dvec3(view_ * glm::dvec4(world, 1.0)); }
 
 glm::dvec2 ScreenProjector::eye_to_pixel(const glm::dvec3& eye) const {
   // projection_matrix's x and y rows, then the viewport transform with y flipped to go down.

@@ -52,7 +52,8 @@ void ScriptRunner::fail(const ScriptCommand& command, const std::string& why) {
 }
 
 Status ScriptRunner::run_mouse(const ScriptCommand& c, ViewerState& state, const Viewport& viewport) {
-  if (state.mode() != CameraMode::Free) return failure("mouse editing needs the free camera (camera free, or pose ...)");
+  if (state.mode() != CameraMode::Free)
+    return failure("mouse editing needs the free camera (camera free, or pose ...)");
   const auto& n = c.numbers;
   glm::dvec2 from(0), to(0);
   if (c.op == ScriptOp::DragKnot) {
@@ -95,7 +96,8 @@ Status ScriptRunner::run_command(const ScriptCommand& c, ViewerState& state, con
     case ScriptOp::Screenshot: return {};  // waits: handled by step
     case ScriptOp::Frame:
       if (c.knot >= playback.frame_count())
-        return failure("no frame " + std::to_string(c.knot) + " (the grid has " + std::to_string(playback.frame_count()) + ")");
+        return failure("no frame " + std::to_string(c.knot) + " (the grid has " +
+                       std::to_string(playback.frame_count()) + ")");
       playback.set_playing(false);
       playback.go_to_frame(c.knot);
       return {};
@@ -117,7 +119,8 @@ Status ScriptRunner::run_command(const ScriptCommand& c, ViewerState& state, con
       state.select(c.knot >= 0 ? std::optional<int>(c.knot) : std::nullopt);
       return {};
     case ScriptOp::Move: return knot_edit([&](PathEditor& e) { return e.move_knot(c.knot, {n[0], n[1], n[2]}); });
-    case ScriptOp::Translate: return knot_edit([&](PathEditor& e) { return e.translate_knot(c.knot, {n[0], n[1], n[2]}); });
+    case ScriptOp::Translate:
+      return knot_edit([&](PathEditor& e) { return e.translate_knot(c.knot, {n[0], n[1], n[2]}); });
     case ScriptOp::InsertParam: return edit(state, state.editor().insert_at_param(n[0]));
     case ScriptOp::InsertAt: return edit(state, state.editor().insert_at_point({n[0], n[1], n[2]}));
     case ScriptOp::Delete: return knot_edit([&](PathEditor& e) { return e.delete_knot(c.knot); });

@@ -82,7 +82,8 @@ bool word_allowed(std::string_view words, const std::string& word) {
   size_t start = 0;
   while (start <= words.size()) {
     const size_t bar = words.find('|', start);
-    const std::string_view w = words.substr(start, bar == std::string_view::npos ? std::string_view::npos : bar - start);
+    const std::string_view w =
+        words.substr(start, bar == std::string_view::npos ? std::string_view::npos : bar - start);
     if (w == word) return true;
     if (bar == std::string_view::npos) break;
     start = bar + 1;
@@ -167,12 +168,14 @@ Result<ViewScript> parse_view_script(std::string_view text, const std::string& f
     const CommandSpec* spec = nullptr;
     for (const auto& c : kCommands)
       if (c.name == words[0]) spec = &c;
-    if (spec == nullptr) return bad_line("unknown command \"" + words[0] + "\" (expected one of: " + command_list() + ")");
+    if (spec == nullptr)
+      return bad_line("unknown command \"" + words[0] + "\" (expected one of: " + command_list() + ")");
     ScriptCommand command;
     command.op = spec->op;
     command.line = line_number;
     command.text = std::string(line);
-    while (!command.text.empty() && (command.text.back() == ' ' || command.text.back() == '\t' || command.text.back() == '\r'))
+    while (!command.text.empty() &&
+           (command.text.back() == ' ' || command.text.back() == '\t' || command.text.back() == '\r'))
       command.text.pop_back();
     size_t next = 1;
     for (char kind : spec->arguments) {
@@ -194,8 +197,7 @@ Result<ViewScript> parse_view_script(std::string_view text, const std::string& f
     }
     if (next < words.size())
       return bad_line("too many arguments for \"" + words[0] + "\" (usage: " + usage(*spec) + ")");
-    if (command.op == ScriptOp::Wait && !(command.numbers[0] >= 0))
-      return bad_line("wait needs SECONDS >= 0");
+    if (command.op == ScriptOp::Wait && !(command.numbers[0] >= 0)) return bad_line("wait needs SECONDS >= 0");
     script.push_back(std::move(command));
   }
   return script;

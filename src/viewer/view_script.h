@@ -52,20 +52,50 @@
 namespace flythrough {
 
 enum class ScriptOp {
-  Key, WaitKey, Wait, Frame, Time, Play, Pause, Camera, Pose, Overlay, Hud, Help,
-  Select, Move, Translate, InsertParam, InsertAt, Delete, Break, ResetTangents, Tangent,
-  Ease, Orientation, Undo, Redo, Click, Drag, DragKnot, Save, Reload, WaitReload, Screenshot,
-  Print, Quit
+  Key,
+  WaitKey,
+  Wait,
+  Frame,
+  Time,
+  Play,
+  Pause,
+  Camera,
+  Pose,
+  Overlay,
+  Hud,
+  Help,
+  Select,
+  Move,
+  Translate,
+  InsertParam,
+  InsertAt,
+  Delete,
+  Break,
+  ResetTangents,
+  Tangent,
+  Ease,
+  Orientation,
+  Undo,
+  Redo,
+  Click,
+  Drag,
+  DragKnot,
+  Save,
+  Reload,
+  WaitReload,
+  Screenshot,
+  Print,
+  Quit
 };
 
 struct ScriptCommand {
   ScriptOp op = ScriptOp::Quit;
-  int line = 0;               // 1-based line in the script file
-  std::string text;           // the line as written, for messages
-  KeyChord key;               // key, wait-key
-  int knot = -1;              // knot commands; select: -1 = none
+  int line = 0;                 // 1-based line in the script file
+  std::string text;             // the line as written, for messages
+  KeyChord key;                 // key, wait-key
+  int knot = -1;                // knot commands; select: -1 = none
   std::vector<double> numbers;  // the numeric arguments, in order
-  std::string word;           // camera mode, in|out, on|off, file name
+  std::string word;             // camera mode, in|out, on|off, file name
 };
 
 using ViewScript = std::vector<ScriptCommand>;

@@ -34,9 +34,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 ViewerStateOptions state_options(const ViewerOptions& options) {
   return {options.scene.bounds, options.path, options.path_name, options.path_file, options.save_file, options.fps};
@@ -54,7 +52,8 @@ class Viewer {
  public:
   Viewer(GlfwLibrary& display, ViewerOptions options, std::ostream& log)
       : options_(std::move(options)), log_(log), state_(state_options(options_), log), glfw_(&display) {
-    if (options_.script) script_.emplace(std::move(*options_.script), options_.script_name, options_.script_wait_timeout_s);
+    if (options_.script)
+      script_.emplace(std::move(*options_.script), options_.script_name, options_.script_wait_timeout_s);
   }
 
   Status run();
@@ -144,9 +143,8 @@ void Viewer::install_callbacks() {
   glfwSetFramebufferSizeCallback(w, [](GLFWwindow* window, int, int) {
     static_cast<Viewer*>(glfwGetWindowUserPointer(window))->state_.mark_dirty();
   });
-  glfwSetWindowRefreshCallback(w, [](GLFWwindow* window) {
-    static_cast<Viewer*>(glfwGetWindowUserPointer(window))->state_.mark_dirty();
-  });
+  glfwSetWindowRefreshCallback(
+      w, [](GLFWwindow* window) { static_cast<Viewer*>(glfwGetWindowUserPointer(window))->state_.mark_dirty(); });
 }
 
 void Viewer::install_mouse_callbacks() {
@@ -225,7 +223,8 @@ Status Viewer::write_screenshot(const std::string& file, PixelSize size) {
   const Status written = write_png(file, *image, PngOptions{9, PngFilter::Adaptive, PngStrategy::Default});
   if (!written) return failure("screenshot: " + written.error().message());
   log_ << "flythrough: screenshot " << file << " (" << size.width << "x" << size.height << ", frame "
-       << state_.playback().frame() << ", t " << state_.playback().time() << " s)\n" << std::flush;
+       << state_.playback().frame() << ", t " << state_.playback().time() << " s)\n"
+       << std::flush;
   return {};
 }
 
@@ -318,7 +317,8 @@ Status Viewer::screenshot_warmup() {
   const PixelSize size = window_->framebuffer_size();
   if (size.width != options_.width || size.height != options_.height)
     log_ << "flythrough: warning: the window system gave a " << size.width << "x" << size.height
-         << " framebuffer for the " << options_.width << "x" << options_.height << " asked; the screenshot has its size\n";
+         << " framebuffer for the " << options_.width << "x" << options_.height
+         << " asked; the screenshot has its size\n";
   return {};
 }
 
@@ -356,7 +356,8 @@ Status Viewer::run() {
       if (was_playing) state_.playback().advance(dt);
       state_.mark_dirty();
     }
-    if (state_.watching() && std::chrono::duration<double>(now - last_watch_).count() >= state_.controls().watch_interval_s) {
+    if (state_.watching() &&
+        std::chrono::duration<double>(now - last_watch_).count() >= state_.controls().watch_interval_s) {
       last_watch_ = now;
       state_.check_watch();
     }

@@ -37,16 +37,16 @@ namespace flythrough {
 
 struct ViewerOptions {
   Scene scene;
-  std::string scene_name;       // for the title and messages
-  AnimationSelection animation; // what plays, posed at the timeline's time (render's frame loop rule)
-  std::string animation_label;  // for the HUD: "Walk, Run"; empty: no line
-  PathSpec path;                // valid; what the viewer starts with
-  std::string path_name;        // for the title and HUD
-  std::string path_file;        // watched (4 polls/s) and reloaded on change and on R; empty: none
-  std::string save_file;        // where Ctrl+S and `save` write (format v1)
-  std::optional<double> fps;    // the frame grid's rate; default: the path's
+  std::string scene_name;        // for the title and messages
+  AnimationSelection animation;  // what plays, posed at the timeline's time (render's frame loop rule)
+  std::string animation_label;   // for the HUD: "Walk, Run"; empty: no line
+  PathSpec path;                 // valid; what the viewer starts with
+  std::string path_name;         // for the title and HUD
+  std::string path_file;         // watched (4 polls/s) and reloaded on change and on R; empty: none
+  std::string save_file;         // where Ctrl+S and `save` write (format v1)
+  std::optional<double> fps;     // the frame grid's rate; default: the path's
   int width = kDefaultFrameWidth, height = kDefaultFrameHeight;  // framebuffer pixels
-  int samples = kDefaultSamples;  // MSAA of the RenderTarget, as `render --samples`
+  int samples = kDefaultSamples;                                 // MSAA of the RenderTarget, as `render --samples`
   RendererOptions renderer;
   // KHR_materials_variants: `scene` drawn with variant `variant` ("" = the default materials), and
   // how to load it with another (M; the scene's names are Scene::variants); empty: no switching.

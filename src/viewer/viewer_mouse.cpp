@@ -41,7 +41,8 @@ void ViewerState::mouse_button(int button, bool pressed, glm::dvec2 pixel, const
     groups[1].push_back({i, std::nullopt, editor_.spec().curve.points[size_t(i)].p});
     if (!show_overlay_) continue;  // handles are only there to grab while they are drawn
     for (TangentHandle h : {TangentHandle::In, TangentHandle::Out})
-      if (editor_.has_tangent(i, h)) groups[selected && *selected == i ? 0 : 2].push_back({i, h, editor_.handle_position(i, h)});
+      if (editor_.has_tangent(i, h))
+        groups[selected && *selected == i ? 0 : 2].push_back({i, h, editor_.handle_position(i, h)});
   }
   const double radius = controls_.pick_radius_pixels * viewport.content_scale;
   std::optional<Candidate> hit;

@@ -220,7 +220,8 @@ HudInfo ViewerState::hud_info(double render_fps, double draw_ms) const {
   info.shadows = shadows_;
   info.path_name = options_.path_name;
   info.modified = editor_.modified();
-  info.ease = editor_.spec().timing.mode == TimingMode::KnotTimes ? "(knot-times)" : ease_name(editor_.spec().timing.ease.kind);
+  info.ease =
+      editor_.spec().timing.mode == TimingMode::KnotTimes ? "(knot-times)" : ease_name(editor_.spec().timing.ease.kind);
   info.orientation = orientation_name(editor_.spec().orientation.mode);
   if (!is_default(editor_.spec().arc_length)) info.arc_length = describe(editor_.spec().arc_length);
   info.knots = editor_.knot_count();

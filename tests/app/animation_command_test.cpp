@@ -67,10 +67,14 @@ TEST(AnimationCommand, BadChoicesAreOneLineErrors) {
   const fs::path dir = fresh_dir("ft_anim", "bad");
   fs::create_directories(dir);
   const fs::path bad_path = dir / "bad-play.json";
-  std::ofstream(bad_path) << R"({"duration": 2, "curve": {"points": [[0, 3, 6], [1, 3, 6]]}, "animation": {"play": "walk"}})";
-  struct Case { std::string args, expect; };
+  std::ofstream(bad_path)
+      << R"({"duration": 2, "curve": {"points": [[0, 3, 6], [1, 3, 6]]}, "animation": {"play": "walk"}})";
+  struct Case {
+    std::string args, expect;
+  };
   const std::vector<Case> cases = {
-      {kScene + " --animation nosuch", "--animation: no animation named \"nosuch\" in " + kScene + " (animations: \"move\")"},
+      {kScene + " --animation nosuch",
+       "--animation: no animation named \"nosuch\" in " + kScene + " (animations: \"move\")"},
       {kScene + " --animation 3", "--animation: animation 3 does not exist"},
       {kScene + " --animation none --animation 0", "none cannot be combined"},
       {kScene + " --animation ''", "--animation: is empty"},

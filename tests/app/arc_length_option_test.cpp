@@ -20,7 +20,7 @@ const std::string kChordExample =
 
 TEST(ArcLengthOption, BadSpecIsExit2WithOneLineNamingTheOption) {
   const std::vector<std::string> commands{"sample " + kDefaultPath, "render --frames 0 -o /tmp/ft_arc_length_unused",
-                                         "view --screenshot /tmp/ft_arc_length_unused.png"};
+                                          "view --screenshot /tmp/ft_arc_length_unused.png"};
   for (const std::string& command : commands) {
     SCOPED_TRACE(command);
     const auto r = run_flythrough(command + " --arc-length chord-table:0");

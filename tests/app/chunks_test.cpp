@@ -72,13 +72,15 @@ TEST(Chunks, SpecTextRoundTripsThroughTheFrameSpecParser) {
 }
 
 TEST(Chunks, SlurmArrayVariablesGiveTheChunk) {
-  const auto chunk = chunk_from_environment(std::nullopt, env_of({{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}));
+  const auto chunk =
+      chunk_from_environment(std::nullopt, env_of({{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_COUNT", "4"}}));
   ASSERT_TRUE(chunk) << chunk.error().what;
   EXPECT_EQ(chunk->chunk.index, 3);
   EXPECT_EQ(chunk->chunk.count, 4);
   EXPECT_EQ(chunk->source, "SLURM_ARRAY_TASK_ID=3, SLURM_ARRAY_TASK_COUNT=4");
   // An array that does not start at 0 (--array=1-4) gives an index equal to the count: refused.
-  EXPECT_FALSE(chunk_from_environment(std::nullopt, env_of({{"SLURM_ARRAY_TASK_ID", "4"}, {"SLURM_ARRAY_TASK_COUNT", "4"}})));
+  EXPECT_FALSE(
+      chunk_from_environment(std::nullopt, env_of({{"SLURM_ARRAY_TASK_ID", "4"}, {"SLURM_ARRAY_TASK_COUNT", "4"}})));
   EXPECT_FALSE(chunk_from_environment(5, env_of({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_COUNT", "4"}})));
 }
 

@@ -31,7 +31,8 @@ fs::path fresh_dir(const std::string& name) { return test::fresh_dir("ft_dataset
 
 TEST(DatasetRender, CamerasJsonNamesEveryPassFileAndTheyAgree) {
   const fs::path dir = fresh_dir("passes");
-  const auto run = run_flythrough("render -o " + dir.string() + kSmall + " --frames 3-4 --passes color,depth,normal,mask,id");
+  const auto run =
+      run_flythrough("render -o " + dir.string() + kSmall + " --frames 3-4 --passes color,depth,normal,mask,id");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const Json cameras = Json::parse(slurp(dir / "cameras.json"));
   const double scale = cameras.at("depth_unit_scale_factor").get<double>();
@@ -69,7 +70,9 @@ TEST(DatasetRender, CamerasJsonNamesEveryPassFileAndTheyAgree) {
 TEST(DatasetRender, DepthPngTimesItsScaleIsTheExrDepth) {
   const fs::path png = fresh_dir("depth_png"), exr = fresh_dir("depth_exr");
   ASSERT_EQ(run_flythrough("render -o " + png.string() + kSmall + " --frames 5 --passes color,depth").exit_code, 0);
-  ASSERT_EQ(run_flythrough("render -o " + exr.string() + kSmall + " --frames 5 --format exr --passes color,depth").exit_code, 0);
+  ASSERT_EQ(
+      run_flythrough("render -o " + exr.string() + kSmall + " --frames 5 --format exr --passes color,depth").exit_code,
+      0);
   const double scale = Json::parse(slurp(png / "cameras.json")).at("depth_unit_scale_factor").get<double>();
   auto fixed = read_png_gray16((png / "frame_00005.depth.png").string());
   ASSERT_TRUE(fixed);
@@ -92,7 +95,8 @@ TEST(DatasetRender, DepthPngTimesItsScaleIsTheExrDepth) {
 
 TEST(DatasetRender, ExrFramesAreLinearAndVerifyAndSkipExistingKnowThem) {
   const fs::path dir = fresh_dir("exr");
-  const std::string args = "render -o " + dir.string() + kSmall + " --frames 0-2 --format exr --passes color,depth,normal";
+  const std::string args =
+      "render -o " + dir.string() + kSmall + " --frames 0-2 --format exr --passes color,depth,normal";
   ASSERT_EQ(run_flythrough(args).exit_code, 0);
   const Json cameras = Json::parse(slurp(dir / "cameras.json"));
   EXPECT_EQ(cameras.at("frames")[0].at("file_path"), "frame_00000.exr");
@@ -116,8 +120,11 @@ TEST(DatasetRender, ExrFramesAreLinearAndVerifyAndSkipExistingKnowThem) {
 
 TEST(DatasetRender, JpegFramesAtTheQualityAsked) {
   const fs::path dir = fresh_dir("jpeg");
-  ASSERT_EQ(run_flythrough("render -o " + dir.string() + kSmall + " --frames 0 --format jpeg --quality 95").exit_code, 0);
-  ASSERT_EQ(run_flythrough("render -o " + (dir / "low").string() + kSmall + " --frames 0 --format jpeg --quality 5").exit_code, 0);
+  ASSERT_EQ(run_flythrough("render -o " + dir.string() + kSmall + " --frames 0 --format jpeg --quality 95").exit_code,
+            0);
+  ASSERT_EQ(run_flythrough("render -o " + (dir / "low").string() + kSmall + " --frames 0 --format jpeg --quality 5")
+                .exit_code,
+            0);
   auto high = read_jpeg((dir / "frame_00000.jpg").string());
   ASSERT_TRUE(high) << high.error().message();
   EXPECT_EQ(high->width, 48);
@@ -189,7 +196,8 @@ TEST(DatasetRender, CleanAndTheStaleWarningKnowThePassFiles) {
   const auto warned = run_flythrough("render -o " + dir.string() + " --size 48x27 --fps 1 --samples 2 --frames 0");
   ASSERT_EQ(warned.exit_code, 0);
   EXPECT_NE(warned.err.find("frames 40-41 are left from an earlier render"), std::string::npos) << warned.err;
-  const auto cleaned = run_flythrough("render -o " + dir.string() + " --size 48x27 --fps 1 --samples 2 --frames 0 --clean");
+  const auto cleaned =
+      run_flythrough("render -o " + dir.string() + " --size 48x27 --fps 1 --samples 2 --frames 0 --clean");
   ASSERT_EQ(cleaned.exit_code, 0);
   EXPECT_NE(cleaned.err.find("removed 2 frames"), std::string::npos) << cleaned.err;
   EXPECT_FALSE(fs::exists(dir / "frame_00041.id.png"));

@@ -88,7 +88,8 @@ TEST(ExportRoundTrip, FpsAndSizeOptionsSetTheGridAndIntrinsics) {
   const fs::path dir = fresh_dir("ft_export", "fps");
   fs::create_directories(dir);
   const std::string original = kSource + "/tests/data/paths/good/full.json", out = (dir / "cp.json").string();
-  const CommandResult r = run_flythrough("export '" + original + "' --to nerfstudio --fps 10 --size 640x480 -o '" + out + "'");
+  const CommandResult r =
+      run_flythrough("export '" + original + "' --to nerfstudio --fps 10 --size 640x480 -o '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json doc = json::parse(slurp(out));
   EXPECT_EQ(doc["camera_path"].size(), 121u);  // 12 s at 10 fps, both ends
@@ -105,7 +106,8 @@ TEST(ExportRoundTrip, FpsAndSizeOptionsSetTheGridAndIntrinsics) {
   ASSERT_EQ(path["curve"]["points"].size(), 5u);
   for (size_t i = 0; i < 5; ++i) {
     const json& p = knots[i].is_array() ? knots[i] : knots[i]["p"];
-    for (size_t c = 0; c < 3; ++c) EXPECT_NEAR(path["curve"]["points"][i][c].get<double>(), p[c].get<double>(), 1e-9) << i;
+    for (size_t c = 0; c < 3; ++c)
+      EXPECT_NEAR(path["curve"]["points"][i][c].get<double>(), p[c].get<double>(), 1e-9) << i;
   }
   fs::remove_all(dir);
 }
@@ -128,8 +130,8 @@ TEST(ExportColmap, OneImageAFrameNamedLikeRender) {
 TEST(ExportTransforms, IsRendersCamerasJsonByteForByte) {
   const fs::path dir = fresh_dir("ft_export", "transforms");
   const std::string path = kSource + "/tests/data/paths/good/keyed-knot-times-closed.json";
-  CommandResult r = run_flythrough("render '" + kSource + "/scenes/test/course.gltf' '" + path + "' --size 16x9 --quiet -o '" +
-                                   (dir / "render").string() + "'");
+  CommandResult r = run_flythrough("render '" + kSource + "/scenes/test/course.gltf' '" + path +
+                                   "' --size 16x9 --quiet -o '" + (dir / "render").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_flythrough("export '" + path + "' --to transforms --size 16x9 -o '" + (dir / "t.json").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -144,7 +146,8 @@ TEST(ExportWithScene, SceneInAnotherFolderKeepsItsFilesAndGainsTheCamera) {
   fs::create_directories(dir);
   const std::string out = (dir / "cameras-flythrough.gltf").string();
   const std::string original = kSource + "/scenes/default.path.json";
-  CommandResult r = run_flythrough("export '" + original + "' --to gltf --with-scene '" + samples.string() + "' -o '" + out + "'");
+  CommandResult r =
+      run_flythrough("export '" + original + "' --to gltf --with-scene '" + samples.string() + "' -o '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json doc = json::parse(slurp(out)), source = json::parse(slurp(samples));
   // Appended, nothing rewritten: the scene's own nodes, cameras and meshes come first, as they were.
@@ -167,25 +170,30 @@ TEST(RenderGltfCamera, FliesTheScenesOwnCamera) {
   const fs::path dir = fresh_dir("ft_export", "render_camera");
   fs::create_directories(dir);
   const std::string scene = (dir / "course.gltf").string(), path = kSource + "/scenes/default.path.json";
-  CommandResult r = run_flythrough("export '" + path + "' --to gltf --with-scene '" + kSource + "/scenes/test/course.gltf' -o '" + scene + "'");
+  CommandResult r = run_flythrough("export '" + path + "' --to gltf --with-scene '" + kSource +
+                                   "/scenes/test/course.gltf' -o '" + scene + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string common = " --size 64x36 --frames 0,450,900 --quiet -o ";
   r = run_flythrough("render '" + scene + "' --camera gltf:0" + common + "'" + (dir / "own").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_flythrough("render '" + kSource + "/scenes/test/course.gltf' '" + path + "'" + common + "'" + (dir / "path").string() + "'");
+  r = run_flythrough("render '" + kSource + "/scenes/test/course.gltf' '" + path + "'" + common + "'" +
+                     (dir / "path").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const json own = json::parse(slurp(dir / "own/cameras.json")), original = json::parse(slurp(dir / "path/cameras.json"));
+  const json own = json::parse(slurp(dir / "own/cameras.json")),
+             original = json::parse(slurp(dir / "path/cameras.json"));
   ASSERT_EQ(own["frames"].size(), 3u);
   for (size_t f = 0; f < 3; ++f) {
     EXPECT_EQ(own["frames"][f]["file_path"], original["frames"][f]["file_path"]);
     for (size_t i = 0; i < 3; ++i)
       for (size_t j = 0; j < 4; ++j)
         EXPECT_NEAR(own["frames"][f]["transform_matrix"][i][j].get<double>(),
-                    original["frames"][f]["transform_matrix"][i][j].get<double>(), j == 3 ? 1e-6 * 50 : 1e-6) << f;
+                    original["frames"][f]["transform_matrix"][i][j].get<double>(), j == 3 ? 1e-6 * 50 : 1e-6)
+            << f;
   }
   const fs::path cameras = fs::path(kSource) / "../shared/gltf-samples/Cameras/glTF/Cameras.gltf";
   if (fs::exists(cameras)) {
-    r = run_flythrough("render '" + cameras.string() + "' --camera gltf:0 --size 64x36 --quiet -o '" + (dir / "still").string() + "'");
+    r = run_flythrough("render '" + cameras.string() + "' --camera gltf:0 --size 64x36 --quiet -o '" +
+                       (dir / "still").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json still = json::parse(slurp(dir / "still/cameras.json"));
     ASSERT_EQ(still["frames"].size(), 1u);
@@ -201,7 +209,8 @@ struct BadCase {
 };
 
 const BadCase kBad[] = {
-    {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.txt", "{OUT}/x.txt: -o: a glTF export is named .gltf or .glb"},
+    {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.txt",
+     "{OUT}/x.txt: -o: a glTF export is named .gltf or .glb"},
     {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.glb --size 0x5",
      "--size: expected WIDTHxHEIGHT with 1..16384 each, got \"0x5\""},
     {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.glb --fps nan",
@@ -212,18 +221,22 @@ const BadCase kBad[] = {
      "{OUT}/x.gltf: -o: a .glb scene is written as .glb"},
     {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.glb --with-scene {OUT}/missing.glb",
      "{OUT}/missing.glb: file: cannot open: not a regular file"},
-    {"export {SRC}/scenes/default.glb --to gltf -o {OUT}/x.glb", "{SRC}/scenes/default.glb: file: expected a camera path file, found a GLB scene"},
+    {"export {SRC}/scenes/default.glb --to gltf -o {OUT}/x.glb",
+     "{SRC}/scenes/default.glb: file: expected a camera path file, found a GLB scene"},
     {"path from-gltf {SRC}/tests/data/interop/bad/gltf-static-camera.gltf",
      "{SRC}/tests/data/interop/bad/gltf-static-camera.gltf: the camera has 1 key(s); a path needs at least 2 (an animated camera)"},
-    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-no-camera.gltf", "{SRC}/tests/data/interop/bad/gltf-no-camera.gltf: /nodes: no node holds a camera"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-no-camera.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-no-camera.gltf: /nodes: no node holds a camera"},
     {"path from-gltf {SRC}/tests/data/interop/bad/gltf-orthographic.gltf",
      "{SRC}/tests/data/interop/bad/gltf-orthographic.gltf: /cameras/0: only perspective cameras become paths (this one is orthographic)"},
     {"path from-gltf {SRC}/tests/data/interop/bad/gltf-accessor-past-buffer.gltf",
      "{SRC}/tests/data/interop/bad/gltf-accessor-past-buffer.gltf: /accessors/0: its data runs past its bufferView or buffer"},
-    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-not-json.gltf", "{SRC}/tests/data/interop/bad/gltf-not-json.gltf: JSON: not a glTF file"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-not-json.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-not-json.gltf: JSON: not a glTF file"},
     {"path from-gltf {SRC}/tests/data/interop/bad/gltf-static-camera.gltf --camera Nope",
      "{SRC}/tests/data/interop/bad/gltf-static-camera.gltf: --camera Nope: no camera node or camera is named \"Nope\""},
-    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-syntax.json", "{SRC}/tests/data/interop/bad/nerfstudio-syntax.json: JSON: syntax error"},
+    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-syntax.json",
+     "{SRC}/tests/data/interop/bad/nerfstudio-syntax.json: JSON: syntax error"},
     {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-fov-out-of-range.json",
      "{SRC}/tests/data/interop/bad/nerfstudio-fov-out-of-range.json: /camera_path/1/fov: must be in (0, 180) degrees"},
     {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-matrix-short.json",
@@ -241,8 +254,10 @@ const BadCase kBad[] = {
     {"path from-transforms {SRC}/tests/data/interop/bad/transforms-time-string.json",
      "{SRC}/tests/data/interop/bad/transforms-time-string.json: /frames/0/time: expected a number, got string"},
     {"path from-transforms {OUT}/missing.json", "{OUT}/missing.json: file: cannot open: not a regular file"},
-    {"render {SRC}/scenes/test/course.gltf --camera foo -o {OUT}/r", "--camera: expected gltf:N or gltf:NAME (a camera of the scene), got \"foo\""},
-    {"render {SRC}/scenes/test/course.gltf --camera gltf:3 -o {OUT}/r", "{SRC}/scenes/test/course.gltf: /nodes: no node holds a camera"},
+    {"render {SRC}/scenes/test/course.gltf --camera foo -o {OUT}/r",
+     "--camera: expected gltf:N or gltf:NAME (a camera of the scene), got \"foo\""},
+    {"render {SRC}/scenes/test/course.gltf --camera gltf:3 -o {OUT}/r",
+     "{SRC}/scenes/test/course.gltf: /nodes: no node holds a camera"},
     {"render {SRC}/scenes/test/course.gltf {SRC}/scenes/default.path.json --camera gltf:0 -o {OUT}/r",
      "{SRC}/scenes/default.path.json: --camera gltf:... is the path; give no path file with it"},
 };

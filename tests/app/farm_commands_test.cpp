@@ -25,9 +25,9 @@ TEST(Verify, ReportsExactlyTheMissingTruncatedAndWrongSizeFrames) {
   const auto complete = run_flythrough("verify " + dir.string());
   EXPECT_EQ(complete.exit_code, 0) << complete.err;
   EXPECT_NE(complete.out.find("complete: 10 frames"), std::string::npos) << complete.out;
-  fs::remove(dir / "frame_00002.png");                                     // missing
+  fs::remove(dir / "frame_00002.png");  // missing
   const std::string png = slurp(dir / "frame_00005.png");
-  std::ofstream(dir / "frame_00005.png", std::ios::binary) << png.substr(0, png.size() / 2);  // truncated
+  std::ofstream(dir / "frame_00005.png", std::ios::binary) << png.substr(0, png.size() / 2);      // truncated
   ASSERT_TRUE(write_png((dir / "frame_00009.png").string(), make_image(24, 27, 3)).has_value());  // wrong size
   const auto r = run_flythrough("verify " + dir.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -121,7 +121,8 @@ TEST(Chunks, SchedulerVariablesAreUsedOnlyWithChunkAuto) {
   EXPECT_NE(log.find("ignored"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(dir / "frame_00000.png"));  // the whole job
   fs::remove_all(dir);
-  const auto [auto_code, auto_log] = quiet_run("render -o " + dir.string() + " --size 48x27 --fps 1 --frames 0-3 --samples 1 --chunk auto");
+  const auto [auto_code, auto_log] =
+      quiet_run("render -o " + dir.string() + " --size 48x27 --fps 1 --frames 0-3 --samples 1 --chunk auto");
   EXPECT_EQ(auto_code, 0) << auto_log;
   EXPECT_FALSE(fs::exists(dir / "frame_00001.png"));  // chunk 1 of 2: frames 2 and 3
   EXPECT_TRUE(fs::exists(dir / "frame_00002.png"));
@@ -159,7 +160,8 @@ TEST(FrameCounts, HugeGridsAreRefusedAndLargeOnesCostOnlyTheirSelection) {
   // 3333334 s at 30 fps: 100000021 frames, nine-digit names.
   const auto big = write_temp("big.path.json", with_duration("3333334"));
   const fs::path dir = fresh_dir("big");
-  const auto one = run_flythrough("render " + big.string() + " -o " + dir.string() + " --size 48x27 --samples 1 --frames 0 --quiet");
+  const auto one =
+      run_flythrough("render " + big.string() + " -o " + dir.string() + " --size 48x27 --samples 1 --frames 0 --quiet");
   EXPECT_EQ(one.exit_code, 0) << one.err;
   EXPECT_TRUE(fs::exists(dir / "frame_000000000.png"));
   EXPECT_LT(fs::file_size(dir / "cameras.json"), 2000u);  // one frame's pose, not 10^8

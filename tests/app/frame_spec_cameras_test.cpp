@@ -16,9 +16,7 @@ std::vector<int> frames(std::string_view spec, int count) {
   return result ? *result : std::vector<int>{};
 }
 
-bool rejected(std::string_view spec) {
-  return !parse_frame_spec(spec, 100).has_value();
-}
+bool rejected(std::string_view spec) { return !parse_frame_spec(spec, 100).has_value(); }
 
 TEST(FrameSpec, FormsOrderAndDuplicates) {
   EXPECT_EQ(frames("7", 100), (std::vector<int>{7}));
@@ -103,16 +101,17 @@ TEST(CamerasJson, ExactBytes) {
     text.replace(text.find('Z'), 1, z);
     return text;
   };
-  const std::string expected = "{\n"
-                               "  \"camera_angle_x\": 2.214297435588181,\n"
-                               "  \"fl_x\": 50.00000000000001,\n"
-                               "  \"fl_y\": 50.00000000000001,\n"
-                               "  \"cx\": 100,\n"
-                               "  \"cy\": 50,\n"
-                               "  \"w\": 200,\n"
-                               "  \"h\": 100,\n"
-                               "  \"frames\": [" +
-                               frame_text('0', "0", "0") + "," + frame_text('1', "1", "-10") + "\n  ]\n}\n";
+  const std::string expected =
+      "{\n"
+      "  \"camera_angle_x\": 2.214297435588181,\n"
+      "  \"fl_x\": 50.00000000000001,\n"
+      "  \"fl_y\": 50.00000000000001,\n"
+      "  \"cx\": 100,\n"
+      "  \"cy\": 50,\n"
+      "  \"w\": 200,\n"
+      "  \"h\": 100,\n"
+      "  \"frames\": [" +
+      frame_text('0', "0", "0") + "," + frame_text('1', "1", "-10") + "\n  ]\n}\n";
   EXPECT_EQ(cameras_json(CameraPath::build(spec).value(), 1, 200, 100, std::vector<int>{0, 1}, 2), expected);
 }
 

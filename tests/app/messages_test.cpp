@@ -29,18 +29,23 @@ std::string refusal(const std::string& args) {
 }
 
 TEST(Messages, UnknownCommandSuggestsTheClosest) {
-  EXPECT_EQ(refusal("rendr"), "flythrough: unknown command \"rendr\" (did you mean \"render\"?); commands: render, "
-                              "sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
-  EXPECT_EQ(refusal("frobnicate"),
-            "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
-  EXPECT_EQ(refusal("path orbt"), "flythrough: unknown command \"path orbt\" (did you mean \"path orbit\"?); commands: orbit, "
-                                  "from-gltf, from-nerfstudio, from-transforms (see flythrough path --help)");
+  EXPECT_EQ(refusal("rendr"),
+            "flythrough: unknown command \"rendr\" (did you mean \"render\"?); commands: render, "
+            "sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
+  EXPECT_EQ(
+      refusal("frobnicate"),
+      "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
+  EXPECT_EQ(refusal("path orbt"),
+            "flythrough: unknown command \"path orbt\" (did you mean \"path orbit\"?); commands: orbit, "
+            "from-gltf, from-nerfstudio, from-transforms (see flythrough path --help)");
 }
 
 TEST(Messages, UsageLinesNameTheInputs) {
-  EXPECT_NE(run_flythrough("render --help").out.find("Usage: flythrough render [SCENE] [PATH] -o OUTDIR|OUT.mp4 [OPTIONS]"),
+  EXPECT_NE(
+      run_flythrough("render --help").out.find("Usage: flythrough render [SCENE] [PATH] -o OUTDIR|OUT.mp4 [OPTIONS]"),
+      std::string::npos);
+  EXPECT_NE(run_flythrough("view --help").out.find("Usage: flythrough view [SCENE] [PATH] [OPTIONS]"),
             std::string::npos);
-  EXPECT_NE(run_flythrough("view --help").out.find("Usage: flythrough view [SCENE] [PATH] [OPTIONS]"), std::string::npos);
   EXPECT_NE(run_flythrough("sample --help").out.find("Usage: flythrough sample PATH"), std::string::npos);
   // scripts/slurm/finish.sbatch looks for this line to know that `encode` exists.
   EXPECT_NE(run_flythrough("encode --help").out.find("\nUsage: flythrough encode FRAMES_DIR -o OUT.mp4 [OPTIONS]"),
@@ -51,26 +56,33 @@ TEST(Messages, InputsOfTheWrongKindSayWhatWasExpectedAndFound) {
   const std::string out = " -o " + (fs::temp_directory_path() / "ft_kinds_unused").string();
   EXPECT_EQ(refusal("render " + kPath + " " + kPath + out),
             "flythrough: " + kPath + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
-  EXPECT_EQ(refusal("sample " + kScene), "flythrough: " + kScene + ": file: expected a camera path file, found a glTF scene");
+  EXPECT_EQ(refusal("sample " + kScene),
+            "flythrough: " + kScene + ": file: expected a camera path file, found a glTF scene");
   EXPECT_EQ(refusal("path orbit " + kPath),
             "flythrough: " + kPath + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
   const auto bin = write_temp("scene.bin", std::string("\x01\x02\xff junk", 8));
-  EXPECT_EQ(refusal("render " + bin.string() + out), "flythrough: " + bin.string() +
-                                                         ": file: expected a glTF scene (.gltf or .glb) or a camera path "
-                                                         "file, found a binary file that is not GLB");
-  EXPECT_EQ(refusal("render /nonexistent/X.glb" + out), "flythrough: /nonexistent/X.glb: file: cannot open: no such file");
+  EXPECT_EQ(refusal("render " + bin.string() + out),
+            "flythrough: " + bin.string() +
+                ": file: expected a glTF scene (.gltf or .glb) or a camera path "
+                "file, found a binary file that is not GLB");
+  EXPECT_EQ(refusal("render /nonexistent/X.glb" + out),
+            "flythrough: /nonexistent/X.glb: file: cannot open: no such file");
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_kinds_unused"));
 }
 
 // A name with a newline stays on one line (\u000a), for scene and compare inputs alike.
 TEST(Messages, FileNamesWithNewlinesStayOnOneLine) {
-  EXPECT_EQ(refusal("render \"$(printf 'a\\nb.glb')\" -o /nonexistent/out"), "flythrough: a\\u000ab.glb: file: cannot open: no such file");
-  EXPECT_EQ(refusal("compare \"$(printf 'a\\nb.png')\" x.png"), "flythrough: a\\u000ab.png: file: cannot open: No such file or directory");
+  EXPECT_EQ(refusal("render \"$(printf 'a\\nb.glb')\" -o /nonexistent/out"),
+            "flythrough: a\\u000ab.glb: file: cannot open: no such file");
+  EXPECT_EQ(refusal("compare \"$(printf 'a\\nb.png')\" x.png"),
+            "flythrough: a\\u000ab.png: file: cannot open: No such file or directory");
 }
 
 TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
   const std::string out = " -o " + (fs::temp_directory_path() / "ft_numbers_unused").string();
-  struct Case { std::string args, message; };  // message: what follows "flythrough: "
+  struct Case {
+    std::string args, message;
+  };  // message: what follows "flythrough: "
   const std::vector<Case> cases = {
       {"render --fps 0" + out, "--fps: must be a finite number > 0, got \"0\""},
       {"render --fps nan" + out, "--fps: must be a finite number > 0, got \"nan\""},
@@ -86,17 +98,20 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
       {"view --shadows 1", "--shadows: 1 not in {on,off}"},
       {"render --point-shadows yes" + out, "--point-shadows: yes not in {on,off}"},
       {"view --point-shadows 0", "--point-shadows: 0 not in {on,off}"},
-      {"render --environment-rotation nan" + out, "--environment-rotation: must be a number in -36000..36000, got \"nan\""},
+      {"render --environment-rotation nan" + out,
+       "--environment-rotation: must be a number in -36000..36000, got \"nan\""},
       {"render --environment-intensity -1" + out, "--environment-intensity: must be a finite number >= 0, got \"-1\""},
       {"view --environment-intensity inf", "--environment-intensity: must be a finite number >= 0, got \"inf\""},
       {"render --environment-sun-threshold nan" + out,
        "--environment-sun-threshold: must be a finite number >= 0, got \"nan\""},
       {"view --environment-sun-threshold -5", "--environment-sun-threshold: must be a finite number >= 0, got \"-5\""},
   };
-  for (const auto& c : cases) EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
+  for (const auto& c : cases)
+    EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
   // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".
-  EXPECT_EQ(refusal("render --background '#-1-1-1'" + out),
-            "flythrough: --background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+  EXPECT_EQ(
+      refusal("render --background '#-1-1-1'" + out),
+      "flythrough: --background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_numbers_unused"));
 }
 
@@ -117,8 +132,9 @@ TEST(Messages, BadLightingOptionsAreOneLine) {
     file << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 4 +X 4\n";
     for (int i = 0; i < 16; ++i) file << std::string("\x80\x80\x80\x81", 4);
   }
-  EXPECT_EQ(refusal("render --environment " + square.string() + out),
-            "flythrough: " + square.string() + ": an equirectangular environment is twice as wide as high, this one is 4x4");
+  EXPECT_EQ(
+      refusal("render --environment " + square.string() + out),
+      "flythrough: " + square.string() + ": an equirectangular environment is twice as wide as high, this one is 4x4");
   fs::remove(square);
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_lighting_unused"));
 }

@@ -36,10 +36,10 @@ TEST(OptionSet, RenderAndViewDeclareTheSharedOptionsOnce) {
   const std::string render = run_flythrough("render --help").out, view = run_flythrough("view --help").out;
   // Same option, same help: one declaration (a window's --background has no transparent, its
   // --shadows a key, its --quiet no progress to hide).
-  for (const char* option : {"--size", "--samples", "--fps", "--scene", "--variant", "--animation", "--camera",
-                             "--arc-length", "--exposure", "--point-shadows", "--environment", "--environment-rotation",
-                             "--environment-intensity", "--environment-sun-threshold", "--tone-map",
-                             "--allow-outside-links"}) {
+  for (const char* option :
+       {"--size", "--samples", "--fps", "--scene", "--variant", "--animation", "--camera", "--arc-length", "--exposure",
+        "--point-shadows", "--environment", "--environment-rotation", "--environment-intensity",
+        "--environment-sun-threshold", "--tone-map", "--allow-outside-links"}) {
     const std::string line = help_line(render, option);
     EXPECT_FALSE(line.empty()) << option << " missing from render --help";
     EXPECT_EQ(line, help_line(view, option)) << option;
@@ -77,7 +77,8 @@ TEST(OptionSet, ViewTakesTheSceneCameraAsRenderDoes) {
 
 TEST(OptionSet, PathFromGltfTakesTheCameraAsRenderDoes) {
   // gltf:NAME as on render, and the bare NAME of earlier versions, name the same camera.
-  const std::string expected = "flythrough: " + kStatic + ": --camera Nope: no camera node or camera is named \"Nope\"\n";
+  const std::string expected =
+      "flythrough: " + kStatic + ": --camera Nope: no camera node or camera is named \"Nope\"\n";
   EXPECT_EQ(refusal("path from-gltf " + kStatic + " --camera gltf:Nope"), expected);
   EXPECT_EQ(refusal("path from-gltf " + kStatic + " --camera Nope"), expected);
 }

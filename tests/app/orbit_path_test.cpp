@@ -26,7 +26,8 @@ struct Framing {
 
 std::vector<FramingPoint> corners(dvec3 lo, dvec3 hi) {
   std::vector<FramingPoint> points;
-  for (int i = 0; i < 8; ++i) points.push_back({dvec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z), dvec3(0)});
+  for (int i = 0; i < 8; ++i)
+    points.push_back({dvec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z), dvec3(0)});
   return points;
 }
 

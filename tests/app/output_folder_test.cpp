@@ -33,22 +33,25 @@ void touch(const fs::path& file, const std::string& text = "x") { std::ofstream(
 TEST(OutputFolder, StaleFramesAreNamedAndCleanRemovesOnlyThem) {
   const fs::path dir = fresh_dir("stale");
   // Frames 40-42 and 50 of an earlier, longer render; the default path at 1 fps has 31 (0-30).
-  for (const char* name : {"frame_00040.png", "frame_00041.png", "frame_00042.png", "frame_00050.png"}) touch(dir / name);
+  for (const char* name : {"frame_00040.png", "frame_00041.png", "frame_00042.png", "frame_00050.png"})
+    touch(dir / name);
   // Not ours: another digit count, an extension render never writes (.jpg and .exr are ours now:
   // --format), another prefix, a notes file.
   for (const char* name : {"frame_0041.png", "frame_00041.tif", "xframe_00041.png", "notes.txt"}) touch(dir / name);
   const auto warned = run_flythrough("render -o " + dir.string() + kSmall + " --frames 0");
   ASSERT_EQ(warned.exit_code, 0) << warned.err;
-  EXPECT_NE(warned.err.find("flythrough: warning: " + dir.string() +
-                            ": frames 40-42, 50 are left from an earlier render (this path has 31 frames; --clean removes them)"),
+  EXPECT_NE(warned.err.find(
+                "flythrough: warning: " + dir.string() +
+                ": frames 40-42, 50 are left from an earlier render (this path has 31 frames; --clean removes them)"),
             std::string::npos)
       << warned.err;
   EXPECT_TRUE(fs::exists(dir / "frame_00040.png")) << "without --clean nothing is removed";
   const auto cleaned = run_flythrough("render -o " + dir.string() + kSmall + " --frames 0 --clean");
   ASSERT_EQ(cleaned.exit_code, 0) << cleaned.err;
   EXPECT_NE(cleaned.err.find("removed 4 frames left from an earlier render"), std::string::npos) << cleaned.err;
-  EXPECT_EQ(files_in(dir), (std::vector<std::string>{"cameras.json", "frame_00000.png", "frame_00041.tif", "frame_0041.png",
-                                                     "notes.txt", "sequence.json", "xframe_00041.png"}));
+  EXPECT_EQ(files_in(dir),
+            (std::vector<std::string>{"cameras.json", "frame_00000.png", "frame_00041.tif", "frame_0041.png",
+                                      "notes.txt", "sequence.json", "xframe_00041.png"}));
   fs::remove_all(dir);
 }
 
@@ -94,7 +97,8 @@ TEST(OutputFolder, CompareDiffReplacesOnlyARegularFile) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const auto r = run_flythrough("compare " + frame + " " + frame + " --diff " + fifo);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "flythrough: " + fifo + ": file: cannot write: a FIFO is in the way (only a regular file is replaced)\n");
+  EXPECT_EQ(r.err,
+            "flythrough: " + fifo + ": file: cannot write: a FIFO is in the way (only a regular file is replaced)\n");
   EXPECT_TRUE(fs::is_fifo(fifo));
   const auto input = run_flythrough("compare " + fifo + " " + frame);
   EXPECT_EQ(input.err, "flythrough: " + fifo + ": file: is a FIFO, expected a regular PNG file\n") << "must not block";

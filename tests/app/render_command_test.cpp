@@ -78,7 +78,9 @@ TEST(RenderCommand, BadArgumentsAndInputsExit2BeforeRendering) {
   const fs::path dir = fresh_dir("bad");
   const auto file = write_temp("not_a_dir", "x");
   const auto bad_scene = write_temp("bad.glb", "glTF this is not a glb");
-  struct Case { std::string args, expect; };
+  struct Case {
+    std::string args, expect;
+  };
   const std::vector<Case> cases = {
       {"render -o " + dir.string() + " --frames 5-2", "start is after end"},
       {"render -o " + dir.string() + " --frames x", "--frames"},
@@ -105,7 +107,8 @@ TEST(RenderCommand, InterruptKeepsCompleteFramesAndResumeMatchesAFullRun) {
   // SIGINT once the third frame exists; the run must stop with 130, leaving only whole frames.
   const std::string script = "bash -c '" + std::string(FLYTHROUGH_EXE) + " render -o " + cut.string() + kSmall +
                              " --frames 0-15 --threads 1 & pid=$!; for i in $(seq 600); do [ -e " +
-                             (cut / "frame_00002.png").string() + " ] && break; sleep 0.05; done; kill -INT $pid; wait $pid; exit $?'";
+                             (cut / "frame_00002.png").string() +
+                             " ] && break; sleep 0.05; done; kill -INT $pid; wait $pid; exit $?'";
   const int status = std::system(script.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   const int code = WEXITSTATUS(status);
@@ -120,7 +123,8 @@ TEST(RenderCommand, InterruptKeepsCompleteFramesAndResumeMatchesAFullRun) {
   if (code == 130) {
     // Fewer than the 16 frames (cameras.json and sequence.json are written before any frame).
     const auto names = files_in(cut);
-    EXPECT_LT(std::count_if(names.begin(), names.end(), [](const std::string& n) { return n.rfind("frame_", 0) == 0; }), 16);
+    EXPECT_LT(std::count_if(names.begin(), names.end(), [](const std::string& n) { return n.rfind("frame_", 0) == 0; }),
+              16);
   }
   ASSERT_EQ(run_flythrough("render -o " + cut.string() + kSmall + " --frames 0-15 --skip-existing").exit_code, 0);
   EXPECT_EQ(files_in(full), files_in(cut));

@@ -29,18 +29,22 @@ TEST(CheckArguments, SizeBackgroundAndInputs) {
 
 TEST(CheckArguments, MessagesInOrder) {
   EXPECT_EQ(problem({{}, "0x5", "nope", false}), "--size: expected WIDTHxHEIGHT with 1..16384 each, got \"0x5\"");
-  EXPECT_EQ(problem({{}, "8x8", "nope", false}),
-            "--background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
-  EXPECT_EQ(problem({{}, "8x8", "nope", true}),
-            "--background: expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
-  EXPECT_EQ(problem({{}, "8x8", "transparent", true}),
-            "--background: expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1 (a window shows no "
-            "transparency; render has --background transparent), got \"transparent\"");
+  EXPECT_EQ(
+      problem({{}, "8x8", "nope", false}),
+      "--background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
+  EXPECT_EQ(
+      problem({{}, "8x8", "nope", true}),
+      "--background: expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
+  EXPECT_EQ(
+      problem({{}, "8x8", "transparent", true}),
+      "--background: expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1 (a window shows no "
+      "transparency; render has --background transparent), got \"transparent\"");
   EXPECT_EQ(problem({{}, "8x8", "transparent", false}), "(accepted)");
   // Which input is which is checked from the content when loading (InputKinds below), not by name.
   EXPECT_EQ(problem({{"p.json", "s.glb"}, "8x8", "grey", false}), "(accepted)");
-  EXPECT_EQ(problem({{}, "8x8", "#-1-1-1", false}),
-            "--background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+  EXPECT_EQ(
+      problem({{}, "8x8", "#-1-1-1", false}),
+      "--background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
   EXPECT_EQ(problem({{}, "8x8", "nan,0,0", false}).substr(0, 13), "--background:");
   EXPECT_EQ(problem({{"a", "b", "c"}, "8x8", "grey", false}),
             "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]");
@@ -90,8 +94,10 @@ TEST(LoadInputs, InputKindsFromContent) {
             path + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
   EXPECT_EQ(message(load_inputs({scene, scene}, {-1, std::nullopt, true})),
             scene + ": file: expected a camera path file, found a glTF scene");
-  EXPECT_EQ(message(load_inputs({readme, ""}, {-1, std::nullopt, true})),
-            readme + ": file: expected a glTF scene (.gltf or .glb) or a camera path file, found a text file that is not JSON");
+  EXPECT_EQ(
+      message(load_inputs({readme, ""}, {-1, std::nullopt, true})),
+      readme +
+          ": file: expected a glTF scene (.gltf or .glb) or a camera path file, found a text file that is not JSON");
   // A lone path file named like a scene is still the path, for the default scene.
   const auto lone = load_inputs({path, ""}, {-1, std::nullopt, true});
   ASSERT_TRUE(lone) << lone.error().message();

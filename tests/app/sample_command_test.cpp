@@ -18,7 +18,10 @@ std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> parts;
   std::string part;
   for (char c : line) {
-    if (c == sep) { parts.push_back(part); part.clear(); } else part += c;
+    if (c == sep) {
+      parts.push_back(part);
+      part.clear();
+    } else part += c;
   }
   parts.push_back(part);
   return parts;
@@ -50,9 +53,9 @@ TEST(SampleCommand, NumbersReadBackExactly) {
   const auto lines = split(r.out, '\n');
   const auto last = split(lines[4], ',');
   ASSERT_EQ(last.size(), 14u) << lines[4];
-  EXPECT_EQ(last[1], "2");    // time = duration
-  EXPECT_EQ(last[3], "2");    // param at the end of two segments
-  EXPECT_EQ(last[4], "10");   // the end knot, exactly
+  EXPECT_EQ(last[1], "2");   // time = duration
+  EXPECT_EQ(last[3], "2");   // param at the end of two segments
+  EXPECT_EQ(last[4], "10");  // the end knot, exactly
   EXPECT_EQ(last[6], "10");
   double s = 0;
   std::from_chars(last[2].data(), last[2].data() + last[2].size(), s);

@@ -59,15 +59,18 @@ TEST(Sequence, DamagedRecordsNameTheKey) {
     s.replace(s.find(from), from.size(), to);
     return s;
   };
-  const auto missing = read_sequence_json(write_temp("seq_missing.json", replace(text, "\"grid_frames\"", "\"grid\"")).string());
+  const auto missing =
+      read_sequence_json(write_temp("seq_missing.json", replace(text, "\"grid_frames\"", "\"grid\"")).string());
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().where, "/grid_frames");
-  const auto typed = read_sequence_json(write_temp("seq_type.json", replace(text, "\"w\": 320", "\"w\": \"320\"")).string());
+  const auto typed =
+      read_sequence_json(write_temp("seq_type.json", replace(text, "\"w\": 320", "\"w\": \"320\"")).string());
   ASSERT_FALSE(typed);
   EXPECT_EQ(typed.error().where, "/w");
   EXPECT_FALSE(read_sequence_json(write_temp("seq_syntax.json", "{").string()));
   EXPECT_FALSE(read_sequence_json((fs::path(testing::TempDir()) / "no-such-sequence.json").string()));
-  const auto version = read_sequence_json(write_temp("seq_v2.json", replace(text, "\"flythrough_sequence\": 1", "\"flythrough_sequence\": 2")).string());
+  const auto version = read_sequence_json(
+      write_temp("seq_v2.json", replace(text, "\"flythrough_sequence\": 1", "\"flythrough_sequence\": 2")).string());
   ASSERT_FALSE(version);
   EXPECT_EQ(version.error().where, "/flythrough_sequence");
 }

@@ -22,8 +22,8 @@ fs::path quad_with_variants() {
 
 TEST(VariantOption, AKnownVariantRenders) {
   const fs::path scene = quad_with_variants(), out = fresh_dir("ft_variant", "known");
-  const CommandResult r =
-      run_flythrough("render " + scene.string() + " -o " + out.string() + " --size 32x18 --frames 0 --variant shiny --quiet");
+  const CommandResult r = run_flythrough("render " + scene.string() + " -o " + out.string() +
+                                         " --size 32x18 --frames 0 --variant shiny --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out / "frame_00000.png"));
   fs::remove_all(out);

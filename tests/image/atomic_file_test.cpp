@@ -60,7 +60,7 @@ TEST(AtomicFile, NonexistentFolderFailsNamingThePath) {
   const std::string path = dir.file("no_such_folder/frame_00000.png");
   const Status status = write_png(path, test::noisy_gradient(8, 8, 3, 1));
   EXPECT_EQ(test::error_text(status), path + ": file: cannot write: cannot create temporary file " +
-                              temporary_path_for(path) + ": No such file or directory");
+                                          temporary_path_for(path) + ": No such file or directory");
   EXPECT_TRUE(test::list_folder(dir.path()).empty());
 }
 
@@ -115,7 +115,8 @@ TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
   const std::string slash = dir.file("out/");
   EXPECT_EQ(test::error_text(write_file_atomically(slash, std::string_view("x"))),
             slash + ": file: cannot write: the path names a folder, not a file");
-  EXPECT_EQ(test::error_text(write_file_atomically("", std::string_view("x"))), "cannot write a file with an empty path");
+  EXPECT_EQ(test::error_text(write_file_atomically("", std::string_view("x"))),
+            "cannot write a file with an empty path");
 }
 
 // The CLI prints "flythrough: " + message(): the whole line sits in what, so it prints unchanged
@@ -180,13 +181,12 @@ TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFil
   // One line per write; the temporaries' pid/tid are the child's, so those lines are matched up to
   // them and from the reason on.
   std::vector<std::string> lines;
-  for (std::istringstream in(report); std::getline(in, lines.emplace_back());) {
-  }
+  for (std::istringstream in(report); std::getline(in, lines.emplace_back());) {}
   lines.pop_back();
   ASSERT_EQ(lines.size(), 4u) << report;
   EXPECT_EQ(lines[0], "before:");
-  const auto expect_too_large = [&](const std::string& line, const std::string& label,
-                                    const std::string& path, const std::string& temp_name) {
+  const auto expect_too_large = [&](const std::string& line, const std::string& label, const std::string& path,
+                                    const std::string& temp_name) {
     const std::string start = label + ":" + path + ": file: cannot write: writing " + (dir.path() / temp_name).string();
     EXPECT_TRUE(test::starts_with_text(line, start)) << line;
     EXPECT_TRUE(test::ends_with_text(line, ": File too large")) << line;
@@ -195,8 +195,7 @@ TEST(AtomicFile, FileSizeLimitFailsTheWriteLeavesNoPartialFileAndKeepsEarlierFil
   EXPECT_EQ(lines[2], "after:") << "a failed write must not break the next one";
   expect_too_large(lines[3], "json", json, ".cameras.json.tmp-");
 
-  EXPECT_EQ(test::list_folder(dir.path()),
-            (std::set<std::string>{"frame_00000.png", "frame_00002.png"}));
+  EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"frame_00000.png", "frame_00002.png"}));
   for (const std::string& path : {before, after}) {
     const Result<Image> r = read_png(path);
     ASSERT_TRUE(r.has_value()) << r.error().message();

@@ -56,7 +56,8 @@ std::map<std::string, ExrChannel> read_exr_channels(const std::string& path, int
 TEST(Exr, DepthIsOneFloatChannelNamedZReadBackExactly) {
   const fs::path dir = temp_dir("depth");
   FloatImage depth = make_float_image(7, 5, 1);
-  for (std::size_t i = 0; i < depth.pixels.size(); ++i) depth.pixels[i] = i == 3 ? 0.0f : 1.0f / 3.0f + float(i) * 1234.5678f;
+  for (std::size_t i = 0; i < depth.pixels.size(); ++i)
+    depth.pixels[i] = i == 3 ? 0.0f : 1.0f / 3.0f + float(i) * 1234.5678f;
   ASSERT_TRUE(write_exr((dir / "d.exr").string(), depth, {"Z"}, ExrPixel::Float));
   int w = 0, h = 0;
   const auto channels = read_exr_channels((dir / "d.exr").string(), w, h);

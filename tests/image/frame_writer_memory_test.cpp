@@ -30,8 +30,7 @@ void* counted_new(size_t size) {
   *static_cast<size_t*>(block) = size;
   if (size == kFrameBytes) {
     const int now = ++live_frames;
-    for (int peak = peak_frames.load(); now > peak && !peak_frames.compare_exchange_weak(peak, now);) {
-    }
+    for (int peak = peak_frames.load(); now > peak && !peak_frames.compare_exchange_weak(peak, now);) {}
   }
   return static_cast<char*>(block) + kHeader;
 }

@@ -81,13 +81,15 @@ TEST(FrameWriter, FirstFailureStopsLaterSubmitsAndIsWhatFinishReturns) {
 
   Image next = frame_content(2);
   const Status refused = writer.submit(dir.file(frame_name(2)), std::move(next));
-  EXPECT_TRUE(test::starts_with_text(test::error_text(refused), "frame " + dir.file(frame_name(2)) +
-                                              " not written: an earlier frame failed: " + bad + ": file: cannot write"))
+  EXPECT_TRUE(test::starts_with_text(
+      test::error_text(refused),
+      "frame " + dir.file(frame_name(2)) + " not written: an earlier frame failed: " + bad + ": file: cannot write"))
       << test::error_text(refused);
   EXPECT_FALSE(next.pixels.empty()) << "a refused frame stays with the caller";
 
   const Status done = writer.finish();
-  EXPECT_TRUE(test::starts_with_text(test::error_text(done), bad + ": file: cannot write: cannot create temporary file "))
+  EXPECT_TRUE(
+      test::starts_with_text(test::error_text(done), bad + ": file: cannot write: cannot create temporary file "))
       << test::error_text(done);
   EXPECT_NE(test::error_text(done).find("No such file or directory"), std::string::npos) << test::error_text(done);
   EXPECT_EQ(test::error_text(writer.finish()), test::error_text(done)) << "finish() is idempotent";
@@ -140,16 +142,15 @@ TEST(FrameWriter, FileSizeLimitFailsTheRenderCleanly) {
     }
     const Status done = writer.finish();
     const FrameWriterCounts c = writer.counts();
-    return test::error_text(done) + "\nrefused " + std::to_string(refused) + " submitted " + std::to_string(c.submitted) +
-           " written " + std::to_string(c.written) + " failed " + std::to_string(c.failed) + " dropped " +
-           std::to_string(c.dropped);
+    return test::error_text(done) + "\nrefused " + std::to_string(refused) + " submitted " +
+           std::to_string(c.submitted) + " written " + std::to_string(c.written) + " failed " +
+           std::to_string(c.failed) + " dropped " + std::to_string(c.dropped);
   });
   const std::string big = dir.file(frame_name(big_index));
   EXPECT_TRUE(test::starts_with_text(report, big + ": file: cannot write: writing ")) << report;
   // Frames before the large one left the FIFO queue before it, so they are all written; the 27
   // after it (submitted once the failure was recorded) are refused.
-  EXPECT_NE(report.find(": File too large\nrefused 27 submitted 13 written 12 failed 1 dropped 0"),
-            std::string::npos)
+  EXPECT_NE(report.find(": File too large\nrefused 27 submitted 13 written 12 failed 1 dropped 0"), std::string::npos)
       << report;
 
   std::set<std::string> expected_names;

@@ -19,9 +19,7 @@ fs::path temp_file(const std::string& name) {
   return fs::temp_directory_path() / ("ft_float_" + std::to_string(::getpid()) + "_" + name);
 }
 
-void write_bytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+void write_bytes(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 // A 4x2 flat (not run-length encoded) RGBE file: every pixel (R, G, B, E) = (128, 64, 32, 129),
 // i.e. (128 / 256) * 2^(129 - 128) = 1.0, 0.5, 0.25 (stb_image adds no half-unit offset).

@@ -83,8 +83,7 @@ inline std::vector<ChunkView> list_chunks(const Bytes& png) {
 inline Bytes idat_stream(const Bytes& png) {
   Bytes stream;
   for (const ChunkView& c : list_chunks(png))
-    if (c.type == "IDAT")
-      stream.insert(stream.end(), png.begin() + c.data_at, png.begin() + c.data_at + c.length);
+    if (c.type == "IDAT") stream.insert(stream.end(), png.begin() + c.data_at, png.begin() + c.data_at + c.length);
   return stream;
 }
 
@@ -93,8 +92,7 @@ inline Bytes inflate_idat(const Bytes& png, size_t expected_size) {
   const Bytes stream = idat_stream(png);
   Bytes raw(expected_size);
   uLongf raw_size = static_cast<uLongf>(raw.size());
-  if (uncompress(raw.data(), &raw_size, stream.data(), static_cast<uLong>(stream.size())) != Z_OK)
-    return {};
+  if (uncompress(raw.data(), &raw_size, stream.data(), static_cast<uLong>(stream.size())) != Z_OK) return {};
   raw.resize(raw_size);
   return raw;
 }

@@ -15,8 +15,8 @@
 namespace flythrough {
 namespace {
 
-using test::Bytes;
 using test::build_png;
+using test::Bytes;
 using test::png_chunk;
 using test::PngSpec;
 
@@ -28,8 +28,8 @@ void expect_same_image(const Image& actual, const Image& expected, const std::st
   ASSERT_EQ(actual.pixels.size(), expected.pixels.size()) << what;
   for (size_t i = 0; i < actual.pixels.size(); ++i)
     ASSERT_EQ(int{actual.pixels[i]}, int{expected.pixels[i]})
-        << what << ": first difference at byte " << i << " (pixel " << i / expected.channels
-        << ", channel " << i % expected.channels << ")";
+        << what << ": first difference at byte " << i << " (pixel " << i / expected.channels << ", channel "
+        << i % expected.channels << ")";
 }
 
 Image image_from(int width, int height, int channels, std::vector<uint8_t> pixels) {
@@ -51,7 +51,7 @@ const char* filter_name(PngFilter f) {
 }
 
 TEST(PngRoundTrip, EveryLevelFilterStrategySizeAndChannelCountDecodesToTheSamePixels) {
-  const PngFilter filters[] = {PngFilter::None, PngFilter::Sub,   PngFilter::Up,
+  const PngFilter filters[] = {PngFilter::None,    PngFilter::Sub,   PngFilter::Up,
                                PngFilter::Average, PngFilter::Paeth, PngFilter::Adaptive};
   const std::tuple<int, int> sizes[] = {{1, 1}, {7, 3}, {64, 33}, {1, 50}};
   for (int channels : {3, 4})
@@ -59,17 +59,16 @@ TEST(PngRoundTrip, EveryLevelFilterStrategySizeAndChannelCountDecodesToTheSamePi
       for (int level : {0, 1, 6, 9})
         for (PngFilter filter : filters)
           for (PngStrategy strategy : {PngStrategy::Default, PngStrategy::Rle, PngStrategy::HuffmanOnly}) {
-          const Image image = test::noisy_gradient(width, height, channels, 17u + width * height);
-          const std::string what = std::to_string(width) + "x" + std::to_string(height) + "x" +
-                                   std::to_string(channels) + " level " + std::to_string(level) +
-                                   " filter " + filter_name(filter) + " strategy " +
-                                   std::to_string(static_cast<int>(strategy));
-          const Result<std::vector<uint8_t>> encoded = encode_png(image, {level, filter, strategy});
-          ASSERT_TRUE(encoded.has_value()) << what << ": " << encoded.error().message();
-          const Result<Image> decoded = decode_png(*encoded, "memory");
-          ASSERT_TRUE(decoded.has_value()) << what << ": " << decoded.error().message();
-          expect_same_image(*decoded, image, what);
-        }
+            const Image image = test::noisy_gradient(width, height, channels, 17u + width * height);
+            const std::string what = std::to_string(width) + "x" + std::to_string(height) + "x" +
+                                     std::to_string(channels) + " level " + std::to_string(level) + " filter " +
+                                     filter_name(filter) + " strategy " + std::to_string(static_cast<int>(strategy));
+            const Result<std::vector<uint8_t>> encoded = encode_png(image, {level, filter, strategy});
+            ASSERT_TRUE(encoded.has_value()) << what << ": " << encoded.error().message();
+            const Result<Image> decoded = decode_png(*encoded, "memory");
+            ASSERT_TRUE(decoded.has_value()) << what << ": " << decoded.error().message();
+            expect_same_image(*decoded, image, what);
+          }
 }
 
 TEST(PngRoundTrip, FileRoundTripForRgbAndRgbaAndOverwrite) {
@@ -107,9 +106,8 @@ TEST(PngEncode, HeaderSaysRgb8OrRgba8AndOutputIsDeterministic) {
 
 TEST(PngEncode, TheChosenFilterIsOnEveryRow) {
   // PNG filter type bytes (spec 9.2): None 0, Sub 1, Up 2, Average 3, Paeth 4.
-  const std::pair<PngFilter, int> cases[] = {{PngFilter::None, 0}, {PngFilter::Sub, 1},
-                                             {PngFilter::Up, 2},   {PngFilter::Average, 3},
-                                             {PngFilter::Paeth, 4}};
+  const std::pair<PngFilter, int> cases[] = {
+      {PngFilter::None, 0}, {PngFilter::Sub, 1}, {PngFilter::Up, 2}, {PngFilter::Average, 3}, {PngFilter::Paeth, 4}};
   const int width = 40, height = 12, channels = 3;
   const Image image = test::noisy_gradient(width, height, channels, 11);
   for (auto [filter, type_byte] : cases) {
@@ -118,8 +116,7 @@ TEST(PngEncode, TheChosenFilterIsOnEveryRow) {
     const size_t row = 1 + width * channels;
     const Bytes raw = test::inflate_idat(*encoded, row * height);
     ASSERT_EQ(raw.size(), row * height) << filter_name(filter);
-    for (int y = 0; y < height; ++y)
-      EXPECT_EQ(int{raw[y * row]}, type_byte) << filter_name(filter) << " row " << y;
+    for (int y = 0; y < height; ++y) EXPECT_EQ(int{raw[y * row]}, type_byte) << filter_name(filter) << " row " << y;
   }
 }
 
@@ -189,31 +186,36 @@ TEST(PngDecode, ConvertsEveryOtherKindToRgba8) {
   // 16-bit samples are mostly multiples of 257 (k * 257 is exactly k in 8 bits); gray16_rounding
   // has 0x12ff = 18.92 * 257 and 0x1280 = 18.43 * 257: rounding gives 19 and 18, truncation 18, 18.
   const DecodeCase cases[] = {
-      {"gray8", {2, 1, 8, 0, 0, {0, 10, 200}, {}},
+      {"gray8", {2, 1, 8, 0, 0, {0, 10, 200}, {}}, image_from(2, 1, 4, {10, 10, 10, 255, 200, 200, 200, 255})},
+      {"gray16",
+       {2, 1, 16, 0, 0, {0, 10, 10, 200, 200}, {}},  // 0x0a0a = 10 * 257
        image_from(2, 1, 4, {10, 10, 10, 255, 200, 200, 200, 255})},
-      {"gray16", {2, 1, 16, 0, 0, {0, 10, 10, 200, 200}, {}},  // 0x0a0a = 10 * 257
-       image_from(2, 1, 4, {10, 10, 10, 255, 200, 200, 200, 255})},
-      {"gray16_rounding", {2, 1, 16, 0, 0, {0, 0x12, 0xff, 0x12, 0x80}, {}},
+      {"gray16_rounding",
+       {2, 1, 16, 0, 0, {0, 0x12, 0xff, 0x12, 0x80}, {}},
        image_from(2, 1, 4, {19, 19, 19, 255, 18, 18, 18, 255})},
-      {"gray1", {8, 1, 1, 0, 0, {0, 0b10100001}, {}},
-       image_from(8, 1, 4, {255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255, 0, 0, 0, 255,
+      {"gray1",
+       {8, 1, 1, 0, 0, {0, 0b10100001}, {}},
+       image_from(8, 1, 4, {255, 255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255, 0,   0,   0,   255,
                             0,   0,   0,   255, 0, 0, 0, 255, 0,   0,   0,   255, 255, 255, 255, 255})},
       {"gray_alpha8", {1, 1, 8, 4, 0, {0, 50, 128}, {}}, image_from(1, 1, 4, {50, 50, 50, 128})},
-      {"gray8_with_key", {2, 1, 8, 0, 0, {0, 7, 8}, {png_chunk("tRNS", {0, 7})}},
+      {"gray8_with_key",
+       {2, 1, 8, 0, 0, {0, 7, 8}, {png_chunk("tRNS", {0, 7})}},
        image_from(2, 1, 4, {7, 7, 7, 0, 8, 8, 8, 255})},
       {"palette8_with_alpha",
        {3, 1, 8, 3, 0, {0, 0, 1, 2}, {plte({255, 0, 0, 0, 255, 0, 0, 0, 255}), trns({0, 128})}},
        image_from(3, 1, 4, {255, 0, 0, 0, 0, 255, 0, 128, 0, 0, 255, 255})},
-      {"palette2_opaque", {4, 1, 2, 3, 0, {0, 0b00011001}, {plte({1, 2, 3, 4, 5, 6, 7, 8, 9})}},
+      {"palette2_opaque",
+       {4, 1, 2, 3, 0, {0, 0b00011001}, {plte({1, 2, 3, 4, 5, 6, 7, 8, 9})}},
        image_from(4, 1, 4, {1, 2, 3, 255, 4, 5, 6, 255, 7, 8, 9, 255, 4, 5, 6, 255})},
-      {"rgb8_with_key", {2, 1, 8, 2, 0, {0, 1, 2, 3, 4, 5, 6}, {png_chunk("tRNS", {0, 1, 0, 2, 0, 3})}},
+      {"rgb8_with_key",
+       {2, 1, 8, 2, 0, {0, 1, 2, 3, 4, 5, 6}, {png_chunk("tRNS", {0, 1, 0, 2, 0, 3})}},
        image_from(2, 1, 4, {1, 2, 3, 0, 4, 5, 6, 255})},
       {"rgb16", {1, 1, 16, 2, 0, {0, 1, 1, 2, 2, 255, 255}, {}}, image_from(1, 1, 4, {1, 2, 255, 255})},
       {"rgba16", {1, 1, 16, 6, 0, {0, 3, 3, 4, 4, 5, 5, 6, 6}, {}}, image_from(1, 1, 4, {3, 4, 5, 6})},
-      {"rgb8_stays_rgb", {2, 1, 8, 2, 0, {0, 1, 2, 3, 4, 5, 6}, {}},
-       image_from(2, 1, 3, {1, 2, 3, 4, 5, 6})},
+      {"rgb8_stays_rgb", {2, 1, 8, 2, 0, {0, 1, 2, 3, 4, 5, 6}, {}}, image_from(2, 1, 3, {1, 2, 3, 4, 5, 6})},
       // Adam7 of a 2x2 image: pass 1 holds (0,0), pass 6 (1,0), pass 7 row 1.
-      {"rgb8_interlaced", {2, 2, 8, 2, 1, {0, 10, 11, 12, 0, 20, 21, 22, 0, 30, 31, 32, 40, 41, 42}, {}},
+      {"rgb8_interlaced",
+       {2, 2, 8, 2, 1, {0, 10, 11, 12, 0, 20, 21, 22, 0, 30, 31, 32, 40, 41, 42}, {}},
        image_from(2, 2, 3, {10, 11, 12, 20, 21, 22, 30, 31, 32, 40, 41, 42})},
   };
   for (const DecodeCase& c : cases) {
@@ -246,7 +248,8 @@ TEST(PngDecode, TruncatedFileSaysWhereItEnds) {
   const Result<Image> r = decode_png(png, "half.png");
   // "near byte" is where the read that ran out started (inside IDAT), so only its form is fixed.
   EXPECT_TRUE(test::starts_with_text(r.error().message(), "half.png: corrupt PNG near byte ")) << r.error().message();
-  EXPECT_TRUE(test::ends_with_text(r.error().message(), ": file is truncated: it ends at byte " + std::to_string(png.size())))
+  EXPECT_TRUE(
+      test::ends_with_text(r.error().message(), ": file is truncated: it ends at byte " + std::to_string(png.size())))
       << r.error().message();
 }
 
@@ -273,17 +276,20 @@ TEST(PngDecode, FlippedByteInImageDataIsACrcError) {
 
 TEST(PngDecode, BadHeaderFieldsAreNamed) {
   const Result<Image> depth = decode_png(build_png({1, 1, 3, 2, 0, {0, 1, 2, 3}, {}}), "depth.png");
-  EXPECT_NE(depth.error().message().find("depth.png: corrupt PNG near byte 33: "), std::string::npos) << depth.error().message();
+  EXPECT_NE(depth.error().message().find("depth.png: corrupt PNG near byte 33: "), std::string::npos)
+      << depth.error().message();
   EXPECT_NE(depth.error().message().find("bit depth"), std::string::npos) << depth.error().message();
   const Result<Image> zero = decode_png(build_png({0, 1, 8, 2, 0, {0}, {}}), "zero.png");
-  EXPECT_NE(zero.error().message().find("zero.png: corrupt PNG near byte 33: "), std::string::npos) << zero.error().message();
+  EXPECT_NE(zero.error().message().find("zero.png: corrupt PNG near byte 33: "), std::string::npos)
+      << zero.error().message();
   EXPECT_NE(zero.error().message().find("width is zero"), std::string::npos) << zero.error().message();
 }
 
 TEST(PngDecode, HostileDimensionsAreRefusedBeforeAllocating) {
   // Headers only: the decoder must refuse before it tries to allocate or inflate anything.
   const Result<Image> wide = decode_png(build_png({100000, 1, 8, 2, 0, {0}, {}}), "wide.png");
-  EXPECT_NE(wide.error().message().find("wide.png: corrupt PNG near byte 33: "), std::string::npos) << wide.error().message();
+  EXPECT_NE(wide.error().message().find("wide.png: corrupt PNG near byte 33: "), std::string::npos)
+      << wide.error().message();
   EXPECT_NE(wide.error().message().find("exceeds user limit"), std::string::npos) << wide.error().message();
   const Result<Image> big = decode_png(build_png({60000, 60000, 8, 6, 0, {0}, {}}), "big.png");
   EXPECT_EQ(big.error().message(), "big.png: image is 60000x60000, more than the limit of 134217728 pixels");
@@ -297,7 +303,8 @@ TEST(PngRead, FileErrorsNameThePath) {
   test::ScratchDir dir;
   const std::string missing = dir.file("missing.png");
   EXPECT_EQ(read_png(missing).error().message(), missing + ": file: cannot open: No such file or directory");
-  EXPECT_EQ(read_png(dir.path().string()).error().message(), dir.path().string() + ": file: is a folder, expected a PNG file");
+  EXPECT_EQ(read_png(dir.path().string()).error().message(),
+            dir.path().string() + ": file: is a folder, expected a PNG file");
   const std::string text = dir.file("notes.png");
   std::ofstream(text) << "hello";
   EXPECT_EQ(read_png(text).error().message(), text + ": not a PNG file (it does not start with the PNG signature)");

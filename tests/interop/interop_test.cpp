@@ -27,9 +27,15 @@ CameraKey key_looking(dvec3 position, dvec3 forward, dvec3 up, double t = 0, dou
 glm::dmat3 colmap_rotation(const dquat& q) {
   const double w = q.w, x = q.x, y = q.y, z = q.z;
   glm::dmat3 r;  // r[col][row]
-  r[0][0] = 1 - 2 * y * y - 2 * z * z; r[1][0] = 2 * x * y - 2 * w * z;     r[2][0] = 2 * z * x + 2 * w * y;
-  r[0][1] = 2 * x * y + 2 * w * z;     r[1][1] = 1 - 2 * x * x - 2 * z * z; r[2][1] = 2 * y * z - 2 * w * x;
-  r[0][2] = 2 * z * x - 2 * w * y;     r[1][2] = 2 * y * z + 2 * w * x;     r[2][2] = 1 - 2 * x * x - 2 * y * y;
+  r[0][0] = 1 - 2 * y * y - 2 * z * z;
+  r[1][0] = 2 * x * y - 2 * w * z;
+  r[2][0] = 2 * z * x + 2 * w * y;
+  r[0][1] = 2 * x * y + 2 * w * z;
+  r[1][1] = 1 - 2 * x * x - 2 * z * z;
+  r[2][1] = 2 * y * z - 2 * w * x;
+  r[0][2] = 2 * z * x - 2 * w * y;
+  r[1][2] = 2 * y * z + 2 * w * x;
+  r[2][2] = 1 - 2 * x * x - 2 * y * y;
   return r;
 }
 
@@ -67,7 +73,8 @@ TEST(Colmap, CameraOnPlusXLookingAtTheOrigin) {
 
 TEST(Colmap, ModelFilesNameTheFramesAndIntrinsics) {
   CameraTrack track;
-  track.keys = {key_looking({0, 0, 5}, {0, 0, -1}, {0, 1, 0}, 0, 90), key_looking({1, 0, 5}, {0, 0, -1}, {0, 1, 0}, 1, 90)};
+  track.keys = {key_looking({0, 0, 5}, {0, 0, -1}, {0, 1, 0}, 0, 90),
+                key_looking({1, 0, 5}, {0, 0, -1}, {0, 1, 0}, 1, 90)};
   const ColmapModel model = colmap_model(track, 640, 480);
   // fov 90: f = (h / 2) / tan(45 deg) = 240 (to rounding of tan).
   EXPECT_NE(model.cameras.find("\n1 PINHOLE 640 480 240"), std::string::npos) << model.cameras;
@@ -80,8 +87,9 @@ CameraTrack moving_track(bool varying_fov) {
   track.fps = 24;
   for (int k = 0; k < 30; ++k) {
     const double a = 0.1 * k;
-    track.keys.push_back(key_looking({4 * std::cos(a), 1 + 0.1 * k, 4 * std::sin(a)}, {-std::cos(a), -0.2, -std::sin(a)},
-                                     {0, 1, 0}, k / 24.0, varying_fov ? 50 + k : 60));
+    track.keys.push_back(key_looking({4 * std::cos(a), 1 + 0.1 * k, 4 * std::sin(a)},
+                                     {-std::cos(a), -0.2, -std::sin(a)}, {0, 1, 0}, k / 24.0,
+                                     varying_fov ? 50 + k : 60));
   }
   track.duration = track.keys.back().t;
   return track;
@@ -157,7 +165,8 @@ TEST(Nerfstudio, BakedPosesReadBackExactly) {
 TEST(Import, RefusesWhatIsNoPath) {
   CameraTrack one;
   one.keys = {key_looking({0, 0, 0}, {0, 0, -1}, {0, 1, 0})};
-  EXPECT_EQ(path_from_track(one, "a.gltf").error().message(), "a.gltf: the camera has 1 key(s); a path needs at least 2 (an animated camera)");
+  EXPECT_EQ(path_from_track(one, "a.gltf").error().message(),
+            "a.gltf: the camera has 1 key(s); a path needs at least 2 (an animated camera)");
   CameraTrack still = moving_track(false);
   still.keys[3].position = still.keys[2].position;
   EXPECT_EQ(path_from_track(still, "b.gltf").error().where, "key 3");

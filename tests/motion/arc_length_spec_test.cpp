@@ -60,10 +60,10 @@ TEST(ArcLengthSpec, OmittedValuesKeepTheDefaults) {
 
 TEST(ArcLengthSpec, DescribeIsCanonicalAndReadsBack) {
   EXPECT_EQ(describe(ArcLengthSettings{}), "adaptive-gauss:1e-13:8");
-  for (const char* text : {"chord-table:200:linear", "chord-table:200:round", "chord-table:1000000:linear",
-                           "adaptive-chord:1e-6", "adaptive-chord:0.25", "gauss:8:4", "gauss:1:1024",
-                           "gauss:8:4,inverse=newton", "adaptive-gauss:1e-13:8", "adaptive-gauss:1e-15:2",
-                           "adaptive-gauss:1:64,inverse=bisection", "adaptive-gauss:3.3e-11:8"})
+  for (const char* text :
+       {"chord-table:200:linear", "chord-table:200:round", "chord-table:1000000:linear", "adaptive-chord:1e-6",
+        "adaptive-chord:0.25", "gauss:8:4", "gauss:1:1024", "gauss:8:4,inverse=newton", "adaptive-gauss:1e-13:8",
+        "adaptive-gauss:1e-15:2", "adaptive-gauss:1:64,inverse=bisection", "adaptive-gauss:3.3e-11:8"})
     EXPECT_EQ(describe(parsed(text)), text);
   // Non-canonical spellings of the same settings come out canonical.
   EXPECT_EQ(describe(parsed("chord-table:2e2")), "chord-table:200:linear");
@@ -177,7 +177,8 @@ TEST(ArcLengthSpec, ObjectFieldsInAnyOrderWithTheMethodRequired) {
             "method: missing required key (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)");
   EXPECT_EQ(from_fields_error({{"method", 2.0}}),
             "method: expected a name, got 2 (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)");
-  EXPECT_EQ(from_fields_error({{"method", std::string("gauss")}, {"order", 8.0}, {"order", 4.0}}), "order: given twice");
+  EXPECT_EQ(from_fields_error({{"method", std::string("gauss")}, {"order", 8.0}, {"order", 4.0}}),
+            "order: given twice");
   EXPECT_EQ(from_fields_error({{"method", std::string("adaptive-chord")}, {"tolerance", std::string("1e-6")}}),
             "tolerance: must be a number from 1e-9 to 1, got \"1e-6\"");  // JSON strings are not numbers
 }

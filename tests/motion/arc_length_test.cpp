@@ -29,7 +29,8 @@ double reference_s(const MotionCurve& curve, double param) {
     const HermiteSegment& seg = curve.segment(i);
     for (int k = 0; k < 256; ++k) {
       const double a = end * k / 256, b = end * (k + 1) / 256;
-      s += integrate(rule, [&](double u) { return segment_speed(seg, u); }, a, b);
+      s += integrate(
+          rule, [&](double u) { return segment_speed(seg, u); }, a, b);
     }
   }
   return s;
@@ -48,8 +49,8 @@ std::vector<ArcLengthSettings> all_methods() {
   s.method = ArcLengthMethod::AdaptiveChord;
   s.chord_tolerance = 1e-9;
   all.push_back(s);
-  for (RootFinder finder : {RootFinder::Bisection, RootFinder::Newton, RootFinder::Secant,
-                            RootFinder::NewtonBisection}) {
+  for (RootFinder finder :
+       {RootFinder::Bisection, RootFinder::Newton, RootFinder::Secant, RootFinder::NewtonBisection}) {
     s = {};
     s.method = ArcLengthMethod::Gauss;
     s.gauss_order = 16;
@@ -68,8 +69,8 @@ std::string describe(const ArcLengthSettings& s) {
 }
 
 TEST(ArcLength, StraightSegmentIsExactForEveryMethod) {
-  const auto curve = MotionCurve::from_knots(std::vector{knot(1, 2, 3), knot(4, 6, 3)},
-                                             TangentRule::CatmullRom, false).value();
+  const auto curve =
+      MotionCurve::from_knots(std::vector{knot(1, 2, 3), knot(4, 6, 3)}, TangentRule::CatmullRom, false).value();
   for (const auto& settings : all_methods()) {
     const auto arc = make_arc_length(curve, settings);
     // A straight line with phantom-point tangents moves at constant speed 5: s = 5 u.
@@ -106,7 +107,8 @@ TEST(ArcLength, EveryMethodConvergesOnTheClosedForm) {
     // Chord tables of 20000 entries err by O(h^2) ~ 1e-9 of L; rounding by up to half an entry.
     const double tol = settings.method == ArcLengthMethod::ChordTable
                            ? (settings.lookup == TableLookup::Round ? L / 20000 : 1e-8 * L)
-                           : settings.method == ArcLengthMethod::AdaptiveChord ? 1e-7 * L : 1e-11 * L;
+                       : settings.method == ArcLengthMethod::AdaptiveChord ? 1e-7 * L
+                                                                           : 1e-11 * L;
     for (int i = 0; i <= 50; ++i) {
       const double s = L * i / 50;
       EXPECT_NEAR(perfect_square_s(3.0, arc->param_at(s)), s, tol) << describe(settings) << " s=" << s;
@@ -116,9 +118,10 @@ TEST(ArcLength, EveryMethodConvergesOnTheClosedForm) {
 
 TEST(ArcLength, AccuracySweepMeetsWhatWasAsked) {
   // kurbo-style contract test: for each requested tolerance, the error stays below it.
-  const auto curve = MotionCurve::from_knots(
-      std::vector{knot(0, 0, 0), knot(1, 3, 0), knot(5, -1, 2), knot(6, 6, 6), knot(-3, 2, 1)},
-      TangentRule::Centripetal, false).value();
+  const auto curve =
+      MotionCurve::from_knots(std::vector{knot(0, 0, 0), knot(1, 3, 0), knot(5, -1, 2), knot(6, 6, 6), knot(-3, 2, 1)},
+                              TangentRule::Centripetal, false)
+          .value();
   const double L = reference_s(curve, curve.param_end());
   for (double tol : {1e-6, 1e-9, 1e-12}) {
     ArcLengthSettings settings;
@@ -154,10 +157,11 @@ TEST(ArcLength, DefaultContractOnLongHelixAgainstBruteForce) {
 
 TEST(ArcLength, UnevenCentripetalPerFrameSpeedIsExact) {
   // The peers' 200-entry chord table is wrong by tens of percent per frame on such a curve.
-  const auto curve = MotionCurve::from_knots(
-      std::vector{knot(0, 0, 0), knot(0.1, 0, 0), knot(10, 0, 1), knot(10, 0.3, 1.1),
-                  knot(-15, 0, 20), knot(-15, 1, 21), knot(25, 0, 25)},
-      TangentRule::Centripetal, false).value();
+  const auto curve =
+      MotionCurve::from_knots(std::vector{knot(0, 0, 0), knot(0.1, 0, 0), knot(10, 0, 1), knot(10, 0.3, 1.1),
+                                          knot(-15, 0, 20), knot(-15, 1, 21), knot(25, 0, 25)},
+                              TangentRule::Centripetal, false)
+          .value();
   const auto exact = make_arc_length(curve);
   ArcLengthSettings coarse;
   coarse.method = ArcLengthMethod::ChordTable;
@@ -180,9 +184,9 @@ TEST(ArcLength, UnevenCentripetalPerFrameSpeedIsExact) {
 }
 
 TEST(ArcLength, InverseIsMonotoneAndClamped) {
-  const auto curve = MotionCurve::from_knots(
-      std::vector{knot(0, 0, 0), knot(2, 1, 0), knot(2, 1, 5), knot(0, 0, 0.5)},
-      TangentRule::Chordal, true).value();
+  const auto curve = MotionCurve::from_knots(std::vector{knot(0, 0, 0), knot(2, 1, 0), knot(2, 1, 5), knot(0, 0, 0.5)},
+                                             TangentRule::Chordal, true)
+                         .value();
   for (const auto& settings : all_methods()) {
     const auto arc = make_arc_length(curve, settings);
     double previous = -1;
@@ -234,7 +238,8 @@ TEST(ArcLength, EveryMethodTimesAStoppingLine) {
     // rounding: half an entry of the fastest part; the others as asked (1e-9) or 1e-12.
     const double tol = settings.method == ArcLengthMethod::ChordTable
                            ? (settings.lookup == TableLookup::Round ? 130.0 * 6 / 20000 : 1e-6 * 130)
-                           : settings.method == ArcLengthMethod::AdaptiveChord ? 2e-8 * 130 : 1e-10 * 130;
+                       : settings.method == ArcLengthMethod::AdaptiveChord ? 2e-8 * 130
+                                                                           : 1e-10 * 130;
     for (int i = 0; i <= 400; ++i) {
       const double s = 130.0 * i / 400 + (i == 200 ? -0.01 : 0);  // one just before the stop
       EXPECT_NEAR(stopping_s(arc->param_at(s)), s, tol) << describe(settings) << " s=" << s;

@@ -10,8 +10,8 @@ namespace flythrough {
 namespace {
 
 TEST(FrameGrid, CountsFramesLikeTheRenderer) {
-  EXPECT_EQ(frame_count(1, 30, false), 31);   // both ends
-  EXPECT_EQ(frame_count(1, 30, true), 30);    // a loop leaves out t = duration
+  EXPECT_EQ(frame_count(1, 30, false), 31);       // both ends
+  EXPECT_EQ(frame_count(1, 30, true), 30);        // a loop leaves out t = duration
   EXPECT_EQ(frame_count(10, 29.97, false), 300);  // floor(299.7) + 1
   EXPECT_EQ(frame_count(10, 29.97, true), 300);   // last frame is not on t = duration
   // 0.1 * 30 is 3.0000000000000004 and 0.7 * 30 is 20.999999999999996: the 1e-9 slack.
@@ -86,7 +86,7 @@ TEST(Fov, ConstantOrKeyedAndHeld) {
   EXPECT_EQ(CameraPath::build(spec).value().at(3).fov_deg, 45);
   spec.fov_keys = {{2, 30}, {4, 60}, {8, 50}};
   const CameraPath path = CameraPath::build(spec).value();
-  EXPECT_EQ(path.at(0).fov_deg, 30);   // held before the first key
+  EXPECT_EQ(path.at(0).fov_deg, 30);  // held before the first key
   EXPECT_EQ(path.at(4).fov_deg, 60);
   EXPECT_EQ(path.at(10).fov_deg, 50);  // held after the last
   for (int k = 0; k <= 100; ++k) {

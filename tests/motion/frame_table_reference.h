@@ -25,8 +25,12 @@ class FrameTableReference {
   // (usable() false: Orientation is follow there).
   FrameTableReference(const MotionCurve& curve, const ArcLength& arc, const OrientationSpec& spec,
                       const FrameSettings& settings = {})
-      : c_(curve), world_up_(glm::normalize(spec.up)), length_(arc.length()), mode_(spec.mode),
-        tol_(settings.parallel_tolerance), roll_(roll_curve(spec.roll)) {
+      : c_(curve),
+        world_up_(glm::normalize(spec.up)),
+        length_(arc.length()),
+        mode_(spec.mode),
+        tol_(settings.parallel_tolerance),
+        roll_(roll_curve(spec.roll)) {
     const int per = std::max(1, settings.samples_per_segment);
     for (int i = 0; i < c_.segment_count(); ++i) {
       const double s0 = arc.s_at(i), s1 = arc.s_at(i + 1);
@@ -100,9 +104,10 @@ class FrameTableReference {
     const dvec3 forward = c_.unit_tangent(param);
     if (auto frenet = frenet_up(c_, param, tol_)) {
       dvec3 up = *frenet;
-      const long ref = table_[k].valid                                          ? long(k)
-                       : (k + 1 < table_.size() && table_[k + 1].valid)         ? long(k + 1)
-                       : prev_valid_[k] >= 0 ? prev_valid_[k] : next_valid_[k];
+      const long ref = table_[k].valid                                  ? long(k)
+                       : (k + 1 < table_.size() && table_[k + 1].valid) ? long(k + 1)
+                       : prev_valid_[k] >= 0                            ? prev_valid_[k]
+                                                                        : next_valid_[k];
       if (ref >= 0 && glm::dot(up, table_[size_t(ref)].frame.up) < 0) up = -up;
       return orthonormal(forward, up);
     }

@@ -69,8 +69,8 @@ std::vector<NamedPath> table_paths() {
   // Starts straight up (world up along the tangent), then turns over.
   paths.push_back({"vertical", path_through({{0, 0, 0}, {0, 5, 0}, {0, 10, 0}, {3, 12, 0}, {3, 20, 1}})});
   // A collinear run in the middle: Catmull-Rom segments there are straight (no Frenet up).
-  paths.push_back({"straight-span", path_through({{-10, 1, 3}, {-5, 1, 0}, {0, 1, 0}, {5, 1, 0}, {10, 1, 0},
-                                                  {15, 1, 0}, {20, 4, 3}})});
+  paths.push_back({"straight-span",
+                   path_through({{-10, 1, 3}, {-5, 1, 0}, {0, 1, 0}, {5, 1, 0}, {10, 1, 0}, {15, 1, 0}, {20, 4, 3}})});
   std::vector<dvec3> wave;  // a planar S: curvature changes sign at each inflection
   for (int i = 0; i <= 12; ++i) wave.push_back({i, 0, 3 * std::sin(i * 0.9)});
   paths.push_back({"inflections", path_through(wave)});
@@ -94,8 +94,8 @@ TEST(FrameTable, TablelessFramesAreTheTablesBitForBit) {
     for (OrientationMode mode : {OrientationMode::Frenet, OrientationMode::RotationMinimizing}) {
       p.spec.orientation.mode = mode;
       for (int spacing : {1, 8, 64}) {
-        const std::string context = p.name + (mode == OrientationMode::Frenet ? " frenet" : " rmf") +
-                                    " spacing " + std::to_string(spacing);
+        const std::string context =
+            p.name + (mode == OrientationMode::Frenet ? " frenet" : " rmf") + " spacing " + std::to_string(spacing);
         EXPECT_EQ(count_differences(p.spec, spacing, context), 0) << context;
         if (mode == OrientationMode::Frenet) break;  // frenet keeps no checkpoints
       }

@@ -14,8 +14,8 @@ namespace {
 using std::numbers::pi;
 
 constexpr OrientationMode kAllModes[] = {OrientationMode::Follow, OrientationMode::Frenet,
-                                         OrientationMode::RotationMinimizing,
-                                         OrientationMode::LookAhead, OrientationMode::CenterOfInterest};
+                                         OrientationMode::RotationMinimizing, OrientationMode::LookAhead,
+                                         OrientationMode::CenterOfInterest};
 
 const char* name(OrientationMode mode) {
   switch (mode) {
@@ -59,7 +59,8 @@ TEST(Frames, OrthonormalAndFiniteOnRandomPathsInEveryMode) {
       const CameraPath path = CameraPath::build(spec).value();
       for (int k = 0; k <= 500; ++k) {
         const CameraSample c = path.at(10.0 * k / 500);
-        const std::string context = std::string(name(mode)) + " trial " + std::to_string(trial) + " k " + std::to_string(k);
+        const std::string context =
+            std::string(name(mode)) + " trial " + std::to_string(trial) + " k " + std::to_string(k);
         ASSERT_TRUE(finite(c.frame.forward) && finite(c.frame.up) && finite(c.position)) << context;
         expect_orthonormal(c.frame, context);
       }
@@ -164,9 +165,7 @@ TEST(RotationMinimizing, NoTwistAboutTheTangentOnAHelix) {
   const double L = path.length(), ds = L * 1e-5;
   for (int k = 1; k < 100; ++k) {
     const double s = L * k / 100;
-    auto frame_at_s = [&](double x) {
-      return path.orientation().frame_at(x, path.arc_length().param_at(x), 0);
-    };
+    auto frame_at_s = [&](double x) { return path.orientation().frame_at(x, path.arc_length().param_at(x), 0); };
     const CameraFrame a = frame_at_s(s - ds), b = frame_at_s(s + ds);
     // A rotation-minimizing frame's up changes only along the tangent: d(up)/ds . right = 0.
     // Finite-difference and table-step errors keep it below 1e-4 per unit length here; the
@@ -257,7 +256,8 @@ TEST(Degenerate, VerticalPathUsesPlusZThenKeepsIt) {
 
 TEST(Degenerate, TurningVerticalKeepsThePreviousUp) {
   // Level along +X, then an exact vertical segment: up there is the level part's up, projected.
-  std::vector<KnotSpec> knots{KnotSpec{{0, 0, 0}, {}, dvec3(10, 0, 0)}, KnotSpec{{10, 0, 0}, dvec3(10, 0, 0), dvec3(0, 10, 0)},
+  std::vector<KnotSpec> knots{KnotSpec{{0, 0, 0}, {}, dvec3(10, 0, 0)},
+                              KnotSpec{{10, 0, 0}, dvec3(10, 0, 0), dvec3(0, 10, 0)},
                               KnotSpec{{10, 10, 0}, dvec3(0, 10, 0), {}}};
   PathSpec spec;
   spec.duration = 10;
@@ -336,7 +336,6 @@ TEST(Frames, PureFunctionOfTime) {
     }
   }
 }
-
 
 // keyed: a closed square of knots, each with its own rotation about +Y (0, 90, 180, 270 degrees).
 PathSpec keyed_square() {

@@ -71,7 +71,7 @@ TEST(MethodComparison, ClosedFormReferenceOnBothLines) {
 TEST(MethodComparison, RoundedChordTableIsOffByUpToHalfAnEntry) {
   for (const auto& [spec, s] : {std::pair{varying_line(), &varying_s}, std::pair{stop_line(), &stop_s}}) {
     const MethodRow row = measure(spec, "chord-table:200:round");
-    const double half_entry = 0.5 * widest_entry(s);  // (a): 0.0075, at the fast end
+    const double half_entry = 0.5 * widest_entry(s);         // (a): 0.0075, at the fast end
     EXPECT_LE(row.inverse_error, half_entry * (1 + 1e-12));  // rounding picks the nearer entry end
     // 20,001 s over 200 entries: the grid comes within 1/100 of an entry of the worst point.
     EXPECT_GE(row.inverse_error, 0.98 * half_entry);
@@ -150,10 +150,18 @@ TEST(MethodComparison, DefaultListCoversTheNotes) {
   const auto methods = default_comparison_methods();
   std::vector<std::string> specs;
   for (const auto& m : methods) specs.push_back(describe(m));
-  const std::vector<std::string> expected{
-      "chord-table:200:round", "chord-table:200:linear", "chord-table:1000:linear", "adaptive-chord:1e-6",
-      "gauss:4:1", "gauss:4:4", "gauss:8:1", "gauss:8:4", "adaptive-gauss:1e-13:8,inverse=bisection",
-      "adaptive-gauss:1e-13:8,inverse=newton", "adaptive-gauss:1e-13:8,inverse=secant", "adaptive-gauss:1e-13:8"};
+  const std::vector<std::string> expected{"chord-table:200:round",
+                                          "chord-table:200:linear",
+                                          "chord-table:1000:linear",
+                                          "adaptive-chord:1e-6",
+                                          "gauss:4:1",
+                                          "gauss:4:4",
+                                          "gauss:8:1",
+                                          "gauss:8:4",
+                                          "adaptive-gauss:1e-13:8,inverse=bisection",
+                                          "adaptive-gauss:1e-13:8,inverse=newton",
+                                          "adaptive-gauss:1e-13:8,inverse=secant",
+                                          "adaptive-gauss:1e-13:8"};
   EXPECT_EQ(specs, expected);
   EXPECT_TRUE(is_default(methods.back()));
 }
@@ -191,9 +199,11 @@ TEST(MethodComparison, TextAndJson) {
   EXPECT_NE(text.find("| adaptive-gauss:1e-13:8 **(default)** | 2 |"), std::string::npos) << text;
   const std::string json = comparison_json(table);
   EXPECT_NE(json.find("\"arc_length\": {\"method\": \"chord-table\", \"samples\": 200, \"lookup\": \"round\"}"),
-            std::string::npos) << json;
+            std::string::npos)
+      << json;
   EXPECT_NE(json.find("{\"spec\": \"gauss:8:4\", \"arc_length\": {\"method\": \"gauss\", \"order\": 8, \"pieces\": 4}"),
-            std::string::npos) << json;
+            std::string::npos)
+      << json;
   EXPECT_EQ(std::count(json.begin(), json.end(), '{'), std::count(json.begin(), json.end(), '}'));
   EXPECT_EQ(json.find("nan"), std::string::npos);
 }

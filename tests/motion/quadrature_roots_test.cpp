@@ -24,7 +24,8 @@ TEST(GaussLegendre, ExactForPolynomialsUpToDegree2nMinus1) {
   for (int n = 1; n <= 20; ++n) {
     const auto& rule = gauss_legendre_rule(n);
     for (int degree = 0; degree <= 2 * n - 1; ++degree) {
-      const double got = integrate(rule, [&](double x) { return std::pow(x, degree); }, 0.0, 2.0);
+      const double got = integrate(
+          rule, [&](double x) { return std::pow(x, degree); }, 0.0, 2.0);
       const double exact = std::pow(2.0, degree + 1) / (degree + 1);
       // Exact in exact arithmetic; rounding of n terms of size up to 2^degree.
       EXPECT_NEAR(got, exact, 1e-13 * exact) << "order " << n << " degree " << degree;
@@ -50,7 +51,8 @@ struct RootCase {
 };
 
 const RootCase kRootCases[] = {
-    {"cube minus two", [](double x) { return x * x * x - 2; }, [](double x) { return 3 * x * x; }, 0, 2, std::cbrt(2.0)},
+    {"cube minus two", [](double x) { return x * x * x - 2; }, [](double x) { return 3 * x * x; }, 0, 2,
+     std::cbrt(2.0)},
     {"flat at root (cusp of s(u))", [](double x) { return std::pow(x - 0.3, 3); },
      [](double x) { return 3 * std::pow(x - 0.3, 2); }, 0, 1, 0.3},
     {"steep", [](double x) { return std::tanh(50 * (x - 0.7)); },

@@ -111,7 +111,8 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   EXPECT_EQ(a.orientation.up, b.orientation.up);
   expect_keys_eq(a.orientation.roll, b.orientation.roll, "roll");
   ASSERT_EQ(a.orientation.rotations.size(), b.orientation.rotations.size());
-  for (std::size_t i = 0; i < a.orientation.rotations.size(); ++i) EXPECT_EQ(a.orientation.rotations[i], b.orientation.rotations[i]);
+  for (std::size_t i = 0; i < a.orientation.rotations.size(); ++i)
+    EXPECT_EQ(a.orientation.rotations[i], b.orientation.rotations[i]);
   // describe() prints every field the method reads, shortest round-trip, so equal text is equal settings.
   EXPECT_EQ(describe(a.arc_length), describe(b.arc_length));
   EXPECT_EQ(is_default(a.arc_length), is_default(b.arc_length));
@@ -145,17 +146,21 @@ const BadCase kBadCases[] = {
     {"top-level-number", "(root)", "got number"},
     {"duplicate-key", "/duration", "duplicate key \"duration\""},
     {"duplicate-key-in-point", "/curve/points/1/p", "duplicate key \"p\""},
-    {"unknown-key-root", "/speed", "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)"},
+    {"unknown-key-root", "/speed",
+     "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)"},
     {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
-    {"unknown-key-timing", "/timing/speed", "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
-    {"unknown-key-orientation", "/orientation/target", "unknown key \"target\" (allowed: mode, distance, center, up, roll, rotations)"},
+    {"unknown-key-timing", "/timing/speed",
+     "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
+    {"unknown-key-orientation", "/orientation/target",
+     "unknown key \"target\" (allowed: mode, distance, center, up, roll, rotations)"},
     {"unknown-key-fov", "/fov/interp", "unknown key \"interp\" (allowed: keys)"},
     {"version-2", "/version", "unsupported version 2 (this reader supports 1)"},
     {"version-string", "/version", "expected a number, got string"},
     {"schema-not-string", "/$schema", "expected a string, got number"},
     {"environment-not-string", "/environment", "expected a string, got number"},
-    {"environment-empty", "/environment", "expected FILE.hdr, FILE.exr (relative to this file), \"studio\" or \"none\", got \"\""},
+    {"environment-empty", "/environment",
+     "expected FILE.hdr, FILE.exr (relative to this file), \"studio\" or \"none\", got \"\""},
     {"duration-missing", "/duration", "missing required key"},
     {"duration-zero", "/duration", "must be > 0, got 0"},
     {"duration-negative", "/duration", "must be > 0, got -1"},
@@ -174,7 +179,8 @@ const BadCase kBadCases[] = {
     {"fov-keys-triple", "/fov/keys/0", "expected a pair [time_s, degrees], got an array of 3 elements"},
     {"curve-missing", "/curve", "missing required key"},
     {"curve-not-object", "/curve", "expected an object, got array"},
-    {"curve-type-unknown", "/curve/type", "unknown value \"bezier\" (allowed: \"catmull-rom\", \"centripetal\", \"chordal\")"},
+    {"curve-type-unknown", "/curve/type",
+     "unknown value \"bezier\" (allowed: \"catmull-rom\", \"centripetal\", \"chordal\")"},
     {"curve-closed-not-boolean", "/curve/closed", "expected true or false, got number"},
     {"points-missing", "/curve/points", "missing required key"},
     {"points-not-array", "/curve/points", "expected an array of points, got object"},
@@ -194,7 +200,8 @@ const BadCase kBadCases[] = {
     {"points-all-equal", "/curve/points", "zero-length curve"},
     {"timing-not-object", "/timing", "expected an object, got string"},
     {"timing-mode-unknown", "/timing/mode", "unknown value \"uniform\" (allowed: \"arc-length\", \"knot-times\")"},
-    {"ease-unknown", "/timing/ease", "unknown value \"cubic\" (allowed: \"linear\", \"sine\", \"sine-line-sine\", \"parabolic\", \"velocity\")"},
+    {"ease-unknown", "/timing/ease",
+     "unknown value \"cubic\" (allowed: \"linear\", \"sine\", \"sine-line-sine\", \"parabolic\", \"velocity\")"},
     {"k1-out-of-range", "/timing/k1", "must be in (0, 1), got 0"},
     {"k2-out-of-range", "/timing/k2", "must be in (0, 1), got 1"},
     {"k1-not-less-than-k2", "/timing/k2", "must be > k1 (0.6), got 0.6"},
@@ -213,16 +220,19 @@ const BadCase kBadCases[] = {
     {"velocity-sample-not-pair", "/timing/velocity/1", "expected a pair [t, v], got number"},
     {"times-missing", "/timing/times", "missing required key"},
     {"times-wrong-count", "/timing/times", "expected 2 times (one per point), got 3"},
-    {"times-wrong-count-closed", "/timing/times", "expected 4 times (one per point, plus one for the return to the first point of a closed curve), got 3"},
+    {"times-wrong-count-closed", "/timing/times",
+     "expected 4 times (one per point, plus one for the return to the first point of a closed curve), got 3"},
     {"times-not-increasing", "/timing/times/2", "strictly increasing: got 4 after 6"},
     {"times-first-not-zero", "/timing/times/0", "first time must be exactly 0, got 1"},
     {"times-last-not-duration", "/timing/times/1", "last time must equal duration (10), got 9.5"},
     {"times-not-numbers", "/timing/times/1", "expected a number, got string"},
     {"orientation-not-object", "/orientation", "expected an object, got string"},
-    {"orientation-mode-unknown", "/orientation/mode", "unknown value \"orbit\" (allowed: \"follow\", \"frenet\", \"rotation-minimizing\", \"look-ahead\", \"center-of-interest\", \"keyed\")"},
+    {"orientation-mode-unknown", "/orientation/mode",
+     "unknown value \"orbit\" (allowed: \"follow\", \"frenet\", \"rotation-minimizing\", \"look-ahead\", \"center-of-interest\", \"keyed\")"},
     {"keyed-rotations-missing", "/orientation/rotations", "missing required key (mode \"keyed\" needs a quaternion"},
     {"keyed-rotations-count", "/orientation/rotations", "expected one rotation per knot (2), got 3"},
-    {"keyed-rotation-not-unit", "/orientation/rotations/1", "must be a unit quaternion (length 1 to 1e-6), got length 2"},
+    {"keyed-rotation-not-unit", "/orientation/rotations/1",
+     "must be a unit quaternion (length 1 to 1e-6), got length 2"},
     {"keyed-rotation-three-numbers", "/orientation/rotations/0", "expected a quaternion [x, y, z, w], got array"},
     {"center-missing", "/orientation/center", "missing required key"},
     {"center-two-numbers", "/orientation/center", "expected 3 numbers [x, y, z], got 2 elements"},
@@ -234,20 +244,25 @@ const BadCase kBadCases[] = {
     {"roll-not-increasing", "/orientation/roll/2/0", "must be strictly increasing: got 1 after 2"},
     {"roll-string-degrees", "/orientation/roll/0/1", "expected a number, got string"},
     {"arc-length-not-object", "/arc_length", "expected an object such as {\"method\": \"chord-table\""},
-    {"arc-length-method-missing", "/arc_length/method", "missing required key (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)"},
+    {"arc-length-method-missing", "/arc_length/method",
+     "missing required key (allowed: chord-table, adaptive-chord, gauss, adaptive-gauss)"},
     {"arc-length-method-unknown", "/arc_length/method", "unknown value \"simpson\" (allowed: chord-table"},
     {"arc-length-samples-zero", "/arc_length/samples", "must be a whole number from 1 to 1000000, got 0"},
     {"arc-length-samples-fraction", "/arc_length/samples", "must be a whole number from 1 to 1000000, got 200.5"},
     {"arc-length-samples-string", "/arc_length/samples", "must be a whole number from 1 to 1000000, got \"200\""},
     {"arc-length-lookup-unknown", "/arc_length/lookup", "unknown value \"cubic\" (allowed: round, linear)"},
-    {"arc-length-inverse-for-chord-table", "/arc_length/inverse", "unknown key \"inverse\" for chord-table (allowed: samples, lookup)"},
-    {"arc-length-key-of-other-method", "/arc_length/samples", "unknown key \"samples\" for adaptive-chord (allowed: tolerance)"},
+    {"arc-length-inverse-for-chord-table", "/arc_length/inverse",
+     "unknown key \"inverse\" for chord-table (allowed: samples, lookup)"},
+    {"arc-length-key-of-other-method", "/arc_length/samples",
+     "unknown key \"samples\" for adaptive-chord (allowed: tolerance)"},
     {"arc-length-chord-tolerance-too-small", "/arc_length/tolerance", "must be a number from 1e-9 to 1, got 1e-12"},
     {"arc-length-gauss-order-out-of-range", "/arc_length/order", "must be a whole number from 1 to 64, got 65"},
     {"arc-length-gauss-pieces-zero", "/arc_length/pieces", "must be a whole number from 1 to 1024, got 0"},
-    {"arc-length-adaptive-gauss-tolerance-too-small", "/arc_length/tolerance", "must be a number from 1e-15 to 1, got 1e-16"},
+    {"arc-length-adaptive-gauss-tolerance-too-small", "/arc_length/tolerance",
+     "must be a number from 1e-15 to 1, got 1e-16"},
     {"arc-length-adaptive-gauss-order-1", "/arc_length/order", "must be a whole number from 2 to 64, got 1"},
-    {"arc-length-inverse-unknown", "/arc_length/inverse", "unknown value \"regula-falsi\" (allowed: bisection, newton, secant, newton-bisection)"},
+    {"arc-length-inverse-unknown", "/arc_length/inverse",
+     "unknown value \"regula-falsi\" (allowed: bisection, newton, secant, newton-bisection)"},
     {"arc-length-value-boolean", "/arc_length/order", "expected a number or a name, got boolean"},
     {"nested-too-deep", "/curve", "nested deeper than 64 levels"},
     {"animation-not-object", "/animation", "expected an object such as {\"play\": \"all\", \"speed\": 1}, got string"},
@@ -431,8 +446,8 @@ TEST(Values, KnotTimesLastSnapsToDuration) {
   const PathSpec closed = load_ok(kGoodDir / "knot-times-closed.json").spec;
   EXPECT_EQ(closed.timing.times, (std::vector<double>{0, 2, 5.5, 9}));
   // Just outside the tolerance is an error.
-  const Error error = error_of(parse_path(
-      doc_with(R"("timing": {"mode": "knot-times", "times": [0, 9.9999999]})"), "t.json"));
+  const Error error =
+      error_of(parse_path(doc_with(R"("timing": {"mode": "knot-times", "times": [0, 9.9999999]})"), "t.json"));
   EXPECT_EQ(error.where, "/timing/times/1");
 }
 
@@ -453,9 +468,10 @@ TEST(Values, UpIsNormalized) {
 }
 
 TEST(Values, IntegersAndFloatsAreBothNumbers) {
-  const PathSpec spec = parse_ok(
-      R"({"duration": 1e1, "fps": 30.0, "curve": {"points": [[0, 0, 0], [18446744073709551615, -9223372036854775808, 0.5]]}})")
-                            .spec;
+  const PathSpec spec =
+      parse_ok(
+          R"({"duration": 1e1, "fps": 30.0, "curve": {"points": [[0, 0, 0], [18446744073709551615, -9223372036854775808, 0.5]]}})")
+          .spec;
   EXPECT_EQ(spec.duration, 10);
   EXPECT_EQ(spec.fps, 30);
   EXPECT_EQ(spec.curve.points[1].p, dvec3(18446744073709551615.0, -9223372036854775808.0, 0.5));
@@ -488,7 +504,8 @@ TEST_P(Warning, NamesIgnoredKeyAndKeepsDefault) {
 INSTANTIATE_TEST_SUITE_P(
     UnusedKeys, Warning,
     testing::Values(
-        WarningCase{"k1_with_sine", R"("timing": {"ease": "sine", "k1": 0.3})", R"(/timing/k1: not used by ease "sine" (ignored))"},
+        WarningCase{"k1_with_sine", R"("timing": {"ease": "sine", "k1": 0.3})",
+                    R"(/timing/k1: not used by ease "sine" (ignored))"},
         WarningCase{"k2_with_linear", R"("timing": {"k2": 0.3})", R"(/timing/k2: not used by ease "linear" (ignored))"},
         WarningCase{"t1_with_sine_line_sine", R"("timing": {"ease": "sine-line-sine", "t1": 0.3})",
                     R"(/timing/t1: not used by ease "sine-line-sine" (ignored))"},
@@ -498,10 +515,12 @@ INSTANTIATE_TEST_SUITE_P(
                     R"(/timing/times: not used by mode "arc-length" (ignored))"},
         WarningCase{"ease_with_knot_times", R"("timing": {"mode": "knot-times", "ease": "sine", "times": [0, 10]})",
                     R"(/timing/ease: not used by mode "knot-times" (ignored))"},
-        WarningCase{"distance_with_follow", R"("orientation": {"distance": 4})", R"(/orientation/distance: not used by mode "follow" (ignored))"},
+        WarningCase{"distance_with_follow", R"("orientation": {"distance": 4})",
+                    R"(/orientation/distance: not used by mode "follow" (ignored))"},
         WarningCase{"center_with_look_ahead", R"("orientation": {"mode": "look-ahead", "center": [1, 2, 3]})",
                     R"(/orientation/center: not used by mode "look-ahead" (ignored))"},
-        WarningCase{"distance_with_center_of_interest", R"("orientation": {"mode": "center-of-interest", "center": [0, 0, 0], "distance": 2})",
+        WarningCase{"distance_with_center_of_interest",
+                    R"("orientation": {"mode": "center-of-interest", "center": [0, 0, 0], "distance": 2})",
                     R"(/orientation/distance: not used by mode "center-of-interest" (ignored))"}),
     [](const auto& info) { return std::string(info.param.name); });
 
@@ -509,9 +528,9 @@ TEST(Warnings, EveryIgnoredKeyIsNamedInDocumentOrder) {
   const ParsedPath parsed = parse_ok(
       doc_with(R"("timing": {"mode": "knot-times", "times": [0, 10], "k1": 0.5, "velocity": [[0, 1], [1, 1]]})"),
       "w.json");
-  EXPECT_EQ(parsed.warnings, (std::vector<std::string>{
-                                 R"(w.json: /timing/k1: not used by mode "knot-times" (ignored))",
-                                 R"(w.json: /timing/velocity: not used by mode "knot-times" (ignored))"}));
+  EXPECT_EQ(parsed.warnings,
+            (std::vector<std::string>{R"(w.json: /timing/k1: not used by mode "knot-times" (ignored))",
+                                      R"(w.json: /timing/velocity: not used by mode "knot-times" (ignored))"}));
 }
 
 TEST(Warnings, IgnoredValuesAreNotRangeChecked) {
@@ -536,12 +555,15 @@ TEST(Messages, SyntaxErrorLineAndColumn) {
 TEST(Messages, KeysArePrintedSafely) {
   const Error error = error_of(parse_path(doc_with(R"("a/b~c\n\"": 1)"), "k.json"));
   EXPECT_EQ(error.where, "/a~1b~0c\\u000a\"") << "RFC 6901 escapes, control characters as \\u";
-  EXPECT_EQ(error.what, "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)");
+  EXPECT_EQ(
+      error.what,
+      "unknown key \"a/b~c\\u000a\\\"\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)");
   EXPECT_EQ(error.message().find('\n'), std::string::npos);
 }
 
 TEST(Messages, FileNameWithNewlineStaysOneLine) {
-  EXPECT_EQ(error_of(parse_path("[]", "a\nb.json")).message(), "a\\u000ab.json: (root): expected a JSON object at the top level, got array");
+  EXPECT_EQ(error_of(parse_path("[]", "a\nb.json")).message(),
+            "a\\u000ab.json: (root): expected a JSON object at the top level, got array");
 }
 
 TEST(Messages, FirstErrorInDocumentOrderOfChecks) {
@@ -561,7 +583,8 @@ TEST(Robustness, DeepNestingIsAnErrorNotACrash) {
   // Refused at 64 levels, before the missing closing brackets are reached.
   EXPECT_EQ(error_of(parse_path(std::string(depth, '['), "d.json")).what, "nested deeper than 64 levels");
   // Under a key the reader copies and checks (a point), where a recursive copy used to overflow.
-  const Error point = error_of(parse_path(R"({"duration": 10, "curve": {"points": [[0, 0, 0], )" + nested + "]}}", "d.json"));
+  const Error point =
+      error_of(parse_path(R"({"duration": 10, "curve": {"points": [[0, 0, 0], )" + nested + "]}}", "d.json"));
   EXPECT_EQ(point.where, "/curve");
   EXPECT_EQ(point.what, "nested deeper than 64 levels");
 }
@@ -572,9 +595,7 @@ TEST(Robustness, HugeIntegerLiteralOverflows) {
   EXPECT_NE(error.what.find("number overflow"), std::string::npos) << error.what;
 }
 
-TEST(Robustness, ByteOrderMarkIsAccepted) {
-  parse_ok("\xEF\xBB\xBF" + doc_with(""));
-}
+TEST(Robustness, ByteOrderMarkIsAccepted) { parse_ok("\xEF\xBB\xBF" + doc_with("")); }
 
 TEST(Robustness, InvalidUtf8IsASyntaxError) {
   const Error error = error_of(parse_path(doc_with("\"\xff\": 1"), "u.json"));
@@ -641,16 +662,14 @@ TEST(RoundTrip, HandBuiltSpecsOfEveryKind) {
     k.out = out;
     return k;
   };
-  base.curve.points = {knot({0.1, 0.2, 0.3}, {}, {}),
-                       knot({1e6, -1e-100, 3}, dvec3(1, 2, 3), dvec3(1, 2, 3)),
-                       knot({-5, 1.0 / 3.0, 2}, dvec3(0, 0, 1), {}),
-                       knot({4, 4, 4}, {}, dvec3(-1, 0.5, 1e-7))};
+  base.curve.points = {knot({0.1, 0.2, 0.3}, {}, {}), knot({1e6, -1e-100, 3}, dvec3(1, 2, 3), dvec3(1, 2, 3)),
+                       knot({-5, 1.0 / 3.0, 2}, dvec3(0, 0, 1), {}), knot({4, 4, 4}, {}, dvec3(-1, 0.5, 1e-7))};
   base.orientation.up = glm::normalize(dvec3(1, 2, 3));
   base.orientation.roll = {{0, 1.5}, {7.25, -0.1}};
 
   std::vector<PathSpec> specs;
-  for (EaseKind kind : {EaseKind::Linear, EaseKind::Sine, EaseKind::SineLineSine, EaseKind::Parabolic,
-                        EaseKind::Velocity}) {
+  for (EaseKind kind :
+       {EaseKind::Linear, EaseKind::Sine, EaseKind::SineLineSine, EaseKind::Parabolic, EaseKind::Velocity}) {
     PathSpec s = base;
     s.timing.ease.kind = kind;
     if (kind == EaseKind::SineLineSine) s.timing.ease.k1 = 0.15, s.timing.ease.k2 = 0.7;
@@ -686,9 +705,9 @@ TEST(RoundTrip, HandBuiltSpecsOfEveryKind) {
 // Every method with non-default values comes back as written; the default writes no "arc_length"
 // key at all, so files without one are written exactly as before.
 TEST(RoundTrip, ArcLengthObject) {
-  for (const char* text : {"chord-table:200:linear", "chord-table:1000:round", "adaptive-chord:1e-7",
-                           "gauss:16:4,inverse=newton", "gauss:4:1", "adaptive-gauss:1e-10:4,inverse=bisection",
-                           "adaptive-gauss:1e-13:8,inverse=secant"}) {
+  for (const char* text :
+       {"chord-table:200:linear", "chord-table:1000:round", "adaptive-chord:1e-7", "gauss:16:4,inverse=newton",
+        "gauss:4:1", "adaptive-gauss:1e-10:4,inverse=bisection", "adaptive-gauss:1e-13:8,inverse=secant"}) {
     SCOPED_TRACE(text);
     PathSpec spec = parse_ok(doc_with("")).spec;
     spec.arc_length = parse_arc_length_spec(text).value();
@@ -749,8 +768,8 @@ TEST(Contract, GoodExamplesBuildCameraPaths) {
 // Replaces one to three numbers of a good example by extreme or borderline values (fixed seed):
 // the reader must never crash, and any spec it accepts must build a camera path with finite samples.
 TEST(Contract, MutatedExamplesAreRejectedOrUsable) {
-  const char* replacements[] = {"0",    "-1",   "1e-300", "1e100", "-1e100",   "0.5",      "1e-13", "179.9999",
-                                "1e-9", "3",    "1e300",  "1e-5",  "0.999999", "-1e-300", "2",     "1e15"};
+  const char* replacements[] = {"0",    "-1", "1e-300", "1e100", "-1e100",   "0.5",     "1e-13", "179.9999",
+                                "1e-9", "3",  "1e300",  "1e-5",  "0.999999", "-1e-300", "2",     "1e15"};
   std::mt19937 rng(20240611);
   int accepted = 0;
   int trials = 0;
@@ -759,8 +778,9 @@ TEST(Contract, MutatedExamplesAreRejectedOrUsable) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::vector<std::pair<std::size_t, std::size_t>> numbers;  // (offset, length) of each number
     for (std::size_t i = 0; i < text.size();) {
-      const bool starts = std::isdigit(static_cast<unsigned char>(text[i])) ||
-                          (text[i] == '-' && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])));
+      const bool starts =
+          std::isdigit(static_cast<unsigned char>(text[i])) ||
+          (text[i] == '-' && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1])));
       if (!starts || (i > 0 && (std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.'))) {
         ++i;
         continue;
@@ -773,11 +793,13 @@ TEST(Contract, MutatedExamplesAreRejectedOrUsable) {
     ASSERT_FALSE(numbers.empty()) << file;
     for (int trial = 0; trial < 60; ++trial, ++trials) {
       std::vector<std::pair<std::size_t, std::size_t>> picked;
-      for (int k = 0, n = 1 + static_cast<int>(rng() % 3); k < n; ++k) picked.push_back(numbers[rng() % numbers.size()]);
+      for (int k = 0, n = 1 + static_cast<int>(rng() % 3); k < n; ++k)
+        picked.push_back(numbers[rng() % numbers.size()]);
       std::sort(picked.begin(), picked.end(), std::greater<>());  // replace from the back so offsets hold
       picked.erase(std::unique(picked.begin(), picked.end()), picked.end());
       std::string mutated = text;
-      for (const auto& [offset, length] : picked) mutated.replace(offset, length, replacements[rng() % std::size(replacements)]);
+      for (const auto& [offset, length] : picked)
+        mutated.replace(offset, length, replacements[rng() % std::size(replacements)]);
       const Result<ParsedPath> result = parse_path(mutated, file.filename().string());
       if (const ParsedPath* parsed = result ? &*result : nullptr) {
         ++accepted;
@@ -806,7 +828,8 @@ TEST(Docs, JsonExamplesInPathFormatParse) {
     at += open.size();
     const std::size_t end = doc.find("```", at);
     ASSERT_NE(end, std::string::npos);
-    const ParsedPath parsed = parse_ok(doc.substr(at, end - at), "docs/path-format.md example " + std::to_string(++examples));
+    const ParsedPath parsed =
+        parse_ok(doc.substr(at, end - at), "docs/path-format.md example " + std::to_string(++examples));
     EXPECT_TRUE(parsed.warnings.empty());
   }
   EXPECT_GE(examples, 2) << "the full and the minimal example";

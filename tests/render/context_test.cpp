@@ -17,15 +17,14 @@ namespace {
 using test::Rgba8;
 using test::TriangleScene;
 
-constexpr int kWidth = 64;   // not square, so a width/height swap shows
+constexpr int kWidth = 64;  // not square, so a width/height swap shows
 constexpr int kHeight = 48;
 constexpr std::array<float, 4> kTriangleColor{1.0f, 0.25f, 0.0f, 1.0f};
 // GL may convert a float color to either unorm8 neighbor of f * 255 (GL 4.5 section 2.3.5.2), so
 // flat colors are compared within 1 per channel; 0 and 1 are exact but share the same rule here.
 constexpr int kUnorm8Tolerance = 1;
 
-std::unique_ptr<GlContext> make_context(const std::string& backend,
-                                        EglPlatform platform = EglPlatform::Auto) {
+std::unique_ptr<GlContext> make_context(const std::string& backend, EglPlatform platform = EglPlatform::Auto) {
   OffscreenContextOptions options;
   options.backend = backend;
   options.egl_platform = platform;
@@ -59,13 +58,12 @@ void expect_triangle_image(const std::vector<std::uint8_t>& image, const std::st
     bool inside;
   };
   const Probe probes[] = {
-      {0.3, -0.6, true},    // lower right of the inside; its row-flipped twin (0.3, 0.6) is outside
-      {-0.6, -0.6, true},   // near the right angle
-      {-0.6, 0.3, true},    // upper left of the inside; its column-mirrored twin is outside
-      {0.3, 0.6, false},    // above the hypotenuse
-      {0.6, -0.3, false},
-      {-0.95, -0.95, false},  // left of and below the corner
-      {-0.95, 0.95, false},   // the first pixel of the first row (top left)
+      {0.3, -0.6, true},   // lower right of the inside; its row-flipped twin (0.3, 0.6) is outside
+      {-0.6, -0.6, true},  // near the right angle
+      {-0.6, 0.3, true},   // upper left of the inside; its column-mirrored twin is outside
+      {0.3, 0.6, false},   // above the hypotenuse
+      {0.6, -0.3, false},   {-0.95, -0.95, false},  // left of and below the corner
+      {-0.95, 0.95, false},                         // the first pixel of the first row (top left)
   };
   const Rgba8 inside = test::to_rgba8(color);
   const Rgba8 outside = test::to_rgba8(test::kClearColor);
@@ -97,14 +95,16 @@ TEST(OffscreenContext, MissingLibraryIsAClearError) {
   options.osmesa_library = "libflythrough-no-such-library.so";
   Result<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message().rfind("osmesa: cannot load libflythrough-no-such-library.so: ", 0), 0u) << r.error().message();
+  EXPECT_EQ(r.error().message().rfind("osmesa: cannot load libflythrough-no-such-library.so: ", 0), 0u)
+      << r.error().message();
   EXPECT_NE(r.error().message().find("(Debian package libosmesa6)"), std::string::npos) << r.error().message();
 
   options.backend = "egl";
   options.egl_library = "libflythrough-no-such-library.so";
   r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message().rfind("egl: cannot load libflythrough-no-such-library.so: ", 0), 0u) << r.error().message();
+  EXPECT_EQ(r.error().message().rfind("egl: cannot load libflythrough-no-such-library.so: ", 0), 0u)
+      << r.error().message();
   EXPECT_NE(r.error().message().find("(Debian package libegl1)"), std::string::npos) << r.error().message();
 }
 
@@ -113,7 +113,8 @@ TEST(OffscreenContext, LibraryWithoutTheApiIsAClearError) {
   options.osmesa_library = "libm.so.6";  // loads fine, exports no OSMesa functions
   Result<std::unique_ptr<GlContext>> r = create_offscreen_context(options);
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message().rfind("osmesa: libm.so.6 lacks OSMesaCreateContextAttribs", 0), 0u) << r.error().message();
+  EXPECT_EQ(r.error().message().rfind("osmesa: libm.so.6 lacks OSMesaCreateContextAttribs", 0), 0u)
+      << r.error().message();
 
   options.backend = "egl";
   options.egl_library = "libm.so.6";
@@ -143,8 +144,8 @@ TEST_P(EveryBackend, IsCoreProfile33OrNewerAndCurrent) {
   const std::string renderer = context->renderer_string();
   EXPECT_FALSE(renderer.empty());
   // Printed for the log: on Mesa without a GPU this is llvmpipe for every backend.
-  std::cout << "[ renderer ] " << context->description() << ": " << renderer << " | "
-            << context->version_string() << "\n";
+  std::cout << "[ renderer ] " << context->description() << ": " << renderer << " | " << context->version_string()
+            << "\n";
   RecordProperty("renderer", renderer);
 }
 
@@ -152,8 +153,7 @@ TEST_P(EveryBackend, DrawsTheTriangleWithAndWithoutMsaa) {
   auto context = make_context(GetParam());
   ASSERT_NE(context, nullptr);
   for (int samples : {1, 4}) {
-    expect_triangle_image(draw_triangle(*context, samples),
-                          GetParam() + " samples " + std::to_string(samples));
+    expect_triangle_image(draw_triangle(*context, samples), GetParam() + " samples " + std::to_string(samples));
   }
 }
 
@@ -165,8 +165,8 @@ TEST(OffscreenContext, EglSurfacelessAndDeviceBothDraw) {
     const char* name = platform == EglPlatform::Surfaceless ? "surfaceless" : "device";
     auto context = make_context("egl", platform);
     ASSERT_NE(context, nullptr) << name;
-    const std::string want = platform == EglPlatform::Surfaceless ? "EGL_MESA_platform_surfaceless"
-                                                                  : "EGL_EXT_platform_device";
+    const std::string want =
+        platform == EglPlatform::Surfaceless ? "EGL_MESA_platform_surfaceless" : "EGL_EXT_platform_device";
     EXPECT_NE(context->description().find(want), std::string::npos) << context->description();
     expect_triangle_image(draw_triangle(*context, 4), std::string("egl ") + name);
   }

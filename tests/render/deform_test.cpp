@@ -68,7 +68,8 @@ struct Gltf {
     const int type = a["componentType"];
     const std::size_t size = type == 5126 ? 4 : type == 5123 ? 2 : 1;
     const std::size_t stride = v.value("byteStride", 0) ? v["byteStride"].get<std::size_t>() : size * comps;
-    const unsigned char* base = buffers[v["buffer"].get<int>()].data() + v.value("byteOffset", 0) + a.value("byteOffset", 0);
+    const unsigned char* base =
+        buffers[v["buffer"].get<int>()].data() + v.value("byteOffset", 0) + a.value("byteOffset", 0);
     const bool normalized = a.value("normalized", false);
     std::vector<float> out;
     for (std::size_t e = 0; e < a["count"].get<std::size_t>(); ++e) {
@@ -76,8 +77,11 @@ struct Gltf {
         const unsigned char* p = base + e * stride + c * size;
         float f = 0;
         if (type == 5126) std::memcpy(&f, p, 4);
-        else if (type == 5123) { std::uint16_t u; std::memcpy(&u, p, 2); f = normalized ? u / 65535.0f : u; }
-        else f = normalized ? *p / 255.0f : *p;
+        else if (type == 5123) {
+          std::uint16_t u;
+          std::memcpy(&u, p, 2);
+          f = normalized ? u / 65535.0f : u;
+        } else f = normalized ? *p / 255.0f : *p;
         out.push_back(f);
       }
     }
@@ -88,7 +92,8 @@ struct Gltf {
     const json& n = doc["nodes"][node];
     if (n.contains("matrix")) return glm::make_mat4(n["matrix"].get<std::vector<float>>().data());
     glm::mat4 m(1.0f);
-    if (n.contains("translation")) m = glm::translate(m, glm::make_vec3(n["translation"].get<std::vector<float>>().data()));
+    if (n.contains("translation"))
+      m = glm::translate(m, glm::make_vec3(n["translation"].get<std::vector<float>>().data()));
     if (n.contains("rotation")) {
       const auto r = n["rotation"].get<std::vector<float>>();
       m = m * glm::mat4_cast(glm::quat(r[3], r[0], r[1], r[2]));
@@ -129,7 +134,8 @@ Triangles reference_mesh(const Gltf& g, const std::vector<glm::mat4>& world, con
   while (!g.doc["nodes"][node].contains("mesh")) ++node;
   const json& prim = g.doc["meshes"][g.doc["nodes"][node]["mesh"].get<int>()]["primitives"][p];
   Triangles t;
-  const std::vector<float> pos = prim["attributes"].contains("POSITION") ? g.read(prim["attributes"]["POSITION"], 3) : std::vector<float>{};
+  const std::vector<float> pos =
+      prim["attributes"].contains("POSITION") ? g.read(prim["attributes"]["POSITION"], 3) : std::vector<float>{};
   std::vector<glm::vec3> base(pos.size() / 3);
   for (std::size_t v = 0; v < base.size(); ++v) base[v] = glm::make_vec3(&pos[3 * v]);
   for (std::size_t k = 0; k < weights.size() && prim.contains("targets"); ++k) {
@@ -178,11 +184,15 @@ std::vector<std::uint8_t> rasterize(const Triangles& t, const View& view) {
   std::vector<std::uint8_t> mask(kSize * kSize, 0);
   for (std::size_t k = 0; k + 2 < t.indices.size(); k += 3) {
     const glm::vec2 a = s[t.indices[k]], b = s[t.indices[k + 1]], c = s[t.indices[k + 2]];
-    const auto edge = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+    const auto edge = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) {
+      return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+    };
     const float area = edge(a, b, c);
     if (area == 0) continue;
-    const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))), x1 = std::min(kSize - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
-    const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))), y1 = std::min(kSize - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+    const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x})))),
+              x1 = std::min(kSize - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
+    const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y})))),
+              y1 = std::min(kSize - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const glm::vec2 p(x + 0.5f, y + 0.5f);
@@ -279,10 +289,11 @@ void check_skin(DeformTest& test, const std::string& model, const std::vector<st
     pose.node_world = g.worlds(extra);
     const std::vector<std::uint8_t> ref = rasterize(reference_mesh(g, pose.node_world, {}, 0), view);
     const double ours = iou(test.render(scene, view, &pose), ref);
-    std::cout << model << " joint " << joint << " bent: IoU " << ours << " (the rest pose's against it: "
-              << iou(rest_ref, ref) << ")\n";
+    std::cout << model << " joint " << joint << " bent: IoU " << ours
+              << " (the rest pose's against it: " << iou(rest_ref, ref) << ")\n";
     EXPECT_GE(ours, kMinIou) << model << " joint " << joint << " bent";
-    EXPECT_LT(iou(rest_ref, ref), kMinIou) << model << ": the bend must change the silhouette for the test to mean anything";
+    EXPECT_LT(iou(rest_ref, ref), kMinIou)
+        << model << ": the bend must change the silhouette for the test to mean anything";
   }
 }
 

@@ -31,8 +31,14 @@ HdrImage make_environment(int width, const std::function<glm::vec3(glm::vec3)>& 
   return image;
 }
 
-const glm::vec3 kNormals[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1},
-                              glm::normalize(glm::vec3(1, 2, 3)), glm::normalize(glm::vec3(-2, 0.5f, 1))};
+const glm::vec3 kNormals[] = {{1, 0, 0},
+                              {-1, 0, 0},
+                              {0, 1, 0},
+                              {0, -1, 0},
+                              {0, 0, 1},
+                              {0, 0, -1},
+                              glm::normalize(glm::vec3(1, 2, 3)),
+                              glm::normalize(glm::vec3(-2, 0.5f, 1))};
 
 // The orientation: u = 0.5 + atan2(z, x) / 2pi, v = acos(y) / pi from the top row.
 // Tolerance 1e-6: float rounding of atan2 / acos.
@@ -232,13 +238,13 @@ TEST(Prefilter, RougherLevelsSpreadASpotAboutItsDirection) {
 // up-facing surface computed from the 128-wide copy is the sun's. Tolerance 0.5%: the midpoint
 // rule for the rows' solid angles. (Equal-weight 2x2 boxes gave 2.5x the irradiance here.)
 TEST(Prefilter, DownsamplingKeepsTheFluxNearAPole) {
-  const HdrImage sky = make_environment(512, [](glm::vec3 d) {
-    return glm::vec3(d.y > std::cos(1.5f * kPi / 180.0f) ? 1000.0f : 0.0f);
-  });
+  const HdrImage sky = make_environment(
+      512, [](glm::vec3 d) { return glm::vec3(d.y > std::cos(1.5f * kPi / 180.0f) ? 1000.0f : 0.0f); });
   const auto flux = [](const HdrImage& image) {
     double sum = 0.0;
     for (int y = 0; y < image.height; ++y) {
-      const double solid_angle = (2.0 * kPi / image.width) * (kPi / image.height) * std::sin(kPi * (y + 0.5) / image.height);
+      const double solid_angle =
+          (2.0 * kPi / image.width) * (kPi / image.height) * std::sin(kPi * (y + 0.5) / image.height);
       for (int x = 0; x < image.width; ++x) sum += image.rgb[(std::size_t(y) * image.width + x) * 3] * solid_angle;
     }
     return sum;

@@ -76,9 +76,8 @@ TEST_F(EnvironmentRenderTest, ConstantEnvironmentLightsAMatteQuadInClosedForm) {
 TEST_F(EnvironmentRenderTest, BackgroundShowsTheEnvironmentTurnedByTheRotation) {
   Scene scene;  // nothing to draw: only the background
   RendererOptions options;
-  options.environment = prefiltered(filled(256, [](glm::vec3 d) {
-    return glm::vec3(d.x > 0.9f ? 1.0f : 0.0f, 0.0f, 0.0f);
-  }));
+  options.environment =
+      prefiltered(filled(256, [](glm::vec3 d) { return glm::vec3(d.x > 0.9f ? 1.0f : 0.0f, 0.0f, 0.0f); }));
   options.environment_options.background = EnvironmentBackground::Environment;
   const ViewCamera toward_x{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 20.0};
   const ViewCamera toward_minus_z{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 20.0};
@@ -146,7 +145,7 @@ TEST_F(EnvironmentRenderTest, TheExtractedSunCastsAShadowAndLightsAsTheMapDid) {
   ASSERT_TRUE(with_sun.ok()) << with_sun.error;
   options.environment = prefiltered(sky(10.0f));  // the clamped map, no sun
   const Frame clamped = render_scene(*context_, scene, options, camera, 64, 64);
-  options.environment = prefiltered(sky(1e3f));   // the sun left in the maps
+  options.environment = prefiltered(sky(1e3f));  // the sun left in the maps
   const Frame kept = render_scene(*context_, scene, options, camera, 64, 64, 0, "environment_sun_kept");
   ASSERT_TRUE(clamped.ok() && kept.ok()) << clamped.error << kept.error;
   const auto channel_gap = [](Rgba8 a, Rgba8 b) {
@@ -171,7 +170,8 @@ TEST_F(EnvironmentRenderTest, ASunAtTheZenithLightsTheFloor) {
   add_draw(scene, add_primitive(scene, make_quad({3, 3}), matte),
            glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)));
   add_draw(scene, add_primitive(scene, make_cube(0.25f), matte), glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)));
-  const HdrImage sky = filled(512, [](glm::vec3 d) { return glm::vec3(d.y > std::cos(glm::radians(1.0f)) ? 3e3f : 0.1f); });
+  const HdrImage sky =
+      filled(512, [](glm::vec3 d) { return glm::vec3(d.y > std::cos(glm::radians(1.0f)) ? 3e3f : 0.1f); });
   RendererOptions options;
   options.shadows.enabled = true;
   options.environment = std::make_shared<const PrefilteredEnvironment>(

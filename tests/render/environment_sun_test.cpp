@@ -76,14 +76,13 @@ TEST(EnvironmentSun, OneTexelGivesItsExcessTimesItsSolidAngle) {
 TEST(EnvironmentSun, ADiscGivesItsCapsIrradianceDirectionAndRadius) {
   const double radius = 4.0 * kPi / 180.0, az = 30.0 * kPi / 180.0, el = 50.0 * kPi / 180.0;
   const glm::vec3 center(float(std::cos(el) * std::cos(az)), float(std::sin(el)), float(std::cos(el) * std::sin(az)));
-  HdrImage sky = sky_of(1024, [&](glm::vec3 d) {
-    return glm::vec3(glm::dot(d, center) > std::cos(radius) ? 2e3f : 1.0f);
-  });
+  HdrImage sky =
+      sky_of(1024, [&](glm::vec3 d) { return glm::vec3(glm::dot(d, center) > std::cos(radius) ? 2e3f : 1.0f); });
   const auto sun = extract_sun(sky, 10.0f);
   ASSERT_TRUE(sun.has_value());
   const double expected = (2e3 - 10.0) * 2.0 * kPi * (1.0 - std::cos(radius));
-  std::printf("disc: E %.4f (expected %.4f), %d texels, off %.3f deg, radius %.3f deg\n", sun->irradiance.x,
-              expected, sun->texels, glm::degrees(std::acos(std::min(1.0f, glm::dot(sun->direction, center)))),
+  std::printf("disc: E %.4f (expected %.4f), %d texels, off %.3f deg, radius %.3f deg\n", sun->irradiance.x, expected,
+              sun->texels, glm::degrees(std::acos(std::min(1.0f, glm::dot(sun->direction, center)))),
               glm::degrees(sun->angular_radius));
   EXPECT_NEAR(sun->irradiance.x, expected, 0.015 * expected);
   EXPECT_GT(glm::dot(sun->direction, center), std::cos(0.25 * kPi / 180.0));
@@ -99,7 +98,7 @@ TEST(EnvironmentSun, ClampedMapPlusSunKeepsTheIrradiance) {
   const glm::vec3 center = glm::normalize(glm::vec3(0.6f, 0.65f, 0.45f));
   const HdrImage original = sky_of(512, [&](glm::vec3 d) {
     return glm::dot(d, center) > std::cos(3.0 * kPi / 180.0) ? glm::vec3(3e4f, 2.8e4f, 2.5e4f)
-                                                           : glm::vec3(0.2f, 0.3f, 0.5f) * (1.2f + d.y);
+                                                             : glm::vec3(0.2f, 0.3f, 0.5f) * (1.2f + d.y);
   });
   HdrImage clamped = original;
   const auto sun = extract_sun(clamped, 10.0f);

@@ -29,8 +29,8 @@ TEST(MaterialExtensionFeatures, CoreMaterialsGetNoBits) {
 TEST(MaterialExtensionFeatures, EachExtensionOnlyWhenItCanShow) {
   const Primitive p = plain_primitive();
   Material m;
-  m.clearcoat = Clearcoat{};  // factor 0: no coat
-  m.sheen = Sheen{};          // black sheen: none
+  m.clearcoat = Clearcoat{};        // factor 0: no coat
+  m.sheen = Sheen{};                // black sheen: none
   m.transmission = Transmission{};  // factor 0, no texture: opaque
   m.volume = Volume{};
   EXPECT_EQ(material_extension_features(m, p), 0u);

@@ -137,7 +137,7 @@ TEST_F(PassOutputsTest, SphereDepthNormalsIdsAndMaskMatchTheClosedForm) {
       const double a = glm::dot(r.direction, r.direction), b = glm::dot(r.origin, r.direction);
       const double c = glm::dot(r.origin, r.origin) - 1.0, disc = b * b - a * c;
       const double rim = disc / (b * b);  // 0 on the silhouette, up to ~0.07 at the center here
-      if (rim < -0.01) {  // clearly outside the silhouette: background everywhere
+      if (rim < -0.01) {                  // clearly outside the silhouette: background everywhere
         EXPECT_EQ(id_at(f, x, y), 0.0f) << x << "," << y;
         EXPECT_EQ(depth_at(f, x, y), 0.0f) << x << "," << y;
         continue;
@@ -153,8 +153,8 @@ TEST_F(PassOutputsTest, SphereDepthNormalsIdsAndMaskMatchTheClosedForm) {
       worst_angle = std::max(worst_angle, std::acos(std::min(1.0, glm::dot(n, exact_normal) / glm::length(n))));
     }
   }
-  EXPECT_GT(inside, 300);  // the sphere covers a good part of the frame
-  EXPECT_LT(worst_depth, 1e-4);  // the bound; facets and float interpolation stay well below
+  EXPECT_GT(inside, 300);         // the sphere covers a good part of the frame
+  EXPECT_LT(worst_depth, 1e-4);   // the bound; facets and float interpolation stay well below
   EXPECT_LT(worst_length, 1e-5);  // normalized in float in the shader
   // Interpolated vertex normals on 512 x 256 facets: within a fraction of a facet's 0.0123 rad.
   EXPECT_LT(worst_angle, 0.01);

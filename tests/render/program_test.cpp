@@ -48,7 +48,8 @@ void main() {
   EXPECT_NE(program.error().message().find("colr"), std::string::npos)
       << "the driver's log names the culprit: " << program.error().message();
   // Mesa writes "0:4(10): error: ..." (source string 0, line 4, column 10).
-  EXPECT_NE(program.error().message().find(":4("), std::string::npos) << "and its line (4): " << program.error().message();
+  EXPECT_NE(program.error().message().find(":4("), std::string::npos)
+      << "and its line (4): " << program.error().message();
   EXPECT_EQ(program.error().message().find('\n'), std::string::npos) << "one line: " << program.error().message();
 }
 

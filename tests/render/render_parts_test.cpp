@@ -33,12 +33,12 @@ FrustumPlanes test_frustum() {
 
 TEST(Frustum, KeepsBoxesInsideAndAcrossAndCullsBoxesOutside) {
   const FrustumPlanes f = test_frustum();
-  EXPECT_FALSE(box_outside_frustum(f, box({-1, -1, -11}, {1, 1, -9})));     // in the middle
-  EXPECT_FALSE(box_outside_frustum(f, box({-50, -1, -11}, {50, 1, -9})));   // across the side planes
-  EXPECT_TRUE(box_outside_frustum(f, box({-1, -1, 1}, {1, 1, 3})));         // behind the camera
-  EXPECT_TRUE(box_outside_frustum(f, box({-1, -1, -300}, {1, 1, -200})));   // beyond the far plane
-  EXPECT_TRUE(box_outside_frustum(f, box({20, -1, -11}, {22, 1, -9})));     // right of x = -z
-  EXPECT_TRUE(box_outside_frustum(f, box({-1, 20, -11}, {1, 22, -9})));     // above y = -z
+  EXPECT_FALSE(box_outside_frustum(f, box({-1, -1, -11}, {1, 1, -9})));    // in the middle
+  EXPECT_FALSE(box_outside_frustum(f, box({-50, -1, -11}, {50, 1, -9})));  // across the side planes
+  EXPECT_TRUE(box_outside_frustum(f, box({-1, -1, 1}, {1, 1, 3})));        // behind the camera
+  EXPECT_TRUE(box_outside_frustum(f, box({-1, -1, -300}, {1, 1, -200})));  // beyond the far plane
+  EXPECT_TRUE(box_outside_frustum(f, box({20, -1, -11}, {22, 1, -9})));    // right of x = -z
+  EXPECT_TRUE(box_outside_frustum(f, box({-1, 20, -11}, {1, 22, -9})));    // above y = -z
 }
 
 TEST(Frustum, FarthestCornerDistanceIsTheLargestCornerDistance) {
@@ -151,8 +151,8 @@ TEST(PbrShaderInterface, ShadersNameEveryLocationAndNoBareNumbers) {
   const std::string frag = expand_includes(shaders::kPbrFrag);
   EXPECT_FALSE(std::regex_search(vert, std::regex(R"(location\s*=\s*[0-9])")))
       << "attribute locations come from pbr_shader_interface.h";
-  for (const char* name : {"ATTRIB_POSITION", "ATTRIB_NORMAL", "ATTRIB_TANGENT", "ATTRIB_TEXCOORD0",
-                           "ATTRIB_TEXCOORD1", "ATTRIB_COLOR0"}) {
+  for (const char* name : {"ATTRIB_POSITION", "ATTRIB_NORMAL", "ATTRIB_TANGENT", "ATTRIB_TEXCOORD0", "ATTRIB_TEXCOORD1",
+                           "ATTRIB_COLOR0"}) {
     EXPECT_NE(vert.find(std::string("location = ") + name), std::string::npos) << name;
     EXPECT_NE(pbr::pbr_interface_defines().find(std::string("#define ") + name + " "), std::string::npos) << name;
   }

@@ -38,8 +38,8 @@ TEST_F(RenderTargetTest, RejectsSizesSamplesAndSlotsOutsideTheLimits) {
       {{.width = 1 << 30, .height = 8}, "render target: width 1073741824 is outside 1.."},
       {{.width = 8, .height = 8, .samples = -1}, "render target: samples -1 is outside 0.."},
       {{.width = 8, .height = 8, .samples = max_samples + 1},
-       "render target: samples " + std::to_string(max_samples + 1) + " is outside 0.." +
-           std::to_string(max_samples) + " (this context's GL_MAX_SAMPLES)"},
+       "render target: samples " + std::to_string(max_samples + 1) + " is outside 0.." + std::to_string(max_samples) +
+           " (this context's GL_MAX_SAMPLES)"},
       {{.width = 8, .height = 8, .readback_slots = 9}, "render target: readback_slots 9 is outside 1..8"},
       {{.width = 8, .height = 8, .readback_slots = -1}, "render target: readback_slots -1 is outside 1..8"},
   };
@@ -136,8 +136,8 @@ TEST_F(RenderTargetTest, DepthAttachmentDepthTests) {
   const std::array<float, 4> far_color{1.0f, 0.0f, 0.0f, 1.0f};
   for (DepthFormat depth : {DepthFormat::Depth24, DepthFormat::Depth32F}) {
     for (int samples : {1, 4}) {
-      auto target = RenderTarget::create(
-          *context_, {.width = kWidth, .height = kHeight, .samples = samples, .depth = depth});
+      auto target =
+          RenderTarget::create(*context_, {.width = kWidth, .height = kHeight, .samples = samples, .depth = depth});
       ASSERT_TRUE(target) << target.error().message();
       for (bool near_first : {true, false}) {
         target->bind();
@@ -147,9 +147,8 @@ TEST_F(RenderTargetTest, DepthAttachmentDepthTests) {
         auto image = target->read_rgba8();
         ASSERT_TRUE(image) << image.error().message();
         const Rgba8 got = test::pixel_at_ndc(*image, kWidth, kHeight, -0.6, -0.6);
-        EXPECT_EQ(got, (Rgba8{0, 255, 0, 255}))
-            << "depth " << static_cast<int>(depth) << " samples " << samples << " near first " << near_first
-            << ": got " << test::to_string(got);
+        EXPECT_EQ(got, (Rgba8{0, 255, 0, 255})) << "depth " << static_cast<int>(depth) << " samples " << samples
+                                                << " near first " << near_first << ": got " << test::to_string(got);
       }
     }
   }

@@ -120,8 +120,8 @@ void maybe_save(const Frame& frame, const std::string& name) {
   if (!status) std::fprintf(stderr, "%s\n", status.error().message().c_str());
 }
 
-Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions& options,
-                   const ViewCamera& camera, int width, int height, int samples, const std::string& name) {
+Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions& options, const ViewCamera& camera,
+                   int width, int height, int samples, const std::string& name) {
   Frame frame;
   frame.width = width;
   frame.height = height;

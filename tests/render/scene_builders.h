@@ -47,7 +47,7 @@ struct Frame {
   int height = 0;
   std::vector<std::uint8_t> rgba;  // top row first
   SceneRenderer::Stats stats;
-  std::string error;               // set when something failed
+  std::string error;  // set when something failed
   bool ok() const { return error.empty(); }
   Rgba8 at(int x, int y) const { return pixel(rgba, width, x, y); }
 };
@@ -55,9 +55,8 @@ struct Frame {
 // Creates a renderer for `scene`, draws one frame into a new `width` x `height` target with
 // `samples` MSAA and reads it back. When the environment variable FLYTHROUGH_TEST_IMAGE_DIR is
 // set and `name` is not empty, also writes <dir>/<name>.png.
-Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions& options,
-                   const ViewCamera& camera, int width, int height, int samples = 0,
-                   const std::string& name = {});
+Frame render_scene(GlContext& context, const Scene& scene, const RendererOptions& options, const ViewCamera& camera,
+                   int width, int height, int samples = 0, const std::string& name = {});
 
 // Writes `frame` as <FLYTHROUGH_TEST_IMAGE_DIR>/<name>.png when that variable is set.
 void maybe_save(const Frame& frame, const std::string& name);

@@ -23,7 +23,8 @@ class ScenePoseTest : public ::testing::Test {
   // One cube on glTF node 0, placed by `world`.
   static Scene cube_at(const glm::mat4& world) {
     Scene scene;
-    const int cube = add_primitive(scene, make_cube(0.5f), add_material(scene, matte_material({0.8f, 0.5f, 0.2f}, 0.5f)));
+    const int cube =
+        add_primitive(scene, make_cube(0.5f), add_material(scene, matte_material({0.8f, 0.5f, 0.2f}, 0.5f)));
     add_draw(scene, cube, world);
     scene.draws.back().node = 0;
     return scene;

@@ -78,7 +78,8 @@ double cross2(const Point2& o, const Point2& a, const Point2& b) {
 
 // Convex hull, counter-clockwise in a y-up frame (Andrew's monotone chain).
 std::vector<Point2> convex_hull(std::vector<Point2> p) {
-  std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(p.begin(), p.end(),
+            [](const Point2& a, const Point2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<Point2> h(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -162,8 +163,8 @@ TEST_F(SceneRenderTest, CubeSilhouetteMatchesClosedFormProjection) {
           if (is_covered != (d > 0) && std::abs(d) > 1.0) {
             ++disagreements_far_from_edge;
             if (disagreements_far_from_edge <= 5) {
-              ADD_FAILURE() << "pixel (" << x << ", " << y << ") covered=" << is_covered
-                            << " but is " << d << " px from the outline";
+              ADD_FAILURE() << "pixel (" << x << ", " << y << ") covered=" << is_covered << " but is " << d
+                            << " px from the outline";
             }
           }
         }
@@ -191,9 +192,9 @@ TEST_F(SceneRenderTest, EmissiveQuadIsToneMappedRedOverTheBackground) {
     float exposure;
     const char* name;
   };
-  for (const Case& c : {Case{ToneMapper::PbrNeutral, 1.0f, "neutral"}, Case{ToneMapper::PbrNeutral, 0.5f, "neutral_half"},
-                        Case{ToneMapper::Aces, 1.0f, "aces"}, Case{ToneMapper::None, 1.0f, "none"},
-                        Case{ToneMapper::Agx, 1.0f, "agx"}}) {
+  for (const Case& c : {Case{ToneMapper::PbrNeutral, 1.0f, "neutral"},
+                        Case{ToneMapper::PbrNeutral, 0.5f, "neutral_half"}, Case{ToneMapper::Aces, 1.0f, "aces"},
+                        Case{ToneMapper::None, 1.0f, "none"}, Case{ToneMapper::Agx, 1.0f, "agx"}}) {
     SCOPED_TRACE(c.name);
     RendererOptions options = dark_options();
     options.background_srgb = {0.2f, 0.4f, 0.6f};
@@ -336,15 +337,15 @@ TEST_F(SceneRenderTest, BlendSurfacesAreSortedBackToFront) {
   RendererOptions options = dark_options();
   options.transparent = true;
   options.tone_mapper = ToneMapper::None;
-  const Frame frame = render_scene(*context_, scene, options, {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60.0}, 32, 32, 0,
-                                   "blend_order");
+  const Frame frame =
+      render_scene(*context_, scene, options, {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60.0}, 32, 32, 0, "blend_order");
   ASSERT_TRUE(frame.ok()) << frame.error;
   // Premultiplied "over" in display space (fragments are tone mapped before blending): green's
   // display value g = sRGB(0.5) at alpha 0.5 over red's r = sRGB(0.5) at alpha 0.5 gives
   // (0.5 * r * 0.5, 0.5 * g, 0) premultiplied, alpha 0.75; straight color = that / 0.75.
   const float e = srgb_encode(0.5f);
-  const Rgba8 want{static_cast<std::uint8_t>(to_byte(0.25f * e / 0.75f)), static_cast<std::uint8_t>(to_byte(0.5f * e / 0.75f)),
-                   0, static_cast<std::uint8_t>(to_byte(0.75f))};
+  const Rgba8 want{static_cast<std::uint8_t>(to_byte(0.25f * e / 0.75f)),
+                   static_cast<std::uint8_t>(to_byte(0.5f * e / 0.75f)), 0, static_cast<std::uint8_t>(to_byte(0.75f))};
   const Rgba8 got = frame.at(16, 16);
   // 2 codes as above; alpha 1 code.
   EXPECT_LE(max_rgb_difference(got, want), 2) << to_string(got) << " vs " << to_string(want);
@@ -395,12 +396,13 @@ TEST_F(SceneRenderTest, DoubleSidedShowsAndLightsBackFacesSingleSidedCullsThem) 
 // (6) A mirrored (negative-scale) draw winds clockwise and must still show its outside.
 
 TEST_F(SceneRenderTest, NegativeScaleDrawLooksLikeTheUnmirroredOne) {
-  const glm::mat4 place = glm::rotate(glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.6f,
-                                                  glm::vec3(0, 1, 0)),
-                                      0.4f, glm::vec3(1, 0, 0));
+  const glm::mat4 place =
+      glm::rotate(glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)), 0.6f, glm::vec3(0, 1, 0)), 0.4f,
+                  glm::vec3(1, 0, 0));
   auto scene_with = [&](const glm::mat4& world, bool force_ccw) {
     Scene scene;
-    add_draw(scene, add_primitive(scene, make_cube(0.5f), add_material(scene, matte_material({0.8f, 0.5f, 0.3f}, 0.5f))),
+    add_draw(scene,
+             add_primitive(scene, make_cube(0.5f), add_material(scene, matte_material({0.8f, 0.5f, 0.3f}, 0.5f))),
              world);
     if (force_ccw) scene.draws[0].flips_winding = false;
     return scene;
@@ -410,8 +412,10 @@ TEST_F(SceneRenderTest, NegativeScaleDrawLooksLikeTheUnmirroredOne) {
   const ViewCamera camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 45.0};
   const glm::mat4 mirrored = glm::scale(place, glm::vec3(-1, 1, 1));  // the same cube, mirrored in x
   const Frame plain = render_scene(*context_, scene_with(place, false), options, camera, 64, 64, 0, "cube_plain");
-  const Frame flipped = render_scene(*context_, scene_with(mirrored, false), options, camera, 64, 64, 0, "cube_mirrored");
-  const Frame wrong = render_scene(*context_, scene_with(mirrored, true), options, camera, 64, 64, 0, "cube_mirrored_no_flip");
+  const Frame flipped =
+      render_scene(*context_, scene_with(mirrored, false), options, camera, 64, 64, 0, "cube_mirrored");
+  const Frame wrong =
+      render_scene(*context_, scene_with(mirrored, true), options, camera, 64, 64, 0, "cube_mirrored_no_flip");
   ASSERT_TRUE(plain.ok() && flipped.ok() && wrong.ok()) << plain.error << flipped.error << wrong.error;
   int max_diff = 0, wrong_diff = 0, covered = 0;
   for (int y = 0; y < 64; ++y) {
@@ -438,7 +442,8 @@ void expect_contains(const Aabb& box, const ViewCamera& camera, const ClipPlanes
   EXPECT_GT(clip.far_plane, clip.near_plane);
   EXPECT_LE(clip.far_plane / clip.near_plane, ratio * (1 + 1e-12));
   for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 p((c & 1) ? box.max.x : box.min.x, (c & 2) ? box.max.y : box.min.y, (c & 4) ? box.max.z : box.min.z);
+    const glm::dvec3 p((c & 1) ? box.max.x : box.min.x, (c & 2) ? box.max.y : box.min.y,
+                       (c & 4) ? box.max.z : box.min.z);
     const double depth = glm::dot(p - camera.position, f);
     EXPECT_LE(depth, clip.far_plane) << "corner " << c << " beyond far";
     if (depth > 0 && clip.near_plane > clip.far_plane / ratio * (1 + 1e-9)) {
@@ -660,7 +665,8 @@ TEST_F(SceneRenderTest, LitQuadMatchesTheBrdfClosedForm) {
     ASSERT_TRUE(frame.ok()) << frame.error;
     const Rgba8 want = expected_display(ToneMapper::PbrNeutral, glm::vec3(radiance), 1.0f);
     // 2 codes: float rounding in the shader (the pixel center is 0.03 degrees off the axis).
-    EXPECT_LE(max_rgb_difference(frame.at(16, 16), want), 2) << to_string(frame.at(16, 16)) << " vs " << to_string(want);
+    EXPECT_LE(max_rgb_difference(frame.at(16, 16), want), 2)
+        << to_string(frame.at(16, 16)) << " vs " << to_string(want);
   }
 }
 
@@ -737,8 +743,8 @@ TEST_F(SceneRenderTest, TextureTransformAndSecondUvSetPickTheRightTexels) {
   add_draw(scene, add_primitive(scene, right, add_material(scene, second_set)),
            glm::translate(glm::mat4(1.0f), glm::vec3(0.6f, 0, -2)));
   RendererOptions options = dark_options();
-  const Frame frame = render_scene(*context_, scene, options, {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60}, 96, 48, 0,
-                                   "texture_transform");
+  const Frame frame =
+      render_scene(*context_, scene, options, {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60}, 96, 48, 0, "texture_transform");
   ASSERT_TRUE(frame.ok()) << frame.error;
   auto shown = [](int r, int g, int b) {
     const glm::vec3 linear(srgb_decode(r / 255.0f), srgb_decode(g / 255.0f), srgb_decode(b / 255.0f));
@@ -748,7 +754,8 @@ TEST_F(SceneRenderTest, TextureTransformAndSecondUvSetPickTheRightTexels) {
   // Left quad spans x = 25 .. 46 px (its middle at 35.5): its left half now shows the right (green)
   // texel and vice versa. 2 codes as in the emissive test (the GPU's sRGB8 decoding is exact to
   // well below a code).
-  EXPECT_LE(max_rgb_difference(frame.at(29, 24), green), 2) << to_string(frame.at(29, 24)) << " vs " << to_string(green);
+  EXPECT_LE(max_rgb_difference(frame.at(29, 24), green), 2)
+      << to_string(frame.at(29, 24)) << " vs " << to_string(green);
   EXPECT_LE(max_rgb_difference(frame.at(42, 24), red), 2) << to_string(frame.at(42, 24)) << " vs " << to_string(red);
   // Right quad (x = 50 .. 71 px): TEXCOORD_1 puts every fragment on the right texel.
   EXPECT_LE(max_rgb_difference(frame.at(55, 24), green), 2) << to_string(frame.at(55, 24));
@@ -762,7 +769,8 @@ TEST_F(SceneRenderTest, VertexColorMultipliesBaseColor) {
   m.base_color_factor = {0.5f, 1.0f, 1.0f, 1.0f};
   Primitive quad = make_quad({1, 1});
   quad.colors0.assign(4, {1.0f, 0.4f, 0.0f, 1.0f});
-  add_draw(scene, add_primitive(scene, quad, add_material(scene, m)), glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -2)));
+  add_draw(scene, add_primitive(scene, quad, add_material(scene, m)),
+           glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -2)));
   const Frame frame = render_scene(*context_, scene, dark_options(), {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60}, 32, 32);
   ASSERT_TRUE(frame.ok()) << frame.error;
   const Rgba8 want = expected_display(ToneMapper::PbrNeutral, {0.5f, 0.4f, 0.0f}, 1.0f);
@@ -793,14 +801,15 @@ TEST_F(SceneRenderTest, BadSceneIndicesAreOneLineErrors) {
   scene.primitives[0].normals.pop_back();
   r = SceneRenderer::create(*context_, scene, {});
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message(), "scene \"broken.glb\": primitives[0]: normals has 3 entries, expected 4 (one per position)");
+  EXPECT_EQ(r.error().message(),
+            "scene \"broken.glb\": primitives[0]: normals has 3 entries, expected 4 (one per position)");
 }
 
 TEST_F(SceneRenderTest, DrawsOutsideTheFrustumAreCulledAndCounted) {
   Scene scene;
   const int cube = add_primitive(scene, make_cube(0.5f), add_material(scene, matte_material({1, 1, 1})));
-  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)));  // in view
-  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 3)));   // behind the camera
+  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -3)));   // in view
+  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 3)));    // behind the camera
   add_draw(scene, cube, glm::translate(glm::mat4(1.0f), glm::vec3(30, 0, -3)));  // far to the right
   const Frame frame = render_scene(*context_, scene, {}, {{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60}, 32, 32);
   ASSERT_TRUE(frame.ok()) << frame.error;
@@ -837,10 +846,10 @@ TEST_F(SceneRenderTest, DrawToBoundFramebufferMatchesDrawToTarget) {
 // (8) The default scene and sample models: loaded, drawn, not empty, plausibly exposed.
 
 struct ImageSummary {
-  double covered = 0;        // share of pixels that are not the background color
-  std::size_t colors = 0;    // distinct colors at 5 bits per channel
-  double mean_luma = 0;      // of the covered pixels, 0..255
-  double saturated = 0;      // share of covered pixels with a channel at 255 in all three (white)
+  double covered = 0;      // share of pixels that are not the background color
+  std::size_t colors = 0;  // distinct colors at 5 bits per channel
+  double mean_luma = 0;    // of the covered pixels, 0..255
+  double saturated = 0;    // share of covered pixels with a channel at 255 in all three (white)
 };
 
 ImageSummary summarize(const Frame& frame, Rgba8 background) {
@@ -866,9 +875,7 @@ ImageSummary summarize(const Frame& frame, Rgba8 background) {
   return s;
 }
 
-ViewCamera look_at(glm::dvec3 eye, glm::dvec3 target, double fov = 60) {
-  return {eye, target - eye, {0, 1, 0}, fov};
-}
+ViewCamera look_at(glm::dvec3 eye, glm::dvec3 target, double fov = 60) { return {eye, target - eye, {0, 1, 0}, fov}; }
 
 TEST_F(SceneRenderTest, DefaultSceneIsDrawnFromSeveralPoses) {
   Result<Scene> loaded = load_scene(FLYTHROUGH_DEFAULT_SCENE);
@@ -926,11 +933,11 @@ TEST_F(SceneRenderTest, SampleModelsFramedByTheirBoundsAreNotEmpty) {
   // One per feature family, to keep the suite fast (llvmpipe compiles each shader variant once, and
   // MetalRoughSpheresNoTextures alone, 1M triangles, would take a second per frame).
   const char* models[] = {
-      "BoxTextured/glTF-Binary/BoxTextured.glb",                  // base color texture
-      "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb",   // OPAQUE, MASK, BLEND
-      "NegativeScaleTest/glTF-Binary/NegativeScaleTest.glb",     // mirrored nodes
-      "TextureTransformTest/glTF/TextureTransformTest.gltf",     // KHR_texture_transform
-      "LightsPunctualLamp/glTF/LightsPunctualLamp.gltf",         // KHR_lights_punctual, all maps
+      "BoxTextured/glTF-Binary/BoxTextured.glb",                // base color texture
+      "AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb",  // OPAQUE, MASK, BLEND
+      "NegativeScaleTest/glTF-Binary/NegativeScaleTest.glb",    // mirrored nodes
+      "TextureTransformTest/glTF/TextureTransformTest.gltf",    // KHR_texture_transform
+      "LightsPunctualLamp/glTF/LightsPunctualLamp.gltf",        // KHR_lights_punctual, all maps
   };
   int rendered = 0;
   for (const char* model : models) {
@@ -949,8 +956,8 @@ TEST_F(SceneRenderTest, SampleModelsFramedByTheirBoundsAreNotEmpty) {
     const glm::dvec3 eye = center + distance * glm::normalize(glm::dvec3(0.0, 0.25, 1.0));
     RendererOptions options;
     const std::string name = std::filesystem::path(model).stem().string();
-    const Frame frame = render_scene(*context_, *loaded, options, look_at(eye, center, fov), 96, 96, 0,
-                                     "sample_" + name);
+    const Frame frame =
+        render_scene(*context_, *loaded, options, look_at(eye, center, fov), 96, 96, 0, "sample_" + name);
     ASSERT_TRUE(frame.ok()) << frame.error;
     const ImageSummary s = summarize(frame, {128, 128, 128, 255});
     EXPECT_GT(s.covered, 0.05) << "the model is on screen";

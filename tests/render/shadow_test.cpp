@@ -68,7 +68,8 @@ TEST(ShadowFit, DirectionalMapHoldsEveryCornerOfTheScene) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 200; ++trial) {
     const glm::dvec3 lo(u(rng) * 100, u(rng) * 100, u(rng) * 100);
-    const DoubleAabb scene = box(lo, lo + glm::dvec3(1 + 50 * (u(rng) + 1), 0.01 + 5 * (u(rng) + 1), 1 + 50 * (u(rng) + 1)));
+    const DoubleAabb scene =
+        box(lo, lo + glm::dvec3(1 + 50 * (u(rng) + 1), 0.01 + 5 * (u(rng) + 1), 1 + 50 * (u(rng) + 1)));
     const glm::dvec3 d(u(rng), u(rng) - 1.05, u(rng));  // always some downward part, any slant
     const auto fit = fit_directional_shadow(scene, d, nullptr, 2048);
     ASSERT_TRUE(fit);
@@ -331,7 +332,8 @@ ViewCamera point_camera(const glm::dvec3& axis) {
 PointShadowCheck check_point_shadow(const Frame& on, const Frame& off, const glm::dvec3& axis) {
   const auto [side, up] = across(axis);
   const ViewCamera camera = point_camera(axis);
-  const glm::dvec3 cube_min = kCubeDistance * axis - glm::dvec3(kCubeHalf), cube_max = kCubeDistance * axis + glm::dvec3(kCubeHalf);
+  const glm::dvec3 cube_min = kCubeDistance * axis - glm::dvec3(kCubeHalf),
+                   cube_max = kCubeDistance * axis + glm::dvec3(kCubeHalf);
   const glm::dmat3 eye_to_world = glm::transpose(glm::dmat3(view_matrix(camera)));
   const double tan_half = std::tan(camera.fov_y_deg * M_PI / 360);
   PointShadowCheck out;
@@ -371,10 +373,12 @@ TEST(ShadowRender, PointLightCastsTheSimilarTrianglesSquareOnEachOfItsSixFaces) 
     ASSERT_EQ(point_shadow_face(axis), face);
     const auto [side, up] = across(axis);
     Scene scene;
-    const glm::mat4 plate(glm::dmat4(glm::dvec4(side, 0), glm::dvec4(up, 0), glm::dvec4(-axis, 0),
-                                     glm::dvec4(kPlateDistance * axis, 1)));
-    add_draw(scene, add_primitive(scene, make_quad({4, 4}), add_material(scene, matte_material(glm::vec3(0.8f)))), plate);
-    add_draw(scene, add_primitive(scene, make_cube(float(kCubeHalf)), add_material(scene, emissive_material({1, 0, 0}))),
+    const glm::mat4 plate(
+        glm::dmat4(glm::dvec4(side, 0), glm::dvec4(up, 0), glm::dvec4(-axis, 0), glm::dvec4(kPlateDistance * axis, 1)));
+    add_draw(scene, add_primitive(scene, make_quad({4, 4}), add_material(scene, matte_material(glm::vec3(0.8f)))),
+             plate);
+    add_draw(scene,
+             add_primitive(scene, make_cube(float(kCubeHalf)), add_material(scene, emissive_material({1, 0, 0}))),
              glm::translate(glm::mat4(1.0f), glm::vec3(kCubeDistance * axis)));
     Light bulb = light_of(Light::Type::Point);
     bulb.intensity = 40.0f;
@@ -383,7 +387,8 @@ TEST(ShadowRender, PointLightCastsTheSimilarTrianglesSquareOnEachOfItsSixFaces) 
     options.ambient = 0.0f;  // shadowed plate: black
     options.shadows.enabled = true;
     const ViewCamera camera = point_camera(axis);
-    const Frame on = render_scene(**context, scene, options, camera, 128, 128, 0, "point_shadow_" + std::to_string(face));
+    const Frame on =
+        render_scene(**context, scene, options, camera, 128, 128, 0, "point_shadow_" + std::to_string(face));
     ASSERT_TRUE(on.ok()) << on.error;
     options.shadows.enabled = false;
     const Frame off = render_scene(**context, scene, options, camera, 128, 128, 0, "point_shadow_off");
@@ -398,7 +403,8 @@ TEST(ShadowRender, PointLightCastsTheSimilarTrianglesSquareOnEachOfItsSixFaces) 
     EXPECT_GT(check.shadow_pixels, 150);
     EXPECT_GE(check.iou, 0.95);
     EXPECT_GT(check.lit_checked, 3000);
-    EXPECT_EQ(check.acne, 0) << "lit plate (incl. the neighbouring faces past 45 degrees) must equal the shadows-off frame";
+    EXPECT_EQ(check.acne, 0)
+        << "lit plate (incl. the neighbouring faces past 45 degrees) must equal the shadows-off frame";
     // Sensitivity: the same check on the frame without point shadows finds no square.
     EXPECT_LT(check_point_shadow(off, off, axis).iou, 0.05);
   }

@@ -37,8 +37,8 @@ TEST(ToneMapRender, ChangingTheMapperBetweenFramesRecompilesThePrograms) {
   ASSERT_TRUE(target) << target.error().message();
   const ViewCamera camera{{0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60.0};
   // Back to the first at the end: a program compiled for another mapper must not linger.
-  for (ToneMapper mapper : {ToneMapper::PbrNeutral, ToneMapper::Aces, ToneMapper::Agx, ToneMapper::None,
-                            ToneMapper::PbrNeutral}) {
+  for (ToneMapper mapper :
+       {ToneMapper::PbrNeutral, ToneMapper::Aces, ToneMapper::Agx, ToneMapper::None, ToneMapper::PbrNeutral}) {
     SCOPED_TRACE("tone mapper " + std::to_string(static_cast<int>(mapper)));
     options.tone_mapper = mapper;
     renderer->set_options(options);

@@ -102,9 +102,7 @@ Rgba8 pixel_at_ndc(const std::vector<std::uint8_t>& rgba, int width, int height,
 }
 
 Rgba8 to_rgba8(const std::array<float, 4>& c) {
-  auto u8 = [](float f) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f));
-  };
+  auto u8 = [](float f) { return static_cast<std::uint8_t>(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f)); };
   return {u8(c[0]), u8(c[1]), u8(c[2]), u8(c[3])};
 }
 

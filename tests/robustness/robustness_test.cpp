@@ -32,7 +32,8 @@ TEST(MalformedGltf, EachCorpusFileIsExit2WithAMessageNamingTheProblem) {
     EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << name << "\n" << r.err;
     EXPECT_NE(r.err.find(file.string()), std::string::npos) << name << " message must name the file:\n" << r.err;
-    EXPECT_NE(r.err.find(phrase.get<std::string>()), std::string::npos) << name << " expected \"" << phrase << "\" in\n" << r.err;
+    EXPECT_NE(r.err.find(phrase.get<std::string>()), std::string::npos) << name << " expected \"" << phrase << "\" in\n"
+                                                                        << r.err;
     EXPECT_FALSE(fs::exists(out / "frame_00000.png")) << name;
   }
   fs::remove_all(out);
@@ -63,7 +64,8 @@ TEST(WrongKinds, EachCorpusFileIsExit2NamingWhatWasExpected) {
   for (const auto& entry : fs::directory_iterator(corpus)) {
     const std::string name = entry.path().filename().string();
     if (name == "path.json" || name == "scene-named.json") continue;
-    for (const char* command : {"render ", "sample ", "path orbit "}) commands.push_back(command + entry.path().string());
+    for (const char* command : {"render ", "sample ", "path orbit "})
+      commands.push_back(command + entry.path().string());
     ++files;
   }
   EXPECT_GE(files, 6);

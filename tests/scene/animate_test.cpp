@@ -59,7 +59,8 @@ TEST(Animate, SlerpTakesTheShortArc) {
 TEST(Animate, LinearRotationSampleIsSlerpAndNormalized) {
   const double half = 0.5 * glm::radians(120.0);
   // Keys stored unnormalized (x2): the sample must still be unit length.
-  const AnimationSampler s = make_sampler(Interpolation::Linear, {0, 2}, {0, 0, 0, 2, 0, 0, float(2 * std::sin(half)), float(2 * std::cos(half))}, 4);
+  const AnimationSampler s = make_sampler(Interpolation::Linear, {0, 2},
+                                          {0, 0, 0, 2, 0, 0, float(2 * std::sin(half)), float(2 * std::cos(half))}, 4);
   std::array<double, 4> q{};
   sample(s, 1.0, true, q);
   // 1e-7: the keys are stored as float.
@@ -72,7 +73,7 @@ TEST(Animate, LinearAndClamping) {
   const AnimationSampler s = make_sampler(Interpolation::Linear, {1, 3}, {10, 20}, 1);
   EXPECT_NEAR(at(s, 2.0), 15.0, kEps);
   EXPECT_NEAR(at(s, 1.5), 12.5, kEps);
-  EXPECT_EQ(at(s, 0.0), 10.0);   // before the first key: the first value
+  EXPECT_EQ(at(s, 0.0), 10.0);  // before the first key: the first value
   EXPECT_EQ(at(s, -5.0), 10.0);
   EXPECT_EQ(at(s, 3.0), 20.0);
   EXPECT_EQ(at(s, 99.0), 20.0);  // after the last key: the last value
@@ -131,11 +132,11 @@ TEST(Animate, ClockLoopsOffsetsAndSpeeds) {
   Animation a;
   a.end_time = 2;
   EXPECT_NEAR(animation_time(a, {0}, 0.5), 0.5, kEps);
-  EXPECT_NEAR(animation_time(a, {0}, 2.5), 0.5, kEps);   // looped
+  EXPECT_NEAR(animation_time(a, {0}, 2.5), 0.5, kEps);  // looped
   EXPECT_NEAR(animation_time(a, {0}, 4.0), 0.0, kEps);
   EXPECT_NEAR(animation_time(a, {0, 1.0}, 0.5), 0.0, kEps);  // before its offset: its first pose
   EXPECT_NEAR(animation_time(a, {0, 1.0}, 1.5), 0.5, kEps);
-  EXPECT_NEAR(animation_time(a, {0, 0, 2.0}, 1.5), 1.0, kEps);  // twice as fast: 3 s wraps to 1
+  EXPECT_NEAR(animation_time(a, {0, 0, 2.0}, 1.5), 1.0, kEps);         // twice as fast: 3 s wraps to 1
   EXPECT_NEAR(animation_time(a, {0, 0, 1.0, false}, 7.0), 7.0, kEps);  // no loop: the sampler clamps
 }
 
@@ -166,7 +167,8 @@ TEST(Animate, PoseFollowsTheHierarchy) {
   Scene s = two_nodes();
   Animation spin;
   const double h = 0.5 * glm::radians(90.0);
-  spin.samplers.push_back(make_sampler(Interpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0, float(std::sin(h)), float(std::cos(h))}, 4));
+  spin.samplers.push_back(
+      make_sampler(Interpolation::Linear, {0, 1}, {0, 0, 0, 1, 0, 0, float(std::sin(h)), float(std::cos(h))}, 4));
   spin.channels.push_back({0, 0, AnimationPath::Rotation});
   spin.end_time = 1;
   s.animations.push_back(spin);

@@ -83,12 +83,36 @@ TEST(AnimationLoad, UnplayableDataIsAnError) {
     std::string type, where, phrase;
   };
   const std::vector<Case> cases = {
-      {0, "translation", {0, 1, 2}, {1, 0, 0, 2, 0, 0}, "VEC3", "animations[0].samplers[0].output", "has 2 values for 3 keys"},
-      {0, "translation", {0, 1, 1}, {1, 0, 0, 2, 0, 0, 3, 0, 0}, "VEC3", "animations[0].samplers[0].input", "key times must increase"},
-      {7, "translation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3", "animations[0].channels[0].target.node", "node 7 does not exist"},
+      {0,
+       "translation",
+       {0, 1, 2},
+       {1, 0, 0, 2, 0, 0},
+       "VEC3",
+       "animations[0].samplers[0].output",
+       "has 2 values for 3 keys"},
+      {0,
+       "translation",
+       {0, 1, 1},
+       {1, 0, 0, 2, 0, 0, 3, 0, 0},
+       "VEC3",
+       "animations[0].samplers[0].input",
+       "key times must increase"},
+      {7,
+       "translation",
+       {0, 1},
+       {1, 0, 0, 2, 0, 0},
+       "VEC3",
+       "animations[0].channels[0].target.node",
+       "node 7 does not exist"},
       {0, "rotation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3", "accessors[2]", "a rotation output must be VEC4"},
       // The node rule (docs/robustness.md): transform values past 1e15 are refused.
-      {0, "translation", {0, 1}, {1, 0, 0, 3e30f, 0, 0}, "VEC3", "animations[0].samplers[0].output", "past the limit of 1e15"},
+      {0,
+       "translation",
+       {0, 1},
+       {1, 0, 0, 3e30f, 0, 0},
+       "VEC3",
+       "animations[0].samplers[0].output",
+       "past the limit of 1e15"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.phrase);
@@ -101,7 +125,8 @@ TEST(AnimationLoad, UnplayableDataIsAnError) {
 TEST(AnimationLoad, ChannelOnAMatrixNodeIsDroppedWithAWarning) {
   GltfBuilder b;
   const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
-  b.scene({b.node({{"mesh", b.mesh({{"POSITION", pos}})}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}})});
+  b.scene(
+      {b.node({{"mesh", b.mesh({{"POSITION", pos}})}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}})});
   animate(b, 0, "translation", {0, 1}, {1, 0, 0, 2, 0, 0}, "VEC3");
   const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
@@ -124,8 +149,12 @@ TEST(AnimationLoad, AnimationPointerIsNamedOnce) {
   GltfBuilder b = animated_base();
   const int in = b.floats({0, 1}, "SCALAR");
   const int out = b.floats({0, 1}, "SCALAR");
-  json pointer = {{"sampler", 0}, {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", "/materials/0/alphaCutoff"}}}}}}}};
-  b.add("animations", {{"samplers", json::array({{{"input", in}, {"output", out}}})}, {"channels", json::array({pointer, pointer})}});
+  json pointer = {
+      {"sampler", 0},
+      {"target",
+       {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", "/materials/0/alphaCutoff"}}}}}}}};
+  b.add("animations",
+        {{"samplers", json::array({{{"input", in}, {"output", out}}})}, {"channels", json::array({pointer, pointer})}});
   b.doc["extensionsUsed"] = {"KHR_animation_pointer"};
   const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);

@@ -72,7 +72,8 @@ TEST(DeformLoad, WeightsNotSummingToOneAreRenormalizedWithAWarning) {
   doc["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = doc["accessors"].size() - 1;
   const Loaded r = load(doc);
   ASSERT_TRUE(r) << r.scene.error().message();
-  EXPECT_TRUE(warned(r, "do not sum to 1 (+-0.02); renormalized")) << (r.warnings.empty() ? "" : r.warnings[0].message());
+  EXPECT_TRUE(warned(r, "do not sum to 1 (+-0.02); renormalized"))
+      << (r.warnings.empty() ? "" : r.warnings[0].message());
   const Primitive& bar = r.scene->primitives[static_cast<std::size_t>(r.scene->draws[0].primitive)];
   for (const glm::vec4& w : bar.weights0) EXPECT_FLOAT_EQ(w.x + w.y + w.z + w.w, 1.0f);
 }

@@ -185,7 +185,8 @@ TEST(Draco, HugeDeclaredCountsAreRefusedBeforeDecoding) {
   ASSERT_FALSE(r);
   EXPECT_EQ(r.scene.error().where, "meshes[0].primitives[0].extensions.KHR_draco_mesh_compression");
   EXPECT_NE(r.scene.error().what.find("Draco decoder (268435456 faces, 121 vertices declared) needs"),
-            std::string::npos) << r.scene.error().message();
+            std::string::npos)
+      << r.scene.error().message();
 }
 
 }  // namespace

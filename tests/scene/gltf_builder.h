@@ -159,8 +159,8 @@ class TempDir {
   std::filesystem::path write(const std::string& name, const std::vector<std::uint8_t>& bytes) const {
     const std::filesystem::path p = path_ / name;
     std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                             static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     return p;
   }
   std::filesystem::path write(const std::string& name, const std::string& text) const {

@@ -137,7 +137,8 @@ TEST(Hostile, FactorsOutsideTheirRangeAreClampedWithAWarning) {
   ASSERT_TRUE(r) << error_text(r);
   // Exact: clamping to [0, 1] gives these floats.
   EXPECT_EQ(r.scene->materials[0].base_color_factor, glm::vec4(1, 0.5f, 0, 1));
-  EXPECT_NE(warnings_text(r).find("baseColorFactor: values outside [0, 1] clamped"), std::string::npos) << warnings_text(r);
+  EXPECT_NE(warnings_text(r).find("baseColorFactor: values outside [0, 1] clamped"), std::string::npos)
+      << warnings_text(r);
 }
 
 TEST(Hostile, HugeTextureTransformIsIgnoredWithAWarning) {
@@ -145,13 +146,14 @@ TEST(Hostile, HugeTextureTransformIsIgnoredWithAWarning) {
   const std::vector<std::uint8_t> png = png_rgba(1, 1, {255, 255, 255, 255});
   b.add("images", {{"uri", "data:image/png;base64," + base64(png.data(), png.size())}});
   b.add("textures", {{"source", 0}});
-  json info = {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {1e308, 1}}, {"offset", {0.5, 0}}}}}}};
+  json info = {{"index", 0},
+               {"extensions", {{"KHR_texture_transform", {{"scale", {1e308, 1}}, {"offset", {0.5, 0}}}}}}};
   b.add("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", info}}}});
   b.doc["meshes"][0]["primitives"][0]["material"] = 0;
   const Loaded r = load(b);
   ASSERT_TRUE(r) << error_text(r);
   const TextureTransform& tt = *r.scene->materials[0].base_color_texture.transform;
-  EXPECT_EQ(tt.scale, glm::vec2(1, 1));     // the default: the huge value was dropped
+  EXPECT_EQ(tt.scale, glm::vec2(1, 1));      // the default: the huge value was dropped
   EXPECT_EQ(tt.offset, glm::vec2(0.5f, 0));  // the sane value was kept
   EXPECT_NE(warnings_text(r).find("scale beyond +-1e6"), std::string::npos) << warnings_text(r);
 }

@@ -20,7 +20,7 @@ TEST(LightingNotes, CountsOnlyMaterialsThatAreMetalEverywhere) {
   Scene scene;
   scene.materials = {material(1.0f), material(0.0f), material(0.99f), material(1.0f), material(1.0f)};
   scene.materials[3].metallic_roughness_texture.texture = 0;  // the texture can lower it per texel
-  scene.materials[4].unlit = true;                              // unlit ignores the lights
+  scene.materials[4].unlit = true;                            // unlit ignores the lights
   EXPECT_EQ(fully_metallic_materials(scene), 1u);
   auto note = metal_without_environment_note(scene);
   ASSERT_TRUE(note.has_value());

@@ -190,9 +190,8 @@ TEST(Loader, SparseAccessorsSubstituteValues) {
   const std::vector<float> val = {5, 0, 0, 6, 6, 0};
   const int iv = b.view(idx);
   const int vv = b.view(val);
-  b.doc["accessors"][base]["sparse"] = {{"count", 2},
-                                        {"indices", {{"bufferView", iv}, {"componentType", kUByte}}},
-                                        {"values", {{"bufferView", vv}}}};
+  b.doc["accessors"][base]["sparse"] = {
+      {"count", 2}, {"indices", {{"bufferView", iv}, {"componentType", kUByte}}}, {"values", {{"bufferView", vv}}}};
   // A second accessor with no buffer view: zeros, then substitution.
   const int zeros = b.accessor(-1, kFloat, 4, "VEC3");
   b.doc["accessors"][zeros]["sparse"] = b.doc["accessors"][base]["sparse"];
@@ -357,8 +356,10 @@ TEST(Loader, PunctualLightsInWorldSpace) {
 
 TEST(Loader, CamerasInWorldSpace) {
   GltfBuilder b;
-  b.add("cameras", {{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.1}, {"zfar", 100}, {"aspectRatio", 1.5}}}});
-  b.add("cameras", {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}}}});
+  b.add("cameras", {{"type", "perspective"},
+                    {"perspective", {{"yfov", 0.7}, {"znear", 0.1}, {"zfar", 100}, {"aspectRatio", 1.5}}}});
+  b.add("cameras",
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 1}, {"znear", 0}, {"zfar", 10}}}});
   const double h = std::sqrt(0.5);
   const int c0 = b.node({{"camera", 0}, {"translation", {0, 0, 5}}});
   const int c1 = b.node({{"camera", 1}, {"rotation", {0, h, 0, h}}});
@@ -401,7 +402,8 @@ TEST(Loader, MaterialsAlphaModesEmissiveStrengthAndTextureTransform) {
                           {"extensions",
                            {{"KHR_texture_transform",
                              {{"offset", {0.5, 0.25}}, {"rotation", 0.3}, {"scale", {2, 3}}, {"texCoord", 1}}}}}}}}}});
-  b.add("materials", {{"alphaMode", "MASK"}, {"alphaCutoff", 0.3}, {"occlusionTexture", {{"index", tex}, {"strength", 0.5}}}});
+  b.add("materials",
+        {{"alphaMode", "MASK"}, {"alphaCutoff", 0.3}, {"occlusionTexture", {{"index", tex}, {"strength", 0.5}}}});
   b.add("materials", json::object());
   const int pos = triangle(b);
   json prims = json::array();
@@ -477,7 +479,8 @@ TEST(Loader, GlbAndExternalFilesGiveTheSameScene) {
   const int image = b.add("images", {{"uri", "tex%20dir/my%20image.png"}});
   const int tex = b.add("textures", {{"source", image}});
   const int mat = b.add("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", tex}}}}}});
-  b.scene({b.node({{"mesh", b.mesh({{"POSITION", triangle(b)}}, b.indices({0, 1, 2}), 4, mat)}, {"translation", {0, 0, 2}}})});
+  b.scene({b.node(
+      {{"mesh", b.mesh({{"POSITION", triangle(b)}}, b.indices({0, 1, 2}), 4, mat)}, {"translation", {0, 0, 2}}})});
   TempDir dir;
   dir.write("tex dir/my image.png", png);
   dir.write("geometry.bin", b.bin);

@@ -96,9 +96,8 @@ TEST(Malformed, SparseIndexOutOfRange) {
   const std::vector<std::uint8_t> idx = {7};
   const std::vector<float> val = {1, 1, 1};
   const int iv = b.view(idx), vv = b.view(val);
-  b.doc["accessors"][0]["sparse"] = {{"count", 1},
-                                     {"indices", {{"bufferView", iv}, {"componentType", kUByte}}},
-                                     {"values", {{"bufferView", vv}}}};
+  b.doc["accessors"][0]["sparse"] = {
+      {"count", 1}, {"indices", {{"bufferView", iv}, {"componentType", kUByte}}}, {"values", {{"bufferView", vv}}}};
   expect_error(load(b), "accessors[0].sparse.indices", "index 7 at position 0 is not below count 3");
 }
 
@@ -226,7 +225,8 @@ TEST(Malformed, MissingAndTruncatedBufferFiles) {
   expect_error(r, "buffers[0]", "has 20 bytes but byteLength is 48 (truncated file?)");
   const Loaded none = loaded_scene(dir.path() / "nothing-here.gltf");
   ASSERT_FALSE(none);
-  EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: file: cannot open: "), std::string::npos) << none.scene.error().message();
+  EXPECT_NE(none.scene.error().message().find("nothing-here.gltf: file: cannot open: "), std::string::npos)
+      << none.scene.error().message();
   const Loaded folder = loaded_scene(dir.path());
   ASSERT_FALSE(folder);
   EXPECT_NE(folder.scene.error().what.find("is a directory"), std::string::npos) << folder.scene.error().message();
@@ -326,7 +326,8 @@ TEST(Malformed, MemoryCapRefusesAbsurdSizesBeforeAllocating) {
   o.max_bytes = 100;
   const Loaded capped = load(valid(), o);
   ASSERT_FALSE(capped);
-  EXPECT_NE(capped.scene.error().what.find("exceeds the 100-byte load limit"), std::string::npos) << capped.scene.error().message();
+  EXPECT_NE(capped.scene.error().what.find("exceeds the 100-byte load limit"), std::string::npos)
+      << capped.scene.error().message();
 }
 
 TEST(Malformed, MissingImageIsAWarningWithAVisibleFallback) {

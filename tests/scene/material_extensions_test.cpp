@@ -73,21 +73,29 @@ TEST(MaterialExtensions, ValuesAndTextureSlots) {
   const json tex = {{"index", 0}};
   const json tex1 = {{"index", 0}, {"texCoord", 1}};
   json all = json::object();
-  all["extensions"] = {
-      {"KHR_materials_clearcoat",
-       {{"clearcoatFactor", 0.8}, {"clearcoatRoughnessFactor", 0.3}, {"clearcoatTexture", tex},
-        {"clearcoatRoughnessTexture", tex}, {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}},
-      {"KHR_materials_specular",
-       {{"specularFactor", 0.25}, {"specularColorFactor", {2.0, 0.5, 0.25}}, {"specularTexture", tex},
-        {"specularColorTexture", tex}}},
-      {"KHR_materials_sheen",
-       {{"sheenColorFactor", {0.5, 0.25, 1.0}}, {"sheenRoughnessFactor", 0.6}, {"sheenColorTexture", tex},
-        {"sheenRoughnessTexture", tex}}},
-      {"KHR_materials_transmission", {{"transmissionFactor", 0.9}, {"transmissionTexture", tex}}},
-      {"KHR_materials_volume",
-       {{"thicknessFactor", 2.0}, {"thicknessTexture", tex}, {"attenuationDistance", 0.5},
-        {"attenuationColor", {0.2, 0.4, 0.6}}}},
-      {"KHR_materials_ior", {{"ior", 1.33}}}};
+  all["extensions"] = {{"KHR_materials_clearcoat",
+                        {{"clearcoatFactor", 0.8},
+                         {"clearcoatRoughnessFactor", 0.3},
+                         {"clearcoatTexture", tex},
+                         {"clearcoatRoughnessTexture", tex},
+                         {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}},
+                       {"KHR_materials_specular",
+                        {{"specularFactor", 0.25},
+                         {"specularColorFactor", {2.0, 0.5, 0.25}},
+                         {"specularTexture", tex},
+                         {"specularColorTexture", tex}}},
+                       {"KHR_materials_sheen",
+                        {{"sheenColorFactor", {0.5, 0.25, 1.0}},
+                         {"sheenRoughnessFactor", 0.6},
+                         {"sheenColorTexture", tex},
+                         {"sheenRoughnessTexture", tex}}},
+                       {"KHR_materials_transmission", {{"transmissionFactor", 0.9}, {"transmissionTexture", tex}}},
+                       {"KHR_materials_volume",
+                        {{"thicknessFactor", 2.0},
+                         {"thicknessTexture", tex},
+                         {"attenuationDistance", 0.5},
+                         {"attenuationColor", {0.2, 0.4, 0.6}}}},
+                       {"KHR_materials_ior", {{"ior", 1.33}}}};
   const Loaded r = load_materials({all}, {});
   ASSERT_TRUE(r) << error_text(r);
   const Material& m = r.scene->materials[0];
@@ -168,8 +176,7 @@ TEST(MaterialExtensions, WrongTypesAreIgnoredWithAWarning) {
 }
 
 TEST(MaterialExtensions, AMissingTextureIsAnError) {
-  const Loaded r =
-      load_materials({ext("KHR_materials_clearcoat", {{"clearcoatNormalTexture", {{"index", 5}}}})}, {});
+  const Loaded r = load_materials({ext("KHR_materials_clearcoat", {{"clearcoatNormalTexture", {{"index", 5}}}})}, {});
   ASSERT_FALSE(r);
   const std::string message = r.scene.error().message();
   EXPECT_NE(message.find("materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture"), std::string::npos)
@@ -181,8 +188,8 @@ TEST(MaterialExtensions, AMissingTextureIsAnError) {
 TEST(MaterialExtensions, UnimplementedExtensionsStillWarn) {
   json m = ext("KHR_materials_iridescence", {{"iridescenceFactor", 0.5}, {"iridescenceThicknessMaximum", 500}});
   m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", 2}, {"anisotropyRotation", 1.5}};
-  const Loaded r = load_materials(
-      {m}, {"KHR_materials_iridescence", "KHR_materials_anisotropy", "KHR_materials_dispersion"});
+  const Loaded r =
+      load_materials({m}, {"KHR_materials_iridescence", "KHR_materials_anisotropy", "KHR_materials_dispersion"});
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.warnings.size(), 2u) << warnings_text(r);  // the clamp, and dispersion ignored
   EXPECT_NE(warnings_text(r).find("not supported, ignored: KHR_materials_dispersion\n"), std::string::npos)

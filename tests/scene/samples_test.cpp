@@ -15,16 +15,14 @@ namespace {
 
 const std::filesystem::path kSamples = FLYTHROUGH_GLTF_SAMPLES_DIR;
 
-#define SKIP_WITHOUT_SAMPLES()                                                   \
-  do {                                                                           \
-    if (!std::filesystem::is_directory(kSamples))                                \
-      GTEST_SKIP() << "no sample models at " << kSamples;                        \
+#define SKIP_WITHOUT_SAMPLES()                                                                        \
+  do {                                                                                                \
+    if (!std::filesystem::is_directory(kSamples)) GTEST_SKIP() << "no sample models at " << kSamples; \
   } while (0)
 
 // Image decoding dominates load time for the big-texture models (2048^2 PNGs), so only the tests
 // about images decode them.
-Loaded load_sample(const std::string& model, const std::string& variant, const std::string& file,
-                            bool images = false) {
+Loaded load_sample(const std::string& model, const std::string& variant, const std::string& file, bool images = false) {
   SceneLoadOptions o;
   o.load_images = images;
   return loaded_scene(kSamples / model / variant / file, o);
@@ -125,8 +123,10 @@ TEST(Samples, KnownFacts) {
   {
     const Loaded r = load_sample("NegativeScaleTest", "glTF", "NegativeScaleTest.gltf");
     ASSERT_TRUE(r);
-    EXPECT_TRUE(std::any_of(r.scene->draws.begin(), r.scene->draws.end(), [](const DrawInstance& d) { return d.flips_winding; }));
-    EXPECT_TRUE(std::any_of(r.scene->draws.begin(), r.scene->draws.end(), [](const DrawInstance& d) { return !d.flips_winding; }));
+    EXPECT_TRUE(std::any_of(r.scene->draws.begin(), r.scene->draws.end(),
+                            [](const DrawInstance& d) { return d.flips_winding; }));
+    EXPECT_TRUE(std::any_of(r.scene->draws.begin(), r.scene->draws.end(),
+                            [](const DrawInstance& d) { return !d.flips_winding; }));
   }
   {
     const Loaded r = load_sample("LightsPunctualLamp", "glTF", "LightsPunctualLamp.gltf");
@@ -136,7 +136,8 @@ TEST(Samples, KnownFacts) {
   {
     const Loaded r = load_sample("EmissiveStrengthTest", "glTF", "EmissiveStrengthTest.gltf");
     ASSERT_TRUE(r);
-    EXPECT_TRUE(std::any_of(r.scene->materials.begin(), r.scene->materials.end(), [](const Material& m) { return m.emissive_strength > 1; }));
+    EXPECT_TRUE(std::any_of(r.scene->materials.begin(), r.scene->materials.end(),
+                            [](const Material& m) { return m.emissive_strength > 1; }));
   }
   {
     const Loaded r = load_sample("TextureTransformTest", "glTF", "TextureTransformTest.gltf");

@@ -43,8 +43,7 @@ TEST(TextureFormats, WebpDecodesExactly) {
   const std::vector<std::uint8_t> webp = checker_webp();
   ASSERT_EQ(webp.size(), 46u);
   const Loaded r = load_textured({{{"uri", data_uri("application/octet-stream", webp)}, {"mimeType", "image/webp"}}},
-                                          {{{"extensions", {{"EXT_texture_webp", {{"source", 0}}}}}}},
-                                          {"EXT_texture_webp"});
+                                 {{{"extensions", {{"EXT_texture_webp", {{"source", 0}}}}}}}, {"EXT_texture_webp"});
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.warnings.empty()) << warnings_text(r);
   const SceneImage& image = r.scene->images[r.scene->textures[0].image];
@@ -74,9 +73,10 @@ TEST(TextureFormats, WebpSourceIsPreferredOverTheFallback) {
 TEST(TextureFormats, BasisuWarnsOnceAndDrawsTheFallbackSource) {
   const std::vector<std::uint8_t> png = png_rgba(1, 1, {0, 255, 0, 255});
   const json basisu = {{"KHR_texture_basisu", {{"source", 0}}}};
-  const Loaded r = load_textured(
-      {{{"uri", data_uri("application/octet-stream", kKtx2)}, {"mimeType", "image/ktx2"}}, {{"uri", data_uri("image/png", png)}}},
-      {{{"source", 1}, {"extensions", basisu}}, {{"source", 1}, {"extensions", basisu}}}, {"KHR_texture_basisu"});
+  const Loaded r = load_textured({{{"uri", data_uri("application/octet-stream", kKtx2)}, {"mimeType", "image/ktx2"}},
+                                  {{"uri", data_uri("image/png", png)}}},
+                                 {{{"source", 1}, {"extensions", basisu}}, {{"source", 1}, {"extensions", basisu}}},
+                                 {"KHR_texture_basisu"});
   ASSERT_TRUE(r) << error_text(r);
   ASSERT_EQ(r.warnings.size(), 1u) << warnings_text(r);  // not one per texture or image, no "ignored"
   EXPECT_NE(r.warnings[0].message().find("KHR_texture_basisu: KTX2"), std::string::npos) << r.warnings[0].message();
@@ -87,8 +87,7 @@ TEST(TextureFormats, BasisuWarnsOnceAndDrawsTheFallbackSource) {
 
 TEST(TextureFormats, BasisuWithoutFallbackGetsTheChecker) {
   const Loaded r = load_textured({{{"uri", data_uri("application/octet-stream", kKtx2)}}},
-                                          {{{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}}},
-                                          {"KHR_texture_basisu"});
+                                 {{{"extensions", {{"KHR_texture_basisu", {{"source", 0}}}}}}}, {"KHR_texture_basisu"});
   ASSERT_TRUE(r) << error_text(r);
   EXPECT_TRUE(r.scene->images[r.scene->textures[0].image].is_fallback);
   EXPECT_EQ(r.warnings.size(), 2u) << warnings_text(r);  // the basisu line and the texture's own

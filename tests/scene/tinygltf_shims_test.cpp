@@ -116,8 +116,12 @@ TEST(TinygltfShims, TinygltfUrlDecodingTurnsAnInvalidEscapeIntoZeroNibbles) {
 
 TEST(TinygltfShims, TinygltfDecodesExactlyTheseDataUriPrefixes) {
   const char* const decoded[] = {
-      "data:application/octet-stream;base64,", "data:image/jpeg;base64,", "data:image/png;base64,",
-      "data:image/bmp;base64,",                "data:image/gif;base64,",  "data:text/plain;base64,",
+      "data:application/octet-stream;base64,",
+      "data:image/jpeg;base64,",
+      "data:image/png;base64,",
+      "data:image/bmp;base64,",
+      "data:image/gif;base64,",
+      "data:text/plain;base64,",
       "data:application/gltf-buffer;base64,",
   };
   for (const char* prefix : decoded) {
@@ -204,7 +208,9 @@ TEST(TinygltfShims, TinygltfErrorTextMayHoldSeveralLines) {
   EXPECT_EQ(tinygltf_first_error_line("\n  first problem\nsecond\n"), "first problem");
   EXPECT_EQ(tinygltf_first_error_line(" \n"), "tinygltf could not parse the file");
   ServedFiles served;
-  const TinygltfRun run = run_text(R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "a.bin", "byteLength": 4}, {"uri": "b.bin", "byteLength": 4}]})", served);
+  const TinygltfRun run = run_text(
+      R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "a.bin", "byteLength": 4}, {"uri": "b.bin", "byteLength": 4}]})",
+      served);
   ASSERT_FALSE(run.ok);
   const std::string line = tinygltf_first_error_line(run.err);
   EXPECT_FALSE(line.empty());
@@ -225,7 +231,8 @@ TEST(TinygltfShims, TinygltfDropsAnAnimationChannelWithoutNode) {
   const TinygltfRun run = run_text(R"({"asset": {"version": "2.0"}, "nodes": [{}],
     "animations": [{"samplers": [{"input": 0, "output": 1}],
                     "channels": [{"sampler": 0, "target": {"path": "pointer"}},
-                                 {"sampler": 0, "target": {"node": 0, "path": "translation"}}]}]})", served);
+                                 {"sampler": 0, "target": {"node": 0, "path": "translation"}}]}]})",
+                                   served);
   ASSERT_TRUE(run.ok) << run.err;
   ASSERT_EQ(run.model.animations.size(), 1u);
   ASSERT_EQ(run.model.animations[0].channels.size(), 1u);

@@ -25,7 +25,8 @@ TEST(ResolveUri, RelativePathsStayInTheFolder) {
 }
 
 TEST(ResolveUri, EscapesAreRefused) {
-  for (const char* uri : {"../x.bin", "%2E%2E/x.bin", "%2e%2e%2fx.bin", "a/../../x.bin", "..\\x.bin", "a/%2E%2E/%2E%2E/x"}) {
+  for (const char* uri :
+       {"../x.bin", "%2E%2E/x.bin", "%2e%2e%2fx.bin", "a/../../x.bin", "..\\x.bin", "a/%2E%2E/%2E%2E/x"}) {
     const Result<std::filesystem::path> r = resolve_file_uri(uri, kBase, false);
     EXPECT_FALSE(r) << uri;
     EXPECT_NE(r.error().what.find("escapes the scene folder"), std::string::npos) << uri << ": " << r.error().what;

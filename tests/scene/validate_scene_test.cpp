@@ -63,8 +63,7 @@ TEST(ValidateScene, NamesTheObjectAndTheProblem) {
       {[](Scene& s) { s.primitives[0].texcoords0.pop_back(); },
        "primitives[0]: texcoords0 has 2 entries, expected 3 (one per position)"},
       {[](Scene& s) { s.primitives[0].indices.push_back(0); }, "primitives[0]: 4 indices is not a multiple of 3"},
-      {[](Scene& s) { s.primitives[0].indices[2] = 3; },
-       "primitives[0]: indices[2] = 3 is out of range (3 vertices)"},
+      {[](Scene& s) { s.primitives[0].indices[2] = 3; }, "primitives[0]: indices[2] = 3 is out of range (3 vertices)"},
       {[](Scene& s) { s.draws[0].primitive = 1; }, "draws[0]: primitive 1 is out of range (1 primitives)"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {

@@ -28,7 +28,9 @@ TEST_F(Encode, FolderOfARenderBecomesAVideoOfItsFramesAtItsFps) {
   EXPECT_EQ(slurp(dir / "frames.cameras.json"), slurp(frames / "cameras.json"));
   // Lossless: the last frame decodes to the PNG exactly.
   const fs::path lossless = dir / "frames.mkv";
-  ASSERT_EQ(run_flythrough("encode " + frames.string() + " -o " + lossless.string() + " --codec ffv1 --fps 24 --quiet").exit_code, 0);
+  ASSERT_EQ(run_flythrough("encode " + frames.string() + " -o " + lossless.string() + " --codec ffv1 --fps 24 --quiet")
+                .exit_code,
+            0);
   EXPECT_EQ(probe(lossless)["r_frame_rate"], "24/1");
   const auto last = decode_frame(lossless, 7, 64, 36, false);
   ASSERT_TRUE(last.has_value());
@@ -46,7 +48,8 @@ TEST_F(Encode, MissingFrameIsExit2NamingTheFirstGap) {
   const auto r = run_flythrough("encode " + frames.string() + " -o " + video.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "flythrough: " + frames.string() + ": frames: frame_00003.png is missing, the first gap (3 of 8 " +
-                       "frames missing: 3, 5-6); render them into " + frames.string() + " with --frames and --skip-existing\n");
+                       "frames missing: 3, 5-6); render them into " + frames.string() +
+                       " with --frames and --skip-existing\n");
   EXPECT_FALSE(fs::exists(video));
   // Without sequence.json the folder's own frames, first to last, must have no gap either.
   fs::remove(frames / "sequence.json");
@@ -77,7 +80,8 @@ TEST_F(Encode, BadInputsExit2WithOneLine) {
   ASSERT_TRUE(render_pngs(frames, "0-1"));
   fs::create_directories(dir / "empty");
   const fs::path alpha = dir / "alpha";
-  ASSERT_EQ(run_flythrough("render -o " + alpha.string() + kTiny + " --frames 0 --background transparent").exit_code, 0);
+  ASSERT_EQ(run_flythrough("render -o " + alpha.string() + kTiny + " --frames 0 --background transparent").exit_code,
+            0);
   const std::vector<std::pair<std::string, std::string>> cases = {
       {(dir / "none").string() + " -o " + (dir / "x.mp4").string(), "not a folder of frames"},
       {(dir / "empty").string() + " -o " + (dir / "x.mp4").string(), "no frame_NNNNN.png to encode"},

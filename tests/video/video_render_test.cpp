@@ -132,9 +132,11 @@ TEST_F(VideoRender, OptionsThatMakeNoSenseForAVideoExit2WithoutAFile) {
       {out + " --crf 52", "--crf: must be in 0..51 for h264, got 52"},
       {out + " --crf x", "--crf"},
       {out + " --preset warp", "--preset: unknown preset \"warp\""},
-      {" -o " + (dir / "x.mkv").string() + kTiny + " --codec ffv1 --crf 10", "--crf: ffv1 has no constant-quality factor"},
+      {" -o " + (dir / "x.mkv").string() + kTiny + " --codec ffv1 --crf 10",
+       "--crf: ffv1 has no constant-quality factor"},
       {out + " --codec vp9 --preset fast", "--preset: applies to h264 and hevc"},
-      {out + " --codec mpeg2", "--codec: unknown codec \"mpeg2\" (codecs: h264, hevc, vp9, av1, prores, ffv1); available: "},
+      {out + " --codec mpeg2",
+       "--codec: unknown codec \"mpeg2\" (codecs: h264, hevc, vp9, av1, prores, ffv1); available: "},
       {" -o " + (dir / "x.webm").string() + kTiny + " --codec h264", ".webm cannot hold h264"},
       {" -o " + (dir / "x.mp4").string() + " --size 63x36 --quiet", "needs an even width and height, got 63x36"},
       {" -o " + dir.string() + kTiny + " --codec h264", "--codec: applies to a video output"},
@@ -179,7 +181,8 @@ TEST_F(VideoRender, SigintMidRenderLeavesAPlayableShorterVideo) {
   fs::create_directories(dir);
   const fs::path video = dir / "clip.mp4", err = dir.parent_path() / (dir.filename().string() + ".err");
   // 751 frames at 25 fps: several seconds on any machine, long enough to be interrupted.
-  const pid_t pid = start_flythrough({"render", "-o", video.string(), "--size", "64x36", "--fps", "25", "--quiet"}, err);
+  const pid_t pid =
+      start_flythrough({"render", "-o", video.string(), "--size", "64x36", "--fps", "25", "--quiet"}, err);
   ASSERT_GT(pid, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!has_temporary(dir) && std::chrono::steady_clock::now() < deadline)
@@ -203,7 +206,8 @@ TEST_F(VideoRender, SigintMidRenderLeavesAPlayableShorterVideo) {
   EXPECT_GT(frames, 0);
   EXPECT_LT(frames, 751);
   EXPECT_NE(message.find("interrupted; the " + std::to_string(frames) + " frames encoded so far are finished into"),
-            std::string::npos) << message;
+            std::string::npos)
+      << message;
   EXPECT_NEAR(info["format_duration"].get<double>(), frames / 25.0, 1e-3);
   const auto cameras = nlohmann::json::parse(slurp(dir / "clip.cameras.json"));
   EXPECT_EQ(cameras["frames"].size(), size_t(frames));
@@ -213,7 +217,8 @@ TEST_F(VideoRender, SigintMidRenderLeavesAPlayableShorterVideo) {
 // SIGTERM before the first frame (the CLI's test-only start-up hook): exit 143 and no file at all.
 TEST_F(VideoRender, SigtermBeforeAnyFrameLeavesNoFile) {
   const fs::path dir = fresh_dir("ft_video", "sigterm");
-  const auto r = run_program(FLYTHROUGH_HOOKED_EXE, "--signal-at-startup 15 render -o " + (dir / "clip.mp4").string() + kTiny);
+  const auto r =
+      run_program(FLYTHROUGH_HOOKED_EXE, "--signal-at-startup 15 render -o " + (dir / "clip.mp4").string() + kTiny);
   EXPECT_EQ(r.exit_code, 143) << r.err;
   EXPECT_FALSE(fs::exists(dir / "clip.mp4"));
   EXPECT_FALSE(fs::exists(dir / "clip.cameras.json"));

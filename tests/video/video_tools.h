@@ -50,10 +50,11 @@ inline bool render_pngs(const std::filesystem::path& dir, const std::string& fra
 // The first video stream as ffprobe sees it, frames counted by decoding (nb_read_frames), plus the
 // container's duration as "format_duration".
 inline nlohmann::json probe(const std::filesystem::path& file) {
-  const auto out = capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                           "stream=codec_name,pix_fmt,nb_read_frames,r_frame_rate,avg_frame_rate,color_range,"
-                           "color_space,color_primaries,color_transfer:format=duration -of json '" +
-                           file.string() + "'");
+  const auto out = capture(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,pix_fmt,nb_read_frames,r_frame_rate,avg_frame_rate,color_range,"
+      "color_space,color_primaries,color_transfer:format=duration -of json '" +
+      file.string() + "'");
   if (!out) return nlohmann::json();
   const auto json = nlohmann::json::parse(*out);
   nlohmann::json stream = json["streams"][0];
@@ -63,7 +64,8 @@ inline nlohmann::json probe(const std::filesystem::path& file) {
 
 // Frame `index` (0-based, in display order) decoded to RGB24. YUV is converted with the BT.709
 // matrix from limited range, as the file is tagged, so the test does not depend on ffmpeg's defaults.
-inline std::optional<Image> decode_frame(const std::filesystem::path& file, int index, int width, int height, bool yuv) {
+inline std::optional<Image> decode_frame(const std::filesystem::path& file, int index, int width, int height,
+                                         bool yuv) {
   const std::string convert = yuv ? "scale=in_color_matrix=bt709:in_range=tv:out_range=pc:"
                                     "flags=bicubic+accurate_rnd+full_chroma_int,"
                                   : "";

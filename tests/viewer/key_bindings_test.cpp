@@ -86,8 +86,11 @@ TEST(KeyBindings, NoChordIsBoundTwice) {
         int matches = 0;
         for (const KeyBinding& other : key_bindings()) {
           const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
-          const auto ok = [](ModifierRule rule, bool held) { return rule == ModifierRule::Any || (rule == ModifierRule::Held) == held; };
-          if (other.key == b.key && (other.repeats || !repeat) && ok(other.ctrl, ctrl) && ok(other.shift, shift)) ++matches;
+          const auto ok = [](ModifierRule rule, bool held) {
+            return rule == ModifierRule::Any || (rule == ModifierRule::Held) == held;
+          };
+          if (other.key == b.key && (other.repeats || !repeat) && ok(other.ctrl, ctrl) && ok(other.shift, shift))
+            ++matches;
         }
         EXPECT_LE(matches, 1) << "key " << b.key << " mods " << mods;
       }

@@ -53,7 +53,8 @@ TEST(PathEditor, ArcLengthMethodSurvivesAnEditAndSave) {
   ASSERT_TRUE(editor.move_knot(1, dvec3(5, 3, -1)).has_value());
   const std::string json = write_path_json(editor.spec());
   EXPECT_NE(json.find(R"("arc_length": {"method": "chord-table", "samples": 200, "lookup": "linear"})"),
-            std::string::npos) << json;
+            std::string::npos)
+      << json;
   auto parsed = parse_path(json, "edited");
   ASSERT_TRUE(parsed) << parsed.error().message();
   EXPECT_EQ(parsed->spec.arc_length.method, ArcLengthMethod::ChordTable);
@@ -277,7 +278,8 @@ TEST(PathEditor, EaseAndOrientationCycle) {
       EXPECT_EQ(*editor.path().orientation().aim_point(0), center);
     }
   }
-  EXPECT_EQ(modes, (std::vector<std::string>{"frenet", "rotation-minimizing", "look-ahead", "center-of-interest", "follow"}));
+  EXPECT_EQ(modes,
+            (std::vector<std::string>{"frenet", "rotation-minimizing", "look-ahead", "center-of-interest", "follow"}));
   PathEditor timed(zigzag(false, TimingMode::KnotTimes));
   EXPECT_FALSE(timed.cycle_ease().has_value());
 }
@@ -315,7 +317,10 @@ TEST(PathEditor, RandomEditsStayLoadable) {
           case 1: r = editor.insert_at_param(unit(rng) * editor.path().curve().param_end()); break;
           case 2: r = editor.insert_at_point({coord(rng), coord(rng), coord(rng)}); break;
           case 3: r = editor.delete_knot(knot); break;
-          case 4: r = editor.set_tangent(knot, rng() % 2 ? TangentHandle::In : TangentHandle::Out, {coord(rng), coord(rng), coord(rng)}); break;
+          case 4:
+            r = editor.set_tangent(knot, rng() % 2 ? TangentHandle::In : TangentHandle::Out,
+                                   {coord(rng), coord(rng), coord(rng)});
+            break;
           case 5: r = editor.toggle_broken(knot); break;
           case 6: r = editor.cycle_orientation({1, 2, 3}); break;
           case 7: r = editor.undo(); break;

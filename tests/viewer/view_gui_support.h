@@ -59,8 +59,8 @@ inline std::string shortest(double x) {
 class ViewGui : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("ft_view_" + std::to_string(::getpid()) + "_" + testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("ft_view_" + std::to_string(::getpid()) + "_" +
+                                        testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     cwd_ = fs::current_path();
@@ -75,7 +75,8 @@ class ViewGui : public testing::Test {
   // Runs `flythrough ARGS` to completion with `env` (shell assignments or `env -u ...`) in front.
   RunResult run(const std::string& args, const std::string& env = "") const {
     const fs::path out = file("stdout.txt"), err = file("stderr.txt");
-    const std::string command = env + " " + FLYTHROUGH_EXE + " " + args + " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
+    const std::string command =
+        env + " " + FLYTHROUGH_EXE + " " + args + " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
   }
@@ -89,8 +90,8 @@ class BackgroundViewer {
   BackgroundViewer(const fs::path& dir, const std::string& args) : out_(dir / "bg_out.txt"), err_(dir / "bg_err.txt") {
     pid_ = ::fork();
     if (pid_ == 0) {
-      const std::string command = std::string("exec ") + FLYTHROUGH_EXE + " " + args + " >" + quote(out_) + " 2>" +
-                                  quote(err_) + " </dev/null";
+      const std::string command =
+          std::string("exec ") + FLYTHROUGH_EXE + " " + args + " >" + quote(out_) + " 2>" + quote(err_) + " </dev/null";
       ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
@@ -171,8 +172,7 @@ inline ScreenshotLine screenshot_line(const std::string& log, const std::string&
   const std::regex pattern("screenshot [^\\n]*" + name + " \\((\\d+)x(\\d+), frame (\\d+), t ([^ ]+) s\\)");
   std::smatch m;
   ScreenshotLine line;
-  if (std::regex_search(log, m, pattern))
-    line = {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stod(m[4])};
+  if (std::regex_search(log, m, pattern)) line = {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stod(m[4])};
   return line;
 }
 

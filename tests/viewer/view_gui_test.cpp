@@ -48,7 +48,8 @@ TEST_F(ViewGui, FrameMatchesRender) {
   // Without MSAA too: the viewer's target follows --samples like render's.
   ASSERT_EQ(run("view --frame 33 --samples 1 --screenshot " + quote(file("view1.png")) + " " + size).exit_code, 0);
   ASSERT_EQ(run("render --frames 33 --samples 1 --quiet -o " + quote(file("render1")) + " " + size).exit_code, 0);
-  const CompareReport no_msaa = compare_images(load(file("render1/frame_00033.png")), load(file("view1.png")), same_frame());
+  const CompareReport no_msaa =
+      compare_images(load(file("render1/frame_00033.png")), load(file("view1.png")), same_frame());
   EXPECT_TRUE(no_msaa.passed) << describe(no_msaa);
 
   // The overlay and the HUD appear only when asked.
@@ -78,12 +79,12 @@ TEST_F(ViewGui, AnimatedFrameMatchesRender) {
 TEST_F(ViewGui, KeysThroughTheXServerChangeWhatIsShown) {
   write_text(file("keys.txt"),
              "frame 100\nscreenshot a.png\n"
-             "wait-key space\nwait 0.5\nscreenshot b.png\n"   // playing
+             "wait-key space\nwait 0.5\nscreenshot b.png\n"                    // playing
              "wait-key space\nscreenshot c.png\nwait 0.3\nscreenshot d.png\n"  // paused
-             "wait-key right\nscreenshot e.png\n"              // one frame on
-             "wait-key p\nscreenshot f.png\n"                  // overlay
-             "wait-key plus\nprint\nwait 1\nquit\n");  // wait: see the mouse test
-  fs::current_path(dir_);  // the script's screenshots land here
+             "wait-key right\nscreenshot e.png\n"                              // one frame on
+             "wait-key p\nscreenshot f.png\n"                                  // overlay
+             "wait-key plus\nprint\nwait 1\nquit\n");                          // wait: see the mouse test
+  fs::current_path(dir_);                                                      // the script's screenshots land here
   BackgroundViewer viewer(dir_, "view --size 320x180 --script keys.txt");
   ASSERT_TRUE(wait_for_file(file("a.png"), viewer)) << viewer.err();
   const std::string window = viewer_window();
@@ -120,7 +121,9 @@ TEST_F(ViewGui, KeysThroughTheXServerChangeWhatIsShown) {
   EXPECT_EQ(e.frame, d.frame + 1) << log;
   // Exactly the grid time (print has all digits; the log line has 6).
   EXPECT_NE(viewer.out().find("t=" + shortest((d.frame + 1) / 30.0) + " "), std::string::npos) << viewer.out();
-  ASSERT_EQ(run("render --frames " + std::to_string(e.frame) + " --quiet --size 320x180 -o " + quote(file("render"))).exit_code, 0);
+  ASSERT_EQ(run("render --frames " + std::to_string(e.frame) + " --quiet --size 320x180 -o " + quote(file("render")))
+                .exit_code,
+            0);
   char name[32];
   std::snprintf(name, sizeof name, "frame_%05d.png", e.frame);
   const CompareReport stepped = compare_images(load(file("render") / name), load(file("e.png")), same_frame());
@@ -145,8 +148,10 @@ TEST_F(ViewGui, ScriptedDragSavedMovesTheKnotOnTheSampledCurve) {
   write_text(file("edit.txt"),
              "pose 12 14 20 0 2 -5\noverlay on\n"
              "drag-knot 5 40 -30\n"  // 40 pixels right, 30 up, in the plane facing the camera
-             "save " + file("edited.json").string() + "\nprint\nquit\n");
-  const RunResult view = run("view " + quote(file("path.json")) + " --size 640x360 --script " + quote(file("edit.txt")));
+             "save " +
+                 file("edited.json").string() + "\nprint\nquit\n");
+  const RunResult view =
+      run("view " + quote(file("path.json")) + " --size 640x360 --script " + quote(file("edit.txt")));
   ASSERT_EQ(view.exit_code, 0) << view.err;
   EXPECT_NE(view.err.find("saved " + file("edited.json").string()), std::string::npos) << view.err;
   EXPECT_NE(view.out.find("selected=5 "), std::string::npos) << view.out;
@@ -173,7 +178,7 @@ TEST_F(ViewGui, ScriptedDragSavedMovesTheKnotOnTheSampledCurve) {
   ASSERT_EQ(sample.exit_code, 0) << sample.err;
   std::istringstream rows(sample.out);
   std::string line;
-  std::getline(rows, line);  // header: frame,time,s,param,px,py,pz,...
+  std::getline(rows, line);                            // header: frame,time,s,param,px,py,pz,...
   std::vector<std::pair<double, glm::dvec3>> samples;  // (param, position)
   while (std::getline(rows, line)) {
     std::vector<double> v;
@@ -204,8 +209,10 @@ TEST_F(ViewGui, MouseThroughTheXServerSelectsAndDragsAKnot) {
   const glm::dvec3 eye(12, 14, 20), look_at(0, 2, -5);
   // "wait 1" before quit: xdotool sends a key's release after its press, and a viewer that has
   // already quit makes that request fail (BadWindow), failing the send rather than the viewer.
-  write_text(file("mouse.txt"), "pose 12 14 20 0 2 -5\noverlay on\nscreenshot shown.png\nwait-key f12\nprint\n"
-                                "save " + file("edited.json").string() + "\nwait 1\nquit\n");
+  write_text(file("mouse.txt"),
+             "pose 12 14 20 0 2 -5\noverlay on\nscreenshot shown.png\nwait-key f12\nprint\n"
+             "save " +
+                 file("edited.json").string() + "\nwait 1\nquit\n");
   fs::current_path(dir_);
   BackgroundViewer viewer(dir_, "view path.json --size 640x360 --script mouse.txt");
   ASSERT_TRUE(wait_for_file(file("shown.png"), viewer)) << viewer.err();
@@ -218,8 +225,8 @@ TEST_F(ViewGui, MouseThroughTheXServerSelectsAndDragsAKnot) {
   const int x = int(std::lround(at.x)), y = int(std::lround(at.y));  // within the 10-pixel pick radius
   const std::string drag = "xdotool mousemove --window " + window + " " + std::to_string(x) + " " + std::to_string(y) +
                            " mousedown 1 mousemove --window " + window + " " + std::to_string(x + 20) + " " +
-                           std::to_string(y - 15) + " mousemove --window " + window + " " + std::to_string(x + 40) + " " +
-                           std::to_string(y - 30) + " mouseup 1";
+                           std::to_string(y - 15) + " mousemove --window " + window + " " + std::to_string(x + 40) +
+                           " " + std::to_string(y - 30) + " mouseup 1";
   ASSERT_EQ(std::system(drag.c_str()), 0) << drag;
   send_key(window, "F12");
   ASSERT_EQ(viewer.wait(60), 0) << viewer.err();
@@ -237,8 +244,9 @@ TEST_F(ViewGui, WatchedPathReloadsKeepsTimeAndSurvivesABadFile) {
   const fs::path path = file("path.json");
   const std::string original = slurp(fs::path(FLYTHROUGH_SOURCE_DIR) / "scenes" / "default.path.json");
   write_text(path, original);
-  write_text(file("watch.txt"),
-             "frame 150\nscreenshot a.png\nwait-reload\nscreenshot b.png\nwait-reload\nscreenshot c.png\nprint\nquit\n");
+  write_text(
+      file("watch.txt"),
+      "frame 150\nscreenshot a.png\nwait-reload\nscreenshot b.png\nwait-reload\nscreenshot c.png\nprint\nquit\n");
   fs::current_path(dir_);
   BackgroundViewer viewer(dir_, "view path.json --size 320x180 --script watch.txt");
   ASSERT_TRUE(wait_for_file(file("a.png"), viewer)) << viewer.err();
@@ -258,7 +266,7 @@ TEST_F(ViewGui, WatchedPathReloadsKeepsTimeAndSurvivesABadFile) {
   const std::regex error_line("\nflythrough: path\\.json: 2:[0-9]+: [^\\n]+ \\(keeping the last good path\\)\n");
   EXPECT_TRUE(std::regex_search(log, error_line)) << log;
   EXPECT_EQ(screenshot_line(log, "a.png").t, 5.0);
-  EXPECT_EQ(screenshot_line(log, "b.png").t, 5.0);  // reloading kept the playback time
+  EXPECT_EQ(screenshot_line(log, "b.png").t, 5.0);                         // reloading kept the playback time
   EXPECT_TRUE(clearly_differs(load(file("a.png")), load(file("b.png"))));  // the new fov shows
   // The last good path is still shown: below the error banner the image is unchanged.
   Image b = load(file("b.png")), c = load(file("c.png"));
@@ -301,7 +309,8 @@ TEST_F(ViewGui, BadInputFailsBeforeAWindowOpens) {
   write_text(file("fail.txt"), "select 99\nquit\n");
   r = run("view --size 160x90 --script " + quote(file("fail.txt")));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find(file("fail.txt").string() + ":1: select 99: no knot 99 (the path has 19)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(file("fail.txt").string() + ":1: select 99: no knot 99 (the path has 19)"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ TEST_F(ViewGui, MSwitchesMaterialVariantsAsRenderDrawsThem) {
   const RunResult view = run("view " + inputs + " --frame 0 --script " + quote(file("script.txt")));
   ASSERT_EQ(view.exit_code, 0) << view.err;
   ASSERT_EQ(run("render " + inputs + " --frames 0 --quiet -o " + quote(file("render"))).exit_code, 0);
-  const RunResult blue = run("render " + inputs + " --frames 0 --quiet --variant blue -o " + quote(file("render_blue")));
+  const RunResult blue =
+      run("render " + inputs + " --frames 0 --quiet --variant blue -o " + quote(file("render_blue")));
   ASSERT_EQ(blue.exit_code, 0) << blue.err;
   const Image red_frame = load(file("render/frame_00000.png")), blue_frame = load(file("render_blue/frame_00000.png"));
   ASSERT_TRUE(clearly_differs(red_frame, blue_frame));  // the variant is visible

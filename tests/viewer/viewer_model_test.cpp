@@ -268,7 +268,8 @@ TEST(PathOverlay, PanelsAnchorToTheirCorner) {
   EXPECT_EQ(height, box.y);
   // The first two triangles are the background: right edge 10 px from the right, bottom 20 px up.
   float max_x = 0, max_y = 0;
-  for (int i = 0; i < 6; ++i) max_x = std::max(max_x, canvas.triangles()[size_t(i)].x), max_y = std::max(max_y, canvas.triangles()[size_t(i)].y);
+  for (int i = 0; i < 6; ++i)
+    max_x = std::max(max_x, canvas.triangles()[size_t(i)].x), max_y = std::max(max_y, canvas.triangles()[size_t(i)].y);
   EXPECT_FLOAT_EQ(max_x, 390);
   EXPECT_FLOAT_EQ(max_y, 280);
   EXPECT_NEAR(box.x, canvas.text_width("a much longer key", 2) + 9 * 2 + canvas.text_width("does this", 2) + 12, 1e-9);

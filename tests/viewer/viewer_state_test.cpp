@@ -166,7 +166,8 @@ TEST_F(StateTest, ScriptFailuresNameTheLine) {
   EXPECT_EQ(moved.error().message(), "s.txt:2: move 9 0 0 0: no knot 9 (the path has 5)");
   const Status clicked = run("click 10 10\n");
   ASSERT_FALSE(clicked);
-  EXPECT_EQ(clicked.error().message(), "s.txt:1: click 10 10: mouse editing needs the free camera (camera free, or pose ...)");
+  EXPECT_EQ(clicked.error().message(),
+            "s.txt:1: click 10 10: mouse editing needs the free camera (camera free, or pose ...)");
   const Status waited = run("wait-key space\n");  // nothing sends it: times out after 1 s
   ASSERT_FALSE(waited);
   EXPECT_EQ(waited.error().message(), "s.txt:1: wait-key space: no such key press within 1 s");
@@ -204,7 +205,8 @@ TEST(ViewerStateReload, ABrokenFileKeepsTheLastGoodPathAndItsError) {
   ASSERT_TRUE(state.path_error());
   EXPECT_EQ(state.path_error()->file, file.string());
   EXPECT_NE(log.str().find("flythrough: " + state.path_error()->message() + " (keeping the last good path)\n"),
-            std::string::npos) << log.str();
+            std::string::npos)
+      << log.str();
   EXPECT_EQ(state.editor().path().length(), length);
   write(write_path_json(zigzag(true)));
   state.reload("R");

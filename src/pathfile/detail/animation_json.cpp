@@ -35,7 +35,8 @@ double finite_at(const Json& value, const std::string& pointer) {
 
 AnimationSpec read_animation(const Json& value, const std::string& pointer) {
   if (!value.is_object()) {
-    fail(pointer, std::string("expected an object such as {\"play\": \"all\", \"speed\": 1}, got ") + value.type_name());
+    fail(pointer,
+         std::string("expected an object such as {\"play\": \"all\", \"speed\": 1}, got ") + value.type_name());
   }
   AnimationSpec out;
   for (const auto& [key, member] : value.items()) {

@@ -27,9 +27,7 @@ std::string child(const std::string& pointer, std::string_view key) {
   return pointer + "/" + one_line(token);
 }
 
-std::string child(const std::string& pointer, std::size_t index) {
-  return pointer + "/" + std::to_string(index);
-}
+std::string child(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
 
 [[noreturn]] void fail(const std::string& pointer, std::string what) {
   read_detail::fail_at(where_of(pointer), std::move(what));

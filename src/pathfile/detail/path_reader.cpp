@@ -144,8 +144,9 @@ class Reader {
 
   PathSpec read(const Json& doc) {
     if (!doc.is_object()) fail("", "expected a JSON object at the top level, " + got(doc));
-    check_keys(doc, "", {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation",
-                     "arc_length", "animation", "environment"});
+    check_keys(doc, "",
+               {"$schema", "version", "duration", "fps", "fov", "curve", "timing", "orientation", "arc_length",
+                "animation", "environment"});
     if (const Json* schema = member(doc, "$schema")) string_at(*schema, "/$schema");
     if (const Json* version = member(doc, "version")) {
       const double v = number_at(*version, "/version");
@@ -250,8 +251,8 @@ class Reader {
     const std::size_t n = curve.points.size();
     const std::size_t needed = curve.closed ? 3 : 2;
     if (n < needed) {
-      fail(at, std::string(curve.closed ? "a closed" : "an open") + " curve needs at least " +
-                   std::to_string(needed) + " points, got " + std::to_string(n));
+      fail(at, std::string(curve.closed ? "a closed" : "an open") + " curve needs at least " + std::to_string(needed) +
+                   " points, got " + std::to_string(n));
     }
     dvec3 lo = curve.points[0].p;
     dvec3 hi = lo;
@@ -268,8 +269,9 @@ class Reader {
       }
     }
     if (curve.closed && glm::length(curve.points[0].p - curve.points[n - 1].p) <= tolerance) {
-      fail(child(at, n - 1), "duplicates point 0 (a closed curve returns to its first point by itself; "
-                             "leave out the repeated last point)");
+      fail(child(at, n - 1),
+           "duplicates point 0 (a closed curve returns to its first point by itself; "
+           "leave out the repeated last point)");
     }
     return curve;
   }
@@ -389,14 +391,14 @@ class Reader {
     if (times.front() != 0) fail(child(at, 0), "the first time must be exactly 0, got " + number_text(times.front()));
     double& last = times.back();
     if (!(std::abs(last - spec.duration) <= kEndTimeRelTolerance * spec.duration)) {
-      fail(child(at, times.size() - 1), "the last time must equal duration (" + number_text(spec.duration) +
-                                            "), got " + number_text(last));
+      fail(child(at, times.size() - 1),
+           "the last time must equal duration (" + number_text(spec.duration) + "), got " + number_text(last));
     }
     last = spec.duration;  // exact, so the path ends on its last frame time
     for (std::size_t i = 1; i < times.size(); ++i) {
       if (!(times[i] > times[i - 1])) {
-        fail(child(at, i), "times must be strictly increasing: got " + number_text(times[i]) + " after " +
-                               number_text(times[i - 1]));
+        fail(child(at, i),
+             "times must be strictly increasing: got " + number_text(times[i]) + " after " + number_text(times[i - 1]));
       }
     }
     return times;
@@ -407,16 +409,19 @@ class Reader {
     const std::string pointer = "/orientation/rotations";
     check_array(value, pointer, "quaternions [x, y, z, w], one per knot");
     if (value.size() != knots) {
-      fail(pointer, "expected one rotation per knot (" + std::to_string(knots) + "), got " + std::to_string(value.size()));
+      fail(pointer,
+           "expected one rotation per knot (" + std::to_string(knots) + "), got " + std::to_string(value.size()));
     }
     std::vector<dquat> rotations;
     for (std::size_t i = 0; i < value.size(); ++i) {
       const std::string at = child(pointer, i);
-      if (!value[i].is_array() || value[i].size() != 4) fail(at, "expected a quaternion [x, y, z, w], " + got(value[i]));
+      if (!value[i].is_array() || value[i].size() != 4)
+        fail(at, "expected a quaternion [x, y, z, w], " + got(value[i]));
       double q[4];
       for (std::size_t c = 0; c < 4; ++c) q[c] = number_at(value[i][c], child(at, c));
       const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-      if (!(std::abs(norm - 1) <= 1e-6)) fail(at, "must be a unit quaternion (length 1 to 1e-6), got length " + number_text(norm));
+      if (!(std::abs(norm - 1) <= 1e-6))
+        fail(at, "must be a unit quaternion (length 1 to 1e-6), got length " + number_text(norm));
       rotations.push_back(dquat(q[3], q[0], q[1], q[2]));
     }
     return rotations;

@@ -126,12 +126,10 @@ std::string check_deform_format(AccessorUse use, int elements, int ctype, bool n
 // The element/component combinations glTF 2.0 and KHR_mesh_quantization allow. Returns an empty
 // string when allowed, else why not.
 std::string check_format(AccessorUse use, int elements, int ctype, bool normalized) {
-  auto bad_type = [&](const char* expected) {
-    return std::string(use_name(use)) + " must be " + expected;
-  };
+  auto bad_type = [&](const char* expected) { return std::string(use_name(use)) + " must be " + expected; };
   auto bad_component = [&](const char* expected) {
-    return std::string(use_name(use)) + " cannot have " + (normalized ? "normalized " : "") +
-           component_name(ctype) + " components (allowed: " + expected + ")";
+    return std::string(use_name(use)) + " cannot have " + (normalized ? "normalized " : "") + component_name(ctype) +
+           " components (allowed: " + expected + ")";
   };
   const bool is_int = ctype != kFloat;
   switch (use) {
@@ -191,8 +189,8 @@ T load(const std::uint8_t* p) {
 }
 
 template <typename T>
-void decode_typed(const std::uint8_t* src, std::size_t stride, std::size_t count, int comps,
-                  bool normalized, int ctype, float* dst, int dst_comps) {
+void decode_typed(const std::uint8_t* src, std::size_t stride, std::size_t count, int comps, bool normalized, int ctype,
+                  float* dst, int dst_comps) {
   for (std::size_t e = 0; e < count; ++e) {
     const std::uint8_t* p = src + e * stride;
     float* out = dst + e * static_cast<std::size_t>(dst_comps);
@@ -201,15 +199,14 @@ void decode_typed(const std::uint8_t* src, std::size_t stride, std::size_t count
       if constexpr (std::is_same_v<T, float>) {
         out[c] = v;
       } else {
-        out[c] = normalized ? normalized_to_float(ctype, static_cast<std::int64_t>(v))
-                            : static_cast<float>(v);
+        out[c] = normalized ? normalized_to_float(ctype, static_cast<std::int64_t>(v)) : static_cast<float>(v);
       }
     }
   }
 }
 
-void decode_elements(const std::uint8_t* src, std::size_t stride, std::size_t count, int comps,
-                     int ctype, bool normalized, float* dst, int dst_comps) {
+void decode_elements(const std::uint8_t* src, std::size_t stride, std::size_t count, int comps, int ctype,
+                     bool normalized, float* dst, int dst_comps) {
   if (ctype == kFloat && stride == static_cast<std::size_t>(comps) * 4 && dst_comps == comps) {
     std::memcpy(dst, src, count * stride);  // tightly packed floats: the common case
     return;
@@ -284,8 +281,7 @@ Result<std::span<const std::uint8_t>> view_bytes(const LoadContext& ctx, const t
   if (!fits(bv.byteOffset, bv.byteLength, data.size())) {
     return ctx.fail(where, "byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
                                std::to_string(bv.byteLength) + " is past the end of buffers[" +
-                               std::to_string(bv.buffer) + "] (" + std::to_string(data.size()) +
-                               " bytes)");
+                               std::to_string(bv.buffer) + "] (" + std::to_string(data.size()) + " bytes)");
   }
   return std::span<const std::uint8_t>(data.data() + bv.byteOffset, bv.byteLength);
 }
@@ -301,18 +297,16 @@ Status check_dense(const LoadContext& ctx, const tinygltf::Model& model, const t
   const tinygltf::BufferView& bv = model.bufferViews[static_cast<std::size_t>(acc.bufferView)];
   const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : elem;
   if (stride < elem) {
-    return ctx.fail(where, "bufferViews[" + std::to_string(acc.bufferView) + "].byteStride " +
-                               std::to_string(stride) + " is smaller than the " +
-                               std::to_string(elem) + "-byte element" + used);
+    return ctx.fail(where, "bufferViews[" + std::to_string(acc.bufferView) + "].byteStride " + std::to_string(stride) +
+                               " is smaller than the " + std::to_string(elem) + "-byte element" + used);
   }
   // Bytes spanned: stride * (count - 1) + elem, computed without overflow.
   const bool span_ok = acc.count - 1 <= (SIZE_MAX - elem) / stride;
   const std::size_t span = span_ok ? stride * (acc.count - 1) + elem : SIZE_MAX;
   if (!span_ok || !fits(acc.byteOffset, span, bytes.size())) {
-    return ctx.fail(where, std::to_string(acc.count) + " elements of " + std::to_string(elem) +
-                               " bytes (stride " + std::to_string(stride) + ") at byteOffset " +
-                               std::to_string(acc.byteOffset) + " run past the end of bufferViews[" +
-                               std::to_string(acc.bufferView) + "] (" +
+    return ctx.fail(where, std::to_string(acc.count) + " elements of " + std::to_string(elem) + " bytes (stride " +
+                               std::to_string(stride) + ") at byteOffset " + std::to_string(acc.byteOffset) +
+                               " run past the end of bufferViews[" + std::to_string(acc.bufferView) + "] (" +
                                std::to_string(bytes.size()) + " bytes)" + used);
   }
   out.data = bytes.data() + acc.byteOffset;
@@ -326,8 +320,7 @@ Status check_sparse(const LoadContext& ctx, const tinygltf::Model& model, const 
   const auto& sp = acc.sparse;
   const std::string swhere = where + ".sparse";
   if (sp.count < 1 || static_cast<std::size_t>(sp.count) > acc.count) {
-    return ctx.fail(swhere, "count " + std::to_string(sp.count) + " must be 1.." +
-                                std::to_string(acc.count) + used);
+    return ctx.fail(swhere, "count " + std::to_string(sp.count) + " must be 1.." + std::to_string(acc.count) + used);
   }
   const std::size_t n = static_cast<std::size_t>(sp.count);
   const int itype = sp.indices.componentType;
@@ -340,27 +333,22 @@ Status check_sparse(const LoadContext& ctx, const tinygltf::Model& model, const 
   if (!ibytes) return fail(ibytes.error());
   const auto vbytes = view_bytes(ctx, model, sp.values.bufferView, swhere + ".values");
   if (!vbytes) return fail(vbytes.error());
-  if (sp.indices.byteOffset < 0 ||
-      !fits(static_cast<std::size_t>(sp.indices.byteOffset), n * isize, ibytes->size())) {
-    return ctx.fail(swhere + ".indices", std::to_string(n) + " indices at byteOffset " +
-                                             std::to_string(sp.indices.byteOffset) +
-                                             " run past the end of their buffer view (" +
-                                             std::to_string(ibytes->size()) + " bytes)" + used);
+  if (sp.indices.byteOffset < 0 || !fits(static_cast<std::size_t>(sp.indices.byteOffset), n * isize, ibytes->size())) {
+    return ctx.fail(swhere + ".indices",
+                    std::to_string(n) + " indices at byteOffset " + std::to_string(sp.indices.byteOffset) +
+                        " run past the end of their buffer view (" + std::to_string(ibytes->size()) + " bytes)" + used);
   }
-  if (sp.values.byteOffset < 0 ||
-      !fits(static_cast<std::size_t>(sp.values.byteOffset), n * elem, vbytes->size())) {
-    return ctx.fail(swhere + ".values", std::to_string(n) + " values at byteOffset " +
-                                            std::to_string(sp.values.byteOffset) +
-                                            " run past the end of their buffer view (" +
-                                            std::to_string(vbytes->size()) + " bytes)" + used);
+  if (sp.values.byteOffset < 0 || !fits(static_cast<std::size_t>(sp.values.byteOffset), n * elem, vbytes->size())) {
+    return ctx.fail(swhere + ".values",
+                    std::to_string(n) + " values at byteOffset " + std::to_string(sp.values.byteOffset) +
+                        " run past the end of their buffer view (" + std::to_string(vbytes->size()) + " bytes)" + used);
   }
   const std::uint8_t* ip = ibytes->data() + sp.indices.byteOffset;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = load_index(ip + k * isize, itype);
     if (i >= acc.count) {
-      return ctx.fail(swhere + ".indices", "index " + std::to_string(i) + " at position " +
-                                               std::to_string(k) + " is not below count " +
-                                               std::to_string(acc.count) + used);
+      return ctx.fail(swhere + ".indices", "index " + std::to_string(i) + " at position " + std::to_string(k) +
+                                               " is not below count " + std::to_string(acc.count) + used);
     }
   }
   return {};
@@ -379,11 +367,12 @@ Result<AccessorInfo> check_accessor(const LoadContext& ctx, const tinygltf::Mode
   const std::string used = " (used as " + user + ")";
   const std::size_t csize = component_size(acc.componentType);
   if (csize == 0) {
-    return ctx.fail(where, "componentType " + std::to_string(acc.componentType) +
-                               " is not a glTF 2.0 component type" + used);
+    return ctx.fail(where,
+                    "componentType " + std::to_string(acc.componentType) + " is not a glTF 2.0 component type" + used);
   }
   // MAT4 only where a matrix is read (inverseBindMatrices); elsewhere it stays an unknown element.
-  const int comps = use == AccessorUse::InverseBind && acc.type == TINYGLTF_TYPE_MAT4 ? 16 : element_components(acc.type);
+  const int comps =
+      use == AccessorUse::InverseBind && acc.type == TINYGLTF_TYPE_MAT4 ? 16 : element_components(acc.type);
   const std::string format = comps == 0 ? std::string(use_name(use)) + " cannot be " + element_name(acc.type)
                                         : check_format(use, comps, acc.componentType, acc.normalized);
   if (!format.empty()) return ctx.fail(where, format + used);
@@ -405,12 +394,11 @@ Result<AccessorInfo> check_accessor(const LoadContext& ctx, const tinygltf::Mode
   return out;
 }
 
-void decode_floats(const tinygltf::Model& model, const AccessorInfo& info, float* dst,
-                   int dst_components) {
+void decode_floats(const tinygltf::Model& model, const AccessorInfo& info, float* dst, int dst_components) {
   const tinygltf::Accessor& acc = *info.accessor;
   if (info.data != nullptr) {
-    decode_elements(info.data, info.stride, info.count, info.components, acc.componentType,
-                    acc.normalized, dst, dst_components);
+    decode_elements(info.data, info.stride, info.count, info.components, acc.componentType, acc.normalized, dst,
+                    dst_components);
   } else {
     for (std::size_t e = 0; e < info.count; ++e) {
       std::fill_n(dst + e * static_cast<std::size_t>(dst_components), info.components, 0.0f);
@@ -422,9 +410,8 @@ void decode_floats(const tinygltf::Model& model, const AccessorInfo& info, float
   const std::size_t elem = info.component_size * static_cast<std::size_t>(info.components);
   for (std::size_t k = 0; k < s.count; ++k) {
     const std::uint32_t i = load_index(s.indices + k * isize, s.index_type);
-    decode_elements(s.values + k * elem, elem, 1, info.components, acc.componentType,
-                    acc.normalized, dst + static_cast<std::size_t>(i) * static_cast<std::size_t>(dst_components),
-                    dst_components);
+    decode_elements(s.values + k * elem, elem, 1, info.components, acc.componentType, acc.normalized,
+                    dst + static_cast<std::size_t>(i) * static_cast<std::size_t>(dst_components), dst_components);
   }
 }
 

@@ -21,16 +21,30 @@ namespace flythrough::detail {
 // What an accessor is read as; decides the element and component types allowed (glTF 2.0 plus
 // KHR_mesh_quantization).
 enum class AccessorUse {
-  Position, Normal, Tangent, Texcoord, Color, Indices,
-  Joints, Weights, MorphDelta, InverseBind, InstanceTranslation, InstanceRotation, InstanceScale,
+  Position,
+  Normal,
+  Tangent,
+  Texcoord,
+  Color,
+  Indices,
+  Joints,
+  Weights,
+  MorphDelta,
+  InverseBind,
+  InstanceTranslation,
+  InstanceRotation,
+  InstanceScale,
   // Animation samplers: key times; translation/scale values; rotation values; morph weights.
-  AnimationInput, AnimationVec3, AnimationRotation, AnimationWeights,
+  AnimationInput,
+  AnimationVec3,
+  AnimationRotation,
+  AnimationWeights,
 };
 
 struct AccessorInfo {
   int index = -1;
   const tinygltf::Accessor* accessor = nullptr;
-  int components = 0;          // per element: 1 (SCALAR) .. 4 (VEC4)
+  int components = 0;  // per element: 1 (SCALAR) .. 4 (VEC4)
   std::size_t component_size = 0;
   std::size_t count = 0;
   const std::uint8_t* data = nullptr;  // first element; null when the accessor has no buffer view
@@ -48,8 +62,7 @@ Result<std::span<const std::uint8_t>> view_bytes(const LoadContext& ctx, const t
 // Writes info.count elements of info.components floats each, `dst_components` apart (>=
 // components; the extra slots are left as they are), normalizing integers when the accessor says so
 // and applying sparse substitution.
-void decode_floats(const tinygltf::Model& model, const AccessorInfo& info, float* dst,
-                   int dst_components);
+void decode_floats(const tinygltf::Model& model, const AccessorInfo& info, float* dst, int dst_components);
 
 // Writes info.count indices (SCALAR unsigned byte/short/int accessors) as uint32.
 void decode_indices(const tinygltf::Model& model, const AccessorInfo& info, std::uint32_t* dst);

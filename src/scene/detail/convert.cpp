@@ -15,13 +15,24 @@ namespace {
 
 const std::set<std::string>& supported_extensions() {
   static const std::set<std::string> names = {
-      "KHR_draco_mesh_compression",      "KHR_mesh_quantization", "KHR_texture_transform",
-      "KHR_materials_emissive_strength", "KHR_lights_punctual",   "KHR_materials_unlit",
+      "KHR_draco_mesh_compression",
+      "KHR_mesh_quantization",
+      "KHR_texture_transform",
+      "KHR_materials_emissive_strength",
+      "KHR_lights_punctual",
+      "KHR_materials_unlit",
       "EXT_mesh_gpu_instancing",
       // Drawn as material_extensions.h describes.
-      "KHR_materials_clearcoat", "KHR_materials_specular", "KHR_materials_ior", "KHR_materials_sheen",
-      "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_variants", "EXT_texture_webp",
-      "KHR_materials_iridescence",       "KHR_materials_anisotropy",
+      "KHR_materials_clearcoat",
+      "KHR_materials_specular",
+      "KHR_materials_ior",
+      "KHR_materials_sheen",
+      "KHR_materials_transmission",
+      "KHR_materials_volume",
+      "KHR_materials_variants",
+      "EXT_texture_webp",
+      "KHR_materials_iridescence",
+      "KHR_materials_anisotropy",
   };
   return names;
 }
@@ -40,10 +51,18 @@ std::optional<Filter> to_filter(int v, bool min_filter) {
   switch (v) {
     case 9728: return Filter::Nearest;
     case 9729: return Filter::Linear;
-    case 9984: if (min_filter) return Filter::NearestMipmapNearest; break;
-    case 9985: if (min_filter) return Filter::LinearMipmapNearest; break;
-    case 9986: if (min_filter) return Filter::NearestMipmapLinear; break;
-    case 9987: if (min_filter) return Filter::LinearMipmapLinear; break;
+    case 9984:
+      if (min_filter) return Filter::NearestMipmapNearest;
+      break;
+    case 9985:
+      if (min_filter) return Filter::LinearMipmapNearest;
+      break;
+    case 9986:
+      if (min_filter) return Filter::NearestMipmapLinear;
+      break;
+    case 9987:
+      if (min_filter) return Filter::LinearMipmapLinear;
+      break;
     default: break;
   }
   return std::nullopt;
@@ -63,8 +82,7 @@ std::optional<double> number(const tinygltf::Value* v) {
 
 std::optional<int> integer(const tinygltf::Value* v) {
   const std::optional<double> d = number(v);
-  if (!d || std::floor(*d) != *d || *d < std::numeric_limits<int>::min() ||
-      *d > std::numeric_limits<int>::max()) {
+  if (!d || std::floor(*d) != *d || *d < std::numeric_limits<int>::min() || *d > std::numeric_limits<int>::max()) {
     return std::nullopt;
   }
   return static_cast<int>(*d);
@@ -142,8 +160,7 @@ Status Converter::images() {
     std::string name = im.name;
     if (name.empty() && !im.uri.empty() && im.uri.rfind("data:", 0) != 0) name = im.uri;
     if (name.empty()) name = indexed("images", i);
-    const std::size_t expected =
-        im.width > 0 && im.height > 0 ? std::size_t(im.width) * std::size_t(im.height) * 4 : 0;
+    const std::size_t expected = im.width > 0 && im.height > 0 ? std::size_t(im.width) * std::size_t(im.height) * 4 : 0;
     if (expected != 0 && im.image.size() == expected && im.component == 4 && im.bits == 8) {
       SceneImage out;
       out.name = std::move(name);
@@ -295,8 +312,7 @@ SceneImage fallback_image(std::string name) {
   return img;
 }
 
-Status convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
-                     Scene& scene) {
+Status convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned, Scene& scene) {
   return Converter(ctx, model, image_warned, scene).run();
 }
 

@@ -18,8 +18,7 @@ namespace flythrough::detail {
 
 // `image_warned[i]` is true when image i was already reported (missing file, undecodable), so it
 // gets its fallback without a second warning. The model's pixel buffers are moved into the scene.
-Status convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned,
-                     Scene& scene);
+Status convert_model(LoadContext& ctx, tinygltf::Model& model, const std::vector<bool>& image_warned, Scene& scene);
 
 // The stand-in for a missing image: 8x8 pixels, magenta and black in 2x2 cells.
 SceneImage fallback_image(std::string name);

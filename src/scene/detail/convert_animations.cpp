@@ -67,12 +67,13 @@ Status Converter::sampler_times(const tinygltf::AnimationSampler& s, const std::
 
 // Decodes sampler `s` for a channel of `path`; `where` is "animations[i].samplers[j]".
 Result<AnimationSampler> Converter::animation_sampler(const tinygltf::AnimationSampler& s, AnimationPath path,
-                                                     const std::string& where) {
+                                                      const std::string& where) {
   AnimationSampler out;
   if (s.interpolation == "LINEAR" || s.interpolation.empty()) out.interpolation = Interpolation::Linear;
   else if (s.interpolation == "STEP") out.interpolation = Interpolation::Step;
   else if (s.interpolation == "CUBICSPLINE") out.interpolation = Interpolation::CubicSpline;
-  else return ctx_.fail(where + ".interpolation", "must be LINEAR, STEP or CUBICSPLINE, got " + quoted(s.interpolation));
+  else
+    return ctx_.fail(where + ".interpolation", "must be LINEAR, STEP or CUBICSPLINE, got " + quoted(s.interpolation));
   if (Status times = sampler_times(s, where, out); !times) return fail(std::move(times.error()));
   const Result<AccessorInfo> checked = check_accessor(ctx_, model_, s.output, output_use(path), where + ".output");
   if (!checked) return fail(checked.error());
@@ -83,7 +84,8 @@ Result<AnimationSampler> Converter::animation_sampler(const tinygltf::AnimationS
   if (path == AnimationPath::Weights) {
     if (info.count % (keys * per_key) != 0) {
       return ctx_.fail(where + ".output", std::to_string(info.count) + " weights are not a whole number per key (" +
-                                              std::to_string(keys) + " keys" + (per_key == 3 ? ", 3 per key for CUBICSPLINE)" : ")"));
+                                              std::to_string(keys) + " keys" +
+                                              (per_key == 3 ? ", 3 per key for CUBICSPLINE)" : ")"));
     }
     out.components = static_cast<int>(info.count / (keys * per_key));
   } else {
@@ -102,7 +104,8 @@ Result<AnimationSampler> Converter::animation_sampler(const tinygltf::AnimationS
   // The node rule (convert_nodes.cpp): a transform entry past 1e15 leaves no precision to draw with.
   for (float v : out.values)
     if (!(std::abs(v) <= 1e15f))
-      return ctx_.fail(where + ".output", "has a value of " + short_number(v) + " (not finite, or past the limit of 1e15)");
+      return ctx_.fail(where + ".output",
+                       "has a value of " + short_number(v) + " (not finite, or past the limit of 1e15)");
   return out;
 }
 
@@ -117,12 +120,14 @@ Result<bool> Converter::check_channel(const tinygltf::AnimationChannel& c, std::
     // Named once: by the extensionsUsed warning (extensions()) when the file declares it, else here.
     const auto& used = model_.extensionsUsed;
     const bool declared = std::find(used.begin(), used.end(), "KHR_animation_pointer") != used.end();
-    if (!warned_pointer_ && !declared) ctx_.warn(where, "KHR_animation_pointer is not supported; its channels are ignored");
+    if (!warned_pointer_ && !declared)
+      ctx_.warn(where, "KHR_animation_pointer is not supported; its channels are ignored");
     warned_pointer_ = true;
     return false;
   }
   if (!to_path(c.target_path)) {
-    return ctx_.fail(where + ".target.path", "must be translation, rotation, scale or weights, got " + quoted(c.target_path));
+    return ctx_.fail(where + ".target.path",
+                     "must be translation, rotation, scale or weights, got " + quoted(c.target_path));
   }
   if (c.target_node < 0 || static_cast<std::size_t>(c.target_node) >= model_.nodes.size()) {
     return ctx_.fail(where + ".target.node", "node " + std::to_string(c.target_node) + " does not exist (" +
@@ -164,7 +169,8 @@ Status Converter::animation(std::size_t a) {
     const std::size_t targets = target_count(model_, model_.nodes[static_cast<std::size_t>(node)].mesh);
     if (path == AnimationPath::Weights && targets != static_cast<std::size_t>(sampler.components)) {
       ctx_.warn(cwhere, "animates " + std::to_string(sampler.components) + " morph weights but nodes[" +
-                            std::to_string(node) + "] has " + std::to_string(targets) + " morph targets; channel ignored");
+                            std::to_string(node) + "] has " + std::to_string(targets) +
+                            " morph targets; channel ignored");
       continue;
     }
     if (!driven.insert({node, path}).second) {

@@ -20,8 +20,8 @@ constexpr double kMaxOpenFactor = 1e6;
 }  // namespace
 
 // The number at `key` of `ext`, clamped into [lo, hi]; `value` is left alone when absent or not a number.
-void Converter::ext_number(const tinygltf::Value& ext, const char* key, double lo, double hi,
-                           const std::string& where, float& value) {
+void Converter::ext_number(const tinygltf::Value& ext, const char* key, double lo, double hi, const std::string& where,
+                           float& value) {
   const tinygltf::Value* v = member(ext, key);
   if (v == nullptr) return;
   const std::optional<double> d = number(v);
@@ -59,8 +59,8 @@ void Converter::ext_color(const tinygltf::Value& ext, const char* key, double hi
 }
 
 // A textureInfo object at `key` (index, texCoord, KHR_texture_transform), read like the core slots.
-Status Converter::ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where,
-                            TextureSlot& out, float* scale) {
+Status Converter::ext_texture(const tinygltf::Value& ext, const char* key, const std::string& where, TextureSlot& out,
+                              float* scale) {
   const tinygltf::Value* v = member(ext, key);
   if (v == nullptr) return {};
   const std::string twhere = where + "." + key;
@@ -164,9 +164,9 @@ Status Converter::material_extensions(const tinygltf::Material& m, const std::st
     Reader read;
   };
   static constexpr Known kKnown[] = {
-      {"KHR_materials_clearcoat", &Converter::clearcoat},       {"KHR_materials_specular", &Converter::specular},
-      {"KHR_materials_sheen", &Converter::sheen},               {"KHR_materials_transmission", &Converter::transmission},
-      {"KHR_materials_volume", &Converter::volume},             {"KHR_materials_iridescence", &Converter::iridescence},
+      {"KHR_materials_clearcoat", &Converter::clearcoat},   {"KHR_materials_specular", &Converter::specular},
+      {"KHR_materials_sheen", &Converter::sheen},           {"KHR_materials_transmission", &Converter::transmission},
+      {"KHR_materials_volume", &Converter::volume},         {"KHR_materials_iridescence", &Converter::iridescence},
       {"KHR_materials_anisotropy", &Converter::anisotropy},
   };
   for (const Known& k : kKnown) {

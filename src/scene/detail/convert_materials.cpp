@@ -52,7 +52,8 @@ Status Converter::slot(const Info& info, const std::string& where, TextureSlot& 
     out.transform = tt;
   }
   if (out.texcoord != 0 && out.texcoord != 1) {
-    ctx_.warn(where, "uses TEXCOORD_" + std::to_string(out.texcoord) + "; only sets 0 and 1 are supported, texture ignored");
+    ctx_.warn(where,
+              "uses TEXCOORD_" + std::to_string(out.texcoord) + "; only sets 0 and 1 are supported, texture ignored");
     out = TextureSlot{};
   }
   return {};
@@ -97,8 +98,8 @@ Status Converter::materials() {
     const std::string pbr = where + ".pbrMetallicRoughness";
     Material out;
     out.name = m.name.empty() ? where : m.name;
-    if (Status s = factors(m.pbrMetallicRoughness.baseColorFactor, 4, pbr + ".baseColorFactor",
-                           &out.base_color_factor.x);
+    if (Status s =
+            factors(m.pbrMetallicRoughness.baseColorFactor, 4, pbr + ".baseColorFactor", &out.base_color_factor.x);
         !s) {
       return s;
     }

@@ -56,8 +56,8 @@ Status Converter::read_attribute(const tinygltf::Primitive& tp, const char* name
   if (!checked) return fail(checked.error());
   const AccessorInfo& info = *checked;
   if (info.count != vertex_count) {
-    return ctx_.fail(user, std::string(name) + " has " + std::to_string(info.count) +
-                               " elements but POSITION has " + std::to_string(vertex_count));
+    return ctx_.fail(user, std::string(name) + " has " + std::to_string(info.count) + " elements but POSITION has " +
+                               std::to_string(vertex_count));
   }
   if (Status charged = ctx_.charge(vertex_count * sizeof(glm::vec<N, float>), user, "decoded attribute"); !charged) {
     return charged;
@@ -81,14 +81,13 @@ Result<std::optional<Topology>> Converter::primitive_topology(const tinygltf::Pr
                            " primitive skipped (only triangles are drawn)");
       ++scene_.stats.skipped_primitives;
       return std::optional<Topology>();
-    default:
-      return ctx_.fail(where, "mode " + std::to_string(tp.mode) + " is not a glTF primitive mode (0..6)");
+    default: return ctx_.fail(where, "mode " + std::to_string(tp.mode) + " is not a glTF primitive mode (0..6)");
   }
 }
 
 // The vertex count, and for Draco the decoded data; nullopt (with a warning) without POSITION: skipped.
 Result<std::optional<Converter::PrimitiveSource>> Converter::primitive_source(const tinygltf::Primitive& tp,
-                                                                             const std::string& where) {
+                                                                              const std::string& where) {
   PrimitiveSource source;
   const auto dext = tp.extensions.find("KHR_draco_mesh_compression");
   if (dext != tp.extensions.end()) {
@@ -120,7 +119,7 @@ Result<std::optional<Converter::PrimitiveSource>> Converter::primitive_source(co
 }
 
 Status Converter::primitive_attributes(const tinygltf::Primitive& tp, const std::string& where,
-                                     const PrimitiveSource& source, Primitive& prim) {
+                                       const PrimitiveSource& source, Primitive& prim) {
   const std::size_t vertex_count = source.vertex_count;
   const DracoGeometry* dg = source.draco ? &*source.draco : nullptr;
   const auto read = [&](const char* name, AccessorUse use, auto& out) {
@@ -144,7 +143,7 @@ Status Converter::primitive_attributes(const tinygltf::Primitive& tp, const std:
 
 // prim.indices as a triangle list, from the indices accessor, Draco's faces or 0..n-1, all checked.
 Status Converter::primitive_indices(const tinygltf::Primitive& tp, const std::string& where, Topology topology,
-                                  PrimitiveSource& source, Primitive& prim) {
+                                    PrimitiveSource& source, Primitive& prim) {
   const std::size_t vertex_count = source.vertex_count;
   std::vector<std::uint32_t>& raw = source.raw;
   std::string index_source = "implicit indices";
@@ -200,8 +199,8 @@ Status Converter::primitive_shading(const std::string& where, Primitive& prim) {
   const Material& mat = scene_.materials[static_cast<std::size_t>(prim.material)];
   const int tangent_uv = tangent_texcoord(mat);  // the normal map's set, or a material extension's
   if (tangent_uv >= 0 && prim.tangents.empty() && ctx_.options.generate_tangents) {
-    if (Status charged = ctx_.charge(prim.positions.size() * (sizeof(glm::vec4) + 2 * sizeof(glm::vec3)), where,
-                                     "tangents");
+    if (Status charged =
+            ctx_.charge(prim.positions.size() * (sizeof(glm::vec4) + 2 * sizeof(glm::vec3)), where, "tangents");
         !charged) {
       return charged;
     }

@@ -96,7 +96,8 @@ Status Converter::check_acyclic(const std::vector<int>& parent) {
         chain += " <- nodes[" + std::to_string(k) + "]";
       }
       chain += k == j ? " <- nodes[" + std::to_string(j) + "]" : " <- ...";
-      return ctx_.fail(indexed("nodes", static_cast<std::size_t>(j)), "cycle in the node hierarchy (child <- parent): " + chain);
+      return ctx_.fail(indexed("nodes", static_cast<std::size_t>(j)),
+                       "cycle in the node hierarchy (child <- parent): " + chain);
     }
     for (std::size_t w : walk) state[w] = 2;
   }
@@ -274,7 +275,8 @@ Status Converter::camera(std::size_t i, const glm::dmat4& world) {
     out.znear = static_cast<float>(c.orthographic.znear);
     out.zfar = static_cast<float>(c.orthographic.zfar);
   } else {
-    ctx_.warn(indexed("cameras", static_cast<std::size_t>(node.camera)), "type '" + c.type + "' is not supported; camera ignored");
+    ctx_.warn(indexed("cameras", static_cast<std::size_t>(node.camera)),
+              "type '" + c.type + "' is not supported; camera ignored");
     return {};
   }
   out.world = glm::mat4(world);

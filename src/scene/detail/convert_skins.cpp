@@ -36,8 +36,8 @@ Result<std::vector<float>> Converter::read_floats(int accessor, AccessorUse use,
   if (count != 0 && info.count != count) {
     return ctx_.fail(user, "has " + std::to_string(info.count) + " elements, expected " + std::to_string(count));
   }
-  if (Status charged = ctx_.charge(info.count * static_cast<std::size_t>(components) * sizeof(float), user,
-                                   "decoded accessor");
+  if (Status charged =
+          ctx_.charge(info.count * static_cast<std::size_t>(components) * sizeof(float), user, "decoded accessor");
       !charged) {
     return fail(std::move(charged.error()));
   }
@@ -93,15 +93,15 @@ Status Converter::normalize_weights(const std::string& where, Primitive& prim) {
 }
 
 Status Converter::skin_attributes(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
-                                const DracoGeometry* draco, Primitive& prim) {
+                                  const DracoGeometry* draco, Primitive& prim) {
   for (int set = 0; set < 2; ++set) {
     const std::string joints = "JOINTS_" + std::to_string(set), weights = "WEIGHTS_" + std::to_string(set);
     const bool has_j = tp.attributes.count(joints) || (draco && draco->attributes.count(joints));
     const bool has_w = tp.attributes.count(weights) || (draco && draco->attributes.count(weights));
     if (!has_j && !has_w) continue;
     if (has_j != has_w) {
-      return ctx_.fail(where + ".attributes", "has " + (has_j ? joints : weights) + " without " +
-                                                  (has_j ? weights : joints));
+      return ctx_.fail(where + ".attributes",
+                       "has " + (has_j ? joints : weights) + " without " + (has_j ? weights : joints));
     }
     if (set == 1 && prim.joints0.empty()) return ctx_.fail(where + ".attributes", "has JOINTS_1 without JOINTS_0");
     std::vector<glm::vec4> j;
@@ -119,13 +119,13 @@ Status Converter::skin_attributes(const tinygltf::Primitive& tp, const std::stri
 }
 
 Status Converter::morph_targets(const tinygltf::Primitive& tp, const std::string& where, std::size_t vertex_count,
-                              Primitive& prim) {
+                                Primitive& prim) {
   prim.targets.resize(tp.targets.size());
   for (std::size_t t = 0; t < tp.targets.size(); ++t) {
     MorphTarget& target = prim.targets[t];
     for (const auto& [name, accessor] : tp.targets[t]) {
-      std::vector<glm::vec3>* dst = name == "POSITION" ? &target.positions
-                                    : name == "NORMAL" ? &target.normals
+      std::vector<glm::vec3>* dst = name == "POSITION"  ? &target.positions
+                                    : name == "NORMAL"  ? &target.normals
                                     : name == "TANGENT" ? &target.tangents
                                                         : nullptr;
       if (dst == nullptr) continue;  // TEXCOORD_n / COLOR_n targets: not drawn
@@ -215,14 +215,16 @@ Result<std::vector<glm::mat4>> Converter::node_instances(std::size_t i) {
   for (std::size_t k = 0; k < count; ++k) {
     glm::vec3 t(0), s(1);
     glm::quat q(1, 0, 0, 0);
-    if (!parts[0].values.empty()) t = glm::vec3(parts[0].values[3 * k], parts[0].values[3 * k + 1], parts[0].values[3 * k + 2]);
+    if (!parts[0].values.empty())
+      t = glm::vec3(parts[0].values[3 * k], parts[0].values[3 * k + 1], parts[0].values[3 * k + 2]);
     if (!parts[1].values.empty()) {
       const float* r = &parts[1].values[4 * k];
       q = glm::quat(r[3], r[0], r[1], r[2]);
       const float len = glm::length(q);
       q = len > 0 && std::isfinite(len) ? q / len : glm::quat(1, 0, 0, 0);
     }
-    if (!parts[2].values.empty()) s = glm::vec3(parts[2].values[3 * k], parts[2].values[3 * k + 1], parts[2].values[3 * k + 2]);
+    if (!parts[2].values.empty())
+      s = glm::vec3(parts[2].values[3 * k], parts[2].values[3 * k + 1], parts[2].values[3 * k + 2]);
     out[k] = glm::translate(glm::mat4(1.0f), t) * glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), s);
     if (!finite(glm::dmat4(out[k]))) return ctx_.fail(where, "instance " + std::to_string(k) + " is not finite");
   }
@@ -252,8 +254,8 @@ Result<Skin> Converter::skin(std::size_t s, const std::vector<std::uint8_t>& rea
                          " joints are not in the drawn scene; they keep the identity as their world matrix");
   }
   if (ts.skeleton >= 0 && static_cast<std::size_t>(ts.skeleton) >= n) {
-    return ctx_.fail(where + ".skeleton", "node " + std::to_string(ts.skeleton) + " does not exist (" +
-                                              std::to_string(n) + " nodes)");
+    return ctx_.fail(where + ".skeleton",
+                     "node " + std::to_string(ts.skeleton) + " does not exist (" + std::to_string(n) + " nodes)");
   }
   out.skeleton = ts.skeleton;
   out.inverse_bind.assign(out.joints.size(), glm::mat4(1.0f));
@@ -327,7 +329,8 @@ Status Converter::deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d) 
     d.world = glm::mat4(1.0f);  // the spec: a skinned mesh node's own transform is ignored
     d.flips_winding = false;
   }
-  if (!mesh.weights.empty()) d.weights = fitted_weights(node.weights, mesh.weights.size(), where + ".weights", mesh.weights);
+  if (!mesh.weights.empty())
+    d.weights = fitted_weights(node.weights, mesh.weights.size(), where + ".weights", mesh.weights);
   return {};
 }
 

@@ -46,10 +46,10 @@ class Converter {
 
   // The stages in order; the first that fails ends the conversion.
   Status run() {
-    for (Status (Converter::*stage)() : {&Converter::asset, &Converter::extensions, &Converter::variants,
-                                         &Converter::images, &Converter::textures, &Converter::materials,
-                                         &Converter::hierarchy, &Converter::skins, &Converter::animations,
-                                         &Converter::finish}) {
+    for (Status (Converter::*stage)() :
+         {&Converter::asset, &Converter::extensions, &Converter::variants, &Converter::images, &Converter::textures,
+          &Converter::materials, &Converter::hierarchy, &Converter::skins, &Converter::animations,
+          &Converter::finish}) {
       if (Status s = (this->*stage)(); !s) return s;
     }
     return {};
@@ -128,8 +128,7 @@ class Converter {
   Result<int> convert_mesh(std::size_t m);
   template <int N>
   Status read_attribute(const tinygltf::Primitive& tp, const char* name, AccessorUse use, std::size_t vertex_count,
-                        const std::string& where, std::vector<glm::vec<N, float>>& out,
-                        const DracoGeometry* draco);
+                        const std::string& where, std::vector<glm::vec<N, float>>& out, const DracoGeometry* draco);
   Result<std::optional<Topology>> primitive_topology(const tinygltf::Primitive& tp, const std::string& where);
   Result<std::optional<PrimitiveSource>> primitive_source(const tinygltf::Primitive& tp, const std::string& where);
   Status primitive_attributes(const tinygltf::Primitive& tp, const std::string& where, const PrimitiveSource& source,
@@ -165,7 +164,7 @@ class Converter {
   int variant_ = -1;  // index of SceneLoadOptions::variant in Scene::variants; -1: none asked
   int fallback_index_ = -1;
   std::vector<std::uint8_t> visited_;  // per glTF node: reached from the drawn scene
-  bool warned_pointer_ = false;  // KHR_animation_pointer, warned once
+  bool warned_pointer_ = false;        // KHR_animation_pointer, warned once
   bool warned_basisu_ = false;
 };
 

@@ -42,8 +42,8 @@ Status charge_declared_counts(LoadContext& ctx, std::span<const std::uint8_t> by
   if (!counts) return ctx.fail(where, counts.error().what);
   const std::uint64_t declared = counts->faces * kDracoBytesPerFace + counts->vertices * kDracoBytesPerVertex;
   return ctx.charge(static_cast<std::size_t>(declared), where,
-                    "Draco decoder (" + std::to_string(counts->faces) + " faces, " +
-                        std::to_string(counts->vertices) + " vertices declared)");
+                    "Draco decoder (" + std::to_string(counts->faces) + " faces, " + std::to_string(counts->vertices) +
+                        " vertices declared)");
 }
 
 // The mesh's faces into out.indices (a triangle list), each corner checked against the point count.
@@ -54,7 +54,8 @@ Status read_faces(const LoadContext& ctx, const draco::Mesh& mesh, const std::st
     const draco::Mesh::Face& face = mesh.face(f);
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = face[k].value();
-      if (v >= points) return ctx.fail(ewhere, "Draco face refers to point " + std::to_string(v) + " of " + std::to_string(points));
+      if (v >= points)
+        return ctx.fail(ewhere, "Draco face refers to point " + std::to_string(v) + " of " + std::to_string(points));
       out.indices[f.value() * 3 + static_cast<std::size_t>(k)] = v;
     }
   }
@@ -66,13 +67,12 @@ Status read_faces(const LoadContext& ctx, const draco::Mesh& mesh, const std::st
 Result<DracoGeometry> decode_draco(LoadContext& ctx, const tinygltf::Model& model, const tinygltf::Primitive& prim,
                                    const tinygltf::Value& ext, const std::string& where) {
   const std::string ewhere = where + ".extensions.KHR_draco_mesh_compression";
-  if (!ext.IsObject() || !ext.Has("bufferView") || !ext.Get("bufferView").IsInt() ||
-      !ext.Has("attributes") || !ext.Get("attributes").IsObject()) {
+  if (!ext.IsObject() || !ext.Has("bufferView") || !ext.Get("bufferView").IsInt() || !ext.Has("attributes") ||
+      !ext.Get("attributes").IsObject()) {
     return ctx.fail(ewhere, "needs an integer bufferView and an attributes object");
   }
   if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-    return ctx.fail(where, "Draco-compressed primitives must be TRIANGLES (mode " +
-                               std::to_string(prim.mode) + ")");
+    return ctx.fail(where, "Draco-compressed primitives must be TRIANGLES (mode " + std::to_string(prim.mode) + ")");
   }
   const auto viewed = view_bytes(ctx, model, ext.Get("bufferView").GetNumberAsInt(), ewhere);
   if (!viewed) return fail(viewed.error());
@@ -110,7 +110,8 @@ Result<DracoGeometry> decode_draco(LoadContext& ctx, const tinygltf::Model& mode
     }
     const tinygltf::Accessor& acc = model.accessors[static_cast<std::size_t>(acc_it->second)];
     const int comps = components_of(acc.type);
-    if (comps == 0) return ctx.fail(indexed("accessors", static_cast<std::size_t>(acc_it->second)), "not a scalar or vector type");
+    if (comps == 0)
+      return ctx.fail(indexed("accessors", static_cast<std::size_t>(acc_it->second)), "not a scalar or vector type");
     const draco::PointAttribute* attr = mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(id.GetNumberAsInt()));
     if (attr == nullptr) {
       return ctx.fail(awhere, "Draco mesh has no attribute with id " + std::to_string(id.GetNumberAsInt()));

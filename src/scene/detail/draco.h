@@ -24,7 +24,7 @@ struct DracoAttribute {
 
 struct DracoGeometry {
   std::size_t vertex_count = 0;
-  std::vector<std::uint32_t> indices;  // triangle list
+  std::vector<std::uint32_t> indices;                // triangle list
   std::map<std::string, DracoAttribute> attributes;  // glTF semantic -> decoded floats
 };
 

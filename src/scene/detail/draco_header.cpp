@@ -73,9 +73,11 @@ Result<DracoCounts> read_draco_counts(std::span<const std::uint8_t> bytes) {
   const std::uint64_t version = major * 10 + minor;  // 22 = bitstream 2.2, as Draco compares them
   const std::uint64_t encoder_type = r.u8(), method = r.u8(), flags = r.u16();
   if (major < 1 || major > 2 || minor > 9) {
-    return fail("", "", "Draco bitstream version " + std::to_string(major) + "." + std::to_string(minor) + " is not supported");
+    return fail("", "",
+                "Draco bitstream version " + std::to_string(major) + "." + std::to_string(minor) + " is not supported");
   }
-  if (encoder_type != 1) return fail("", "", "Draco stream is not a triangle mesh (encoder type " + std::to_string(encoder_type) + ")");
+  if (encoder_type != 1)
+    return fail("", "", "Draco stream is not a triangle mesh (encoder type " + std::to_string(encoder_type) + ")");
   if (method > 1) return fail("", "", "unknown Draco encoding method " + std::to_string(method));
   if ((flags & 0x8000) && !skip_metadata(r)) return fail("", "", "Draco metadata is nested too deeply");
 
@@ -87,17 +89,17 @@ Result<DracoCounts> read_draco_counts(std::span<const std::uint8_t> bytes) {
   } else {
     // Counts are 32-bit words before bitstream 2.0, varints from 2.0 on.
     auto count = [&] { return version < 20 ? r.u32() : r.varint(); };
-    r.u8();                         // traversal decoder type
-    if (version < 22) count();      // new vertices, no longer written from 2.2 on
+    r.u8();                     // traversal decoder type
+    if (version < 22) count();  // new vertices, no longer written from 2.2 on
     counts.vertices = count();
     counts.faces = count();
-    r.u8();                         // attribute data count
+    r.u8();  // attribute data count
     const std::uint64_t symbols = count();
     const std::uint64_t split_symbols = count();
     if (!r.truncated && (symbols > counts.faces || split_symbols > symbols)) {
-      return fail("", "", "Draco connectivity declares " + std::to_string(symbols) + " symbols and " +
-                              std::to_string(split_symbols) + " split symbols for " +
-                              std::to_string(counts.faces) + " faces");
+      return fail("", "",
+                  "Draco connectivity declares " + std::to_string(symbols) + " symbols and " +
+                      std::to_string(split_symbols) + " split symbols for " + std::to_string(counts.faces) + " faces");
     }
     counts.vertices += split_symbols;
   }

@@ -18,9 +18,7 @@ std::uint32_t read_u32(const std::uint8_t* p) {
 
 }  // namespace
 
-bool is_glb(std::span<const std::uint8_t> bytes) {
-  return bytes.size() >= 4 && read_u32(bytes.data()) == kMagic;
-}
+bool is_glb(std::span<const std::uint8_t> bytes) { return bytes.size() >= 4 && read_u32(bytes.data()) == kMagic; }
 
 Result<GlbLayout> parse_glb(std::span<const std::uint8_t> bytes) {
   GlbLayout g;
@@ -37,27 +35,29 @@ Result<GlbLayout> parse_glb(std::span<const std::uint8_t> bytes) {
   }
   const std::uint32_t length = read_u32(bytes.data() + 8);
   if (length > size) {
-    return fail("", "", "GLB truncated: header declares " + std::to_string(length) + " bytes, file has " +
-              std::to_string(size));
+    return fail(
+        "", "",
+        "GLB truncated: header declares " + std::to_string(length) + " bytes, file has " + std::to_string(size));
   }
   if (length < size) {
-    g.warning = "GLB has " + std::to_string(size - length) +
-                " bytes after its declared length; ignored";
+    g.warning = "GLB has " + std::to_string(size - length) + " bytes after its declared length; ignored";
   }
   g.length = length;
   std::size_t pos = 12;
   int chunk = 0;
   while (pos < length) {
     if (length - pos < 8) {
-      return fail("", "", "GLB truncated: chunk " + std::to_string(chunk) + " header at byte " +
-                std::to_string(pos) + " needs 8 bytes, " + std::to_string(length - pos) + " left");
+      return fail("", "",
+                  "GLB truncated: chunk " + std::to_string(chunk) + " header at byte " + std::to_string(pos) +
+                      " needs 8 bytes, " + std::to_string(length - pos) + " left");
     }
     const std::uint32_t chunk_length = read_u32(bytes.data() + pos);
     const std::uint32_t chunk_type = read_u32(bytes.data() + pos + 4);
     pos += 8;
     if (chunk_length > length - pos) {
-      return fail("", "", "GLB truncated: chunk " + std::to_string(chunk) + " declares " +
-                std::to_string(chunk_length) + " bytes, " + std::to_string(length - pos) + " left");
+      return fail("", "",
+                  "GLB truncated: chunk " + std::to_string(chunk) + " declares " + std::to_string(chunk_length) +
+                      " bytes, " + std::to_string(length - pos) + " left");
     }
     const std::span<const std::uint8_t> payload = bytes.subspan(pos, chunk_length);
     if (chunk == 0) {
@@ -70,8 +70,8 @@ Result<GlbLayout> parse_glb(std::span<const std::uint8_t> bytes) {
       g.json = payload;
     } else if (chunk_type == kChunkBin) {
       if (chunk != 1) {
-        return fail("", "", "GLB BIN chunk must directly follow the JSON chunk (found as chunk " +
-                  std::to_string(chunk) + ")");
+        return fail("", "",
+                    "GLB BIN chunk must directly follow the JSON chunk (found as chunk " + std::to_string(chunk) + ")");
       }
       g.bin = payload;
       g.bin_follows_json = true;

@@ -18,7 +18,11 @@ namespace {
 constexpr std::size_t kDecodePeakFactor = 3;
 
 std::string image_label(const tinygltf::Image& image, const std::string& where) {
-  return "'" + (!image.name.empty() ? image.name : !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri : where) + "'";
+  return "'" +
+         (!image.name.empty()                                      ? image.name
+          : !image.uri.empty() && image.uri.rfind("data:", 0) != 0 ? image.uri
+                                                                   : where) +
+         "'";
 }
 
 // Decodes the queued images on up to `threads` threads (stb_image keeps no shared state we use).
@@ -34,8 +38,8 @@ void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
         continue;
       }
       int comp = 0;
-      stbi_uc* px = stbi_load_from_memory(p.encoded.data(), static_cast<int>(p.encoded.size()), &p.width,
-                                          &p.height, &comp, 4);
+      stbi_uc* px =
+          stbi_load_from_memory(p.encoded.data(), static_cast<int>(p.encoded.size()), &p.width, &p.height, &comp, 4);
       if (px == nullptr) {
         const char* why = stbi_failure_reason();
         p.failure = why ? why : "unknown error";
@@ -65,7 +69,8 @@ std::string refusal_reason(const unsigned char* bytes, int size) {
   static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (bytes != nullptr && size >= 24 && std::equal(kPng, kPng + 8, bytes)) {
     auto be32 = [&](int at) {
-      return std::uint64_t(bytes[at]) << 24 | std::uint64_t(bytes[at + 1]) << 16 | std::uint64_t(bytes[at + 2]) << 8 | bytes[at + 3];
+      return std::uint64_t(bytes[at]) << 24 | std::uint64_t(bytes[at + 1]) << 16 | std::uint64_t(bytes[at + 2]) << 8 |
+             bytes[at + 3];
     };
     const std::uint64_t w = be32(16), h = be32(20);
     if (w * h * 4 > (std::uint64_t(1) << 30)) {
@@ -93,8 +98,7 @@ bool queue_image(tinygltf::Image* image, const int index, std::string* err, std:
   }
   const std::string where = indexed("images", static_cast<std::size_t>(std::max(index, 0)));
   auto undecodable = [&](const std::string& why) {
-    d.ctx->warn(where, image_label(*image, where) + " cannot be decoded (" + why +
-                           "); using the fallback checker");
+    d.ctx->warn(where, image_label(*image, where) + " cannot be decoded (" + why + "); using the fallback checker");
     if (known) (*d.warned)[static_cast<std::size_t>(index)] = true;
     return true;
   };
@@ -129,8 +133,7 @@ bool queue_image(tinygltf::Image* image, const int index, std::string* err, std:
   return true;
 }
 
-void decode_images(LoadContext& ctx, ImageDecoding& decoding, tinygltf::Model& model,
-                   std::vector<bool>& image_warned) {
+void decode_images(LoadContext& ctx, ImageDecoding& decoding, tinygltf::Model& model, std::vector<bool>& image_warned) {
   const unsigned threads = ctx.options.image_threads > 0 ? static_cast<unsigned>(ctx.options.image_threads)
                                                          : std::max(1u, std::thread::hardware_concurrency());
   decode_pending(decoding.pending, threads);

@@ -24,7 +24,7 @@ struct PendingImage {
   std::vector<unsigned char> encoded;
   std::vector<unsigned char> rgba;  // filled by decode_pending
   int width = 0, height = 0;
-  std::string failure;              // why stb_image could not decode it
+  std::string failure;  // why stb_image could not decode it
 };
 
 struct ImageDecoding {
@@ -39,12 +39,11 @@ struct ImageDecoding {
 
 // tinygltf's image hook (`user` is an ImageDecoding). An undecodable image is a warning (the
 // converter substitutes the fallback); only exceeding the memory budget fails the load.
-bool queue_image(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width,
-                 int req_height, const unsigned char* bytes, int size, void* user);
+bool queue_image(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width, int req_height,
+                 const unsigned char* bytes, int size, void* user);
 
 // Decodes the queued images on ctx.options.image_threads threads (0: one per hardware thread) and
 // moves their pixels into `model`; images that fail are warned about and marked in `image_warned`.
-void decode_images(LoadContext& ctx, ImageDecoding& decoding, tinygltf::Model& model,
-                   std::vector<bool>& image_warned);
+void decode_images(LoadContext& ctx, ImageDecoding& decoding, tinygltf::Model& model, std::vector<bool>& image_warned);
 
 }  // namespace flythrough::detail

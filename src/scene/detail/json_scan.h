@@ -21,7 +21,7 @@ namespace flythrough::detail {
 // A JSON number that must be a non-negative integer: present/valid distinguish "absent" from "wrong".
 struct JsonCount {
   bool present = false;
-  bool valid = false;   // a non-negative integer below 2^63
+  bool valid = false;  // a non-negative integer below 2^63
   std::uint64_t value = 0;
 };
 

@@ -25,15 +25,13 @@ void LoadContext::warn(std::string where, std::string what) {
 Status LoadContext::charge(std::size_t bytes, const std::string& where, const std::string& purpose) {
   if (bytes > options.max_bytes || bytes_charged > options.max_bytes - bytes) {
     return fail(where, purpose + " needs " + std::to_string(bytes) + " bytes, which exceeds the " +
-                           std::to_string(options.max_bytes) + "-byte load limit (" +
-                           std::to_string(bytes_charged) + " already used)");
+                           std::to_string(options.max_bytes) + "-byte load limit (" + std::to_string(bytes_charged) +
+                           " already used)");
   }
   bytes_charged += bytes;
   return {};
 }
 
-std::string indexed(const char* name, std::size_t i) {
-  return std::string(name) + "[" + std::to_string(i) + "]";
-}
+std::string indexed(const char* name, std::size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
 
 }  // namespace flythrough::detail

@@ -25,10 +25,11 @@ Status prepare_data_buffer(LoadContext& ctx, const std::string& uri, std::size_t
     return ctx.fail(where, "data URI '" + shortened(uri) + "' is not base64 application/octet-stream or gltf-buffer");
   }
   const std::size_t decoded = data_uri_decoded_size(uri);
-  if (decoded > ctx.options.max_data_uri_bytes) return ctx.fail(where, over_data_uri_limit(decoded, ctx.options.max_data_uri_bytes));
+  if (decoded > ctx.options.max_data_uri_bytes)
+    return ctx.fail(where, over_data_uri_limit(decoded, ctx.options.max_data_uri_bytes));
   if (decoded != length) {
-    return ctx.fail(where, "data URI decodes to " + std::to_string(decoded) + " bytes but byteLength is " +
-                               std::to_string(length));
+    return ctx.fail(
+        where, "data URI decodes to " + std::to_string(decoded) + " bytes but byteLength is " + std::to_string(length));
   }
   return ctx.charge(length, where, "buffer");
 }
@@ -64,7 +65,7 @@ Status inside_scene_folder(const LoadContext& ctx, const std::filesystem::path& 
 }
 
 Status prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, bool binary, std::size_t bin_size,
-                    const std::filesystem::path& base_dir, ServedFiles& served) {
+                      const std::filesystem::path& base_dir, ServedFiles& served) {
   const SceneLoadOptions& opt = ctx.options;
   const std::string where = indexed("buffers", i);
   if (!b.byte_length.present) return ctx.fail(where, "byteLength is missing");
@@ -106,7 +107,8 @@ Status prepare_view(const LoadContext& ctx, const JsonScan& scan, std::size_t i)
   if (!v.byte_length.present || !v.byte_length.valid || v.byte_length.value == 0) {
     return ctx.fail(where, "byteLength must be a positive integer");
   }
-  if (v.byte_offset.present && !v.byte_offset.valid) return ctx.fail(where, "byteOffset must be a non-negative integer");
+  if (v.byte_offset.present && !v.byte_offset.valid)
+    return ctx.fail(where, "byteOffset must be a non-negative integer");
   const std::uint64_t buffer_length = scan.buffers[v.buffer.value].byte_length.value;
   const std::uint64_t offset = v.byte_offset.value, length = v.byte_length.value;
   if (offset > buffer_length || length > buffer_length - offset) {
@@ -118,7 +120,7 @@ Status prepare_view(const LoadContext& ctx, const JsonScan& scan, std::size_t i)
 }
 
 Status prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, const std::filesystem::path& base_dir,
-                   ServedFiles& served, std::vector<bool>& image_warned) {
+                     ServedFiles& served, std::vector<bool>& image_warned) {
   const SceneLoadOptions& opt = ctx.options;
   const ScannedImage& im = scan.images[i];
   const std::string where = indexed("images", i);
@@ -180,8 +182,8 @@ Result<std::vector<unsigned char>> read_file(LoadContext& ctx, const std::filesy
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
   if (limit && size < *limit) {
-    return ctx.fail(where, "'" + one_line(path.string()) + "' has " + std::to_string(size) + " bytes but byteLength is " +
-                               std::to_string(*limit) + " (truncated file?)");
+    return ctx.fail(where, "'" + one_line(path.string()) + "' has " + std::to_string(size) +
+                               " bytes but byteLength is " + std::to_string(*limit) + " (truncated file?)");
   }
   const std::uintmax_t wanted = limit ? *limit : size;
   if (wanted > std::numeric_limits<std::size_t>::max()) return ctx.fail(where, "file too large");

@@ -7,9 +7,7 @@
 namespace flythrough::detail {
 namespace {
 
-bool fs_exists(const std::string& name, void* user) {
-  return static_cast<ServedFiles*>(user)->files.count(name) != 0;
-}
+bool fs_exists(const std::string& name, void* user) { return static_cast<ServedFiles*>(user)->files.count(name) != 0; }
 
 std::string fs_expand(const std::string& name, void*) { return name; }
 
@@ -66,8 +64,12 @@ tinygltf::FsCallbacks served_file_callbacks(ServedFiles& served) {
 
 bool is_tinygltf_data_uri(const std::string& uri) {
   static const char* const prefixes[] = {
-      "data:application/octet-stream;base64,", "data:image/jpeg;base64,", "data:image/png;base64,",
-      "data:image/bmp;base64,",                "data:image/gif;base64,",  "data:text/plain;base64,",
+      "data:application/octet-stream;base64,",
+      "data:image/jpeg;base64,",
+      "data:image/png;base64,",
+      "data:image/bmp;base64,",
+      "data:image/gif;base64,",
+      "data:text/plain;base64,",
       "data:application/gltf-buffer;base64,",
   };
   for (const char* p : prefixes)

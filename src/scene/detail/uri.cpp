@@ -66,8 +66,9 @@ namespace {
 // becomes that path.
 Status strip_file_scheme(std::string_view uri, const std::string& scheme, bool allow_outside, std::string_view& rest) {
   if (scheme != "file") {
-    return fail("", "", "URI " + quoted_uri(uri) + " has scheme '" + scheme +
-              ":'; only relative file paths and data: URIs are allowed");
+    return fail("", "",
+                "URI " + quoted_uri(uri) + " has scheme '" + scheme +
+                    ":'; only relative file paths and data: URIs are allowed");
   }
   if (!allow_outside) {
     return fail("", "", "file: URI " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
@@ -150,7 +151,8 @@ Result<std::filesystem::path> resolve_file_uri(std::string_view uri, const std::
     return fail("", "", "absolute path " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
   }
   if (path[0] == '~' && !allow_outside) {
-    return fail("", "", "home-relative path " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
+    return fail("", "",
+                "home-relative path " + quoted_uri(uri) + " is not allowed (files must be inside the scene folder)");
   }
   if (absolute) {
     return std::filesystem::path(path).lexically_normal();
