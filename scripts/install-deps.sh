@@ -9,7 +9,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa libgl-dev libglfw3-dev
   xvfb xauth xdotool python3
   python3-jsonschema
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   libexpected-dev universal-ctags libxxhash-dev
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev ffmpeg
   slurm-wlm munge
