@@ -2,7 +2,8 @@
 // markdown tables of docs/arc-length.md. Not a test: it measures, against a brute-force reference
 // arc length computed independently of the code under test (motion/reference_arc_length.h: its own
 // Gauss-Legendre nodes and its own Hermite derivative), and prints what it finds. The inverse and
-// frame speed measures are motion/method_comparison.h's, shared with `sample --compare-methods`. Runs in under a minute (Release: ~35 s
+// frame speed measures are motion/method_comparison.h's, shared with `sample --compare-methods`. Runs in under a
+// minute (Release: ~35 s
 // on two shared cores).
 //
 //   build/bench/arc_length_accuracy                       # the tables, markdown on stdout
@@ -339,7 +340,8 @@ void print_sensitivity() {
       "worst over the paths; last column: the default's worst max \\|s(u(s)) - s\\| / L over 2,001 s per path.\n\n",
       kTrials);
   std::printf(
-      "| pattern repeats | segments | chord-table 200, linear | chord-table 10000, linear | adaptive-gauss default | default s error |\n");
+      "| pattern repeats | segments | chord-table 200, linear | chord-table 10000, linear | adaptive-gauss default "
+      "| default s error |\n");
   std::printf("|---:|---:|---|---|---|---:|\n");
   std::mt19937 rng(3);
   for (int repeats : {1, 2, 4}) {

@@ -1,4 +1,5 @@
-// FrameWriter: encodes and writes PNG frames (or any other file, through submit_task) on background threads while the renderer draws the
+// FrameWriter: encodes and writes PNG frames (or any other file, through submit_task) on background threads while
+// the renderer draws the
 // next ones. The queue is bounded, so a 10,000-frame render holds at most
 // queue_capacity + threads images (plus the one the caller is filling) however slow the disk is:
 // submit() blocks while the queue is full. Every file is written atomically (atomic_file.h). The

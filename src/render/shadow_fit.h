@@ -1,5 +1,6 @@
 // Shadow-map projections, GL-free: the light view and projection a directional or spot light's
-// shadow map (or each of a point light's 6 cube faces) is rendered with, fitted to the scene's bounds (and, for directional lights, to the
+// shadow map (or each of a point light's 6 cube faces) is rendered with, fitted to the scene's bounds (and, for
+// directional lights, to the
 // part of them the camera sees), plus the settings the shadow pass and the shader's filter use.
 // Pure math in double precision; shadow_maps.h renders the maps with it.
 //
@@ -22,7 +23,8 @@
 namespace flythrough {
 
 // Shadows of KHR_lights_punctual directional, spot and point lights and of the default key light.
-// The library default is off, so RendererOptions{} draws what it drew before shadows existed; `render` and `view` turn them on unless `--shadows off`.
+// The library default is off, so RendererOptions{} draws what it drew before shadows existed; `render` and `view`
+// turn them on unless `--shadows off`.
 struct ShadowOptions {
   bool enabled = false;
   // Point lights cast too (6 cube-face layers each); false: they cast none, the frames of before
@@ -71,7 +73,8 @@ std::vector<glm::dvec3> view_in_bounds(const std::array<glm::dvec3, 8>& view_cor
 // Orthographic shadow of a light travelling along `direction` (need not be unit) over
 // `scene_bounds`. Depth covers the whole scene along the light (every caster); across the light the
 // map covers the light-space rectangle of the part of the scene inside `view_corners` (the camera's
-// frustum, view_in_bounds; the whole scene when not given or not overlapping), grown to a square of side 2^(k/4) and snapped to a
+// frustum, view_in_bounds; the whole scene when not given or not overlapping), grown to a square of side 2^(k/4) and
+// snapped to a
 // grid of 1/8 of that side in light space, so the map stays put while the camera moves a little
 // (no shimmering edges, and the map can be reused). nullopt for empty bounds or a zero direction.
 std::optional<ShadowProjection> fit_directional_shadow(const DoubleAabb& scene_bounds, const glm::dvec3& direction,

@@ -55,7 +55,8 @@ const char* ease_name(EaseKind kind) {
 
 // A keyed path's knots are imported camera keys, each with its rotation: a new knot would have none.
 constexpr const char* kKeyedInsert =
-    "insert refused: the knots of a keyed path carry the imported camera's rotations; change the orientation mode first";
+    "insert refused: the knots of a keyed path carry the imported camera's rotations; "
+    "change the orientation mode first";
 
 const char* orientation_name(OrientationMode mode) {
   switch (mode) {
@@ -268,7 +269,8 @@ EditResult PathEditor::insert_at_point(const dvec3& position) {
   if (candidate.timing.mode == TimingMode::KnotTimes) {
     if (index == 0 || index == n)
       return refused(
-          "insert refused: knot-times paths take new knots only between two knots (the first time is 0, the last the duration)");
+          "insert refused: knot-times paths take new knots only between two knots "
+          "(the first time is 0, the last the duration)");
     auto& times = candidate.timing.times;
     const double t = time_at_param(param);
     if (!(t > times[size_t(index - 1)] && t < times[size_t(index)]))

@@ -1,7 +1,8 @@
 // The interactive viewer behind `flythrough view`: opens a resizable, HiDPI-aware GLFW window and
 // plays the fly-through in real time. Each frame is drawn exactly as `render` draws it, by the same
 // SceneRenderer into a RenderTarget of the same size and sample count, from the same camera
-// (CameraPath::at(k / fps)) and scene pose (evaluate_pose at k / fps), then blitted to the window; the overlay and HUD are drawn over it only
+// (CameraPath::at(k / fps)) and scene pose (evaluate_pose at k / fps), then blitted to the window; the overlay and
+// HUD are drawn over it only
 // when shown. Keys and mouse are listed in help_lines() (key_bindings.h) and README.md.
 //
 //   ViewerOptions options;
