@@ -227,7 +227,8 @@ Verdict check_path_input(std::span<const std::uint8_t> bytes, const PathCheckSet
     }
     verdict.accepted = true;
     const ParsedPath& parsed = *result;
-    for (const std::string& w : parsed.warnings) {
+    for (const Warning& warning : parsed.warnings) {
+      const std::string w = warning.message();
       if (!one_line(w)) return {true, "warning is not one line: '" + w + "'"};
     }
     verdict.problem = check_path_spec(parsed.spec, settings);

@@ -15,7 +15,7 @@ Result<CameraPath> build_path(Result<ParsedPath> result, const std::string& file
   if (!result) return fail(result.error());
   auto& parsed = *result;
   apply_arc_length(parsed.spec, arc_length);
-  for (const auto& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning << "\n";
+  for (const Warning& warning : parsed.warnings) std::cerr << "flythrough: warning: " << warning.message() << "\n";
   Result<CameraPath> path = CameraPath::build(parsed.spec);
   // The parser should have caught it; still a bad file, not a crash.
   if (!path) return fail(file, "(root)", path.error().what);

@@ -8,7 +8,7 @@
 //     return 2;
 //   }
 //   const flythrough::ParsedPath& parsed = *result;
-//   for (const std::string& w : parsed.warnings) std::cerr << "flythrough: warning: " << w << "\n";
+//   for (const Warning& w : parsed.warnings) std::cerr << "flythrough: warning: " << w.message() << "\n";
 //   auto path = flythrough::CameraPath::build(parsed.spec);
 #pragma once
 
@@ -25,7 +25,7 @@ namespace flythrough {
 
 struct ParsedPath {
   PathSpec spec;
-  std::vector<std::string> warnings;  // each "FILE: WHERE: WHAT", e.g. a key the chosen mode ignores
+  std::vector<Warning> warnings;  // e.g. a key the chosen mode ignores: {file, "/timing/k1", "not used by ..."}
 };
 
 // Files larger than this are refused before reading: a real path file is kilobytes.

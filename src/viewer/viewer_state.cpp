@@ -173,7 +173,7 @@ void ViewerState::reload(const char* why) {
     return;
   }
   const auto& parsed = *result;
-  for (const auto& w : parsed.warnings) log_ << "flythrough: warning: " << w << "\n";
+  for (const Warning& w : parsed.warnings) log_ << "flythrough: warning: " << w.message() << "\n";
   const bool discarded = editor_.modified();
   if (Status reset = editor_.reset(parsed.spec); !reset) {
     keep_last_good_path({options_.path_file, "(root)", reset.error().what});

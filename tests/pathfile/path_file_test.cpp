@@ -314,7 +314,7 @@ TEST(GoodExamples, EveryFileParsesWithoutWarnings) {
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     const ParsedPath parsed = load_ok(file);
-    EXPECT_TRUE(parsed.warnings.empty()) << parsed.warnings.front();
+    EXPECT_TRUE(parsed.warnings.empty()) << parsed.warnings.front().message();
   }
 }
 
@@ -492,7 +492,7 @@ class Warning : public testing::TestWithParam<WarningCase> {};
 TEST_P(Warning, NamesIgnoredKeyAndKeepsDefault) {
   const ParsedPath parsed = parse_ok(doc_with(GetParam().extra), "w.json");
   ASSERT_EQ(parsed.warnings.size(), 1u) << GetParam().extra;
-  EXPECT_EQ(parsed.warnings[0], std::string("w.json: ") + GetParam().warning);
+  EXPECT_EQ(parsed.warnings[0].message(), std::string("w.json: ") + GetParam().warning);
   const EaseSpec defaults;
   EXPECT_EQ(parsed.spec.timing.ease.k1, defaults.k1);
   EXPECT_EQ(parsed.spec.timing.ease.t1, defaults.t1);
@@ -528,7 +528,9 @@ TEST(Warnings, EveryIgnoredKeyIsNamedInDocumentOrder) {
   const ParsedPath parsed = parse_ok(
       doc_with(R"("timing": {"mode": "knot-times", "times": [0, 10], "k1": 0.5, "velocity": [[0, 1], [1, 1]]})"),
       "w.json");
-  EXPECT_EQ(parsed.warnings,
+  std::vector<std::string> messages;
+  for (const flythrough::Warning& w : parsed.warnings) messages.push_back(w.message());
+  EXPECT_EQ(messages,
             (std::vector<std::string>{R"(w.json: /timing/k1: not used by mode "knot-times" (ignored))",
                                       R"(w.json: /timing/velocity: not used by mode "knot-times" (ignored))"}));
 }
@@ -642,7 +644,7 @@ TEST(RoundTrip, EveryGoodExample) {
     const PathSpec spec = load_ok(file).spec;
     const std::string text = write_path_json(spec);
     const ParsedPath again = parse_ok(text, "written.json");
-    EXPECT_TRUE(again.warnings.empty()) << again.warnings.front();
+    EXPECT_TRUE(again.warnings.empty()) << again.warnings.front().message();
     expect_spec_eq(spec, again.spec);
     EXPECT_EQ(write_path_json(again.spec), text) << "writing is deterministic";
   }

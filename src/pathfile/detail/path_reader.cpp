@@ -177,11 +177,11 @@ class Reader {
     return spec;
   }
 
-  std::vector<std::string> take_warnings() { return std::move(warnings_); }
+  std::vector<Warning> take_warnings() { return std::move(warnings_); }
 
  private:
   void warn_unused(const std::string& pointer, std::string_view by) {
-    warnings_.push_back(file_ + ": " + pointer + ": not used by " + std::string(by) + " (ignored)");
+    warnings_.push_back(Warning{file_, pointer, "not used by " + std::string(by) + " (ignored)"});
   }
 
   static void read_fov(const Json& value, PathSpec& spec) {
@@ -475,12 +475,12 @@ class Reader {
   }
 
   std::string file_;
-  std::vector<std::string> warnings_;
+  std::vector<Warning> warnings_;
 };
 
 }  // namespace
 
-PathSpec read_path_spec(const Json& doc, const std::string& file, std::vector<std::string>& warnings) {
+PathSpec read_path_spec(const Json& doc, const std::string& file, std::vector<Warning>& warnings) {
   Reader reader(file);
   PathSpec spec = reader.read(doc);
   warnings = reader.take_warnings();
