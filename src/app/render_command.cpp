@@ -80,7 +80,7 @@ RendererOptions renderer_options_for(const RenderOptions& options, const RenderP
 // Once per run, where the frames are about to be drawn: the environment's prefiltering, and why
 // metals may come out black without one.
 void log_lighting(const RenderPlan& plan) {
-  const std::string& scene_file = plan.arguments.files.scene_file;
+  const std::string& scene_file = plan.inputs.files.scene_file;
   if (const auto& env = plan.lighting.environment) {
     char line[160];
     std::snprintf(line, sizeof line, "%d levels from %dx%d prefiltered in %.2f s (%.2f s of CPU)",

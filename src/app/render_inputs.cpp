@@ -173,9 +173,16 @@ Status identify_inputs(const InputFiles& files, const std::string& orbit_json, L
 
 Result<InputFiles> resolve_kinds(const InputFiles& files) {
   if (!files.scene_file.empty() && !files.path_file.empty()) {
-    if (Status s = expect_input(files.scene_file, probe_input(files.scene_file), kExpectScene); !s)
-      return fail(s.error());
-    if (Status p = expect_input(files.path_file, probe_input(files.path_file), kExpectPath); !p) return fail(p.error());
+    const InputProbe first = probe_input(files.scene_file), second = probe_input(files.path_file);
+    // PATH SCENE: both kinds are known from the content, so the order given does not matter.
+    const bool scene_second = second.kind == InputKind::Glb || second.kind == InputKind::GltfJson;
+    if (first.kind == InputKind::Path && scene_second) {
+      InputFiles swapped = files;
+      std::swap(swapped.scene_file, swapped.path_file);
+      return swapped;
+    }
+    if (Status s = expect_input(files.scene_file, first, kExpectScene); !s) return fail(s.error());
+    if (Status p = expect_input(files.path_file, second, kExpectPath); !p) return fail(p.error());
     return files;
   }
   // One input: the content decides whether it is the scene or the path, whatever its name.
@@ -238,6 +245,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   LoadedInputs loaded{std::move(*scene),    std::move(*path), std::move(path_name), fps, *frames, {}, {},
                       std::move(*animation)};
   if (Status identified = identify_inputs(files, orbit_json, loaded); !identified) return fail(identified.error());
+  loaded.files = files;
   return loaded;
 }
 

@@ -36,7 +36,8 @@ struct Background {
   bool transparent = false;
   EnvironmentBackground environment = EnvironmentBackground::Color;  // "environment", "blurred"
 };
-// "environment", "blurred" (the environment, lighting_options.h), "transparent", "grey"/"gray", "black", "white", "#RRGGBB", or "R,G,B" with each in 0..1.
+// "environment", "blurred" (the environment, lighting_options.h), "transparent", "grey"/"gray", "black", "white",
+// "#RRGGBB", or "R,G,B" with each in 0..1.
 std::optional<Background> parse_background(const std::string& text);
 
 struct InputFiles {
@@ -84,6 +85,7 @@ struct LoadedInputs {
   // What sequence.json records of the inputs: names without folders and hashes of the bytes.
   InputIdentity scene_identity, path_identity;
   AnimationSelection animation;  // what plays (--animation); the orbit frames the scene over it
+  InputFiles files;              // which input is the scene and which the path, as their content says
 };
 
 // The most frames one path may have at one fps: frame numbers stay far from INT_MAX (2^31 - 1) and
@@ -93,8 +95,9 @@ inline constexpr long long kMaxFrames = 1'000'000'000;
 // The frame grid of `path` at `fps`, or an error naming `name`, the duration, fps and frame count
 // when it has more than kMaxFrames frames (or fps times duration is not finite).
 Result<int> checked_frame_count(const CameraPath& path, double fps, const std::string& name);
-// Checks the content of each input (a scene, then a path; a lone input is whichever it is) and
-// loads the scene, then the path; warnings go to stderr as they are found.
+// Checks the content of each input (a scene, then a path, in either order: PATH SCENE is taken as
+// SCENE PATH; a lone input is whichever it is) and loads the scene, then the path; warnings go to
+// stderr as they are found. LoadedInputs::files says which file turned out to be which.
 Result<LoadedInputs> load_inputs(const InputFiles& files, const LoadOptions& options);
 
 // Loads a scene file, or the embedded default when `file` is empty; prints warnings (unless quiet)

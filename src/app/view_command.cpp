@@ -39,7 +39,7 @@ struct ViewOptions {
 // The viewer's settings from the resolved inputs and the options.
 ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments& arguments, LoadedInputs&& inputs,
                              std::optional<ViewScript>&& script, const ResolvedLighting& lighting) {
-  const InputFiles& files = arguments.files;
+  const InputFiles files = inputs.files;  // as their content says, not as given
   ViewerOptions viewer;
   viewer.scene = std::move(inputs.scene);
   viewer.scene_name = files.scene_file.empty() ? kDefaultSceneName : files.scene_file;

@@ -74,6 +74,22 @@ TEST(LoadInputs, ASceneAloneGetsAnOrbit) {
   EXPECT_EQ(inputs->fps, 30);
 }
 
+TEST(LoadInputs, APathBeforeTheSceneIsTakenInEitherOrder) {
+  // Both kinds are known from the content, so PATH SCENE means SCENE PATH; files says which is which.
+  const std::string scene = std::string(FLYTHROUGH_SOURCE_DIR) + "/scenes/test/course.gltf";
+  const std::string path = std::string(FLYTHROUGH_SOURCE_DIR) + "/scenes/default.path.json";
+  auto inputs = load_inputs({path, scene}, {-1, std::nullopt, true});
+  ASSERT_TRUE(inputs) << inputs.error().message();
+  EXPECT_EQ(inputs->files.scene_file, scene);
+  EXPECT_EQ(inputs->files.path_file, path);
+  EXPECT_EQ(inputs->path_name, path);
+  // Two paths stay an error naming the first: it is where a scene was expected.
+  auto two_paths = load_inputs({path, path}, {-1, std::nullopt, true});
+  ASSERT_FALSE(two_paths);
+  EXPECT_EQ(two_paths.error().message(),
+            path + ": file: expected a glTF scene (.gltf or .glb), found a camera path file");
+}
+
 TEST(LoadInputs, MissingFilesAreErrors) {
   // The same shape as the path reader's I/O errors: FILE, "file", what failed; the name once.
   const auto scene = load_inputs({"/nonexistent/scene.glb", ""}, {-1, std::nullopt, true});
