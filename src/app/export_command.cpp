@@ -31,6 +31,7 @@ namespace fs = std::filesystem;
 struct ExportOptions {
   std::string path_file, to, output, size = default_size_text(), with_scene;
   std::optional<double> fps;
+  bool quiet = false;
 };
 
 bool ends_with(const std::string& text, std::string_view suffix) {
@@ -106,8 +107,7 @@ Status write_colmap(const std::string& folder, const CameraTrack& track, ImageSi
   return {};
 }
 
-Status export_to(const ExportOptions& o, const CameraPath& path, double fps, ImageSize size) {
-  const CameraTrack track = bake_track(path, fps);
+Status export_to(const ExportOptions& o, const CameraPath& path, double fps, ImageSize size, const CameraTrack& track) {
   const double aspect = double(size.width) / size.height;
   if (o.to == "gltf") {
     auto bytes = gltf_bytes(o, track, aspect);
@@ -137,13 +137,19 @@ int run_export(const ExportOptions& o) {
   if (!path) return bad(path.error());
   const double fps = o.fps.value_or(path->fps());
   if (const Result<int> count = checked_frame_count(*path, fps, o.path_file); !count) return bad(count.error());
-  if (Status written = export_to(o, *path, fps, *size); !written) {
+  const CameraTrack track = bake_track(*path, fps);
+  if (Status written = export_to(o, *path, fps, *size, track); !written) {
     std::cerr << "flythrough: " << written.error().message() << "\n";
     // Writing may fail for reasons a retry fixes; anything else is the input's fault.
     const bool io =
         written.error().what.rfind("cannot write", 0) == 0 || written.error().what.rfind("cannot create", 0) == 0;
     return io ? kExitRuntime : kExitBadInput;
   }
+  // A command that writes a file says so (render and encode end with their summary line too).
+  if (!o.quiet)
+    std::cerr << "flythrough: wrote " << one_line(o.output) << ": " << track.keys.size() << " poses at "
+              << number_text(fps) << " fps as " << o.to
+              << (o.to == "colmap" ? " (cameras.txt, images.txt, points3D.txt)" : "") << "\n";
   return kExitOk;
 }
 
@@ -154,7 +160,8 @@ void add_export_command(CLI::App& app, Command& command) {
   CLI::App* sub = app.add_subcommand(
       "export", "Write the camera move (one pose per frame) as glTF, nerfstudio, COLMAP or transforms.json");
   sub->formatter(std::make_shared<UsageLine>(
-      "flythrough export PATH --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F] [--with-scene SCENE]"));
+      "flythrough export PATH --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F] "
+      "[--with-scene SCENE]"));
   sub->add_option("path", o->path_file, "Camera path file (format v1)")->required();
   sub->add_option("--to", o->to, "Format")
       ->required()
@@ -166,6 +173,7 @@ void add_export_command(CLI::App& app, Command& command) {
   sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT (aspect and intrinsics)")->capture_default_str();
   sub->add_option("--fps", o->fps, "Frame rate of the pose grid (default: the path's fps)")->check(positive_number());
   sub->add_option("--with-scene", o->with_scene, "gltf: write this scene (.gltf or .glb) with the camera added");
+  sub->add_flag("--quiet", o->quiet, "No line saying what was written");
   sub->callback([&command, o] { command.run = [o] { return run_export(*o); }; });
 }
 

@@ -99,6 +99,19 @@ TEST(OptionSet, ChunksWithoutChunkAutoIsRefusedNotIgnored) {
   EXPECT_FALSE(std::filesystem::exists(out)) << "refused before the output folder is made";
 }
 
+TEST(OptionSet, ExportSaysWhatItWroteUnlessQuiet) {
+  const auto out = std::filesystem::temp_directory_path() / ("ft_export_said_" + std::to_string(::getpid()) + ".json");
+  const std::string path = kSource + "/scenes/default.path.json";
+  auto r = run_flythrough("export " + path + " --to transforms -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The default path: 30 s at 30 fps, closed: its 901 frames less the repeated end frame.
+  EXPECT_EQ(r.err, "flythrough: wrote " + out.string() + ": 900 poses at 30 fps as transforms\n");
+  r = run_flythrough("export " + path + " --to transforms --quiet -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  std::filesystem::remove(out);
+}
+
 TEST(OptionSet, FramesAndVerifyCheckNumbersAsEveryCommandDoes) {
   EXPECT_EQ(refusal("frames --chunks 0"),
             "flythrough: --chunks: must be an integer in 1..1000000, got \"0\" (see flythrough --help)\n");
