@@ -104,8 +104,8 @@ TEST(OptionSet, ExportSaysWhatItWroteUnlessQuiet) {
   const std::string path = kSource + "/scenes/default.path.json";
   auto r = run_flythrough("export " + path + " --to transforms -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // The default path: 30 s at 30 fps, closed: its 901 frames less the repeated end frame.
-  EXPECT_EQ(r.err, "flythrough: wrote " + out.string() + ": 900 poses at 30 fps as transforms\n");
+  // The default path: 30 s at 30 fps, frames 0..900 as `render` writes them.
+  EXPECT_EQ(r.err, "flythrough: wrote " + out.string() + ": 901 poses at 30 fps as transforms\n");
   r = run_flythrough("export " + path + " --to transforms --quiet -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
