@@ -82,7 +82,8 @@ void add_camera_options(CLI::App* sub, CameraArguments& a, CameraOptionsFor purp
   in_option_group(sub, "Image and lighting", [&] { add_image_options(sub, a, window); });
 }
 
-Result<CheckedArguments> check_camera_arguments(const CameraArguments& a, bool window) {
+Result<CheckedArguments> check_camera_arguments(const CameraArguments& a, CameraOptionsFor purpose) {
+  const bool window = purpose == CameraOptionsFor::View;
   auto checked = check_arguments({a.inputs, a.size, a.background, window, a.arc_length});
   if (!checked) return checked;
   checked->files.gltf_camera = a.camera;

@@ -7,7 +7,7 @@
 //
 //   CameraArguments camera;                  // defaults: kDefaultFps, kDefaultFrameWidth, kDefaultSamples, ...
 //   add_camera_options(sub, camera, CameraOptionsFor::Render);
-//   auto checked = check_camera_arguments(camera, /*window=*/false);   // reads no file; exit 2 on error
+//   auto checked = check_camera_arguments(camera, CameraOptionsFor::Render);  // reads no file; exit 2 on error
 //   auto inputs = load_inputs(checked->files, load_options(camera, *checked));
 //   auto lighting = resolve_lighting(camera.lighting, checked->background, path_file_environment(*inputs));
 //   RendererOptions renderer = renderer_options(camera, *checked, *lighting);
@@ -64,7 +64,7 @@ void in_option_group(CLI::App* sub, const std::string& group, const std::functio
 
 // --size, --background, --arc-length and the positional inputs checked (render_inputs.h's
 // check_arguments, in that order) and --camera attached to the inputs; reads no file.
-Result<CheckedArguments> check_camera_arguments(const CameraArguments& arguments, bool window);
+Result<CheckedArguments> check_camera_arguments(const CameraArguments& arguments, CameraOptionsFor purpose);
 
 LoadOptions load_options(const CameraArguments& arguments, const CheckedArguments& checked);
 

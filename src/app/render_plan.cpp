@@ -41,7 +41,7 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
     return fail("", given, "applies to a video output (-o OUT with " + video_extensions_text() + ")");
   if (video)
     if (Status fits = check_video_render(options); !fits) return fail(fits.error());
-  auto arguments = check_camera_arguments(options.camera, /*window=*/false);
+  auto arguments = check_camera_arguments(options.camera, CameraOptionsFor::Render);
   if (!arguments) return fail(arguments.error());
   auto inputs = load_inputs(arguments->files, load_options(options.camera, *arguments));
   if (!inputs) return fail(inputs.error());

@@ -36,6 +36,11 @@ struct ViewOptions {
   bool no_vsync = false;
 };
 
+// The frame the window starts at: --frames K, else --frame K (its first spelling), else none.
+std::optional<int> start_frame(const ViewOptions& options) {
+  return options.frame ? options.frame : options.frame_old_spelling;
+}
+
 // The viewer's settings from the resolved inputs and the options.
 ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments& arguments, LoadedInputs&& inputs,
                              std::optional<ViewScript>&& script, const ResolvedLighting& lighting) {
@@ -64,7 +69,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.height = arguments.size.height;
   viewer.samples = camera.samples;
   viewer.renderer = renderer_options(camera, arguments, lighting);
-  viewer.start_frame = options.frame ? options.frame : options.frame_old_spelling;
+  viewer.start_frame = start_frame(options);
   if (!options.screenshot.empty() && !viewer.start_frame) viewer.start_frame = 0;
   viewer.screenshot_file = options.screenshot;
   viewer.overlay = options.overlay;
@@ -77,7 +82,7 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
 }
 
 int run_view(const ViewOptions& options) {
-  const auto arguments = check_camera_arguments(options.camera, /*window=*/true);
+  const auto arguments = check_camera_arguments(options.camera, CameraOptionsFor::View);
   if (!arguments) {
     std::cerr << "flythrough: " << arguments.error().message() << "\n";
     return kExitBadInput;
@@ -103,7 +108,7 @@ int run_view(const ViewOptions& options) {
     return kExitBadInput;
   }
   const int frames = inputs->frame_count;
-  const std::optional<int> start = options.frame ? options.frame : options.frame_old_spelling;
+  const std::optional<int> start = start_frame(options);
   if (start && *start >= frames) {
     std::cerr << "flythrough: " << (options.frame ? "--frames " : "--frame ") << *start << ": the path has " << frames
               << " frames (0.." << frames - 1 << ") at " << inputs->fps << " fps\n";
