@@ -27,6 +27,14 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# OpenEXR, found here once for src/image and the tests that read EXRs back. Debian 12's libimath-dev
+# exports Imath::PyImath_Python3_11, whose library only python3-imath installs, and its Targets file
+# then prints three "does not exist" notices that make a good install look broken. We never link
+# PyImath, so STATUS notices are hidden while it is found (warnings and errors still show).
+set(saved_message_log_level "${CMAKE_MESSAGE_LOG_LEVEL}")
+set(CMAKE_MESSAGE_LOG_LEVEL NOTICE)
+find_package(OpenEXR 3 REQUIRED CONFIG)
+set(CMAKE_MESSAGE_LOG_LEVEL "${saved_message_log_level}")
 
 enable_testing()
 

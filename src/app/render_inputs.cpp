@@ -242,8 +242,8 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   const double fps = options.fps.value_or(path->fps());
   const Result<int> frames = checked_frame_count(*path, fps, path_name);
   if (!frames) return fail(frames.error());
-  LoadedInputs loaded{std::move(*scene),    std::move(*path), std::move(path_name), fps, *frames, {}, {},
-                      std::move(*animation)};
+  LoadedInputs loaded{
+      std::move(*scene), std::move(*path), std::move(path_name), fps, *frames, {}, {}, std::move(*animation), {}};
   if (Status identified = identify_inputs(files, orbit_json, loaded); !identified) return fail(identified.error());
   loaded.files = files;
   return loaded;

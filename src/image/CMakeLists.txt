@@ -4,7 +4,7 @@
 # finished pixels.
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
-find_package(OpenEXR 3 REQUIRED CONFIG)
+# OpenEXR: found once, in the top-level CMakeLists.txt (it hides Debian's PyImath notices).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 file(GLOB image_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -4,7 +4,7 @@ add_executable(test_app ${app_test_sources})
 # The CLI with its test-only hooks (src/app/command.h): tests/app/hooked/flythrough_hooked.cpp.
 add_executable(flythrough_hooked hooked/flythrough_hooked.cpp)
 target_link_libraries(flythrough_hooked PRIVATE flythrough_app)
-find_package(OpenEXR 3 REQUIRED CONFIG)  # dataset_test reads depth EXRs back through OpenEXR itself
+# OpenEXR (found in the top-level CMakeLists.txt): dataset_test reads depth EXRs back through OpenEXR itself
 target_link_libraries(test_app PRIVATE flythrough_app flythrough_image nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_app PRIVATE

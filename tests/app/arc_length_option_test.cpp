@@ -2,6 +2,7 @@
 #include "run_command.h"
 
 #include "app/render_inputs.h"
+#include "input_arguments.h"
 #include "motion/arc_length_spec.h"
 
 #include <gtest/gtest.h>
@@ -52,10 +53,14 @@ TEST(ArcLengthOption, OverridesTheFileAndTheDefaultIsByteIdentical) {
 }
 
 TEST(ArcLengthOption, LoadInputsAppliesTheOverride) {
-  auto checked = check_arguments({{kDefaultPath}, "8x8", "grey", false, "gauss:8:4,inverse=newton"});
+  auto checked = check_arguments({.inputs = {kDefaultPath},
+                                  .size = "8x8",
+                                  .background = "grey",
+                                  .window = false,
+                                  .arc_length = "gauss:8:4,inverse=newton"});
   ASSERT_TRUE(checked) << checked.error().message();
   ASSERT_TRUE(checked->arc_length);
-  auto inputs = load_inputs(checked->files, {-1, std::nullopt, true, checked->arc_length});
+  auto inputs = load_inputs(checked->files, quietly(std::nullopt, checked->arc_length));
   ASSERT_TRUE(inputs) << inputs.error().message();
   EXPECT_EQ(describe(inputs->path.spec().arc_length), "gauss:8:4,inverse=newton");
   // Entries: 4 pieces per segment plus the start.

@@ -56,7 +56,9 @@ TEST(DatasetRender, CamerasJsonNamesEveryPassFileAndTheyAgree) {
       const int k = id->pixels[i];
       // Mask is coverage: exactly where the single-sample pass hit an object; depth 0 elsewhere.
       EXPECT_EQ(mask->pixels[i] == 65535, k > 0) << i;
-      if (k == 0) EXPECT_EQ(depth->pixels[i], 0) << i;
+      if (k == 0) {
+        EXPECT_EQ(depth->pixels[i], 0) << i;
+      }
       if (k > 0) seen.insert(k);
     }
     for (const int k : seen) EXPECT_TRUE(ids.contains(std::to_string(k))) << "id " << k << " not in object_ids";
@@ -207,9 +209,9 @@ TEST(DatasetRender, CleanAndTheStaleWarningKnowThePassFiles) {
 
 TEST(DatasetRender, BadDatasetOptionsExit2WithOneLine) {
   const fs::path dir = fresh_dir("bad");
-  for (const std::string& args : {" --format tiff", " --passes depth", " --passes color,color", " --passes color,dpeth",
-                                  " --format jpeg --background transparent", " --format exr --split train=1",
-                                  " --split train=nan,val=1", " --quality 101", " --split-seed -1", " --passes ''"}) {
+  for (const char* args : {" --format tiff", " --passes depth", " --passes color,color", " --passes color,dpeth",
+                           " --format jpeg --background transparent", " --format exr --split train=1",
+                           " --split train=nan,val=1", " --quality 101", " --split-seed -1", " --passes ''"}) {
     const auto r = run_flythrough("render -o " + dir.string() + kSmall + args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;

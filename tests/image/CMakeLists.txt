@@ -3,7 +3,7 @@
 include(GoogleTest)
 find_package(ZLIB REQUIRED)  # the tests build PNG files byte by byte, independent of libpng
 
-find_package(OpenEXR 3 REQUIRED CONFIG)  # formats_test reads the EXR files back through OpenEXR itself
+# OpenEXR (found in the top-level CMakeLists.txt): formats_test reads the EXR files back through OpenEXR itself
 add_executable(image_tests png_io_test.cpp atomic_file_test.cpp frame_writer_test.cpp compare_test.cpp formats_test.cpp)
 target_link_libraries(image_tests PRIVATE flythrough_image ZLIB::ZLIB OpenEXR::OpenEXR GTest::gtest_main)
 gtest_discover_tests(image_tests PROPERTIES LABELS image)
