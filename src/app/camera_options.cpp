@@ -39,8 +39,10 @@ void add_image_options(CLI::App* sub, CameraArguments& a, bool window) {
       ->capture_default_str();
   sub->add_option(
          "--background", a.background,
-         window ? "environment, blurred (the environment, rough), grey, black, white, #RRGGBB or R,G,B"
-                : "environment, blurred (the environment, rough), transparent, grey, black, white, #RRGGBB or R,G,B")
+         window ? "auto (blurred with an environment, else grey), environment, blurred (the environment, rough), grey, "
+                  "black, white, #RRGGBB or R,G,B"
+                : "auto (blurred with an environment, else grey), environment, blurred (the environment, rough), "
+                  "transparent, grey, black, white, #RRGGBB or R,G,B")
       ->capture_default_str();
   add_lighting_options(sub, a.lighting);
   sub->add_option("--exposure", a.exposure, "Linear exposure multiplier before tone mapping")

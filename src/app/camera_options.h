@@ -28,7 +28,7 @@
 
 namespace flythrough {
 
-inline constexpr const char* kDefaultBackground = "grey";
+inline constexpr const char* kDefaultBackground = "auto";
 
 // --size's default as typed: render_target.h's kDefaultFrameWidth x kDefaultFrameHeight.
 std::string default_size_text();

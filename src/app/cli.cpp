@@ -1,5 +1,6 @@
 #include "app/cli.h"
 
+#include "app/cli_suggest.h"
 #include "app/command.h"
 #include "app/exit_codes.h"
 
@@ -18,67 +19,6 @@
 #endif
 
 namespace flythrough {
-
-namespace {
-
-// CLI11 messages may span lines; argument errors must be one line. Line breaks become spaces (not
-// base's one_line escapes): CLI11 breaks its own lines for layout, and a space reads as it meant.
-std::string join_lines(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
-}
-
-// Levenshtein distance, for "did you mean".
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// The first word that should name a command (after any command names before it: `path orbt`)
-// when it names none: CLI11 would say "A subcommand is required" or treat it as an extra
-// positional; name it and suggest the closest command.
-std::optional<std::string> unknown_command(const CLI::App& app, int argc, char** argv) {
-  const CLI::App* level = &app;
-  std::string prefix;
-  for (int i = 1; i < argc && argv[i][0] != '-' && argv[i][0] != '\0'; ++i) {
-    const auto commands = level->get_subcommands([](const CLI::App*) { return true; });
-    if (commands.empty()) return std::nullopt;  // a positional argument of a command
-    const std::string word = argv[i];
-    std::string best, names;
-    size_t best_distance = SIZE_MAX;
-    const CLI::App* next = nullptr;
-    for (const CLI::App* sub : commands) {
-      if (sub->get_name() == word) next = sub;
-      names += (names.empty() ? "" : ", ") + sub->get_name();
-      const size_t d = edit_distance(word, sub->get_name());
-      if (d < best_distance) best_distance = d, best = sub->get_name();
-    }
-    if (next != nullptr) {
-      level = next;
-      prefix += word + " ";
-      continue;
-    }
-    std::string message = "unknown command " + quoted(prefix + word);
-    // Two edits catch one typo or a swap; further off, a suggestion is more noise than help.
-    if (best_distance <= 2) message += " (did you mean " + quoted(prefix + best) + "?)";
-    return message + "; commands: " + names + " (see flythrough " + prefix + "--help)";
-  }
-  return std::nullopt;
-}
-
-}  // namespace
 
 std::string HelpFormatter::make_option_opts(const CLI::Option* option) const {
   std::string out;
@@ -123,6 +63,25 @@ std::string HelpFormatter::make_subcommand(const CLI::App* sub) const {
 
 UsageLine::UsageLine(std::string usage) : usage_(std::move(usage)) {}
 
+void add_examples(CLI::App* sub, std::vector<Example> examples) {
+  // Commands up to this long share one column; a longer one, or one whose line would pass the help
+  // width, puts its `what` on the next line.
+  constexpr size_t kMaxAlignedCommand = 44;
+  size_t column = 0;
+  for (const Example& e : examples)
+    if (e.command.size() <= kMaxAlignedCommand) column = std::max(column, e.command.size());
+  sub->footer([examples = std::move(examples), column] {
+    std::string text = "Examples:\n";
+    for (const Example& e : examples) {
+      text += "  " + e.command;
+      const bool fits = e.command.size() <= column && 2 + column + 4 + e.what.size() <= HelpFormatter::kHelpWidth;
+      if (fits) text += std::string(column - e.command.size() + 2, ' ') + "# " + e.what + "\n";
+      else text += "\n" + std::string(column + 4, ' ') + "# " + e.what + "\n";
+    }
+    return text;
+  });
+}
+
 std::string UsageLine::make_usage(const CLI::App*, std::string) const { return "Usage: " + usage_ + "\n"; }
 
 int run_cli(int argc, char** argv, const CommandHooks& hooks) {
@@ -159,7 +118,7 @@ int run_cli(int argc, char** argv, const CommandHooks& hooks) {
     return kExitOk;
   } catch (const CLI::ParseError& e) {
     // Help requested on a subcommand arrives as CallForHelp above; everything else is misuse.
-    std::cerr << "flythrough: " << join_lines(e.what()) << " (see flythrough --help)\n";
+    std::cerr << "flythrough: " << misuse_message(app, e) << "\n";
     return kExitBadInput;
   }
   try {

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace flythrough {
 
@@ -44,6 +45,14 @@ class UsageLine : public HelpFormatter {
  private:
   std::string usage_;
 };
+
+// An "Examples:" section at the end of a command's --help, before the exit codes: each a command
+// line as typed and what it does, aligned in two columns (or the second on its own line when long).
+struct Example {
+  std::string command;  // "flythrough render -o out"
+  std::string what;     // "the embedded default fly-through as PNG frames"
+};
+void add_examples(CLI::App* sub, std::vector<Example> examples);
 
 void add_sample_command(CLI::App& app, Command& command);
 void add_render_command(CLI::App& app, Command& command);

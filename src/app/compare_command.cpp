@@ -53,6 +53,7 @@ void add_compare_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* sub =
       app.add_subcommand("compare", "Compare two PNG images (exit 0 within limits, 1 different, 2 cannot compare)");
+  sub->formatter(std::make_shared<UsageLine>("flythrough compare EXPECTED.png ACTUAL.png [OPTIONS]"));
   sub->add_option("expected", o->expected, "Expected (golden) image")->required();
   sub->add_option("actual", o->actual, "Actual image")->required();
   sub->add_option("--diff", o->diff, "Write a difference image here");
@@ -73,6 +74,8 @@ void add_compare_command(CLI::App& app, Command& command) {
       ->check(non_negative_number())
       ->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "Print nothing; the exit code says it");
+  add_examples(sub, {{"flythrough compare golden.png frame.png", "exit 0 when within the default limits"},
+                     {"flythrough compare golden.png frame.png --diff diff.png --max-percent 0.05", "stricter"}});
   sub->callback([&command, o] { command.run = [o] { return run_compare(*o); }; });
 }
 

@@ -177,6 +177,8 @@ void add_encode_command(CLI::App& app, Command& command) {
       ->check(positive_number());
   add_video_options(sub, o->video);
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
+  add_examples(sub, {{"flythrough encode out -o out.mp4", "H.264 at the frames' fps (sequence.json)"},
+                     {"flythrough encode out -o out.webm --crf 24", "VP9, better quality than the default 30"}});
   sub->callback([&command, o] { command.run = [o] { return run_encode(*o); }; });
 }
 

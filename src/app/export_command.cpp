@@ -174,6 +174,9 @@ void add_export_command(CLI::App& app, Command& command) {
   sub->add_option("--fps", o->fps, "Frame rate of the pose grid (default: the path's fps)")->check(positive_number());
   sub->add_option("--with-scene", o->with_scene, "gltf: write this scene (.gltf or .glb) with the camera added");
   sub->add_flag("--quiet", o->quiet, "No line saying what was written");
+  add_examples(sub, {{"flythrough export my.json --to gltf --with-scene model.glb -o shot.glb", "Blender, three.js"},
+                     {"flythrough export my.json --to nerfstudio --size 1920x1080 -o camera_path.json", "ns-render"},
+                     {"flythrough export my.json --to colmap -o sparse/0", "cameras.txt, images.txt, points3D.txt"}});
   sub->callback([&command, o] { command.run = [o] { return run_export(*o); }; });
 }
 

@@ -43,11 +43,14 @@ void add_frames_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<FramesOptions>();
   CLI::App* sub =
       app.add_subcommand("frames", "Print the --frames spec of each of N chunks of a render job, one per line");
+  sub->formatter(std::make_shared<UsageLine>("flythrough frames [PATH] --chunks N [--frames SPEC] [--fps F]"));
   sub->add_option("path", o->path_file, "Path file (.json); default: the embedded default path");
   sub->add_option("--fps", o->fps, "Frame rate (default: the path's)")->check(positive_number());
   sub->add_option("--frames", o->frames, "The job's frame set, as render's --frames (default: all)")
       ->check(non_empty("leave --frames out for every frame"));
   sub->add_option("--chunks", o->chunks, "Number of chunks")->required()->check(integer_in(1, 1000000));
+  add_examples(sub, {{"flythrough frames my.json --chunks 4", "four --frames specs, one per line"},
+                     {"flythrough frames --frames 0-899:2 --chunks 8", "every other frame of the default path"}});
   sub->callback([&command, o] { command.run = [o] { return run_frames(*o); }; });
 }
 

@@ -95,7 +95,11 @@ Result<ResolvedLighting> resolve_lighting(const LightingArguments& arguments, co
   r.environment = std::move(*env);
   r.options.rotation_deg = arguments.rotation_deg;
   r.options.intensity = arguments.intensity;
-  r.options.background = background.environment;
+  // The default shows the environment that lights the scene, out of focus, so the first render looks
+  // like a studio photograph instead of a model on flat grey; without an environment, grey.
+  r.options.background = !background.automatic ? background.environment
+                         : r.environment       ? EnvironmentBackground::Blurred
+                                               : EnvironmentBackground::Color;
   if (!r.environment && background.environment != EnvironmentBackground::Color)
     return fail("", "--background", "environment and blurred need an environment (--environment is none)");
   return r;

@@ -27,6 +27,7 @@ void add_path_command(CLI::App& app, Command& command) {
   auto outside_links = std::make_shared<bool>(false);
   orbit->add_flag("--allow-outside-links", *outside_links,
                   "Follow symbolic links in the scene folder that lead out of it");
+  add_examples(orbit, {{"flythrough path orbit model.glb > my.json", "a path file to start from"}});
   orbit->callback([&command, scene_file, scene_index, outside_links] {
     command.run = [scene_file, scene_index, outside_links] {
       auto scene = load_render_scene(*scene_file, *scene_index, false, *outside_links);

@@ -281,6 +281,14 @@ void add_render_command(CLI::App& app, Command& command) {
   in_option_group(sub, "Dataset (docs/dataset.md)", [&] { add_dataset_options(*sub, o->dataset); });
   in_option_group(sub, "Video (-o OUT.mp4; docs/video.md)", [&] { add_video_options(sub, o->video); });
   in_option_group(sub, "Render farm (docs/farm.md)", [&] { add_farm_options(sub, *o); });
+  add_examples(sub, {{"flythrough render -o out", "the embedded default fly-through: PNG frames, cameras.json"},
+                     {"flythrough render model.glb -o out", "an automatic orbit of your model, 12 s"},
+                     {"flythrough render model.glb my.json -o tour.mp4", "your path as an H.264 video"},
+                     {"flythrough render -o out --frames 0-900:30 --size 640x360", "every 30th frame, smaller"},
+                     {"flythrough render model.glb my.json -o data --passes color,depth,mask --split train=0.9,val=0.1",
+                      "a dataset: passes, poses, NeRF splits"},
+                     {"flythrough render model.glb -o out --environment sky.hdr --background environment",
+                      "lit by, and in front of, your HDR"}});
   sub->callback([&command, o] { command.run = [o, &command] { return run_render(*o, command.hooks); }; });
 }
 

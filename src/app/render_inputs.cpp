@@ -61,6 +61,10 @@ std::optional<Background> parse_background(const std::string& text) {
     return b;
   }
   if (text == "grey" || text == "gray") return b;
+  if (text == "auto") {
+    b.automatic = true;
+    return b;
+  }
   if (text == "environment") return Background{b.color, false, EnvironmentBackground::Environment};
   if (text == "blurred") return Background{b.color, false, EnvironmentBackground::Blurred};
   if (text == "black") return Background{glm::vec3(0), false};
@@ -107,13 +111,14 @@ Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
   if (!arguments.window && !background)
     return fail(
         "", "--background",
-        "expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
+        "expected auto, environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
             arguments.background + "\"");
   if (arguments.window && (!background || background->transparent))
-    return fail("", "--background",
-                std::string("expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
-                    (background ? " (a window shows no transparency; render has --background transparent)" : "") +
-                    ", got \"" + arguments.background + "\"");
+    return fail(
+        "", "--background",
+        std::string("expected auto, environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
+            (background ? " (a window shows no transparency; render has --background transparent)" : "") + ", got \"" +
+            arguments.background + "\"");
   auto arc_length = parse_arc_length_option(arguments.arc_length);
   if (!arc_length) return fail(arc_length.error());
   auto files = classify_inputs(arguments.inputs);

@@ -35,8 +35,9 @@ struct Background {
   glm::vec3 color{0.5f};  // display (sRGB) values in 0..1
   bool transparent = false;
   EnvironmentBackground environment = EnvironmentBackground::Color;  // "environment", "blurred"
+  bool automatic = false;  // "auto": blurred when an environment lights the scene, else the grey color
 };
-// "environment", "blurred" (the environment, lighting_options.h), "transparent", "grey"/"gray", "black", "white",
+// "auto" (the default), "environment", "blurred" (the environment, lighting_options.h), "transparent", "grey"/"gray", "black", "white",
 // "#RRGGBB", or "R,G,B" with each in 0..1.
 std::optional<Background> parse_background(const std::string& text);
 

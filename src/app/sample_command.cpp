@@ -109,6 +109,9 @@ void add_sample_command(CLI::App& app, Command& command) {
                                 "(table or --format json)");
   compare->excludes(steps);
   compare->excludes(fps);
+  add_examples(sub, {{"flythrough sample my.json --steps 10", "11 rows of CSV: t, s, position, frame, fov"},
+                     {"flythrough sample my.json --fps 30 --format json", "one row per frame of the render grid"},
+                     {"flythrough sample my.json --compare-methods", "every arc-length method's error and cost"}});
   sub->callback([&command, options] { command.run = [options] { return run_sample(*options); }; });
 }
 

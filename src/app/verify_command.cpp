@@ -151,12 +151,15 @@ void add_verify_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* sub = app.add_subcommand(
       "verify", "Check that OUTDIR holds every frame of its render job (sequence.json); print what to re-render");
+  sub->formatter(std::make_shared<UsageLine>("flythrough verify OUTDIR [SCENE] [PATH] [OPTIONS]"));
   sub->add_option("outdir", o->out_dir, "The render's output folder")->required();
   sub->add_option("inputs", o->inputs, "[SCENE] [PATH] as given to render: also check their hashes and cameras.json")
       ->expected(0, 2);
   sub->add_option("--scene", o->scene_index, "Which scene of the glTF file, as given to render")
       ->check(integer_in(0, 1 << 30));
   sub->add_option("--animation", o->animations, "The --animation choices given to render (they frame a scene's orbit)");
+  add_examples(sub, {{"flythrough verify out", "is every frame of the job there and whole?"},
+                     {"flythrough verify out model.glb my.json", "and were they rendered from these inputs?"}});
   sub->callback([&command, o] { command.run = [o] { return run_verify(*o); }; });
 }
 

@@ -163,6 +163,9 @@ void add_view_command(CLI::App& app, Command& command) {
   sub->add_option("--frame", o->frame_old_spelling, "Start paused at frame K (the old spelling of --frames)")
       ->check(integer_in(0, 1 << 30))
       ->group("");
+  add_examples(sub, {{"flythrough view", "the embedded default fly-through"},
+                     {"flythrough view model.glb my.json", "edit my.json: Tab selects a knot, Ctrl+S saves"},
+                     {"flythrough view model.glb --frames 120 --screenshot shot.png", "one frame to a PNG"}});
   sub->callback([&command, o] { command.run = [o] { return run_view(*o); }; });
 }
 

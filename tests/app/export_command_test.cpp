@@ -214,7 +214,7 @@ const BadCase kBad[] = {
     {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.glb --size 0x5",
      "--size: expected WIDTHxHEIGHT with 1..16384 each, got \"0x5\""},
     {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.glb --fps nan",
-     "--fps: must be a finite number > 0, got \"nan\" (see flythrough --help)"},
+     "--fps: must be a finite number > 0, got \"nan\" (see flythrough export --help)"},
     {"export {SRC}/scenes/default.path.json --to nerfstudio -o {OUT}/x.json --with-scene {SRC}/scenes/default.glb",
      "--with-scene: only with --to gltf"},
     {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.gltf --with-scene {SRC}/scenes/default.glb",

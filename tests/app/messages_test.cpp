@@ -40,6 +40,25 @@ TEST(Messages, UnknownCommandSuggestsTheClosest) {
             "from-gltf, from-nerfstudio, from-transforms (see flythrough path --help)");
 }
 
+// An unknown option names itself and the command's closest option: a typo (two edits at most), a
+// unique prefix, or the name another tool gives it (--resolution is --size in ffmpeg's sense).
+TEST(Messages, UnknownOptionSuggestsTheClosest) {
+  EXPECT_EQ(refusal("render --resolution 640x360"),
+            "flythrough: unknown option \"--resolution\" (did you mean \"--size\"?) (see flythrough render --help)");
+  EXPECT_EQ(refusal("render --szie 640x360"),
+            "flythrough: unknown option \"--szie\" (did you mean \"--size\"?) (see flythrough render --help)");
+  EXPECT_EQ(refusal("view --environ studio"),
+            "flythrough: unknown option \"--environ\" (did you mean \"--environment\"?) (see flythrough view --help)");
+  EXPECT_EQ(refusal("sample " + kPath + " --framerate 24"),
+            "flythrough: unknown option \"--framerate\" (did you mean \"--fps\"?) (see flythrough sample --help)");
+  EXPECT_EQ(refusal("path orbit --sene 1"),
+            "flythrough: unknown option \"--sene\" (did you mean \"--scene\"?) (see flythrough path orbit --help)");
+  EXPECT_EQ(refusal("sample " + kPath + " --frobnicate"),
+            "flythrough: unknown option \"--frobnicate\" (see flythrough sample --help)");
+  EXPECT_EQ(refusal("render --outdir=out"),
+            "flythrough: unknown option \"--outdir=out\" (did you mean \"--output\"?) (see flythrough render --help)");
+}
+
 TEST(Messages, UsageLinesNameTheInputs) {
   EXPECT_NE(
       run_flythrough("render --help").out.find("Usage: flythrough render [SCENE] [PATH] -o OUTDIR|OUT.mp4 [OPTIONS]"),
@@ -106,12 +125,15 @@ TEST(Messages, NumbersThatAreNotNumbersAreRefused) {
        "--environment-sun-threshold: must be a finite number >= 0, got \"nan\""},
       {"view --environment-sun-threshold -5", "--environment-sun-threshold: must be a finite number >= 0, got \"-5\""},
   };
-  for (const auto& c : cases)
-    EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough --help)") << c.args;
-  // --background is checked by the input resolver, not CLI11: no "(see flythrough --help)".
+  // Each points to the help of the command that was given, where the option is described.
+  for (const auto& c : cases) {
+    const std::string command = c.args.substr(0, c.args.find(' '));
+    EXPECT_EQ(refusal(c.args), "flythrough: " + c.message + " (see flythrough " + command + " --help)") << c.args;
+  }
+  // --background is checked by the input resolver, not CLI11: no "(see flythrough render --help)".
   EXPECT_EQ(
       refusal("render --background '#-1-1-1'" + out),
-      "flythrough: --background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+      "flythrough: --background: expected auto, environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "ft_numbers_unused"));
 }
 

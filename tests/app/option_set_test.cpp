@@ -114,13 +114,14 @@ TEST(OptionSet, ExportSaysWhatItWroteUnlessQuiet) {
 
 TEST(OptionSet, FramesAndVerifyCheckNumbersAsEveryCommandDoes) {
   EXPECT_EQ(refusal("frames --chunks 0"),
-            "flythrough: --chunks: must be an integer in 1..1000000, got \"0\" (see flythrough --help)\n");
+            "flythrough: --chunks: must be an integer in 1..1000000, got \"0\" (see flythrough frames --help)\n");
   EXPECT_EQ(refusal("frames --chunks 2 --fps nan"),
-            "flythrough: --fps: must be a finite number > 0, got \"nan\" (see flythrough --help)\n");
-  EXPECT_EQ(refusal("frames --chunks 2 --frames ''"),
-            "flythrough: --frames: must not be empty (leave --frames out for every frame) (see flythrough --help)\n");
+            "flythrough: --fps: must be a finite number > 0, got \"nan\" (see flythrough frames --help)\n");
+  EXPECT_EQ(
+      refusal("frames --chunks 2 --frames ''"),
+      "flythrough: --frames: must not be empty (leave --frames out for every frame) (see flythrough frames --help)\n");
   EXPECT_EQ(refusal("verify /nonexistent --scene -1"),
-            "flythrough: --scene: must be an integer in 0..1073741824, got \"-1\" (see flythrough --help)\n");
+            "flythrough: --scene: must be an integer in 0..1073741824, got \"-1\" (see flythrough verify --help)\n");
 }
 
 }  // namespace

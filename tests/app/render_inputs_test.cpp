@@ -33,20 +33,20 @@ TEST(CheckArguments, MessagesInOrder) {
             "--size: expected WIDTHxHEIGHT with 1..16384 each, got \"0x5\"");
   EXPECT_EQ(
       problem(arguments({}, "8x8", "nope", false)),
-      "--background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
+      "--background: expected auto, environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
   EXPECT_EQ(
       problem(arguments({}, "8x8", "nope", true)),
-      "--background: expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
+      "--background: expected auto, environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"nope\"");
   EXPECT_EQ(
       problem(arguments({}, "8x8", "transparent", true)),
-      "--background: expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1 (a window shows no "
+      "--background: expected auto, environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1 (a window shows no "
       "transparency; render has --background transparent), got \"transparent\"");
   EXPECT_EQ(problem(arguments({}, "8x8", "transparent", false)), "(accepted)");
   // Which input is which is checked from the content when loading (InputKinds below), not by name.
   EXPECT_EQ(problem(arguments({"p.json", "s.glb"}, "8x8", "grey", false)), "(accepted)");
   EXPECT_EQ(
       problem(arguments({}, "8x8", "#-1-1-1", false)),
-      "--background: expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
+      "--background: expected auto, environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"#-1-1-1\"");
   EXPECT_EQ(problem(arguments({}, "8x8", "nan,0,0", false)).substr(0, 13), "--background:");
   EXPECT_EQ(problem(arguments({"a", "b", "c"}, "8x8", "grey", false)),
             "expected at most two inputs, [SCENE.gltf|.glb] [PATH.json]");

@@ -44,9 +44,10 @@ set_tests_properties(
   defaultscene.features defaultscene.path_clearance_suggested defaultscene.path_clearance_default
   PROPERTIES LABELS scene SKIP_RETURN_CODE ${skip_code} TIMEOUT 300)
 
-# Something worth looking at until the last frame: every 30th frame of the default path (and the
-# last) shows the scene's objects on at least 4% of the image (check_path_coverage.py says why 4%).
+# Something worth looking at on every frame: every 10th frame of the default path (and the last)
+# shows the scene's objects on at least 3.5% of the image and 5% of its middle (check_path_coverage.py
+# says why). Every 10th: 1/3 s of motion, shorter than any stretch the look-ahead spends turning.
 add_test(NAME defaultscene.path_coverage_default
          COMMAND Python3::Interpreter ${here}/check_path_coverage.py $<TARGET_FILE:flythrough> ${scene}
-                 ${PROJECT_SOURCE_DIR}/scenes/default.path.json ${CMAKE_CURRENT_BINARY_DIR}/coverage)
+                 ${PROJECT_SOURCE_DIR}/scenes/default.path.json ${CMAKE_CURRENT_BINARY_DIR}/coverage --every 10)
 set_tests_properties(defaultscene.path_coverage_default PROPERTIES LABELS "scene;render" TIMEOUT 600)

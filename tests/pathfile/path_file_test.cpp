@@ -135,7 +135,9 @@ struct BadCase {
 };
 
 const BadCase kBadCases[] = {
-    {"syntax-trailing-comma", "4:1", "syntax error"},
+    // The comma itself (line 3, column 46), not the '}' after it on line 4 that nlohmann stops at.
+    {"syntax-trailing-comma", "3:46", "trailing comma before '}' (JSON allows none)"},
+    {"syntax-trailing-comma-array", "4:32", "trailing comma before ']' (JSON allows none)"},
     {"syntax-unterminated", "4:1", "unexpected end of input"},
     {"syntax-empty", "1:1", "unexpected end of input"},
     {"syntax-comment", "2:3", "syntax error"},

@@ -3,6 +3,7 @@
 #include "base/error.h"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -37,6 +38,17 @@ std::string syntax_message(std::string_view what) {
   return one_line(what);
 }
 
+// The comma before the closing bracket at byte `at`, if that is all that is wrong there: JSON allows
+// no trailing comma (JavaScript, Python and JSON5 do), the commonest slip when editing by hand, and
+// nlohmann names the bracket after it, often on the next line.
+std::optional<std::size_t> trailing_comma(std::string_view text, std::size_t at) {
+  if (at >= text.size() || (text[at] != '}' && text[at] != ']')) return std::nullopt;
+  std::size_t i = at;
+  while (i > 0 && (text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n' || text[i - 1] == '\r')) --i;
+  if (i == 0 || text[i - 1] != ',') return std::nullopt;
+  return i - 1;
+}
+
 // nlohmann SAX consumer: builds the document like nlohmann's own DOM parser, but also rejects
 // duplicate keys (which nlohmann silently overwrites) and records the first error.
 class DocumentBuilder {
@@ -66,6 +78,10 @@ class DocumentBuilder {
   }
 
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    if (position > 0)
+      if (const auto comma = trailing_comma(text_, position - 1))
+        return refuse(line_column(text_, *comma + 1),
+                      std::string("trailing comma before '") + text_[position - 1] + "' (JSON allows none)");
     return refuse(line_column(text_, position), syntax_message(e.what()));
   }
 

@@ -1,6 +1,6 @@
 // The first pass of reading a path file (internal to src/pathfile): JSON text into a document, like
 // nlohmann's own parser, but rejecting duplicate keys (which nlohmann silently overwrites) and
-// reporting the first syntax error as "L:C" with nlohmann's reason.
+// reporting the first syntax error as "L:C" with nlohmann's reason (a trailing comma at the comma itself).
 //
 //   Result<Json> doc = parse_document(text, "tour.json");
 //   if (!doc) return fail(doc.error());   // "tour.json: 3:7: duplicate key \"fps\""
