@@ -16,6 +16,12 @@ std::optional<int> parse_int(std::string_view text, int min, int max) {
   return value;
 }
 
+// NAME=VALUE for a message: the value is the scheduler's, so control bytes are escaped (one_line)
+// and a newline in it cannot split the error over two lines.
+std::string variable_text(const char* name, const std::string& value) {
+  return std::string(name) + "=" + one_line(value);
+}
+
 // Chunk counts beyond this are refused: no farm runs a million tasks for one sequence.
 constexpr int kMaxChunks = 1000000;
 
@@ -40,7 +46,8 @@ Result<AutoChunk> chunk_from_environment(std::optional<int> chunks, const EnvLoo
   const auto slurm_id = env("SLURM_ARRAY_TASK_ID");
   const auto slurm_count = env("SLURM_ARRAY_TASK_COUNT");
   if (slurm_id && slurm_count) {
-    const std::string source = "SLURM_ARRAY_TASK_ID=" + *slurm_id + ", SLURM_ARRAY_TASK_COUNT=" + *slurm_count;
+    const std::string source =
+        variable_text("SLURM_ARRAY_TASK_ID", *slurm_id) + ", " + variable_text("SLURM_ARRAY_TASK_COUNT", *slurm_count);
     auto chunk = parse_chunk(*slurm_id + "/" + *slurm_count);
     if (!chunk) return fail("", "", source + ": " + chunk.error().what + " (submit with --array=0-N-1)");
     if (chunks && *chunks != chunk->count)
@@ -48,7 +55,7 @@ Result<AutoChunk> chunk_from_environment(std::optional<int> chunks, const EnvLoo
     return AutoChunk{*chunk, source};
   }
   if (const auto index = env("JOB_COMPLETION_INDEX")) {
-    const std::string source = "JOB_COMPLETION_INDEX=" + *index;
+    const std::string source = variable_text("JOB_COMPLETION_INDEX", *index);
     if (!chunks) return fail("", "", source + " is set: give the number of completions with --chunks N");
     auto chunk = parse_chunk(*index + "/" + std::to_string(*chunks));
     if (!chunk) return fail("", "", source + ": " + chunk.error().what);
@@ -65,7 +72,7 @@ std::string scheduler_variables_present(const EnvLookup& env) {
     const auto value = env(name);
     if (!value) continue;
     if (!present.empty()) present += ", ";
-    present += std::string(name) + "=" + *value;
+    present += variable_text(name, *value);
   }
   return present;
 }

@@ -4,6 +4,7 @@
 #include "app/exit_codes.h"
 #include "app/option_checks.h"
 
+#include "image/atomic_file.h"
 #include "image/compare.h"
 #include "image/png_io.h"
 
@@ -37,6 +38,10 @@ int run_compare(const CompareOptions& o) {
     return kExitBadInput;
   }
   if (!o.diff.empty()) {
+    if (Status output = check_output_file(o.diff); !output) {
+      std::cerr << "flythrough: " << output.error().message() << "\n";
+      return kExitBadInput;
+    }
     const Status written = write_png(o.diff, difference_image(*expected, *actual, o.limits.pixel_threshold));
     if (!written) {
       std::cerr << "flythrough: " << written.error().message() << "\n";

@@ -131,8 +131,10 @@ int run_encode(const EncodeOptions& o) {
   const ImageSize size = first ? ImageSize{first->width, first->height} : ImageSize{};
   auto settings =
       first ? video_settings_for(o.out, o.video, size, job->fps) : Result<VideoSettings>(fail(first.error()));
+  // OUT.cameras.json is written when the folder has a cameras.json (below).
+  const std::string cameras = (fs::path(o.dir) / "cameras.json").string();
   if (settings)
-    if (Status output = prepare_video_output(o.out); !output) settings = fail(output.error());
+    if (Status output = prepare_video_output(o.out, fs::exists(cameras)); !output) settings = fail(output.error());
   if (!settings) {
     std::cerr << "flythrough: " << settings.error().message() << "\n";
     return kExitBadInput;
@@ -148,7 +150,6 @@ int run_encode(const EncodeOptions& o) {
   end.outcome = feed_frames(o, *job, **writer, size, end.bad_input);
   end.quiet = o.quiet;
   // The folder's cameras.json lists the job's frames: it describes the video only when all are in it.
-  const std::string cameras = (fs::path(o.dir) / "cameras.json").string();
   if (fs::exists(cameras))
     end.cameras = [&](std::int64_t n) { return n == std::int64_t(job->frames.size()) ? read_text(cameras) : ""; };
   std::int64_t frames = 0;

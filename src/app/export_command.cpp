@@ -18,6 +18,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <numeric>
@@ -95,16 +96,29 @@ Result<std::vector<uint8_t>> gltf_bytes(const ExportOptions& o, const CameraTrac
   return std::vector<uint8_t>(text.begin(), text.end());
 }
 
-Status write_colmap(const std::string& folder, const CameraTrack& track, ImageSize size) {
+const std::array<const char*, 3> kColmapFiles{"cameras.txt", "images.txt", "points3D.txt"};
+
+// The output rule (check_output_file) before anything is written: -o for a file, or COLMAP's folder
+// (made here, as render makes OUTDIR) and the three files in it. A failure is bad input (exit 2).
+Status check_export_output(const ExportOptions& o) {
+  if (o.to != "colmap") return check_output_file(o.output);
   std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (ec) return fail(folder, "file", "cannot create the folder: " + ec.message());  // exit 1 (run_export)
-  const ColmapModel model = colmap_model(track, size.width, size.height);
-  for (const auto& [name, text] :
-       {std::pair{"cameras.txt", &model.cameras}, {"images.txt", &model.images}, {"points3D.txt", &model.points3D}}) {
-    if (Status ok = write_file_atomically((fs::path(folder) / name).string(), *text); !ok) return ok;
-  }
+  fs::create_directories(o.output, ec);
+  if (ec || !fs::is_directory(o.output))
+    return fail(o.output, "file", "cannot create the folder: " + (ec ? ec.message() : "not a directory"));
+  for (const char* name : kColmapFiles)
+    if (Status ok = check_output_file((fs::path(o.output) / name).string()); !ok) return ok;
   return {};
+}
+
+// The three files appear together or not at all (write_files_atomically).
+Status write_colmap(const std::string& folder, const CameraTrack& track, ImageSize size) {
+  const ColmapModel model = colmap_model(track, size.width, size.height);
+  const std::array<const std::string*, 3> texts{&model.cameras, &model.images, &model.points3D};
+  std::vector<FileContent> files;
+  for (size_t i = 0; i < kColmapFiles.size(); ++i)
+    files.push_back({(fs::path(folder) / kColmapFiles[i]).string(), *texts[i]});
+  return write_files_atomically(files);
 }
 
 Status export_to(const ExportOptions& o, const CameraPath& path, double fps, ImageSize size, const CameraTrack& track) {
@@ -137,6 +151,7 @@ int run_export(const ExportOptions& o) {
   if (!path) return bad(path.error());
   const double fps = o.fps.value_or(path->fps());
   if (const Result<int> count = checked_frame_count(*path, fps, o.path_file); !count) return bad(count.error());
+  if (Status output = check_export_output(o); !output) return bad(output.error());
   const CameraTrack track = bake_track(*path, fps);
   if (Status written = export_to(o, *path, fps, *size, track); !written) {
     std::cerr << "flythrough: " << written.error().message() << "\n";

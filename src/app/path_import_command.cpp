@@ -43,6 +43,11 @@ int run_import(const ImportOptions& o, const TrackReader& read) {
     return kExitBadInput;
   }
   const std::string text = write_path_json(*spec);
+  // The output rule before writing: a link, FIFO, device or folder at -o is bad input.
+  if (Status output = o.output.empty() ? Status{} : check_output_file(o.output); !output) {
+    std::cerr << "flythrough: " << output.error().message() << "\n";
+    return kExitBadInput;
+  }
   if (o.output.empty()) {
     std::cout << text;
     return std::cout.flush() ? kExitOk : kExitRuntime;

@@ -30,7 +30,7 @@ Status check_video_render(const RenderOptions& o) {
   if (o.dataset.output.passes != "color")
     return refuse("--passes", "a video holds the color frames only; render the passes into a folder");
   if (!o.dataset.split.empty()) return refuse("--split", "dataset splits name image files; render into a folder");
-  return prepare_video_output(o.out_dir);
+  return prepare_video_output(o.out_dir, /*with_cameras=*/true);
 }
 
 }  // namespace
@@ -61,8 +61,12 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
   } else if (Status folder = prepare_output_folder(options.out_dir); !folder) {
     return fail(folder.error());
   }
-  return RenderPlan{std::move(*arguments), std::move(*inputs),  std::move(*job),     std::move(*frames),
-                    std::move(*dataset),   std::move(settings), std::move(*lighting)};
+  RenderPlan plan{std::move(*arguments), std::move(*inputs),  std::move(*job),     std::move(*frames),
+                  std::move(*dataset),   std::move(settings), std::move(*lighting)};
+  // Every file the render writes passes the output rule before the first frame is drawn.
+  if (!video)
+    if (Status outputs = check_folder_outputs(options.out_dir, plan); !outputs) return fail(outputs.error());
+  return plan;
 }
 
 }  // namespace flythrough

@@ -82,15 +82,15 @@ Result<VideoSettings> video_settings_for(const std::string& out, const VideoArgu
   return settings;
 }
 
-Status prepare_video_output(const std::string& out) {
+Status prepare_video_output(const std::string& out, bool with_cameras) {
   const fs::path parent = fs::path(out).parent_path();
   std::error_code ec;
   if (!parent.empty()) fs::create_directories(parent, ec);
   if (!parent.empty() && (ec || !fs::is_directory(parent)))
     return fail(parent.string(), "output folder", "cannot create: " + (ec ? ec.message() : "not a directory"));
-  if (fs::is_directory(fs::symlink_status(out)))
-    return fail(out, "-o", "a folder is in the way (a video output is a file)");
-  return {};
+  if (Status ok = check_output_file(out); !ok) return ok;
+  // OUT.cameras.json is written after the last frame: checked now, so it cannot fail the finished video.
+  return with_cameras ? check_output_file(video_cameras_path(out)) : Status{};
 }
 
 std::string video_cameras_path(const std::string& out) {

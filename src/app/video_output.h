@@ -38,8 +38,10 @@ std::string video_option_given(const VideoArguments& arguments);
 Result<VideoSettings> video_settings_for(const std::string& out, const VideoArguments& arguments, ImageSize size,
                                          double fps);
 
-// Creates OUT's folder when missing and refuses a folder or device standing at OUT (exit 2 checks).
-Status prepare_video_output(const std::string& out);
+// Creates OUT's folder when missing and applies the output rule (check_output_file: a folder, link,
+// FIFO, device or socket at the name is refused) to OUT and, `with_cameras`, to OUT.cameras.json:
+// exit 2 checks, made before the first frame.
+Status prepare_video_output(const std::string& out, bool with_cameras);
 
 // OUT.cameras.json for OUT.mp4: "out/clip.mp4" -> "out/clip.cameras.json".
 std::string video_cameras_path(const std::string& out);

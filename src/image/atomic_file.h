@@ -5,6 +5,8 @@
 // temporary is created with O_EXCL | O_NOFOLLOW (a link planted under its name is removed, never
 // written through), and only a missing name or a regular file is replaced: a device, FIFO, folder or
 // symbolic link at the final name is refused ("a device is in the way"), checked just before the write.
+// check_output_file applies the same rule (and checks the folder) before a command does any work, so
+// an output in the way is bad input (exit 2) found before the first frame, not after the render.
 //
 // Failures name the file, WHERE "file", and what failed (cannot_write below):
 //
@@ -40,6 +42,24 @@ struct FileWriteOptions {
 inline tl::unexpected<Error> cannot_write(const std::string& path, const std::string& why) {
   return fail(path, "file", "cannot write: " + why);
 }
+
+// The one output rule, with lstat and nothing written: `path` may be written as a file when nothing
+// or a regular file stands at it (never a symbolic link, FIFO, device, socket or folder: a write never
+// goes through a link) and its folder exists and is writable. Every command calls it for every file
+// it will write before it starts, and treats a failure as bad input (exit 2). The error is
+// cannot_write's, e.g. "out/clip.mp4: file: cannot write: a FIFO is in the way (...)" or
+// "out/a/x.json: file: cannot write: its folder out/a does not exist".
+[[nodiscard]] Status check_output_file(const std::string& path);
+
+// Several files that appear together or not at all (a COLMAP model's three files): every one is
+// written to its temporary first; only when all are written are they renamed over their names. On a
+// failure every temporary is removed and nothing appears (a rename failing after the first, which
+// takes a rename error on a checked, writable folder, removes the files already renamed).
+struct FileContent {
+  std::string path;
+  std::string_view bytes;
+};
+[[nodiscard]] Status write_files_atomically(std::span<const FileContent> files, const FileWriteOptions& options = {});
 
 // The temporary name write_file_atomically uses for `path` from the calling thread; a name that
 // begins with "." + file name + ".tmp-" is one of ours (a killed process can leave one behind).

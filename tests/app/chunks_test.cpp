@@ -96,5 +96,19 @@ TEST(Chunks, KubernetesIndexNeedsTheChunkCount) {
   EXPECT_EQ(scheduler_variables_present(env_of({{"JOB_COMPLETION_INDEX", "2"}})), "JOB_COMPLETION_INDEX=2");
 }
 
+// A scheduler's value is quoted escaped (one_line): a newline in it cannot split the error (issue 27).
+TEST(Chunks, AVariableWithANewlineGivesAOneLineError) {
+  const auto chunk = chunk_from_environment(
+      std::nullopt, env_of({{"SLURM_ARRAY_TASK_ID", "0\n1"}, {"SLURM_ARRAY_TASK_COUNT", "2\r"}}));
+  ASSERT_FALSE(chunk);
+  EXPECT_EQ(chunk.error().what.find_first_of("\n\r"), std::string::npos) << chunk.error().what;
+  EXPECT_EQ(chunk.error().what.rfind("SLURM_ARRAY_TASK_ID=0\\u000a1, SLURM_ARRAY_TASK_COUNT=2\\u000d: ", 0), 0u)
+      << chunk.error().what;
+  const auto index = chunk_from_environment(4, env_of({{"JOB_COMPLETION_INDEX", "1\n"}}));
+  ASSERT_FALSE(index);
+  EXPECT_EQ(index.error().what.rfind("JOB_COMPLETION_INDEX=1\\u000a: ", 0), 0u) << index.error().what;
+  EXPECT_EQ(scheduler_variables_present(env_of({{"JOB_COMPLETION_INDEX", "2\n3"}})), "JOB_COMPLETION_INDEX=2\\u000a3");
+}
+
 }  // namespace
 }  // namespace flythrough

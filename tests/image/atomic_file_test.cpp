@@ -13,6 +13,7 @@
 #include <csignal>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace flythrough {
 namespace {
@@ -101,6 +102,43 @@ TEST(AtomicFile, OnlyARegularFileIsReplaced) {
   EXPECT_EQ(test::error_text(write_file_atomically("/dev/null", std::string_view("x"))),
             "/dev/null: file: cannot write: a device is in the way (only a regular file is replaced)");
   EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"diff.png", "link.png"}));
+}
+
+// The output rule, before anything is written: the final name's kind (lstat) and its folder.
+TEST(AtomicFile, CheckOutputFileAppliesTheRuleWithoutWriting) {
+  test::ScratchDir dir;
+  EXPECT_TRUE(check_output_file(dir.file("new.json")).has_value());
+  ASSERT_TRUE(write_file_atomically(dir.file("old.json"), std::string_view("x")).has_value());
+  EXPECT_TRUE(check_output_file(dir.file("old.json")).has_value());
+  const std::string dangling = dir.file("dangling.json");
+  ASSERT_EQ(::symlink(dir.file("nowhere").c_str(), dangling.c_str()), 0);
+  EXPECT_EQ(test::error_text(check_output_file(dangling)),
+            dangling + ": file: cannot write: a symbolic link is in the way (only a regular file is replaced)");
+  EXPECT_EQ(test::error_text(check_output_file("/dev/null")),
+            "/dev/null: file: cannot write: a device is in the way (only a regular file is replaced)");
+  const std::string missing = dir.file("no/x.json");
+  EXPECT_EQ(test::error_text(check_output_file(missing)),
+            missing + ": file: cannot write: its folder " + dir.file("no") + " does not exist");
+  const std::string under_file = dir.file("old.json/x.json");
+  EXPECT_EQ(test::error_text(check_output_file(under_file)),
+            under_file + ": file: cannot write: its folder " + dir.file("old.json") + ": Not a directory");
+  EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"dangling.json", "old.json"}));
+}
+
+// A COLMAP model's three files: the third in the way leaves neither the first two nor a temporary.
+TEST(AtomicFile, SeveralFilesAppearTogetherOrNotAtAll) {
+  test::ScratchDir dir;
+  std::filesystem::create_directory(dir.path() / "points3D.txt");
+  const std::vector<FileContent> files{
+      {dir.file("cameras.txt"), "c"}, {dir.file("images.txt"), "i"}, {dir.file("points3D.txt"), "p"}};
+  EXPECT_EQ(test::error_text(write_files_atomically(files)),
+            dir.file("points3D.txt") + ": file: cannot write: a folder is in the way");
+  EXPECT_EQ(test::list_folder(dir.path()), std::set<std::string>{"points3D.txt"});
+  std::filesystem::remove(dir.path() / "points3D.txt");
+  ASSERT_TRUE(write_files_atomically(files, {.sync = true}).has_value());
+  EXPECT_EQ(read_text(dir.file("images.txt")), "i");
+  EXPECT_EQ(read_text(dir.file("points3D.txt")), "p");
+  EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"cameras.txt", "images.txt", "points3D.txt"}));
 }
 
 TEST(AtomicFile, PathsThatAreFoldersFailAndLeaveNoTemporary) {
