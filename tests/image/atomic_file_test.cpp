@@ -121,7 +121,7 @@ TEST(AtomicFile, CheckOutputFileAppliesTheRuleWithoutWriting) {
             missing + ": file: cannot write: its folder " + dir.file("no") + " does not exist");
   const std::string under_file = dir.file("old.json/x.json");
   EXPECT_EQ(test::error_text(check_output_file(under_file)),
-            under_file + ": file: cannot write: its folder " + dir.file("old.json") + ": Not a directory");
+            under_file + ": file: cannot write: " + dir.file("old.json") + " is not a folder");
   EXPECT_EQ(test::list_folder(dir.path()), (std::set<std::string>{"dangling.json", "old.json"}));
 }
 
