@@ -176,7 +176,7 @@ std::optional<int> stopped_during_startup() {
 int render_video_plan(const RenderOptions& options, const RenderPlan& plan) {
   if (plan.frames.empty()) {
     if (!options.camera.quiet)
-      std::cerr << "flythrough: note: --frames " << options.frames << " selects no frame of the "
+      std::cerr << "flythrough: note: --frames " << one_line(options.frames) << " selects no frame of the "
                 << plan.inputs.frame_count << " in this path; no video written\n";
     return kExitOk;
   }
@@ -204,7 +204,7 @@ int run_render(const RenderOptions& options, const CommandHooks& hooks) {
   const int total = plan->inputs.frame_count;
   if (plan->frames.empty()) {
     if (!options.camera.quiet)
-      std::cerr << "flythrough: note: " << (plan->job.empty() ? "--frames " + options.frames : "this chunk")
+      std::cerr << "flythrough: note: " << (plan->job.empty() ? "--frames " + one_line(options.frames) : "this chunk")
                 << " selects no frame of the " << total << " in this path; nothing to render\n";
     return kExitOk;
   }

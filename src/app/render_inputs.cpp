@@ -102,18 +102,18 @@ Result<InputFiles> classify_inputs(const std::vector<std::string>& inputs) {
 
 Result<CheckedArguments> check_arguments(const InputArguments& arguments) {
   const auto size = parse_size(arguments.size);
-  if (!size) return fail("", "--size", "expected WIDTHxHEIGHT with 1..16384 each, got \"" + arguments.size + "\"");
+  if (!size) return fail("", "--size", "expected WIDTHxHEIGHT with 1..16384 each, got " + quoted(arguments.size));
   const auto background = parse_background(arguments.background);
   if (!arguments.window && !background)
     return fail(
         "", "--background",
-        "expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got \"" +
-            arguments.background + "\"");
+        "expected environment, blurred, transparent, a name (grey, black, white), #RRGGBB or R,G,B in 0..1, got " +
+            quoted(arguments.background));
   if (arguments.window && (!background || background->transparent))
     return fail("", "--background",
                 std::string("expected environment, blurred, a name (grey, black, white), #RRGGBB or R,G,B in 0..1") +
                     (background ? " (a window shows no transparency; render has --background transparent)" : "") +
-                    ", got \"" + arguments.background + "\"");
+                    ", got " + quoted(arguments.background));
   auto arc_length = parse_arc_length_option(arguments.arc_length);
   if (!arc_length) return fail(arc_length.error());
   auto files = classify_inputs(arguments.inputs);

@@ -144,12 +144,15 @@ Status check_output_file(const std::string& path) {
   // stat, not lstat: a folder reached through a link is the user's layout; only the file's own
   // name must not be a link.
   if (::stat(folder.c_str(), &info) != 0) {
-    if (errno == ENOENT) return cannot_write(path, "its folder " + one_line(folder) + " does not exist");
-    return failure(path, "its folder " + one_line(folder), errno);
+    const int error = errno;  // read before the message is built
+    if (error == ENOENT) return cannot_write(path, "its folder " + one_line(folder) + " does not exist");
+    return failure(path, "its folder " + one_line(folder), error);
   }
   if (!S_ISDIR(info.st_mode)) return cannot_write(path, one_line(folder) + " is not a folder");
-  if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    return failure(path, "its folder " + one_line(folder) + " is not writable", errno);
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    const int error = errno;
+    return failure(path, "its folder " + one_line(folder) + " is not writable", error);
+  }
   return {};
 }
 

@@ -189,5 +189,12 @@ TEST(OutputRule, ASchedulerVariableWithANewlineGivesOneLine) {
   fs::remove_all(dir);
 }
 
+// An option's value quoted in an error goes through quoted() as the scheduler's does.
+TEST(OutputRule, AnOptionValueWithANewlineGivesOneLine) {
+  const CommandResult r = run_flythrough("render -o /tmp/unused --size \"$(printf '4\\nx')\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "flythrough: --size: expected WIDTHxHEIGHT with 1..16384 each, got \"4\\u000ax\"\n");
+}
+
 }  // namespace
 }  // namespace flythrough::test
