@@ -77,6 +77,8 @@ std::string check_sample(const CameraPath& path, const CameraSample& c, double t
   return "";
 }
 
+}  // namespace
+
 std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& settings) {
   // The writer promises a text the parser reads back to an equal spec: compare the re-written text.
   const std::string written = write_path_json(spec);
@@ -111,6 +113,8 @@ std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& setti
   }
   return "";
 }
+
+namespace {
 
 template <typename T>
 bool index_ok(int i, const std::vector<T>& v) {

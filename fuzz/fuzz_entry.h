@@ -8,6 +8,7 @@
 //   if (!v.ok()) { std::fprintf(stderr, "%s\n", v.problem.c_str()); __builtin_trap(); }
 #pragma once
 
+#include "motion/path_spec.h"
 #include "scene/load_scene.h"
 
 #include <cstddef>
@@ -38,6 +39,19 @@ struct PathCheckSettings {
 // parse_path(text, "fuzz-input.json"); if it parses: write_path_json round trip, CameraPath::build
 // and sampling, every output number finite, frames orthonormal, fov in (0, 180).
 Verdict check_path_input(std::span<const std::uint8_t> bytes, const PathCheckSettings& settings = {});
+
+// The checks of check_path_input on a spec that parsed (round trip, build, sampling); "" or the
+// first problem. The interop checks run it on the paths their imports make.
+std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& settings = {});
+
+// The importers of `flythrough path from-gltf / from-nerfstudio / from-transforms` on the bytes
+// (fuzz_entry_interop.cpp): the glTF held in memory with no folder (external buffers are errors),
+// nerfstudio read both baked and as keyframes. If a track is read: path_from_track, and when that
+// makes a path, check_path_spec on it. A problem: an exception, an error that spans lines, does not
+// name the input or carries nlohmann's own text ("[json.exception..."), a non-finite key.
+Verdict check_gltf_camera_input(std::span<const std::uint8_t> bytes);
+Verdict check_nerfstudio_input(std::span<const std::uint8_t> bytes);
+Verdict check_transforms_input(std::span<const std::uint8_t> bytes);
 
 // The options the scene fuzzer loads with: no external files, caps small enough for a fuzzer's
 // 2 GiB RSS limit (64 MiB of decoded data, 16 MiB per data: URI), one image thread.

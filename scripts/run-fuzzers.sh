@@ -10,7 +10,7 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer)
+[ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer gltf_camera_fuzzer nerfstudio_fuzzer transforms_fuzzer)
 build=${FLYTHROUGH_FUZZ_BUILD:-$repo/build-fuzz}
 work=$build/fuzz-work
 samples=$repo/../shared/gltf-samples
@@ -42,6 +42,16 @@ seed_corpus() {
           if [ "$(stat -c %s "$dir/sample-$n.glb")" -gt 131072 ]; then rm "$dir/sample-$n.glb"; else n=$((n + 1)); fi
         done < <(find "$samples" \( -name '*.gltf' -o -name '*.glb' \) -size -256k -print0 | sort -z)
       fi
+      ;;
+    gltf_camera_fuzzer)  # what `path from-gltf` reads: cameras, animations, accessors
+      cp "$repo"/tests/data/interop/good/*.gltf "$repo"/tests/data/interop/bad/gltf-* "$dir"/
+      cp "$repo"/fuzz/seeds/interop/*.gl* "$repo"/scenes/test/*.gltf "$dir"/
+      ;;
+    nerfstudio_fuzzer)
+      cp "$repo"/tests/data/interop/bad/nerfstudio-* "$repo"/fuzz/seeds/interop/*nerfstudio*.json "$dir"/
+      ;;
+    transforms_fuzzer)
+      cp "$repo"/tests/data/interop/bad/transforms-* "$repo"/fuzz/seeds/interop/*transforms*.json "$dir"/
       ;;
   esac
   # Both parsers also get files of the other kinds (a scene named .json, a path, a README, a PNG

@@ -11,12 +11,13 @@
 
 namespace flythrough {
 
-Result<PathSpec> gltf_camera_path(const std::string& scene_file, const std::string& option) {
+Result<PathSpec> gltf_camera_path(const std::string& scene_file, const std::string& option, bool allow_outside_links) {
   if (option.rfind("gltf:", 0) != 0 || option.size() == 5)
     return fail("", "--camera", "expected gltf:N or gltf:NAME (a camera of the scene), got " + quoted(option));
   if (scene_file.empty()) return fail("", "--camera", "needs a scene file (the embedded default scene has no camera)");
   auto file = read_gltf_file(scene_file);
   if (!file) return fail(file.error());
+  file->allow_outside_links = allow_outside_links;
   auto track = read_gltf_camera(*file, option.substr(5));
   if (!track) return fail(track.error());
   if (track->keys.size() > 1) return path_from_track(*track, scene_file);

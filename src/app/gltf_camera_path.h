@@ -13,6 +13,8 @@
 namespace flythrough {
 
 // `option` is the --camera value ("gltf:N" or "gltf:NAME"); errors name --camera or the scene.
-Result<PathSpec> gltf_camera_path(const std::string& scene_file, const std::string& option);
+// `allow_outside_links`: --allow-outside-links, as for the scene loader (buffer files by link).
+Result<PathSpec> gltf_camera_path(const std::string& scene_file, const std::string& option,
+                                  bool allow_outside_links = false);
 
 }  // namespace flythrough

@@ -211,7 +211,7 @@ Result<LoadedInputs> load_inputs(const InputFiles& given, const LoadOptions& opt
   if (!files.gltf_camera.empty()) {
     if (!files.path_file.empty())
       return fail(files.path_file, "", "--camera gltf:... is the path; give no path file with it");
-    auto spec = gltf_camera_path(files.scene_file, files.gltf_camera);
+    auto spec = gltf_camera_path(files.scene_file, files.gltf_camera, options.allow_outside_links);
     if (!spec) return fail(spec.error());
     apply_arc_length(*spec, options.arc_length);
     orbit_json = write_path_json(*spec);

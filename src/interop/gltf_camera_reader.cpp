@@ -1,6 +1,7 @@
 #include "interop/gltf_camera_reader.h"
 
 #include "base/read_failure.h"
+#include "pathfile/json_reads.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -12,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -22,6 +24,14 @@ namespace {
 
 using Json = GltfJson;
 
+using json_reads::at_key;
+using json_reads::check_object;
+using json_reads::child;
+using json_reads::count_at;
+using json_reads::find;
+using json_reads::got;
+using json_reads::number_at;
+using json_reads::string_at;
 using read_detail::fail_at;
 using read_detail::Failure;
 
@@ -36,54 +46,126 @@ struct Channels {
   std::optional<Sampler> translation, rotation, scale, yfov;
 };
 
+// Key counts, offsets and lengths in a glTF are at most this (2^53: exact in a double, and far
+// past any buffer kMaxGltfFileBytes allows); the bounds checks below are done in uint64 on top.
+constexpr std::uint64_t kMaxGltfCount = std::uint64_t{1} << 53;
+
+// An index into a top-level array, as the schema's glTF id: an integer >= 0 (checked, not cast).
+int index_at(const Json& value, const std::string& pointer) {
+  return int(count_at(value, pointer, std::numeric_limits<int>::max()));
+}
+
+// `object[key]` as a glTF id when present, else `fallback` (-1: "none").
+int optional_index(const Json& object, const char* key, const std::string& pointer, int fallback = -1) {
+  const Json* value = find(object, key);
+  return value ? index_at(*value, child(pointer, key)) : fallback;
+}
+
+std::string optional_string(const Json& object, const char* key, const std::string& pointer, std::string fallback) {
+  const Json* value = find(object, key);
+  return value ? string_at(*value, child(pointer, key)) : fallback;
+}
+
+std::uint64_t optional_count(const Json& object, const char* key, const std::string& pointer, std::uint64_t fallback) {
+  const Json* value = find(object, key);
+  return value ? count_at(*value, child(pointer, key), kMaxGltfCount) : fallback;
+}
+
+// The elements of doc[key] when it is an array (else none): the reader's lenient walks.
+const Json& array_or_empty(const Json& doc, const char* key) {
+  static const Json kEmpty = Json::array();
+  const Json* value = find(doc, key);
+  return value && value->is_array() ? *value : kEmpty;
+}
+
 class Reader {
  public:
-  explicit Reader(const GltfFile& file) : file_(file), doc_(file.doc) {}
+  explicit Reader(const GltfFile& file) : file_(file), doc_(file.doc) {
+    nodes_ = &array_or_empty(doc_, "nodes");
+    find_parents_and_animated();
+  }
 
   CameraTrack read(const std::string& selector) {
     const int node = pick_node(selector);
+    const std::string node_at = "/nodes/" + std::to_string(node);
     const Json& n = at(doc_, "nodes", node);
-    const int camera = n["camera"].get<int>();
+    const int camera = index_at(at_key(n, "camera", node_at), node_at + "/camera");
+    const std::string camera_at = "/cameras/" + std::to_string(camera);
     const Json& cam = at(doc_, "cameras", camera);
-    if (cam.value("type", "") != "perspective" || !cam.contains("perspective"))
-      fail_at("/cameras/" + std::to_string(camera),
-              "only perspective cameras become paths (this one is " + cam.value("type", "untyped") + ")");
-    const double yfov = number(cam["perspective"], "yfov", "/cameras/" + std::to_string(camera) + "/perspective/yfov");
+    const std::string type = optional_string(cam, "type", camera_at, "");
+    if (type != "perspective" || !find(cam, "perspective"))
+      fail_at(camera_at,
+              "only perspective cameras become paths (this one is " + (type.empty() ? "untyped" : type) + ")");
+    const Json& perspective = at_key(cam, "perspective", camera_at);
+    check_object(perspective, camera_at + "/perspective");
+    const double yfov =
+        number_at(at_key(perspective, "yfov", camera_at + "/perspective"), camera_at + "/perspective/yfov");
     const glm::dmat4 parent = parent_matrix(node);
     const Channels channels = node_channels(node, camera);
     std::set<float> times;
     for (const auto* s : {&channels.translation, &channels.rotation, &channels.scale, &channels.yfov})
       if (*s) times.insert((*s)->input.begin(), (*s)->input.end());
     if (times.empty()) times.insert(0.0f);
+    const NodeTransform rest = node_transform(n, node_at);
     CameraTrack track;
-    for (const float t : times) track.keys.push_back(key_at(t, n, parent, channels, yfov));
+    for (const float t : times) track.keys.push_back(key_at(t, rest, parent, channels, yfov));
     return track;
   }
 
  private:
+  // A node's own transform as written: TRS, or the matrix when it has one.
+  struct NodeTransform {
+    dvec3 translation{0};
+    glm::dvec4 rotation{0, 0, 0, 1};
+    dvec3 scale{1};
+    std::optional<glm::dmat4> matrix;
+  };
+
   static const Json& at(const Json& doc, const char* array, int index) {
     const std::string where = std::string("/") + array + "/" + std::to_string(index);
-    if (!doc.contains(array) || !doc[array].is_array() || index < 0 || size_t(index) >= doc[array].size())
+    const Json* values = find(doc, array);
+    if (!values || !values->is_array() || index < 0 || size_t(index) >= values->size())
       fail_at(where, "does not exist");
-    const Json& value = doc[array][size_t(index)];
-    if (!value.is_object()) fail_at(where, "expected an object");
+    const Json& value = (*values)[size_t(index)];
+    check_object(value, where);
     return value;
   }
 
-  static double number(const Json& object, const char* key, const std::string& where) {
-    if (!object.contains(key) || !object[key].is_number()) fail_at(where, "expected a number");
-    const double v = object[key].get<double>();
-    if (!std::isfinite(v)) fail_at(where, "must be finite");
-    return v;
+  // Every node's parent (the first that lists it) and the nodes some animation channel targets, found
+  // once: the walks below are then linear in the file, not quadratic.
+  void find_parents_and_animated() {
+    parents_.assign(nodes_->size(), -1);
+    for (size_t i = 0; i < nodes_->size(); ++i) {
+      const Json& children = array_or_empty((*nodes_)[i], "children");
+      for (const Json& c : children)
+        if (c.is_number_unsigned() && c.get<std::uint64_t>() < parents_.size() && parents_[c.get<size_t>()] < 0)
+          parents_[c.get<size_t>()] = int(i);
+    }
+    for (const Json& animation : array_or_empty(doc_, "animations")) {
+      for (const Json& channel : array_or_empty(animation, "channels")) {
+        const Json* target = find(channel, "target");
+        const Json* node = target ? find(*target, "node") : nullptr;
+        if (node && node->is_number_unsigned()) animated_.insert(node->get<std::uint64_t>());
+      }
+    }
+  }
+
+  bool animated(int node) const { return animated_.count(std::uint64_t(node)) > 0; }
+
+  // The camera index of nodes[i] when it holds one (else -1), checked.
+  int camera_of(size_t i) const {
+    const Json& n = (*nodes_)[i];
+    return n.is_object() ? optional_index(n, "camera", "/nodes/" + std::to_string(i)) : -1;
+  }
+
+  bool named(const Json& object, const std::string& name, const std::string& where) const {
+    return object.is_object() && find(object, "name") && optional_string(object, "name", where, "") == name;
   }
 
   int pick_node(const std::string& selector) const {
-    const Json empty = Json::array();
-    const Json& nodes = doc_.contains("nodes") && doc_["nodes"].is_array() ? doc_["nodes"] : empty;
     std::vector<int> camera_nodes;
-    for (size_t i = 0; i < nodes.size(); ++i)
-      if (nodes[i].is_object() && nodes[i].contains("camera") && nodes[i]["camera"].is_number_integer())
-        camera_nodes.push_back(int(i));
+    for (size_t i = 0; i < nodes_->size(); ++i)
+      if (camera_of(i) >= 0) camera_nodes.push_back(int(i));
     if (camera_nodes.empty()) fail_at("/nodes", "no node holds a camera");
     if (selector.empty()) {
       for (const int node : camera_nodes)
@@ -93,68 +175,52 @@ class Reader {
     int index = -1;
     const auto [end, ec] = std::from_chars(selector.data(), selector.data() + selector.size(), index);
     const bool numeric = ec == std::errc() && end == selector.data() + selector.size();
+    const Json& cameras = array_or_empty(doc_, "cameras");
     for (const int node : camera_nodes) {
-      const Json& n = nodes[size_t(node)];
-      const int camera = n["camera"].get<int>();
+      const int camera = camera_of(size_t(node));
       if (numeric && camera == index) return node;
-      if (!numeric &&
-          (n.value("name", "") == selector ||
-           (camera >= 0 && doc_.contains("cameras") && doc_["cameras"].is_array() &&
-            size_t(camera) < doc_["cameras"].size() && doc_["cameras"][size_t(camera)].value("name", "") == selector)))
+      if (!numeric && (named((*nodes_)[size_t(node)], selector, "/nodes/" + std::to_string(node)) ||
+                       (size_t(camera) < cameras.size() &&
+                        named(cameras[size_t(camera)], selector, "/cameras/" + std::to_string(camera)))))
         return node;
     }
     fail_at("--camera " + selector,
             numeric ? "no node holds camera " + selector : "no camera node or camera is named " + quoted(selector));
   }
 
-  bool animated(int node) const {
-    if (!doc_.contains("animations") || !doc_["animations"].is_array()) return false;
-    for (const Json& animation : doc_["animations"]) {
-      if (!animation.is_object() || !animation.contains("channels") || !animation["channels"].is_array()) continue;
-      for (const Json& channel : animation["channels"])
-        if (channel.is_object() && channel.contains("target") && channel["target"].value("node", -1) == node)
-          return true;
+  static NodeTransform node_transform(const Json& n, const std::string& where) {
+    NodeTransform out;
+    if (const Json* m = find(n, "matrix")) {
+      const std::string at = where + "/matrix";
+      if (!m->is_array() || m->size() != 16) fail_at(at, "expected an array of 16 numbers, " + got(*m));
+      glm::dmat4 matrix;
+      for (int i = 0; i < 16; ++i) glm::value_ptr(matrix)[i] = number_at((*m)[size_t(i)], child(at, size_t(i)));
+      out.matrix = matrix;  // both column-major
     }
-    return false;
-  }
-
-  static glm::dmat4 local_matrix(const Json& n, const std::string& where) {
-    if (n.contains("matrix")) {
-      const Json& m = n["matrix"];
-      if (!m.is_array() || m.size() != 16) fail_at(where + "/matrix", "expected 16 numbers");
-      glm::dmat4 out;
-      for (int i = 0; i < 16; ++i) {
-        if (!m[size_t(i)].is_number()) fail_at(where + "/matrix", "expected 16 numbers");
-        glm::value_ptr(out)[i] = m[size_t(i)].get<double>();  // both column-major
-      }
-      return out;
-    }
-    return glm::translate(glm::dmat4(1), vec(n, "translation", 3, {0, 0, 0, 0}, where)) *
-           glm::mat4_cast(quat(vec4(n, "rotation", {0, 0, 0, 1}, where))) *
-           glm::scale(glm::dmat4(1), dvec3(vec(n, "scale", 3, {1, 1, 1, 0}, where)));
-  }
-
-  static glm::dvec4 vec4(const Json& n, const char* key, glm::dvec4 fallback, const std::string& where) {
-    if (!n.contains(key)) return fallback;
-    const Json& v = n[key];
-    if (!v.is_array() || v.size() != 4) fail_at(where + "/" + key, "expected 4 numbers");
-    glm::dvec4 out;
-    for (int i = 0; i < 4; ++i) {
-      if (!v[size_t(i)].is_number()) fail_at(where + "/" + key, "expected numbers");
-      out[i] = v[size_t(i)].get<double>();
-    }
+    out.translation = dvec3(numbers(n, "translation", 3, glm::dvec4(0), where));
+    out.rotation = numbers(n, "rotation", 4, {0, 0, 0, 1}, where);
+    out.scale = dvec3(numbers(n, "scale", 3, glm::dvec4(1), where));
     return out;
   }
 
-  static dvec3 vec(const Json& n, const char* key, int, glm::dvec4 fallback, const std::string& where) {
-    if (!n.contains(key)) return dvec3(fallback);
-    const Json& v = n[key];
-    if (!v.is_array() || v.size() != 3) fail_at(where + "/" + key, "expected 3 numbers");
-    dvec3 out;
-    for (int i = 0; i < 3; ++i) {
-      if (!v[size_t(i)].is_number()) fail_at(where + "/" + key, "expected numbers");
-      out[i] = v[size_t(i)].get<double>();
-    }
+  static glm::dmat4 trs(const dvec3& translation, const dquat& rotation, const dvec3& scale) {
+    return glm::translate(glm::dmat4(1), translation) * glm::mat4_cast(rotation) * glm::scale(glm::dmat4(1), scale);
+  }
+
+  // A parent's matrix: its rotation is taken as written (the camera node's own is normalized).
+  static glm::dmat4 local_matrix(const NodeTransform& t) {
+    return t.matrix ? *t.matrix : trs(t.translation, quat(t.rotation), t.scale);
+  }
+
+  // `count` numbers at n[key] (3 or 4), or `fallback` when the key is absent.
+  static glm::dvec4 numbers(const Json& n, const char* key, int count, glm::dvec4 fallback, const std::string& where) {
+    const Json* v = find(n, key);
+    if (!v) return fallback;
+    const std::string at = child(where, key);
+    if (!v->is_array() || v->size() != size_t(count))
+      fail_at(at, "expected an array of " + std::to_string(count) + " numbers, " + got(*v));
+    glm::dvec4 out = fallback;
+    for (int i = 0; i < count; ++i) out[i] = number_at((*v)[size_t(i)], child(at, size_t(i)));
     return out;
   }
 
@@ -163,50 +229,53 @@ class Reader {
   glm::dmat4 parent_matrix(int node) const {
     glm::dmat4 m(1);
     std::set<int> seen{node};
-    for (int child = node;;) {
-      int parent = -1;
-      const Json& nodes = doc_["nodes"];
-      for (size_t i = 0; i < nodes.size() && parent < 0; ++i) {
-        if (!nodes[i].is_object() || !nodes[i].contains("children") || !nodes[i]["children"].is_array()) continue;
-        for (const Json& c : nodes[i]["children"])
-          if (c.is_number_integer() && c.get<int>() == child) parent = int(i);
-      }
-      if (parent < 0) return m;
-      if (!seen.insert(parent).second) fail_at("/nodes/" + std::to_string(parent), "the node hierarchy has a cycle");
+    for (int parent = parents_[size_t(node)]; parent >= 0; parent = parents_[size_t(parent)]) {
+      const std::string where = "/nodes/" + std::to_string(parent);
+      if (!seen.insert(parent).second) fail_at(where, "the node hierarchy has a cycle");
       if (animated(parent))
-        fail_at("/nodes/" + std::to_string(parent),
-                "a parent of the camera node is animated (only the camera node's own animation is read)");
-      m = local_matrix(nodes[size_t(parent)], "/nodes/" + std::to_string(parent)) * m;
-      child = parent;
+        fail_at(where, "a parent of the camera node is animated (only the camera node's own animation is read)");
+      m = local_matrix(node_transform(at(doc_, "nodes", parent), where)) * m;
     }
+    return m;
+  }
+
+  // The channel's slot in `out` when it moves this camera (node TRS, or its yfov by pointer).
+  static std::optional<Sampler>* slot_of(const Json& channel, const std::string& where, int node,
+                                         const std::string& yfov_pointer, Channels& out, int& components) {
+    const Json* target = find(channel, "target");
+    if (!target || !target->is_object()) return nullptr;
+    const std::string target_at = where + "/target";
+    const std::string path = optional_string(*target, "path", target_at, "");
+    components = path == "rotation" ? 4 : path == "pointer" ? 1 : 3;
+    if (optional_index(*target, "node", target_at) == node) {
+      return path == "translation" ? &out.translation
+             : path == "rotation"  ? &out.rotation
+             : path == "scale"     ? &out.scale
+                                   : nullptr;
+    }
+    const Json* extensions = find(*target, "extensions");
+    const Json* pointer = extensions ? find(*extensions, "KHR_animation_pointer") : nullptr;
+    const std::string pointer_at = target_at + "/extensions/KHR_animation_pointer";
+    if (path == "pointer" && pointer && optional_string(*pointer, "pointer", pointer_at, "") == yfov_pointer)
+      return &out.yfov;
+    return nullptr;
   }
 
   Channels node_channels(int node, int camera) {
     Channels out;
-    if (!doc_.contains("animations") || !doc_["animations"].is_array()) return out;
     const std::string yfov_pointer = "/cameras/" + std::to_string(camera) + "/perspective/yfov";
-    for (size_t a = 0; a < doc_["animations"].size(); ++a) {
-      const Json& animation = doc_["animations"][a];
-      if (!animation.is_object() || !animation.contains("channels") || !animation["channels"].is_array()) continue;
+    const Json& animations = array_or_empty(doc_, "animations");
+    for (size_t a = 0; a < animations.size(); ++a) {
+      const Json& animation = animations[a];
+      const std::string animation_at = "/animations/" + std::to_string(a);
+      const Json& channels = array_or_empty(animation, "channels");
       bool used = false;
-      for (const Json& channel : animation["channels"]) {
-        if (!channel.is_object() || !channel.contains("target") || !channel["target"].is_object()) continue;
-        const Json& target = channel["target"];
-        const std::string path = target.value("path", "");
-        std::optional<Sampler>* slot = nullptr;
-        if (target.value("node", -1) == node) {
-          slot = path == "translation" ? &out.translation
-                 : path == "rotation"  ? &out.rotation
-                 : path == "scale"     ? &out.scale
-                                       : nullptr;
-        } else if (path == "pointer" && target.contains("extensions") &&
-                   target["extensions"].value("KHR_animation_pointer", Json::object()).value("pointer", "") ==
-                       yfov_pointer) {
-          slot = &out.yfov;
-        }
+      for (size_t c = 0; c < channels.size(); ++c) {
+        const std::string where = animation_at + "/channels/" + std::to_string(c);
+        int components = 3;
+        std::optional<Sampler>* slot = slot_of(channels[c], where, node, yfov_pointer, out, components);
         if (!slot) continue;
-        const int components = path == "rotation" ? 4 : path == "pointer" ? 1 : 3;
-        *slot = sampler(animation, channel.value("sampler", -1), components, "/animations/" + std::to_string(a));
+        *slot = sampler(animation, optional_index(channels[c], "sampler", where), components, animation_at);
         used = true;
       }
       if (used) return out;  // the first animation that moves this camera
@@ -216,17 +285,17 @@ class Reader {
 
   Sampler sampler(const Json& animation, int index, int components, const std::string& where) {
     const std::string at_s = where + "/samplers/" + std::to_string(index);
-    if (!animation.contains("samplers") || !animation["samplers"].is_array() || index < 0 ||
-        size_t(index) >= animation["samplers"].size())
-      fail_at(at_s, "does not exist");
-    const Json& s = animation["samplers"][size_t(index)];
+    const Json& samplers = array_or_empty(animation, "samplers");
+    if (index < 0 || size_t(index) >= samplers.size()) fail_at(at_s, "does not exist");
+    const Json& s = samplers[size_t(index)];
+    check_object(s, at_s);
     Sampler out;
     out.components = components;
-    out.interpolation = s.value("interpolation", "LINEAR");
+    out.interpolation = optional_string(s, "interpolation", at_s, "LINEAR");
     if (out.interpolation != "LINEAR" && out.interpolation != "STEP" && out.interpolation != "CUBICSPLINE")
       fail_at(at_s + "/interpolation", "unknown interpolation " + quoted(out.interpolation));
-    out.input = floats(s.value("input", -1), 1);
-    out.output = floats(s.value("output", -1), components);
+    out.input = floats(index_at(at_key(s, "input", at_s), at_s + "/input"), 1);
+    out.output = floats(index_at(at_key(s, "output", at_s), at_s + "/output"), components);
     const size_t per_key = size_t(components) * (out.interpolation == "CUBICSPLINE" ? 3 : 1);
     if (out.input.empty() || out.output.size() != out.input.size() * per_key)
       fail_at(at_s, "input and output key counts differ");
@@ -235,35 +304,53 @@ class Reader {
     return out;
   }
 
-  const std::vector<uint8_t>& buffer(int index) {
+  const std::vector<uint8_t>& buffer(int index, const std::string& where) {
     auto it = buffers_.find(index);
     if (it != buffers_.end()) return it->second;
     auto bytes = buffer_bytes(file_, index);
     if (!bytes) fail_at(bytes.error().where, bytes.error().what);
+    // Each buffer is read once; together they stay within the limit one file has.
+    if (bytes->size() > kMaxGltfFileBytes - std::min(kMaxGltfFileBytes, buffer_bytes_read_))
+      fail_at(where, "the buffers read exceed " + std::to_string(kMaxGltfFileBytes) + " bytes");
+    buffer_bytes_read_ += bytes->size();
     return buffers_[index] = std::move(*bytes);
   }
 
+  // The accessor's float data, every count, offset and stride checked against its bufferView and
+  // buffer in uint64 arithmetic that cannot wrap (all are below 2^53) before anything is copied.
   std::vector<float> floats(int index, int components) {
     const std::string where = "/accessors/" + std::to_string(index);
     const Json& a = at(doc_, "accessors", index);
     static const std::map<std::string, int> kTypes{{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}};
-    const auto type = kTypes.find(a.value("type", ""));
+    const auto type = kTypes.find(optional_string(a, "type", where, ""));
     if (type == kTypes.end() || type->second != components)
       fail_at(where + "/type", "expected " + std::to_string(components) + " components");
-    if (a.value("componentType", 0) != 5126)
+    if (optional_count(a, "componentType", where, 0) != 5126)
       fail_at(where + "/componentType", "only float (5126) animation data is read");
-    if (a.contains("sparse")) fail_at(where + "/sparse", "sparse accessors are not read");
-    const Json& view = at(doc_, "bufferViews", a.value("bufferView", -1));
-    const size_t count = a.value("count", size_t(0)), element = size_t(components) * 4;
-    const size_t stride = view.value("byteStride", element);
-    const size_t begin = view.value("byteOffset", size_t(0)) + a.value("byteOffset", size_t(0));
-    const size_t view_end = view.value("byteOffset", size_t(0)) + view.value("byteLength", size_t(0));
-    const std::vector<uint8_t>& bytes = buffer(view.value("buffer", -1));
-    if (count == 0 || stride < element || begin + stride * (count - 1) + element > std::min(view_end, bytes.size()))
+    if (find(a, "sparse")) fail_at(where + "/sparse", "sparse accessors are not read");
+    const int view_index = index_at(at_key(a, "bufferView", where), where + "/bufferView");
+    const std::string view_at = "/bufferViews/" + std::to_string(view_index);
+    const Json& view = at(doc_, "bufferViews", view_index);
+    const std::uint64_t count = count_at(at_key(a, "count", where), where + "/count", kMaxGltfCount);
+    const std::uint64_t element = std::uint64_t(components) * 4;
+    const std::uint64_t stride = optional_count(view, "byteStride", view_at, element);
+    const std::uint64_t view_offset = optional_count(view, "byteOffset", view_at, 0);
+    const std::uint64_t view_length =
+        count_at(at_key(view, "byteLength", view_at), view_at + "/byteLength", kMaxGltfCount);
+    const std::uint64_t offset = optional_count(a, "byteOffset", where, 0);
+    const std::vector<uint8_t>& bytes = buffer(index_at(at_key(view, "buffer", view_at), view_at + "/buffer"), view_at);
+    if (count == 0) fail_at(where + "/count", "must be at least 1");
+    if (stride < element)
+      fail_at(view_at + "/byteStride", "is smaller than one element (" + std::to_string(element) + " bytes)");
+    if (view_offset > bytes.size() || view_length > bytes.size() - view_offset)
+      fail_at(view_at, "runs past the end of its buffer (" + std::to_string(bytes.size()) + " bytes)");
+    // The last element ends at offset + (count - 1) * stride + element <= view_length, checked by division.
+    if (offset > view_length || element > view_length - offset || count - 1 > (view_length - offset - element) / stride)
       fail_at(where, "its data runs past its bufferView or buffer");
-    std::vector<float> out(count * size_t(components));
+    const std::uint64_t begin = view_offset + offset;
+    std::vector<float> out(size_t(count) * size_t(components));
     for (size_t k = 0; k < count; ++k)
-      std::memcpy(out.data() + k * size_t(components), bytes.data() + begin + k * stride, element);
+      std::memcpy(out.data() + k * size_t(components), bytes.data() + begin + k * stride, size_t(element));
     for (const float v : out)
       if (!std::isfinite(v)) fail_at(where, "holds a value that is not finite");
     return out;
@@ -299,10 +386,10 @@ class Reader {
     return out;
   }
 
-  CameraKey key_at(float t, const Json& n, const glm::dmat4& parent, const Channels& ch, double yfov) const {
-    dvec3 translation = vec(n, "translation", 3, {0, 0, 0, 0}, "/nodes");
-    glm::dvec4 rotation = vec4(n, "rotation", {0, 0, 0, 1}, "/nodes");
-    dvec3 scale = vec(n, "scale", 3, {1, 1, 1, 0}, "/nodes");
+  static CameraKey key_at(float t, const NodeTransform& rest, const glm::dmat4& parent, const Channels& ch,
+                          double yfov) {
+    dvec3 translation = rest.translation, scale = rest.scale;
+    glm::dvec4 rotation = rest.rotation;
     if (ch.translation) {
       const auto v = eval(*ch.translation, t);
       translation = {v[0], v[1], v[2]};
@@ -316,11 +403,9 @@ class Reader {
       scale = {v[0], v[1], v[2]};
     }
     if (ch.yfov) yfov = eval(*ch.yfov, t)[0];
-    const glm::dmat4 local = n.contains("matrix") && !ch.translation && !ch.rotation
-                                 ? local_matrix(n, "/nodes")
-                                 : glm::translate(glm::dmat4(1), translation) *
-                                       glm::mat4_cast(glm::normalize(quat(rotation))) *
-                                       glm::scale(glm::dmat4(1), scale);
+    const glm::dmat4 local = rest.matrix && !ch.translation && !ch.rotation
+                                 ? *rest.matrix
+                                 : trs(translation, glm::normalize(quat(rotation)), scale);
     const glm::dmat4 world = parent * local;
     // Scale and shear aside: the camera turns by the world matrix's normalized columns.
     const dvec3 up = glm::normalize(dvec3(world[1])), back = glm::normalize(dvec3(world[2]));
@@ -334,7 +419,11 @@ class Reader {
 
   const GltfFile& file_;
   const Json& doc_;
+  const Json* nodes_ = nullptr;
+  std::vector<int> parents_;
+  std::set<std::uint64_t> animated_;
   std::map<int, std::vector<uint8_t>> buffers_;
+  std::size_t buffer_bytes_read_ = 0;
 };
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "interop/gltf_file.h"
 
-#include <charconv>
+#include "base/file_uri.h"
+#include "base/json_limits.h"
+#include "base/read_failure.h"
+
 #include <cstring>
 #include <optional>
 #include <fstream>
@@ -14,7 +17,7 @@ constexpr uint32_t kGlbMagic = 0x46546C67;  // "glTF"
 constexpr uint32_t kJsonChunk = 0x4E4F534A;
 constexpr uint32_t kBinChunk = 0x004E4942;
 
-uint32_t read_u32(const std::vector<uint8_t>& bytes, size_t at) {
+uint32_t read_u32(std::span<const uint8_t> bytes, size_t at) {
   uint32_t v;
   std::memcpy(&v, bytes.data() + at, 4);
   return v;
@@ -36,7 +39,7 @@ Result<std::vector<uint8_t>> read_bytes(const std::filesystem::path& path, const
   return bytes;
 }
 
-Status parse_glb(const std::vector<uint8_t>& bytes, GltfFile& out) {
+Status parse_glb(std::span<const uint8_t> bytes, GltfFile& out) {
   if (bytes.size() < 20 || read_u32(bytes, 4) != 2) return fail(out.name, "GLB header", "not a GLB version 2 file");
   const size_t length = std::min<size_t>(read_u32(bytes, 8), bytes.size());
   size_t at = 12;
@@ -48,7 +51,10 @@ Status parse_glb(const std::vector<uint8_t>& bytes, GltfFile& out) {
     const auto begin = bytes.begin() + long(at + 8);
     if (type == kJsonChunk && !have_json) {
       try {
-        out.doc = GltfJson::parse(begin, begin + long(chunk));
+        out.doc = parse_json_limited(std::string_view(reinterpret_cast<const char*>(bytes.data() + at + 8), chunk),
+                                     bytes.size());
+      } catch (const read_detail::Failure& e) {
+        return fail(out.name, e.where, e.what);
       } catch (const std::exception& e) {
         return fail(out.name, "GLB JSON chunk", std::string("not JSON: ") + e.what());
       }
@@ -89,27 +95,90 @@ std::optional<std::vector<uint8_t>> base64_decode(std::string_view text) {
   return out;
 }
 
+// Counts a document's nesting and values without building it (nlohmann SAX), the scene loader's
+// pre-pass (scene/detail/json_scan) in small: it stops at the first limit it passes.
+struct JsonShape : nlohmann::json_sax<GltfJson> {
+  explicit JsonShape(std::size_t most_values) : most(most_values) {}
+  std::size_t most, values = 0;
+  int depth = 0;
+  std::string refusal;  // "depth" or "values" when a limit stopped the count
+
+  bool value() {
+    if (++values <= most) return true;
+    refusal = "values";
+    return false;
+  }
+  bool open() {
+    if (depth >= kGltfMaxJsonDepth) {
+      refusal = "depth";
+      return false;
+    }
+    ++depth;
+    return value();
+  }
+  bool close() {
+    --depth;
+    return true;
+  }
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(); }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
 }  // namespace
 
-Result<GltfFile> read_gltf_file(const std::string& file) {
+GltfJson parse_json_limited(std::string_view text, std::size_t file_bytes) {
+  JsonShape shape(std::min(kMaxGltfFileBytes, kMaxGltfFileBytes - std::min(kMaxGltfFileBytes, file_bytes)) /
+                  kJsonDomBytesPerValue);
+  // A syntax error stops the count too; the DOM parse below reports it in nlohmann's words.
+  if (!GltfJson::sax_parse(text, &shape) && !shape.refusal.empty()) {
+    if (shape.refusal == "depth") read_detail::fail_at("JSON", json_too_deep(kGltfMaxJsonDepth));
+    read_detail::fail_at("JSON", "the parsed document (over " + std::to_string(shape.most) +
+                                     " values) needs more than " + std::to_string(shape.most * kJsonDomBytesPerValue) +
+                                     " bytes, which exceeds the " + std::to_string(kMaxGltfFileBytes) +
+                                     "-byte load limit (" + std::to_string(file_bytes) + " already used)");
+  }
+  return GltfJson::parse(text);
+}
+
+Result<GltfFile> parse_gltf_file(std::span<const uint8_t> bytes, const std::string& name,
+                                 const std::filesystem::path& folder) {
   GltfFile out;
-  out.name = file;
-  out.folder = std::filesystem::path(file).parent_path();
-  auto bytes = read_bytes(file, file);
-  if (!bytes) return fail(bytes.error());
-  out.glb = bytes->size() >= 4 && read_u32(*bytes, 0) == kGlbMagic;
+  out.name = name;
+  out.folder = folder;
+  out.glb = bytes.size() >= 4 && read_u32(bytes, 0) == kGlbMagic;
   if (out.glb) {
-    if (Status ok = parse_glb(*bytes, out); !ok) return fail(ok.error());
+    if (Status ok = parse_glb(bytes, out); !ok) return fail(ok.error());
   } else {
     try {
-      out.doc = GltfJson::parse(bytes->begin(), bytes->end());
+      out.doc =
+          parse_json_limited(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), bytes.size());
+    } catch (const read_detail::Failure& e) {
+      return fail(name, e.where, e.what);
     } catch (const std::exception& e) {
-      return fail(file, "JSON", std::string("not a glTF file (neither GLB nor JSON): ") + e.what());
+      return fail(name, "JSON", std::string("not a glTF file (neither GLB nor JSON): ") + e.what());
     }
   }
   if (!out.doc.is_object() || !out.doc.contains("asset"))
-    return fail(file, "(root)", "not a glTF document (no \"asset\")");
+    return fail(name, "(root)", "not a glTF document (no \"asset\")");
   return out;
+}
+
+Result<GltfFile> read_gltf_file(const std::string& file) {
+  auto bytes = read_bytes(file, file);
+  if (!bytes) return fail(bytes.error());
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  return parse_gltf_file(*bytes, file, folder.empty() ? std::filesystem::path(".") : folder);
 }
 
 Result<std::string> read_text_file(const std::string& file) {
@@ -130,26 +199,26 @@ Result<std::vector<uint8_t>> buffer_bytes(const GltfFile& file, int index) {
     return fail(file.name, where, "has no uri and is not a GLB's BIN chunk");
   }
   if (!buffer["uri"].is_string()) return fail(file.name, where + "/uri", "expected a string");
-  const std::string uri = buffer["uri"].get<std::string>();
-  if (uri.rfind("data:", 0) == 0) {
+  const std::string& uri = buffer["uri"].get_ref<const std::string&>();
+  if (is_data_uri(uri)) {
     const size_t comma = uri.find(";base64,");
     auto decoded = comma == std::string::npos ? std::nullopt : base64_decode(std::string_view(uri).substr(comma + 8));
     if (!decoded) return fail(file.name, where + "/uri", "a data: URI that is not base64");
     return *decoded;
   }
-  // A relative reference; percent-escapes for the common case of spaces.
-  std::string path;
-  for (size_t i = 0; i < uri.size(); ++i) {
-    unsigned value = 0;
-    if (uri[i] == '%' && i + 2 < uri.size() &&
-        std::from_chars(uri.data() + i + 1, uri.data() + i + 3, value, 16).ptr == uri.data() + i + 3) {
-      path += char(value);
-      i += 2;
-    } else {
-      path += uri[i];
-    }
+  // The scene loader's rule (base/file_uri.h): inside the scene's folder, links too, regular files only;
+  // no folder (a document held in memory): no external files.
+  const std::filesystem::path& folder = file.folder;
+  const Result<std::filesystem::path> path = resolve_file_uri(uri, folder, false);
+  if (!path) return fail(file.name, where + "/uri", path.error().what);
+  if (!file.allow_outside_links) {
+    if (Status inside = check_inside_folder(*path, folder); !inside)
+      return fail(file.name, where + "/uri", inside.error().what);
   }
-  return read_bytes(file.folder / path, file.name + ": " + where.substr(1) + " " + quoted(uri));
+  if (Status kind = check_regular_file(*path); !kind) return fail(file.name, where + "/uri", kind.error().what);
+  auto bytes = read_bytes(*path, file.name);
+  if (!bytes) return fail(file.name, where + "/uri", "'" + one_line(path->string()) + "': " + bytes.error().what);
+  return bytes;
 }
 
 std::vector<uint8_t> glb_bytes(const GltfJson& doc, const std::vector<uint8_t>& bin) {

@@ -2,6 +2,8 @@
 
 #include "base/read_failure.h"
 #include "interop/gltf_camera.h"
+#include "interop/gltf_file.h"
+#include "pathfile/json_reads.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -29,16 +31,16 @@ Json c2w_rows(const CameraKey& key) {
   return Json::array({r.x, u.x, b.x, p.x, r.y, u.y, b.y, p.y, r.z, u.z, b.z, p.z, 0.0, 0.0, 0.0, 1.0});
 }
 
-double number(const Json& v, const std::string& where) {
-  if (!v.is_number()) fail_at(where, std::string("expected a number, got ") + v.type_name());
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) fail_at(where, "must be finite");
-  return x;
-}
+// Checked reads shared with the path-file reader (pathfile/json_reads.h).
+double number(const Json& v, const std::string& where) { return json_reads::number_at(v, where); }
 
 const Json& member(const Json& object, const char* key, const std::string& where) {
-  if (!object.is_object() || !object.contains(key)) fail_at(where + "/" + key, "missing required key");
-  return object[key];
+  return json_reads::at_key(object, key, where);
+}
+
+bool optional_boolean(const Json& object, const char* key, const std::string& where) {
+  const Json* value = json_reads::find(object, key);
+  return value && json_reads::boolean_at(*value, json_reads::child(where, key));
 }
 
 // A pose from 16 numbers of a row-major camera-to-world matrix (OpenGL camera axes).
@@ -57,13 +59,15 @@ std::vector<double> flat16(const Json& v, const std::string& where) {
   std::vector<double> out;
   if (v.is_array() && v.size() == 4) {  // transforms.json: [[...], [...], [...], [...]]
     for (size_t r = 0; r < 4; ++r) {
-      if (!v[r].is_array() || v[r].size() != 4) fail_at(where + "/" + std::to_string(r), "expected a row of 4 numbers");
+      if (!v[r].is_array() || v[r].size() != 4)
+        fail_at(where + "/" + std::to_string(r), "expected a row of 4 numbers, " + json_reads::got(v[r]));
       for (size_t c = 0; c < 4; ++c)
         out.push_back(number(v[r][c], where + "/" + std::to_string(r) + "/" + std::to_string(c)));
     }
     return out;
   }
-  if (!v.is_array() || v.size() != 16) fail_at(where, "expected a 4x4 matrix (16 numbers, row-major)");
+  if (!v.is_array()) fail_at(where, "expected a 4x4 matrix (16 numbers, row-major), " + json_reads::got(v));
+  if (v.size() != 16) fail_at(where, "expected a 4x4 matrix (16 numbers, row-major)");
   for (size_t i = 0; i < 16; ++i) out.push_back(number(v[i], where + "/" + std::to_string(i)));
   return out;
 }
@@ -77,12 +81,12 @@ double fov_at(const Json& object, const std::string& where) {
 template <class F>
 Result<CameraTrack> guarded(const std::string& file, std::string_view text, F&& read) {
   try {
-    const Json doc = Json::parse(text);
+    const Json doc = parse_json_limited(text, text.size());
     if (!doc.is_object()) fail_at("(root)", "expected a JSON object");
     return read(doc);
   } catch (const Failure& f) {
     return fail(file, f.where, f.what);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::parse_error& e) {  // before Json::exception, which it is
     return fail(file, "JSON", std::string("syntax error: ") + e.what());
   } catch (const Json::exception& e) {
     return fail(file, "", e.what());
@@ -91,21 +95,22 @@ Result<CameraTrack> guarded(const std::string& file, std::string_view text, F&& 
 
 CameraTrack nerfstudio_keyframes(const Json& doc) {
   const Json& keyframes = member(doc, "keyframes", "");
-  if (!keyframes.is_array()) fail_at("/keyframes", "expected an array");
+  if (!keyframes.is_array()) fail_at("/keyframes", "expected an array, " + json_reads::got(keyframes));
   const double default_transition =
       doc.contains("default_transition_sec") ? number(doc["default_transition_sec"], "/default_transition_sec") : 2.0;
   CameraTrack track;
-  track.closed = doc.value("is_cycle", false);
+  track.closed = optional_boolean(doc, "is_cycle", "");
   double t = 0;
   for (size_t i = 0; i < keyframes.size(); ++i) {
     const std::string where = "/keyframes/" + std::to_string(i);
     const Json& k = keyframes[i];
+    json_reads::check_object(k, where);
     CameraKey key = key_from_rows(flat16(member(k, "matrix", where), where + "/matrix"), where + "/matrix");
     key.t = t;
     key.fov_deg = fov_at(k, where);
     track.keys.push_back(key);
     double transition = default_transition;
-    if (k.value("override_transition_enabled", false) && k.contains("override_transition_sec") &&
+    if (optional_boolean(k, "override_transition_enabled", where) && k.contains("override_transition_sec") &&
         !k["override_transition_sec"].is_null())
       transition = number(k["override_transition_sec"], where + "/override_transition_sec");
     if (!(transition > 0)) fail_at(where, "the transition to the next keyframe must last > 0 s");
@@ -118,13 +123,14 @@ CameraTrack nerfstudio_keyframes(const Json& doc) {
 
 CameraTrack nerfstudio_baked(const Json& doc) {
   const Json& poses = member(doc, "camera_path", "");
-  if (!poses.is_array()) fail_at("/camera_path", "expected an array");
+  if (!poses.is_array()) fail_at("/camera_path", "expected an array, " + json_reads::got(poses));
   CameraTrack track;
   track.fps = number(member(doc, "fps", ""), "/fps");
   if (!(track.fps > 0)) fail_at("/fps", "must be > 0");
-  track.closed = doc.value("is_cycle", false);
+  track.closed = optional_boolean(doc, "is_cycle", "");
   for (size_t i = 0; i < poses.size(); ++i) {
     const std::string where = "/camera_path/" + std::to_string(i);
+    json_reads::check_object(poses[i], where);
     CameraKey key =
         key_from_rows(flat16(member(poses[i], "camera_to_world", where), where + "/camera_to_world"), where);
     key.t = double(i) / track.fps;
@@ -191,7 +197,7 @@ Result<CameraTrack> read_nerfstudio(std::string_view text, const std::string& fi
 Result<CameraTrack> read_transforms(std::string_view text, const std::string& file) {
   return guarded(file, text, [&](const Json& doc) {
     const Json& frames = member(doc, "frames", "");
-    if (!frames.is_array()) fail_at("/frames", "expected an array");
+    if (!frames.is_array()) fail_at("/frames", "expected an array, " + json_reads::got(frames));
     CameraTrack track;
     auto fov_of = [](const Json& o, double fallback, const std::string& where) {
       if (o.contains("fl_y") && o.contains("h"))
@@ -208,6 +214,7 @@ Result<CameraTrack> read_transforms(std::string_view text, const std::string& fi
     bool timed = true;
     for (size_t i = 0; i < frames.size(); ++i) {
       const std::string where = "/frames/" + std::to_string(i);
+      json_reads::check_object(frames[i], where);
       CameraKey key = key_from_rows(flat16(member(frames[i], "transform_matrix", where), where + "/transform_matrix"),
                                     where + "/transform_matrix");
       timed = timed && frames[i].contains("time");

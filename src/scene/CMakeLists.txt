@@ -9,5 +9,5 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # EXT_texture_webp
 file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
 add_library(flythrough_scene STATIC ${scene_sources})
 target_link_libraries(flythrough_scene
-  PUBLIC flythrough_base
+  PUBLIC flythrough_base flythrough_base_files
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::WEBP draco::draco Threads::Threads)

@@ -35,11 +35,8 @@ Status scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool bin
   Result<detail::JsonScan> scanned = detail::scan_gltf_json(json, ctx.options.max_json_depth);
   if (!scanned) return ctx.fail("JSON", scanned.error().what);
   scan = std::move(*scanned);
-  // tinygltf holds the whole document as a DOM while it converts it: about 128 bytes per JSON value
-  // (a 16-byte nlohmann node plus its share of object-member map nodes and key strings), counted so
-  // that a file of millions of tiny values cannot exhaust memory under the limit.
-  constexpr std::size_t kDomBytesPerValue = 128;
-  return ctx.charge(scan.values * kDomBytesPerValue, "JSON",
+  // tinygltf holds the whole document as a DOM while it converts it (base/json_limits.h).
+  return ctx.charge(scan.values * kJsonDomBytesPerValue, "JSON",
                     "the parsed document (" + std::to_string(scan.values) + " values)");
 }
 

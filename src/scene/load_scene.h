@@ -14,6 +14,7 @@
 #pragma once
 
 #include "base/error.h"
+#include "base/json_limits.h"
 #include "scene/scene.h"
 
 #include <cstddef>
@@ -32,12 +33,12 @@ struct SceneLoadOptions {
   std::size_t max_bytes = std::size_t(2) << 30;             // cap on file, buffer, image and decoded data, summed
   std::size_t max_data_uri_bytes = std::size_t(256) << 20;  // cap on one decoded data: URI
   bool allow_outside_uris = false;                          // true: allow absolute paths and ../ escapes (not schemes)
-  bool allow_outside_links = false;  // true: follow symlinks in the scene folder that lead out of it
-  bool load_images = true;           // false: skip decoding, every texture gets the fallback
-  bool generate_tangents = true;     // compute tangents for normal-mapped primitives lacking them
-  int max_json_depth = 256;          // deeper JSON nesting is refused (bounds parser recursion)
-  int image_threads = 0;             // threads decoding images; 0 = one per hardware thread
-  std::string variant;               // KHR_materials_variants name to draw; "" = the default materials
+  bool allow_outside_links = false;        // true: follow symlinks in the scene folder that lead out of it
+  bool load_images = true;                 // false: skip decoding, every texture gets the fallback
+  bool generate_tangents = true;           // compute tangents for normal-mapped primitives lacking them
+  int max_json_depth = kGltfMaxJsonDepth;  // deeper JSON nesting is refused (base/json_limits.h)
+  int image_threads = 0;                   // threads decoding images; 0 = one per hardware thread
+  std::string variant;                     // KHR_materials_variants name to draw; "" = the default materials
 };
 
 // Both loaders return the scene, or where and why the load failed: the Error's `where` names the

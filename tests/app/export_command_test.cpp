@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+
+#include <sys/stat.h>
 
 namespace flythrough::test {
 namespace {
@@ -253,6 +256,54 @@ const BadCase kBad[] = {
      "{SRC}/tests/data/interop/bad/transforms-same-place.json: key 1: the camera stays where key 0 put it"},
     {"path from-transforms {SRC}/tests/data/interop/bad/transforms-time-string.json",
      "{SRC}/tests/data/interop/bad/transforms-time-string.json: /frames/0/time: expected a number, got string"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-accessor-count-wraps.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-accessor-count-wraps.gltf: /accessors/2/count: expected an integer from 0 to 9007199254740992, got 4611686018427387904"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-accessor-count-negative.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-accessor-count-negative.gltf: /accessors/2/count: expected an integer from 0 to 9007199254740992, got -1"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-accessor-stride-past-view.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-accessor-stride-past-view.gltf: /accessors/2: its data runs past its bufferView or buffer"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-accessor-offset-huge.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-accessor-offset-huge.gltf: /accessors/1: its data runs past its bufferView or buffer"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-view-offset-huge.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-view-offset-huge.gltf: /bufferViews/1/byteOffset: expected an integer from 0 to 9007199254740992, got 9223372036854775808"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-accessor-count-string.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-accessor-count-string.gltf: /accessors/0/count: expected an integer from 0 to 9007199254740992, got string"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-camera-type-number.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-camera-type-number.gltf: /cameras/0/type: expected a string, got number"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-translation-string.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-translation-string.gltf: /nodes/0/translation: expected an array of 3 numbers, got string"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-interpolation-number.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-interpolation-number.gltf: /animations/0/samplers/0/interpolation: expected a string, got number"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-buffer-dotdot.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-buffer-dotdot.gltf: /buffers/0/uri: URI '../good/gltf-animated-camera.bin' escapes the scene folder"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-buffer-percent-dots.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-buffer-percent-dots.gltf: /buffers/0/uri: URI '%2e%2e/good/gltf-animated-camera.bin' escapes the scene folder"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-buffer-absolute.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-buffer-absolute.gltf: /buffers/0/uri: absolute path '/etc/passwd' is not allowed (files must be inside the scene folder)"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-buffer-file-scheme.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-buffer-file-scheme.gltf: /buffers/0/uri: file: URI 'file:///etc/passwd' is not allowed (files must be inside the scene folder)"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-buffer-missing.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-buffer-missing.gltf: /buffers/0/uri: cannot open '{SRC}/tests/data/interop/bad/gltf-missing.bin': No such file or directory"},
+    {"path from-gltf {SRC}/tests/data/interop/bad/gltf-nested-extras.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-nested-extras.gltf: JSON: JSON nesting is deeper than 256 levels"},
+    {"export {SRC}/scenes/default.path.json --to gltf -o {OUT}/x.gltf --with-scene {SRC}/tests/data/interop/bad/gltf-nested-extras.gltf",
+     "{SRC}/tests/data/interop/bad/gltf-nested-extras.gltf: JSON: JSON nesting is deeper than 256 levels"},
+    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-camera-to-world-string.json",
+     "{SRC}/tests/data/interop/bad/nerfstudio-camera-to-world-string.json: /camera_path/3/camera_to_world: expected a 4x4 matrix (16 numbers, row-major), got string"},
+    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-is-cycle-string.json",
+     "{SRC}/tests/data/interop/bad/nerfstudio-is-cycle-string.json: /is_cycle: expected true or false, got string"},
+    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-pose-not-object.json",
+     "{SRC}/tests/data/interop/bad/nerfstudio-pose-not-object.json: /camera_path/1: expected an object, got array"},
+    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-override-enabled-string.json --keyframes",
+     "{SRC}/tests/data/interop/bad/nerfstudio-override-enabled-string.json: /keyframes/0/override_transition_enabled: expected true or false, got string"},
+    {"path from-transforms {SRC}/tests/data/interop/bad/transforms-frame-not-object.json",
+     "{SRC}/tests/data/interop/bad/transforms-frame-not-object.json: /frames/2: expected an object, got string"},
+    {"path from-transforms {SRC}/tests/data/interop/bad/transforms-row-string.json",
+     "{SRC}/tests/data/interop/bad/transforms-row-string.json: /frames/0/transform_matrix/1: expected a row of 4 numbers, got string"},
+    {"path from-transforms {SRC}/tests/data/interop/bad/transforms-angle-string.json",
+     "{SRC}/tests/data/interop/bad/transforms-angle-string.json: /camera_angle_x: expected a number, got string"},
+    {"path from-transforms {SRC}/tests/data/interop/bad/transforms-nested.json",
+     "{SRC}/tests/data/interop/bad/transforms-nested.json: JSON: JSON nesting is deeper than 256 levels"},
     {"path from-transforms {OUT}/missing.json", "{OUT}/missing.json: file: cannot open: not a regular file"},
     {"render {SRC}/scenes/test/course.gltf --camera foo -o {OUT}/r",
      "--camera: expected gltf:N or gltf:NAME (a camera of the scene), got \"foo\""},
@@ -282,6 +333,51 @@ TEST(ExportBadInput, OneLineErrorsAndExit2) {
     EXPECT_TRUE(r.out.empty()) << args;
   }
   EXPECT_TRUE(files_in(dir).empty());  // nothing written on failure
+  fs::remove_all(dir);
+}
+
+// A copy of the animated-camera glTF whose buffer is `uri` (the test data's good file otherwise).
+void write_camera_gltf(const fs::path& file, const std::string& uri) {
+  std::ifstream in(kSource + "/tests/data/interop/good/gltf-external-buffer.gltf");
+  json doc = json::parse(in);
+  doc["buffers"][0]["uri"] = uri;
+  std::ofstream(file) << doc.dump();
+}
+
+// Buffer files under the scene loader's rule (base/file_uri.h): a FIFO, a folder or a device is
+// refused before it is opened (a FIFO would hang), a link out of the folder is refused, and a plain
+// file beside the scene is read.
+TEST(ImportBufferFiles, KindsAndLinksUnderTheSceneRule) {
+  const fs::path dir = fresh_dir("ft_import", "buffers");
+  fs::create_directories(dir / "scene" / "folder.bin");
+  fs::copy_file(kSource + "/tests/data/interop/good/gltf-animated-camera.bin", dir / "outside.bin");
+  fs::copy_file(kSource + "/tests/data/interop/good/gltf-animated-camera.bin", dir / "scene" / "inside.bin");
+  ASSERT_EQ(::mkfifo((dir / "scene" / "pipe.bin").c_str(), 0600), 0);
+  fs::create_symlink(dir / "outside.bin", dir / "scene" / "link.bin");
+  fs::create_symlink("/dev/zero", dir / "scene" / "zero.bin");
+  const std::string scene = (dir / "scene").string();
+  const struct {
+    const char* uri;
+    std::string message;  // after "flythrough: SCENE.gltf: /buffers/0/uri: "
+  } cases[] = {
+      {"pipe.bin", "'" + scene + "/pipe.bin' is a FIFO"},
+      {"folder.bin", "'" + scene + "/folder.bin' is a directory"},
+      {"zero.bin",
+       "'" + scene + "/zero.bin' resolves (through a symbolic link) to '/dev/zero', outside the scene folder"},
+      {"link.bin", "'" + scene + "/link.bin' resolves (through a symbolic link) to '" + (dir / "outside.bin").string() +
+                       "', outside the scene folder; --allow-outside-links follows such links"},
+  };
+  for (const auto& c : cases) {
+    const fs::path gltf = dir / "scene" / (std::string(c.uri) + ".gltf");
+    write_camera_gltf(gltf, c.uri);
+    const CommandResult r = run_flythrough("path from-gltf '" + gltf.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.uri << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("flythrough: " + gltf.string() + ": /buffers/0/uri: " + c.message, 0), 0u) << r.err;
+  }
+  write_camera_gltf(dir / "scene" / "inside.gltf", "inside.bin");
+  const CommandResult ok = run_flythrough("path from-gltf '" + (dir / "scene" / "inside.gltf").string() + "'");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
   fs::remove_all(dir);
 }
 

@@ -9,11 +9,11 @@ sys.path.insert(0, str(pathlib.Path(__file__).parent))
 import check_layers  # noqa: E402
 
 
-def problems_for(layer: str, text: str) -> list[str]:
+def problems_for(layer: str, text: str, name: str = "file.cpp") -> list[str]:
     with tempfile.TemporaryDirectory() as tmp:
         folder = pathlib.Path(tmp) / layer
         folder.mkdir()
-        (folder / "file.cpp").write_text(text)
+        (folder / name).write_text(text)
         return check_layers.check(pathlib.Path(tmp))
 
 
@@ -41,6 +41,13 @@ class LayerRules(unittest.TestCase):
         self.assertEqual(len(problems_for("video", '#include "render/render_target.h"\n')), 1)
         self.assertEqual(len(problems_for("video", "#include <GL/gl.h>\n")), 1)
         self.assertEqual(len(problems_for("app", "#include <libavformat/avformat.h>\n")), 1)
+
+    def test_base_does_io_only_in_file_uri(self):
+        self.assertEqual(problems_for("base", "#include <filesystem>\n", "file_uri.cpp"), [])
+        self.assertEqual(problems_for("base", "#include <cstdio>\n", "error.h"), [])
+        self.assertEqual(len(problems_for("base", "#include <fstream>\n", "error.h")), 1)
+        self.assertEqual(len(problems_for("base", "#include <filesystem>\n")), 1)
+        self.assertEqual(problems_for("scene", "#include <filesystem>\n"), [])
 
     def test_unknown_layer_and_unprefixed_quotes(self):
         self.assertEqual(len(problems_for("newlayer", "")), 1)

@@ -93,5 +93,36 @@ TEST(FuzzRegressions, SceneFindingsReplayCleanly) {
   replay(files_in(kSource / "tests/data/fuzz-regressions/scene_fuzzer"), Expect::Either, scene_check);
 }
 
+Verdict gltf_camera_check(const std::vector<std::uint8_t>& b) { return check_gltf_camera_input(b); }
+Verdict nerfstudio_check(const std::vector<std::uint8_t>& b) { return check_nerfstudio_input(b); }
+Verdict transforms_check(const std::vector<std::uint8_t>& b) { return check_transforms_input(b); }
+
+// The importers' seeds (tests/data/interop): good files import, bad ones are clean errors (a bad
+// file may still read as a track that makes no path, so "either" for them).
+TEST(FuzzSeeds, InteropFilesImportCleanly) {
+  const fs::path data = kSource / "tests/data/interop";
+  replay(files_in(data / "good", ".gltf"), Expect::Either, gltf_camera_check);
+  std::vector<fs::path> gltf, nerfstudio, transforms;
+  for (const fs::path& f : files_in(data / "bad")) {
+    const std::string name = f.filename().string();
+    (name.starts_with("gltf-") ? gltf : name.starts_with("nerfstudio-") ? nerfstudio : transforms).push_back(f);
+  }
+  ASSERT_FALSE(gltf.empty() || nerfstudio.empty() || transforms.empty()) << "interop bad-input corpus missing";
+  replay(gltf, Expect::Either, gltf_camera_check);
+  replay(nerfstudio, Expect::Either, nerfstudio_check);
+  replay(transforms, Expect::Either, transforms_check);
+  replay(files_in(kSource / "fuzz/seeds/interop"), Expect::Accepted, [](const std::vector<std::uint8_t>& b) {
+    const Verdict g = check_gltf_camera_input(b), n = check_nerfstudio_input(b), t = check_transforms_input(b);
+    return Verdict{g.accepted || n.accepted || t.accepted, g.problem + n.problem + t.problem};
+  });
+}
+
+TEST(FuzzRegressions, InteropFindingsReplayCleanly) {
+  const fs::path regressions = kSource / "tests/data/fuzz-regressions";
+  replay(files_in(regressions / "gltf_camera_fuzzer"), Expect::Either, gltf_camera_check);
+  replay(files_in(regressions / "nerfstudio_fuzzer"), Expect::Either, nerfstudio_check);
+  replay(files_in(regressions / "transforms_fuzzer"), Expect::Either, transforms_check);
+}
+
 }  // namespace
 }  // namespace flythrough::fuzz

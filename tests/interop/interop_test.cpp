@@ -195,3 +195,111 @@ TEST(Transforms, ReadsMatricesTimesAndFov) {
 
 }  // namespace
 }  // namespace flythrough
+
+namespace flythrough {
+namespace {
+
+// The animated camera of tests/data/interop/good, held in memory, with `edit` applied to its JSON.
+template <class Edit>
+Result<CameraTrack> read_edited_camera(Edit edit) {
+  GltfFile file;
+  file.name = "memory.gltf";
+  file.doc = new_gltf_document();
+  CameraTrack track;
+  track.keys = {key_looking({0, 1, 5}, {0, 0, -1}, {0, 1, 0}, 0), key_looking({1, 1, 5}, {0, 0, -1}, {0, 1, 0}, 1)};
+  track.duration = 1;
+  std::vector<uint8_t> bin;
+  append_camera_animation(file.doc, bin, 0, track, {});
+  finish_buffer(file.doc, 0, bin, true);
+  edit(file.doc);
+  return read_gltf_camera(file, "");
+}
+
+// Counts, offsets and strides whose products wrap in 64 bits are refused before any copy (issue 27:
+// count 2^62 of VEC4 floats is 2^64 bytes, 0 after wrapping, which overran the copy).
+TEST(GltfHostile, WrappingCountsAndOffsetsAreErrors) {
+  EXPECT_TRUE(read_edited_camera([](GltfJson&) {}));
+  const struct {
+    const char* pointer;
+    GltfJson value;
+    const char* message;
+  } cases[] = {
+      {"/accessors/2/count", std::uint64_t{1} << 62,
+       "memory.gltf: /accessors/2/count: expected an integer from 0 to 9007199254740992, got 4611686018427387904"},
+      {"/accessors/2/count", std::uint64_t{1} << 52, "memory.gltf: /accessors/2: its data runs past"},
+      {"/accessors/2/count", 0, "memory.gltf: /accessors/2/count: must be at least 1"},
+      {"/accessors/2/byteOffset", (std::uint64_t{1} << 53) - 4, "memory.gltf: /accessors/2: its data runs past"},
+      {"/bufferViews/2/byteOffset", (std::uint64_t{1} << 53), "memory.gltf: /bufferViews/2: runs past the end"},
+      {"/bufferViews/2/byteLength", (std::uint64_t{1} << 53), "memory.gltf: /bufferViews/2: runs past the end"},
+      {"/bufferViews/2/byteStride", 4, "memory.gltf: /bufferViews/2/byteStride: is smaller than one element"},
+      {"/bufferViews/2/byteStride", -16, "memory.gltf: /bufferViews/2/byteStride: expected an integer"},
+      {"/accessors/2/count", 1.5,
+       "memory.gltf: /accessors/2/count: expected an integer from 0 to 9007199254740992, got 1.5"},
+      {"/nodes/0/camera", "0", "memory.gltf: /nodes/0/camera: expected an integer"},
+      {"/nodes/0/rotation", "turn", "memory.gltf: /nodes/0/rotation: expected an array of 4 numbers, got string"},
+      {"/cameras/0/perspective", 1, "memory.gltf: /cameras/0/perspective: expected an object, got number"},
+      {"/animations/0/samplers/0/input", -1, "memory.gltf: /animations/0/samplers/0/input: expected an integer"},
+  };
+  for (const auto& c : cases) {
+    const auto r = read_edited_camera([&](GltfJson& doc) { doc[GltfJson::json_pointer(c.pointer)] = c.value; });
+    ASSERT_FALSE(r) << c.pointer;
+    EXPECT_EQ(r.error().message().rfind(c.message, 0), 0u) << r.error().message();
+  }
+}
+
+// A glTF held in memory has no folder: its external buffers are errors, as for the scene loader.
+TEST(GltfHostile, NoFolderNoExternalFiles) {
+  const std::string text = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 4, "uri": "x.bin"}]})";
+  const auto file = parse_gltf_file({reinterpret_cast<const uint8_t*>(text.data()), text.size()}, "m.gltf", {});
+  ASSERT_TRUE(file);
+  const auto bytes = buffer_bytes(*file, 0);
+  ASSERT_FALSE(bytes);
+  EXPECT_EQ(bytes.error().message(),
+            "m.gltf: /buffers/0/uri: external file 'x.bin' cannot be resolved: no base folder was given");
+}
+
+// The scene loader's JSON limits (base/json_limits.h) hold for every JSON the importers parse.
+TEST(GltfHostile, NestingPastTheSceneLimitIsRefused) {
+  const std::string deep = std::string(300, '[') + std::string(300, ']');
+  const std::string gltf = R"({"asset": {"version": "2.0"}, "extras": )" + deep + "}";
+  const auto file = parse_gltf_file({reinterpret_cast<const uint8_t*>(gltf.data()), gltf.size()}, "m.gltf", {});
+  ASSERT_FALSE(file);
+  EXPECT_EQ(file.error().message(), "m.gltf: JSON: JSON nesting is deeper than 256 levels");
+  const std::string ok = std::string(200, '[') + std::string(200, ']');
+  const std::string fine = R"({"asset": {"version": "2.0"}, "extras": )" + ok + "}";
+  EXPECT_TRUE(parse_gltf_file({reinterpret_cast<const uint8_t*>(fine.data()), fine.size()}, "m.gltf", {}));
+  const auto ns = read_nerfstudio(R"({"camera_path": )" + deep + "}", "n.json", false);
+  ASSERT_FALSE(ns);
+  EXPECT_EQ(ns.error().message(), "n.json: JSON: JSON nesting is deeper than 256 levels");
+}
+
+// Wrong JSON types name the key's pointer and the expected type, never nlohmann's own text.
+TEST(ImportHostile, WrongTypesNameTheKey) {
+  const std::string pose = R"({"camera_to_world": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "fov": 50})";
+  const struct {
+    std::string text;
+    bool keyframes;
+    const char* message;
+  } cases[] = {
+      {R"({"fps": 30, "is_cycle": "no", "camera_path": [)" + pose + "]}", false,
+       "c.json: /is_cycle: expected true or false, got string"},
+      {R"({"fps": 30, "camera_path": [)" + pose + R"(, {"camera_to_world": "x", "fov": 50}]})", false,
+       "c.json: /camera_path/1/camera_to_world: expected a 4x4 matrix (16 numbers, row-major), got string"},
+      {R"({"fps": "30", "camera_path": []})", false, "c.json: /fps: expected a number, got string"},
+      {R"({"keyframes": [{"matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1], "fov": 50,
+           "override_transition_enabled": 1}]})",
+       true, "c.json: /keyframes/0/override_transition_enabled: expected true or false, got number"},
+      {R"({"keyframes": "k"})", true, "c.json: /keyframes: expected an array, got string"},
+  };
+  for (const auto& c : cases) {
+    const auto r = read_nerfstudio(c.text, "c.json", c.keyframes);
+    ASSERT_FALSE(r) << c.text;
+    EXPECT_EQ(r.error().message(), c.message);
+  }
+  const auto t = read_transforms(R"({"frames": [7]})", "t.json");
+  ASSERT_FALSE(t);
+  EXPECT_EQ(t.error().message(), "t.json: /frames/0: expected an object, got number");
+}
+
+}  // namespace
+}  // namespace flythrough

@@ -1,6 +1,6 @@
 // URI resolution policy and the GLB container parser.
 #include "scene/detail/glb.h"
-#include "scene/detail/uri.h"
+#include "base/file_uri.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 #include "pathfile/detail/path_json.h"
 
 #include "base/error.h"
+#include "pathfile/json_reads.h"
 
 #include <charconv>
 #include <utility>
@@ -13,21 +14,9 @@ std::string number_text(double x) {
   return std::string(buf, result.ptr);
 }
 
-std::string child(const std::string& pointer, std::string_view key) {
-  std::string token;
-  for (char c : key) {
-    if (c == '~') {
-      token += "~0";
-    } else if (c == '/') {
-      token += "~1";
-    } else {
-      token += c;
-    }
-  }
-  return pointer + "/" + one_line(token);
-}
+std::string child(const std::string& pointer, std::string_view key) { return json_reads::child(pointer, key); }
 
-std::string child(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
+std::string child(const std::string& pointer, std::size_t index) { return json_reads::child(pointer, index); }
 
 [[noreturn]] void fail(const std::string& pointer, std::string what) {
   read_detail::fail_at(where_of(pointer), std::move(what));

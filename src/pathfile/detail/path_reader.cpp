@@ -3,6 +3,7 @@
 #include "base/error.h"
 #include "pathfile/detail/animation_json.h"
 #include "pathfile/detail/arc_length_json.h"
+#include "pathfile/json_reads.h"
 
 #include <glm/geometric.hpp>
 
@@ -27,20 +28,15 @@ constexpr double kUnitLengthTolerance = 1e-15;
 
 // ---- typed reads: each checks the JSON type and fails with the value's pointer ----
 
-std::string got(const Json& value) { return std::string("got ") + value.type_name(); }
+// Typed reads shared with src/interop's importers (pathfile/json_reads.h).
+using json_reads::boolean_at;
+using json_reads::check_array;
+using json_reads::check_object;
+using json_reads::got;
+using json_reads::number_at;
+using json_reads::string_at;
 
-const Json* member(const Json& object, const char* key) {
-  const auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
-}
-
-void check_object(const Json& value, const std::string& pointer) {
-  if (!value.is_object()) fail(pointer, "expected an object, " + got(value));
-}
-
-void check_array(const Json& value, const std::string& pointer, std::string_view of_what) {
-  if (!value.is_array()) fail(pointer, "expected an array of " + std::string(of_what) + ", " + got(value));
-}
+const Json* member(const Json& object, const char* key) { return json_reads::find(object, key); }
 
 void check_keys(const Json& object, const std::string& pointer, std::initializer_list<std::string_view> allowed) {
   for (const auto& [key, value] : object.items()) {
@@ -51,27 +47,10 @@ void check_keys(const Json& object, const std::string& pointer, std::initializer
   }
 }
 
-double number_at(const Json& value, const std::string& pointer) {
-  if (!value.is_number()) fail(pointer, "expected a number, " + got(value));
-  const double x = value.get<double>();
-  if (!std::isfinite(x)) fail(pointer, "must be a finite number");
-  return x;
-}
-
 double positive_at(const Json& value, const std::string& pointer) {
   const double x = number_at(value, pointer);
   if (!(x > 0)) fail(pointer, "must be > 0, got " + number_text(x));
   return x;
-}
-
-bool boolean_at(const Json& value, const std::string& pointer) {
-  if (!value.is_boolean()) fail(pointer, "expected true or false, " + got(value));
-  return value.get<bool>();
-}
-
-const std::string& string_at(const Json& value, const std::string& pointer) {
-  if (!value.is_string()) fail(pointer, "expected a string, " + got(value));
-  return value.get_ref<const std::string&>();
 }
 
 template <class E, std::size_t N>

@@ -1,5 +1,7 @@
 #include "scene/detail/json_scan.h"
 
+#include "base/json_limits.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -91,7 +93,7 @@ class ScanHandler : public nlohmann::json_sax<json> {
   bool open(bool is_array) {
     before_value();
     if (static_cast<int>(stack_.size()) >= max_depth_) {
-      error_ = "JSON nesting is deeper than " + std::to_string(max_depth_) + " levels";
+      error_ = json_too_deep(max_depth_);
       return false;
     }
     // Elements of the top-level arrays we care about: make room for them.

@@ -1,6 +1,6 @@
 #include "scene/detail/prepare.h"
 
-#include "scene/detail/uri.h"
+#include "base/file_uri.h"
 
 #include <algorithm>
 #include <fstream>
@@ -34,34 +34,13 @@ Status prepare_data_buffer(LoadContext& ctx, const std::string& uri, std::size_t
   return ctx.charge(length, where, "buffer");
 }
 
-// What a path that is not a regular file is, for messages ("a directory", "a FIFO").
-std::string kind_of(std::filesystem::file_type type) {
-  using std::filesystem::file_type;
-  switch (type) {
-    case file_type::directory: return "a directory";
-    case file_type::fifo: return "a FIFO";
-    case file_type::character: return "a character device";
-    case file_type::block: return "a block device";
-    case file_type::socket: return "a socket";
-    default: return "not a regular file";
-  }
-}
-
 // Symlinks (of the file or of a folder on the way) are resolved, and the real file must lie inside
 // the real scene folder, so that a link cannot serve a file from anywhere; the options opt out.
 Status inside_scene_folder(const LoadContext& ctx, const std::filesystem::path& file,
                            const std::filesystem::path& base_dir, const std::string& where) {
   if (ctx.options.allow_outside_uris || ctx.options.allow_outside_links) return {};
-  std::error_code ec;
-  const std::filesystem::path real = std::filesystem::weakly_canonical(file, ec);
-  if (ec) return {};  // cannot be resolved: reading it reports why
-  const std::filesystem::path root = std::filesystem::canonical(base_dir, ec);
-  if (ec) return {};
-  const auto [root_end, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
-  if (root_end == root.end()) return {};
-  std::string what(1, '\'');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "x" + string
-  what.append(file.string()).append("' resolves (through a symbolic link) to '").append(real.string());
-  return ctx.fail(where, what.append("', outside the scene folder; --allow-outside-links follows such links"));
+  if (Status inside = check_inside_folder(file, base_dir); !inside) return ctx.fail(where, inside.error().what);
+  return {};
 }
 
 Status prepare_buffer(LoadContext& ctx, const ScannedBuffer& b, std::size_t i, bool binary, std::size_t bin_size,
@@ -152,7 +131,7 @@ Status prepare_image(LoadContext& ctx, const JsonScan& scan, std::size_t i, cons
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(*r, ec);
   if (!std::filesystem::is_regular_file(status)) {
-    const std::string what = std::filesystem::exists(status) ? "is " + kind_of(status.type()) : "not found";
+    const std::string what = std::filesystem::exists(status) ? "is " + file_kind(status.type()) : "not found";
     ctx.warn(where, "image file '" + r->string() + "' " + what + "; using the fallback checker");
     image_warned[i] = true;
     return {};
@@ -178,7 +157,7 @@ Result<std::vector<unsigned char>> read_file(LoadContext& ctx, const std::filesy
   if (ec || !std::filesystem::exists(status))
     return ctx.fail(at, "cannot open" + named + ": " + (ec ? ec.message() : std::string("no such file")));
   if (!std::filesystem::is_regular_file(status))
-    return ctx.fail(at, (itself ? std::string("is ") : named.substr(1) + " is ") + kind_of(status.type()));
+    return ctx.fail(at, (itself ? std::string("is ") : named.substr(1) + " is ") + file_kind(status.type()));
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
   if (limit && size < *limit) {

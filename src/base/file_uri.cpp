@@ -1,5 +1,6 @@
-#include "scene/detail/uri.h"
+#include "base/file_uri.h"
 
+#include <algorithm>
 #include <cctype>
 #include <vector>
 
@@ -161,6 +162,48 @@ Result<std::filesystem::path> resolve_file_uri(std::string_view uri, const std::
     return fail("", "", "external file " + quoted_uri(uri) + " cannot be resolved: no base folder was given");
   }
   return join_relative(uri, path, base_dir, allow_outside);
+}
+
+}  // namespace flythrough
+
+namespace flythrough {
+
+std::string file_kind(std::filesystem::file_type type) {
+  using std::filesystem::file_type;
+  switch (type) {
+    case file_type::directory: return "a directory";
+    case file_type::fifo: return "a FIFO";
+    case file_type::character: return "a character device";
+    case file_type::block: return "a block device";
+    case file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+Status check_inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  std::error_code ec;
+  const std::filesystem::path real = std::filesystem::weakly_canonical(file, ec);
+  if (ec) return {};  // cannot be resolved: reading it reports why
+  const std::filesystem::path root = std::filesystem::canonical(folder.empty() ? "." : folder, ec);
+  if (ec) return {};
+  const auto [root_end, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
+  if (root_end == root.end()) return {};
+  std::string what(1, '\'');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "x" + string
+  what.append(file.string()).append("' resolves (through a symbolic link) to '").append(real.string());
+  return fail("", "", what.append("', outside the scene folder; --allow-outside-links follows such links"));
+}
+
+Status check_regular_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  std::string named(1, '\'');  // built by appends: GCC 12 warns falsely (-Wrestrict) on "x" + string
+  named.append(one_line(file.string())).append(1, '\'');
+  if (ec || !std::filesystem::exists(status))
+    return fail("", "",
+                std::string("cannot open ").append(named).append(": ").append(ec ? ec.message() : "no such file"));
+  if (!std::filesystem::is_regular_file(status))
+    return fail("", "", named.append(" is ").append(file_kind(status.type())));
+  return {};
 }
 
 }  // namespace flythrough
