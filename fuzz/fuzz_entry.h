@@ -48,7 +48,8 @@ std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& setti
 // (fuzz_entry_interop.cpp): the glTF held in memory with no folder (external buffers are errors),
 // nerfstudio read both baked and as keyframes. If a track is read: path_from_track, and when that
 // makes a path, check_path_spec on it. A problem: an exception, an error that spans lines, does not
-// name the input or carries nlohmann's own text ("[json.exception..."), a non-finite key.
+// name the input or carries nlohmann's own text (a "[json.exception.type_error..."; syntax errors
+// quote its parse error), a non-finite key.
 Verdict check_gltf_camera_input(std::span<const std::uint8_t> bytes);
 Verdict check_nerfstudio_input(std::span<const std::uint8_t> bytes);
 Verdict check_transforms_input(std::span<const std::uint8_t> bytes);

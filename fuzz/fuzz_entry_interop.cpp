@@ -23,7 +23,11 @@ std::string check_error(const Error& e) {
   const std::string m = e.message();
   if (e.file != kInteropName || e.what.empty()) return "malformed error: '" + m + "'";
   if (m.find_first_of("\r\n") != std::string::npos) return "error is not one line: '" + m + "'";
-  if (m.find("[json.exception") != std::string::npos) return "error carries nlohmann's text: '" + m + "'";
+  // A syntax error quotes nlohmann's parse error after "JSON: syntax error: " (the message since the
+  // importers began); any other nlohmann text means a read that was not checked.
+  const std::size_t library = m.find("[json.exception.");
+  if (library != std::string::npos && m.compare(library, 28, "[json.exception.parse_error.") != 0)
+    return "error carries nlohmann's text: '" + m + "'";
   return "";
 }
 

@@ -137,15 +137,17 @@ class Reader {
     parents_.assign(nodes_->size(), -1);
     for (size_t i = 0; i < nodes_->size(); ++i) {
       const Json& children = array_or_empty((*nodes_)[i], "children");
-      for (const Json& c : children)
-        if (c.is_number_unsigned() && c.get<std::uint64_t>() < parents_.size() && parents_[c.get<size_t>()] < 0)
-          parents_[c.get<size_t>()] = int(i);
+      for (const Json& c : children) {
+        const std::optional<std::uint64_t> child_node = json_reads::as_count(c);
+        if (child_node && *child_node < parents_.size() && parents_[size_t(*child_node)] < 0)
+          parents_[size_t(*child_node)] = int(i);
+      }
     }
     for (const Json& animation : array_or_empty(doc_, "animations")) {
       for (const Json& channel : array_or_empty(animation, "channels")) {
         const Json* target = find(channel, "target");
         const Json* node = target ? find(*target, "node") : nullptr;
-        if (node && node->is_number_unsigned()) animated_.insert(node->get<std::uint64_t>());
+        if (const auto index = node ? json_reads::as_count(*node) : std::nullopt) animated_.insert(*index);
       }
     }
   }

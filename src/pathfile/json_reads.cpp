@@ -52,12 +52,18 @@ const std::string& string_at(const Json& value, const std::string& pointer) {
   return value.get_ref<const std::string&>();
 }
 
+std::optional<std::uint64_t> as_count(const Json& value) {
+  // Parsed text holds a non-negative integer as unsigned; a document built in memory may hold it signed.
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_number_integer() && value.get<std::int64_t>() >= 0) return std::uint64_t(value.get<std::int64_t>());
+  return std::nullopt;
+}
+
 std::uint64_t count_at(const Json& value, const std::string& pointer, std::uint64_t max) {
   const std::string expected = "expected an integer from 0 to " + std::to_string(max);
-  if (value.is_number_unsigned()) {
-    const std::uint64_t n = value.get<std::uint64_t>();
-    if (n > max) fail(pointer, expected + ", got " + std::to_string(n));
-    return n;
+  if (const std::optional<std::uint64_t> n = as_count(value)) {
+    if (*n > max) fail(pointer, expected + ", got " + std::to_string(*n));
+    return *n;
   }
   if (value.is_number_integer()) fail(pointer, expected + ", got " + std::to_string(value.get<std::int64_t>()));
   if (!value.is_number_float()) fail(pointer, expected + ", " + got(value));

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -37,6 +38,9 @@ void check_array(const Json& value, const std::string& pointer, std::string_view
 double number_at(const Json& value, const std::string& pointer);  // finite
 bool boolean_at(const Json& value, const std::string& pointer);
 const std::string& string_at(const Json& value, const std::string& pointer);
+
+// The value when it is a JSON integer >= 0 (signed or unsigned in the DOM), else nullopt; no failure.
+std::optional<std::uint64_t> as_count(const Json& value);
 
 // A non-negative integer (an integral float such as 3.0 too) at most `max`.
 std::uint64_t count_at(const Json& value, const std::string& pointer, std::uint64_t max);
