@@ -101,7 +101,7 @@ struct JsonShape : nlohmann::json_sax<GltfJson> {
   explicit JsonShape(std::size_t most_values) : most(most_values) {}
   std::size_t most, values = 0;
   int depth = 0;
-  std::string refusal;  // "depth" or "values" when a limit stopped the count
+  std::string refusal;  // "depth" or "values" when a limit stopped the count; a number overflow's text
 
   bool value() {
     if (++values <= most) return true;
@@ -132,7 +132,15 @@ struct JsonShape : nlohmann::json_sax<GltfJson> {
   bool end_object() override { return close(); }
   bool start_array(std::size_t) override { return open(); }
   bool end_array() override { return close(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    // A number past double's range (1e400) is no syntax error to nlohmann's DOM parser, which throws
+    // out_of_range: it is refused here in our words (its text without the exception's id).
+    if (e.id == 406) {
+      const std::string_view what = e.what();
+      refusal = std::string(what.substr(std::min(what.size(), what.find("] ") + 2)));
+    }
+    return false;
+  }
 };
 
 }  // namespace
@@ -143,6 +151,7 @@ GltfJson parse_json_limited(std::string_view text, std::size_t file_bytes) {
   // A syntax error stops the count too; the DOM parse below reports it in nlohmann's words.
   if (!GltfJson::sax_parse(text, &shape) && !shape.refusal.empty()) {
     if (shape.refusal == "depth") read_detail::fail_at("JSON", json_too_deep(kGltfMaxJsonDepth));
+    if (shape.refusal != "values") read_detail::fail_at("JSON", one_line(shape.refusal));
     read_detail::fail_at("JSON", "the parsed document (over " + std::to_string(shape.most) +
                                      " values) needs more than " + std::to_string(shape.most * kJsonDomBytesPerValue) +
                                      " bytes, which exceeds the " + std::to_string(kMaxGltfFileBytes) +

@@ -296,6 +296,10 @@ TEST(ImportHostile, WrongTypesNameTheKey) {
     ASSERT_FALSE(r) << c.text;
     EXPECT_EQ(r.error().message(), c.message);
   }
+  // nlohmann's DOM parser throws out_of_range (not a parse error) for 1e400: a fuzz finding.
+  const auto overflow = read_nerfstudio(R"({"fps": 1e400, "camera_path": []})", "c.json", false);
+  ASSERT_FALSE(overflow);
+  EXPECT_EQ(overflow.error().message(), "c.json: JSON: number overflow parsing '1e400'");
   const auto t = read_transforms(R"({"frames": [7]})", "t.json");
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().message(), "t.json: /frames/0: expected an object, got number");
