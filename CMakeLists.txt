@@ -13,7 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FLYTHROUGH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLYTHROUGH_BENCHMARKS "Build the Google Benchmark targets" ON)
-option(FLYTHROUGH_FUZZ "libFuzzer build (clang): only motion, pathfile, scene and fuzz/" OFF)
+option(FLYTHROUGH_FUZZ "libFuzzer build (clang): only motion, pathfile, image, scene and fuzz/" OFF)
 
 # Precise floating point everywhere: no -ffast-math, no FMA contraction surprises across builds.
 add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
@@ -36,6 +36,7 @@ add_subdirectory(src/motion)
 add_subdirectory(src/pathfile)
 if(FLYTHROUGH_FUZZ)
   # The fuzz build needs only the layers that read untrusted files (docs/robustness.md).
+  add_subdirectory(src/image)
   add_subdirectory(src/scene)
   add_subdirectory(fuzz)
   return()

@@ -1,5 +1,5 @@
 # libFuzzer targets for the untrusted-input readers (docs/robustness.md). Configured only with
-# -DFLYTHROUGH_FUZZ=ON under clang; the top level then builds just motion, pathfile, scene and this.
+# -DFLYTHROUGH_FUZZ=ON under clang; the top level then builds just motion, pathfile, image, scene and this.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FLYTHROUGH_FUZZ needs clang for libFuzzer: configure with CC=clang CXX=clang++")
 endif()
@@ -8,17 +8,17 @@ endif()
 set(fuzz_sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The libraries under test get coverage instrumentation and the sanitizers, but not libFuzzer's main.
-foreach(library flythrough_motion flythrough_pathfile flythrough_scene)
+foreach(library flythrough_motion flythrough_pathfile flythrough_image flythrough_scene)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitize})
 endforeach()
 
 # The entry points, shared with tests/fuzzregress (which compiles fuzz_entry.cpp in the normal build).
 add_library(flythrough_fuzz_entry STATIC fuzz_entry.cpp)
 target_include_directories(flythrough_fuzz_entry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flythrough_fuzz_entry PUBLIC flythrough_scene flythrough_pathfile flythrough_motion)
+target_link_libraries(flythrough_fuzz_entry PUBLIC flythrough_scene flythrough_pathfile flythrough_motion flythrough_image)
 target_compile_options(flythrough_fuzz_entry PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitize})
 
-foreach(fuzzer path_fuzzer scene_fuzzer)
+foreach(fuzzer path_fuzzer scene_fuzzer hdr_fuzzer exr_fuzzer)
   add_executable(${fuzzer} ${fuzzer}.cpp)
   target_link_libraries(${fuzzer} PRIVATE flythrough_fuzz_entry)
   target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer ${fuzz_sanitize})

@@ -297,4 +297,39 @@ Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOp
   return verdict;
 }
 
+HdrReadLimits fuzz_environment_limits() { return {.max_width = 64, .max_file_side = 16384}; }
+
+namespace {
+
+// The first broken invariant of a decoded environment map, or "".
+std::string environment_problem(const HdrImage& map, const HdrReadLimits& limits) {
+  if (map.width < 1 || map.height < 1 || map.width > limits.max_width || map.height > limits.max_width / 2)
+    return "kept map " + std::to_string(map.width) + "x" + std::to_string(map.height) + " outside the cap";
+  if (map.rgb.size() != std::size_t(map.width) * std::size_t(map.height) * 3) return "texel count does not match size";
+  for (std::size_t i = 0; i < map.rgb.size(); ++i)
+    if (!std::isfinite(map.rgb[i]) || map.rgb[i] < 0.0f || map.rgb[i] > kMaxEnvironmentRadiance)
+      return "texel value " + str(map.rgb[i]) + " at index " + std::to_string(i);
+  return "";
+}
+
+}  // namespace
+
+Verdict check_environment_input(std::span<const std::uint8_t> bytes, bool exr, const HdrReadLimits& limits) {
+  const std::string name = exr ? "fuzz-input.exr" : "fuzz-input.hdr";
+  Verdict verdict;
+  std::vector<Warning> warnings;
+  Result<HdrImage> map = decode_hdr_image(bytes, name, &warnings, limits);
+  for (const Warning& w : warnings)
+    if (!one_line(w.message()) || w.file != name)
+      return {false, "warning not one line naming the input: " + w.message()};
+  if (!map) {
+    if (!one_line(map.error().message()) || map.error().file != name)
+      verdict.problem = "error not one line naming the input: " + map.error().message();
+    return verdict;
+  }
+  verdict.accepted = true;
+  verdict.problem = environment_problem(*map, limits);
+  return verdict;
+}
+
 }  // namespace flythrough::fuzz

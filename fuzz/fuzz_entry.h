@@ -8,6 +8,7 @@
 //   if (!v.ok()) { std::fprintf(stderr, "%s\n", v.problem.c_str()); __builtin_trap(); }
 #pragma once
 
+#include "image/hdr_image.h"
 #include "scene/load_scene.h"
 
 #include <cstddef>
@@ -47,5 +48,15 @@ SceneLoadOptions fuzz_scene_options();
 // it loads: every index the renderer follows is in range, attribute arrays match, geometry and
 // transforms are finite; errors and warnings are one line.
 Verdict check_scene_input(std::span<const std::uint8_t> bytes, const SceneLoadOptions& options = fuzz_scene_options());
+
+// The environment fuzzers' limits: a 64 x 32 kept map (the downsampling runs on most inputs)
+// and files up to 16384 a side, so one input stays far under the 2 GiB RSS limit.
+HdrReadLimits fuzz_environment_limits();
+
+// decode_hdr_image(bytes, "fuzz-input.hdr" or ".exr"); if it decodes: the map is within the kept
+// size, non-empty, every texel finite, non-negative and at most kMaxEnvironmentRadiance; errors
+// and warnings are one line naming the input.
+Verdict check_environment_input(std::span<const std::uint8_t> bytes, bool exr,
+                                const HdrReadLimits& limits = fuzz_environment_limits());
 
 }  // namespace flythrough::fuzz

@@ -10,7 +10,7 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer)
+[ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer hdr_fuzzer exr_fuzzer)
 build=${FLYTHROUGH_FUZZ_BUILD:-$repo/build-fuzz}
 work=$build/fuzz-work
 samples=$repo/../shared/gltf-samples
@@ -42,6 +42,10 @@ seed_corpus() {
           if [ "$(stat -c %s "$dir/sample-$n.glb")" -gt 131072 ]; then rm "$dir/sample-$n.glb"; else n=$((n + 1)); fi
         done < <(find "$samples" \( -name '*.gltf' -o -name '*.glb' \) -size -256k -print0 | sort -z)
       fi
+      ;;
+    hdr_fuzzer | exr_fuzzer)
+      # Small valid maps and hostile ones (fuzz/seeds/environment: python3 fuzz/seeds.py environment).
+      cp "$repo"/fuzz/seeds/environment/*."${target%_fuzzer}" "$dir"/
       ;;
   esac
   # Both parsers also get files of the other kinds (a scene named .json, a path, a README, a PNG

@@ -1,10 +1,14 @@
 #include "app/input_kind.h"
 
+#include "image/input_file.h"
+
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 namespace flythrough {
@@ -98,6 +102,7 @@ Status expect_input(const std::string& file, const InputProbe& probe, const Expe
   if (probe.kind == InputKind::Missing) {
     return fail(file, "file", "cannot open: " + probe.found);
   }
+  if (probe.kind == InputKind::NotRegular) return fail(file, "file", "is " + probe.found);
   const bool fits = (expected.scene && is_scene(probe.kind)) || (expected.path && probe.kind == InputKind::Path);
   if (fits) return {};
   return fail(file, "file", "expected " + expected.text + ", found " + probe.found);
@@ -107,13 +112,22 @@ InputProbe probe_input(const std::string& file) {
   std::error_code ec;
   const auto status = fs::status(file, ec);
   if (ec || !fs::exists(status)) return {InputKind::Missing, "no such file"};
-  if (fs::is_directory(status)) return {InputKind::NotRegular, "a directory"};
-  if (!fs::is_regular_file(status)) return {InputKind::NotRegular, "not a regular file (a FIFO, socket or device)"};
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return {InputKind::Missing, "not readable"};
-  std::string head(kProbeBytes, '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(size_t(in.gcount()));
+  // The kind is checked on the opened descriptor (input_file.h): a FIFO is never waited on.
+  auto opened = open_input_file(file);
+  if (!opened) {
+    const std::string& what = opened.error().what;
+    if (what.rfind("is ", 0) == 0) return {InputKind::NotRegular, what.substr(3)};  // "a FIFO", "a directory"
+    return {InputKind::Missing, "not readable"};
+  }
+  std::string head(std::min<std::uint64_t>(kProbeBytes, opened->size()), '\0');
+  std::size_t got = 0;
+  while (got < head.size()) {
+    const ssize_t n = ::read(opened->fd(), head.data() + got, head.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    got += std::size_t(n);
+  }
+  head.resize(got);
   return probe_bytes(head);
 }
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <mutex>
 
@@ -24,7 +25,9 @@ bool two_to_one(const HdrImage& image) { return std::abs(image.width - 2 * image
 Result<std::shared_ptr<const PrefilteredEnvironment>> load_environment(const std::string& spec, float sun_threshold) {
   if (spec == "none") return std::shared_ptr<const PrefilteredEnvironment>();
   if (spec == "studio") return studio_prefiltered(sun_threshold);
-  Result<HdrImage> image = read_hdr_image(spec);
+  std::vector<Warning> warnings;
+  Result<HdrImage> image = read_hdr_image(spec, &warnings);
+  for (const Warning& w : warnings) std::cerr << "flythrough: warning: " << w.message() << "\n";
   if (!image) return fail(image.error());
   if (!two_to_one(*image))
     return fail(spec, "",

@@ -7,11 +7,15 @@
 #include "app/orbit_framing.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
+#include "image/input_file.h"
 #include "pathfile/path_file.h"
 
 #include "scene/load_scene.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -136,9 +140,16 @@ namespace {
 
 // A file's identity for sequence.json; the file was read successfully just before.
 Result<InputIdentity> file_identity(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return fail(file, "", "cannot read it again to hash it");
+  // Through open_input_file: a FIFO swapped in after the load is refused, not waited on.
+  auto opened = open_input_file(file);
+  if (!opened) return fail(file, "", "cannot read it again to hash it");
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t chunk[1 << 16];
+  for (ssize_t n = 0; (n = ::read(opened->fd(), chunk, sizeof chunk)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(file, "", "cannot read it again to hash it");
+    bytes.insert(bytes.end(), chunk, chunk + n);
+  }
   return InputIdentity{std::filesystem::path(file).filename().string(), content_hash(bytes)};
 }
 

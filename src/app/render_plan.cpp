@@ -3,6 +3,7 @@
 #include "app/frame_loop.h"
 #include "app/render_job.h"
 #include "app/render_output_folder.h"
+#include "app/signals.h"
 
 namespace flythrough {
 
@@ -43,10 +44,12 @@ Result<RenderPlan> plan_render(const RenderOptions& options) {
     if (Status fits = check_video_render(options); !fits) return fail(fits.error());
   auto arguments = check_camera_arguments(options.camera, CameraOptionsFor::Render);
   if (!arguments) return fail(arguments.error());
+  std::optional<InputReading> reading(std::in_place);  // only reading until the lighting is resolved
   auto inputs = load_inputs(arguments->files, load_options(options.camera, *arguments));
   if (!inputs) return fail(inputs.error());
   auto lighting = resolve_lighting(options.camera.lighting, arguments->background, path_file_environment(*inputs));
   if (!lighting) return fail(lighting.error());
+  reading.reset();
   auto job = select_frames(options.frames, inputs->frame_count);
   if (!job) return fail(job.error());
   auto frames = frames_of_chunk(*job, {options.chunk, options.chunks, options.camera.quiet});

@@ -5,6 +5,7 @@ if(NOT TARGET flythrough_scene)
 endif()
 add_executable(fuzzregress_tests fuzzregress_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry.cpp)
 target_include_directories(fuzzregress_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fuzzregress_tests PRIVATE flythrough_scene flythrough_pathfile flythrough_motion GTest::gtest_main)
+target_link_libraries(fuzzregress_tests PRIVATE flythrough_scene flythrough_pathfile flythrough_motion flythrough_image
+                      GTest::gtest_main)
 target_compile_definitions(fuzzregress_tests PRIVATE FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fuzzregress_tests PROPERTIES LABELS robustness DISCOVERY_TIMEOUT 60)

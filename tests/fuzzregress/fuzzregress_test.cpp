@@ -95,3 +95,37 @@ TEST(FuzzRegressions, SceneFindingsReplayCleanly) {
 
 }  // namespace
 }  // namespace flythrough::fuzz
+
+namespace flythrough::fuzz {
+namespace {
+
+// fuzz/seeds/environment (python3 fuzz/environment_seeds.py): good-* and clamp-* decode within the
+// cap with finite texels, bad-* are refused with one line; saved findings replay too.
+void replay_environment(const std::string& prefix, Expect expect) {
+  for (const char* ext : {".hdr", ".exr"}) {
+    std::vector<fs::path> files;
+    for (const fs::path& f : files_in(kSource / "fuzz/seeds/environment", ext))
+      if (f.filename().string().rfind(prefix, 0) == 0) files.push_back(f);
+    ASSERT_FALSE(files.empty()) << "environment seeds missing: " << prefix << "*" << ext;
+    const bool exr = std::string(ext) == ".exr";
+    replay(files, expect, [exr](const std::vector<std::uint8_t>& b) { return check_environment_input(b, exr); });
+  }
+}
+
+TEST(FuzzSeeds, GoodEnvironmentImagesDecodeWithinTheCap) {
+  replay_environment("good-", Expect::Accepted);
+  replay_environment("clamp-", Expect::Accepted);
+}
+
+TEST(FuzzSeeds, HostileEnvironmentImagesAreCleanOneLineErrors) { replay_environment("bad-", Expect::Rejected); }
+
+TEST(FuzzRegressions, EnvironmentFindingsReplayCleanly) {
+  for (const char* target : {"hdr_fuzzer", "exr_fuzzer"}) {
+    const bool exr = std::string(target) == "exr_fuzzer";
+    replay(files_in(kSource / "tests/data/fuzz-regressions" / target), Expect::Either,
+           [exr](const std::vector<std::uint8_t>& b) { return check_environment_input(b, exr); });
+  }
+}
+
+}  // namespace
+}  // namespace flythrough::fuzz

@@ -10,7 +10,10 @@ gtest_discover_tests(image_tests PROPERTIES LABELS image)
 
 # HDR environment images (.hdr, .exr); writes its EXR inputs through OpenEXR.
 add_executable(hdr_image_tests hdr_image_test.cpp)
-target_link_libraries(hdr_image_tests PRIVATE flythrough_image OpenEXR::OpenEXR GTest::gtest_main)
+# stb_image decodes the same .hdr bytes as the reference for flythrough's own RGBE decoder.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(hdr_image_tests PRIVATE flythrough_image OpenEXR::OpenEXR PkgConfig::STB GTest::gtest_main)
 gtest_discover_tests(hdr_image_tests PROPERTIES LABELS image)
 
 # Its own executable: it replaces the global operator new/delete to count live frames.

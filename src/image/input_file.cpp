@@ -1,0 +1,40 @@
+#include "image/input_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <system_error>
+
+namespace flythrough {
+
+std::string file_kind_problem(mode_t mode) {
+  if (S_ISREG(mode)) return "";
+  if (S_ISDIR(mode)) return "is a directory";
+  if (S_ISFIFO(mode)) return "is a FIFO";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device";
+  if (S_ISSOCK(mode)) return "is a socket";
+  return "is not a regular file";
+}
+
+InputFile::~InputFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Result<InputFile> open_input_file(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO returns at once instead of waiting for a writer; refused below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return fail(path, "file", "cannot open: " + std::error_code(errno, std::generic_category()).message());
+  InputFile file(fd, 0);
+  struct stat info {};
+  if (::fstat(fd, &info) != 0)
+    return fail(path, "file", "cannot open: " + std::error_code(errno, std::generic_category()).message());
+  if (std::string problem = file_kind_problem(info.st_mode); !problem.empty()) return fail(path, "file", problem);
+  // Regular files ignore O_NONBLOCK for reads, but clear it so no library sees EAGAIN.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  file.set_size(std::uint64_t(info.st_size));
+  return file;
+}
+
+}  // namespace flythrough
