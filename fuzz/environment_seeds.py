@@ -97,7 +97,7 @@ def seeds():
         "good-flat.hdr": hdr_flat(8, 4),
         "good-rle.hdr": hdr_rle(32, 16),
         "good-large.hdr": hdr_rle(130, 65),  # over the fuzzers' 64-wide cap: downsampled
-        "bad-declares-16384x8192.hdr": (hdr_header(16384, 8192) + b"\x02" * 56)[:56],
+        "bad-declares-16384x8192.hdr": (hdr_header(16384, 8192) + b"\0" * 56)[:56],
         "bad-truncated.hdr": hdr_rle(32, 16)[:-10],  # past the least size: ends inside the last row
         "bad-run-past-row.hdr": hdr_header(16, 1) + bytes([2, 2, 0, 16, 128 + 20, 1]),
         "bad-header.hdr": b"#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 1 +X 1\n\0\0\0\0",

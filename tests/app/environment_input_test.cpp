@@ -55,7 +55,7 @@ TEST(EnvironmentInput, AFifoAsEnvironmentIsRefusedAtOnce) {
 // 56 bytes declaring 16384 x 8192 (3.7 GB decoded before): one line, exit 2, nothing allocated.
 TEST(EnvironmentInput, AHdrDeclaringMoreThanItsBytesIsRefused) {
   std::string bytes = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8192 +X 16384\n";
-  bytes.resize(56, '\x02');
+  bytes.resize(56, '\0');  // stb_image read past the end as zeros: flat black rows
   const fs::path file = write_temp("tiny.hdr", bytes);
   double seconds = 0;
   const CommandResult r = render_with("--environment " + file.string(), &seconds);

@@ -200,7 +200,7 @@ TEST(HdrImageRgbe, ATruncatedFileNamesTheRow) {
 // 56 bytes declaring 16384 x 8192 would have taken 3.7 GB: refused from the file's size first.
 TEST(HdrImageRgbe, ADeclaredSizeTheBytesCannotHoldIsRefusedBeforeAllocating) {
   std::string bytes = rgbe_header(16384, 8192);
-  bytes.resize(56, '\x02');
+  bytes.resize(56, '\0');  // stb_image read past the end as zeros: flat black rows
   const Result<HdrImage> image = decode_hdr_image(as_bytes(bytes), "tiny.hdr");
   ASSERT_FALSE(image);
   EXPECT_NE(image.error().what.find("declares 16384x8192, which needs at least"), std::string::npos)
