@@ -135,5 +135,23 @@ TEST(EnvironmentSun, LightTurnsAndScalesWithTheEnvironment) {
   EXPECT_EQ(light.color, glm::vec3(1.0f, 0.5f, 0.25f));
 }
 
+// The reader clamps radiance at kMaxEnvironmentRadiance (an RGBE exponent of 255 was 1.7e38 and
+// made an infinite sun); a whole map at that clamp still gives a finite sun, and a finite prefilter.
+TEST(EnvironmentSun, AMapAtTheReadersClampGivesAFiniteSun) {
+  HdrImage sky = sky_of(64, [](glm::vec3) { return glm::vec3(kMaxEnvironmentRadiance); });
+  const std::optional<EnvironmentSun> sun = extract_sun(sky, kDefaultSunThreshold);
+  ASSERT_TRUE(sun.has_value());
+  EXPECT_TRUE(std::isfinite(sun->irradiance.x) && std::isfinite(sun->angular_radius));
+  EXPECT_TRUE(std::isfinite(glm::length(sun->direction)));
+  HdrImage bright = sky_of(64, [](glm::vec3 d) { return glm::vec3(d.y > 0.99f ? kMaxEnvironmentRadiance : 1.0f); });
+  const PrefilteredEnvironment env =
+      prefilter_environment(bright, {.width = 64, .levels = 3, .samples = 8, .sun_threshold = kDefaultSunThreshold});
+  ASSERT_TRUE(env.sun.has_value());
+  EXPECT_TRUE(std::isfinite(env.sun->irradiance.x));
+  for (const HdrImage& level : env.levels)
+    for (float v : level.rgb) ASSERT_TRUE(std::isfinite(v));
+  for (float v : env.irradiance.rgb) ASSERT_TRUE(std::isfinite(v));
+}
+
 }  // namespace
 }  // namespace flythrough

@@ -123,5 +123,33 @@ TEST(LongRender, TenThousandFramesUseNoMoreMemoryThanAHundred) {
   fs::remove_all(b);
 }
 
+// The environment corpus (fuzz/seeds/environment, python3 fuzz/environment_seeds.py): each bad-*
+// file is exit 2 with one line naming it, before any GL; each clamp-* file renders with one warning.
+TEST(MalformedEnvironment, BadFilesAreExit2AndClampedOnesWarnOnce) {
+  const fs::path out = fs::temp_directory_path() / ("ft_robust_env_" + std::to_string(::getpid()));
+  int bad = 0, clamped = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(FLYTHROUGH_SOURCE_DIR) / "fuzz" / "seeds" / "environment")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("bad-", 0) != 0 && name.rfind("clamp-", 0) != 0) continue;
+    SCOPED_TRACE(name);
+    const auto r = run_flythrough("render -o " + out.string() + " --frames 0 --size 16x9 --quiet --environment '" +
+                                  entry.path().string() + "'");
+    if (name.rfind("bad-", 0) == 0) {
+      ++bad;
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_EQ(r.err.rfind("flythrough: " + entry.path().string() + ": ", 0), 0u) << r.err;
+      EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    } else {
+      ++clamped;
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(r.err.rfind("flythrough: warning: " + entry.path().string() + ": ", 0), 0u) << r.err;
+      EXPECT_NE(r.err.find("clamped to 1e+06"), std::string::npos) << r.err;
+    }
+    fs::remove_all(out);
+  }
+  EXPECT_GE(bad, 6);
+  EXPECT_GE(clamped, 2);
+}
+
 }  // namespace
 }  // namespace flythrough::test
