@@ -1,7 +1,7 @@
 # Image files for the offscreen renderer: PNG encode/decode (libpng), JPEG (libjpeg-turbo), OpenEXR
 # output, atomic file writes and the threaded frame writer; HDR environment images (Radiance .hdr
-# through Debian's libstb, OpenEXR through libopenexr-dev). No GL: the render layer hands it
-# finished pixels.
+# by its own decoder, OpenEXR through libopenexr-dev; input_file.h checks every input's kind). No GL:
+# the render layer hands it finished pixels.
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(OpenEXR 3 REQUIRED CONFIG)
