@@ -1,6 +1,6 @@
 # libFuzzer targets for the untrusted-input readers (docs/robustness.md). Configured only with
-# -DFLYTHROUGH_FUZZ=ON under clang; the top level then builds just motion, pathfile, interop, scene
-# and this.
+# -DFLYTHROUGH_FUZZ=ON under clang; the top level then builds just motion, pathfile, interop, image,
+# scene and this.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FLYTHROUGH_FUZZ needs clang for libFuzzer: configure with CC=clang CXX=clang++")
 endif()
@@ -9,7 +9,8 @@ endif()
 set(fuzz_sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The libraries under test get coverage instrumentation and the sanitizers, but not libFuzzer's main.
-foreach(library flythrough_motion flythrough_pathfile flythrough_scene flythrough_interop flythrough_base_files)
+foreach(library flythrough_motion flythrough_pathfile flythrough_image flythrough_scene flythrough_interop
+        flythrough_base_files)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitize})
 endforeach()
 
@@ -17,10 +18,10 @@ endforeach()
 add_library(flythrough_fuzz_entry STATIC fuzz_entry.cpp fuzz_entry_interop.cpp)
 target_include_directories(flythrough_fuzz_entry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(flythrough_fuzz_entry PUBLIC flythrough_scene flythrough_pathfile flythrough_motion
-                      flythrough_interop)
+                      flythrough_interop flythrough_image)
 target_compile_options(flythrough_fuzz_entry PRIVATE -fsanitize=fuzzer-no-link ${fuzz_sanitize})
 
-foreach(fuzzer path_fuzzer scene_fuzzer gltf_camera_fuzzer nerfstudio_fuzzer transforms_fuzzer)
+foreach(fuzzer path_fuzzer scene_fuzzer gltf_camera_fuzzer nerfstudio_fuzzer transforms_fuzzer hdr_fuzzer exr_fuzzer)
   add_executable(${fuzzer} ${fuzzer}.cpp)
   target_link_libraries(${fuzzer} PRIVATE flythrough_fuzz_entry)
   target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer ${fuzz_sanitize})

@@ -10,7 +10,8 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer gltf_camera_fuzzer nerfstudio_fuzzer transforms_fuzzer)
+[ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer gltf_camera_fuzzer nerfstudio_fuzzer transforms_fuzzer
+                                         hdr_fuzzer exr_fuzzer)
 build=${FLYTHROUGH_FUZZ_BUILD:-$repo/build-fuzz}
 work=$build/fuzz-work
 samples=$repo/../shared/gltf-samples
@@ -52,6 +53,10 @@ seed_corpus() {
       ;;
     transforms_fuzzer)
       cp "$repo"/tests/data/interop/bad/transforms-* "$repo"/fuzz/seeds/interop/*transforms*.json "$dir"/
+      ;;
+    hdr_fuzzer | exr_fuzzer)
+      # Small valid maps and hostile ones (fuzz/seeds/environment: python3 fuzz/seeds.py environment).
+      cp "$repo"/fuzz/seeds/environment/*."${target%_fuzzer}" "$dir"/
       ;;
   esac
   # Both parsers also get files of the other kinds (a scene named .json, a path, a README, a PNG
