@@ -1,6 +1,6 @@
 #include "app/input_kind.h"
 
-#include "image/input_file.h"
+#include "base/input_file.h"
 
 #include <nlohmann/json.hpp>
 

@@ -45,7 +45,7 @@ inline const Expected kExpectSceneOrPath{true, true, "a glTF scene (.gltf or .gl
 // is "file" for every problem of the file as a whole, as the path reader says it:
 //   "a.json: file: expected a glTF scene (.gltf or .glb), found a camera path file"
 //   "X.glb: file: cannot open: no such file"
-//   "pipe.glb: file: is a FIFO"                 (and "is a directory", "is a device": never opened for reading)
+//   "pipe.glb: file: is a FIFO"                 (and "is a directory", "is a character device": never opened)
 Status expect_input(const std::string& file, const InputProbe& probe, const Expected& expected);
 
 }  // namespace flythrough

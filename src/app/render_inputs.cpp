@@ -7,7 +7,7 @@
 #include "app/orbit_framing.h"
 #include "app/orbit_path.h"
 #include "app/path_loading.h"
-#include "image/input_file.h"
+#include "base/input_file.h"
 #include "pathfile/path_file.h"
 
 #include "scene/load_scene.h"

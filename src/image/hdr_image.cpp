@@ -1,7 +1,7 @@
 #include "image/hdr_image.h"
 
 #include "image/hdr_readers.h"
-#include "image/input_file.h"
+#include "base/input_file.h"
 
 #include <algorithm>
 #include <cctype>

@@ -44,9 +44,10 @@ SYSTEM_RULES = [
 ]
 
 # src/base is header-only and free of I/O except its one file-access module (file_uri.*: the rule for
-# files a document names, shared by src/scene and src/interop); no other base file includes these.
+# files a document names, shared by src/scene and src/interop; input_file.*: opening a user-named
+# input without waiting on a FIFO); no other base file includes these.
 BASE_IO = re.compile(r"^(filesystem|fstream|cstdio|unistd\.h|fcntl\.h|sys/.*)$")
-BASE_IO_FILES = {"file_uri.h", "file_uri.cpp"}
+BASE_IO_FILES = {"file_uri.h", "file_uri.cpp", "input_file.h", "input_file.cpp"}
 BASE_IO_ALLOWED = {"error.h": {"cstdio"}}  # snprintf into a buffer for one_line's escapes; no file I/O
 
 # What src/motion may include besides its own headers: GLM and standard headers (no extension).
@@ -79,7 +80,7 @@ def check(src: pathlib.Path) -> list[str]:
                 continue
             if (layer == "base" and BASE_IO.match(header) and path.name not in BASE_IO_FILES
                     and header not in BASE_IO_ALLOWED.get(path.name, set())):
-                problems.append(f"{where}: src/base does I/O only in file_uri.* (docs/architecture.md)")
+                problems.append(f"{where}: src/base does I/O only in file_uri.* and input_file.* (docs/architecture.md)")
             if layer == "motion" and not MOTION_SYSTEM.match(header):
                 problems.append(f"{where}: src/motion includes only motion/, base/, glm and the standard library")
             for pattern, layers, why in SYSTEM_RULES:

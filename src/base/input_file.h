@@ -1,7 +1,8 @@
 // The one check every user-named input goes through before any library opens it: the file is
 // opened O_NONBLOCK (a FIFO must not wait for a writer) and fstat'ed after opening (no race with a
 // swap between a stat and the open); anything but a regular file is refused with one line, "is a
-// FIFO", "is a directory", "is a device", "is a socket". The descriptor is then the library's input.
+// FIFO", "is a directory", "is a character device", ... (file_uri.h's file_kind). The descriptor is
+// then the library's input. Part of base's file-access module with file_uri.h.
 //
 //   flythrough::Result<flythrough::InputFile> in = flythrough::open_input_file("sky.hdr");
 //   if (!in) return flythrough::fail(in.error());  // "sky.hdr: file: is a FIFO"
@@ -17,7 +18,8 @@
 
 namespace flythrough {
 
-// What a non-regular file is, for messages: "is a FIFO", "is a directory", ...; "" for a regular file.
+// What a non-regular file is, for messages: "is a FIFO", "is a directory", ... ("is " + file_kind);
+// "" for a regular file.
 std::string file_kind_problem(mode_t mode);
 
 // An open regular file, closed by the destructor; move-only.

@@ -1,4 +1,6 @@
-#include "image/input_file.h"
+#include "base/input_file.h"
+
+#include "base/file_uri.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,12 +12,16 @@
 namespace flythrough {
 
 std::string file_kind_problem(mode_t mode) {
+  using std::filesystem::file_type;
   if (S_ISREG(mode)) return "";
-  if (S_ISDIR(mode)) return "is a directory";
-  if (S_ISFIFO(mode)) return "is a FIFO";
-  if (S_ISCHR(mode) || S_ISBLK(mode)) return "is a device";
-  if (S_ISSOCK(mode)) return "is a socket";
-  return "is not a regular file";
+  // The names file_uri.h gives the scene's and the importers' files, so every reader says the same.
+  const file_type type = S_ISDIR(mode)    ? file_type::directory
+                         : S_ISFIFO(mode) ? file_type::fifo
+                         : S_ISCHR(mode)  ? file_type::character
+                         : S_ISBLK(mode)  ? file_type::block
+                         : S_ISSOCK(mode) ? file_type::socket
+                                          : file_type::unknown;
+  return "is " + file_kind(type);
 }
 
 InputFile::~InputFile() {
