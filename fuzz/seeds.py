@@ -350,6 +350,33 @@ def draco_huge_counts():
     return b
 
 
+def budget_hazards():
+    """What the load budget must see before allocating (docs/robustness.md, "Budget round 3"): a 1x1
+    PNG whose IDAT inflates to 4 MB (a zlib bomb; not decoded), a light of intensity and color 1e300
+    (clamped, warned) and a node declaring 3e7 instances from an accessor without a buffer view,
+    refused before its 1.92 GB of matrices are built."""
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    ihdr = struct.pack(">IIBBBBB", 1, 1, 8, 6, 0, 0, 0)
+    bomb = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"\0" * (4 << 20), 9)) +
+            chunk(b"IEND", b""))
+    b = Builder()
+    pos = b.accessor(QUAD, FLOAT, "VEC3", minmax=True)
+    uv0 = b.accessor(QUAD_UV, FLOAT, "VEC2")
+    img = b.add("images", {"bufferView": b.view(bomb), "mimeType": "image/png"})
+    tex = b.add("textures", {"source": img})
+    mat = b.add("materials", {"pbrMetallicRoughness": {"baseColorTexture": {"index": tex}}})
+    mesh = b.mesh([{"attributes": {"POSITION": pos, "TEXCOORD_0": uv0}, "material": mat}])
+    b.doc["extensionsUsed"] = ["KHR_lights_punctual", "EXT_mesh_gpu_instancing"]
+    b.doc["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"type": "spot", "intensity": 1e300, "color": [1e300, 1, -1], "range": 1e300,
+         "spot": {"innerConeAngle": 9, "outerConeAngle": 9}}]}}
+    many = b.add("accessors", {"componentType": FLOAT, "count": 30000000, "type": "VEC3"})
+    instancing = {"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": many}}}
+    b.scene([b.node(extensions={"KHR_lights_punctual": {"light": 0}}), b.node(mesh=mesh, extensions=instancing)])
+    return b
+
+
 SEEDS = {
     "triangle.gltf": lambda: triangle().gltf_embedded(),
     "triangle.glb": lambda: triangle().glb(),
@@ -372,6 +399,7 @@ HOSTILE_SEEDS = {
     "hostile-values.glb": lambda: hostile_values().glb(),
     "version-one.gltf": lambda: version_one().gltf_embedded(),
     "draco-huge-counts.glb": lambda: draco_huge_counts().glb(),
+    "budget-hazards.glb": lambda: budget_hazards().glb(),
 }
 
 

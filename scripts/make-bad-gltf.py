@@ -86,6 +86,14 @@ def animated(times, values, kind="VEC3", path="translation", interpolation="LINE
     return edit
 
 
+def declares_instances(count):
+    """An edit: node 0 draws `count` instances from a TRANSLATION accessor without a buffer view."""
+    def edit(doc):
+        doc["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+        doc["accessors"].append({"componentType": 5126, "count": count, "type": "VEC3"})
+        doc["nodes"][0]["extensions"] = {"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": 2}}}
+    return edit
+
 def variant_mapping_out_of_range(doc):
     doc["extensions"] = {"KHR_materials_variants": {"variants": [{"name": "a"}]}}
     doc["meshes"][0]["primitives"][0]["extensions"] = {
@@ -123,6 +131,9 @@ CASES = {
         "KHR_materials_clearcoat": {"clearcoatFactor": 1.0, "clearcoatTexture": {"index": 3}}})),
         "KHR_materials_clearcoat.clearcoatTexture: texture 3 does not exist"),
     "variant-mapping-material-out-of-range.gltf": (variant(variant_mapping_out_of_range), "mappings[0].material"),
+    # The load budget (docs/robustness.md, "Budget round 3"): 3e7 instance matrices (1.92 GB) from 1 KB.
+    "instancing-declares-3e7-instances.gltf": (variant(declares_instances(30000000)),
+                                               "the matrices of 30000000 instances needs 1920000000 bytes"),
 }
 
 def glb(doc):

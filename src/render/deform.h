@@ -7,7 +7,7 @@
 // RGBA32F texture and recomputes the deformed draws' culling bounds (scene/deform.h: conservative).
 // shaders/skinning.glsl reads all of it.
 //
-//   GpuDeform deform = GpuDeform::upload(context, scene, gpu, warnings);  // after GpuScene::upload
+//   Result<GpuDeform> deform = GpuDeform::upload(context, scene, gpu, warnings);  // after GpuScene::upload
 //   deform.apply_pose(gl, pose, opaque, blend, gpu.world_bounds);          // before drawing a frame
 //   if (item.deform >= 0) deform.draw(gl, program, item, gpu.primitives[item.primitive]);
 #pragma once
@@ -21,6 +21,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,7 @@ struct GpuMorph {
 
 struct DeformedDraw {
   DrawInstance draw;         // the scene's draw (skin, default weights, instances, node)
-  int joint_base = -1;       // first texel of its joint matrices in the data texture
+  int joint_base = -1;       // first texel of its skin's joint matrices in the data texture
   int weight_base = -1;      // first texel of its morph weights
   int instance_buffer = -1;  // into GpuDeform::instance_buffers
 };
@@ -46,11 +47,15 @@ struct GpuDeform {
   std::vector<GpuMorph> morphs;        // by primitive (targets 0: none)
   std::vector<GlBuffer> skin_buffers;  // JOINTS/WEIGHTS of the skinned primitives
   std::vector<GlBuffer> instance_buffers;
-  GlTexture data;  // joint matrices (4 texels: the rows) and weights of the pose
+  std::vector<std::int64_t> skin_base;  // by skin: first texel of its joint matrices, -1 when no draw uses it
+  GlTexture data;                       // joint matrices (4 texels: the rows) and weights of the pose
   int data_texels = 0;
   std::vector<glm::vec4> texels;  // scratch for the data texture
 
-  static GpuDeform upload(GlContext& context, const Scene& scene, GpuScene& gpu, std::vector<std::string>& warnings);
+  // An error when the data texture (joint matrices once per skin, morph weights per draw) needs more
+  // than GL_MAX_TEXTURE_SIZE rows of pbr::kDeformTextureWidth texels.
+  static Result<GpuDeform> upload(GlContext& context, const Scene& scene, GpuScene& gpu,
+                                  std::vector<std::string>& warnings);
 
   // Writes the pose's joint matrices and weights (null: the rest pose) and recomputes the bounds of
   // the deformed items in `opaque` and `blend` and then `world_bounds`.

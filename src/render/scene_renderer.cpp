@@ -20,7 +20,9 @@ std::string scene_label(const Scene& scene) {
 
 Status SceneRenderer::Impl::upload(const Scene& scene) {
   gpu = GpuScene::upload(*context, scene, warnings);
-  deform = GpuDeform::upload(*context, scene, gpu, warnings);
+  Result<GpuDeform> deformers = GpuDeform::upload(*context, scene, gpu, warnings);
+  if (!deformers) return fail(deformers.error());
+  deform = std::move(*deformers);
   apply_sampler_anisotropy();
   // Lights first: the programs are compiled for their types.
   lights = scene.lights;
@@ -48,7 +50,7 @@ Status SceneRenderer::Impl::upload(const Scene& scene) {
 
   const GLenum error = context->gl().GetError();
   if (error != GL_NO_ERROR) {
-    return fail("", "", source_label + ": uploading to the GPU failed: " + gl_error_name(error));
+    return fail("", "", "uploading to the GPU failed: " + gl_error_name(error));  // create() names the scene
   }
   return {};
 }
@@ -176,7 +178,6 @@ Result<SceneRenderer> SceneRenderer::create(GlContext& context, const Scene& sce
   auto impl = std::make_unique<Impl>();
   impl->context = &context;
   impl->options = options;
-  impl->source_label = label;
   // 1..255: the Lights block holds 64 bytes per light plus a 64-byte header, and GL 3.3 guarantees
   // 16 KiB per block.
   impl->max_lights = std::clamp(options.max_lights, 1, 255);

@@ -58,7 +58,6 @@ struct DrawState {
 struct SceneRenderer::Impl {
   GlContext* context = nullptr;
   RendererOptions options;
-  std::string source_label;
   int max_lights = 16;
   bool clip_control = false;
   float max_anisotropy_supported = 1.0f;

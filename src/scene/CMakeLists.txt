@@ -5,9 +5,10 @@ find_package(draco CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # EXT_texture_webp
+find_package(ZLIB REQUIRED)  # detail/png_inflate.cpp measures PNG pixel streams before stb_image
 
 file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp)
 add_library(flythrough_scene STATIC ${scene_sources})
 target_link_libraries(flythrough_scene
   PUBLIC flythrough_base
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::WEBP draco::draco Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB draco::draco Threads::Threads)

@@ -18,9 +18,11 @@ void add_corners(const glm::mat4& m, const Aabb& box, Aabb& out) {
 
 }  // namespace
 
+std::size_t usable_joints(const Skin& skin) { return std::min(skin.joints.size(), kMaxUsableJoints); }
+
 std::vector<glm::mat4> joint_matrices(const Skin& skin, const std::vector<glm::mat4>& node_world) {
-  std::vector<glm::mat4> out(skin.joints.size(), glm::mat4(1.0f));
-  for (std::size_t k = 0; k < skin.joints.size(); ++k) {
+  std::vector<glm::mat4> out(usable_joints(skin), glm::mat4(1.0f));
+  for (std::size_t k = 0; k < out.size(); ++k) {
     const int j = skin.joints[k];
     const glm::mat4 world = j >= 0 && static_cast<std::size_t>(j) < node_world.size() ? node_world[j] : glm::mat4(1.0f);
     out[k] = world * (k < skin.inverse_bind.size() ? skin.inverse_bind[k] : glm::mat4(1.0f));

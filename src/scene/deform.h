@@ -19,11 +19,20 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <cstddef>
 #include <vector>
 
 namespace flythrough {
 
-// jointMatrix[k] = node_world[skin.joints[k]] * skin.inverse_bind[k] (a joint past node_world: identity).
+// JOINTS_n are 16-bit (the loader clamps them to 65535), so a draw can reach only a skin's first 65536
+// joints: the renderer uploads those, once per skin (a joint matrix does not depend on the skinned node).
+inline constexpr std::size_t kMaxUsableJoints = 65536;
+
+// min(skin.joints.size(), kMaxUsableJoints): the joint matrices a draw of `skin` can use.
+std::size_t usable_joints(const Skin& skin);
+
+// jointMatrix[k] = node_world[skin.joints[k]] * skin.inverse_bind[k] (a joint past node_world: identity),
+// for k below usable_joints(skin).
 std::vector<glm::mat4> joint_matrices(const Skin& skin, const std::vector<glm::mat4>& node_world);
 
 // The draw's morph weights in a pose: `pose_weights` when it has one per target, else draw.weights.

@@ -2,6 +2,7 @@
 
 #include "scene/detail/convert.h"
 #include "scene/detail/glb.h"
+#include "scene/detail/gpu_footprint.h"
 #include "scene/detail/image_decoding.h"
 #include "scene/detail/json_scan.h"
 #include "scene/detail/load_context.h"
@@ -37,10 +38,15 @@ Status scan_json(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool bin
   scan = std::move(*scanned);
   // tinygltf holds the whole document as a DOM while it converts it: about 128 bytes per JSON value
   // (a 16-byte nlohmann node plus its share of object-member map nodes and key strings), counted so
-  // that a file of millions of tiny values cannot exhaust memory under the limit.
-  constexpr std::size_t kDomBytesPerValue = 128;
-  return ctx.charge(scan.values * kDomBytesPerValue, "JSON",
-                    "the parsed document (" + std::to_string(scan.values) + " values)");
+  // that a file of millions of tiny values cannot exhaust memory under the limit. Values inside extras
+  // and extensions are copied once more into tinygltf::Value trees (152 bytes each, plus a map node
+  // for an object member): measured 203 bytes per array element and 336 per object member in all
+  // (docs/robustness.md, "What a JSON value costs"), so they count 256 bytes more. Strings longer than
+  // the small-string buffer are copied into the DOM and into tinygltf's fields: twice the text.
+  constexpr std::size_t kDomBytesPerValue = 128, kTreeBytesPerFreeValue = 256, kStringCopies = 2;
+  const std::size_t parsed =
+      scan.values * kDomBytesPerValue + scan.free_values * kTreeBytesPerFreeValue + kStringCopies * json.size();
+  return ctx.charge(parsed, "JSON", "the parsed document (" + std::to_string(scan.values) + " values)");
 }
 
 // Runs tinygltf over `json` (the whole .gltf, or the JSON of `glb` with its BIN chunk), reading files
@@ -68,24 +74,6 @@ Status run_tinygltf(LoadContext& ctx, std::span<const std::uint8_t> bytes, bool 
   return {};
 }
 
-template <typename T>
-std::size_t bytes_of(const std::vector<T>& v) {
-  return v.size() * sizeof(T);
-}
-
-// The renderer copies every vertex array and image to the GPU (with llvmpipe, to more host memory),
-// images with a mip chain of 1/3 more: counted now, before anything is uploaded.
-Status charge_gpu_upload(LoadContext& ctx, const Scene& scene) {
-  std::size_t vertices = 0, images = 0;
-  for (const Primitive& p : scene.primitives) {
-    vertices += bytes_of(p.positions) + bytes_of(p.normals) + bytes_of(p.tangents) + bytes_of(p.texcoords0) +
-                bytes_of(p.texcoords1) + bytes_of(p.colors0) + bytes_of(p.indices);
-  }
-  for (const SceneImage& image : scene.images) images += bytes_of(image.rgba8) / 3 * 4;
-  if (Status s = ctx.charge(vertices, "", "the GPU copy of the meshes"); !s) return s;
-  return ctx.charge(images, "", "the GPU copy of the images");
-}
-
 Status load_bytes(LoadContext& ctx, std::span<const std::uint8_t> bytes, const std::filesystem::path& base_dir,
                   Scene& scene) {
   const bool binary = is_glb(bytes);
@@ -108,7 +96,7 @@ Status load_bytes(LoadContext& ctx, std::span<const std::uint8_t> bytes, const s
   }
   detail::decode_images(ctx, decoding, model, image_warned);
   if (Status s = detail::convert_model(ctx, model, image_warned, scene); !s) return s;
-  return charge_gpu_upload(ctx, scene);
+  return detail::charge_gpu_upload(ctx, scene);
 }
 
 // Runs `body` so that no exception leaves the API, and hands the warnings so far (up to an error

@@ -5,8 +5,11 @@
 #include "gltf_builder.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <sys/stat.h>
+
+#include <string>
 
 namespace flythrough::test {
 namespace {
@@ -172,6 +175,151 @@ TEST(Hostile, VersionsOtherThanTwoAreRefused) {
   GltfBuilder ok = triangle_scene();
   ok.doc["asset"] = {{"version", "2.1"}, {"minVersion", "2.0"}};  // a later 2.x that needs only 2.0
   EXPECT_TRUE(load(ok)) << error_text(load(ok));
+}
+
+// The skinned triangle (all vertices on joint 0) with a skin of `joints` joints (every joint node 0)
+// drawn by `nodes` nodes.
+GltfBuilder skinned_scene(std::size_t joints, int nodes) {
+  GltfBuilder b;
+  const int pos = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  const int j = b.data(std::vector<std::uint8_t>(12, 0), kUByte, "VEC4");
+  const int w = b.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+  const int mesh = b.mesh({{"POSITION", pos}, {"JOINTS_0", j}, {"WEIGHTS_0", w}});
+  const int joint = b.node({});
+  b.add("skins", {{"joints", std::vector<int>(joints, joint)}});
+  std::vector<int> roots = {joint};
+  for (int n = 0; n < nodes; ++n) roots.push_back(b.node({{"mesh", mesh}, {"skin", 0}}));
+  b.scene(roots);
+  return b;
+}
+
+// The bytes an error of the budget says were needed ("... needs N bytes, which exceeds ...").
+std::size_t needed_bytes(const Loaded& r) {
+  const std::string& what = r.scene.error().what;
+  const std::size_t at = what.find(" needs ");
+  return at == std::string::npos ? 0 : std::stoull(what.substr(at + 7));
+}
+
+TEST(Hostile, JointMatricesAreChargedOncePerSkinNotPerSkinnedNode) {
+  // 100,000 joints: only the first 65,536 are reachable by 16-bit JOINTS_0, 64 bytes each in the
+  // GPU texture and its staging copy; the renderer's copy of the skin holds 4 + 64 bytes per joint.
+  SceneLoadOptions small;
+  small.max_bytes = 24u << 20;
+  for (int nodes : {1, 200}) {
+    const Loaded r = load(skinned_scene(100000, nodes), small);
+    ASSERT_FALSE(r) << nodes;
+    EXPECT_EQ(r.scene.error().where, "skins[0]") << error_text(r);
+    EXPECT_NE(r.scene.error().what.find("the GPU copy of 65536 joint matrices"), std::string::npos) << error_text(r);
+    EXPECT_EQ(needed_bytes(r), 65536u * 128 + 100000u * 68) << error_text(r);  // the same for 1 and 200 nodes
+  }
+  SceneLoadOptions ample;
+  ample.max_bytes = 64u << 20;
+  const Loaded r = load(skinned_scene(100000, 200), ample);
+  ASSERT_TRUE(r) << error_text(r);
+}
+
+TEST(Hostile, SkinJointsAreChargedBeforeTheyAreCopied) {
+  SceneLoadOptions small;
+  small.max_bytes = 10u << 20;  // the JSON's 60,000 values take 7.7 MB; 4.1 MB more for the skin
+  const Loaded r = load(skinned_scene(60000, 1), small);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.scene.error().where, "skins[0]") << error_text(r);
+  EXPECT_NE(r.scene.error().what.find("inverse bind matrices of 60000 joints"), std::string::npos) << error_text(r);
+}
+
+TEST(Hostile, InstanceMatricesAreChargedBeforeTheyAreBuilt) {
+  // 3e7 instances from an accessor without a buffer view (zero-filled): 360 MB of translations, then
+  // 1.92 GB of matrices, which the 2 GiB budget refuses before allocating them.
+  GltfBuilder b = triangle_scene();
+  const int t = b.accessor(-1, kFloat, 30000000, "VEC3");
+  b.doc["nodes"][0]["extensions"] = {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}}}}}};
+  b.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+  const Loaded r = load(b);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.scene.error().where, "nodes[0].extensions.EXT_mesh_gpu_instancing") << error_text(r);
+  EXPECT_NE(r.scene.error().what.find("the matrices of 30000000 instances needs 1920000000 bytes"), std::string::npos)
+      << error_text(r);
+}
+
+TEST(Hostile, InstanceMatricesOnTheGpuCountToo) {
+  // 100,000 instances: 1.2 MB decoded, 6.4 MB of matrices, 12.8 MB more for the GPU copy.
+  GltfBuilder b = triangle_scene();
+  const int t = b.accessor(-1, kFloat, 100000, "VEC3");
+  b.doc["nodes"][0]["extensions"] = {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", t}}}}}};
+  SceneLoadOptions small;
+  small.max_bytes = 12u << 20;
+  const Loaded r = load(b, small);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.scene.error().where, "nodes[0]") << error_text(r);
+  EXPECT_NE(r.scene.error().what.find("the GPU copy of 100000 instance matrices needs 12800000 bytes"),
+            std::string::npos)
+      << error_text(r);
+}
+
+TEST(Hostile, ExtrasValuesCountAtWhatTinygltfKeeps) {
+  // 100,000 values in a node's extras: the DOM (128 bytes each) and tinygltf's Value tree (256 more).
+  GltfBuilder b = triangle_scene();
+  b.doc["nodes"][0]["extras"] = std::vector<int>(100000, 0);
+  SceneLoadOptions small;
+  small.max_bytes = 30u << 20;  // would load at 128 bytes per value (12.8 MB)
+  const Loaded r = load(b, small);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.scene.error().where, "JSON") << error_text(r);
+  EXPECT_GE(needed_bytes(r), 100000u * 384) << error_text(r);
+}
+
+// A 1x1 RGBA PNG whose one IDAT chunk inflates to `inflated` zero bytes: a zlib bomb.
+std::vector<std::uint8_t> png_bomb(std::size_t inflated) {
+  std::vector<std::uint8_t> png = png_header(1, 1);
+  const std::vector<std::uint8_t> zeros(inflated, 0);
+  uLongf size = compressBound(static_cast<uLong>(inflated));
+  std::vector<std::uint8_t> z(size);
+  EXPECT_EQ(compress2(z.data(), &size, zeros.data(), static_cast<uLong>(inflated), 9), Z_OK);
+  for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<std::uint8_t>(size >> shift));
+  for (char c : std::string("IDAT")) png.push_back(static_cast<std::uint8_t>(c));
+  png.insert(png.end(), z.begin(), z.begin() + static_cast<std::ptrdiff_t>(size));
+  for (std::uint8_t v : {0, 0, 0, 0, 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0, 0, 0, 0}) png.push_back(v);  // CRC unchecked
+  return png;
+}
+
+TEST(Hostile, PngWhosePixelsInflatePastItsHeaderIsNotDecoded) {
+  // 1x1 RGBA declares 5 bytes (a filter byte and 4); 16 MB is past the 1 MiB slack.
+  const std::vector<std::uint8_t> png = png_bomb(16u << 20);
+  const Loaded r = load_text(textured_text("data:image/png;base64," + base64(png.data(), png.size())));
+  ASSERT_TRUE(r) << error_text(r);
+  EXPECT_NE(warnings_text(r).find("inflates to more than the 5 bytes its header declares"), std::string::npos)
+      << warnings_text(r);
+  EXPECT_EQ(r.scene->stats.fallback_images, 1u);
+}
+
+TEST(Hostile, LightValuesBeyondTheirRangeAreClampedWithOneWarningEach) {
+  GltfBuilder b = triangle_scene();
+  b.doc["extensions"]["KHR_lights_punctual"]["lights"] = {
+      {{"type", "spot"},
+       {"intensity", 1e300},
+       {"color", {1e300, 0.5, -1}},
+       {"range", 1e300},
+       {"spot", {{"innerConeAngle", 3.0}, {"outerConeAngle", 3.0}}}}};
+  b.doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  b.node({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});  // the same light twice: warned once
+  b.doc["scenes"][0]["nodes"] = {0, 1, 2};
+  const Loaded r = load(b);
+  ASSERT_TRUE(r) << error_text(r);
+  ASSERT_EQ(r.scene->lights.size(), 2u);
+  const Light& l = r.scene->lights[0];
+  EXPECT_EQ(l.intensity, 1e6f);
+  EXPECT_EQ(l.color, glm::vec3(1, 0.5f, 0));
+  EXPECT_EQ(l.range, 0.0f);  // infinite
+  EXPECT_EQ(l.outer_cone_angle, static_cast<float>(M_PI / 2));
+  EXPECT_EQ(l.inner_cone_angle, l.outer_cone_angle);
+  const std::string w = warnings_text(r);
+  for (const char* property : {".intensity: value 1e+300 outside [0, 1e6]", ".color: values outside [0, 1]",
+                               ".range: value 1e+300", ".spot.outerConeAngle", ".spot.innerConeAngle"}) {
+    const std::string at = std::string("KHR_lights_punctual.lights[0]") + property;
+    EXPECT_NE(w.find(at), std::string::npos) << at << "\n" << w;
+    EXPECT_EQ(w.find(at), w.rfind(at)) << "warned twice: " << at << "\n" << w;
+  }
 }
 
 }  // namespace

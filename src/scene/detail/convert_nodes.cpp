@@ -1,4 +1,5 @@
 #include "scene/detail/converter.h"
+#include "scene/detail/light_parameters.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -230,9 +231,16 @@ Status Converter::visit(std::size_t i, const glm::dmat4& world) {
     const Result<int> mesh = convert_mesh(static_cast<std::size_t>(node.mesh));
     if (!mesh) return fail(mesh.error());
     const bool flips = glm::determinant(world) < 0;
-    const Result<std::vector<glm::mat4>> instances = node_instances(i);
+    Result<std::vector<glm::mat4>> instances = node_instances(i);
     if (!instances) return fail(instances.error());
     const Mesh& converted = scene_.meshes[static_cast<std::size_t>(*mesh)];
+    // One copy of the instance matrices per primitive drawn (node_instances charged the first).
+    const std::size_t copies = converted.primitives.empty() ? 0 : converted.primitives.size() - 1;
+    if (Status charged = ctx_.charge(copies * instances->size() * sizeof(glm::mat4), where,
+                                     "the instance matrices of " + std::to_string(copies + 1) + " primitives");
+        !charged) {
+      return charged;
+    }
     for (int p : converted.primitives) {
       DrawInstance d;
       d.primitive = p;
@@ -240,7 +248,7 @@ Status Converter::visit(std::size_t i, const glm::dmat4& world) {
       d.node_name = node.name;
       d.world = glm::mat4(world);
       d.flips_winding = flips;
-      d.instances = *instances;
+      d.instances = p == converted.primitives.back() ? std::move(*instances) : *instances;
       if (Status s = deform_draw(i, converted, d); !s) return s;
       scene_.draws.push_back(std::move(d));
     }
@@ -309,12 +317,10 @@ Status Converter::light(std::size_t i, const tinygltf::Value& ext, const glm::dm
     ctx_.warn(lwhere, "type '" + l.type + "' is not point, spot or directional; light ignored");
     return {};
   }
-  if (l.color.size() == 3) out.color = glm::vec3(l.color[0], l.color[1], l.color[2]);
-  else if (!l.color.empty()) ctx_.warn(lwhere, "color must have 3 values; using white");
-  out.intensity = static_cast<float>(l.intensity);
-  out.range = l.range > 0 ? static_cast<float>(l.range) : 0.0f;
-  out.inner_cone_angle = static_cast<float>(l.spot.innerConeAngle);
-  out.outer_cone_angle = static_cast<float>(l.spot.outerConeAngle);
+  // Warned once per light, however many nodes place it.
+  lights_warned_.resize(model_.lights.size(), 0);
+  light_parameters(l, lwhere, ctx_, !lights_warned_[static_cast<std::size_t>(*index)], out);
+  lights_warned_[static_cast<std::size_t>(*index)] = 1;
   out.position = glm::vec3(world[3]);
   out.direction = unit_or(glm::dmat3(world) * glm::dvec3(0, 0, -1), glm::vec3(0, 0, -1));
   scene_.lights.push_back(std::move(out));

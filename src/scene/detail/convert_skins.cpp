@@ -211,6 +211,11 @@ Result<std::vector<glm::mat4>> Converter::node_instances(std::size_t i) {
     count = part.values.size() / static_cast<std::size_t>(part.components);
   }
   if (count == 0) return ctx_.fail(where + ".attributes", "has none of TRANSLATION, ROTATION, SCALE");
+  if (Status charged =
+          ctx_.charge(count * sizeof(glm::mat4), where, "the matrices of " + std::to_string(count) + " instances");
+      !charged) {
+    return fail(std::move(charged.error()));
+  }
   std::vector<glm::mat4> out(count);
   for (std::size_t k = 0; k < count; ++k) {
     glm::vec3 t(0), s(1);
@@ -239,6 +244,13 @@ Result<Skin> Converter::skin(std::size_t s, const std::vector<std::uint8_t>& rea
   Skin out;
   out.name = ts.name.empty() ? where : ts.name;
   if (ts.joints.empty()) return ctx_.fail(where + ".joints", "is empty (a skin needs at least one joint)");
+  // The joint list and one inverse bind matrix per joint, before either is allocated.
+  if (Status charged =
+          ctx_.charge(ts.joints.size() * (sizeof(int) + sizeof(glm::mat4)), where,
+                      "the joints and inverse bind matrices of " + std::to_string(ts.joints.size()) + " joints");
+      !charged) {
+    return fail(std::move(charged.error()));
+  }
   std::size_t outside = 0;
   for (std::size_t k = 0; k < ts.joints.size(); ++k) {
     const int j = ts.joints[k];
@@ -329,8 +341,14 @@ Status Converter::deform_draw(std::size_t i, const Mesh& mesh, DrawInstance& d) 
     d.world = glm::mat4(1.0f);  // the spec: a skinned mesh node's own transform is ignored
     d.flips_winding = false;
   }
-  if (!mesh.weights.empty())
-    d.weights = fitted_weights(node.weights, mesh.weights.size(), where + ".weights", mesh.weights);
+  if (mesh.weights.empty()) return {};
+  // Each draw's weights are kept three times: here, in the renderer's copy of the draw, and per node in a pose.
+  if (Status charged = ctx_.charge(3 * mesh.weights.size() * sizeof(float), where,
+                                   "the weights of " + std::to_string(mesh.weights.size()) + " morph targets");
+      !charged) {
+    return charged;
+  }
+  d.weights = fitted_weights(node.weights, mesh.weights.size(), where + ".weights", mesh.weights);
   return {};
 }
 

@@ -163,8 +163,9 @@ class Converter {
   int default_material_ = -1;
   int variant_ = -1;  // index of SceneLoadOptions::variant in Scene::variants; -1: none asked
   int fallback_index_ = -1;
-  std::vector<std::uint8_t> visited_;  // per glTF node: reached from the drawn scene
-  bool warned_pointer_ = false;        // KHR_animation_pointer, warned once
+  std::vector<std::uint8_t> visited_;        // per glTF node: reached from the drawn scene
+  std::vector<std::uint8_t> lights_warned_;  // per KHR_lights_punctual light: its parameters were checked
+  bool warned_pointer_ = false;              // KHR_animation_pointer, warned once
   bool warned_basisu_ = false;
 };
 

@@ -1,5 +1,6 @@
 #include "scene/detail/image_decoding.h"
 
+#include "scene/detail/png_inflate.h"
 #include "scene/detail/webp.h"
 
 #include <stb/stb_image.h>
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <new>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -25,6 +27,14 @@ std::string image_label(const tinygltf::Image& image, const std::string& where) 
          "'";
 }
 
+// Why a PNG must not reach stb_image: its pixel stream inflates past what its header declares (a
+// zlib bomb, which stb_image would inflate in full outside the budget); "" when it may.
+std::string inflate_refusal(const std::vector<unsigned char>& encoded) {
+  const std::optional<std::uint64_t> declared = png_declared_inflated_bytes(encoded.data(), encoded.size());
+  if (!declared || !png_inflates_beyond(encoded.data(), encoded.size(), *declared + kPngInflateSlack)) return "";
+  return "its pixel data inflates to more than the " + std::to_string(*declared) + " bytes its header declares";
+}
+
 // Decodes the queued images on up to `threads` threads (stb_image keeps no shared state we use).
 void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
   std::atomic<std::size_t> next{0};
@@ -34,6 +44,11 @@ void decode_pending(std::vector<PendingImage>& pending, unsigned threads) {
       PendingImage& p = pending[i];
       if (is_webp(p.encoded.data(), p.encoded.size())) {
         webp_decode(p.encoded.data(), p.encoded.size(), p.rgba, p.width, p.height, p.failure);
+        std::vector<unsigned char>().swap(p.encoded);
+        continue;
+      }
+      if (const std::string bomb = inflate_refusal(p.encoded); !bomb.empty()) {
+        p.failure = bomb;
         std::vector<unsigned char>().swap(p.encoded);
         continue;
       }
@@ -124,6 +139,12 @@ bool queue_image(tinygltf::Image* image, const int index, std::string* err, std:
   if (!charged) {
     if (err) *err += charged.error().what;
     if (!d.error) d.error = std::move(charged.error());
+    return false;
+  }
+  // Our copy of the encoded bytes, and stb_image's of a PNG's IDAT chunks (at most as large).
+  if (Status copy = d.ctx->charge(2 * static_cast<std::size_t>(size), where, "the encoded image"); !copy) {
+    if (err) *err += copy.error().what;
+    if (!d.error) d.error = std::move(copy.error());
     return false;
   }
   PendingImage p;

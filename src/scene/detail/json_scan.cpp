@@ -56,15 +56,9 @@ class ScanHandler : public nlohmann::json_sax<json> {
     stack_.back().key = std::move(k);
     return true;
   }
-  bool end_object() override {
-    stack_.pop_back();
-    return true;
-  }
+  bool end_object() override { return close(); }
   bool start_array(std::size_t) override { return open(true); }
-  bool end_array() override {
-    stack_.pop_back();
-    return true;
-  }
+  bool end_array() override { return close(); }
   bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& ex) override {
     error_ = ex.what();
     return false;
@@ -79,17 +73,28 @@ class ScanHandler : public nlohmann::json_sax<json> {
 
   enum class Section { None, Buffers, Views, Images };
 
-  // Bookkeeping before every value: advances the enclosing array's element index.
-  void before_value() {
+  // Bookkeeping before every value: advances the enclosing array's element index and counts it, as a
+  // free-form value too inside extras or extensions (tinygltf copies those into its own Value tree).
+  // True when this value is the extras or extensions member itself.
+  bool before_value() {
     ++out_.values;
     if (!stack_.empty() && stack_.back().is_array) ++stack_.back().index;
+    const bool entering = free_from_ < 0 && !stack_.empty() && !stack_.back().is_array &&
+                          (stack_.back().key == "extras" || stack_.back().key == "extensions");
+    if (free_from_ >= 0 || entering) ++out_.free_values;
+    return entering;
+  }
+  bool close() {
+    stack_.pop_back();
+    if (static_cast<int>(stack_.size()) == free_from_) free_from_ = -1;
+    return true;
   }
   bool scalar() {
     before_value();
     return true;
   }
   bool open(bool is_array) {
-    before_value();
+    if (before_value()) free_from_ = static_cast<int>(stack_.size());
     if (static_cast<int>(stack_.size()) >= max_depth_) {
       error_ = "JSON nesting is deeper than " + std::to_string(max_depth_) + " levels";
       return false;
@@ -159,6 +164,7 @@ class ScanHandler : public nlohmann::json_sax<json> {
   std::string error_;  // why the scan stopped: parse error (with line and column) or depth violation
   int max_depth_;
   std::vector<Frame> stack_;
+  int free_from_ = -1;  // the depth of the extras or extensions container being read; -1: none
 };
 
 }  // namespace

@@ -46,6 +46,7 @@ struct JsonScan {
   std::vector<ScannedImage> images;
   int max_depth = 0;
   std::size_t values = 0;       // JSON values of any kind (scalars and containers)
+  std::size_t free_values = 0;  // of those, the ones inside an "extras" or "extensions" member (any depth)
   bool mentions_draco = false;  // some object has a "KHR_draco_mesh_compression" key
 };
 
