@@ -278,7 +278,8 @@ std::vector<std::uint8_t> png_bomb(std::size_t inflated) {
   for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<std::uint8_t>(size >> shift));
   for (char c : std::string("IDAT")) png.push_back(static_cast<std::uint8_t>(c));
   png.insert(png.end(), z.begin(), z.begin() + static_cast<std::ptrdiff_t>(size));
-  for (std::uint8_t v : {0, 0, 0, 0, 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0, 0, 0, 0}) png.push_back(v);  // CRC unchecked
+  const std::uint8_t tail[] = {0, 0, 0, 0, 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0, 0, 0, 0};  // CRCs unchecked
+  png.insert(png.end(), std::begin(tail), std::end(tail));
   return png;
 }
 
