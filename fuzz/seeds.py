@@ -361,8 +361,8 @@ def budget_hazards():
     bomb = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"\0" * (4 << 20), 9)) +
             chunk(b"IEND", b""))
     b = Builder()
-    pos = b.accessor(QUAD, FLOAT, "VEC3", minmax=True)
-    uv0 = b.accessor(QUAD_UV, FLOAT, "VEC2")
+    pos = b.accessor(QUAD[:9], FLOAT, "VEC3", minmax=True)  # one triangle: no index buffer needed
+    uv0 = b.accessor(QUAD_UV[:6], FLOAT, "VEC2")
     img = b.add("images", {"bufferView": b.view(bomb), "mimeType": "image/png"})
     tex = b.add("textures", {"source": img})
     mat = b.add("materials", {"pbrMetallicRoughness": {"baseColorTexture": {"index": tex}}})
