@@ -22,7 +22,7 @@ void add_scene_options(CLI::App* sub, CameraArguments& a) {
       ->check(non_empty("leave --camera out to use the path"));
   sub->add_option("--fps", a.fps,
                   "Frame rate of the frame grid (default: the path's fps, else " + number_text(kDefaultFps) + ")")
-      ->check(positive_number());
+      ->check(fps_number());
   sub->add_option("--arc-length", a.arc_length, kArcLengthOptionHelp);
   sub->add_flag("--allow-outside-links", a.allow_outside_links,
                 "Follow symbolic links in the scene folder that lead out of it");

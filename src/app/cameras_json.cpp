@@ -78,10 +78,10 @@ void add_dataset_fields(Json& document, const DatasetFields& dataset) {
   for (const auto& [id, name] : dataset.object_ids) ids[std::to_string(id)] = name;
 }
 
-}  // namespace
-
-std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> selected,
-                         int count, const DatasetFields& dataset) {
+// The frames' document, for any range of frame numbers (a list, a FrameSet).
+template <class Frames>
+std::string frames_json(const CameraPath& path, double fps, int width, int height, const Frames& selected, int count,
+                        const DatasetFields& dataset) {
   const bool animated_fov = !path.spec().fov_keys.empty();
   Json document = Json::object();
   if (!animated_fov) add_intrinsics(document, path.spec().fov, width, height);
@@ -105,6 +105,18 @@ std::string cameras_json(const CameraPath& path, double fps, int width, int heig
   write(out, document, "");
   out += '\n';
   return out;
+}
+
+}  // namespace
+
+std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> frames,
+                         int count, const DatasetFields& dataset) {
+  return frames_json(path, fps, width, height, frames, count, dataset);
+}
+
+std::string cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames, int count,
+                         const DatasetFields& dataset) {
+  return frames_json(path, fps, width, height, frames, count, dataset);
 }
 
 }  // namespace flythrough

@@ -9,6 +9,7 @@
 //   std::string text = cameras_json(path, 30, 1280, 720, job_frames, grid_frames);
 #pragma once
 
+#include "app/frame_spec.h"
 #include "app/output_spec.h"
 #include "motion/camera_path.h"
 
@@ -42,6 +43,8 @@ struct DatasetFields {
 // `frames`: sorted frame numbers of the grid of `frame_count` frames (which sets the names' digits);
 // each frame's time is computed as it is written (k / fps), nothing is sized by the grid.
 std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> frames,
+                         int frame_count, const DatasetFields& dataset = {});
+std::string cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,
                          int frame_count, const DatasetFields& dataset = {});
 
 }  // namespace flythrough

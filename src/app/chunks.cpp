@@ -1,5 +1,6 @@
 #include "app/chunks.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 
@@ -70,40 +71,12 @@ std::string scheduler_variables_present(const EnvLookup& env) {
   return present;
 }
 
-std::vector<int> chunk_frames(const std::vector<int>& frames, Chunk chunk) {
-  const size_t n = frames.size(), parts = size_t(chunk.count), i = size_t(chunk.index);
-  const size_t base = n / parts, extra = n % parts;
-  const size_t begin = i * base + std::min(i, extra);
-  const size_t size = base + (i < extra ? 1 : 0);
-  return std::vector<int>(frames.begin() + long(begin), frames.begin() + long(begin + size));
+FrameSet chunk_frames(const FrameSet& frames, Chunk chunk) {
+  const long long n = frames.size(), parts = chunk.count, i = chunk.index;
+  const long long base = n / parts, extra = n % parts;
+  return frames.part(i * base + std::min(i, extra), base + (i < extra ? 1 : 0));
 }
 
-std::string frame_spec_text(const std::vector<int>& frames) {
-  std::string spec;
-  const auto add = [&spec](const std::string& item) {
-    if (!spec.empty()) spec += ',';
-    spec += item;
-  };
-  size_t i = 0;
-  while (i < frames.size()) {
-    size_t j = i + 1;  // one past the run's end
-    if (j < frames.size()) {
-      const long long step = (long long)frames[j] - frames[i];
-      while (j + 1 < frames.size() && (long long)frames[j + 1] - frames[j] == step) ++j;
-      ++j;
-      const size_t length = j - i;
-      if (length >= 3 || (length == 2 && step == 1)) {
-        std::string item = std::to_string(frames[i]) + "-" + std::to_string(frames[j - 1]);
-        if (step != 1) item.append(":").append(std::to_string(step));
-        add(item);
-        i = j;
-        continue;
-      }
-    }
-    add(std::to_string(frames[i]));
-    ++i;
-  }
-  return spec;
-}
+std::string frame_spec_text(const std::vector<int>& frames) { return frame_spec_text(FrameSet::of(frames)); }
 
 }  // namespace flythrough

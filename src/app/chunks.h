@@ -5,10 +5,11 @@
 // `flythrough frames --chunks N` prints the same parts as --frames specs.
 //
 //   auto chunk = parse_chunk("2/4");                         // {index 2, count 4}
-//   std::vector<int> mine = chunk_frames({0, 1, ..., 9}, *chunk);   // {5, 6} (sizes 3, 3, 2, 2)
-//   std::string spec = frame_spec_text({0, 2, 4, 6, 7});     // "0-4:2,6-7"
+//   FrameSet mine = chunk_frames(FrameSet::grid(10), *chunk);   // {5, 6} (sizes 3, 3, 2, 2)
+//   std::string spec = frame_spec_text(mine);                    // "5-6"
 #pragma once
 
+#include "app/frame_spec.h"
 #include "base/error.h"
 
 #include <functional>
@@ -46,12 +47,10 @@ Result<AutoChunk> chunk_from_environment(std::optional<int> chunks, const EnvLoo
 // (the chunk is used only when asked with --chunk auto); "" when none is set.
 std::string scheduler_variables_present(const EnvLookup& env = process_env);
 
-// The chunk's part of `frames` (sorted): part i holds floor(n/N) frames, plus one for i < n % N.
-std::vector<int> chunk_frames(const std::vector<int>& frames, Chunk chunk);
+// The chunk's part of `frames`: part i holds floor(n/N) frames, plus one for i < n % N. O(runs).
+FrameSet chunk_frames(const FrameSet& frames, Chunk chunk);
 
-// A compact --frames spec for sorted, unique frames: arithmetic runs of three or more become
-// "A-B" (step 1) or "A-B:STEP", pairs of consecutive frames "A-B", others single numbers; "" when
-// empty. parse_frame_spec(frame_spec_text(f), big) == f for every such list.
+// frame_spec_text (frame_spec.h) of sorted, unique frames held in a list (render's, tests').
 std::string frame_spec_text(const std::vector<int>& frames);
 
 }  // namespace flythrough

@@ -11,6 +11,7 @@
 #include <optional>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 #ifndef FLYTHROUGH_VERSION
@@ -164,6 +165,10 @@ int run_cli(int argc, char** argv, const CommandHooks& hooks) {
   }
   try {
     return command.run ? command.run() : kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // Every input-sized allocation is budgeted before it is made; one that still fails is not a crash.
+    std::cerr << "flythrough: out of memory (a limit in docs/robustness.md was not enough here)\n";
+    return kExitOutOfMemory;
   } catch (const std::exception& e) {
     std::cerr << "flythrough: internal error: " << join_lines(e.what()) << "\n";
     return kExitRuntime;

@@ -5,7 +5,7 @@
 #include "image/atomic_file.h"
 #include "image/exr_io.h"
 #include "image/jpeg_io.h"
-#include "image/png_check.h"
+#include "image/image_header.h"
 #include "image/png_io.h"
 #include "render/pass_outputs.h"
 
@@ -17,7 +17,7 @@ namespace flythrough {
 namespace fs = std::filesystem;
 
 Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent, const LoadedInputs& inputs,
-                                 std::span<const int> job) {
+                                 const FrameSet& job) {
   DatasetPlan plan;
   auto spec = parse_output_spec(options.output, transparent);
   if (!spec) return fail(spec.error());
@@ -46,9 +46,9 @@ DatasetFields dataset_fields(const DatasetPlan& plan, const Scene& scene) {
 }
 
 Status write_split_files(const std::string& out_dir, const DatasetPlan& plan, const LoadedInputs& inputs, int width,
-                         int height, std::span<const int> job) {
+                         int height, const FrameSet& job) {
   if (!plan.split) return {};
-  const std::vector<int> frames(job.begin(), job.end());
+  const std::vector<int> frames = job.to_vector();  // the split files list every frame anyway
   DatasetFields fields;
   fields.blender = true;
   for (int s = 0; s < 3; ++s) {
@@ -84,28 +84,29 @@ Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& 
 
 namespace {
 
+// The frame's header first (image_header.h: a few bytes, never a decode), so a planted file that
+// declares a huge size or is garbage is a bad frame at once; then its end marker; verify (not
+// `cheap`) then decodes a PNG or JPEG of the job's size to find damage in the middle.
 std::string color_problem(const std::string& file, const OutputSpec& spec, int width, int height, int channels,
                           bool cheap) {
-  const auto size_problem = [&](int w, int h, int c) -> std::string {
-    if (w == width && h == height && c == channels) return "";
-    return "is " + std::to_string(w) + "x" + std::to_string(h) + " with " + std::to_string(c) +
-           " channels, the job is " + std::to_string(width) + "x" + std::to_string(height) + " with " +
-           std::to_string(channels);
-  };
-  if (spec.format == ImageFormat::Exr) {
-    auto size = read_exr_size(file);
-    if (!size) return "does not decode: " + size.error().message();
-    return size_problem(size->first, size->second, channels);
-  }
-  if (spec.format == ImageFormat::Jpeg) {
-    auto image = read_jpeg(file);
-    if (!image) return "does not decode: " + image.error().message();
-    return size_problem(image->width, image->height, image->channels);
-  }
-  if (cheap) return png_file_is_complete(file, {width, height, channels}) ? "" : "is not a whole PNG of this size";
-  auto png = read_png(file);
-  if (!png) return "does not decode: " + png.error().message();
-  return size_problem(png->width, png->height, png->channels);
+  const auto header = read_image_header(file);
+  if (!header) return "does not decode: " + header.error().message();
+  const ImageKind kind = spec.format == ImageFormat::Exr    ? ImageKind::Exr
+                         : spec.format == ImageFormat::Jpeg ? ImageKind::Jpeg
+                                                            : ImageKind::Png;
+  if (header->kind != kind) return "does not decode: " + file + ": not a " + spec.format_name() + " file";
+  // An EXR's channels are the passes' layout, not the job's 3 or 4; a PNG frame is 8-bit.
+  const int found = kind == ImageKind::Exr ? channels : header->channels;
+  if (header->width != width || header->height != height || found != channels)
+    return "is " + std::to_string(header->width) + "x" + std::to_string(header->height) + " with " +
+           std::to_string(found) + " channels, the job is " + std::to_string(width) + "x" + std::to_string(height) +
+           " with " + std::to_string(channels);
+  if (kind == ImageKind::Png && header->bit_depth != 8) return "does not decode: " + file + ": not an 8-bit PNG";
+  if (!image_file_is_complete(file, kind)) return "does not decode: " + file + ": cut short (no end marker)";
+  if (cheap || kind == ImageKind::Exr) return "";
+  auto image = kind == ImageKind::Jpeg ? read_jpeg(file) : read_png(file);
+  if (!image) return "does not decode: " + image.error().message();
+  return "";
 }
 
 }  // namespace

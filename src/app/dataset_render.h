@@ -45,14 +45,14 @@ struct DatasetPlan {
 // Checks the options against the inputs (exit 2 material: option errors name the option; --split
 // with a non-PNG color or an animated fov, which the NeRF-synthetic layout cannot say).
 Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent, const LoadedInputs& inputs,
-                                 std::span<const int> job);
+                                 const FrameSet& job);
 
 // The cameras.json fields of the plan: file keys and suffixes, depth scale, object id table.
 DatasetFields dataset_fields(const DatasetPlan& plan, const Scene& scene);
 
 // transforms_train.json / _val / _test of the job's frames (dataset_split.h), atomically.
 Status write_split_files(const std::string& out_dir, const DatasetPlan& plan, const LoadedInputs& inputs, int width,
-                         int height, std::span<const int> job);
+                         int height, const FrameSet& job);
 
 struct PassStepSetup {
   std::string out_dir;

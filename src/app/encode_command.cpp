@@ -38,10 +38,11 @@ struct EncodeOptions {
 // The frames to encode, the grid that names their files, and the fps: from sequence.json, else
 // from the folder (30 fps unless --fps).
 struct EncodeJob {
-  std::vector<int> frames;
+  FrameSet frames;
   int grid_frames = 1;
   double fps = kDefaultFps;
   std::optional<ImageSize> size;  // sequence.json's, which every frame must have
+  std::string record_file;        // sequence.json when it gave the job, else ""
 };
 
 Result<EncodeJob> find_job(const EncodeOptions& o) {
@@ -57,11 +58,15 @@ Result<EncodeJob> find_job(const EncodeOptions& o) {
     job.grid_frames = record->grid_frames;
     job.fps = record->fps;
     job.size = ImageSize{record->width, record->height};
+    job.record_file = record_file;
   } else {
     auto found = frames_in_folder(o.dir);
     if (!found) return fail(found.error());
-    if (!found->frames.empty())
-      for (int k = found->frames.front(); k <= found->frames.back(); ++k) job.frames.push_back(k);
+    if (!found->frames.empty()) {
+      FrameSetBuilder all;
+      all.add_run({found->frames.front(), found->frames.back(), 1});
+      job.frames = all.take();
+    }
     job.grid_frames = found->grid_frames;
   }
   if (job.frames.empty()) return fail(o.dir, "frames", "no frame_NNNNN.png to encode");
@@ -80,14 +85,14 @@ std::string frame_path(const EncodeOptions& o, const EncodeJob& job, int k) {
 
 // Exit 2 before encoding when a frame file is missing: the first gap, and all of them as ranges.
 Status check_no_gap(const EncodeOptions& o, const EncodeJob& job) {
-  std::vector<long long> missing;
+  FrameSetBuilder missing;  // as runs: a folder missing every other frame is one run
   for (int k : job.frames)
-    if (!fs::is_regular_file(frame_path(o, job, k))) missing.push_back(k);
-  if (missing.empty()) return {};
+    if (!fs::is_regular_file(frame_path(o, job, k))) missing.add(k);
+  if (missing.set().empty()) return {};
   return fail(o.dir, "frames",
-              frame_file_name(int(missing.front()), job.grid_frames) + " is missing, the first gap (" +
-                  std::to_string(missing.size()) + " of " + std::to_string(job.frames.size()) +
-                  " frames missing: " + frame_ranges(missing) + "); render them into " + one_line(o.dir) +
+              frame_file_name(missing.set().front(), job.grid_frames) + " is missing, the first gap (" +
+                  std::to_string(missing.set().size()) + " of " + std::to_string(job.frames.size()) +
+                  " frames missing: " + frame_ranges(missing.set()) + "); render them into " + one_line(o.dir) +
                   " with --frames and --skip-existing");
 }
 
@@ -131,6 +136,10 @@ int run_encode(const EncodeOptions& o) {
   const ImageSize size = first ? ImageSize{first->width, first->height} : ImageSize{};
   auto settings =
       first ? video_settings_for(o.out, o.video, size, job->fps) : Result<VideoSettings>(fail(first.error()));
+  // The size is the frames' (sequence.json's w and h, or the first frame's): encode has no --size.
+  if (!settings && settings.error().where == "--size")
+    settings = job->record_file.empty() ? fail(frame_path(o, *job, job->frames.front()), "size", settings.error().what)
+                                        : fail(job->record_file, "/w", settings.error().what);
   if (settings)
     if (Status output = prepare_video_output(o.out); !output) settings = fail(output.error());
   if (!settings) {
@@ -174,7 +183,7 @@ void add_encode_command(CLI::App& app, Command& command) {
   sub->add_option("-o,--output", o->out, "Video file: .mp4, .mkv, .mov or .webm (the extension picks the container)")
       ->required();
   sub->add_option("--fps", o->fps, "Frame rate (default: sequence.json's, else " + number_text(kDefaultFps) + ")")
-      ->check(positive_number());
+      ->check(fps_number());
   add_video_options(sub, o->video);
   sub->add_flag("--quiet", o->quiet, "No progress or summary");
   sub->callback([&command, o] { command.run = [o] { return run_encode(*o); }; });

@@ -34,6 +34,11 @@ struct ExportOptions {
   bool quiet = false;
 };
 
+// Poses per export: the baked track and the file's JSON document are held whole while it is built
+// (about 2 KB a pose for transforms.json, measured: docs/robustness.md), so 10^6 poses (9 hours at 30 fps)
+// stay near 2 GB; past that the command refuses before baking anything.
+constexpr int kMaxExportPoses = 1'000'000;
+
 bool ends_with(const std::string& text, std::string_view suffix) {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -117,8 +122,7 @@ Status export_to(const ExportOptions& o, const CameraPath& path, double fps, Ima
   if (o.to == "nerfstudio")
     return write_file_atomically(o.output, nerfstudio_camera_path(path, track, size.width, size.height));
   if (o.to == "colmap") return write_colmap(o.output, track, size);
-  std::vector<int> frames(track.keys.size());
-  std::iota(frames.begin(), frames.end(), 0);
+  const FrameSet frames = FrameSet::grid(static_cast<long long>(track.keys.size()));
   return write_file_atomically(o.output, cameras_json(path, fps, size.width, size.height, frames, int(frames.size())));
 }
 
@@ -136,7 +140,12 @@ int run_export(const ExportOptions& o) {
   auto path = load_camera_path(o.path_file);
   if (!path) return bad(path.error());
   const double fps = o.fps.value_or(path->fps());
-  if (const Result<int> count = checked_frame_count(*path, fps, o.path_file); !count) return bad(count.error());
+  const Result<int> count = checked_frame_count(*path, fps, o.path_file);
+  if (!count) return bad(count.error());
+  if (*count > kMaxExportPoses)
+    return bad({o.path_file, "frames",
+                std::to_string(*count) + " poses at " + number_text(fps) + " fps; export holds every pose while it " +
+                    "builds the file, at most " + std::to_string(kMaxExportPoses) + " (lower --fps)"});
   const CameraTrack track = bake_track(*path, fps);
   if (Status written = export_to(o, *path, fps, *size, track); !written) {
     std::cerr << "flythrough: " << written.error().message() << "\n";
@@ -171,7 +180,7 @@ void add_export_command(CLI::App& app, Command& command) {
       ->required()
       ->check(non_empty("-o names the output"));
   sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT (aspect and intrinsics)")->capture_default_str();
-  sub->add_option("--fps", o->fps, "Frame rate of the pose grid (default: the path's fps)")->check(positive_number());
+  sub->add_option("--fps", o->fps, "Frame rate of the pose grid (default: the path's fps)")->check(fps_number());
   sub->add_option("--with-scene", o->with_scene, "gltf: write this scene (.gltf or .glb) with the camera added");
   sub->add_flag("--quiet", o->quiet, "No line saying what was written");
   sub->callback([&command, o] { command.run = [o] { return run_export(*o); }; });

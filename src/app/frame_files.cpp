@@ -51,6 +51,29 @@ std::string frame_ranges(const std::vector<long long>& frames) {
   return text;
 }
 
+std::string frame_ranges(const FrameSet& frames) {
+  std::string text;
+  int listed = 0;
+  const auto add = [&](long long first, long long last) {
+    if (!text.empty()) text += ", ";
+    text += std::to_string(first);
+    if (last > first) text.append("-").append(std::to_string(last));
+    ++listed;
+  };
+  long long first = -1, last = -1;
+  for (const int k : frames) {
+    if (k == last + 1 && first >= 0) {
+      last = k;
+      continue;
+    }
+    if (first >= 0) add(first, last);
+    if (listed == kMaxRangesListed) return text + ", ...";
+    first = last = k;
+  }
+  if (first >= 0) add(first, last);
+  return text;
+}
+
 namespace {
 
 // The digit count of a frame_<digits>.png name (0 when it is not one), at least five as written.

@@ -8,6 +8,7 @@
 //   if (!stale.empty()) warn(out_dir + ": frames " + frame_ranges(stale) + " are left from an earlier render");
 #pragma once
 
+#include "app/frame_spec.h"
 #include "base/error.h"
 
 #include <optional>
@@ -27,6 +28,9 @@ std::vector<long long> frames_past_the_grid(const std::string& dir, int frame_co
 
 // "30-59", "3, 7-9": sorted indices as ranges, for messages.
 std::string frame_ranges(const std::vector<long long>& frames);
+// The same of a FrameSet, the first kMaxRangesListed ranges and then ", ..." (a message stays short).
+inline constexpr int kMaxRangesListed = 20;
+std::string frame_ranges(const FrameSet& frames);
 
 // The frame files in `dir` when no sequence.json says which there should be (`encode`): every
 // frame_NNNNN.png of one digit count (five or more), as indices, sorted, with a grid size whose

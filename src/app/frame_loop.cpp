@@ -11,18 +11,14 @@
 
 namespace flythrough {
 
-Result<std::vector<int>> select_frames(const std::string& spec, int frame_count) {
-  if (spec.empty()) {
-    std::vector<int> all;
-    for (int k = 0; k < frame_count; ++k) all.push_back(k);
-    return all;
-  }
+Result<FrameSet> select_frames(const std::string& spec, int frame_count) {
+  if (spec.empty()) return FrameSet::grid(frame_count);
   auto parsed = parse_frame_spec(spec, frame_count);
   if (!parsed) return fail("", "--frames", parsed.error().what);
   return parsed;
 }
 
-std::vector<int> drop_frames(const std::vector<int>& frames, const std::function<bool(int)>& skip) {
+std::vector<int> drop_frames(const FrameSet& frames, const std::function<bool(int)>& skip) {
   std::vector<int> kept;
   for (int k : frames)
     if (!skip(k)) kept.push_back(k);

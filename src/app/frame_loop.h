@@ -4,7 +4,7 @@
 // calls it with a PNG sink (png_frame_sink.h); a render-farm chunk calls it with its own frame list
 // and a video encoder with its own sink. Which frames to draw is chosen before, GL-free:
 //
-//   auto frames = select_frames(options.frames, inputs.frame_count);          // --frames, or all
+//   auto frames = select_frames(options.frames, inputs.frame_count);          // --frames, or all (lazy)
 //   std::vector<int> to_render = drop_frames(*frames, [&](int k) { return done(k); });
 //   PngFrameSink sink(out_dir, inputs.frame_count, transparent, writer, progress);
 //   auto times = run_frame_loop(renderer, target, {inputs.path, inputs.fps, to_render, &received_signal(),
@@ -12,6 +12,7 @@
 //   if (!times) std::cerr << "flythrough: " << times.error().message() << "\n";
 #pragma once
 
+#include "app/frame_spec.h"
 #include "base/error.h"
 #include "motion/camera_path.h"
 #include "render/camera_view.h"
@@ -31,11 +32,12 @@ class RenderTarget;
 class SceneRenderer;
 
 // The frames of the grid that `spec` (--frames: N, A-B, A-B:STEP, comma lists) names; every frame
-// when it is empty. The error's `where` is "--frames".
-Result<std::vector<int>> select_frames(const std::string& spec, int frame_count);
+// when it is empty. The error's `where` is "--frames". Every command selects its frames here.
+Result<FrameSet> select_frames(const std::string& spec, int frame_count);
 
-// `frames` without those `skip` says are done already (--skip-existing), order kept.
-std::vector<int> drop_frames(const std::vector<int>& frames, const std::function<bool(int)>& skip);
+// `frames` without those `skip` says are done already (--skip-existing), in order: the list the
+// loop draws (4 bytes a frame, beside the frame's files).
+std::vector<int> drop_frames(const FrameSet& frames, const std::function<bool(int)>& skip);
 
 // One finished frame as the target read it back: RGBA8, premultiplied or not as the renderer wrote
 // it, top row first, width * height * 4 bytes, valid only during FrameSink::take.

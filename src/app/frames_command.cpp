@@ -28,7 +28,7 @@ int run_frames(const FramesOptions& o) {
                                   : load_camera_path(o.path_file);
   const std::string name = o.path_file.empty() ? kDefaultPathName : o.path_file;
   auto count = path ? checked_frame_count(*path, o.fps.value_or(path->fps()), name) : Result<int>(fail(path.error()));
-  auto job = count ? select_frames(o.frames, *count) : Result<std::vector<int>>(fail(count.error()));
+  auto job = count ? select_frames(o.frames, *count) : Result<FrameSet>(fail(count.error()));
   if (!job) {
     std::cerr << "flythrough: " << job.error().message() << "\n";
     return kExitBadInput;
@@ -44,7 +44,7 @@ void add_frames_command(CLI::App& app, Command& command) {
   CLI::App* sub =
       app.add_subcommand("frames", "Print the --frames spec of each of N chunks of a render job, one per line");
   sub->add_option("path", o->path_file, "Path file (.json); default: the embedded default path");
-  sub->add_option("--fps", o->fps, "Frame rate (default: the path's)")->check(positive_number());
+  sub->add_option("--fps", o->fps, "Frame rate (default: the path's)")->check(fps_number());
   sub->add_option("--frames", o->frames, "The job's frame set, as render's --frames (default: all)")
       ->check(non_empty("leave --frames out for every frame"));
   sub->add_option("--chunks", o->chunks, "Number of chunks")->required()->check(integer_in(1, 1000000));

@@ -1,6 +1,7 @@
 #include "app/option_checks.h"
 
 #include "base/error.h"
+#include "motion/path_spec.h"
 
 #include <charconv>
 #include <cmath>
@@ -39,6 +40,17 @@ std::string number_text(double x) {
 
 CLI::Validator positive_number() {
   return number_check("NUMBER > 0", "must be a finite number > 0", 0, HUGE_VAL, true);
+}
+
+CLI::Validator fps_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto value = parse_finite(text);
+        if (!value || *value <= 0) return "must be a finite number > 0, got " + quoted(text);
+        if (!fps_in_range(*value)) return std::string(kFpsRangeRule) + ", got " + quoted(text);
+        return "";
+      },
+      "NUMBER > 0");
 }
 
 CLI::Validator non_negative_number() {

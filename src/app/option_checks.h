@@ -3,7 +3,7 @@
 // trailing garbage and empty values are refused by all of them (CLI11's own range checks print the
 // full 309-digit double limit and let NaN through).
 //
-//   sub->add_option("--fps", fps, "Frame rate")->check(positive_number());
+//   sub->add_option("--fps", fps, "Frame rate")->check(fps_number());
 //   sub->add_option("--threads", threads, "Encoder threads")->check(integer_in(0, 256));
 #pragma once
 
@@ -13,8 +13,9 @@
 
 namespace flythrough {
 
-CLI::Validator positive_number();                         // finite, > 0
-CLI::Validator non_negative_number();                     // finite, >= 0
+CLI::Validator positive_number();      // finite, > 0
+CLI::Validator fps_number();           // finite, > 0, and in kMinFps..kMaxFps (motion/path_spec.h): every --fps
+CLI::Validator non_negative_number();  // finite, >= 0
 CLI::Validator number_in(double min, double max);         // finite, min <= x <= max
 CLI::Validator integer_in(long long min, long long max);  // a whole decimal number in min..max
 // Any text but "": an empty value would otherwise read as the option left out.

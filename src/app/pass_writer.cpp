@@ -16,7 +16,7 @@
 
 namespace flythrough {
 
-double depth_png_scale(const CameraPath& path, double fps, std::span<const int> frames, const Scene& scene) {
+double depth_png_scale(const CameraPath& path, double fps, const FrameSet& frames, const Scene& scene) {
   if (scene.bounds.empty()) return 1e-3;
   double farthest = 0;
   for (const int k : frames) {

@@ -15,6 +15,7 @@
 //   if (Status s = passes.take(k, std::move(frame)); !s) return s;
 #pragma once
 
+#include "app/frame_spec.h"
 #include "app/output_spec.h"
 
 #include "base/error.h"
@@ -32,7 +33,7 @@ namespace flythrough {
 
 // Scene units per step of a depth PNG for the job: the farthest any job frame's camera is from a
 // corner of the scene's bounds, over 65535, so no depth of the job overflows 16 bits.
-double depth_png_scale(const CameraPath& path, double fps, std::span<const int> frames, const Scene& scene);
+double depth_png_scale(const CameraPath& path, double fps, const FrameSet& frames, const Scene& scene);
 
 // The id pass's table: (node index + 1, node name or "nodes[i]") of every node that places a mesh,
 // ascending; nodes past index 65534 are left out (16-bit ids; their pixels read 65535).

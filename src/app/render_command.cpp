@@ -180,7 +180,7 @@ int render_video_plan(const RenderOptions& options, const RenderPlan& plan) {
                 << plan.inputs.frame_count << " in this path; no video written\n";
     return kExitOk;
   }
-  return render_offscreen(options, plan, plan.frames);
+  return render_offscreen(options, plan, plan.frames.to_vector());
 }
 
 int run_render(const RenderOptions& options, const CommandHooks& hooks) {

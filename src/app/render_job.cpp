@@ -10,8 +10,7 @@
 
 namespace flythrough {
 
-Result<std::vector<int>> frames_of_chunk(const std::vector<int>& job, const ChunkArguments& arguments,
-                                         const EnvLookup& env) {
+Result<FrameSet> frames_of_chunk(const FrameSet& job, const ChunkArguments& arguments, const EnvLookup& env) {
   // --chunks counts the chunks only where the scheduler gives just an index; elsewhere it would be
   // silently ignored, and a job meant to be split would render whole in every task.
   if (arguments.chunks && arguments.chunk != "auto")
@@ -37,10 +36,10 @@ Result<std::vector<int>> frames_of_chunk(const std::vector<int>& job, const Chun
   return chunk_frames(job, *chunk);
 }
 
-SequenceRecord job_record(const LoadedInputs& inputs, const std::vector<int>& job, const CheckedArguments& arguments) {
+SequenceRecord job_record(const LoadedInputs& inputs, const FrameSet& job, const CheckedArguments& arguments) {
   SequenceRecord record;
   record.frames = frame_spec_text(job);
-  record.frame_count = static_cast<long long>(job.size());
+  record.frame_count = job.size();
   record.grid_frames = inputs.frame_count;
   record.fps = inputs.fps;
   record.width = arguments.size.width;
@@ -52,8 +51,8 @@ SequenceRecord job_record(const LoadedInputs& inputs, const std::vector<int>& jo
   return record;
 }
 
-Result<std::vector<int>> record_frames(const SequenceRecord& record) {
-  if (record.frames.empty()) return std::vector<int>{};
+Result<FrameSet> record_frames(const SequenceRecord& record) {
+  if (record.frames.empty()) return FrameSet{};
   return parse_frame_spec(record.frames, record.grid_frames);
 }
 
@@ -70,7 +69,7 @@ SequenceRecord recorded_job(const std::string& out_dir, const SequenceRecord& re
   if (!same_job(*existing)) return record;
   auto theirs = record_frames(*existing);
   auto mine = record_frames(record);
-  if (!theirs || !mine || !std::includes(theirs->begin(), theirs->end(), mine->begin(), mine->end())) return record;
+  if (!theirs || !mine || !theirs->includes(*mine)) return record;
   return *existing;
 }
 

@@ -26,14 +26,14 @@ struct ChunkArguments {
 
 // This run's part of the job's frames. Without --chunk, scheduler variables that are set get a
 // one-line note that they are ignored. Errors (bad I/N, auto without variables) name --chunk.
-Result<std::vector<int>> frames_of_chunk(const std::vector<int>& job, const ChunkArguments& arguments,
-                                         const EnvLookup& env = process_env);
+Result<FrameSet> frames_of_chunk(const FrameSet& job, const ChunkArguments& arguments,
+                                 const EnvLookup& env = process_env);
 
 // What sequence.json records of a job: frames, grid, size, channels, format, passes, input hashes.
-SequenceRecord job_record(const LoadedInputs& inputs, const std::vector<int>& job, const CheckedArguments& arguments);
+SequenceRecord job_record(const LoadedInputs& inputs, const FrameSet& job, const CheckedArguments& arguments);
 
 // The frames a record's job holds (its --frames spec over its grid; "" is an empty job).
-Result<std::vector<int>> record_frames(const SequenceRecord& record);
+Result<FrameSet> record_frames(const SequenceRecord& record);
 
 // The job OUTDIR records when this run only re-renders part of it: when OUTDIR/sequence.json holds a
 // job of the same inputs, grid and size whose frames include all of `record`'s, that job (so

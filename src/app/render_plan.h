@@ -39,8 +39,8 @@ struct RenderOptions {
 struct RenderPlan {
   CheckedArguments arguments;
   LoadedInputs inputs;
-  std::vector<int> job;     // the job's frame set: --frames, or every frame
-  std::vector<int> frames;  // this run's part of it (--chunk), before --skip-existing
+  FrameSet job;     // the job's frame set: --frames, or every frame
+  FrameSet frames;  // this run's part of it (--chunk), before --skip-existing
   DatasetPlan dataset;
   std::optional<VideoSettings> video;  // -o OUT.mp4: the video's settings
   ResolvedLighting lighting;

@@ -69,9 +69,9 @@ int run_sample(const SampleOptions& options) {
     return kExitBadInput;
   }
   if (options.compare_methods) return run_comparison(path->spec(), options.format == "json");
-  std::vector<double> times;
+  SampleTimes times;
   if (options.steps) {
-    times = step_times(path->duration(), *options.steps);
+    times = step_sample_times(path->duration(), *options.steps);
   } else {
     const double fps = options.fps.value_or(path->fps());
     // The render grid's limit (kMaxFrames) holds here too: a clear exit 2, not an allocation failure.
@@ -79,7 +79,7 @@ int run_sample(const SampleOptions& options) {
       std::cerr << "flythrough: " << count.error().message() << "\n";
       return kExitBadInput;
     }
-    times = frame_times(path->duration(), fps, path->closed());
+    times = grid_sample_times(path->duration(), fps, path->closed());
   }
   const SampleFormat format = options.format == "json" ? SampleFormat::Json : SampleFormat::Csv;
   if (Status written = write_samples(*path, times, format, stdout); !written) {
@@ -100,7 +100,7 @@ void add_sample_command(CLI::App& app, Command& command) {
   auto* steps =
       sub->add_option("--steps", options->steps, "N + 1 rows at t = duration * k / N")->check(integer_in(1, 1 << 30));
   auto* fps = sub->add_option("--fps", options->fps, "Frame rate of the render frame grid (default: the path's fps)")
-                  ->check(positive_number());
+                  ->check(fps_number());
   steps->excludes(fps);
   sub->add_option("--format", options->format, "Output format")->check(CLI::IsMember({"csv", "json"}));
   sub->add_option("--arc-length", options->arc_length, kArcLengthOptionHelp);

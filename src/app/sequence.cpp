@@ -1,9 +1,13 @@
 #include "app/sequence.h"
 
+#include "app/frame_spec.h"
+
 #include <nlohmann/json.hpp>
 #include <xxhash.h>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -18,28 +22,85 @@ constexpr std::streamsize kMaxSequenceBytes = 1 << 20;
 
 Json identity_json(const InputIdentity& input) { return Json{{"name", input.name}, {"hash", input.hash}}; }
 
-// Typed access with the pointer of the first missing or mistyped key.
+// The record's limits, the same as what render writes: the grid of render_inputs.h's kMaxFrames,
+// --size's 1..16384 (render_inputs' parse_size), --fps's kMinFps..kMaxFps (motion/path_spec.h).
+constexpr long long kMaxGridFrames = 1'000'000'000;
+constexpr long long kMaxSide = 16384;
+
+// Typed, range-checked access with the pointer of the first missing, mistyped or out-of-range key.
 struct Reader {
   const Json& root;
   const std::string& file;
   std::optional<Error> error;
 
-  template <class T>
-  T get(const std::string& pointer) {
-    if (error) return T{};
+  const Json* find(const std::string& pointer) {
+    if (error) return nullptr;
     const Json::json_pointer at(pointer);
-    try {
-      if (!root.contains(at)) {
-        error = Error{file, pointer, "missing"};
-        return T{};
-      }
-      return root.at(at).get<T>();
-    } catch (const Json::exception&) {
-      error = Error{file, pointer, "has the wrong type"};
-      return T{};
+    if (root.contains(at)) return &root.at(at);
+    error = Error{file, pointer, "missing"};
+    return nullptr;
+  }
+  void refuse(const std::string& pointer, const std::string& what) {
+    if (!error) error = Error{file, pointer, what};
+  }
+  // A whole number in min..max (a JSON 3.0 or 1e300 is not one: nlohmann would cast it).
+  long long integer(const std::string& pointer, long long min, long long max) {
+    const Json* value = find(pointer);
+    if (value == nullptr) return min;
+    if (!value->is_number_integer()) {
+      refuse(pointer, "has the wrong type");
+      return min;
     }
+    const bool in_range = value->is_number_unsigned()
+                              ? value->get<unsigned long long>() <= (unsigned long long)max
+                              : value->get<long long>() >= min && value->get<long long>() <= max;
+    if (!in_range) {
+      refuse(pointer,
+             "must be an integer in " + std::to_string(min) + ".." + std::to_string(max) + ", got " + value->dump());
+      return min;
+    }
+    return value->get<long long>();
+  }
+  double number(const std::string& pointer) {
+    const Json* value = find(pointer);
+    if (value == nullptr) return 0;
+    if (!value->is_number()) refuse(pointer, "has the wrong type");
+    return value->is_number() ? value->get<double>() : 0;
+  }
+  std::string text(const std::string& pointer) {
+    const Json* value = find(pointer);
+    if (value == nullptr) return {};
+    if (!value->is_string()) refuse(pointer, "has the wrong type");
+    return value->is_string() ? value->get<std::string>() : std::string();
+  }
+  std::vector<std::string> texts(const std::string& pointer) {
+    const Json* value = find(pointer);
+    std::vector<std::string> out;
+    if (value == nullptr) return out;
+    if (!value->is_array()) refuse(pointer, "has the wrong type");
+    for (size_t i = 0; value->is_array() && i < value->size(); ++i)
+      out.push_back(text(pointer + "/" + std::to_string(i)));
+    return out;
+  }
+  InputIdentity identity(const std::string& pointer) {
+    InputIdentity input{text(pointer + "/name"), text(pointer + "/hash")};
+    const bool hex = input.hash.size() == 41 && input.hash.rfind("xxh3-128:", 0) == 0 &&
+                     input.hash.find_first_not_of("0123456789abcdef", 9) == std::string::npos;
+    if (!error && !hex) refuse(pointer + "/hash", "expected xxh3-128: and 32 hex digits, got " + quoted(input.hash));
+    return input;
   }
 };
+
+// The record's frames must be a --frames spec of its grid holding frame_count frames.
+void check_frames(Reader& read, const SequenceRecord& r) {
+  if (read.error || r.frames.empty()) {
+    if (!read.error && r.frame_count != 0) read.refuse("/frames", "does not hold frame_count frames");
+    return;
+  }
+  const Result<FrameSet> frames = parse_frame_spec(r.frames, r.grid_frames);
+  if (!frames) return read.refuse("/frames", frames.error().what);
+  if (frames->size() != r.frame_count) read.refuse("/frames", "does not hold frame_count frames");
+}
 
 }  // namespace
 
@@ -72,6 +133,10 @@ std::string sequence_json(const SequenceRecord& r) {
 }
 
 Result<SequenceRecord> read_sequence_json(const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    return fail(file, "file", "not a regular file");  // a FIFO there would block the read
   std::ifstream in(file, std::ios::binary);
   if (!in) return fail(file, "", "cannot open (not a flythrough output folder, or not rendered yet)");
   std::string text(static_cast<size_t>(kMaxSequenceBytes) + 1, '\0');
@@ -79,29 +144,37 @@ Result<SequenceRecord> read_sequence_json(const std::string& file) {
   text.resize(static_cast<size_t>(in.gcount()));
   if (static_cast<std::streamsize>(text.size()) > kMaxSequenceBytes)
     return fail(file, "", "larger than 1 MiB: not a sequence.json");
+  return parse_sequence_json(text, file);
+}
+
+Result<SequenceRecord> parse_sequence_json(std::string_view text, const std::string& file) {
+  if (text.size() > size_t(kMaxSequenceBytes)) return fail(file, "", "larger than 1 MiB: not a sequence.json");
   const Json root = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (root.is_discarded() || !root.is_object()) return fail(file, "(root)", "not a JSON object");
   Reader read{root, file, std::nullopt};
   SequenceRecord r;
-  const int version = read.get<int>("/flythrough_sequence");
+  const long long version = read.integer("/flythrough_sequence", 0, 1LL << 40);
   if (!read.error && version != kSequenceFormatVersion)
     return fail(file, "/flythrough_sequence",
                 "version " + std::to_string(version) + " is not supported (this flythrough writes 1)");
-  r.frames = read.get<std::string>("/frames");
-  r.frame_count = read.get<long long>("/frame_count");
-  r.grid_frames = read.get<int>("/grid_frames");
-  r.fps = read.get<double>("/fps");
-  r.width = read.get<int>("/w");
-  r.height = read.get<int>("/h");
-  r.channels = read.get<int>("/channels");
-  r.format = read.get<std::string>("/format");
-  r.passes = read.get<std::vector<std::string>>("/passes");
-  r.scene = {read.get<std::string>("/scene/name"), read.get<std::string>("/scene/hash")};
-  r.path = {read.get<std::string>("/path/name"), read.get<std::string>("/path/hash")};
-  if (root.contains("arc_length")) r.arc_length = read.get<std::string>("/arc_length");
+  r.frames = read.text("/frames");
+  r.frame_count = read.integer("/frame_count", 0, kMaxGridFrames);
+  r.grid_frames = int(read.integer("/grid_frames", 1, kMaxGridFrames));
+  r.fps = read.number("/fps");
+  if (!read.error && !(std::isfinite(r.fps) && r.fps > 0))
+    read.refuse("/fps", "must be a finite number > 0, got " + root["fps"].dump());
+  if (!read.error && !fps_in_range(r.fps))
+    read.refuse("/fps", std::string(kFpsRangeRule) + ", got " + root["fps"].dump());
+  r.width = int(read.integer("/w", 1, kMaxSide));
+  r.height = int(read.integer("/h", 1, kMaxSide));
+  r.channels = int(read.integer("/channels", 3, 4));
+  r.format = read.text("/format");
+  r.passes = read.texts("/passes");
+  r.scene = read.identity("/scene");
+  r.path = read.identity("/path");
+  if (root.contains("arc_length")) r.arc_length = read.text("/arc_length");
+  check_frames(read, r);
   if (read.error) return fail(*read.error);
-  if (r.width < 1 || r.height < 1 || (r.channels != 3 && r.channels != 4) || r.grid_frames < 0)
-    return fail(file, "(root)", "w, h, channels or grid_frames out of range");
   return r;
 }
 

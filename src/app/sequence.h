@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace flythrough {
@@ -50,7 +51,11 @@ std::string content_hash(std::span<const std::uint8_t> bytes);
 // Deterministic JSON text (sorted keys, shortest round-trip numbers, trailing newline).
 std::string sequence_json(const SequenceRecord& record);
 
-// Reads a record; errors name the file and the JSON pointer of what is wrong.
+// Reads a record; errors name the file and the JSON pointer of what is wrong. Every key is checked
+// (type and range: sizes 1..16384, fps finite > 0 as --fps, frames a spec of grid_frames holding
+// frame_count frames, hashes of xxh3-128 form), so encode and verify can trust what they get.
 Result<SequenceRecord> read_sequence_json(const std::string& file);
+// The same of the file's text (at most 1 MiB): what the fuzzer and read_sequence_json call.
+Result<SequenceRecord> parse_sequence_json(std::string_view text, const std::string& file);
 
 }  // namespace flythrough

@@ -45,20 +45,27 @@ Result<OutputSpec> record_spec(const SequenceRecord& record) {
 }
 
 // The frames of the job that are not finished (every file of the frame: dataset_render.h), each
-// reported on stderr (up to kMaxListed).
-std::vector<int> unfinished_frames(const std::string& out_dir, const SequenceRecord& record, const OutputSpec& spec,
-                                   const std::vector<int>& job) {
-  std::vector<int> bad;
+// reported on stderr (up to kMaxListed), as runs. Past kMaxFrameRuns runs (a folder of scattered
+// frames) the whole job is the answer: its --frames with --skip-existing re-renders only what is missing.
+struct Unfinished {
+  FrameSet frames;
+  long long count = 0;
+};
+Unfinished unfinished_frames(const std::string& out_dir, const SequenceRecord& record, const OutputSpec& spec,
+                             const FrameSet& job) {
+  FrameSetBuilder bad;
+  long long count = 0;
   for (const int k : job) {
     const std::string problem = frame_files_problem(out_dir, k, record.grid_frames, spec, record.width, record.height,
                                                     record.channels, /*cheap=*/false);
     if (problem.empty()) continue;
-    if (static_cast<int>(bad.size()) < kMaxListed) std::cerr << "flythrough: " << problem << "\n";
-    bad.push_back(k);
+    if (count < kMaxListed) std::cerr << "flythrough: " << problem << "\n";
+    if (bad.runs() <= kMaxFrameRuns) bad.add(k);
+    ++count;
   }
-  if (static_cast<int>(bad.size()) > kMaxListed)
-    std::cerr << "flythrough: ... and " << bad.size() - kMaxListed << " more frames missing or broken\n";
-  return bad;
+  if (count > kMaxListed)
+    std::cerr << "flythrough: ... and " << count - kMaxListed << " more frames missing or broken\n";
+  return {bad.runs() > kMaxFrameRuns ? job : bad.take(), count};
 }
 
 std::string slurp(const fs::path& file) {
@@ -69,7 +76,7 @@ std::string slurp(const fs::path& file) {
 }
 
 // Given inputs: do their hashes and the cameras.json they give match the folder? Exit code.
-int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const std::vector<int>& job) {
+int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const FrameSet& job) {
   const std::string size = std::to_string(record.width) + "x" + std::to_string(record.height);
   // The job's --arc-length, if it had one: the cameras depend on it.
   auto arguments = check_arguments({o.inputs, size, "grey", false, record.arc_length});
@@ -116,7 +123,7 @@ int run_verify(const VerifyOptions& o) {
     return kExitBadInput;
   }
   auto job = record_frames(*record);
-  if (!job || static_cast<long long>(job->size()) != record->frame_count) {
+  if (!job || job->size() != record->frame_count) {
     std::cerr << "flythrough: " << record_file
               << ": /frames: " << (job ? "does not hold frame_count frames" : job.error().what) << "\n";
     return kExitBadInput;
@@ -127,11 +134,11 @@ int run_verify(const VerifyOptions& o) {
               << ": " << spec.error().what << "\n";
     return kExitBadInput;
   }
-  const std::vector<int> bad = unfinished_frames(o.out_dir, *record, *spec, *job);
-  if (!bad.empty()) {
-    std::cerr << "flythrough: " << o.out_dir << ": " << bad.size() << " of " << job->size()
+  const Unfinished bad = unfinished_frames(o.out_dir, *record, *spec, *job);
+  if (bad.count > 0) {
+    std::cerr << "flythrough: " << o.out_dir << ": " << bad.count << " of " << job->size()
               << " frames missing or broken; re-render them with:\n";
-    std::cout << "--frames " << frame_spec_text(bad) << "\n";
+    std::cout << "--frames " << frame_spec_text(bad.frames) << "\n";
     return kExitRuntime;
   }
   if (!o.inputs.empty()) {

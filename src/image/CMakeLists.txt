@@ -10,4 +10,4 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 file(GLOB image_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flythrough_image STATIC ${image_sources})
 target_link_libraries(flythrough_image PUBLIC flythrough_base Threads::Threads
-                      PRIVATE PNG::PNG JPEG::JPEG OpenEXR::OpenEXR PkgConfig::STB)
+                      PRIVATE PNG::PNG JPEG::JPEG OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::STB)

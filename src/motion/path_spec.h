@@ -89,6 +89,17 @@ struct AnimationSpec {
 // The frame rate of a path that names none, of the orbit, of imports without timing: said once.
 inline constexpr double kDefaultFps = 30;
 
+// The frame rates every command and file takes (--fps, a path's /fps, sequence.json's /fps), one
+// rule so a frame grid that renders is one a video can hold: libav's time base is 1 / fps as a
+// rational of terms up to 2^20 (av_d2q), and a packet's duration must fit in 31 bits of the
+// stream's ticks, which mp4/mov raise to >= 10000 a second, so 1e-6 fps (1.6e10 ticks a frame) was
+// refused by the muxer after every frame had been rendered. 0.001 fps (1000 s a frame, 2e7 ticks)
+// leaves a factor 100; 1000 fps keeps rates like 29.97 exact (1000 * 1001 < 2^20).
+inline constexpr double kMinFps = 0.001;
+inline constexpr double kMaxFps = 1000;
+inline constexpr const char* kFpsRangeRule = "must be in 0.001..1000 frames a second (what a video's time base holds)";
+inline bool fps_in_range(double fps) { return fps >= kMinFps && fps <= kMaxFps; }
+
 struct PathSpec {
   double duration = 0;              // seconds, > 0
   double fps = kDefaultFps;         // frame rate of the render frame grid

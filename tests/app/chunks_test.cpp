@@ -41,7 +41,7 @@ TEST(Chunks, PartsCoverTheFramesOnceWithNearEqualSizes) {
       std::vector<int> joined;
       size_t smallest = frames.size(), largest = 0;
       for (int i = 0; i < count; ++i) {
-        const auto part = chunk_frames(frames, {i, count});
+        const auto part = chunk_frames(FrameSet::of(frames), {i, count}).to_vector();
         joined.insert(joined.end(), part.begin(), part.end());
         smallest = std::min(smallest, part.size());
         largest = std::max(largest, part.size());
@@ -51,8 +51,8 @@ TEST(Chunks, PartsCoverTheFramesOnceWithNearEqualSizes) {
     }
   }
   // 10 frames in 4 parts: 3, 3, 2, 2 (the first n % N parts get one more).
-  EXPECT_EQ(chunk_frames(iota_frames(10), {1, 4}), (std::vector<int>{3, 4, 5}));
-  EXPECT_EQ(chunk_frames(iota_frames(10), {3, 4}), (std::vector<int>{8, 9}));
+  EXPECT_EQ(chunk_frames(FrameSet::grid(10), {1, 4}).to_vector(), (std::vector<int>{3, 4, 5}));
+  EXPECT_EQ(chunk_frames(FrameSet::grid(10), {3, 4}).to_vector(), (std::vector<int>{8, 9}));
 }
 
 TEST(Chunks, SpecTextRoundTripsThroughTheFrameSpecParser) {
@@ -67,7 +67,7 @@ TEST(Chunks, SpecTextRoundTripsThroughTheFrameSpecParser) {
     const std::string spec = frame_spec_text(frames);
     const auto parsed = parse_frame_spec(spec, 100000);
     ASSERT_TRUE(parsed) << spec;
-    EXPECT_EQ(*parsed, frames) << spec;
+    EXPECT_EQ(parsed->to_vector(), frames) << spec;
   }
 }
 

@@ -154,9 +154,11 @@ TEST(FrameCounts, HugeGridsAreRefusedAndLargeOnesCostOnlyTheirSelection) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("duration 1e+300 s at 30 fps"), std::string::npos) << r.err;
-  const auto fast = run_flythrough("render -o " + fresh_dir("fast").string() + " --fps 1e9");
+  const auto long_path = write_temp("long.path.json", with_duration("1e9"));
+  const auto fast =
+      run_flythrough("render " + long_path.string() + " -o " + fresh_dir("fast").string() + " --fps 1000");
   EXPECT_EQ(fast.exit_code, 2) << fast.err;
-  EXPECT_NE(fast.err.find("at 1e+09 fps is 3e+10 frames; at most 1000000000"), std::string::npos) << fast.err;
+  EXPECT_NE(fast.err.find("at 1000 fps is 1e+12 frames; at most 1000000000"), std::string::npos) << fast.err;
   // 3333334 s at 30 fps: 100000021 frames, nine-digit names.
   const auto big = write_temp("big.path.json", with_duration("3333334"));
   const fs::path dir = fresh_dir("big");

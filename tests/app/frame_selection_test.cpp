@@ -11,14 +11,14 @@ namespace {
 TEST(SelectFrames, EmptySpecIsEveryFrame) {
   auto frames = select_frames("", 4);
   ASSERT_TRUE(frames);
-  EXPECT_EQ(*frames, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(frames->to_vector(), (std::vector<int>{0, 1, 2, 3}));
   EXPECT_TRUE(select_frames("", 0)->empty());
 }
 
 TEST(SelectFrames, SpecIsParsedAndClamped) {
   auto frames = select_frames("8-20:4,1", 14);
   ASSERT_TRUE(frames);
-  EXPECT_EQ(*frames, (std::vector<int>{1, 8, 12}));
+  EXPECT_EQ(frames->to_vector(), (std::vector<int>{1, 8, 12}));
   EXPECT_TRUE(select_frames("50-60", 14)->empty());  // a farm's overshooting last chunk
 }
 
@@ -30,8 +30,8 @@ TEST(SelectFrames, ErrorsNameTheOption) {
 
 TEST(DropFrames, KeepsOrderAndDropsDone) {
   const std::set<int> done = {0, 3};
-  EXPECT_EQ(drop_frames({0, 1, 2, 3, 4}, [&](int k) { return done.count(k) > 0; }), (std::vector<int>{1, 2, 4}));
-  EXPECT_EQ(drop_frames({2, 1}, [](int) { return false; }), (std::vector<int>{2, 1}));
+  EXPECT_EQ(drop_frames(FrameSet::grid(5), [&](int k) { return done.count(k) > 0; }), (std::vector<int>{1, 2, 4}));
+  EXPECT_EQ(drop_frames(FrameSet::of({1, 2}), [](int) { return false; }), (std::vector<int>{1, 2}));
 }
 
 }  // namespace

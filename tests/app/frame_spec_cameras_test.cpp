@@ -13,7 +13,7 @@ namespace {
 std::vector<int> frames(std::string_view spec, int count) {
   auto result = parse_frame_spec(spec, count);
   if (!result) ADD_FAILURE() << spec << ": " << result.error().what;
-  return result ? *result : std::vector<int>{};
+  return result ? result->to_vector() : std::vector<int>{};
 }
 
 bool rejected(std::string_view spec) { return !parse_frame_spec(spec, 100).has_value(); }

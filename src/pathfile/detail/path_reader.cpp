@@ -156,7 +156,10 @@ class Reader {
     const Json* duration = member(doc, "duration");
     if (!duration) fail("/duration", "missing required key (the path's length in seconds, > 0)");
     spec.duration = positive_at(*duration, "/duration");
-    if (const Json* fps = member(doc, "fps")) spec.fps = positive_at(*fps, "/fps");
+    if (const Json* fps = member(doc, "fps")) {
+      spec.fps = positive_at(*fps, "/fps");
+      if (!fps_in_range(spec.fps)) fail("/fps", std::string(kFpsRangeRule) + ", got " + number_text(spec.fps));
+    }
     if (const Json* fov = member(doc, "fov")) read_fov(*fov, spec);
     const Json* curve = member(doc, "curve");
     if (!curve) fail("/curve", "missing required key (an object with the curve's \"points\")");
