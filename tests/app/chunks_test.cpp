@@ -56,7 +56,7 @@ TEST(Chunks, PartsCoverTheFramesOnceWithNearEqualSizes) {
 }
 
 TEST(Chunks, SpecTextRoundTripsThroughTheFrameSpecParser) {
-  EXPECT_EQ(frame_spec_text({}), "");
+  EXPECT_EQ(frame_spec_text(std::vector<int>{}), "");
   EXPECT_EQ(frame_spec_text({5}), "5");
   EXPECT_EQ(frame_spec_text({0, 1}), "0-1");
   EXPECT_EQ(frame_spec_text({0, 2, 4, 6, 7}), "0-6:2,7");
