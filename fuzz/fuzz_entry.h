@@ -74,4 +74,13 @@ HdrReadLimits fuzz_environment_limits();
 Verdict check_environment_input(std::span<const std::uint8_t> bytes, bool exr,
                                 const HdrReadLimits& limits = fuzz_environment_limits());
 
+// parse_sequence_json(bytes, "fuzz-input/sequence.json") (app/sequence.h); if it reads: sizes,
+// fps, counts and passes within sequence.h's rules, and the record round-trips through
+// sequence_json; errors are one line naming the file.
+Verdict check_sequence_input(std::span<const std::uint8_t> bytes);
+
+// parse_image_header(bytes) (image/image_header.h): the PNG, JPEG or EXR header of a planted frame;
+// if it reads: a size and channels; errors are one line.
+Verdict check_frame_header_input(std::span<const std::uint8_t> bytes);
+
 }  // namespace flythrough::fuzz

@@ -11,7 +11,7 @@ seconds=${1:-60}
 [ $# -gt 0 ] && shift
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(path_fuzzer scene_fuzzer gltf_camera_fuzzer nerfstudio_fuzzer transforms_fuzzer
-                                         hdr_fuzzer exr_fuzzer)
+                                         hdr_fuzzer exr_fuzzer sequence_fuzzer frame_header_fuzzer)
 build=${FLYTHROUGH_FUZZ_BUILD:-$repo/build-fuzz}
 work=$build/fuzz-work
 samples=$repo/../shared/gltf-samples
@@ -53,6 +53,12 @@ seed_corpus() {
       ;;
     transforms_fuzzer)
       cp "$repo"/tests/data/interop/bad/transforms-* "$repo"/fuzz/seeds/interop/*transforms*.json "$dir"/
+      ;;
+    sequence_fuzzer)  # what encode, verify and --skip-existing read back
+      cp "$repo"/fuzz/seeds/sequence/*.json "$dir"/
+      ;;
+    frame_header_fuzzer)  # planted frames: PNG, JPEG and EXR headers, whole and broken
+      cp "$repo"/fuzz/seeds/frame-header/* "$repo"/fuzz/seeds/environment/*.exr "$dir"/
       ;;
     hdr_fuzzer | exr_fuzzer)
       # Small valid maps and hostile ones (fuzz/seeds/environment: python3 fuzz/seeds.py environment).

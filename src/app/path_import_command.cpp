@@ -21,6 +21,7 @@ namespace {
 struct ImportOptions {
   std::string input, output, camera;
   bool keyframes = false;
+  bool allow_outside_links = false;  // from-gltf: as render's --allow-outside-links
 };
 
 using TrackReader = std::function<Result<CameraTrack>(const ImportOptions&)>;
@@ -79,6 +80,7 @@ void add_path_import_commands(CLI::App& path, Command& command) {
       [](const ImportOptions& o) -> Result<CameraTrack> {
         auto file = read_gltf_file(o.input);
         if (!file) return tl::unexpected(file.error());
+        file->allow_outside_links = o.allow_outside_links;
         // gltf:N and gltf:NAME as on render and view; the bare N or NAME of earlier versions too.
         const bool prefixed = o.camera.rfind("gltf:", 0) == 0;
         return read_gltf_camera(*file, prefixed ? o.camera.substr(5) : o.camera);
@@ -87,6 +89,8 @@ void add_path_import_commands(CLI::App& path, Command& command) {
   from_gltf->add_option(
       "--camera", gltf->camera,
       "gltf:N or gltf:NAME: camera index or node/camera name, as on render (default: the first animated camera)");
+  from_gltf->add_flag("--allow-outside-links", gltf->allow_outside_links,
+                      "Follow symbolic links in the scene folder that lead out of it");
 
   auto nerfstudio = std::make_shared<ImportOptions>();
   CLI::App* from_ns = add_import(path, command, "from-nerfstudio",

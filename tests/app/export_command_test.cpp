@@ -378,6 +378,11 @@ TEST(ImportBufferFiles, KindsAndLinksUnderTheSceneRule) {
   write_camera_gltf(dir / "scene" / "inside.gltf", "inside.bin");
   const CommandResult ok = run_flythrough("path from-gltf '" + (dir / "scene" / "inside.gltf").string() + "'");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  // --allow-outside-links follows the link out (as render's does), and reads what render would.
+  const CommandResult followed =
+      run_flythrough("path from-gltf --allow-outside-links '" + (dir / "scene" / "link.bin.gltf").string() + "'");
+  EXPECT_EQ(followed.exit_code, 0) << followed.err;
+  EXPECT_EQ(followed.out, ok.out);
   fs::remove_all(dir);
 }
 

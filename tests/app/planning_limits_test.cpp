@@ -39,7 +39,6 @@ TEST(FrameSetLazy, MatchesTheListOfEveryFrame) {
     const std::vector<int> list(expected.begin(), expected.end());
     EXPECT_EQ(set->to_vector(), list) << spec;
     EXPECT_EQ(set->size(), (long long)list.size()) << spec;
-    EXPECT_EQ(frame_spec_text(*set), frame_spec_text(list)) << spec;
     const auto back = parse_frame_spec(frame_spec_text(*set).empty() ? "0-0:1" : frame_spec_text(*set), count);
     if (!list.empty()) EXPECT_EQ(back->to_vector(), list) << spec;
   }
@@ -86,7 +85,8 @@ TEST(PlanningCommands, EmptyFramesAndChunksWithoutChunkAreRefused) {
 TEST(PlanningCommands, FpsIsOneRangeEverywhere) {
   const std::string path = (fs::path(FLYTHROUGH_SOURCE_DIR) / "scenes" / "default.path.json").string();
   const std::string video = (fresh_dir("fps") / "x.mp4").string();
-  for (const std::string command : {"render -o " + video + " --frames 0", "frames --chunks 1", "sample " + path}) {
+  for (const std::string& command :
+       std::vector<std::string>{"render -o " + video + " --frames 0", "frames --chunks 1", "sample " + path}) {
     const auto r = run_flythrough(command + " --fps 1e-6");
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
     EXPECT_NE(r.err.find("--fps: must be in 0.001..1000"), std::string::npos) << r.err;

@@ -124,6 +124,32 @@ TEST(FuzzRegressions, InteropFindingsReplayCleanly) {
   replay(files_in(regressions / "transforms_fuzzer"), Expect::Either, transforms_check);
 }
 
+Verdict sequence_check(const std::vector<std::uint8_t>& b) { return check_sequence_input(b); }
+Verdict frame_header_check(const std::vector<std::uint8_t>& b) { return check_frame_header_input(b); }
+
+// fuzz/seeds/sequence and fuzz/seeds/frame-header: good-* read, the rest are clean one-line errors or
+// (a hostile size in a well-formed header) read as what they declare.
+TEST(FuzzSeeds, SequenceRecordsAndFrameHeadersReadCleanly) {
+  std::vector<fs::path> good, other;
+  for (const fs::path& f : files_in(kSource / "fuzz/seeds/sequence"))
+    (f.filename().string().starts_with("good-") ? good : other).push_back(f);
+  ASSERT_FALSE(good.empty() || other.empty()) << "sequence seeds missing";
+  replay(good, Expect::Accepted, sequence_check);
+  replay(other, Expect::Rejected, sequence_check);
+  good.clear(), other.clear();
+  for (const fs::path& f : files_in(kSource / "fuzz/seeds/frame-header"))
+    (f.filename().string().starts_with("good-") ? good : other).push_back(f);
+  ASSERT_FALSE(good.empty() || other.empty()) << "frame header seeds missing";
+  replay(good, Expect::Accepted, frame_header_check);
+  replay(other, Expect::Either, frame_header_check);
+}
+
+TEST(FuzzRegressions, SequenceAndFrameHeaderFindingsReplayCleanly) {
+  const fs::path regressions = kSource / "tests/data/fuzz-regressions";
+  replay(files_in(regressions / "sequence_fuzzer"), Expect::Either, sequence_check);
+  replay(files_in(regressions / "frame_header_fuzzer"), Expect::Either, frame_header_check);
+}
+
 }  // namespace
 }  // namespace flythrough::fuzz
 
