@@ -31,7 +31,7 @@
 #   FLYTHROUGH_MAX_REQUEUES times (default 2, counted by SLURM_RESTART_COUNT); bad input (exit 2: a bad
 #   scene, path or option, an output in the way) and this script's own refusals (exit 2) are not retried.
 #
-# Exit status: flythrough's (0 done, 1 runtime failure, 2 bad input, 130/143 interrupted); 2 for bad usage.
+# Exit status: flythrough's (0 done, 1 runtime failure, 2 bad input, 3 out of memory, 130/143 interrupted); 2 for bad usage.
 #SBATCH --job-name=flythrough-render
 #SBATCH --cpus-per-task=2
 #SBATCH --ntasks=1

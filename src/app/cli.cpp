@@ -90,7 +90,7 @@ int run_cli(int argc, char** argv, const CommandHooks& hooks) {
   app.formatter(std::make_shared<HelpFormatter>());
   app.set_version_flag("--version", std::string("flythrough ") + FLYTHROUGH_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input, 130/143 interrupted.");
+  app.footer("Exit codes: 0 success, 1 runtime failure, 2 bad input, 3 out of memory, 130/143 interrupted.");
   Command command;
   command.hooks = hooks;
   add_render_command(app, command);

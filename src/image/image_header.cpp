@@ -33,6 +33,14 @@ Result<ImageHeader> png_header(std::span<const std::uint8_t> b) {
   static constexpr int kChannels[7] = {1, 0, 3, 3, 2, 0, 4};  // by PNG color type
   const int color = b[25];
   if (color > 6 || kChannels[color] == 0) return fail("", "", "PNG header: color type " + std::to_string(color));
+  // The PNG specification's table of allowed bit depths per color type (found by frame_header_fuzzer:
+  // a depth of 0 read as a header without channels).
+  const int depth = b[24];
+  const bool depth_allowed = color == 0   ? (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)
+                             : color == 3 ? (depth == 1 || depth == 2 || depth == 4 || depth == 8)
+                                          : (depth == 8 || depth == 16);
+  if (!depth_allowed)
+    return fail("", "", "PNG header: bit depth " + std::to_string(depth) + " with color type " + std::to_string(color));
   if (Status size = check_size(big_endian(&b[16]), big_endian(&b[20])); !size) return fail(size.error());
   return ImageHeader{ImageKind::Png, int(big_endian(&b[16])), int(big_endian(&b[20])), kChannels[color], b[24]};
 }
