@@ -69,7 +69,7 @@ Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& 
 
 // Why frame `k`'s files in `out_dir` are not a finished frame of this shape, or "" when they are:
 // the color file decodes (PNG, JPEG) or is a whole EXR of the size, and every pass file exists (all
-// are written atomically). `cheap`: for PNG color only the header and end (png_check.h).
+// are written atomically). `cheap`: for color only the header and end (image_header.h).
 std::string frame_files_problem(const std::string& out_dir, int k, int frame_count, const OutputSpec& spec, int width,
                                 int height, int channels, bool cheap);
 

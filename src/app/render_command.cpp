@@ -210,7 +210,7 @@ int run_render(const RenderOptions& options, const CommandHooks& hooks) {
   }
   report_stale_frames(options.out_dir, total, options.clean, options.camera.quiet);
   // A frame counts as done only if all its files are there and its color is whole and of this
-  // render's size and layout (png_check.h for PNG).
+  // render's size and layout (its header and end marker, image_header.h).
   const ImageSize size = plan->arguments.size;
   const int channels = plan->arguments.background.transparent ? 4 : 3;
   const std::vector<int> frames = drop_frames(plan->frames, [&](int k) {

@@ -1,5 +1,7 @@
 #include "image/image_header.h"
 
+#include "base/input_file.h"
+
 #include <ImfInputFile.h>
 #include <jpeglib.h>
 #include <openexr.h>
@@ -126,17 +128,6 @@ Result<ImageHeader> exr_header(std::span<const std::uint8_t> bytes) {
 }
 
 // A regular file opened without blocking (a FIFO planted at a frame's name fails S_ISREG), or -1.
-int open_regular(const std::string& path, off_t& size) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  struct stat info {};
-  if (fd >= 0 && ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode)) {
-    size = info.st_size;
-    return fd;
-  }
-  if (fd >= 0) ::close(fd);
-  return -1;
-}
-
 bool read_at(int fd, std::uint8_t* out, size_t size, off_t offset) {
   for (size_t done = 0; done < size;) {
     const ssize_t n = ::pread(fd, out + done, size - done, offset + off_t(done));
@@ -158,19 +149,19 @@ Result<ImageHeader> parse_image_header(std::span<const std::uint8_t> bytes) {
 }
 
 Result<ImageHeader> read_image_header(const std::string& path) {
-  off_t size = 0;
-  const int fd = open_regular(path, size);
-  if (fd < 0) return fail(path, "", "cannot open as a regular file");
-  std::vector<std::uint8_t> head(static_cast<size_t>(std::min<off_t>(size, off_t(kMaxImageHeaderBytes))));
-  const bool read = read_at(fd, head.data(), head.size(), 0);
-  ::close(fd);
-  if (!read) return fail(path, "", "cannot read");
+  // The one rule for user-named inputs (base/input_file.h): a FIFO or device is refused unopened.
+  auto in = open_input_file(path);
+  if (!in) return fail(in.error());
+  std::vector<std::uint8_t> head(static_cast<size_t>(std::min<std::uint64_t>(in->size(), kMaxImageHeaderBytes)));
+  if (!read_at(in->fd(), head.data(), head.size(), 0)) return fail(path, "file", "cannot read");
   auto header = parse_image_header(head);
   if (!header) return fail(path, "", header.error().what);
   return header;
 }
 
 bool image_file_is_complete(const std::string& path, ImageKind kind) {
+  auto in = open_input_file(path);
+  if (!in) return false;
   if (kind == ImageKind::Exr) {
     try {
       return Imf::InputFile(path.c_str(), 1).isComplete();
@@ -181,12 +172,9 @@ bool image_file_is_complete(const std::string& path, ImageKind kind) {
   static const std::uint8_t kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
   static const std::uint8_t kEoi[2] = {0xff, 0xd9};
   const auto tail = kind == ImageKind::Png ? std::span<const std::uint8_t>(kIend) : std::span<const std::uint8_t>(kEoi);
-  off_t size = 0;
-  const int fd = open_regular(path, size);
-  if (fd < 0) return false;
+  const off_t size = off_t(in->size());
   std::uint8_t end[12] = {};
-  const bool read = size >= off_t(tail.size()) && read_at(fd, end, tail.size(), size - off_t(tail.size()));
-  ::close(fd);
+  const bool read = size >= off_t(tail.size()) && read_at(in->fd(), end, tail.size(), size - off_t(tail.size()));
   return read && std::memcmp(end, tail.data(), tail.size()) == 0;
 }
 

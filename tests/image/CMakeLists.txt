@@ -4,7 +4,8 @@ include(GoogleTest)
 find_package(ZLIB REQUIRED)  # the tests build PNG files byte by byte, independent of libpng
 
 # OpenEXR (found in the top-level CMakeLists.txt): formats_test reads the EXR files back through OpenEXR itself
-add_executable(image_tests png_io_test.cpp atomic_file_test.cpp frame_writer_test.cpp compare_test.cpp formats_test.cpp)
+add_executable(image_tests png_io_test.cpp atomic_file_test.cpp frame_writer_test.cpp compare_test.cpp formats_test.cpp
+                           image_header_test.cpp)
 target_link_libraries(image_tests PRIVATE flythrough_image ZLIB::ZLIB OpenEXR::OpenEXR GTest::gtest_main)
 gtest_discover_tests(image_tests PROPERTIES LABELS image)
 
