@@ -13,6 +13,7 @@
 #include "scene/load_scene.h"
 
 #include <cstddef>
+#include <exception>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -26,6 +27,18 @@ struct Verdict {
 
   bool ok() const { return problem.empty(); }
 };
+
+// `check()`'s verdict, or an exception as the problem: no reader may throw out of its entry point.
+template <class Check>
+Verdict guarded(Check check) {
+  try {
+    return check();
+  } catch (const std::exception& e) {
+    return {false, std::string("exception: ") + e.what()};
+  } catch (...) {
+    return {false, "exception of unknown type"};
+  }
+}
 
 struct PathCheckSettings {
   // CameraPath::at is sampled at this many evenly spaced times over [0, duration] (both ends), plus

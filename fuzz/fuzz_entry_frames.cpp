@@ -36,17 +36,6 @@ std::string check_record(const SequenceRecord& r) {
   return "";
 }
 
-template <class Check>
-Verdict guarded(Check check) {
-  try {
-    return check();
-  } catch (const std::exception& e) {
-    return {false, std::string("exception: ") + e.what()};
-  } catch (...) {
-    return {false, "exception of unknown type"};
-  }
-}
-
 }  // namespace
 
 Verdict check_sequence_input(std::span<const std::uint8_t> bytes) {

@@ -49,17 +49,6 @@ Verdict check_track(const Result<CameraTrack>& track) {
   return verdict;
 }
 
-template <class Read>
-Verdict guarded(Read read) {
-  try {
-    return read();
-  } catch (const std::exception& e) {
-    return {false, std::string("exception: ") + e.what()};
-  } catch (...) {
-    return {false, "exception of unknown type"};
-  }
-}
-
 std::string_view text_of(std::span<const std::uint8_t> bytes) {
   return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
 }

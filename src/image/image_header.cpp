@@ -1,6 +1,7 @@
 #include "image/image_header.h"
 
 #include "base/input_file.h"
+#include "image/jpeg_error.h"
 
 #include <ImfInputFile.h>
 #include <jpeglib.h>
@@ -47,17 +48,8 @@ Result<ImageHeader> png_header(std::span<const std::uint8_t> b) {
   return ImageHeader{ImageKind::Png, int(big_endian(&b[16])), int(big_endian(&b[20])), kChannels[color], b[24]};
 }
 
-struct JpegError {
-  jpeg_error_mgr manager;
-  std::jmp_buf jump;
-  char message[JMSG_LENGTH_MAX] = {};
-};
-
-[[noreturn]] void on_jpeg_error(j_common_ptr info) {
-  auto* error = reinterpret_cast<JpegError*>(info->err);
-  (*info->err->format_message)(info, error->message);
-  std::longjmp(error->jump, 1);
-}
+using jpeg_detail::JpegError;
+using jpeg_detail::on_jpeg_error;
 
 void ignore_message(j_common_ptr, int) {}
 

@@ -1,5 +1,7 @@
 #include "image/jpeg_io.h"
 
+#include "image/jpeg_error.h"
+
 #include <cstdio>
 // jpeglib.h needs FILE and size_t declared before it.
 #include <jpeglib.h>
@@ -14,19 +16,9 @@ namespace flythrough {
 
 namespace {
 
-// libjpeg reports errors by calling error_exit, which must not return: we longjmp back to the
-// setjmp in the run_* functions. Trivially destructible, like everything in those frames.
-struct JpegError {
-  jpeg_error_mgr manager;
-  std::jmp_buf jump;
-  char message[JMSG_LENGTH_MAX] = {};
-};
-
-[[noreturn]] void on_jpeg_error(j_common_ptr info) {
-  auto* error = reinterpret_cast<JpegError*>(info->err);
-  (*info->err->format_message)(info, error->message);
-  std::longjmp(error->jump, 1);
-}
+// libjpeg's errors longjmp back to the setjmp in the run_* functions (jpeg_error.h).
+using jpeg_detail::JpegError;
+using jpeg_detail::on_jpeg_error;
 
 void ignore_message(j_common_ptr, int) {}  // warnings (e.g. extraneous bytes) do not change pixels
 
