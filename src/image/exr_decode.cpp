@@ -47,6 +47,7 @@ class SourceStream : public Imf::IStream {
     return pos_ < size_;
   }
   std::uint64_t tellg() override { return pos_; }
+  std::uint64_t size() const { return size_; }
   void seekg(std::uint64_t pos) override { pos_ = pos; }
 
  private:
@@ -54,6 +55,52 @@ class SourceStream : public Imf::IStream {
   std::span<const std::uint8_t> bytes_;
   std::uint64_t size_ = 0, pos_ = 0;
 };
+
+// OpenEXR allocates an attribute's declared size before reading it (an unknown type is kept as
+// opaque bytes): a 361-byte file declaring 1.6e9 bytes cost 240 MB and 0.7 s. Walk the headers
+// (name\0 type\0 int32 size, value; an empty name ends a header, and an empty header a multi-part
+// file's list) and refuse any size beyond the bytes left, before OpenEXR sees the file.
+Status check_attribute_sizes(SourceStream& stream, std::uint64_t file_size, const std::string& name) {
+  char version[8];
+  stream.read(version, 8);
+  if (std::memcmp(version, "\x76\x2f\x31\x01", 4) != 0) return {};  // not OpenEXR: its own message says so
+  const bool multipart = (std::uint8_t(version[5]) & 0x10) != 0;
+  // Names are at most 31 bytes, 255 with the long-names flag; the type name likewise.
+  auto read_string = [&stream](std::string& out) {
+    out.clear();
+    for (char c = 0; out.size() <= 255;) {
+      stream.read(&c, 1);
+      if (c == 0) return true;
+      out += c;
+    }
+    return false;  // OpenEXR refuses it with its own message
+  };
+  for (int header = 0;; ++header) {
+    std::string attribute, type;
+    for (;;) {
+      if (!read_string(attribute)) return {};
+      if (attribute.empty()) break;
+      if (!read_string(type)) return {};
+      unsigned char size_bytes[4];
+      stream.read(reinterpret_cast<char*>(size_bytes), 4);
+      const std::int32_t size = std::int32_t(std::uint32_t(size_bytes[0]) | std::uint32_t(size_bytes[1]) << 8 |
+                                             std::uint32_t(size_bytes[2]) << 16 | std::uint32_t(size_bytes[3]) << 24);
+      const std::uint64_t left = file_size - stream.tellg();
+      if (size < 0 || std::uint64_t(size) > left)
+        return fail(name, "header " + std::to_string(header),
+                    "attribute " + quoted(attribute) + " of type " + quoted(type) + " declares " +
+                        std::to_string(size) + " bytes, but the file has " + std::to_string(left) + " left");
+      stream.seekg(stream.tellg() + std::uint64_t(size));
+    }
+    if (!multipart) break;
+    // A multi-part file's header list ends with an empty header: peek at the next name's first byte.
+    char next = 0;
+    stream.read(&next, 1);
+    if (next == 0) break;
+    stream.seekg(stream.tellg() - 1);
+  }
+  return {};
+}
 
 // "R", "G", "B" if the file has all three, else "Y" three times (grey), else empty.
 std::vector<std::string> color_channels(const Imf::ChannelList& channels) {
@@ -114,6 +161,8 @@ Result<HdrImage> decode_exr(int fd, std::span<const std::uint8_t> bytes, const s
     Imf::Header::setMaxImageSize(int(limits.max_file_side), int(limits.max_file_side));
     Imf::Header::setMaxTileSize(int(limits.max_file_side), int(limits.max_file_side));
     SourceStream stream(fd, bytes, name);
+    if (Status s = check_attribute_sizes(stream, stream.size(), name); !s) return fail(s.error());
+    stream.seekg(0);
     Imf::InputFile file(stream, 1);  // one thread: the caller's threads do the heavy work
     const std::vector<std::string> names = color_channels(file.header().channels());
     if (names.empty())

@@ -5,6 +5,10 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
+#include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfRgbaFile.h>
 #include <gtest/gtest.h>
@@ -307,6 +311,72 @@ TEST(HdrImageExr, ALargeFileIsDownsampledWhileRead) {
   EXPECT_FLOAT_EQ(image->rgb[0], 3.0f);
   EXPECT_FLOAT_EQ(image->rgb[3], 0.0f);
   EXPECT_FLOAT_EQ(image->rgb[(3 * 8) * 3], 3.0f);  // the last row's left box
+  fs::remove(file);
+}
+
+// OpenEXR allocated an attribute's declared size before reading it (240 MB for a 361-byte file,
+// tests/data/fuzz-regressions/exr_fuzzer): a size beyond the file's end is refused first, naming it.
+TEST(HdrImageExr, AnAttributeLargerThanTheFileIsRefusedBeforeAllocating) {
+  const fs::path file = temp_file("attribute.exr");
+  {
+    Imf::Header header(4, 2);
+    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    header.insert("note", Imf::StringAttribute("abc"));
+    const std::vector<float> values(8, 1.0f);
+    Imf::FrameBuffer buffer;
+    buffer.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(values.data())), 4, 16));
+    Imf::OutputFile out(file.string().c_str(), header);
+    out.setFrameBuffer(buffer);
+    out.writePixels(2);
+  }
+  ASSERT_TRUE(read_hdr_image(file.string())) << "the unpatched file must read";
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t at = bytes.find(std::string("note\0string\0", 12));
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + 12, 4, std::string("\x00\x00\x00\x60", 4));  // 1610612736 bytes
+  write_bytes(file, bytes);
+  const Result<HdrImage> image = read_hdr_image(file.string());
+  ASSERT_FALSE(image);
+  EXPECT_EQ(image.error().where, "header 0");
+  EXPECT_NE(
+      image.error().what.find("attribute \"note\" of type \"string\" declares 1610612736 bytes, but the file has"),
+      std::string::npos)
+      << image.error().message();
+  fs::remove(file);
+}
+
+// The header walk knows multi-part files (one header per part, an empty one after the last):
+// a valid two-part file still reads its first part.
+TEST(HdrImageExr, AMultiPartFileStillReads) {
+  const fs::path file = temp_file("parts.exr");
+  const std::vector<float> values(4 * 2 * 3, 2.0f);
+  {
+    std::vector<Imf::Header> headers(2, Imf::Header(4, 2));
+    for (int k = 0; k < 2; ++k) {
+      headers[std::size_t(k)].setName(k == 0 ? "beauty" : "other");
+      headers[std::size_t(k)].setType(Imf::SCANLINEIMAGE);
+      for (const char* c : {"R", "G", "B"}) headers[std::size_t(k)].channels().insert(c, Imf::Channel(Imf::FLOAT));
+    }
+    Imf::MultiPartOutputFile out(file.string().c_str(), headers.data(), 2);
+    for (int k = 0; k < 2; ++k) {
+      Imf::OutputPart part(out, k);
+      Imf::FrameBuffer buffer;
+      for (int c = 0; c < 3; ++c)
+        buffer.insert(c == 0   ? "R"
+                      : c == 1 ? "G"
+                               : "B",
+                      Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(values.data()) + c), 12, 48));
+      part.setFrameBuffer(buffer);
+      part.writePixels(2);
+    }
+  }
+  const Result<HdrImage> image = read_hdr_image(file.string());
+  ASSERT_TRUE(image) << image.error().message();
+  EXPECT_EQ(image->rgb[0], 2.0f);
   fs::remove(file);
 }
 
