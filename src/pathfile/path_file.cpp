@@ -6,9 +6,11 @@
 #include "pathfile/detail/json_document.h"
 #include "pathfile/detail/path_reader.h"
 
+#include "base/input_file.h"
+
+#include <unistd.h>
+
 #include <cerrno>
-#include <cstdio>
-#include <memory>
 #include <system_error>
 #include <utility>
 
@@ -29,28 +31,30 @@ Result<ParsedPath> parse_path(std::string_view json_text, const std::string& fil
 Result<ParsedPath> load_path_file(const std::filesystem::path& file, std::uintmax_t max_bytes) {
   const std::string name = file.string();
   auto error = [&name](std::string what) { return fail(name, "file", std::move(what)); };
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (status.type() == std::filesystem::file_type::not_found) return error("cannot open: no such file");
-  if (ec) return error("cannot open: " + ec.message());
-  if (std::filesystem::is_directory(status)) return error("is a directory, expected a JSON path file");
-  if (!std::filesystem::is_regular_file(status)) return error("not a regular file");
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  if (ec) return error("cannot read: " + ec.message());
-  if (size > max_bytes) {
-    return error("too large (" + std::to_string(size) + " bytes; the limit is " + std::to_string(max_bytes) + ")");
+  // Opened once, the kind checked on the descriptor (base/input_file.h): a FIFO swapped in after a
+  // check cannot make the read wait, and the messages stay the path reader's own.
+  Result<InputFile> in = open_input_file(name);
+  if (!in) {
+    const std::string& what = in.error().what;
+    if (what == "is a directory") return error("is a directory, expected a JSON path file");
+    if (what.rfind("is ", 0) == 0) return error("not a regular file");
+    if (what == "cannot open: No such file or directory") return error("cannot open: no such file");
+    return error(what);
   }
-
-  errno = 0;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> handle(std::fopen(file.c_str(), "rb"), &std::fclose);
-  if (!handle) return error("cannot open: " + std::generic_category().message(errno));
+  if (in->size() > max_bytes) {
+    return error("too large (" + std::to_string(in->size()) + " bytes; the limit is " + std::to_string(max_bytes) +
+                 ")");
+  }
   std::string text;
   char buffer[1 << 16];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, handle.get())) {
-    text.append(buffer, n);
+  for (;;) {
+    const ssize_t n = ::read(in->fd(), buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return error("cannot read: " + std::generic_category().message(errno));
+    if (n == 0) break;
+    text.append(buffer, std::size_t(n));
     if (text.size() > max_bytes) return error("too large (more than " + std::to_string(max_bytes) + " bytes)");
   }
-  if (std::ferror(handle.get())) return error("cannot read: " + std::generic_category().message(errno));
   return parse_path(text, name);
 }
 

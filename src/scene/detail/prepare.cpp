@@ -1,9 +1,12 @@
 #include "scene/detail/prepare.h"
 
 #include "base/file_uri.h"
+#include "base/input_file.h"
+
+#include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
+#include <cerrno>
 #include <limits>
 
 namespace flythrough::detail {
@@ -152,30 +155,36 @@ Result<std::vector<unsigned char>> read_file(LoadContext& ctx, const std::filesy
   const bool itself = where.empty();
   const std::string at = itself ? "file" : where;
   const std::string named = itself ? "" : " '" + one_line(path.string()) + "'";
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
-    return ctx.fail(at, "cannot open" + named + ": " + (ec ? ec.message() : std::string("no such file")));
-  if (!std::filesystem::is_regular_file(status))
-    return ctx.fail(at, (itself ? std::string("is ") : named.substr(1) + " is ") + file_kind(status.type()));
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec) return ctx.fail(where, "cannot read the size of '" + path.string() + "': " + ec.message());
+  // Opened once and checked on the descriptor (base/input_file.h): nothing can swap the file
+  // between the kind check and the read, and a FIFO is refused without waiting for a writer.
+  Result<InputFile> in = open_input_file(path.string());
+  if (!in) {
+    const std::string& what = in.error().what;
+    if (what.rfind("is ", 0) == 0) return ctx.fail(at, (itself ? "" : named.substr(1) + " ") + what);
+    std::error_code ec;
+    const bool missing = !std::filesystem::exists(path, ec) && !ec;
+    return ctx.fail(at, "cannot open" + named + ": " + (missing ? std::string("no such file") : what.substr(13)));
+  }
+  const std::uint64_t size = in->size();
   if (limit && size < *limit) {
     return ctx.fail(where, "'" + one_line(path.string()) + "' has " + std::to_string(size) +
                                " bytes but byteLength is " + std::to_string(*limit) + " (truncated file?)");
   }
-  const std::uintmax_t wanted = limit ? *limit : size;
+  const std::uint64_t wanted = limit ? *limit : size;
   if (wanted > std::numeric_limits<std::size_t>::max()) return ctx.fail(where, "file too large");
   if (Status charged = ctx.charge(static_cast<std::size_t>(wanted), where, purpose); !charged) {
     return fail(std::move(charged.error()));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return ctx.fail(at, "cannot open" + named);
-  std::vector<unsigned char> out;
-  out.resize(static_cast<std::size_t>(wanted));
-  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(wanted));
-  if (static_cast<std::uintmax_t>(in.gcount()) != wanted) {
-    return ctx.fail(where, "could only read " + std::to_string(in.gcount()) + " of " + std::to_string(wanted) +
+  std::vector<unsigned char> out(static_cast<std::size_t>(wanted));
+  std::size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t got = ::read(in->fd(), out.data() + done, out.size() - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    done += std::size_t(got);
+  }
+  if (done != wanted) {
+    return ctx.fail(where, "could only read " + std::to_string(done) + " of " + std::to_string(wanted) +
                                " bytes from '" + one_line(path.string()) + "'");
   }
   return out;
