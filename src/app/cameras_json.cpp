@@ -71,6 +71,20 @@ void write(std::string& out, const Json& value, const std::string& indent) {
   out += value.is_object() ? '}' : ']';
 }
 
+// OpenCV's form of the same camera: K (pixel centres at +0.5, so the principal point is w/2, h/2)
+// and the world-to-camera R, t with axes x right, y down, z forward: x_pixel ~ K (R X + t).
+Json opencv_camera(const CameraSample& c, int width, int height) {
+  const double fl_y = 0.5 * height / std::tan(0.5 * c.fov_deg * std::numbers::pi / 180);
+  const dvec3 x = c.frame.right(), y = -c.frame.up, z = c.frame.forward;
+  const dvec3 t = -dvec3(glm::dot(x, c.position), glm::dot(y, c.position), glm::dot(z, c.position));
+  Json out = Json::object();
+  out["K"] = Json::array(
+      {Json::array({fl_y, 0.0, width / 2.0}), Json::array({0.0, fl_y, height / 2.0}), Json::array({0.0, 0.0, 1.0})});
+  out["R"] = Json::array({Json::array({x.x, x.y, x.z}), Json::array({y.x, y.y, y.z}), Json::array({z.x, z.y, z.z})});
+  out["t"] = Json::array({t.x, t.y, t.z});
+  return out;
+}
+
 void add_dataset_fields(Json& document, const DatasetFields& dataset) {
   if (dataset.depth_scale > 0) document["depth_unit_scale_factor"] = dataset.depth_scale;
   if (dataset.object_ids.empty()) return;
@@ -99,6 +113,7 @@ std::string frames_json(const CameraPath& path, double fps, int width, int heigh
     frame["transform_matrix"] = Json::array(
         {Json::array({right.x, up.x, back.x, c.position.x}), Json::array({right.y, up.y, back.y, c.position.y}),
          Json::array({right.z, up.z, back.z, c.position.z}), Json::array({0.0, 0.0, 0.0, 1.0})});
+    frame["opencv"] = opencv_camera(c, width, height);
     frames.push_back(std::move(frame));
   }
   std::string out;
@@ -108,6 +123,27 @@ std::string frames_json(const CameraPath& path, double fps, int width, int heigh
 }
 
 }  // namespace
+
+std::string opencv_cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,
+                                int count) {
+  Json document = Json::object();
+  document["w"] = width;
+  document["h"] = height;
+  Json& list = document["frames"] = Json::array();
+  for (const int k : frames) {
+    const CameraSample c = path.at(k / fps);
+    Json frame = Json::object();
+    frame["file_path"] = frame_file_name(k, count);
+    frame["time"] = c.t;
+    const Json camera = opencv_camera(c, width, height);
+    for (auto item = camera.begin(); item != camera.end(); ++item) frame[item.key()] = item.value();
+    list.push_back(std::move(frame));
+  }
+  std::string out;
+  write(out, document, "");
+  out += '\n';
+  return out;
+}
 
 std::string cameras_json(const CameraPath& path, double fps, int width, int height, std::span<const int> frames,
                          int count, const DatasetFields& dataset) {

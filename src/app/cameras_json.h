@@ -1,7 +1,9 @@
 // cameras.json beside a render: the NeRF `transforms.json` layout, so a render is a dataset with
 // poses. Intrinsics w, h, fl_x, fl_y, cx = w/2, cy = h/2, camera_angle_x (horizontal fov, radians)
 // at the top, or in each frame when the fov is animated; per frame `file_path` and the 4x4
-// camera-to-world `transform_matrix` (OpenGL convention, columns [right, up, -forward, position]).
+// camera-to-world `transform_matrix` (OpenGL convention, columns [right, up, -forward, position])
+// and the same camera in OpenCV's form, `"opencv": {"K", "R", "t"}` (world to camera, x right,
+// y down, z forward; docs/dataset.md).
 // It lists the frames of the render job (--frames, all frames when absent; never narrowed by
 // --chunk), so every file_path in it exists once the job is done, and holds nothing run-specific,
 // so every chunk of one job writes the same bytes.
@@ -46,5 +48,9 @@ std::string cameras_json(const CameraPath& path, double fps, int width, int heig
                          int frame_count, const DatasetFields& dataset = {});
 std::string cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,
                          int frame_count, const DatasetFields& dataset = {});
+
+// `export --to opencv`: per frame file_path, time and the OpenCV K, R, t alone, with w and h at the top.
+std::string opencv_cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,
+                                int frame_count);
 
 }  // namespace flythrough

@@ -1,4 +1,4 @@
-// `flythrough export PATH.json --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F]
+// `flythrough export PATH.json --to gltf|nerfstudio|colmap|transforms|opencv -o FILE [--size WxH] [--fps F]
 // [--with-scene SCENE]`: the camera move, one pose per frame of the render grid, in another tool's
 // format (src/interop, docs/interop.md). Nothing is rendered.
 #include "app/camera_options.h"
@@ -36,8 +36,8 @@ struct ExportOptions {
 };
 
 // Poses per export: the baked track and the file's JSON document are held whole while it is built
-// (about 2 KB a pose for transforms.json, measured: docs/robustness.md), so 10^6 poses (9 hours at 30 fps)
-// stay near 2 GB; past that the command refuses before baking anything.
+// (about 3 KB a pose for transforms.json with its OpenCV cameras: 540 MB for 180,000 poses, measured:
+// docs/robustness.md), so 10^6 poses (9 hours at 30 fps) stay near 3 GB; past that it refuses before baking.
 constexpr int kMaxExportPoses = 1'000'000;
 
 bool ends_with(const std::string& text, std::string_view suffix) {
@@ -137,6 +137,9 @@ Status export_to(const ExportOptions& o, const CameraPath& path, double fps, Ima
     return write_file_atomically(o.output, nerfstudio_camera_path(path, track, size.width, size.height));
   if (o.to == "colmap") return write_colmap(o.output, track, size);
   const FrameSet frames = FrameSet::grid(static_cast<long long>(track.keys.size()));
+  if (o.to == "opencv")
+    return write_file_atomically(o.output,
+                                 opencv_cameras_json(path, fps, size.width, size.height, frames, int(frames.size())));
   return write_file_atomically(o.output, cameras_json(path, fps, size.width, size.height, frames, int(frames.size())));
 }
 
@@ -182,16 +185,16 @@ int run_export(const ExportOptions& o) {
 void add_export_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<ExportOptions>();
   CLI::App* sub = app.add_subcommand(
-      "export", "Write the camera move (one pose per frame) as glTF, nerfstudio, COLMAP or transforms.json");
+      "export", "Write the camera move (one pose per frame) as glTF, nerfstudio, COLMAP, transforms or OpenCV");
   sub->formatter(std::make_shared<UsageLine>(
-      "flythrough export PATH --to gltf|nerfstudio|colmap|transforms -o FILE [--size WxH] [--fps F] "
+      "flythrough export PATH --to gltf|nerfstudio|colmap|transforms|opencv -o FILE [--size WxH] [--fps F] "
       "[--with-scene SCENE]"));
   sub->add_option("path", o->path_file, "Camera path file (format v1)")->required();
   sub->add_option("--to", o->to, "Format")
       ->required()
-      ->check(CLI::IsMember({"gltf", "nerfstudio", "colmap", "transforms"}));
+      ->check(CLI::IsMember({"gltf", "nerfstudio", "colmap", "transforms", "opencv"}));
   sub->add_option("-o,--output", o->output,
-                  "Output file (.gltf/.glb, camera_path.json, transforms.json) or folder (colmap)")
+                  "Output file (.gltf/.glb, camera_path.json, transforms.json, opencv JSON) or folder (colmap)")
       ->required()
       ->check(non_empty("-o names the output"));
   sub->add_option("--size", o->size, "Image size WIDTHxHEIGHT (aspect and intrinsics)")->capture_default_str();
@@ -200,7 +203,8 @@ void add_export_command(CLI::App& app, Command& command) {
   sub->add_flag("--quiet", o->quiet, "No line saying what was written");
   add_examples(sub, {{"flythrough export my.json --to gltf --with-scene model.glb -o shot.glb", "Blender, three.js"},
                      {"flythrough export my.json --to nerfstudio --size 1920x1080 -o camera_path.json", "ns-render"},
-                     {"flythrough export my.json --to colmap -o sparse/0", "cameras.txt, images.txt, points3D.txt"}});
+                     {"flythrough export my.json --to colmap -o sparse/0", "cameras.txt, images.txt, points3D.txt"},
+                     {"flythrough export my.json --to opencv --size 640x480 -o opencv.json", "K, R, t per frame"}});
   sub->callback([&command, o] { command.run = [o] { return run_export(*o); }; });
 }
 

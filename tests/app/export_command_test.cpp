@@ -142,6 +142,32 @@ TEST(ExportTransforms, IsRendersCamerasJsonByteForByte) {
   fs::remove_all(dir);
 }
 
+// --to opencv writes each frame's K, R, t alone: the same numbers as cameras.json's "opencv" (exactly:
+// one writer prints both), under the same frame names.
+TEST(ExportOpenCv, IsCamerasJsonsOpenCvPartPerFrame) {
+  const fs::path dir = fresh_dir("ft_export", "opencv");
+  fs::create_directories(dir);
+  const std::string path = kSource + "/tests/data/paths/good/keyed-knot-times-closed.json";
+  CommandResult r =
+      run_flythrough("export '" + path + "' --to transforms --size 64x48 -o '" + (dir / "t.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_flythrough("export '" + path + "' --to opencv --size 64x48 -o '" + (dir / "cv.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("144 poses at 24 fps as opencv"), std::string::npos) << r.err;
+  const auto transforms = nlohmann::json::parse(slurp(dir / "t.json"));
+  const auto opencv = nlohmann::json::parse(slurp(dir / "cv.json"));
+  EXPECT_EQ(opencv["w"], 64);
+  EXPECT_EQ(opencv["h"], 48);
+  ASSERT_EQ(opencv["frames"].size(), transforms["frames"].size());
+  for (std::size_t k = 0; k < opencv["frames"].size(); ++k) {
+    const auto& a = opencv["frames"][k];
+    const auto& b = transforms["frames"][k];
+    EXPECT_EQ(a["file_path"], b["file_path"]);
+    for (const char* key : {"K", "R", "t"}) EXPECT_EQ(a[key], b["opencv"][key]) << "frame " << k << " " << key;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(ExportWithScene, SceneInAnotherFolderKeepsItsFilesAndGainsTheCamera) {
   const fs::path samples = fs::path(kSource) / "../shared/gltf-samples/Cameras/glTF/Cameras.gltf";
   if (!fs::exists(samples)) GTEST_SKIP() << "../shared/gltf-samples absent";

@@ -92,13 +92,27 @@ TEST(CamerasJson, ExactBytes) {
         [0, 1, 0, 0],
         [0, 0, 1, Z],
         [0, 0, 0, 1]
-      ]
+      ],
+      "opencv": {
+        "K": [
+          [50.00000000000001, 0, 100],
+          [0, 50.00000000000001, 50],
+          [0, 0, 1]
+        ],
+        "R": [
+          [1, 0, 0],
+          [0, -1, 0],
+          [0, 0, -1]
+        ],
+        "t": [0, 0, Z]
+      }
     })";
   auto frame_text = [&](char f, const char* t, const char* z) {
     std::string text = frame;
     text.replace(text.find('F'), 1, 1, f);
     text.replace(text.find('T'), 1, t);
     text.replace(text.find('Z'), 1, z);
+    text.replace(text.find('Z'), 1, z);  // t = -R p = (0, 0, z) for R = diag(1, -1, -1), p = (0, 0, z)
     return text;
   };
   const std::string expected =
@@ -113,6 +127,50 @@ TEST(CamerasJson, ExactBytes) {
       "  \"frames\": [" +
       frame_text('0', "0", "0") + "," + frame_text('1', "1", "-10") + "\n  ]\n}\n";
   EXPECT_EQ(cameras_json(CameraPath::build(spec).value(), 1, 200, 100, std::vector<int>{0, 1}, 2), expected);
+}
+
+// Every frame's OpenCV camera projects a world point to the pixel the OpenGL camera (transform_matrix
+// and the vertical fov) puts it on: x ~ K (R X + t), against the OpenGL perspective divide mapped to
+// pixels with y down. 1e-9 px: both are a few double operations on values of order 100.
+TEST(CamerasJson, OpenCvCamerasProjectAsTheOpenGlOnes) {
+  PathSpec spec;
+  spec.duration = 2;
+  spec.fov = 50;
+  spec.curve.points = {KnotSpec{{0, 0, 0}, {}, {}}, KnotSpec{{5, 2, -3}, {}, {}}, KnotSpec{{9, -1, -8}, {}, {}}};
+  const CameraPath path = CameraPath::build(spec).value();
+  const int w = 320, h = 200;
+  const auto json = nlohmann::json::parse(cameras_json(path, 2, w, h, std::vector<int>{0, 1, 2, 3, 4}, 5));
+  // Points in front of each camera, off its axis: position + a right + b up - c back.
+  const double offsets[3][3] = {{2, 1, 10}, {-3, 0.5, 4}, {0.2, -2, 25}};
+  const double f = 1 / std::tan(0.5 * 50 * M_PI / 180);
+  for (const auto& frame : json["frames"]) {
+    const auto& m = frame["transform_matrix"];
+    const auto& K = frame["opencv"]["K"];
+    const auto& R = frame["opencv"]["R"];
+    const auto& t = frame["opencv"]["t"];
+    for (const auto& o : offsets) {
+      double X[3];
+      for (int j = 0; j < 3; ++j)
+        X[j] = m[j][3].get<double>() + o[0] * m[j][0].get<double>() + o[1] * m[j][1].get<double>() -
+               o[2] * m[j][2].get<double>();
+      double eye[3], cam[3];  // OpenGL eye coordinates: the columns of the camera-to-world rotation
+      for (int i = 0; i < 3; ++i) {
+        eye[i] = 0;
+        cam[i] = t[i].get<double>();
+        for (int j = 0; j < 3; ++j) {
+          eye[i] += m[j][i].get<double>() * (X[j] - m[j][3].get<double>());
+          cam[i] += R[i][j].get<double>() * X[j];
+        }
+      }
+      const double gl_x = (f * h / w * eye[0] / -eye[2] + 1) / 2 * w, gl_y = (1 - f * eye[1] / -eye[2]) / 2 * h;
+      const double cv_x = (K[0][0].get<double>() * cam[0] + K[0][2].get<double>() * cam[2]) / cam[2];
+      const double cv_y = (K[1][1].get<double>() * cam[1] + K[1][2].get<double>() * cam[2]) / cam[2];
+      EXPECT_NEAR(cv_x, gl_x, 1e-9) << "frame " << frame["file_path"] << " point " << X[0] << "," << X[1] << ","
+                                    << X[2];
+      EXPECT_NEAR(cv_y, gl_y, 1e-9) << "frame " << frame["file_path"] << " point " << X[0] << "," << X[1] << ","
+                                    << X[2];
+    }
+  }
 }
 
 // cameras.json lists the job's frames only, each at its own time, named with the grid's digits.
