@@ -76,7 +76,7 @@ Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& 
         if (Status drawn = shared->draw(renderer, camera); !drawn) return drawn;
         PassFrame pixels;
         if (Status read = shared->read(pixels); !read) return read;
-        if (Status queued = passes->take(frame, std::move(pixels)); !queued) return queued;
+        if (Status queued = passes->take(frame, std::move(pixels), camera); !queued) return queued;
         if (exr) progress.frame_done();  // no color sink ticks it
         return {};
       });

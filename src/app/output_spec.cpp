@@ -8,7 +8,9 @@ namespace flythrough {
 std::vector<std::string> OutputSpec::pass_names() const {
   std::vector<std::string> names{"color"};
   if (depth) names.push_back("depth");
+  if (distance) names.push_back("distance");
   if (normal) names.push_back("normal");
+  if (normal_camera) names.push_back("normal_camera");
   if (mask) names.push_back("mask");
   if (id) names.push_back("id");
   return names;
@@ -23,13 +25,17 @@ namespace {
 Status add_pass(OutputSpec& spec, const std::string& name, std::set<std::string>& seen) {
   if (!seen.insert(name).second) return fail("", "--passes", quoted(name) + " is listed twice");
   if (name == "color") return {};
-  bool* flag = name == "depth"    ? &spec.depth
-               : name == "normal" ? &spec.normal
-               : name == "mask"   ? &spec.mask
-               : name == "id"     ? &spec.id
-                                  : nullptr;
+  bool* flag = name == "depth"           ? &spec.depth
+               : name == "distance"      ? &spec.distance
+               : name == "normal"        ? &spec.normal
+               : name == "normal_camera" ? &spec.normal_camera
+               : name == "mask"          ? &spec.mask
+               : name == "id"            ? &spec.id
+                                         : nullptr;
   if (flag == nullptr)
-    return fail("", "--passes", "unknown pass " + quoted(name) + " (the passes are color, depth, normal, mask, id)");
+    return fail(
+        "", "--passes",
+        "unknown pass " + quoted(name) + " (the passes are color, depth, distance, normal, normal_camera, mask, id)");
   *flag = true;
   return {};
 }
@@ -61,15 +67,29 @@ std::vector<FrameFile> frame_files(const OutputSpec& spec) {
   const bool exr = spec.format == ImageFormat::Exr;
   std::vector<FrameFile> files{{"file_path", exr ? ".exr" : spec.format == ImageFormat::Jpeg ? ".jpg" : ".png"}};
   if (spec.depth) files.push_back({"depth_file_path", exr ? ".depth.exr" : ".depth.png"});
+  if (spec.distance) files.push_back({"distance_file_path", exr ? ".distance.exr" : ".distance.png"});
   if (spec.normal) files.push_back({"normal_file_path", exr ? ".normal.exr" : ".normal.png"});
+  if (spec.normal_camera)
+    files.push_back({"normal_camera_file_path", exr ? ".normal_camera.exr" : ".normal_camera.png"});
   if (spec.mask) files.push_back({"mask_path", ".mask.png"});
   if (spec.id) files.push_back({"id_file_path", ".id.png"});
   return files;
 }
 
 const std::vector<std::string>& all_frame_suffixes() {
-  static const std::vector<std::string> suffixes{".png",        ".jpg",        ".exr",      ".depth.exr", ".depth.png",
-                                                 ".normal.exr", ".normal.png", ".mask.png", ".id.png"};
+  static const std::vector<std::string> suffixes{".png",
+                                                 ".jpg",
+                                                 ".exr",
+                                                 ".depth.exr",
+                                                 ".depth.png",
+                                                 ".distance.exr",
+                                                 ".distance.png",
+                                                 ".normal.exr",
+                                                 ".normal.png",
+                                                 ".mask.png",
+                                                 ".id.png",
+                                                 ".normal_camera.exr",
+                                                 ".normal_camera.png"};
   return suffixes;
 }
 

@@ -1,5 +1,5 @@
-// What `render` writes per frame: the image format of the color frame (--format png|jpeg|exr,
-// --quality for JPEG) and the dataset passes beside it (--passes color,depth,normal,mask,id), with
+// What `render` writes per frame: the image format of the color frame (--format png|jpeg|exr, --quality
+// for JPEG) and the dataset passes beside it (--passes color,depth,distance,normal,normal_camera,mask,id), with
 // each file's name shape (frame_00042.png, frame_00042.depth.exr, ...) and the key cameras.json names
 // it under (nerfstudio's depth_file_path and mask_path, plus normal_file_path and id_file_path).
 //
@@ -21,9 +21,10 @@ enum class ImageFormat { Png, Jpeg, Exr };
 struct OutputSpec {
   ImageFormat format = ImageFormat::Png;
   int quality = 90;  // JPEG quality 1..100
-  bool depth = false, normal = false, mask = false, id = false;
+  bool depth = false, distance = false, normal = false, normal_camera = false, mask = false, id = false;
 
-  bool geometry() const { return depth || normal || mask || id; }  // the single-sample pass is drawn
+  // The single-sample pass is drawn (distance and normal_camera are derived from it per frame).
+  bool geometry() const { return depth || distance || normal || normal_camera || mask || id; }
   // The default: PNG color alone, which is what `render` wrote before there were passes.
   bool color_png_only() const { return format == ImageFormat::Png && !geometry(); }
   std::vector<std::string> pass_names() const;  // "color" first, as sequence.json records them
@@ -42,7 +43,7 @@ Result<OutputSpec> parse_output_spec(const OutputOptions& options, bool transpar
 
 // One file written per frame: the cameras.json key and the name's suffix after frame_NNNNN.
 struct FrameFile {
-  std::string key;     // "file_path", "depth_file_path", "normal_file_path", "mask_path", "id_file_path"
+  std::string key;     // "file_path", "depth_file_path", "distance_file_path", "normal_file_path", ...
   std::string suffix;  // ".png", ".jpg", ".exr", ".depth.exr", ".depth.png", ".normal.exr", ...
 };
 

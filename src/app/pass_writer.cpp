@@ -7,6 +7,7 @@
 #include "image/png_io.h"
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -52,23 +53,56 @@ FloatImage channels_of(const FloatImage& rgba, int first, int count) {
   return out;
 }
 
-Status write_depth_png(const std::string& file, const PassFrame& f, double scale) {
-  const FloatImage& nd = f.normal_depth;
-  std::vector<std::uint16_t> values(std::size_t(nd.width) * std::size_t(nd.height));
-  for (std::size_t i = 0; i < values.size(); ++i)
-    values[i] = std::uint16_t(std::clamp(std::lround(nd.pixels[i * 4 + 3] / scale), 0l, 65535l));
-  return write_png_gray16(file, nd.width, nd.height, values);
-}
-
-Status write_normal_png(const std::string& file, const PassFrame& f) {
-  const FloatImage& nd = f.normal_depth;
-  Image rgb = make_image(nd.width, nd.height, 3);
-  for (std::size_t i = 0; i < std::size_t(nd.width) * std::size_t(nd.height); ++i) {
+// `normals`: 3 or more channels, x, y, z first (the pass's normal_depth or camera_normals_of).
+Status write_normal_png(const std::string& file, const PassFrame& f, const FloatImage& normals) {
+  Image rgb = make_image(normals.width, normals.height, 3);
+  const std::size_t stride = std::size_t(normals.channels);
+  for (std::size_t i = 0; i < std::size_t(normals.width) * std::size_t(normals.height); ++i) {
     if (f.object.pixels[i] <= 0) continue;  // background stays 0, 0, 0
-    for (int c = 0; c < 3; ++c)
-      rgb.pixels[i * 3 + c] = std::uint8_t(std::clamp(std::lround((nd.pixels[i * 4 + c] + 1) * 127.5f), 0l, 255l));
+    for (std::size_t c = 0; c < 3; ++c)
+      rgb.pixels[i * 3 + c] =
+          std::uint8_t(std::clamp(std::lround((normals.pixels[i * stride + c] + 1) * 127.5f), 0l, 255l));
   }
   return write_png(file, rgb);
+}
+
+// Distance along each pixel centre's ray from the eye: depth (eye-space -z) times the length of
+// the ray direction (x_ndc tan(fov_x / 2), y_ndc tan(fov_y / 2), -1). Background stays 0.
+FloatImage distance_of(const PassFrame& f, const ViewCamera& camera) {
+  const FloatImage& nd = f.normal_depth;
+  FloatImage out = make_float_image(nd.width, nd.height, 1);
+  const double tan_y = std::tan(0.5 * glm::radians(camera.fov_y_deg)), tan_x = tan_y * nd.width / nd.height;
+  for (int y = 0; y < nd.height; ++y) {
+    const double dy = (1 - 2 * (y + 0.5) / nd.height) * tan_y;  // row 0 is the top of the image
+    for (int x = 0; x < nd.width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(nd.width) + std::size_t(x);
+      const double dx = (2 * (x + 0.5) / nd.width - 1) * tan_x;
+      out.pixels[i] = float(nd.pixels[i * 4 + 3] * std::sqrt(dx * dx + dy * dy + 1));
+    }
+  }
+  return out;
+}
+
+// World normals in the OpenGL camera's axes (x right, y up, z towards the viewer); background 0.
+FloatImage camera_normals_of(const PassFrame& f, const ViewCamera& camera) {
+  const FloatImage& nd = f.normal_depth;
+  FloatImage out = make_float_image(nd.width, nd.height, 3);
+  const glm::dvec3 back = -glm::normalize(camera.forward);
+  const glm::dvec3 right = glm::normalize(glm::cross(camera.up, back)), up = glm::cross(back, right);
+  for (std::size_t i = 0; i < std::size_t(nd.width) * std::size_t(nd.height); ++i) {
+    const glm::dvec3 n{nd.pixels[i * 4], nd.pixels[i * 4 + 1], nd.pixels[i * 4 + 2]};
+    out.pixels[i * 3] = float(glm::dot(n, right));
+    out.pixels[i * 3 + 1] = float(glm::dot(n, up));
+    out.pixels[i * 3 + 2] = float(glm::dot(n, back));
+  }
+  return out;
+}
+
+Status write_scaled_png(const std::string& file, const FloatImage& values, double scale) {
+  std::vector<std::uint16_t> stored(values.pixels.size());
+  for (std::size_t i = 0; i < stored.size(); ++i)
+    stored[i] = std::uint16_t(std::clamp(std::lround(values.pixels[i] / scale), 0l, 65535l));
+  return write_png_gray16(file, values.width, values.height, stored);
 }
 
 Status write_mask_or_id(const std::string& file, const PassFrame& f, bool id) {
@@ -91,7 +125,7 @@ PassWriter::PassWriter(OutputSpec spec, std::string out_dir, int frame_count, do
       depth_scale_(depth_scale),
       writer_(writer) {}
 
-Status PassWriter::take(int frame, PassFrame&& pixels) {
+Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera) {
   const Frame f = std::make_shared<const PassFrame>(std::move(pixels));
   const bool exr = spec_.format == ImageFormat::Exr;
   const double scale = depth_scale_;
@@ -105,12 +139,21 @@ Status PassWriter::take(int frame, PassFrame&& pixels) {
       write = exr ? std::function<Status()>([path, f] {
         return write_exr(path, channels_of(f->normal_depth, 3, 1), {"Z"}, ExrPixel::Float);
       })
-                  : [path, f, scale] { return write_depth_png(path, *f, scale); };
+                  : [path, f, scale] { return write_scaled_png(path, channels_of(f->normal_depth, 3, 1), scale); };
     } else if (file.key == "normal_file_path") {
       write = exr ? std::function<Status()>([path, f] {
         return write_exr(path, channels_of(f->normal_depth, 0, 3), {"R", "G", "B"}, ExrPixel::Float);
       })
-                  : [path, f] { return write_normal_png(path, *f); };
+                  : [path, f] { return write_normal_png(path, *f, f->normal_depth); };
+    } else if (file.key == "distance_file_path") {
+      write = exr ? std::function<Status()>(
+                        [path, f, camera] { return write_exr(path, distance_of(*f, camera), {"Z"}, ExrPixel::Float); })
+                  : [path, f, camera, scale] { return write_scaled_png(path, distance_of(*f, camera), scale); };
+    } else if (file.key == "normal_camera_file_path") {
+      write = exr ? std::function<Status()>([path, f, camera] {
+        return write_exr(path, camera_normals_of(*f, camera), {"R", "G", "B"}, ExrPixel::Float);
+      })
+                  : [path, f, camera] { return write_normal_png(path, *f, camera_normals_of(*f, camera)); };
     } else if (file.key == "mask_path" || file.key == "id_file_path") {
       const bool id = file.key == "id_file_path";
       write = [path, f, id] { return write_mask_or_id(path, *f, id); };

@@ -1,9 +1,11 @@
-// The dataset side of `render --format exr` and `--passes depth,normal,mask,id`: per frame, the
+// The dataset side of `render --format exr` and `--passes depth,distance,normal,...`: per frame, the
 // outputs of render/pass_outputs.h become files beside the color frame, encoded on the FrameWriter's
 // threads (output_spec.h names them):
 //   color  frame_N.exr         RGBA half float, premultiplied linear light before tone mapping (exr)
 //   depth  frame_N.depth.exr   channel Z, 32-bit float, scene units along the camera's forward axis;
 //          frame_N.depth.png   16-bit gray, round(depth / depth_scale) (png, jpeg); 0: background
+//   distance frame_N.distance.exr / .png: the same along each pixel centre's ray from the eye
+//   normal_camera frame_N.normal_camera.exr / .png: the normal in the OpenGL camera's axes
 //   normal frame_N.normal.exr  R, G, B 32-bit float world-space unit normal (exr);
 //          frame_N.normal.png  8-bit RGB, round((n + 1) / 2 * 255) (png, jpeg); 0, 0, 0: background
 //   mask   frame_N.mask.png    8-bit gray: 255 where the single-sample pass hit geometry, 0 elsewhere
@@ -12,7 +14,7 @@
 //
 //   PassWriter passes(spec, out_dir, frame_count, depth_scale, writer);
 //   PassFrame frame;  ...  target.read(frame);
-//   if (Status s = passes.take(k, std::move(frame)); !s) return s;
+//   if (Status s = passes.take(k, std::move(frame), camera); !s) return s;
 #pragma once
 
 #include "app/frame_spec.h"
@@ -21,6 +23,7 @@
 #include "base/error.h"
 #include "image/frame_writer.h"
 #include "motion/camera_path.h"
+#include "render/camera_view.h"
 #include "render/pass_outputs.h"
 #include "scene/scene.h"
 
@@ -44,7 +47,8 @@ class PassWriter {
   PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer);
 
   // Queues the files of frame `frame` (every one the spec asks for apart from a PNG/JPEG color).
-  [[nodiscard]] Status take(int frame, PassFrame&& pixels);
+  // `camera` is the frame's: distance and normal_camera are derived from the pass with it.
+  [[nodiscard]] Status take(int frame, PassFrame&& pixels, const ViewCamera& camera);
 
  private:
   OutputSpec spec_;

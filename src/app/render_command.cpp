@@ -229,7 +229,8 @@ void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
   sub.add_option("--quality", o.output.quality, "JPEG quality 1..100")
       ->check(integer_in(1, 100))
       ->capture_default_str();
-  sub.add_option("--passes", o.output.passes, "Files per frame, from color,depth,normal,mask,id (color required)")
+  sub.add_option("--passes", o.output.passes,
+                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id (color required)")
       ->capture_default_str();
   sub.add_option("--split", o.split, "Write transforms_train/_val/_test.json: e.g. train=0.8,val=0.1,test=0.1")
       ->check(non_empty("leave --split out for no split files"));
