@@ -25,8 +25,17 @@ std::string check_error(const Error& e) {
   if (m.find_first_of("\r\n") != std::string::npos) return "error is not one line: '" + m + "'";
   // A syntax error quotes nlohmann's parse error after "JSON: syntax error: " (the message since the
   // importers began); any other nlohmann text means a read that was not checked.
-  const std::size_t library = m.find("[json.exception.");
-  if (library != std::string::npos && m.compare(library, 28, "[json.exception.parse_error.") != 0)
+  // The input's own strings, quoted in the message ("got \"[json.exception.x\""), are not the library's.
+  std::string ours;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m[i] != '"') {
+      ours += m[i];
+      continue;
+    }
+    for (++i; i < m.size() && m[i] != '"'; ++i) i += m[i] == '\\';
+  }
+  const std::size_t library = ours.find("[json.exception.");
+  if (library != std::string::npos && ours.compare(library, 28, "[json.exception.parse_error.") != 0)
     return "error carries nlohmann's text: '" + m + "'";
   return "";
 }

@@ -185,8 +185,10 @@ std::string nerfstudio_camera_path(const CameraPath& path, const CameraTrack& tr
 
 Result<CameraTrack> read_nerfstudio(std::string_view text, const std::string& file, bool keyframes) {
   return guarded(file, text, [&](const Json& doc) {
-    if (doc.contains("camera_type") && doc["camera_type"] != "perspective")
-      fail_at("/camera_type", "only perspective camera paths are read, got " + doc["camera_type"].dump());
+    if (const Json* type = json_reads::find(doc, "camera_type")) {
+      const std::string& name = json_reads::string_at(*type, "/camera_type");
+      if (name != "perspective") fail_at("/camera_type", "only perspective camera paths are read, got " + quoted(name));
+    }
     const bool baked = !keyframes && doc.contains("camera_path");
     CameraTrack track = baked ? nerfstudio_baked(doc) : nerfstudio_keyframes(doc);
     if (baked) snap_to_frame_grid(track);

@@ -272,6 +272,9 @@ const BadCase kBad[] = {
      "{SRC}/tests/data/interop/bad/nerfstudio-matrix-short.json: /camera_path/0/camera_to_world: expected a 4x4 matrix (16 numbers, row-major)"},
     {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-fisheye.json",
      "{SRC}/tests/data/interop/bad/nerfstudio-fisheye.json: /camera_type: only perspective camera paths are read, got \"fisheye\""},
+    // The value is not echoed (it was, whole: nerfstudio_fuzzer's 30-minute run, tests/data/fuzz-regressions).
+    {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-camera-type-array.json",
+     "{SRC}/tests/data/interop/bad/nerfstudio-camera-type-array.json: /camera_type: expected a string, got array"},
     {"path from-nerfstudio {SRC}/tests/data/interop/bad/nerfstudio-degenerate-rotation.json",
      "{SRC}/tests/data/interop/bad/nerfstudio-degenerate-rotation.json: /camera_path/0: not a camera rotation (degenerate columns)"},
     {"path from-transforms {SRC}/tests/data/interop/bad/transforms-no-frames.json",
