@@ -32,7 +32,7 @@ Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent
       return fail("", "--split", "the NeRF-synthetic layout has one camera_angle_x, and this path animates the fov");
     plan.split = *split;
   }
-  if (plan.spec.depth && plan.spec.format != ImageFormat::Exr)
+  if ((plan.spec.depth || plan.spec.distance) && plan.spec.format != ImageFormat::Exr)
     plan.depth_scale = depth_png_scale(inputs.path, inputs.fps, job, inputs.scene);
   return plan;
 }

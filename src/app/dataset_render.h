@@ -39,7 +39,7 @@ struct DatasetPlan {
   OutputSpec spec;
   std::optional<SplitSpec> split;
   std::uint32_t split_seed = 0;
-  double depth_scale = 0;  // depth PNGs (depth pass without exr): depth_png_scale of the job
+  double depth_scale = 0;  // depth and distance PNGs (without exr): depth_png_scale of the job
 };
 
 // Checks the options against the inputs (exit 2 material: option errors name the option; --split

@@ -79,17 +79,19 @@ TEST(DatasetDerivedPasses, DistanceAndCameraNormalsFollowFromDepthNormalAndTheCa
 
 // The PNG forms: distance in depth's fixed point (the same depth_unit_scale_factor, an upper bound on
 // any ray's length to the scene), camera normals as the normal PNG's 8-bit encoding.
-TEST(DatasetDerivedPasses, PngFormsAreNamedAndNeverBelowTheDepth) {
+TEST(DatasetDerivedPasses, PngFormsAreNamedScaledAndVerified) {
   const fs::path dir = test::fresh_dir("ft_dataset", "derived_png");
   const auto run = run_flythrough("render -o " + dir.string() +
                                   " --size 48x27 --fps 1 --samples 2 --quiet --frames 2"
-                                  " --passes color,depth,distance,normal_camera");
+                                  " --passes color,distance,normal_camera");  // distance alone sets the scale too
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const Json frame = Json::parse(slurp(dir / "cameras.json")).at("frames").at(0);
+  const Json frame = Json::parse(slurp(dir / "cameras.json")).at("frames").at(0);  // frame 2
   EXPECT_EQ(frame.at("distance_file_path"), "frame_00002.distance.png");
   EXPECT_EQ(frame.at("normal_camera_file_path"), "frame_00002.normal_camera.png");
   EXPECT_TRUE(fs::is_regular_file(dir / "frame_00002.distance.png"));
   EXPECT_TRUE(fs::is_regular_file(dir / "frame_00002.normal_camera.png"));
+  const Json cameras = Json::parse(slurp(dir / "cameras.json"));
+  EXPECT_GT(cameras.at("depth_unit_scale_factor").get<double>(), 0) << "the distance PNG's fixed point";
   const auto verify = run_flythrough("verify " + dir.string());
   EXPECT_EQ(verify.exit_code, 0) << verify.err << verify.out;
   fs::remove_all(dir);
