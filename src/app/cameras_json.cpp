@@ -87,9 +87,14 @@ Json opencv_camera(const CameraSample& c, int width, int height) {
 
 void add_dataset_fields(Json& document, const DatasetFields& dataset) {
   if (dataset.depth_scale > 0) document["depth_unit_scale_factor"] = dataset.depth_scale;
-  if (dataset.object_ids.empty()) return;
-  Json& ids = document["object_ids"] = Json::object();
-  for (const auto& [id, name] : dataset.object_ids) ids[std::to_string(id)] = name;
+  if (!dataset.object_ids.empty()) {
+    Json& ids = document["object_ids"] = Json::object();
+    for (const auto& [id, name] : dataset.object_ids) ids[std::to_string(id)] = name;
+  }
+  if (!dataset.semantic_classes.empty()) {
+    Json& classes = document["semantic_classes"] = Json::object();
+    for (const auto& [id, name] : dataset.semantic_classes) classes[std::to_string(id)] = name;
+  }
 }
 
 // The frames' document, for any range of frame numbers (a list, a FrameSet).

@@ -37,6 +37,8 @@ struct DatasetFields {
   double depth_scale = 0;
   // id pass: "object_ids": {"<id>": "<node name>"}, ids ascending.
   std::vector<std::pair<int, std::string>> object_ids;
+  // semantic pass: "semantic_classes": {"<class id>": "<class name>"}, ids ascending from 1.
+  std::vector<std::pair<int, std::string>> semantic_classes;
   // transforms_<split>.json (dataset_split.h): file_path "./frame_00042" without its extension, as
   // the NeRF-synthetic loaders want it (they append ".png"); no other file keys.
   bool blender = false;

@@ -1,5 +1,6 @@
 #include "app/dataset_render.h"
 
+#include "app/class_table.h"
 #include "app/pass_writer.h"
 
 #include "image/atomic_file.h"
@@ -32,6 +33,16 @@ Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent
       return fail("", "--split", "the NeRF-synthetic layout has one camera_angle_x, and this path animates the fov");
     plan.split = *split;
   }
+  if (plan.spec.semantic != !options.classes.empty())
+    return fail("", plan.spec.semantic ? "--passes" : "--classes",
+                plan.spec.semantic ? "the semantic pass needs --classes FILE.json (docs/dataset.md)"
+                                   : "a class table is for --passes ...,semantic");
+  if (plan.spec.semantic) {
+    auto table = read_class_table(options.classes);
+    if (!table) return fail(table.error());
+    for (const SemanticClass& c : table->classes) plan.class_names.push_back(c.name);
+    plan.class_of = class_of_ids(*table, inputs.scene);
+  }
   if ((plan.spec.depth || plan.spec.distance) && plan.spec.format != ImageFormat::Exr)
     plan.depth_scale = depth_png_scale(inputs.path, inputs.fps, job, inputs.scene);
   return plan;
@@ -42,6 +53,8 @@ DatasetFields dataset_fields(const DatasetPlan& plan, const Scene& scene) {
   fields.files = frame_files(plan.spec);
   fields.depth_scale = plan.depth_scale;
   if (plan.spec.id) fields.object_ids = object_id_table(scene);
+  for (std::size_t c = 0; c < plan.class_names.size(); ++c)
+    fields.semantic_classes.emplace_back(int(c + 1), plan.class_names[c]);
   return fields;
 }
 
@@ -70,7 +83,8 @@ Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& 
   auto target = PassTarget::create(context, {setup.width, setup.height, setup.samples, exr, plan.spec.geometry()});
   if (!target) return fail(target.error());
   auto shared = std::make_shared<PassTarget>(std::move(*target));
-  auto passes = std::make_shared<PassWriter>(plan.spec, setup.out_dir, setup.frame_count, plan.depth_scale, writer);
+  auto passes = std::make_shared<PassWriter>(plan.spec, setup.out_dir, setup.frame_count, plan.depth_scale, writer,
+                                             plan.class_of);
   return std::function<Status(int, const ViewCamera&)>(
       [shared, passes, &renderer, &progress, exr](int frame, const ViewCamera& camera) -> Status {
         if (Status drawn = shared->draw(renderer, camera); !drawn) return drawn;

@@ -31,7 +31,8 @@ namespace flythrough {
 
 struct DatasetOptions {
   OutputOptions output;
-  std::string split;  // "" : no transforms_<split>.json
+  std::string classes;  // --classes FILE.json: the semantic pass's class table (class_table.h)
+  std::string split;    // "" : no transforms_<split>.json
   std::uint32_t split_seed = 0;
 };
 
@@ -39,7 +40,9 @@ struct DatasetPlan {
   OutputSpec spec;
   std::optional<SplitSpec> split;
   std::uint32_t split_seed = 0;
-  double depth_scale = 0;  // depth and distance PNGs (without exr): depth_png_scale of the job
+  double depth_scale = 0;                // depth and distance PNGs (without exr): depth_png_scale of the job
+  std::vector<std::string> class_names;  // the semantic pass: class id - 1 -> name
+  std::vector<std::uint16_t> class_of;   // the semantic pass: id pass value -> class id
 };
 
 // Checks the options against the inputs (exit 2 material: option errors name the option; --split

@@ -13,6 +13,7 @@ std::vector<std::string> OutputSpec::pass_names() const {
   if (normal_camera) names.push_back("normal_camera");
   if (mask) names.push_back("mask");
   if (id) names.push_back("id");
+  if (semantic) names.push_back("semantic");
   return names;
 }
 
@@ -31,11 +32,12 @@ Status add_pass(OutputSpec& spec, const std::string& name, std::set<std::string>
                : name == "normal_camera" ? &spec.normal_camera
                : name == "mask"          ? &spec.mask
                : name == "id"            ? &spec.id
+               : name == "semantic"      ? &spec.semantic
                                          : nullptr;
   if (flag == nullptr)
-    return fail(
-        "", "--passes",
-        "unknown pass " + quoted(name) + " (the passes are color, depth, distance, normal, normal_camera, mask, id)");
+    return fail("", "--passes",
+                "unknown pass " + quoted(name) +
+                    " (the passes are color, depth, distance, normal, normal_camera, mask, id, semantic)");
   *flag = true;
   return {};
 }
@@ -73,23 +75,19 @@ std::vector<FrameFile> frame_files(const OutputSpec& spec) {
     files.push_back({"normal_camera_file_path", exr ? ".normal_camera.exr" : ".normal_camera.png"});
   if (spec.mask) files.push_back({"mask_path", ".mask.png"});
   if (spec.id) files.push_back({"id_file_path", ".id.png"});
+  if (spec.semantic) files.push_back({"semantic_file_path", ".semantic.png"});
   return files;
 }
 
 const std::vector<std::string>& all_frame_suffixes() {
-  static const std::vector<std::string> suffixes{".png",
-                                                 ".jpg",
-                                                 ".exr",
-                                                 ".depth.exr",
-                                                 ".depth.png",
-                                                 ".distance.exr",
-                                                 ".distance.png",
-                                                 ".normal.exr",
-                                                 ".normal.png",
-                                                 ".mask.png",
-                                                 ".id.png",
-                                                 ".normal_camera.exr",
-                                                 ".normal_camera.png"};
+  // One name a line keeps the list readable as it grows.
+  static const std::vector<std::string> suffixes{
+      ".png",          ".jpg",
+      ".exr",  // color
+      ".depth.exr",    ".depth.png",  ".distance.exr",
+      ".distance.png",  // depth, distance
+      ".normal.exr",   ".normal.png", ".normal_camera.exr", ".normal_camera.png",
+      ".mask.png",     ".id.png",     ".semantic.png"};
   return suffixes;
 }
 

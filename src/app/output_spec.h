@@ -1,5 +1,5 @@
 // What `render` writes per frame: the image format of the color frame (--format png|jpeg|exr, --quality
-// for JPEG) and the dataset passes beside it (--passes color,depth,distance,normal,normal_camera,mask,id), with
+// for JPEG) and the dataset passes beside it (--passes color,depth,...,id,semantic), with
 // each file's name shape (frame_00042.png, frame_00042.depth.exr, ...) and the key cameras.json names
 // it under (nerfstudio's depth_file_path and mask_path, plus normal_file_path and id_file_path).
 //
@@ -21,10 +21,11 @@ enum class ImageFormat { Png, Jpeg, Exr };
 struct OutputSpec {
   ImageFormat format = ImageFormat::Png;
   int quality = 90;  // JPEG quality 1..100
-  bool depth = false, distance = false, normal = false, normal_camera = false, mask = false, id = false;
+  bool depth = false, distance = false, normal = false, normal_camera = false, mask = false, id = false,
+       semantic = false;
 
   // The single-sample pass is drawn (distance and normal_camera are derived from it per frame).
-  bool geometry() const { return depth || distance || normal || normal_camera || mask || id; }
+  bool geometry() const { return depth || distance || normal || normal_camera || mask || id || semantic; }
   // The default: PNG color alone, which is what `render` wrote before there were passes.
   bool color_png_only() const { return format == ImageFormat::Png && !geometry(); }
   std::vector<std::string> pass_names() const;  // "color" first, as sequence.json records them

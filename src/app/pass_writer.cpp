@@ -116,14 +116,27 @@ Status write_mask_or_id(const std::string& file, const PassFrame& f, bool id) {
   return id ? write_png_gray16(file, o.width, o.height, ids) : write_png_gray8(file, o.width, o.height, mask);
 }
 
+// Each pixel's class: the id pass value through the class table (ids it does not list are 0).
+Status write_semantic(const std::string& file, const PassFrame& f, const std::vector<std::uint16_t>& class_of) {
+  const FloatImage& o = f.object;
+  std::vector<std::uint16_t> classes(o.pixels.size());
+  for (std::size_t i = 0; i < o.pixels.size(); ++i) {
+    const std::size_t id = std::size_t(std::clamp(o.pixels[i], 0.0f, 65535.0f));
+    classes[i] = id < class_of.size() ? class_of[id] : 0;
+  }
+  return write_png_gray16(file, o.width, o.height, classes);
+}
+
 }  // namespace
 
-PassWriter::PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer)
+PassWriter::PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer,
+                       std::vector<std::uint16_t> class_of)
     : spec_(spec),
       out_dir_(std::move(out_dir)),
       frame_count_(frame_count),
       depth_scale_(depth_scale),
-      writer_(writer) {}
+      writer_(writer),
+      class_of_(std::make_shared<const std::vector<std::uint16_t>>(std::move(class_of))) {}
 
 Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera) {
   const Frame f = std::make_shared<const PassFrame>(std::move(pixels));
@@ -157,6 +170,8 @@ Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera)
     } else if (file.key == "mask_path" || file.key == "id_file_path") {
       const bool id = file.key == "id_file_path";
       write = [path, f, id] { return write_mask_or_id(path, *f, id); };
+    } else if (file.key == "semantic_file_path") {
+      write = [path, f, classes = class_of_] { return write_semantic(path, *f, *classes); };
     } else {
       continue;  // a PNG or JPEG color frame comes from the color sink
     }

@@ -10,6 +10,7 @@
 //          frame_N.normal.png  8-bit RGB, round((n + 1) / 2 * 255) (png, jpeg); 0, 0, 0: background
 //   mask   frame_N.mask.png    8-bit gray: 255 where the single-sample pass hit geometry, 0 elsewhere
 //   id     frame_N.id.png      16-bit gray: glTF node index + 1, 0 background (cameras.json object_ids)
+//   semantic frame_N.semantic.png 16-bit gray: the node's class id (--classes), 0 background or no class
 // Also the job-wide numbers cameras.json records: the depth PNG scale and the id table.
 //
 //   PassWriter passes(spec, out_dir, frame_count, depth_scale, writer);
@@ -27,6 +28,8 @@
 #include "render/pass_outputs.h"
 #include "scene/scene.h"
 
+#include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <utility>
@@ -44,7 +47,9 @@ std::vector<std::pair<int, std::string>> object_id_table(const Scene& scene);
 
 class PassWriter {
  public:
-  PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer);
+  // `class_of`: the semantic pass's class of each id pass value (class_table.h), empty without it.
+  PassWriter(OutputSpec spec, std::string out_dir, int frame_count, double depth_scale, FrameWriter& writer,
+             std::vector<std::uint16_t> class_of = {});
 
   // Queues the files of frame `frame` (every one the spec asks for apart from a PNG/JPEG color).
   // `camera` is the frame's: distance and normal_camera are derived from the pass with it.
@@ -56,6 +61,7 @@ class PassWriter {
   int frame_count_ = 0;
   double depth_scale_ = 0;
   FrameWriter& writer_;
+  std::shared_ptr<const std::vector<std::uint16_t>> class_of_;  // shared by the frames' encoder tasks
 };
 
 }  // namespace flythrough

@@ -230,8 +230,10 @@ void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
       ->check(integer_in(1, 100))
       ->capture_default_str();
   sub.add_option("--passes", o.output.passes,
-                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id (color required)")
+                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id,semantic (color required)")
       ->capture_default_str();
+  sub.add_option("--classes", o.classes, "The semantic pass's class table: classes with node-name patterns (JSON)")
+      ->check(non_empty("leave --classes out without the semantic pass"));
   sub.add_option("--split", o.split, "Write transforms_train/_val/_test.json: e.g. train=0.8,val=0.1,test=0.1")
       ->check(non_empty("leave --split out for no split files"));
   sub.add_option("--split-seed", o.split_seed, "Seed of the --split assignment (docs/dataset.md states the rule)")

@@ -99,7 +99,13 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const Fra
   same(inputs->scene_identity, record.scene, "scene");
   same(inputs->path_identity, record.path, "path");
   if (code != kExitOk) return code;
-  auto dataset = plan_dataset({record_output_options(record), "", 0}, record.channels == 4, *inputs, job);
+  const OutputOptions output = record_output_options(record);
+  if (output.passes.find("semantic") != std::string::npos) {
+    std::cerr << "flythrough: " << o.out_dir << ": a job with the semantic pass is verified without inputs "
+              << "(its class table is not recorded, so cameras.json cannot be rebuilt)\n";
+    return kExitBadInput;
+  }
+  auto dataset = plan_dataset({.output = output}, record.channels == 4, *inputs, job);
   if (!dataset) {
     std::cerr << "flythrough: " << dataset.error().message() << "\n";
     return kExitBadInput;
