@@ -40,7 +40,8 @@ Result<MonotoneCubic> fov_curve(const PathSpec& spec) {
 
 Result<CameraPath> CameraPath::build(const PathSpec& spec, const MotionSettings& settings) {
   if (Status checked = check_spec(spec); !checked) return fail(checked.error());
-  Result<MotionCurve> curve = MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed);
+  Result<MotionCurve> curve =
+      MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed, spec.curve.continuity);
   if (!curve) return fail(curve.error());
   CameraPath path;
   path.spec_ = spec;

@@ -1,5 +1,7 @@
 #include "motion/curve.h"
 
+#include "motion/c2_spline.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -25,10 +27,10 @@ KnotTangents catmull_rom_tangents(const dvec3& p0, const dvec3& p1, const dvec3&
   return {d01 * global, d12 * global};
 }
 
-Result<MotionCurve> MotionCurve::from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed) {
+namespace {
+
+std::vector<KnotTangents> c1_knot_tangents(std::span<const KnotSpec> knots, double alpha, bool closed) {
   const size_t n = knots.size();
-  if (n < 2 || (closed && n < 3)) return fail("", "", "MotionCurve: too few knots");
-  const double alpha = tangent_alpha(rule);
   auto point = [&](long i) -> dvec3 {
     if (closed) return knots[static_cast<size_t>((i % long(n) + long(n)) % long(n))].p;
     if (i < 0) return 2.0 * knots[0].p - knots[1].p;
@@ -42,6 +44,24 @@ Result<MotionCurve> MotionCurve::from_knots(std::span<const KnotSpec> knots, Tan
     if (knots[i].in) t.in = *knots[i].in;
     if (knots[i].out) t.out = *knots[i].out;
     tangents[i] = t;
+  }
+  return tangents;
+}
+
+}  // namespace
+
+Result<MotionCurve> MotionCurve::from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed,
+                                            Continuity continuity) {
+  const size_t n = knots.size();
+  if (n < 2 || (closed && n < 3)) return fail("", "", "MotionCurve: too few knots");
+  const double alpha = tangent_alpha(rule);
+  const std::vector<KnotTangents> tangents =
+      continuity == Continuity::C2 ? c2_knot_tangents(knots, alpha, closed) : c1_knot_tangents(knots, alpha, closed);
+  // The C2 system is diagonally dominant for any positive intervals; only overflowing input can break it.
+  const auto finite = [](const dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (continuity == Continuity::C2) {
+    for (const KnotTangents& t : tangents)
+      if (!finite(t.in) || !finite(t.out)) return fail("", "", "MotionCurve: C2 spline tangents are not finite");
   }
   std::vector<HermiteSegment> segments;
   const size_t count = closed ? n : n - 1;

@@ -26,7 +26,9 @@ class MotionCurve {
   // Tangents not given by a knot come from the Catmull-Rom family picked by `rule`; open ends use
   // the phantom points 2 P0 - P1 and 2 P[n-1] - P[n-2]. Needs >= 2 knots (closed: >= 3) and no
   // consecutive duplicates: callers validate (the path parser does); too few knots is an Error.
-  static Result<MotionCurve> from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed);
+  // Continuity::C2 takes the tangents of the C2 spline with the rule's knot spacing (c2_spline.h).
+  static Result<MotionCurve> from_knots(std::span<const KnotSpec> knots, TangentRule rule, bool closed,
+                                        Continuity continuity = Continuity::C1);
   // The segments as given; none is an Error.
   static Result<MotionCurve> from_segments(std::vector<HermiteSegment> segments, bool closed);
 

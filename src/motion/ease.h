@@ -30,19 +30,30 @@ double ease_sine_line_sine(double t, double k1, double k2);
 // (The lecture notes' last piece drops the middle distance v0 (t2 - t1); this one ends at 1.)
 double ease_parabolic(double t, double t1, double t2);
 
+// Minimum jerk (Flash and Hogan 1985): 10 t^3 - 15 t^4 + 6 t^5, zero speed and acceleration at both
+// ends; the profile of least integrated squared jerk between two rests.
+double ease_minimum_jerk(double t);
+
 // The ease of a piecewise-linear velocity curve v(t) through `samples` (t from 0 to 1, v >= 0):
 // ease(t) = integral_0^t v / integral_0^1 v, so the distance travelled is exactly the path length.
+// VelocityJoin::C2 joins the samples by the monotone cubic through them instead (monotone_cubic.h):
+// v is C1, so the acceleration is continuous at the samples, and v stays between neighbouring
+// samples (never below 0).
 class VelocityEase {
  public:
   // Fewer than two samples, or no distance travelled, is an Error.
-  static Result<VelocityEase> from_samples(std::vector<ScalarKey> samples);
+  static Result<VelocityEase> from_samples(std::vector<ScalarKey> samples, VelocityJoin join = VelocityJoin::C1);
   double operator()(double t) const;
   double speed(double t) const;  // d ease / dt
 
  private:
   VelocityEase() = default;
 
+  double partial(size_t j, double t) const;  // integral of v from samples_[j].t to t
+
   std::vector<ScalarKey> samples_;
+  std::vector<double> slopes_;      // dv/dt at the samples; all zero for VelocityJoin::C1 (unused)
+  bool cubic_ = false;              // VelocityJoin::C2
   std::vector<double> cumulative_;  // integral of v from 0 to samples_[i].t
 };
 

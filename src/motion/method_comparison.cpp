@@ -140,7 +140,8 @@ ReferenceSummary summarize(const MotionCurve& curve, const ReferenceArcLength& r
 
 Result<MethodComparison> compare_methods(const PathSpec& spec, std::span<const ArcLengthSettings> methods,
                                          const ComparisonSettings& settings) {
-  const Result<MotionCurve> built = MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed);
+  const Result<MotionCurve> built =
+      MotionCurve::from_knots(spec.curve.points, spec.curve.type, spec.curve.closed, spec.curve.continuity);
   if (!built) return fail(built.error());
   const MotionCurve& curve = *built;
   const ReferenceArcLength ref(curve, settings.reference_order, settings.reference_pieces);

@@ -40,13 +40,22 @@ struct KnotSpec {
   std::optional<dvec3> out;
 };
 
+// C1: each knot's tangents from the TangentRule (Catmull-Rom family; acceleration jumps at knots).
+// C2: the interpolating cubic spline with the rule's knot spacing (acceleration continuous; c2_spline.h).
+enum class Continuity { C1, C2 };
+
 struct CurveSpec {
   TangentRule type = TangentRule::CatmullRom;
+  Continuity continuity = Continuity::C1;
   bool closed = false;  // closed needs >= 3 points, open >= 2
   std::vector<KnotSpec> points;
 };
 
-enum class EaseKind { Linear, Sine, SineLineSine, Parabolic, Velocity };
+enum class EaseKind { Linear, Sine, SineLineSine, Parabolic, Velocity, MinimumJerk };
+
+// How a velocity ease joins its samples: C1 straight lines (today's; acceleration jumps at the
+// samples), C2 the monotone cubic through them (acceleration continuous).
+enum class VelocityJoin { C1, C2 };
 
 struct EaseSpec {
   EaseKind kind = EaseKind::Linear;
@@ -54,6 +63,7 @@ struct EaseSpec {
   double t1 = 0.2, t2 = 0.8;  // parabolic: 0 < t1 <= t2 < 1
   // velocity: (t, v) with t strictly increasing from 0 to 1, v >= 0, not all zero.
   std::vector<ScalarKey> velocity;
+  VelocityJoin join = VelocityJoin::C1;  // velocity: the file's "join"
 };
 
 enum class TimingMode { ArcLength, KnotTimes };

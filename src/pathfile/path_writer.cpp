@@ -13,10 +13,12 @@ namespace flythrough {
 namespace {
 
 using pathfile::Json;
+using pathfile::kContinuities;
 using pathfile::kEaseKinds;
 using pathfile::kOrientationModes;
 using pathfile::kTangentRules;
 using pathfile::kTimingModes;
+using pathfile::kVelocityJoins;
 using pathfile::name_of;
 
 // write_path_json puts a value on one line when it fits in this many columns.
@@ -60,6 +62,8 @@ Json document_json(const PathSpec& spec) {
 
   Json curve = Json::object();
   curve["type"] = name_of(kTangentRules, spec.curve.type);
+  // Omitted when c1 (the default), so today's files are written as before.
+  if (spec.curve.continuity != Continuity::C1) curve["continuity"] = name_of(kContinuities, spec.curve.continuity);
   curve["closed"] = spec.curve.closed;
   Json points = Json::array();
   for (const KnotSpec& knot : spec.curve.points) points.push_back(point_json(knot));
@@ -81,6 +85,7 @@ Json document_json(const PathSpec& spec) {
       timing["t2"] = ease.t2;
     } else if (ease.kind == EaseKind::Velocity) {
       timing["velocity"] = keys_json(ease.velocity);
+      if (ease.join != VelocityJoin::C1) timing["join"] = name_of(kVelocityJoins, ease.join);
     }
   }
   doc["timing"] = std::move(timing);

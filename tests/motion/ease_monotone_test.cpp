@@ -32,6 +32,9 @@ std::vector<NamedEase> all_eases() {
   velocity.kind = EaseKind::Velocity;
   velocity.velocity = {{0, 0}, {0.3, 2}, {0.5, 0}, {0.6, 0}, {1, 1}};
   all.push_back({"velocity", [e = Ease::from_spec(velocity).value()](double t) { return e(t); }});
+  velocity.join = VelocityJoin::C2;
+  all.push_back({"velocity c2", [e = Ease::from_spec(velocity).value()](double t) { return e(t); }});
+  all.push_back({"minimum-jerk", ease_minimum_jerk});
   return all;
 }
 

@@ -90,6 +90,7 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   EXPECT_EQ(a.fov, b.fov);
   expect_keys_eq(a.fov_keys, b.fov_keys, "fov_keys");
   EXPECT_EQ(a.curve.type, b.curve.type);
+  EXPECT_EQ(a.curve.continuity, b.curve.continuity);
   EXPECT_EQ(a.curve.closed, b.curve.closed);
   ASSERT_EQ(a.curve.points.size(), b.curve.points.size());
   for (std::size_t i = 0; i < a.curve.points.size(); ++i) {
@@ -104,6 +105,7 @@ void expect_spec_eq(const PathSpec& a, const PathSpec& b) {
   EXPECT_EQ(a.timing.ease.t1, b.timing.ease.t1);
   EXPECT_EQ(a.timing.ease.t2, b.timing.ease.t2);
   expect_keys_eq(a.timing.ease.velocity, b.timing.ease.velocity, "velocity");
+  EXPECT_EQ(a.timing.ease.join, b.timing.ease.join);
   EXPECT_EQ(a.timing.times, b.timing.times);
   EXPECT_EQ(a.orientation.mode, b.orientation.mode);
   EXPECT_EQ(a.orientation.distance, b.orientation.distance);
@@ -150,10 +152,10 @@ const BadCase kBadCases[] = {
     {"duplicate-key-in-point", "/curve/points/1/p", "duplicate key \"p\""},
     {"unknown-key-root", "/speed",
      "unknown key \"speed\" (allowed: $schema, version, duration, fps, fov, curve, timing, orientation, arc_length, animation, environment)"},
-    {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, closed, points)"},
+    {"unknown-key-curve", "/curve/tension", "unknown key \"tension\" (allowed: type, continuity, closed, points)"},
     {"unknown-key-point", "/curve/points/1/tangnet", "unknown key \"tangnet\" (allowed: p, tangent, in, out)"},
     {"unknown-key-timing", "/timing/speed",
-     "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, times)"},
+     "unknown key \"speed\" (allowed: mode, ease, k1, k2, t1, t2, velocity, join, times)"},
     {"unknown-key-orientation", "/orientation/target",
      "unknown key \"target\" (allowed: mode, distance, center, up, roll, rotations)"},
     {"unknown-key-fov", "/fov/interp", "unknown key \"interp\" (allowed: keys)"},
@@ -203,7 +205,12 @@ const BadCase kBadCases[] = {
     {"timing-not-object", "/timing", "expected an object, got string"},
     {"timing-mode-unknown", "/timing/mode", "unknown value \"uniform\" (allowed: \"arc-length\", \"knot-times\")"},
     {"ease-unknown", "/timing/ease",
-     "unknown value \"cubic\" (allowed: \"linear\", \"sine\", \"sine-line-sine\", \"parabolic\", \"velocity\")"},
+     "unknown value \"cubic\" (allowed: \"linear\", \"sine\", \"sine-line-sine\", \"parabolic\", \"velocity\", "
+     "\"minimum-jerk\")"},
+    {"curve-continuity-unknown", "/curve/continuity", "unknown value \"c3\" (allowed: \"c1\", \"c2\")"},
+    {"curve-continuity-not-string", "/curve/continuity", "expected a string, got number"},
+    {"velocity-join-unknown", "/timing/join", "unknown value \"cubic\" (allowed: \"c1\", \"c2\")"},
+    {"velocity-join-not-string", "/timing/join", "expected a string, got boolean"},
     {"k1-out-of-range", "/timing/k1", "must be in (0, 1), got 0"},
     {"k2-out-of-range", "/timing/k2", "must be in (0, 1), got 1"},
     {"k1-not-less-than-k2", "/timing/k2", "must be > k1 (0.6), got 0.6"},
@@ -332,7 +339,7 @@ TEST(GoodExamples, CoverEveryEaseAndOrientationMode) {
     rules.insert(spec.curve.type);
     timings.insert(spec.timing.mode);
   }
-  EXPECT_EQ(eases.size(), 5u);
+  EXPECT_EQ(eases.size(), 6u);
   EXPECT_EQ(orientations.size(), 6u);
   EXPECT_EQ(rules.size(), 3u);
   EXPECT_EQ(timings.size(), 2u);
@@ -672,8 +679,8 @@ TEST(RoundTrip, HandBuiltSpecsOfEveryKind) {
   base.orientation.roll = {{0, 1.5}, {7.25, -0.1}};
 
   std::vector<PathSpec> specs;
-  for (EaseKind kind :
-       {EaseKind::Linear, EaseKind::Sine, EaseKind::SineLineSine, EaseKind::Parabolic, EaseKind::Velocity}) {
+  for (EaseKind kind : {EaseKind::Linear, EaseKind::Sine, EaseKind::SineLineSine, EaseKind::Parabolic,
+                        EaseKind::Velocity, EaseKind::MinimumJerk}) {
     PathSpec s = base;
     s.timing.ease.kind = kind;
     if (kind == EaseKind::SineLineSine) s.timing.ease.k1 = 0.15, s.timing.ease.k2 = 0.7;
@@ -689,6 +696,12 @@ TEST(RoundTrip, HandBuiltSpecsOfEveryKind) {
     if (mode == OrientationMode::CenterOfInterest) s.orientation.center = dvec3(-1, 0.25, 1e10);
     specs.push_back(s);
   }
+  PathSpec smooth = base;
+  smooth.curve.continuity = Continuity::C2;
+  smooth.timing.ease.kind = EaseKind::Velocity;
+  smooth.timing.ease.velocity = {{0, 0}, {0.5, 2}, {1, 0.5}};
+  smooth.timing.ease.join = VelocityJoin::C2;
+  specs.push_back(smooth);
   PathSpec knots = base;
   knots.timing.mode = TimingMode::KnotTimes;
   knots.timing.times = {0, 0.1, 2, 3.3, 7.25};

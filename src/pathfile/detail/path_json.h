@@ -54,12 +54,21 @@ inline constexpr std::array<EnumName<TimingMode>, 2> kTimingModes{{
     {"arc-length", TimingMode::ArcLength},
     {"knot-times", TimingMode::KnotTimes},
 }};
-inline constexpr std::array<EnumName<EaseKind>, 5> kEaseKinds{{
+inline constexpr std::array<EnumName<Continuity>, 2> kContinuities{{
+    {"c1", Continuity::C1},
+    {"c2", Continuity::C2},
+}};
+inline constexpr std::array<EnumName<VelocityJoin>, 2> kVelocityJoins{{
+    {"c1", VelocityJoin::C1},
+    {"c2", VelocityJoin::C2},
+}};
+inline constexpr std::array<EnumName<EaseKind>, 6> kEaseKinds{{
     {"linear", EaseKind::Linear},
     {"sine", EaseKind::Sine},
     {"sine-line-sine", EaseKind::SineLineSine},
     {"parabolic", EaseKind::Parabolic},
     {"velocity", EaseKind::Velocity},
+    {"minimum-jerk", EaseKind::MinimumJerk},
 }};
 inline constexpr std::array<EnumName<OrientationMode>, 6> kOrientationModes{{
     {"follow", OrientationMode::Follow},

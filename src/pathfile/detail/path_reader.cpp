@@ -166,6 +166,17 @@ class Reader {
     warnings_.push_back(Warning{file_, pointer, "not used by " + std::string(by) + " (ignored)"});
   }
 
+  // The ease parameters that `kind` does not read, in this order: k1, k2, t1, t2, velocity, join.
+  void warn_unused_by_ease(const Json& value, EaseKind kind) {
+    const std::string by = "ease \"" + std::string(name_of(kEaseKinds, kind)) + "\"";
+    const std::pair<const char*, EaseKind> owners[] = {{"k1", EaseKind::SineLineSine},   {"k2", EaseKind::SineLineSine},
+                                                       {"t1", EaseKind::Parabolic},      {"t2", EaseKind::Parabolic},
+                                                       {"velocity", EaseKind::Velocity}, {"join", EaseKind::Velocity}};
+    for (const auto& [key, owner] : owners) {
+      if (kind != owner && member(value, key)) warn_unused(child("/timing", key), by);
+    }
+  }
+
   static void read_fov(const Json& value, PathSpec& spec) {
     const std::string pointer = "/fov";
     auto check_degrees = [](double degrees, const std::string& at) {
@@ -219,9 +230,10 @@ class Reader {
   static CurveSpec read_curve(const Json& value) {
     const std::string pointer = "/curve";
     check_object(value, pointer);
-    check_keys(value, pointer, {"type", "closed", "points"});
+    check_keys(value, pointer, {"type", "continuity", "closed", "points"});
     CurveSpec curve;
     if (const Json* type = member(value, "type")) curve.type = enum_at(*type, "/curve/type", kTangentRules);
+    if (const Json* c = member(value, "continuity")) curve.continuity = enum_at(*c, "/curve/continuity", kContinuities);
     if (const Json* closed = member(value, "closed")) curve.closed = boolean_at(*closed, "/curve/closed");
     const Json* points = member(value, "points");
     const std::string at = "/curve/points";
@@ -261,7 +273,7 @@ class Reader {
   TimingSpec read_timing(const Json& value, const PathSpec& spec) {
     const std::string pointer = "/timing";
     check_object(value, pointer);
-    check_keys(value, pointer, {"mode", "ease", "k1", "k2", "t1", "t2", "velocity", "times"});
+    check_keys(value, pointer, {"mode", "ease", "k1", "k2", "t1", "t2", "velocity", "join", "times"});
     TimingSpec timing;
     if (const Json* mode = member(value, "mode")) timing.mode = enum_at(*mode, "/timing/mode", kTimingModes);
     // Types are checked even for keys the mode ignores, so a typo in an unused value still shows.
@@ -274,6 +286,8 @@ class Reader {
     if (const Json* v = member(value, "t2")) t2 = number_at(*v, "/timing/t2");
     std::optional<std::vector<ScalarKey>> velocity;
     if (const Json* v = member(value, "velocity")) velocity = keys_at(*v, "/timing/velocity", "[t, v]");
+    const Json* join = member(value, "join");
+    if (join) ease.join = enum_at(*join, "/timing/join", kVelocityJoins);
     std::optional<std::vector<double>> times;
     if (const Json* v = member(value, "times")) {
       check_array(*v, "/timing/times", "numbers (seconds)");
@@ -282,7 +296,7 @@ class Reader {
     }
 
     if (timing.mode == TimingMode::KnotTimes) {
-      for (const char* key : {"ease", "k1", "k2", "t1", "t2", "velocity"}) {
+      for (const char* key : {"ease", "k1", "k2", "t1", "t2", "velocity", "join"}) {
         if (member(value, key)) warn_unused(child(pointer, key), "mode \"knot-times\"");
       }
       if (!times) {
@@ -293,15 +307,10 @@ class Reader {
     }
 
     if (times) warn_unused("/timing/times", "mode \"arc-length\"");
-    const std::string by = "ease \"" + std::string(name_of(kEaseKinds, ease.kind)) + "\"";
+    warn_unused_by_ease(value, ease.kind);
     const bool uses_k = ease.kind == EaseKind::SineLineSine;
     const bool uses_t = ease.kind == EaseKind::Parabolic;
     const bool uses_velocity = ease.kind == EaseKind::Velocity;
-    if (!uses_k && k1) warn_unused("/timing/k1", by);
-    if (!uses_k && k2) warn_unused("/timing/k2", by);
-    if (!uses_t && t1) warn_unused("/timing/t1", by);
-    if (!uses_t && t2) warn_unused("/timing/t2", by);
-    if (!uses_velocity && velocity) warn_unused("/timing/velocity", by);
 
     auto check_unit = [](std::optional<double> x, const char* at) {
       if (x && !(*x > 0 && *x < 1)) fail(at, "must be in (0, 1), got " + number_text(*x));
