@@ -49,6 +49,7 @@ const char* ease_name(EaseKind kind) {
     case EaseKind::SineLineSine: return "sine-line-sine";
     case EaseKind::Parabolic: return "parabolic";
     case EaseKind::Velocity: return "velocity";
+    case EaseKind::MinimumJerk: return "minimum-jerk";
   }
   return "?";
 }
@@ -233,12 +234,17 @@ EditResult PathEditor::insert_at_param(double param) {
   const dvec3 d = seg.derivative(u);
   PathSpec candidate = spec_;
   auto& points = candidate.curve.points;
-  points[size_t(i)].out = u * seg.m0;
-  if (has_tangent(i, TangentHandle::In)) points[size_t(i)].in = ti.in;
-  points[size_t(j)].in = (1 - u) * seg.m1;
-  if (has_tangent(j, TangentHandle::Out)) points[size_t(j)].out = tj.out;
+  // A C2 spline is re-solved through the new knot (its shape moves a little): pinning tangents here
+  // would split it at three knots (docs/viewer.md).
+  const bool c2 = spec_.curve.continuity == Continuity::C2;
+  if (!c2) {
+    points[size_t(i)].out = u * seg.m0;
+    if (has_tangent(i, TangentHandle::In)) points[size_t(i)].in = ti.in;
+    points[size_t(j)].in = (1 - u) * seg.m1;
+    if (has_tangent(j, TangentHandle::Out)) points[size_t(j)].out = tj.out;
+  }
   if (spec_.orientation.mode == OrientationMode::Keyed) return refused(kKeyedInsert);
-  KnotSpec knot{seg.position(u), u * d, (1 - u) * d};
+  KnotSpec knot = c2 ? KnotSpec{seg.position(u), {}, {}} : KnotSpec{seg.position(u), u * d, (1 - u) * d};
   const int index = i + 1;
   points.insert(points.begin() + index, knot);
   if (candidate.timing.mode == TimingMode::KnotTimes) {
@@ -377,7 +383,8 @@ EditResult PathEditor::cycle_ease() {
     case EaseKind::Linear: kind = EaseKind::Sine; break;
     case EaseKind::Sine: kind = EaseKind::SineLineSine; break;
     case EaseKind::SineLineSine: kind = EaseKind::Parabolic; break;
-    case EaseKind::Parabolic:
+    case EaseKind::Parabolic: kind = EaseKind::MinimumJerk; break;
+    case EaseKind::MinimumJerk:
       kind = candidate.timing.ease.velocity.empty() ? EaseKind::Linear : EaseKind::Velocity;
       break;
     case EaseKind::Velocity: kind = EaseKind::Linear; break;

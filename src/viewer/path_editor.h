@@ -74,7 +74,8 @@ class PathEditor {
   EditResult move_knot(int knot, const dvec3& position);
   EditResult translate_knot(int knot, const dvec3& delta);
   // Splits the segment at global curve parameter `param` by a knot on the curve; neighbouring
-  // tangents are set so the curve keeps its exact shape. In knot-times mode the new knot gets the
+  // tangents are set so the curve keeps its exact shape (C2 paths: no tangents are set, the spline
+  // is re-solved through the new knot and moves a little). In knot-times mode the new knot gets the
   // time at which the camera passed that point. Selects the new knot.
   EditResult insert_at_param(double param);
   // Adds a knot at `position` (e.g. the free camera's): between the two knots around the nearest
@@ -91,7 +92,8 @@ class PathEditor {
   EditResult toggle_broken(int knot);
   // Back to the tangents of the curve's tangent rule.
   EditResult reset_tangents(int knot);
-  // linear -> sine -> sine-line-sine -> parabolic (-> velocity, when the path has velocity samples).
+  // linear -> sine -> sine-line-sine -> parabolic -> minimum-jerk (-> velocity, when the path has
+  // velocity samples).
   EditResult cycle_ease();
   // follow -> frenet -> rotation-minimizing -> look-ahead -> center-of-interest; entering
   // center-of-interest with the default center (0, 0, 0) aims at `scene_center` instead.

@@ -262,12 +262,12 @@ TEST(PathEditor, ADragIsOneUndoStep) {
 TEST(PathEditor, EaseAndOrientationCycle) {
   PathEditor editor(zigzag());
   std::vector<std::string> eases;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 5; ++i) {
     ASSERT_TRUE(editor.cycle_ease().has_value());
     eases.push_back(ease_name(editor.spec().timing.ease.kind));
   }
   // No velocity samples: the cycle skips "velocity".
-  EXPECT_EQ(eases, (std::vector<std::string>{"sine", "sine-line-sine", "parabolic", "linear"}));
+  EXPECT_EQ(eases, (std::vector<std::string>{"sine", "sine-line-sine", "parabolic", "minimum-jerk", "linear"}));
   const dvec3 center(7, 1, 1);
   std::vector<std::string> modes;
   for (int i = 0; i < 5; ++i) {
@@ -342,6 +342,65 @@ TEST(PathEditor, NearestParamFindsTheClosestPoint) {
     EXPECT_LT(glm::length(curve.position(nearest_param(curve, curve.position(param))) - curve.position(param)), 1e-9)
         << "param " << param;
   }
+}
+
+// ---- C2 paths (continuity "c2"): global support, handles pin, inserts re-solve ----
+
+PathSpec c2_zigzag(bool closed = false) {
+  PathSpec spec = zigzag(closed);
+  spec.curve.continuity = Continuity::C2;
+  return spec;
+}
+
+// Moving the last knot of a C2 path moves the first segment too (the overlay draws the whole curve
+// from the rebuilt path every frame, so it shows it); a C1 path keeps its first segment.
+TEST(PathEditorC2, MovingAKnotMovesTheWholeSpline) {
+  for (Continuity continuity : {Continuity::C1, Continuity::C2}) {
+    PathSpec spec = zigzag();
+    spec.curve.continuity = continuity;
+    PathEditor editor(spec);
+    const dvec3 before = editor.path().curve().position(0.5);
+    ASSERT_TRUE(editor.move_knot(4, dvec3(14, 3, -2)).has_value());
+    const double moved = glm::length(editor.path().curve().position(0.5) - before);
+    if (continuity == Continuity::C2) {
+      EXPECT_GT(moved, 1e-4);
+    } else {
+      EXPECT_EQ(moved, 0);
+    }
+    expect_loadable(editor);
+  }
+}
+
+// The handles show the spline's tangents (joined: C1 at every knot); dragging one pins that knot
+// (the spline splits there); T (reset tangents) unpins it and the spline is C2 there again.
+TEST(PathEditorC2, HandlesPinAndResetUnpins) {
+  for (bool closed : {false, true}) {
+    PathEditor editor(c2_zigzag(closed));
+    const std::string original = write_path_json(editor.spec());
+    EXPECT_FALSE(editor.is_broken(2));
+    const dvec3 out = editor.tangents(2).out;
+    ASSERT_TRUE(editor.set_tangent(2, TangentHandle::Out, 1.5 * out).has_value());
+    EXPECT_EQ(editor.path().curve().segment(2).m0, 1.5 * out);
+    EXPECT_TRUE(editor.spec().curve.points[2].out.has_value());
+    EXPECT_EQ(editor.spec().curve.continuity, Continuity::C2);
+    expect_loadable(editor);
+    ASSERT_TRUE(editor.reset_tangents(2).has_value());
+    EXPECT_EQ(write_path_json(editor.spec()), original);
+  }
+}
+
+// An insert on a C2 path adds the knot alone (no tangents pinned at it or its neighbours), so the
+// path stays one C2 spline through the new knot.
+TEST(PathEditorC2, InsertAddsAKnotWithoutTangents) {
+  PathEditor editor(c2_zigzag());
+  const dvec3 on_curve = editor.path().curve().position(1.5);
+  ASSERT_TRUE(editor.insert_at_param(1.5).has_value());
+  for (const KnotSpec& knot : editor.spec().curve.points) {
+    EXPECT_FALSE(knot.in.has_value());
+    EXPECT_FALSE(knot.out.has_value());
+  }
+  EXPECT_EQ(editor.spec().curve.points[2].p, on_curve);
+  expect_loadable(editor);
 }
 
 }  // namespace
