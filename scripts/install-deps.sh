@@ -11,6 +11,7 @@ packages=(
   python3-jsonschema
   clang libclang-rt-14-dev clang-format
   libexpected-dev universal-ctags libxxhash-dev
+  libembree-dev
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev ffmpeg
   slurm-wlm munge
 )

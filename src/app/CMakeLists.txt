@@ -6,7 +6,7 @@ add_library(flythrough_app STATIC ${app_sources})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_link_libraries(flythrough_app PUBLIC flythrough_motion flythrough_pathfile flythrough_scene
-                      flythrough_render flythrough_video flythrough_image flythrough_viewer flythrough_interop flythrough_base CLI11::CLI11
+                      flythrough_render flythrough_video flythrough_image flythrough_viewer flythrough_inspect flythrough_interop flythrough_base CLI11::CLI11
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 target_compile_definitions(flythrough_app PRIVATE FLYTHROUGH_VERSION="${PROJECT_VERSION}"
                            FLYTHROUGH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

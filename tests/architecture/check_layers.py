@@ -23,8 +23,9 @@ ALLOWED_LAYERS = {
     "video": {"video", "image", "base"},
     "scene": {"scene", "base"},
     "render": {"render", "scene", "motion", "image", "base"},
+    "inspect": {"inspect", "scene", "motion", "base"},  # GL-free geometry queries (Embree) for `check`
     "viewer": {"viewer", "render", "scene", "motion", "pathfile", "image", "base"},
-    "app": {"app", "viewer", "render", "scene", "interop", "motion", "pathfile", "video", "image", "base"},
+    "app": {"app", "viewer", "inspect", "render", "scene", "interop", "motion", "pathfile", "video", "image", "base"},
 }
 LAYERS = set(ALLOWED_LAYERS)
 
@@ -41,6 +42,7 @@ SYSTEM_RULES = [
     (re.compile(r"^nlohmann/"), {"pathfile", "scene", "interop", "app", "viewer"},
      "JSON parsing belongs to the layers that read files"),
     (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),
+    (re.compile(r"^embree3/"), {"inspect"}, "Embree stays inside src/inspect"),
 ]
 
 # src/base is header-only and free of I/O except its one file-access module (file_uri.*: the rule for
