@@ -94,6 +94,7 @@ int run_cli(int argc, char** argv, const CommandHooks& hooks) {
   Command command;
   command.hooks = hooks;
   add_render_command(app, command);
+  add_check_command(app, command);
   add_sample_command(app, command);
   add_path_command(app, command);
   add_compare_command(app, command);

@@ -56,6 +56,7 @@ void add_examples(CLI::App* sub, std::vector<Example> examples);
 
 void add_sample_command(CLI::App& app, Command& command);
 void add_render_command(CLI::App& app, Command& command);
+void add_check_command(CLI::App& app, Command& command);
 void add_path_command(CLI::App& app, Command& command);
 void add_compare_command(CLI::App& app, Command& command);
 void add_view_command(CLI::App& app, Command& command);
