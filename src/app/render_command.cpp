@@ -6,6 +6,7 @@
 // This file registers the options and runs the plan; the checks before GL are render_plan.h's, the
 // files beside the frames render_output_folder.h's.
 #include "app/cameras_json.h"
+#include "app/check_report.h"
 #include "app/command.h"
 #include "app/dataset_render.h"
 #include "app/default_assets.h"
@@ -183,6 +184,20 @@ int render_video_plan(const RenderOptions& options, const RenderPlan& plan) {
   return render_offscreen(options, plan, plan.frames.to_vector());
 }
 
+// `flythrough check`'s collision and near-clip part on this run's frames, one warning line per finding
+// kind (docs/check.md: its cost, a few percent of the render's); --no-check and --quiet leave it out.
+void warn_about_geometry(const RenderOptions& options, const RenderPlan& plan) {
+  if (options.no_check || options.camera.quiet || plan.frames.empty()) return;
+  const ImageSize size = plan.arguments.size;
+  const auto check = check_inputs(plan.inputs, plan.frames.to_vector(), double(size.width) / size.height, false);
+  if (!check) {
+    std::cerr << "flythrough: warning: check: " << check.error().message() << "\n";
+    return;
+  }
+  for (const std::string& line : geometry_warnings(*check))
+    std::cerr << "flythrough: warning: " << line << ": flythrough check for details\n";
+}
+
 int run_render(const RenderOptions& options, const CommandHooks& hooks) {
   // The handlers go in before anything is written (the probe file, cameras.json, frames).
   SignalCapture capture;
@@ -194,6 +209,7 @@ int run_render(const RenderOptions& options, const CommandHooks& hooks) {
   }
   if (hooks.render_startup) hooks.render_startup();
   if (const auto code = stopped_during_startup()) return *code;
+  warn_about_geometry(options, *plan);
   // A video's poses are written once it is finished, for the frames it holds (video_output.h).
   if (plan->video) return render_video_plan(options, *plan);
   if (Status written = write_job_files(options.out_dir, *plan); !written) {
@@ -257,6 +273,8 @@ void add_output_options(CLI::App* sub, RenderOptions& o) {
   sub->add_option("--backend", o.backend, "Offscreen GL backend")
       ->check(CLI::IsMember({"osmesa", "egl"}))
       ->capture_default_str();
+  sub->add_flag("--no-check", o.no_check,
+                "Skip the collision and near-clip check before the first frame (flythrough check; docs/check.md)");
 }
 
 void add_farm_options(CLI::App* sub, RenderOptions& o) {

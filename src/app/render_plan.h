@@ -32,6 +32,7 @@ struct RenderOptions {
   std::string chunk;
   std::optional<int> chunks;
   bool deterministic = false;
+  bool no_check = false;   // --no-check: no collision and near-clip check before the first frame
   DatasetOptions dataset;  // --format, --quality, --passes, --split, --split-seed
   VideoArguments video;
 };

@@ -38,3 +38,8 @@ add_test(NAME app.cli_doc_matches_help
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/gen-cli-doc.py --check $<TARGET_FILE:flythrough>
                  ${PROJECT_SOURCE_DIR}/docs/cli.md)
 set_tests_properties(app.cli_doc_matches_help PROPERTIES LABELS app TIMEOUT 60)
+
+# `flythrough check --format json` against the schema in docs/check.md (python3-jsonschema).
+add_test(NAME app.check_json_schema
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_test.py $<TARGET_FILE:flythrough> ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.check_json_schema PROPERTIES LABELS app TIMEOUT 120)
