@@ -78,9 +78,9 @@ Result<PathCheck> check_inputs(const LoadedInputs& inputs, std::vector<int> fram
   settings.fps = inputs.fps;
   settings.aspect = aspect;
   settings.motion = settings.coverage = full;
-  const Aabb bounds = inputs.scene.bounds;
-  // The frame target has a 24-bit depth buffer, so the renderer's planes keep far / near <= 1e4.
-  settings.near_plane = [bounds](const CameraSample& sample) {
+  // The frame target has a 24-bit depth buffer, so the renderer's planes keep far / near <= 1e4; its bounds
+  // follow the pose (render/draw_pose.h), as the posed triangles' bounds do here.
+  settings.near_plane = [](const CameraSample& sample, const Aabb& bounds) {
     return clip_planes(bounds, frame_view(sample), {.max_far_over_near = kDepth24FarOverNear}).near_plane;
   };
   return check_path(inputs.path, inputs.scene, &inputs.animation, settings);

@@ -22,8 +22,8 @@
 
 namespace flythrough {
 
-// Below this share of the view rays hitting geometry a frame is `empty-view` (docs/check.md: why 0.02).
-inline constexpr double kDefaultMinCoverage = 0.02;
+// Below this share of the view rays hitting geometry a frame is `empty-view` (docs/check.md: why 0.005).
+inline constexpr double kDefaultMinCoverage = 0.005;
 
 struct CheckLimits {
   std::optional<double> max_acceleration_jump;     // units / s^2, at knots and ease points

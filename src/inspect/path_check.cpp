@@ -73,6 +73,12 @@ void segment_crossings(const GeometryIndex& index, const CameraPath& path, int f
   }
 }
 
+Aabb soup_bounds(const TriangleSoup& soup) {
+  Aabb bounds;
+  for (const std::uint32_t i : soup.indices) bounds.add(soup.vertices[i]);
+  return bounds;
+}
+
 }  // namespace
 
 Result<PathCheck> check_path(const CameraPath& path, const Scene& scene, const AnimationSelection* selection,
@@ -85,6 +91,7 @@ Result<PathCheck> check_path(const CameraPath& path, const Scene& scene, const A
   pose_triangles(scene, nullptr, soup);
   check.triangles = soup.triangle_count();
   index->set_triangles(soup);
+  Aabb bounds = soup_bounds(soup);
   ScenePose pose;
   for (size_t n = 0; n < settings.frames.size(); ++n) {
     FrameCheck row;
@@ -94,13 +101,14 @@ Result<PathCheck> check_path(const CameraPath& path, const Scene& scene, const A
       evaluate_pose(scene, *selection, row.time, pose);
       pose_triangles(scene, &pose, soup);
       index->set_triangles(soup);
+      bounds = soup_bounds(soup);
     }
     const CameraSample camera = path.at(row.time);
     if (settings.motion) row.motion = motion_derivatives(path, row.time);
     else row.motion.position = camera.position;
     const std::optional<NearestPoint> nearest = index->nearest(camera.position);
     if (nearest) row.clearance = nearest->distance;
-    const double near = settings.near_plane ? settings.near_plane(camera) : 0;
+    const double near = settings.near_plane ? settings.near_plane(camera, bounds) : 0;
     const ViewResult view = view_rays(*index, camera, settings, near, nearest);
     row.coverage = view.coverage;
     row.near_clip = view.near_clip;

@@ -5,7 +5,7 @@
 // frames where the camera passes through a triangle between two positions (sub-frame segments). What
 // `flythrough check` prints and `render` warns about; the limits on the motion are the app's.
 //
-//   CheckSettings settings{.fps = 30, .aspect = 16.0 / 9, .near_plane = [](const CameraSample&) { return 0.1; }};
+//   CheckSettings settings{.fps = 30, .aspect = 16.0 / 9, .near_plane = [](const CameraSample&, const Aabb&) { return 0.1; }};
 //   settings.frames = {0, 1, 2};
 //   Result<PathCheck> check = check_path(path, scene, &selection, settings);
 //   for (int frame : check->collision_frames) ...
@@ -33,8 +33,9 @@ struct CheckSettings {
   std::vector<int> frames;  // frame numbers on the grid t = k / fps, increasing
   double fps = 30;
   double aspect = 16.0 / 9;  // width / height of the image
-  // The near plane's distance for a camera (the renderer's rule, from the app); unset: no near-clip check.
-  std::function<double(const CameraSample&)> near_plane;
+  // The near plane's distance for a camera and the world bounds of the geometry as posed (the renderer's rule,
+  // from the app: the renderer's planes follow its posed bounds too); unset: no near-clip check.
+  std::function<double(const CameraSample&, const Aabb&)> near_plane;
   bool motion = true;                     // the motion derivatives per frame (render's pre-check leaves them out)
   bool coverage = true;                   // the view-ray grid (coverage; near clip also uses it)
   int grid_width = 32, grid_height = 18;  // view rays: cell centres of this grid over the image

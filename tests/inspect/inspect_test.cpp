@@ -137,12 +137,12 @@ TEST(NearClip, AWallNearerThanTheNearPlaneIsFound) {
   ASSERT_TRUE(path);
   CheckSettings settings;
   settings.frames = {0};
-  settings.near_plane = [](const CameraSample&) { return 0.1; };
+  settings.near_plane = [](const CameraSample&, const Aabb&) { return 0.1; };
   const auto check = check_path(*path, q.scene, nullptr, settings);
   ASSERT_TRUE(check);
   EXPECT_EQ(check->near_clip_frames, std::vector<int>{0});
   EXPECT_DOUBLE_EQ(check->frames[0].coverage, 1.0);
-  settings.near_plane = [](const CameraSample&) { return 0.01; };  // the wall is past this near plane
+  settings.near_plane = [](const CameraSample&, const Aabb&) { return 0.01; };  // the wall is past this near plane
   EXPECT_TRUE(check_path(*path, q.scene, nullptr, settings)->near_clip_frames.empty());
 }
 
@@ -168,6 +168,52 @@ TEST(PosedGeometry, InstancesAndWorldMatricesPlaceTheTriangles) {
   ASSERT_EQ(soup.triangle_count(), 4u);
   EXPECT_FLOAT_EQ(soup.vertices[0].y, 3);
   EXPECT_FLOAT_EQ(soup.vertices[4].x, 10);
+}
+
+// Morph targets and the pose's node matrices move the triangles the queries see (the renderer's rules).
+TEST(PosedGeometry, MorphWeightsAndPoseMatricesMoveTheTriangles) {
+  QuadScene q;
+  q.add_quad({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1});
+  MorphTarget up;
+  up.positions.assign(4, glm::vec3(0, 2, 0));
+  q.scene.primitives[0].targets = {up};
+  q.scene.draws[0].node = 0;
+  q.scene.draws[0].weights = {0.25f};
+  q.scene.node_world = {glm::mat4(1.0f)};
+  TriangleSoup soup;
+  pose_triangles(q.scene, nullptr, soup);
+  EXPECT_FLOAT_EQ(soup.vertices[0].y, 0.5f);  // rest: the draw's weights
+  ScenePose pose;
+  pose.node_world = {glm::translate(glm::mat4(1.0f), {0, 10, 0})};
+  pose.node_weights = {{1.0f}};
+  pose_triangles(q.scene, &pose, soup);
+  EXPECT_FLOAT_EQ(soup.vertices[0].y, 12.0f);  // the pose's weight and matrix
+  auto index = GeometryIndex::create();
+  ASSERT_TRUE(index);
+  index->set_triangles(soup);
+  EXPECT_NEAR(index->nearest({0.5, 15, 0.5})->distance, 3, kFloatTolerance);
+  pose.node_world = {glm::translate(glm::mat4(1.0f), {0, 5, 0})};
+  pose_triangles(q.scene, &pose, soup);
+  index->set_triangles(soup);  // same triangles: refitted in place
+  EXPECT_NEAR(index->nearest({0.5, 15, 0.5})->distance, 8, kFloatTolerance);
+}
+
+// A skinned draw follows its joints: sum_k w_k node_world[joint k] inverseBind_k p.
+TEST(PosedGeometry, SkinsFollowTheirJoints) {
+  QuadScene q;
+  q.add_quad({0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1});
+  Primitive& prim = q.scene.primitives[0];
+  prim.joints0.assign(4, glm::u16vec4(0, 1, 0, 0));
+  prim.weights0.assign(4, glm::vec4(0.5f, 0.5f, 0, 0));
+  Skin skin;
+  skin.joints = {0, 1};
+  skin.inverse_bind = {glm::mat4(1.0f), glm::mat4(1.0f)};
+  q.scene.skins = {skin};
+  q.scene.draws[0].skin = 0;
+  q.scene.node_world = {glm::translate(glm::mat4(1.0f), {0, 2, 0}), glm::translate(glm::mat4(1.0f), {0, 4, 0})};
+  TriangleSoup soup;
+  pose_triangles(q.scene, nullptr, soup);
+  EXPECT_FLOAT_EQ(soup.vertices[0].y, 3.0f);  // halfway between the joints' 2 and 4
 }
 
 }  // namespace
