@@ -31,10 +31,11 @@ std::string refusal(const std::string& args) {
 TEST(Messages, UnknownCommandSuggestsTheClosest) {
   EXPECT_EQ(refusal("rendr"),
             "flythrough: unknown command \"rendr\" (did you mean \"render\"?); commands: render, "
-            "sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
+            "check, sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
+  EXPECT_EQ(refusal("chek").substr(0, 60), "flythrough: unknown command \"chek\" (did you mean \"check\"?); ");
   EXPECT_EQ(
       refusal("frobnicate"),
-      "flythrough: unknown command \"frobnicate\"; commands: render, sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
+      "flythrough: unknown command \"frobnicate\"; commands: render, check, sample, path, compare, view, verify, frames, encode, export (see flythrough --help)");
   EXPECT_EQ(refusal("path orbt"),
             "flythrough: unknown command \"path orbt\" (did you mean \"path orbit\"?); commands: orbit, "
             "from-gltf, from-nerfstudio, from-transforms (see flythrough path --help)");
