@@ -43,3 +43,8 @@ set_tests_properties(app.cli_doc_matches_help PROPERTIES LABELS app TIMEOUT 60)
 add_test(NAME app.check_json_schema
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_schema_test.py $<TARGET_FILE:flythrough> ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.check_json_schema PROPERTIES LABELS app TIMEOUT 120)
+
+# check's motion against finite differences of `sample` on the default fly-through (issue 23's done-when).
+add_test(NAME app.check_matches_sample
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vs_sample_test.py $<TARGET_FILE:flythrough> ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.check_matches_sample PROPERTIES LABELS app TIMEOUT 120)
