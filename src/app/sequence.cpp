@@ -51,8 +51,10 @@ struct Reader {
       refuse(pointer, "has the wrong type");
       return min;
     }
+    // nlohmann reads every non-negative integer as unsigned: both bounds apply to it too.
     const bool in_range = value->is_number_unsigned()
-                              ? value->get<unsigned long long>() <= (unsigned long long)max
+                              ? (min <= 0 || value->get<unsigned long long>() >= (unsigned long long)min) &&
+                                    value->get<unsigned long long>() <= (unsigned long long)max
                               : value->get<long long>() >= min && value->get<long long>() <= max;
     if (!in_range) {
       refuse(pointer,

@@ -32,7 +32,8 @@ class SourceStream : public Imf::IStream {
     size_ = fd >= 0 ? std::uint64_t(::lseek(fd, 0, SEEK_END)) : bytes.size();
   }
   bool read(char c[], int n) override {
-    if (n < 0 || pos_ + std::uint64_t(n) > size_) throw Iex::InputExc("unexpected end of file");
+    // OpenEXR seeks to offsets the file declares: pos_ may be anywhere, so no sum that can wrap.
+    if (n < 0 || pos_ > size_ || std::uint64_t(n) > size_ - pos_) throw Iex::InputExc("unexpected end of file");
     if (fd_ < 0) {
       std::memcpy(c, bytes_.data() + pos_, std::size_t(n));
     } else {

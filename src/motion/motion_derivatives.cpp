@@ -59,6 +59,33 @@ EaseDerivatives velocity(const std::vector<ScalarKey>& keys, double tau, Side si
   return {(a.value + slope * (tau - a.t)) / total, slope / total, 0};
 }
 
+// The velocity ease's C2 join (ease.h): v(tau) the Fritsch-Carlson cubic through the samples,
+// normalized by its exact integral (each Hermite piece's is h (v0 + v1) / 2 + h^2 (m0 - m1) / 12).
+EaseDerivatives velocity_c2(const std::vector<ScalarKey>& keys, double tau, Side side) {
+  std::vector<double> xs, ys;
+  for (const ScalarKey& k : keys) {
+    xs.push_back(k.t);
+    ys.push_back(k.value);
+  }
+  const Result<MonotoneCubic> cubic = MonotoneCubic::from_keys(xs, ys);
+  if (!cubic || xs.size() < 2) return {};
+  const std::vector<double>& m = cubic->slopes();
+  double total = 0;
+  for (size_t i = 0; i + 1 < xs.size(); ++i) {
+    const double h = xs[i + 1] - xs[i];
+    total += h * (ys[i] + ys[i + 1]) / 2 + h * h * (m[i] - m[i + 1]) / 12;
+  }
+  if (!(total > 0)) return {};
+  tau = std::clamp(tau, xs.front(), xs.back());
+  size_t i = 0;
+  while (i + 2 < xs.size() && !on_piece_before(tau, xs[i + 1], side)) ++i;
+  const double h = xs[i + 1] - xs[i], x = (tau - xs[i]) / h;
+  const double m0 = m[i] * h, m1 = m[i + 1] * h, dy = ys[i + 1] - ys[i];
+  const double c2 = 3 * dy - 2 * m0 - m1, c3 = -2 * dy + m0 + m1;
+  const double v = ys[i] + m0 * x + c2 * x * x + c3 * x * x * x;
+  return {v / total, (m0 + 2 * c2 * x + 3 * c3 * x * x) / (h * total), (2 * c2 + 6 * c3 * x) / (h * h * total)};
+}
+
 // Knot-times timing: the Fritsch-Carlson cubic of u(t) (motion/monotone_cubic.h), differentiated piecewise.
 ParamDerivatives knot_time_param(const PathSpec& spec, double t, Side side) {
   const std::vector<double>& xs = spec.timing.times;
@@ -121,7 +148,11 @@ EaseDerivatives ease_derivatives(const EaseSpec& ease, double tau, Side side) {
       return {pi / 2 * std::sin(pi * tau), pi * pi / 2 * std::cos(pi * tau), -pi * pi * pi / 2 * std::sin(pi * tau)};
     case EaseKind::SineLineSine: return sine_line_sine(tau, ease.k1, ease.k2, side);
     case EaseKind::Parabolic: return parabolic(tau, ease.t1, ease.t2, side);
-    case EaseKind::Velocity: return velocity(ease.velocity, tau, side);
+    case EaseKind::Velocity:
+      return ease.join == VelocityJoin::C2 ? velocity_c2(ease.velocity, tau, side) : velocity(ease.velocity, tau, side);
+    case EaseKind::MinimumJerk:  // 10 tau^3 - 15 tau^4 + 6 tau^5
+      return {30 * tau * tau * (1 - tau) * (1 - tau), 60 * tau * (1 - tau) * (1 - 2 * tau),
+              60 * (1 - 6 * tau + 6 * tau * tau)};
   }
   return {1, 0, 0};
 }

@@ -61,12 +61,15 @@ TEST(MotionDerivatives, CircleAimedAtItsCentreMatchesClosedForms) {
 }
 
 TEST(MotionDerivatives, EaseDerivativesMatchFiniteDifferencesOfTheEase) {
-  std::vector<EaseSpec> eases(5);
+  std::vector<EaseSpec> eases(7);
   eases[1].kind = EaseKind::Sine;
   eases[2].kind = EaseKind::SineLineSine;
   eases[3].kind = EaseKind::Parabolic;
   eases[4].kind = EaseKind::Velocity;
   eases[4].velocity = {{0, 0}, {0.3, 2}, {1, 1}};
+  eases[5] = eases[4];
+  eases[5].join = VelocityJoin::C2;  // the monotone cubic join
+  eases[6].kind = EaseKind::MinimumJerk;
   for (const EaseSpec& spec : eases) {
     const auto ease = Ease::from_spec(spec);
     ASSERT_TRUE(ease);
@@ -80,6 +83,20 @@ TEST(MotionDerivatives, EaseDerivativesMatchFiniteDifferencesOfTheEase) {
       EXPECT_NEAR(d.d3, (e2a - e2b) / (2 * h), 1e-4) << int(spec.kind) << " " << tau;
     }
   }
+}
+
+// Minimum-jerk on a line of length L over T (issue 23): acceleration 0 at both ends, so no jump
+// there, and the jerk 60 L / T^3 at the ends.
+TEST(MotionDerivatives, MinimumJerkStartsAndStopsWithoutAnAccelerationJump) {
+  PathSpec spec = path_through({{0, 0, 0}, {10, 0, 0}}, 5);
+  spec.timing.ease.kind = EaseKind::MinimumJerk;
+  const auto path = CameraPath::build(spec);
+  ASSERT_TRUE(path);
+  const double L = 10, T = 5;
+  for (const MotionJump& jump : ease_jumps(*path)) EXPECT_NEAR(jump.acceleration_jump, 0, 1e-9) << jump.kind;
+  EXPECT_NEAR(glm::length(motion_derivatives(*path, 0).jerk), 60 * L / (T * T * T), 1e-6);
+  EXPECT_NEAR(glm::length(motion_derivatives(*path, T).jerk), 60 * L / (T * T * T), 1e-6);
+  EXPECT_NEAR(glm::length(motion_derivatives(*path, T / 2).acceleration), 0, 1e-9);  // the speed's peak
 }
 
 // Parabolic on a straight line of length L over T: the acceleration jumps by L v0 / (t1 T^2) at t1 and
