@@ -65,6 +65,10 @@ std::string check_path_spec(const PathSpec& spec, const PathCheckSettings& setti
 // name the input or carries nlohmann's own text (a "[json.exception.type_error..."; syntax errors
 // quote its parse error), a non-finite key.
 Verdict check_gltf_camera_input(std::span<const std::uint8_t> bytes);
+
+// A message without the double-quoted parts (quoted() escapes \" and \\ inside them): the input's
+// own strings, echoed in an error, are not the library's text.
+std::string without_quoted(const std::string& message);
 Verdict check_nerfstudio_input(std::span<const std::uint8_t> bytes);
 Verdict check_transforms_input(std::span<const std::uint8_t> bytes);
 

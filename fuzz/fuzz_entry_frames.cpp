@@ -21,7 +21,8 @@ std::string check_one_line(const Error& e, const std::string& file) {
   const std::string m = e.message();
   if (e.file != file || e.what.empty()) return "malformed error: '" + m + "'";
   if (m.find_first_of("\r\n") != std::string::npos) return "error is not one line: '" + m + "'";
-  if (m.find("[json.exception.") != std::string::npos && m.find("syntax error") == std::string::npos)
+  const std::string ours = without_quoted(m);  // the input's own strings may say anything
+  if (ours.find("[json.exception.") != std::string::npos && ours.find("syntax error") == std::string::npos)
     return "error carries nlohmann's text: '" + m + "'";
   return "";
 }

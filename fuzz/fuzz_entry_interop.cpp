@@ -25,15 +25,7 @@ std::string check_error(const Error& e) {
   if (m.find_first_of("\r\n") != std::string::npos) return "error is not one line: '" + m + "'";
   // A syntax error quotes nlohmann's parse error after "JSON: syntax error: " (the message since the
   // importers began); any other nlohmann text means a read that was not checked.
-  // The input's own strings, quoted in the message ("got \"[json.exception.x\""), are not the library's.
-  std::string ours;
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    if (m[i] != '"') {
-      ours += m[i];
-      continue;
-    }
-    for (++i; i < m.size() && m[i] != '"'; ++i) i += m[i] == '\\';
-  }
+  const std::string ours = without_quoted(m);
   const std::size_t library = ours.find("[json.exception.");
   if (library != std::string::npos && ours.compare(library, 28, "[json.exception.parse_error.") != 0)
     return "error carries nlohmann's text: '" + m + "'";
@@ -63,6 +55,18 @@ std::string_view text_of(std::span<const std::uint8_t> bytes) {
 }
 
 }  // namespace
+
+std::string without_quoted(const std::string& m) {
+  std::string ours;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (m[i] != '"') {
+      ours += m[i];
+      continue;
+    }
+    for (++i; i < m.size() && m[i] != '"'; ++i) i += m[i] == '\\';
+  }
+  return ours;
+}
 
 Verdict check_gltf_camera_input(std::span<const std::uint8_t> bytes) {
   return guarded([&] {

@@ -115,7 +115,7 @@ std::string channel_names(const Imf::ChannelList& channels) {
   int n = 0;
   for (auto it = channels.begin(); it != channels.end(); ++it, ++n) {
     if (n == 8) return names + ", ...";
-    names += (names.empty() ? "" : ", ") + std::string(it.name());
+    names += (names.empty() ? "" : ", ") + one_line(it.name());  // the file's bytes, control bytes escaped
   }
   return names.empty() ? "none" : names;
 }
