@@ -5,10 +5,8 @@
 #include "pathfile/json_reads.h"
 
 #include <fnmatch.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <set>
 
 namespace flythrough {
@@ -68,13 +66,7 @@ Result<ClassTable> read_class_table(const std::string& file) {
   if (in->size() > kMaxClassFileBytes)
     return fail(file, "file", "too large (" + std::to_string(in->size()) + " bytes; a class table is at most 1 MiB)");
   std::string text(in->size(), '\0');
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t got = ::read(in->fd(), text.data() + done, text.size() - done);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) return fail(file, "file", "cannot read it whole");
-    done += std::size_t(got);
-  }
+  if (read_fully(in->fd(), text.data(), text.size()) != text.size()) return fail(file, "file", "cannot read it whole");
   return parse_class_table(text, file);
 }
 

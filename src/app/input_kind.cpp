@@ -120,14 +120,7 @@ InputProbe probe_input(const std::string& file) {
     return {InputKind::Missing, "not readable"};
   }
   std::string head(std::min<std::uint64_t>(kProbeBytes, opened->size()), '\0');
-  std::size_t got = 0;
-  while (got < head.size()) {
-    const ssize_t n = ::read(opened->fd(), head.data() + got, head.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    got += std::size_t(n);
-  }
-  head.resize(got);
+  head.resize(read_fully(opened->fd(), head.data(), head.size()));
   return probe_bytes(head);
 }
 

@@ -43,4 +43,15 @@ Result<InputFile> open_input_file(const std::string& path) {
   return file;
 }
 
+std::size_t read_fully(int fd, void* buffer, std::size_t size) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t got = ::read(fd, static_cast<char*>(buffer) + done, size - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    done += std::size_t(got);
+  }
+  return done;
+}
+
 }  // namespace flythrough

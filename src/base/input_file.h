@@ -42,4 +42,8 @@ class InputFile {
 // Errors have WHERE "file": "X: file: cannot open: No such file or directory", "X: file: is a FIFO".
 Result<InputFile> open_input_file(const std::string& path);
 
+// read(2) into `buffer` until `size` bytes, the end of the file or an error (EINTR retried): the
+// count read, so a short count is a cut-short file or an error (errno says which).
+std::size_t read_fully(int fd, void* buffer, std::size_t size);
+
 }  // namespace flythrough

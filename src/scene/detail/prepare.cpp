@@ -3,10 +3,7 @@
 #include "base/file_uri.h"
 #include "base/input_file.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <limits>
 
 namespace flythrough::detail {
@@ -176,13 +173,7 @@ Result<std::vector<unsigned char>> read_file(LoadContext& ctx, const std::filesy
     return fail(std::move(charged.error()));
   }
   std::vector<unsigned char> out(static_cast<std::size_t>(wanted));
-  std::size_t done = 0;
-  while (done < out.size()) {
-    const ssize_t got = ::read(in->fd(), out.data() + done, out.size() - done);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) break;
-    done += std::size_t(got);
-  }
+  const std::size_t done = read_fully(in->fd(), out.data(), out.size());
   if (done != wanted) {
     return ctx.fail(where, "could only read " + std::to_string(done) + " of " + std::to_string(wanted) +
                                " bytes from '" + one_line(path.string()) + "'");
