@@ -172,6 +172,8 @@ Result<SequenceRecord> parse_sequence_json(std::string_view text, const std::str
   r.channels = int(read.integer("/channels", 3, 4));
   r.format = read.text("/format");
   r.passes = read.texts("/passes");
+  if (!read.error && (r.passes.empty() || r.passes.front() != "color"))
+    read.refuse("/passes", "must list color first, as render writes it");
   r.scene = read.identity("/scene");
   r.path = read.identity("/path");
   if (root.contains("arc_length")) r.arc_length = read.text("/arc_length");

@@ -73,6 +73,17 @@ TEST(Sequence, DamagedRecordsNameTheKey) {
       write_temp("seq_v2.json", replace(text, "\"flythrough_sequence\": 1", "\"flythrough_sequence\": 2")).string());
   ASSERT_FALSE(version);
   EXPECT_EQ(version.error().where, "/flythrough_sequence");
+  // Below a key's minimum: nlohmann reads 2 as unsigned, whose range check once tested the maximum only.
+  const auto channels = parse_sequence_json(replace(text, "\"channels\": 4", "\"channels\": 2"), "seq.json");
+  ASSERT_FALSE(channels);
+  EXPECT_EQ(channels.error().message(), "seq.json: /channels: must be an integer in 3..4, got 2");
+  std::string no_passes = text;
+  const std::size_t open = no_passes.find("\"passes\": [");
+  ASSERT_NE(open, std::string::npos);
+  no_passes.erase(open + 11, no_passes.find(']', open) - open - 11);  // "passes": []
+  const auto passes = parse_sequence_json(no_passes, "seq.json");
+  ASSERT_FALSE(passes) << no_passes;
+  EXPECT_EQ(passes.error().message(), "seq.json: /passes: must list color first, as render writes it");
 }
 
 }  // namespace
