@@ -114,8 +114,8 @@ bool parse_int(std::string_view text, long long& value) {
 
 // One item of the spec as a run clamped to the grid (count 0 when it lies past the end: first > last).
 Result<FrameRun> parse_item(std::string_view item, int frame_count) {
-  std::string quoted(1, '"');  // built by appends: GCC 12 warns falsely on "\"" + string
-  quoted.append(item);
+  std::string quoted(1, '"');     // built by appends: GCC 12 warns falsely on "\"" + string
+  quoted.append(one_line(item));  // a spec read from sequence.json may hold control bytes
   quoted.push_back('"');
   long long a = 0, b = 0, step = 1;
   const size_t dash = item.find('-');
