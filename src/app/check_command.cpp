@@ -70,7 +70,9 @@ int run_check(const CheckOptions& o) {
   return report.findings.empty() ? kExitOk : kExitRuntime;  // 1: findings, as compare and verify say it
 }
 
-void add_limit_options(CLI::App* sub, CheckLimits& l) {
+}  // namespace
+
+void add_check_limit_options(CLI::App* sub, CheckLimits& l) {
   sub->add_option("--max-acceleration-jump", l.max_acceleration_jump,
                   "seam: an acceleration jump at a knot or ease point above this, units/s^2 (default: not checked)")
       ->check(positive_number());
@@ -88,8 +90,6 @@ void add_limit_options(CLI::App* sub, CheckLimits& l) {
       ->capture_default_str();
 }
 
-}  // namespace
-
 void add_check_command(CLI::App& app, Command& command) {
   auto o = std::make_shared<CheckOptions>();
   CLI::App* sub = app.add_subcommand(
@@ -104,7 +104,7 @@ void add_check_command(CLI::App& app, Command& command) {
         ->capture_default_str();
     sub->add_option("--csv", o->csv, "Also write the per-frame table to FILE")
         ->check(non_empty("leave --csv out for no table"));
-    add_limit_options(sub, o->limits);
+    add_check_limit_options(sub, o->limits);
   });
   add_examples(sub, {{"flythrough check", "the embedded default fly-through: summary and findings"},
                      {"flythrough check model.glb my.json --format json", "the whole report, docs/check.md's schema"},

@@ -30,7 +30,7 @@ void add_finding(CheckReport& report, const std::string& kind, std::vector<int> 
   if (frames.empty()) return;
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
-  report.findings.push_back({kind, spec_of(frames), what + " at frames " + frames_text(frames)});
+  report.findings.push_back({kind, spec_of(frames), what + " at frames " + frames_text(frames), frames});
 }
 
 // Frames whose `value` exceeds `limit` (when the limit is set).
@@ -72,10 +72,12 @@ std::vector<std::string> geometry_warnings(const PathCheck& check) {
   return lines;
 }
 
-Result<PathCheck> check_inputs(const LoadedInputs& inputs, std::vector<int> frames, double aspect, bool full) {
+namespace {
+
+CheckSettings check_settings(std::vector<int> frames, double fps, double aspect, bool full) {
   CheckSettings settings;
   settings.frames = std::move(frames);
-  settings.fps = inputs.fps;
+  settings.fps = fps;
   settings.aspect = aspect;
   settings.motion = settings.coverage = full;
   // The frame target has a 24-bit depth buffer, so the renderer's planes keep far / near <= 1e4; its bounds
@@ -83,7 +85,40 @@ Result<PathCheck> check_inputs(const LoadedInputs& inputs, std::vector<int> fram
   settings.near_plane = [](const CameraSample& sample, const Aabb& bounds) {
     return clip_planes(bounds, frame_view(sample), {.max_far_over_near = kDepth24FarOverNear}).near_plane;
   };
-  return check_path(inputs.path, inputs.scene, &inputs.animation, settings);
+  return settings;
+}
+
+}  // namespace
+
+Result<PathCheck> check_inputs(const LoadedInputs& inputs, std::vector<int> frames, double aspect, bool full) {
+  return check_path(inputs.path, inputs.scene, &inputs.animation,
+                    check_settings(std::move(frames), inputs.fps, aspect, full));
+}
+
+PathDiagnostics path_diagnostics(const CheckReport& report) {
+  PathDiagnostics diagnostics;
+  for (const FrameCheck& row : report.check.frames)
+    diagnostics.frames.push_back({.clearance = row.clearance,
+                                  .speed = glm::length(row.motion.velocity),
+                                  .jerk = glm::length(row.motion.jerk),
+                                  .angular_velocity = kDegrees * glm::length(row.motion.angular_velocity)});
+  for (const Finding& finding : report.findings)
+    diagnostics.findings.push_back({finding.kind, finding.frame_list, finding.message});
+  return diagnostics;
+}
+
+PathChecker view_path_checker(AnimationSelection animation, std::optional<double> fps, double aspect,
+                              CheckLimits limits) {
+  return [animation = std::move(animation), fps, aspect, limits](const CameraPath& path,
+                                                                 const Scene& scene) -> Result<PathDiagnostics> {
+    const double rate = fps.value_or(path.fps());
+    std::vector<int> frames(static_cast<std::size_t>(frame_count(path.duration(), rate, path.closed())));
+    for (std::size_t k = 0; k < frames.size(); ++k) frames[k] = static_cast<int>(k);
+    Result<PathCheck> check =
+        check_path(path, scene, &animation, check_settings(std::move(frames), rate, aspect, true));
+    if (!check) return fail(check.error());
+    return path_diagnostics(make_check_report(std::move(*check), path, rate, limits));
+  };
 }
 
 CheckReport make_check_report(PathCheck check, const CameraPath& path, double fps, const CheckLimits& limits) {

@@ -14,11 +14,17 @@
 #include "inspect/path_check.h"
 #include "motion/camera_path.h"
 #include "motion/motion_derivatives.h"
+#include "scene/animate.h"
 #include "scene/scene.h"
+#include "viewer/path_diagnostics.h"
 
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace flythrough {
 
@@ -34,9 +40,10 @@ struct CheckLimits {
 };
 
 struct Finding {
-  std::string kind;     // collision, near-clip, empty-view, seam, jerk, angular-velocity, angular-acceleration
-  std::string frames;   // a --frames spec
-  std::string message;  // one line, the summary's
+  std::string kind;             // collision, near-clip, empty-view, seam, jerk, angular-velocity, angular-acceleration
+  std::string frames;           // a --frames spec
+  std::string message;          // one line, the summary's
+  std::vector<int> frame_list;  // the same frames, increasing
 };
 
 struct CheckReport {
@@ -53,6 +60,18 @@ struct CheckReport {
 Result<PathCheck> check_inputs(const LoadedInputs& inputs, std::vector<int> frames, double aspect, bool full);
 
 CheckReport make_check_report(PathCheck check, const CameraPath& path, double fps, const CheckLimits& limits);
+
+// The --max-* and --min-coverage options of `check` (and `view`, whose HUD and overlay show the findings).
+void add_check_limit_options(CLI::App* sub, CheckLimits& limits);
+
+// What the viewer shows of a report (viewer/path_diagnostics.h): each frame's numbers (index = frame; the
+// report must cover frames 0..N-1) and the findings.
+PathDiagnostics path_diagnostics(const CheckReport& report);
+
+// The viewer's checker: check's full checks of every frame of the grid at `fps` (none: the path's own
+// rate), with the renderer's near plane, `animation` posed per frame, and `limits`. Runs on any thread.
+PathChecker view_path_checker(AnimationSelection animation, std::optional<double> fps, double aspect,
+                              CheckLimits limits);
 
 struct CheckNames {
   std::string scene, path;

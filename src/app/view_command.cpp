@@ -4,6 +4,7 @@
 // paused, writes what the window shows and exits: the frame equals `render --frames K` at the same
 // size and samples.
 #include "app/camera_options.h"
+#include "app/check_report.h"
 #include "app/command.h"
 #include "app/default_assets.h"
 #include "app/exit_codes.h"
@@ -34,6 +35,7 @@ struct ViewOptions {
   std::string script;
   std::string save_as;
   bool no_vsync = false;
+  CheckLimits limits;  // the findings the HUD and the overlay show
 };
 
 // The frame the window starts at: --frames K, else --frame K (its first spelling), else none.
@@ -77,6 +79,8 @@ ViewerOptions viewer_options(const ViewOptions& options, const CheckedArguments&
   viewer.script = std::move(script);
   viewer.script_name = options.script;
   viewer.vsync = !options.no_vsync;
+  viewer.checker =
+      view_path_checker(viewer.animation, camera.fps, double(viewer.width) / viewer.height, options.limits);
   viewer.stop = &received_signal();
   return viewer;
 }
@@ -160,6 +164,8 @@ void add_view_command(CLI::App& app, Command& command) {
     sub->add_option("--save-as", o->save_as, "Where Ctrl+S writes the path (default: PATH, else view.path.json)");
     sub->add_flag("--no-vsync", o->no_vsync, "Draw as fast as possible instead of at the display's rate");
   });
+  in_option_group(sub, "Check (the HUD, the overlay's strokes and J show flythrough check's findings)",
+                  [&] { add_check_limit_options(sub, o->limits); });
   sub->add_option("--frame", o->frame_old_spelling, "Start paused at frame K (the old spelling of --frames)")
       ->check(integer_in(0, 1 << 30))
       ->group("");

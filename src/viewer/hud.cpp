@@ -12,6 +12,28 @@ std::string format(const char* pattern, auto... values) {
   return text;
 }
 
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
+  return text;
+}
+
+// flythrough check's numbers at this frame and the path's findings (docs/check.md for the definitions).
+void check_lines(const HudInfo& info, std::vector<std::string>& lines) {
+  const std::string checking = info.checking ? "   (checking the edited path)" : "";
+  if (!info.check) {
+    if (info.checking) lines.push_back("check: checking the path");
+    return;
+  }
+  const FrameDiagnostics& c = *info.check;
+  const std::string clearance = c.clearance ? format("%.3f", *c.clearance) : std::string("-- (no geometry)");
+  lines.push_back("clearance " + clearance +
+                  format("   jerk %.3g units/s^3   turn %.1f deg/s", c.jerk, c.angular_velocity) + checking);
+  std::string findings = info.findings.empty() ? "findings none" : "findings " + joined(info.findings) + "   J: next";
+  if (!info.findings_here.empty()) findings += "   here: " + joined(info.findings_here);
+  lines.push_back(findings);
+}
+
 }  // namespace
 
 std::vector<std::string> hud_lines(const HudInfo& info) {
@@ -34,6 +56,7 @@ std::vector<std::string> hud_lines(const HudInfo& info) {
   const std::string arc = info.arc_length.empty() ? "" : "   arc length " + info.arc_length;
   lines.push_back("ease " + info.ease + "   orientation " + info.orientation + arc + "   H: help");
   if (!info.animations.empty()) lines.push_back("animation " + info.animations);
+  check_lines(info, lines);
   return lines;
 }
 

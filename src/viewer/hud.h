@@ -7,6 +7,8 @@
 //   draw_panel(canvas, 10, 10, hud_lines(info), kPanelText, kPanelBackground);
 #pragma once
 
+#include "viewer/path_diagnostics.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,11 @@ struct HudInfo {
   int knots = 0;
   std::optional<int> selected;
   std::string animations;  // the scene animations that play ("Walk, Run"); empty: no line
+  // `check` at this frame (path_diagnostics.h); none: not computed yet (no line, or "checking")
+  std::optional<FrameDiagnostics> check;
+  bool checking = false;                   // the path changed since: a new check runs
+  std::vector<std::string> findings;       // the path's finding kinds, as check lists them
+  std::vector<std::string> findings_here;  // the kinds at this frame
 };
 
 std::vector<std::string> hud_lines(const HudInfo& info);

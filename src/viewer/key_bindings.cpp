@@ -25,6 +25,7 @@ constexpr std::string_view kDeleteLine = "Delete\tdelete the knot";
 constexpr std::string_view kTangentLine = "B  T\tbreak or join / reset its tangents";
 constexpr std::string_view kModeLine = "V  F\tnext ease / orientation mode";
 constexpr std::string_view kEnvironmentLine = ",  .\tturn the environment 15 degrees (Shift: 90)";
+constexpr std::string_view kFindingLine = "J  Shift+J\tnext / previous frame that flythrough check flags";
 constexpr std::string_view kHistoryLine = "Ctrl+Z  Ctrl+Y  Ctrl+S\tundo, redo, save the path";
 
 constexpr std::array kBindings = {
@@ -40,6 +41,8 @@ constexpr std::array kBindings = {
     KeyBinding{GLFW_KEY_HOME, Any, Any, false, Home, kPlayback, kEndsLine},
     KeyBinding{GLFW_KEY_END, Any, Any, false, End, kPlayback, kEndsLine},
     KeyBinding{GLFW_KEY_L, Any, Any, false, ToggleLooping, kPlayback, "L\tloop on / off"},
+    KeyBinding{GLFW_KEY_J, Any, NotHeld, false, NextFinding, kPlayback, kFindingLine},
+    KeyBinding{GLFW_KEY_J, Any, Held, false, PreviousFinding, kPlayback, kFindingLine},
     KeyBinding{GLFW_KEY_C, Any, Any, false, ToggleCamera, kView, "C\tpath camera / free camera"},
     KeyBinding{GLFW_KEY_O, Any, Any, false, ToggleOrbit, kView, "O\torbit the scene center"},
     KeyBinding{0, Any, Any, false, None, kView, "right drag\tlook; with W A S D Q E: fly (Shift: faster)"},

@@ -56,7 +56,9 @@ enum class KeyAction {
   Escape,
   TurnEnvironmentLeft,
   TurnEnvironmentRight,  // the environment about +Y (render's --environment-rotation)
-  CycleVariant           // the next KHR_materials_variants variant (render's --variant)
+  CycleVariant,          // the next KHR_materials_variants variant (render's --variant)
+  NextFinding,           // the next / previous frame `check` flags (path_diagnostics.h)
+  PreviousFinding
 };
 
 // What a modifier must be for a binding to match.

@@ -114,6 +114,7 @@ Status PathEditor::reset(PathSpec spec) {
   if (!path) return fail(path.error());  // *this untouched
   spec_ = std::move(spec);
   path_ = std::move(*path);
+  ++revision_;
   broken_.assign(spec_.curve.points.size(), false);
   if (selection_ && !valid_knot(*selection_)) selection_.reset();
   undo_.clear();
@@ -182,6 +183,7 @@ EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std:
   redo_.clear();
   spec_ = std::move(spec);
   path_ = std::move(*path);
+  ++revision_;
   broken_ = std::move(broken);
   selection_ = selection;
   modified_ = true;
@@ -191,6 +193,7 @@ EditResult PathEditor::commit(PathSpec candidate, std::vector<bool> broken, std:
 
 void PathEditor::restore(Snapshot s) {
   path_ = build_known_good(s.spec, settings_.motion);  // a snapshot was valid when taken
+  ++revision_;
   spec_ = std::move(s.spec);
   broken_ = std::move(s.broken);
   selection_ = s.selection;

@@ -55,6 +55,8 @@ class PathEditor {
 
   const PathSpec& spec() const { return spec_; }
   const CameraPath& path() const { return path_; }
+  // Counts the times path() was rebuilt (edits, undo, redo, reset): what the viewer's checks follow.
+  int revision() const { return revision_; }
   int knot_count() const { return static_cast<int>(spec_.curve.points.size()); }
   std::optional<int> selection() const { return selection_; }
 
@@ -141,6 +143,7 @@ class PathEditor {
   std::optional<Snapshot> drag_start_;
   bool drag_changed_ = false;
   bool modified_ = false;
+  int revision_ = 0;
 };
 
 // The path format's names: "linear", "sine-line-sine", ...; "follow", "look-ahead", ...

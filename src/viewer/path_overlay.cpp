@@ -13,10 +13,52 @@ void draw_axes(OverlayCanvas& canvas, const dvec3& p, const CameraFrame& frame, 
   canvas.line3d(p, p + frame.forward * length, kAxisZ, width);
 }
 
+// The kinds from the bottom stroke to the top one: the worst shows where they overlap.
+int finding_rank(const std::string& kind) {
+  if (kind == "collision") return 3;
+  if (kind == "near-clip") return 2;
+  if (kind == "empty-view") return 1;
+  return 0;
+}
+
+// One stroke per run of consecutive frames of `frames`, sampled 4 times a frame along the path's motion.
+void draw_runs(OverlayCanvas& canvas, const CameraPath& path, const std::vector<int>& frames, Rgba8 color,
+               const PathOverlayStyle& style) {
+  constexpr int kPointsPerFrame = 4;
+  const double fps = style.grid_fps > 0 ? style.grid_fps : path.fps();
+  for (std::size_t begin = 0; begin < frames.size();) {
+    std::size_t end = begin + 1;
+    while (end < frames.size() && frames[end] == frames[end - 1] + 1) ++end;
+    const double t0 = std::max(0.0, (frames[begin] - 0.5) / fps);
+    const double t1 = std::min(path.duration(), (frames[end - 1] + 0.5) / fps);
+    const int steps = static_cast<int>(end - begin) * kPointsPerFrame;
+    std::vector<dvec3> points;
+    for (int k = 0; k <= steps; ++k) points.push_back(path.at(t0 + (t1 - t0) * k / steps).position);
+    canvas.polyline3d(points, color, style.finding_width * style.line_width);
+    begin = end;
+  }
+}
+
+void draw_findings(OverlayCanvas& canvas, const CameraPath& path, const PathDiagnostics& diagnostics,
+                   const PathOverlayStyle& style) {
+  std::vector<const FindingFrames*> order;
+  for (const FindingFrames& finding : diagnostics.findings) order.push_back(&finding);
+  std::stable_sort(order.begin(), order.end(), [](const FindingFrames* a, const FindingFrames* b) {
+    return finding_rank(a->kind) < finding_rank(b->kind);
+  });
+  for (const FindingFrames* finding : order)
+    draw_runs(canvas, path, finding->frames, finding_color(finding->kind), style);
+}
+
 }  // namespace
 
+Rgba8 finding_color(const std::string& kind) {
+  constexpr Rgba8 by_rank[] = {kOverLimitColor, kEmptyViewColor, kNearClipColor, kCollisionColor};
+  return by_rank[finding_rank(kind)];
+}
+
 void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const CameraSample& camera, bool show_camera,
-                       const PathOverlayStyle& style) {
+                       const PathOverlayStyle& style, const PathDiagnostics* diagnostics) {
   const CameraPath& path = editor.path();
   const MotionCurve& curve = path.curve();
   const int per_segment = std::max(1, style.curve_samples_per_segment);
@@ -24,6 +66,7 @@ void draw_path_overlay(OverlayCanvas& canvas, const PathEditor& editor, const Ca
   const int total = per_segment * curve.segment_count();
   for (int k = 0; k <= total; ++k) points.push_back(curve.position(curve.param_end() * k / total));
   canvas.polyline3d(points, kCurveColor, style.line_width);
+  if (diagnostics) draw_findings(canvas, path, *diagnostics, style);
 
   const int frames = std::max(0, style.frame_axes);
   for (int k = 0; k <= frames && frames > 0; ++k) {

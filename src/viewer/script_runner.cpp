@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace flythrough {
@@ -28,6 +29,23 @@ Status edit(ViewerState& state, const EditResult& result) {
   return fail(result.error());
 }
 
+// " clearance=... findings=collision,near-clip" at the current frame, then the newline.
+std::string check_state(const ViewerState& state) {
+  const auto& diagnostics = state.diagnostics();
+  const int frame = state.playback().frame();
+  double clearance = std::nan("");
+  std::string kinds = diagnostics ? "" : "?";
+  if (diagnostics) {
+    if (frame >= 0 && frame < static_cast<int>(diagnostics->frames.size()))
+      clearance = diagnostics->frames[static_cast<std::size_t>(frame)].clearance.value_or(clearance);
+    for (const FindingFrames& finding : diagnostics->findings) kinds += (kinds.empty() ? "" : ",") + finding.kind;
+    if (kinds.empty()) kinds = "none";
+  }
+  char text[64];
+  std::snprintf(text, sizeof text, " clearance=%.17g", clearance);
+  return text + (" findings=" + kinds) + "\n";
+}
+
 void print_state(const ViewerState& state) {
   const CameraSample cam = state.path_camera();
   const ViewCamera view = state.current_view();
@@ -36,12 +54,13 @@ void print_state(const ViewerState& state) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "t=%.17g frame=%d s=%.17g u=%.17g speed=%g camera=%s position=%.17g,%.17g,%.17g knots=%d selected=%d "
-                "playing=%d overlay=%d modified=%d\n",
+                "playing=%d overlay=%d modified=%d",
                 playback.time(), playback.frame(), cam.s, cam.param, playback.speed(), state.camera_name().c_str(),
                 view.position.x, view.position.y, view.position.z, editor.knot_count(),
                 editor.selection() ? *editor.selection() : -1, playback.playing() ? 1 : 0, state.show_overlay() ? 1 : 0,
                 editor.modified() ? 1 : 0);
   std::fputs(line, stdout);
+  std::fputs(check_state(state).c_str(), stdout);
   std::fflush(stdout);
 }
 
@@ -93,6 +112,7 @@ Status ScriptRunner::run_command(const ScriptCommand& c, ViewerState& state, con
     case ScriptOp::WaitKey:
     case ScriptOp::Wait:
     case ScriptOp::WaitReload:
+    case ScriptOp::WaitCheck:
     case ScriptOp::Screenshot: return {};  // waits: handled by step
     case ScriptOp::Frame:
       if (c.knot >= playback.frame_count())
@@ -155,6 +175,7 @@ bool ScriptRunner::wait_done(const ScriptCommand& c, const ViewerState& state) {
     case Wait::Time: done = waited >= wait_seconds_; break;
     case Wait::Screenshot: done = state.pending_screenshots().empty(); break;
     case Wait::Reload: done = state.reloads() > wait_reloads_; break;
+    case Wait::Check: done = state.diagnostics_current(); break;
     case Wait::Key: {
       // Shift only counts when the chord names it: xdotool sends "plus" as shift+equal.
       auto match = [&](const KeyChord& k) {
@@ -171,9 +192,11 @@ bool ScriptRunner::wait_done(const ScriptCommand& c, const ViewerState& state) {
     }
     case Wait::None: break;
   }
-  if (!done && (wait_ == Wait::Key || wait_ == Wait::Reload) && waited > wait_timeout_s_) {
+  if (!done && wait_ != Wait::Time && wait_ != Wait::Screenshot && waited > wait_timeout_s_) {
     const std::string limit = std::to_string(int(wait_timeout_s_)) + " s";
-    fail(c, wait_ == Wait::Key ? "no such key press within " + limit : "the path file did not change within " + limit);
+    fail(c, wait_ == Wait::Key      ? "no such key press within " + limit
+            : wait_ == Wait::Reload ? "the path file did not change within " + limit
+                                    : "the path check did not finish within " + limit);
   }
   return done;
 }
@@ -191,6 +214,10 @@ bool ScriptRunner::start_wait(const ScriptCommand& c, ViewerState& state) {
       // be done (a screenshot on disk) may be reloaded before this wait starts, and still counts.
       wait_ = Wait::Reload;
       wait_reloads_ = reloads_at_previous_command_;
+      return true;
+    case ScriptOp::WaitCheck:
+      state.request_checks();
+      wait_ = Wait::Check;
       return true;
     case ScriptOp::Screenshot:
       state.pending_screenshots().push_back(c.word);

@@ -1,5 +1,5 @@
 // ScriptRunner: runs a ViewScript (view_script.h) against a ViewerState between frames, through the
-// same actions keys and the mouse use. Waits (wait, wait-key, wait-reload, screenshot) hold the
+// same actions keys and the mouse use. Waits (wait, wait-key, wait-reload, wait-check, screenshot) hold the
 // script until their condition holds; a failing command or a timed-out wait ends the run with an
 // error naming the script line.
 //
@@ -36,7 +36,7 @@ class ScriptRunner {
 
  private:
   using Clock = std::chrono::steady_clock;
-  enum class Wait { None, Time, Key, Reload, Screenshot };
+  enum class Wait { None, Time, Key, Reload, Check, Screenshot };
 
   bool wait_done(const ScriptCommand& command, const ViewerState& state);
   bool start_wait(const ScriptCommand& command, ViewerState& state);

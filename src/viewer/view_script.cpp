@@ -22,7 +22,7 @@ struct CommandSpec {
   std::string_view words = {};
 };
 
-constexpr std::array<CommandSpec, 34> kCommands{{
+constexpr std::array<CommandSpec, 35> kCommands{{
     {"key", ScriptOp::Key, "c"},
     {"wait-key", ScriptOp::WaitKey, "c"},
     {"wait", ScriptOp::Wait, "n"},
@@ -54,6 +54,7 @@ constexpr std::array<CommandSpec, 34> kCommands{{
     {"save", ScriptOp::Save, "F"},
     {"reload", ScriptOp::Reload, ""},
     {"wait-reload", ScriptOp::WaitReload, ""},
+    {"wait-check", ScriptOp::WaitCheck, ""},
     {"screenshot", ScriptOp::Screenshot, "f"},
     {"print", ScriptOp::Print, ""},
     {"quit", ScriptOp::Quit, ""},

@@ -28,9 +28,12 @@
 //   reload                 reload the path file
 //   wait-reload            wait until the watched path file changes and is reloaded (or fails to)
 //                          (a reload since the previous command started counts: no race with it)
+//   wait-check             wait until `flythrough check` of the path as it is now has finished (the HUD,
+//                          overlay strokes and J then show it)
 //   screenshot FILE        write the next frame the window shows to FILE (PNG)
 //   print                  one line of state on stdout: t=, frame=, s=, u=, speed= (playback), camera=,
-//                          position=, knots=, selected=, playing=, overlay=, modified=
+//                          position=, knots=, selected=, playing=, overlay=, modified=, and check's
+//                          clearance= (nan: no geometry or no check yet) and findings= (kinds, none, ?)
 //   quit                   close the viewer (exit 0)
 //
 // A script that ends without `quit` leaves the viewer open. A command that fails (an edit refused, a
@@ -83,6 +86,7 @@ enum class ScriptOp {
   Save,
   Reload,
   WaitReload,
+  WaitCheck,
   Screenshot,
   Print,
   Quit

@@ -54,6 +54,7 @@ class Viewer {
       : options_(std::move(options)), log_(log), state_(state_options(options_), log), glfw_(&display) {
     if (options_.script)
       script_.emplace(std::move(*options_.script), options_.script_name, options_.script_wait_timeout_s);
+    if (options_.checker) checks_.emplace(options_.checker, options_.check_interval_s);
   }
 
   Status run();
@@ -79,11 +80,13 @@ class Viewer {
   void update_held_keys(double dt);
   Status screenshot_warmup();
   void poll_events();
+  void update_checks(bool wait);
 
   ViewerOptions options_;
   std::ostream& log_;
   ViewerState state_;
   std::optional<ScriptRunner> script_;
+  std::optional<DiagnosticsWorker> checks_;  // after options_: destroyed (joined) before the scene it reads
 
   GlfwLibrary* glfw_;
   std::unique_ptr<GlfwWindow> window_;
@@ -191,7 +194,10 @@ void Viewer::build_overlay(OverlayCanvas& canvas, PixelSize size) const {
     PathOverlayStyle style;
     style.axes_length = 0.006 * std::max(state_.editor().path().length(), 1e-9);
     style.line_width = 2;
-    draw_path_overlay(canvas, state_.editor(), state_.path_camera(), state_.mode() == CameraMode::Free, style);
+    style.grid_fps = state_.playback().timeline().fps;
+    const auto& diagnostics = state_.diagnostics();
+    draw_path_overlay(canvas, state_.editor(), state_.path_camera(), state_.mode() == CameraMode::Free, style,
+                      diagnostics ? &*diagnostics : nullptr);
   }
   double top = 10 * canvas.pixel_scale();
   if (state_.path_error()) {
@@ -268,6 +274,7 @@ Status Viewer::sync_variant() {
   auto renderer = SceneRenderer::create(*window_, *scene, renderer_->options());
   if (!renderer) return fail(renderer.error());
   renderer_ = std::move(*renderer);
+  if (checks_) checks_->wait();  // a check in flight reads the scene replaced here
   options_.scene = std::move(*scene);
   options_.variant = name;
   return {};
@@ -329,6 +336,18 @@ void Viewer::poll_events() {
   else glfwWaitEventsTimeout(state_.controls().watch_interval_s);
 }
 
+// Takes a finished check and starts one for the path as edited when the HUD, overlay, J or a script want
+// it; `wait`: until that check is done (a --screenshot shows its result).
+void Viewer::update_checks(bool wait) {
+  if (!checks_) return;
+  if (state_.checks_wanted())
+    checks_->update(state_.editor().path(), options_.scene, state_.editor().revision(), Clock::now());
+  if (wait) checks_->wait();
+  if (!checks_->poll()) return;
+  if (checks_->error()) state_.message("check: " + checks_->error()->message(), true);
+  else if (checks_->latest()) state_.set_diagnostics(*checks_->latest(), checks_->latest_revision());
+}
+
 Status Viewer::run() {
   if (Status opened = open_window(); !opened) return opened;
   state_.set_show_overlay(options_.overlay);
@@ -340,8 +359,10 @@ Status Viewer::run() {
   const bool screenshot_run = !options_.screenshot_file.empty();
   if (options_.start_frame) state_.playback().go_to_frame(*options_.start_frame);
   else state_.playback().set_playing(!scripted() && !screenshot_run);
-  if (screenshot_run)
+  if (screenshot_run) {
+    update_checks(true);
     if (Status warm = screenshot_warmup(); !warm) return warm;
+  }
   auto last = Clock::now();
   const auto finished = [&] { return script_ && script_->finished(); };
   while (!window_->should_close() && !state_.close_requested() && !finished()) {
@@ -362,6 +383,7 @@ Status Viewer::run() {
       state_.check_watch();
     }
     state_.expire_status(now);
+    update_checks(false);
     if (script_ && !script_->step(state_, viewport())) break;
     if (state_.take_dirty() || !state_.pending_screenshots().empty()) {
       if (Status drawn = draw_frame(); !drawn) return drawn;

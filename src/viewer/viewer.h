@@ -26,6 +26,7 @@
 #include "scene/animate.h"
 #include "scene/scene.h"
 #include "viewer/glfw_window.h"
+#include "viewer/path_diagnostics.h"
 #include "viewer/view_script.h"
 
 #include <atomic>
@@ -56,6 +57,10 @@ struct ViewerOptions {
   std::optional<int> start_frame;  // start paused at this frame of the grid (else play from 0)
   std::string screenshot_file;     // write the first frame shown to this PNG and exit
   bool overlay = false, hud = false;
+  // `flythrough check` of the path as edited, for the HUD, the overlay's finding strokes and J; re-run on
+  // its own thread at most once per check_interval_s while the path changes. Empty: no checks.
+  PathChecker checker;
+  double check_interval_s = 0.25;
   std::optional<ViewScript> script;
   std::string script_name;
   double script_wait_timeout_s = 30;  // wait-key / wait-reload give up (exit 1) after this

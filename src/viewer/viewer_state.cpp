@@ -226,6 +226,13 @@ HudInfo ViewerState::hud_info(double render_fps, double draw_ms) const {
   if (!is_default(editor_.spec().arc_length)) info.arc_length = describe(editor_.spec().arc_length);
   info.knots = editor_.knot_count();
   info.selected = editor_.selection();
+  info.checking = checks_wanted() && !diagnostics_current();
+  if (diagnostics_ && info.frame >= 0 && info.frame < static_cast<int>(diagnostics_->frames.size())) {
+    info.check = diagnostics_->frames[static_cast<std::size_t>(info.frame)];
+    for (const FindingFrames& finding : diagnostics_->findings) info.findings.push_back(finding.kind);
+    for (const FindingFrames* finding : findings_at(*diagnostics_, info.frame))
+      info.findings_here.push_back(finding->kind);
+  }
   return info;
 }
 
@@ -278,6 +285,8 @@ void ViewerState::perform(KeyAction action, int mods) {
     case KeyAction::TurnEnvironmentLeft: turn_environment((mods & GLFW_MOD_SHIFT) ? -90.0 : -15.0); return;
     case KeyAction::TurnEnvironmentRight: turn_environment((mods & GLFW_MOD_SHIFT) ? 90.0 : 15.0); return;
     case KeyAction::CycleVariant: cycle_variant(); return;
+    case KeyAction::NextFinding: jump_to_finding(true); return;
+    case KeyAction::PreviousFinding: jump_to_finding(false); return;
     case KeyAction::NudgeLeft: nudge({-1, 0, 0}, mods); return;
     case KeyAction::NudgeRight: nudge({1, 0, 0}, mods); return;
     case KeyAction::NudgeForward: nudge({0, 0, -1}, mods); return;
@@ -295,6 +304,33 @@ void ViewerState::perform(KeyAction action, int mods) {
     case KeyAction::CycleOrientation: perform_edit(action, mods); return;
     default: perform_playback(action); return;
   }
+}
+
+void ViewerState::set_diagnostics(PathDiagnostics diagnostics, int revision) {
+  diagnostics_ = std::move(diagnostics);
+  diagnostics_revision_ = revision;
+  dirty_ = true;
+}
+
+void ViewerState::jump_to_finding(bool forward) {
+  checks_requested_ = true;
+  if (!diagnostics_) {
+    message("checking the path (flythrough check): press J again in a moment");
+    return;
+  }
+  const std::optional<int> frame = next_finding_frame(*diagnostics_, playback_.frame(), forward);
+  const std::string stale = diagnostics_current() ? "" : " (the edited path is being checked again)";
+  if (!frame) {
+    message("flythrough check finds nothing on this path" + stale);
+    return;
+  }
+  playback_.set_playing(false);
+  playback_.go_to_frame(*frame);
+  std::string kinds;
+  for (const FindingFrames* finding : findings_at(*diagnostics_, *frame))
+    kinds += (kinds.empty() ? "" : ", ") + finding->kind;
+  message("frame " + std::to_string(*frame) + ": " + kinds + stale);
+  dirty_ = true;
 }
 
 void ViewerState::turn_environment(double degrees) {

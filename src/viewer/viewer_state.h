@@ -19,6 +19,7 @@
 #include "viewer/free_camera.h"
 #include "viewer/hud.h"
 #include "viewer/key_bindings.h"
+#include "viewer/path_diagnostics.h"
 #include "viewer/path_editor.h"
 #include "viewer/playback.h"
 #include "viewer/screen_projection.h"
@@ -168,6 +169,18 @@ class ViewerState {
   std::optional<glm::dvec2> knot_on_screen(int knot, const Viewport& viewport) const;
   HudInfo hud_info(double render_fps, double draw_ms) const;
 
+  // `check`'s view of the path (path_diagnostics.h), computed by the window's worker for an editor
+  // revision; shown by the HUD and the overlay, walked by J. Stale while an edited path is re-checked.
+  void set_diagnostics(PathDiagnostics diagnostics, int revision);
+  const std::optional<PathDiagnostics>& diagnostics() const { return diagnostics_; }
+  bool diagnostics_current() const { return diagnostics_ && diagnostics_revision_ == editor_.revision(); }
+  // Whether the window should keep the checks up to date: the overlay or HUD shows them, or J or a
+  // script's wait-check asked for them.
+  bool checks_wanted() const { return show_overlay_ || show_hud_ || checks_requested_; }
+  void request_checks() { checks_requested_ = true; }
+  // J / Shift+J: pauses at the first frame of the next (previous) run of finding frames.
+  void jump_to_finding(bool forward);
+
  private:
   PlaybackTimeline timeline_for(const CameraPath& path) const {
     return {path.duration(), options_.fps.value_or(path.fps()), path.closed()};
@@ -213,6 +226,10 @@ class ViewerState {
   bool looking_ = false;
   glm::dvec2 cursor_{0};  // framebuffer pixels
   std::vector<std::string> pending_screenshots_;
+
+  std::optional<PathDiagnostics> diagnostics_;
+  int diagnostics_revision_ = -1;
+  bool checks_requested_ = false;
 };
 
 }  // namespace flythrough

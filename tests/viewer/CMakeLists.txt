@@ -3,7 +3,7 @@
 # geometry, scripts, key names, file watch, the key table, ViewerState and the script runner); no
 # display needed.
 add_executable(viewer_unit_tests path_editor_test.cpp viewer_model_test.cpp key_bindings_test.cpp
-               viewer_state_test.cpp)
+               viewer_state_test.cpp path_diagnostics_test.cpp)
 target_link_libraries(viewer_unit_tests PRIVATE flythrough_viewer flythrough_pathfile glfw GTest::gtest_main)
 gtest_discover_tests(viewer_unit_tests TEST_PREFIX "viewer." PROPERTIES LABELS viewer DISCOVERY_TIMEOUT 60)
 
@@ -19,7 +19,7 @@ set_tests_properties(viewer.no_direct_gl_symbols PROPERTIES LABELS viewer)
 # viewer_gui_tests: `flythrough view` in a real window. Each test runs under its own Xvfb server
 # (xvfb-run, from scripts/install-deps.sh); GLX there is Mesa's llvmpipe. They share a resource lock
 # because `xvfb-run -a` picks a free display number racily when two start at once.
-add_executable(viewer_gui_tests view_gui_test.cpp view_variant_gui_test.cpp)
+add_executable(viewer_gui_tests view_gui_test.cpp view_variant_gui_test.cpp view_check_gui_test.cpp)
 target_link_libraries(viewer_gui_tests PRIVATE flythrough_viewer flythrough_image nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(viewer_gui_tests PRIVATE
@@ -38,7 +38,8 @@ set(viewer_gui_test_names
   ScriptedDragSavedMovesTheKnotOnTheSampledCurve
   MouseThroughTheXServerSelectsAndDragsAKnot
   WithoutADisplayItFailsInOneLine
-  BadInputFailsBeforeAWindowOpens)
+  BadInputFailsBeforeAWindowOpens
+  CheckFindingsShowJumpAndFollowAnEdit)
 find_program(FLYTHROUGH_XVFB_RUN xvfb-run)
 find_program(FLYTHROUGH_XDOTOOL xdotool)
 foreach(name ${viewer_gui_test_names})

@@ -34,6 +34,7 @@ TEST(KeyBindings, HelpTextIsUnchanged) {
       "+  -\tplayback speed",
       "Home  End\tstart / end",
       "L\tloop on / off",
+      "J  Shift+J\tnext / previous frame that flythrough check flags",
       "VIEW",
       "C\tpath camera / free camera",
       "O\torbit the scene center",
@@ -75,7 +76,7 @@ TEST(KeyBindings, EveryBoundKeyAppearsInTheHelp) {
     const auto heading = std::find(help.begin(), help.end(), b.section);
     EXPECT_LT(heading - help.begin(), line - help.begin()) << b.help;
   }
-  EXPECT_EQ(keys, 47);
+  EXPECT_EQ(keys, 49);
 }
 
 TEST(KeyBindings, NoChordIsBoundTwice) {
