@@ -1,5 +1,6 @@
 #include "app/cameras_json.h"
 
+#include "app/frame_files.h"
 #include "app/sample_output.h"
 
 #include <nlohmann/json.hpp>
@@ -127,7 +128,42 @@ std::string frames_json(const CameraPath& path, double fps, int width, int heigh
   return out;
 }
 
+Json object_json(const ObjectBox& box) {
+  Json out = Json::object();
+  out["id"] = box.id;
+  out["bbox"] = Json::array({box.x, box.y, box.w, box.h});
+  out["pixels"] = box.pixels;
+  if (box.alone_pixels > 0) {
+    out["bbox_unoccluded"] = Json::array({box.alone_x, box.alone_y, box.alone_w, box.alone_h});
+    out["pixels_unoccluded"] = box.alone_pixels;
+    out["visib_fract"] = double(box.pixels) / double(box.alone_pixels);
+  }
+  return out;
+}
+
 }  // namespace
+
+Result<std::string> cameras_json_with_objects(std::string_view cameras_text,
+                                              const std::map<int, std::vector<ObjectBox>>& objects, int frame_count) {
+  Json document = Json::parse(cameras_text, nullptr, /*allow_exceptions=*/false);
+  if (document.is_discarded() || !document.is_object() || !document.contains("frames") ||
+      !document["frames"].is_array())
+    return fail("", "(root)", "not a cameras.json (no frames list)");
+  for (Json& frame : document["frames"]) {
+    const Json* name = frame.is_object() && frame.contains("file_path") ? &frame["file_path"] : nullptr;
+    const auto k = name && name->is_string() ? frame_index(name->get<std::string>(), frame_count) : std::nullopt;
+    if (!k) return fail("", "/frames", "a frame without a frame file_path");
+    frame.erase("objects");
+    const auto found = objects.find(int(*k));
+    if (found == objects.end()) continue;
+    Json& list = frame["objects"] = Json::array();
+    for (const ObjectBox& box : found->second) list.push_back(object_json(box));
+  }
+  std::string out;
+  write(out, document, "");
+  out += '\n';
+  return out;
+}
 
 std::string opencv_cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,
                                 int count) {

@@ -13,8 +13,10 @@
 
 #include "app/frame_spec.h"
 #include "app/output_spec.h"
+#include "base/error.h"
 #include "motion/camera_path.h"
 
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -50,6 +52,23 @@ std::string cameras_json(const CameraPath& path, double fps, int width, int heig
                          int frame_count, const DatasetFields& dataset = {});
 std::string cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,
                          int frame_count, const DatasetFields& dataset = {});
+
+// One object of a frame as --annotations coco finds it in the id pass (coco_annotations.h): its id
+// pass value, the visible pixels' bounds [x, y, w, h] (pixels, top left origin) and their count;
+// with --visibility also its bounds and visible fraction drawn alone (w = 0: not measured).
+struct ObjectBox {
+  int id = 0;
+  int x = 0, y = 0, w = 0, h = 0;
+  long long pixels = 0;
+  int alone_x = 0, alone_y = 0, alone_w = 0, alone_h = 0;
+  long long alone_pixels = 0;  // > 0 with --visibility: pixels the object covers drawn alone
+};
+
+// `cameras_text` (a cameras.json this file wrote) with "objects" set in each frame `objects` has,
+// printed as cameras_json prints, so a file without objects keeps its bytes. Fails on text that
+// is not a cameras.json of `frame_count` frames (every frame's file_path is a frame file name).
+Result<std::string> cameras_json_with_objects(std::string_view cameras_text,
+                                              const std::map<int, std::vector<ObjectBox>>& objects, int frame_count);
 
 // `export --to opencv`: per frame file_path, time and the OpenCV K, R, t alone, with w and h at the top.
 std::string opencv_cameras_json(const CameraPath& path, double fps, int width, int height, const FrameSet& frames,

@@ -1,6 +1,7 @@
 #include "app/dataset_render.h"
 
 #include "app/class_table.h"
+#include "app/coco_annotations.h"
 #include "app/pass_writer.h"
 
 #include "image/atomic_file.h"
@@ -33,14 +34,15 @@ Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent
       return fail("", "--split", "the NeRF-synthetic layout has one camera_angle_x, and this path animates the fov");
     plan.split = *split;
   }
-  if (plan.spec.semantic != !options.classes.empty())
-    return fail("", plan.spec.semantic ? "--passes" : "--classes",
-                plan.spec.semantic ? "the semantic pass needs --classes FILE.json (docs/dataset.md)"
-                                   : "a class table is for --passes ...,semantic");
-  if (plan.spec.semantic) {
+  if (plan.spec.semantic && options.classes.empty())
+    return fail("", "--passes", "the semantic pass needs --classes FILE.json (docs/dataset.md)");
+  if (!options.classes.empty() && !plan.spec.semantic && !plan.spec.coco)
+    return fail("", "--classes", "a class table is for --passes ...,semantic or --annotations coco");
+  if (!options.classes.empty()) {
     auto table = read_class_table(options.classes);
     if (!table) return fail(table.error());
     for (const SemanticClass& c : table->classes) plan.class_names.push_back(c.name);
+    plan.classes = table->classes;
     plan.class_of = class_of_ids(*table, inputs.scene);
   }
   if ((plan.spec.depth || plan.spec.distance) && plan.spec.format != ImageFormat::Exr)
@@ -52,8 +54,9 @@ DatasetFields dataset_fields(const DatasetPlan& plan, const Scene& scene) {
   DatasetFields fields;
   fields.files = frame_files(plan.spec);
   fields.depth_scale = plan.depth_scale;
-  if (plan.spec.id) fields.object_ids = object_id_table(scene);
-  for (std::size_t c = 0; c < plan.class_names.size(); ++c)
+  // COCO's categories without a class table are these (coco_annotations.h reads them back).
+  if (plan.spec.id || plan.spec.coco) fields.object_ids = object_id_table(scene);
+  for (std::size_t c = 0; plan.spec.semantic && c < plan.class_names.size(); ++c)
     fields.semantic_classes.emplace_back(int(c + 1), plan.class_names[c]);
   return fields;
 }
@@ -74,6 +77,22 @@ Status write_split_files(const std::string& out_dir, const DatasetPlan& plan, co
   return {};
 }
 
+namespace {
+
+// --visibility: each object the id pass shows, drawn alone (one geometry draw and id read each, on
+// the GL thread; the box scan is a pass over one float per pixel, small beside the draw).
+Status draw_objects_alone(PassTarget& target, SceneRenderer& renderer, const ViewCamera& camera, const FloatImage& ids,
+                          std::vector<ObjectBox>& alone) {
+  FloatImage scratch;
+  for (const int id : ids_present(ids)) {
+    if (Status drawn = target.draw_node_alone(renderer, camera, id - 1, scratch); !drawn) return drawn;
+    alone.push_back(alone_box(scratch, id));
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& context, SceneRenderer& renderer,
                                                                      const DatasetPlan& plan,
                                                                      const PassStepSetup& setup, FrameWriter& writer,
@@ -86,11 +105,15 @@ Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& 
   auto passes = std::make_shared<PassWriter>(plan.spec, setup.out_dir, setup.frame_count, plan.depth_scale, writer,
                                              plan.class_of);
   return std::function<Status(int, const ViewCamera&)>(
-      [shared, passes, &renderer, &progress, exr](int frame, const ViewCamera& camera) -> Status {
+      [shared, passes, &renderer, &progress, exr, visibility = plan.spec.visibility](
+          int frame, const ViewCamera& camera) -> Status {
         if (Status drawn = shared->draw(renderer, camera); !drawn) return drawn;
         PassFrame pixels;
         if (Status read = shared->read(pixels); !read) return read;
-        if (Status queued = passes->take(frame, std::move(pixels), camera); !queued) return queued;
+        std::vector<ObjectBox> alone;
+        if (visibility)
+          if (Status drawn = draw_objects_alone(*shared, renderer, camera, pixels.object, alone); !drawn) return drawn;
+        if (Status queued = passes->take(frame, std::move(pixels), camera, std::move(alone)); !queued) return queued;
         if (exr) progress.frame_done();  // no color sink ticks it
         return {};
       });
@@ -131,6 +154,9 @@ std::string frame_files_problem(const std::string& out_dir, int k, int frame_cou
     const std::string file = (fs::path(out_dir) / frame_file_name(k, frame_count, f.suffix)).string();
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) return file + ": missing";
+    if (f.key == "objects_file_path" && !cheap) {
+      if (auto objects = read_frame_objects(file, width, height); !objects) return objects.error().message();
+    }
     if (f.key != "file_path") continue;
     if (std::string problem = color_problem(file, spec, width, height, channels, cheap); !problem.empty())
       return file + ": " + problem;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "app/cameras_json.h"
+#include "app/class_table.h"
 #include "app/dataset_split.h"
 #include "app/frame_loop.h"
 #include "app/output_spec.h"
@@ -31,7 +32,7 @@ namespace flythrough {
 
 struct DatasetOptions {
   OutputOptions output;
-  std::string classes;  // --classes FILE.json: the semantic pass's class table (class_table.h)
+  std::string classes;  // --classes FILE.json: the semantic pass's and COCO's class table (class_table.h)
   std::string split;    // "" : no transforms_<split>.json
   std::uint32_t split_seed = 0;
 };
@@ -42,6 +43,7 @@ struct DatasetPlan {
   std::uint32_t split_seed = 0;
   double depth_scale = 0;                // depth and distance PNGs (without exr): depth_png_scale of the job
   std::vector<std::string> class_names;  // the semantic pass: class id - 1 -> name
+  std::vector<SemanticClass> classes;    // --classes' table, as sequence.json records it
   std::vector<std::uint16_t> class_of;   // the semantic pass: id pass value -> class id
 };
 

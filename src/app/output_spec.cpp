@@ -17,6 +17,10 @@ std::vector<std::string> OutputSpec::pass_names() const {
   return names;
 }
 
+std::vector<std::string> OutputSpec::annotation_names() const {
+  return coco ? std::vector<std::string>{"coco"} : std::vector<std::string>{};
+}
+
 std::string OutputSpec::format_name() const {
   return format == ImageFormat::Png ? "png" : format == ImageFormat::Jpeg ? "jpeg" : "exr";
 }
@@ -62,6 +66,12 @@ Result<OutputSpec> parse_output_spec(const OutputOptions& options, bool transpar
     return fail("", "--passes", "empty pass name in " + quoted(options.passes));
   if (seen.count("color") == 0)
     return fail("", "--passes", "color is required: each frame's file_path in cameras.json is its color image");
+  if (!options.annotations.empty() && options.annotations != "coco")
+    return fail("", "--annotations", quoted(options.annotations) + " is not an annotation format (the one is coco)");
+  spec.coco = options.annotations == "coco";
+  if (options.visibility && !spec.coco)
+    return fail("", "--visibility", "visible fractions are part of the COCO annotations: add --annotations coco");
+  spec.visibility = options.visibility;
   return spec;
 }
 
@@ -76,6 +86,7 @@ std::vector<FrameFile> frame_files(const OutputSpec& spec) {
   if (spec.mask) files.push_back({"mask_path", ".mask.png"});
   if (spec.id) files.push_back({"id_file_path", ".id.png"});
   if (spec.semantic) files.push_back({"semantic_file_path", ".semantic.png"});
+  if (spec.coco) files.push_back({"objects_file_path", ".objects.json"});  // this frame's part of the COCO file
   return files;
 }
 
@@ -87,7 +98,7 @@ const std::vector<std::string>& all_frame_suffixes() {
       ".depth.exr",    ".depth.png",  ".distance.exr",
       ".distance.png",  // depth, distance
       ".normal.exr",   ".normal.png", ".normal_camera.exr", ".normal_camera.png",
-      ".mask.png",     ".id.png",     ".semantic.png"};
+      ".mask.png",     ".id.png",     ".semantic.png",      ".objects.json"};  // --annotations coco
   return suffixes;
 }
 

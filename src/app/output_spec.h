@@ -23,23 +23,30 @@ struct OutputSpec {
   int quality = 90;  // JPEG quality 1..100
   bool depth = false, distance = false, normal = false, normal_camera = false, mask = false, id = false,
        semantic = false;
+  // --annotations coco: frame_N.objects.json per frame, joined into coco_instances.json (coco_annotations.h);
+  // --visibility: each object also drawn alone, for its unoccluded box and visib_fract.
+  bool coco = false, visibility = false;
 
   // The single-sample pass is drawn (distance and normal_camera are derived from it per frame).
-  bool geometry() const { return depth || distance || normal || normal_camera || mask || id || semantic; }
+  bool geometry() const { return depth || distance || normal || normal_camera || mask || id || semantic || coco; }
   // The default: PNG color alone, which is what `render` wrote before there were passes.
   bool color_png_only() const { return format == ImageFormat::Png && !geometry(); }
-  std::vector<std::string> pass_names() const;  // "color" first, as sequence.json records them
-  std::string format_name() const;              // "png", "jpeg", "exr"
+  std::vector<std::string> pass_names() const;        // "color" first, as sequence.json records them
+  std::string format_name() const;                    // "png", "jpeg", "exr"
+  std::vector<std::string> annotation_names() const;  // {"coco"} or {}, as sequence.json records them
 };
 
 struct OutputOptions {
   std::string format = "png";
   int quality = 90;
   std::string passes = "color";
+  std::string annotations;  // --annotations: "" or "coco"
+  bool visibility = false;  // --visibility (needs --annotations coco)
 };
 
 // Checks the options (exit 2 material): unknown or repeated passes, a list without color, JPEG
-// with a transparent background (JPEG has no alpha). The error's `where` is the option.
+// with a transparent background (JPEG has no alpha), an annotation format other than coco,
+// --visibility without it. The error's `where` is the option.
 Result<OutputSpec> parse_output_spec(const OutputOptions& options, bool transparent);
 
 // One file written per frame: the cameras.json key and the name's suffix after frame_NNNNN.

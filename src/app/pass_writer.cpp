@@ -1,6 +1,9 @@
 #include "app/pass_writer.h"
 
 #include "app/cameras_json.h"
+#include "app/coco_annotations.h"
+
+#include "image/atomic_file.h"
 
 #include "image/exr_io.h"
 #include "image/png_gray.h"
@@ -138,7 +141,7 @@ PassWriter::PassWriter(OutputSpec spec, std::string out_dir, int frame_count, do
       writer_(writer),
       class_of_(std::make_shared<const std::vector<std::uint16_t>>(std::move(class_of))) {}
 
-Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera) {
+Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera, std::vector<ObjectBox> alone) {
   const Frame f = std::make_shared<const PassFrame>(std::move(pixels));
   const bool exr = spec_.format == ImageFormat::Exr;
   const double scale = depth_scale_;
@@ -172,6 +175,13 @@ Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera)
       write = [path, f, id] { return write_mask_or_id(path, *f, id); };
     } else if (file.key == "semantic_file_path") {
       write = [path, f, classes = class_of_] { return write_semantic(path, *f, *classes); };
+    } else if (file.key == "objects_file_path") {
+      write = [path, f, classes = class_of_, alone] {
+        const FloatImage& ids = f->object;
+        std::vector<FrameObject> objects = find_frame_objects(ids, *classes);
+        add_alone_boxes(objects, alone);
+        return write_file_atomically(path, frame_objects_json(ids.width, ids.height, objects));
+      };
     } else {
       continue;  // a PNG or JPEG color frame comes from the color sink
     }

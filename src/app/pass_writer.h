@@ -11,6 +11,7 @@
 //   mask   frame_N.mask.png    8-bit gray: 255 where the single-sample pass hit geometry, 0 elsewhere
 //   id     frame_N.id.png      16-bit gray: glTF node index + 1, 0 background (cameras.json object_ids)
 //   semantic frame_N.semantic.png 16-bit gray: the node's class id (--classes), 0 background or no class
+//   objects frame_N.objects.json (--annotations coco): the id pass's objects, boxes and RLE masks
 // Also the job-wide numbers cameras.json records: the depth PNG scale and the id table.
 //
 //   PassWriter passes(spec, out_dir, frame_count, depth_scale, writer);
@@ -18,6 +19,7 @@
 //   if (Status s = passes.take(k, std::move(frame), camera); !s) return s;
 #pragma once
 
+#include "app/cameras_json.h"
 #include "app/frame_spec.h"
 #include "app/output_spec.h"
 
@@ -53,7 +55,8 @@ class PassWriter {
 
   // Queues the files of frame `frame` (every one the spec asks for apart from a PNG/JPEG color).
   // `camera` is the frame's: distance and normal_camera are derived from the pass with it.
-  [[nodiscard]] Status take(int frame, PassFrame&& pixels, const ViewCamera& camera);
+  // `alone`: --visibility's boxes of the frame's objects drawn alone (coco_annotations.h alone_box).
+  [[nodiscard]] Status take(int frame, PassFrame&& pixels, const ViewCamera& camera, std::vector<ObjectBox> alone = {});
 
  private:
   OutputSpec spec_;

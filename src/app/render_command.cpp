@@ -7,6 +7,7 @@
 // files beside the frames render_output_folder.h's.
 #include "app/cameras_json.h"
 #include "app/check_report.h"
+#include "app/coco_annotations.h"
 #include "app/command.h"
 #include "app/dataset_render.h"
 #include "app/default_assets.h"
@@ -198,6 +199,20 @@ void warn_about_geometry(const RenderOptions& options, const RenderPlan& plan) {
     std::cerr << "flythrough: warning: " << line << ": flythrough check for details\n";
 }
 
+// --annotations coco: the job's COCO file once every frame's part is there (this run made the last
+// of them), else a note that another chunk or `verify` joins them (coco_annotations.h).
+int join_annotations(const std::string& out_dir, bool quiet) {
+  const auto joined = join_annotations_if_complete(out_dir);
+  if (!joined) {
+    std::cerr << "flythrough: " << joined.error().message() << "\n";
+    return kExitRuntime;
+  }
+  if (!*joined && !quiet)
+    std::cerr << "flythrough: note: " << one_line(out_dir) << ": frames of the job are still missing; "
+              << "coco_instances.json is joined by the run that renders the last of them, or by flythrough verify\n";
+  return kExitOk;
+}
+
 int run_render(const RenderOptions& options, const CommandHooks& hooks) {
   // The handlers go in before anything is written (the probe file, cameras.json, frames).
   SignalCapture capture;
@@ -234,7 +249,8 @@ int run_render(const RenderOptions& options, const CommandHooks& hooks) {
                                                         size.height, channels, /*cheap=*/true)
                                         .empty();
   });
-  return render_offscreen(options, *plan, frames);
+  const int code = render_offscreen(options, *plan, frames);
+  return code == kExitOk && plan->dataset.spec.coco ? join_annotations(options.out_dir, options.camera.quiet) : code;
 }
 
 // The dataset options (docs/dataset.md); checked in plan_dataset, so bad values exit 2 before GL.
@@ -250,6 +266,11 @@ void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
       ->capture_default_str();
   sub.add_option("--classes", o.classes, "The semantic pass's class table: classes with node-name patterns (JSON)")
       ->check(non_empty("leave --classes out without the semantic pass"));
+  sub.add_option(
+      "--annotations", o.output.annotations,
+      "coco: write coco_instances.json (RLE masks, boxes from the id pass) and per-object boxes in cameras.json");
+  sub.add_flag("--visibility", o.output.visibility,
+               "With --annotations coco: each object's unoccluded box and visib_fract (one extra draw per object)");
   sub.add_option("--split", o.split, "Write transforms_train/_val/_test.json: e.g. train=0.8,val=0.1,test=0.1")
       ->check(non_empty("leave --split out for no split files"));
   sub.add_option("--split-seed", o.split_seed, "Seed of the --split assignment (docs/dataset.md states the rule)")

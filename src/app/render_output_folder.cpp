@@ -59,6 +59,7 @@ Status check_folder_outputs(const std::string& dir, const RenderPlan& plan) {
   std::vector<std::string> names{"sequence.json", "cameras.json"};
   if (plan.dataset.split)
     for (const char* split : kSplitNames) names.push_back(std::string("transforms_") + split + ".json");
+  if (plan.dataset.spec.coco) names.push_back("coco_instances.json");
   for (const std::string& name : names)
     if (Status ok = check_output_file((fs::path(dir) / name).string()); !ok) return ok;
   return check_frame_files(dir, plan);
@@ -69,6 +70,8 @@ Status write_job_files(const std::string& out_dir, const RenderPlan& plan) {
   SequenceRecord fresh = job_record(plan.inputs, plan.job, plan.arguments);
   fresh.format = plan.dataset.spec.format_name();
   fresh.passes = plan.dataset.spec.pass_names();
+  fresh.annotations = plan.dataset.spec.annotation_names();
+  fresh.classes = plan.dataset.classes;
   const SequenceRecord record = recorded_job(out_dir, fresh);
   const Status sequence = write_file_atomically((fs::path(out_dir) / "sequence.json").string(), sequence_json(record));
   if (!sequence) return sequence;

@@ -31,6 +31,8 @@ Status check_video_render(const RenderOptions& o) {
   if (o.dataset.output.passes != "color")
     return refuse("--passes", "a video holds the color frames only; render the passes into a folder");
   if (!o.dataset.split.empty()) return refuse("--split", "dataset splits name image files; render into a folder");
+  if (!o.dataset.output.annotations.empty())
+    return refuse("--annotations", "annotations name image files; render into a folder");
   return prepare_video_output(o.out_dir, /*with_cameras=*/true);
 }
 

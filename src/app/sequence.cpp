@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace flythrough {
@@ -104,6 +105,27 @@ void check_frames(Reader& read, const SequenceRecord& r) {
   if (frames->size() != r.frame_count) read.refuse("/frames", "does not hold frame_count frames");
 }
 
+// The optional annotation keys: "annotations" (each "coco", once) and "classes" (a class table's
+// classes, names non-empty and unique, as class_table.h checks the file).
+void read_annotations(Reader& read, const Json& root, SequenceRecord& r) {
+  if (root.contains("annotations")) r.annotations = read.texts("/annotations");
+  for (std::size_t i = 0; i < r.annotations.size(); ++i)
+    if (r.annotations[i] != "coco" || i > 0)
+      read.refuse("/annotations/" + std::to_string(i), "expected [\"coco\"], the one annotation format");
+  if (!root.contains("classes")) return;
+  const Json* list = read.find("/classes");
+  if (list && (!list->is_array() || list->empty() || list->size() > kMaxClasses))
+    return read.refuse("/classes", "must be a list of 1.." + std::to_string(kMaxClasses) + " classes");
+  std::set<std::string> names;  // a set: a list of thousands is checked in n log n
+  for (std::size_t i = 0; list && i < list->size(); ++i) {
+    const std::string at = "/classes/" + std::to_string(i);
+    SemanticClass c{read.text(at + "/name"), read.texts(at + "/nodes")};
+    if (!read.error && c.name.empty()) read.refuse(at + "/name", "a class needs a name");
+    if (!read.error && !names.insert(c.name).second) read.refuse(at + "/name", quoted(c.name) + " is listed twice");
+    r.classes.push_back(std::move(c));
+  }
+}
+
 }  // namespace
 
 std::string content_hash(std::span<const std::uint8_t> bytes) {
@@ -131,6 +153,8 @@ std::string sequence_json(const SequenceRecord& r) {
   };
   Json out = json;
   if (!r.arc_length.empty()) out["arc_length"] = r.arc_length;
+  if (!r.annotations.empty()) out["annotations"] = r.annotations;
+  for (const SemanticClass& c : r.classes) out["classes"].push_back({{"name", c.name}, {"nodes", c.node_patterns}});
   return out.dump(2) + "\n";
 }
 
@@ -177,6 +201,7 @@ Result<SequenceRecord> parse_sequence_json(std::string_view text, const std::str
   r.scene = read.identity("/scene");
   r.path = read.identity("/path");
   if (root.contains("arc_length")) r.arc_length = read.text("/arc_length");
+  read_annotations(read, root, r);
   check_frames(read, r);
   if (read.error) return fail(*read.error);
   return r;

@@ -9,6 +9,7 @@
 //   Result<SequenceRecord> back = read_sequence_json(dir + "/sequence.json");
 #pragma once
 
+#include "app/class_table.h"
 #include "base/error.h"
 #include "motion/path_spec.h"
 
@@ -41,6 +42,10 @@ struct SequenceRecord {
   // method was used: the frames depend on it, so `verify` rebuilds the path with it. Written
   // only when set, so records of jobs without it read as before.
   std::string arc_length;
+  // --annotations ("coco") and --classes' table (class ids 1, 2, ... in order): written only when
+  // set, like arc_length; the COCO join (coco_annotations.h) takes its categories from them.
+  std::vector<std::string> annotations;
+  std::vector<SemanticClass> classes;
 };
 
 inline constexpr int kSequenceFormatVersion = 1;

@@ -5,6 +5,7 @@
 // 1 incomplete or made from other inputs, 2 cannot check (no or unreadable sequence.json, bad inputs).
 #include "app/cameras_json.h"
 #include "app/chunks.h"
+#include "app/coco_annotations.h"
 #include "app/command.h"
 #include "app/dataset_render.h"
 #include "app/exit_codes.h"
@@ -38,7 +39,7 @@ constexpr int kMaxListed = 20;
 OutputOptions record_output_options(const SequenceRecord& record) {
   std::string passes;
   for (const std::string& pass : record.passes) passes += (passes.empty() ? "" : ",") + pass;
-  return OutputOptions{record.format, 90, passes};
+  return OutputOptions{record.format, 90, passes, record.annotations.empty() ? "" : record.annotations.front()};
 }
 Result<OutputSpec> record_spec(const SequenceRecord& record) {
   return parse_output_spec(record_output_options(record), record.channels == 4);
@@ -110,10 +111,15 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const Fra
     std::cerr << "flythrough: " << dataset.error().message() << "\n";
     return kExitBadInput;
   }
-  if (inputs->frame_count != record.grid_frames ||
-      slurp(fs::path(o.out_dir) / "cameras.json") != cameras_json(inputs->path, record.fps, record.width, record.height,
-                                                                  job, record.grid_frames,
-                                                                  dataset_fields(*dataset, inputs->scene))) {
+  std::string expected = cameras_json(inputs->path, record.fps, record.width, record.height, job, record.grid_frames,
+                                      dataset_fields(*dataset, inputs->scene));
+  if (dataset->spec.coco) {  // the boxes come from the frames' parts, which run_verify has read
+    auto objects = read_job_objects(o.out_dir, record);
+    auto with = objects ? cameras_json_with_objects(expected, boxes_of(*objects), record.grid_frames)
+                        : Result<std::string>(fail(objects.error()));
+    expected = with ? *with : std::string();
+  }
+  if (inputs->frame_count != record.grid_frames || slurp(fs::path(o.out_dir) / "cameras.json") != expected) {
     std::cerr << "flythrough: " << (fs::path(o.out_dir) / "cameras.json").string()
               << ": does not match what these inputs give\n";
     return kExitRuntime;
@@ -145,6 +151,11 @@ int run_verify(const VerifyOptions& o) {
     std::cerr << "flythrough: " << o.out_dir << ": " << bad.count << " of " << job->size()
               << " frames missing or broken; re-render them with:\n";
     std::cout << "--frames " << frame_spec_text(bad.frames) << "\n";
+    return kExitRuntime;
+  }
+  // --annotations coco: the chunks' parts are joined here (the farm's finish job runs verify).
+  if (const auto joined = join_annotations_if_complete(o.out_dir); !joined) {
+    std::cerr << "flythrough: " << joined.error().message() << "\n";
     return kExitRuntime;
   }
   if (!o.inputs.empty()) {

@@ -136,6 +136,24 @@ Status PassTarget::draw(SceneRenderer& renderer, const ViewCamera& camera) {
   return {};
 }
 
+Status PassTarget::draw_node_alone(SceneRenderer& renderer, const ViewCamera& camera, int node, FloatImage& object) {
+  if (!desc_.geometry) return fail("", "", "pass target: drawing a node alone needs the geometry passes");
+  if (Status current = context_->make_current(); !current) return current;
+  const GladGLContext& gl = context_->gl();
+  gl.BindFramebuffer(GL_FRAMEBUFFER, geometry_fbo_.id());
+  renderer.set_pass_node(node);
+  const Status drawn = renderer.draw_passes_to_bound_framebuffer(desc_.width, desc_.height, camera);
+  renderer.set_pass_node(-1);
+  if (!drawn) return drawn;
+  drain_gl_errors(gl, kRendererMaxErrorsDrained);
+  read_attachment(gl, geometry_fbo_.id(), GL_COLOR_ATTACHMENT1, 1, object, desc_.width, desc_.height);
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
+    return fail("", "", "pass target: reading a node drawn alone failed: " + gl_error_name(error));
+  return {};
+}
+
 Status PassTarget::read(PassFrame& frame) {
   if (Status current = context_->make_current(); !current) return current;
   const GladGLContext& gl = context_->gl();
@@ -165,13 +183,15 @@ Status SceneRenderer::draw_passes_to_bound_framebuffer(int width, int height, co
   return r.render_passes(destination, width, height, camera);
 }
 
+void SceneRenderer::set_pass_node(int node) { impl_->pass_node = node; }
+
 void SceneRenderer::Impl::draw_pass_items(const FrameCamera& frame) {
   const GladGLContext& gl = context->gl();
   const glm::mat3 eye_to_world(glm::transpose(glm::dmat3(frame.view)));
   DrawState state;
   for (const std::vector<DrawItem>* list : {&opaque, &blend}) {
     for (const DrawItem& item : *list) {
-      if (box_outside_frustum(frame.frustum, item.bounds)) continue;
+      if (box_outside_frustum(frame.frustum, item.bounds) || (pass_node >= 0 && item.node != pass_node)) continue;
       const PassProgram& pass = pass_programs[item.program];
       const PbrProgram& program = pass.pbr;
       if (item.program != state.program) {

@@ -59,6 +59,9 @@ class PassTarget {
   [[nodiscard]] Status draw(SceneRenderer& renderer, const ViewCamera& camera);
   // Reads the last draw into `frame` (its images resized as needed).
   [[nodiscard]] Status read(PassFrame& frame);
+  // The id pass of glTF node `node` drawn alone (no other draw occludes it), read into `object`:
+  // --visibility's extra draw per object. Call after read(): it overwrites the geometry passes.
+  [[nodiscard]] Status draw_node_alone(SceneRenderer& renderer, const ViewCamera& camera, int node, FloatImage& object);
 
  private:
   PassTarget() = default;

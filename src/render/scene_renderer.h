@@ -146,6 +146,9 @@ class SceneRenderer {
   // The dataset passes (pass_outputs.h: world normal + depth into color attachment 0, object id into
   // attachment 1) of the same frame into the bound framebuffer, single-sample; PassTarget calls it.
   [[nodiscard]] Status draw_passes_to_bound_framebuffer(int width, int height, const ViewCamera& camera);
+  // Later pass draws show only glTF node `node`'s draws (-1: every node, the default): an object
+  // drawn alone, for --visibility's unoccluded box and visible fraction (PassTarget::draw_node_alone).
+  void set_pass_node(int node);
 
   // The pose later draws show, until the next call (scene/pose.h; scene/animate.h makes one per
   // frame time): each rigid draw moves to pose.node_world[its glTF node], culling bounds, sort

@@ -115,6 +115,7 @@ struct SceneRenderer::Impl {
     GLint eye_to_world = -1, object_id = -1;  // shaders/passes.frag's own uniforms
   };
   std::vector<PassProgram> pass_programs;
+  int pass_node = -1;  // >= 0: the passes draw only this glTF node's draws (set_pass_node)
   Status render_passes(GLuint destination, int width, int height, const ViewCamera& camera);
   void draw_pass_items(const FrameCamera& frame);
   FrameCamera frame_camera(const ViewCamera& camera, int width, int height, bool float_depth) const;

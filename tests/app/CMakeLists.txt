@@ -48,3 +48,17 @@ set_tests_properties(app.check_json_schema PROPERTIES LABELS app TIMEOUT 120)
 add_test(NAME app.check_matches_sample
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vs_sample_test.py $<TARGET_FILE:flythrough> ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.check_matches_sample PROPERTIES LABELS app TIMEOUT 120)
+
+# --annotations coco read by pycocotools (issue 26): a venv's python when one is given or at
+# /tmp/coco (python3 -m venv /tmp/coco && /tmp/coco/bin/pip install pycocotools), else python3;
+# skipped (77) when pycocotools cannot be imported.
+if(EXISTS /tmp/coco/bin/python3)
+  set(pycocotools_python_default /tmp/coco/bin/python3)
+else()
+  set(pycocotools_python_default python3)
+endif()
+set(FLYTHROUGH_PYCOCOTOOLS_PYTHON ${pycocotools_python_default} CACHE STRING "A python with pycocotools, for app.coco_pycocotools")
+add_test(NAME app.coco_pycocotools
+         COMMAND ${FLYTHROUGH_PYCOCOTOOLS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/coco_pycocotools_test.py
+                 $<TARGET_FILE:flythrough> ${CMAKE_CURRENT_BINARY_DIR}/coco_pycocotools)
+set_tests_properties(app.coco_pycocotools PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 120)

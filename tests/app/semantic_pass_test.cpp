@@ -100,7 +100,7 @@ TEST(SemanticPass, NeedsAClassTableAndATableNeedsThePass) {
   EXPECT_EQ(a.err, "flythrough: --passes: the semantic pass needs --classes FILE.json (docs/dataset.md)\n");
   const auto b = run_flythrough("render -o /tmp/ft_never --frames 0 --classes x.json");
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_EQ(b.err, "flythrough: --classes: a class table is for --passes ...,semantic\n");
+  EXPECT_EQ(b.err, "flythrough: --classes: a class table is for --passes ...,semantic or --annotations coco\n");
   const auto c =
       run_flythrough("render -o /tmp/ft_never --frames 0 --passes color,semantic --classes /nonexistent.json");
   EXPECT_EQ(c.exit_code, 2);

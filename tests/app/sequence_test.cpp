@@ -86,5 +86,43 @@ TEST(Sequence, DamagedRecordsNameTheKey) {
   EXPECT_EQ(passes.error().message(), "seq.json: /passes: must list color first, as render writes it");
 }
 
+// --annotations and --classes are recorded only when given, so older records read as before.
+TEST(Sequence, AnnotationsAndClassTableRoundTrip) {
+  EXPECT_EQ(sequence_json(example()).find("annotations"), std::string::npos);
+  SequenceRecord r = example();
+  r.annotations = {"coco"};
+  r.classes = {{"car", {"Car*", "Truck"}}, {"tree", {}}};
+  const std::string text = sequence_json(r);
+  const auto back = parse_sequence_json(text, "seq.json");
+  ASSERT_TRUE(back) << back.error().message();
+  EXPECT_EQ(back->annotations, r.annotations);
+  ASSERT_EQ(back->classes.size(), 2u);
+  EXPECT_EQ(back->classes[0].node_patterns, r.classes[0].node_patterns);
+  EXPECT_EQ(sequence_json(*back), text);
+}
+
+TEST(Sequence, DamagedAnnotationKeysNameTheKey) {
+  const std::string base = sequence_json(example());
+  const auto with = [&](const std::string& keys) { return "{" + keys + "," + base.substr(1); };
+  const std::pair<std::string, std::string> cases[] = {
+      {R"("annotations": ["yolo"])", "seq.json: /annotations/0: expected [\"coco\"], the one annotation format"},
+      {R"("annotations": ["coco", "coco"])",
+       "seq.json: /annotations/1: expected [\"coco\"], the one annotation format"},
+      {R"("annotations": "coco")", "seq.json: /annotations: has the wrong type"},
+      {R"("classes": [])", "seq.json: /classes: must be a list of 1..65535 classes"},
+      {R"("classes": {"a": 1})", "seq.json: /classes: must be a list of 1..65535 classes"},
+      {R"("classes": [{"name": "a"}])", "seq.json: /classes/0/nodes: missing"},
+      {R"("classes": [{"name": "", "nodes": []}])", "seq.json: /classes/0/name: a class needs a name"},
+      {R"("classes": [{"name": "a", "nodes": [1]}])", "seq.json: /classes/0/nodes/0: has the wrong type"},
+      {R"("classes": [{"name": "a", "nodes": []}, {"name": "a", "nodes": []}])",
+       "seq.json: /classes/1/name: \"a\" is listed twice"},
+  };
+  for (const auto& [keys, message] : cases) {
+    const auto read = parse_sequence_json(with(keys), "seq.json");
+    ASSERT_FALSE(read) << keys;
+    EXPECT_EQ(read.error().message(), message) << keys;
+  }
+}
+
 }  // namespace
 }  // namespace flythrough

@@ -1,0 +1,235 @@
+// --annotations coco (app/coco_annotations.h, docs/dataset.md): the RLE masks, decoded by this
+// test's own reader (maskApi.c's rleFrString written again here, not the project's decoder), equal
+// the id pass; boxes equal the masks' bounds; a box one pixel off is refused; a chunked job's
+// joined COCO file equals a one-machine run's byte for byte.
+#include "app/coco_annotations.h"
+#include "image/coco_rle.h"
+#include "image/png_gray.h"
+#include "run_command.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+namespace flythrough::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// The test's own COCO reader: compressed string -> counts -> a row-major 0/1 mask of h x w.
+std::vector<std::uint8_t> decode_mask(const std::string& s, int h, int w) {
+  std::vector<long long> counts;
+  for (std::size_t p = 0; p < s.size();) {
+    long long x = 0;
+    int k = 0;
+    bool more = true;
+    while (more) {
+      const long long c = s[p] - 48;
+      x |= (c & 0x1f) << (5 * k);
+      more = c & 0x20;
+      ++p, ++k;
+      if (!more && (c & 0x10)) x |= -1LL << (5 * k);
+    }
+    if (counts.size() > 2) x += counts[counts.size() - 2];
+    counts.push_back(x);
+  }
+  std::vector<std::uint8_t> mask(std::size_t(h) * w, 2);  // 2: not covered by any run
+  long long at = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    for (long long n = 0; n < counts[i]; ++n, ++at)
+      if (at < (long long)h * w) mask[std::size_t(at % h) * w + std::size_t(at / h)] = i % 2;  // column-major
+  EXPECT_EQ(at, (long long)h * w) << "the runs must cover the image exactly";
+  return mask;
+}
+
+// [x, y, w, h] of the 1s of a row-major mask.
+std::vector<int> bounds_of(const std::vector<std::uint8_t>& mask, int h, int w) {
+  int x0 = w, y0 = h, x1 = -1, y1 = -1;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (mask[std::size_t(y) * w + x] == 1)
+        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+FloatImage ids_image(int w, int h, const std::vector<int>& values) {
+  FloatImage image = make_float_image(w, h, 1);
+  for (std::size_t i = 0; i < values.size(); ++i) image.pixels[i] = float(values[i]);
+  return image;
+}
+
+TEST(CocoRle, KnownStringsOfPycocotools) {
+  // pycocotools.mask.encode(np.asfortranarray(m)) of small masks, written out by hand from maskApi.c's rules:
+  // counts {3, 2, 5} -> '3' '2' '5'; differences from the fourth count on.
+  const std::vector<std::uint32_t> counts{3, 2, 5};
+  EXPECT_EQ(coco_rle_string(counts), "325");
+  const std::vector<std::uint32_t> longer{0, 100, 7, 90, 1};
+  // 100 = 0b11_00100: groups 4 (more) and 3 -> 'T' '3'; 90 - 100 = -10 -> 22 -> 'F'; 1 - 7 = -6 -> 26 -> 'J'.
+  EXPECT_EQ(coco_rle_string(longer), "0T37FJ");
+  const auto back = coco_rle_counts("0T37FJ");
+  ASSERT_TRUE(back) << back.error().message();
+  EXPECT_EQ(*back, longer);
+  EXPECT_FALSE(coco_rle_counts("0T"));     // cut inside a count
+  EXPECT_FALSE(coco_rle_counts("3\x7f"));  // outside '0'..'o'
+}
+
+TEST(CocoRle, ObjectsOfAnIdImageDecodeToItsPixels) {
+  // 5 x 4, ids 0 (background), 2, 7; id 7's run crosses from one column into the next.
+  const int w = 5, h = 4;
+  const std::vector<int> values{0, 2, 2, 0, 7,  //
+                                0, 2, 0, 0, 7,  //
+                                0, 0, 0, 7, 7,  //
+                                0, 0, 0, 7, 0};
+  const auto objects = find_frame_objects(ids_image(w, h, values), {});
+  ASSERT_EQ(objects.size(), 2u);
+  for (const FrameObject& o : objects) {
+    const auto mask = decode_mask(o.counts, h, w);
+    for (std::size_t i = 0; i < values.size(); ++i) EXPECT_EQ(mask[i], values[i] == o.box.id ? 1 : 0) << i;
+    EXPECT_EQ(bounds_of(mask, h, w), (std::vector<int>{o.box.x, o.box.y, o.box.w, o.box.h}));
+    EXPECT_EQ(o.box.pixels, std::count(values.begin(), values.end(), o.box.id));
+    EXPECT_EQ(o.category_id, o.box.id);  // no class table: one category per node
+  }
+  EXPECT_EQ((std::vector<int>{objects[1].box.x, objects[1].box.y, objects[1].box.w, objects[1].box.h}),
+            (std::vector<int>{3, 0, 2, 4}));
+  // With a class table, ids without a class are category 0 (left out of the COCO file).
+  const std::vector<std::uint16_t> class_of{0, 0, 1, 0, 0, 0, 0, 0};
+  const auto classed = find_frame_objects(ids_image(w, h, values), class_of);
+  EXPECT_EQ(classed[0].category_id, 1);
+  EXPECT_EQ(classed[1].category_id, 0);
+}
+
+// The sensitivity case: the part's reader decodes each mask and refuses a box one pixel off.
+TEST(CocoRle, ABoxOnePixelOffIsRefused) {
+  const int w = 5, h = 4;
+  const std::vector<int> values{0, 2, 2, 0, 0, 0, 2, 0, 0, 7, 0, 0, 0, 7, 7, 0, 0, 0, 7, 0};
+  const std::string text = frame_objects_json(w, h, find_frame_objects(ids_image(w, h, values), {}));
+  ASSERT_TRUE(parse_frame_objects(text, "f.json", w, h));
+  for (int field = 0; field < 4; ++field) {
+    for (int delta : {-1, 1}) {
+      Json doc = Json::parse(text);
+      Json& v = doc["objects"][1]["bbox"][field];
+      v = v.get<int>() + delta;
+      const auto parsed = parse_frame_objects(doc.dump(), "f.json", w, h);
+      ASSERT_FALSE(parsed) << field << " " << delta;
+      EXPECT_EQ(parsed.error().message(), "f.json: /objects/1: bbox is not the mask's bounds") << field << delta;
+    }
+  }
+  Json doc = Json::parse(text);
+  doc["objects"][0]["area"] = 4;
+  EXPECT_EQ(parse_frame_objects(doc.dump(), "f.json", w, h).error().message(),
+            "f.json: /objects/0: area 4 but the mask has 3");
+  EXPECT_EQ(parse_frame_objects(text, "f.json", w + 1, h).error().message(),
+            "f.json: /width: the frame's part is not of the job's size 6x4");
+}
+
+// Each annotation's mask is the id pass's pixels of its node, its bbox the mask's bounds, its area
+// the pixel count; cameras.json lists the same boxes per frame.
+TEST(CocoAnnotations, MasksEqualTheIdPass) {
+  const fs::path dir = test::fresh_dir("ft_coco", "masks");
+  const auto run = run_flythrough("render -o " + dir.string() +
+                                  " --size 64x36 --fps 1 --samples 2 --quiet --frames 2-3 --passes color,id"
+                                  " --annotations coco");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json coco = Json::parse(slurp(dir / "coco_instances.json"));
+  const Json cameras = Json::parse(slurp(dir / "cameras.json"));
+  ASSERT_EQ(coco["images"].size(), 2u);
+  EXPECT_EQ(coco["images"][0], Json::parse(R"({"id": 2, "file_name": "frame_00002.png", "width": 64, "height": 36})"));
+  EXPECT_EQ(coco["categories"].size(), cameras["object_ids"].size());
+  int checked = 0;
+  for (int frame = 0; frame < 2; ++frame) {
+    const int k = 2 + frame;
+    const auto ids = read_png_gray16((dir / ("frame_0000" + std::to_string(k) + ".id.png")).string());
+    ASSERT_TRUE(ids) << ids.error().message();
+    const Json& boxes = cameras["frames"][frame]["objects"];
+    std::size_t listed = 0;
+    for (const Json& a : coco["annotations"]) {
+      if (a["image_id"] != k) continue;
+      const int id = a["category_id"];
+      EXPECT_EQ(a["iscrowd"], 0);
+      EXPECT_EQ(a["segmentation"]["size"], Json::array({36, 64}));
+      const auto mask = decode_mask(a["segmentation"]["counts"], 36, 64);
+      long long pixels = 0;
+      for (std::size_t i = 0; i < mask.size(); ++i) {
+        ASSERT_EQ(mask[i], ids->pixels[i] == id ? 1 : 0) << "frame " << k << " id " << id << " pixel " << i;
+        pixels += mask[i];
+      }
+      EXPECT_EQ(a["area"], pixels);
+      EXPECT_EQ(a["bbox"], Json(bounds_of(mask, 36, 64)));
+      ASSERT_LT(listed, boxes.size());
+      EXPECT_EQ(boxes[listed]["id"], id);
+      EXPECT_EQ(boxes[listed]["bbox"], a["bbox"]);
+      EXPECT_EQ(boxes[listed++]["pixels"], pixels);
+      ++checked;
+    }
+    EXPECT_EQ(listed, boxes.size());
+    // Every id in the pass has its annotation.
+    std::vector<std::uint16_t> present(ids->pixels.begin(), ids->pixels.end());
+    std::sort(present.begin(), present.end());
+    present.erase(std::unique(present.begin(), present.end()), present.end());
+    EXPECT_EQ(present.size() - (present.front() == 0 ? 1 : 0), boxes.size());
+  }
+  EXPECT_GE(checked, 4);  // the default scene shows several nodes in these frames
+}
+
+// Two chunks into one folder, joined by verify, give the one-machine run's files byte for byte.
+TEST(CocoAnnotations, ChunkedJobJoinsToTheOneMachineFiles) {
+  const fs::path dir = test::fresh_dir("ft_coco", "chunks");
+  const std::string scene = std::string(FLYTHROUGH_SOURCE_DIR) + "/scenes/default.glb";
+  const std::string common = " --size 48x27 --fps 1 --samples 2 --quiet --frames 0-5 --passes color --annotations coco";
+  ASSERT_EQ(run_flythrough("render " + scene + " -o " + (dir / "one").string() + common).exit_code, 0);
+  const auto first = run_flythrough("render " + scene + " -o " + (dir / "farm").string() + common + " --chunk 0/2");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_FALSE(fs::exists(dir / "farm/coco_instances.json"));  // chunk 1's frames are not there yet
+  ASSERT_TRUE(fs::exists(dir / "farm/frame_00002.objects.json"));
+  EXPECT_FALSE(fs::exists(dir / "farm/frame_00003.objects.json"));
+  const auto partial = run_flythrough("verify " + (dir / "farm").string());
+  EXPECT_EQ(partial.exit_code, 1);
+  EXPECT_EQ(partial.out, "--frames 3-5\n");
+  ASSERT_EQ(run_flythrough("render " + scene + " -o " + (dir / "farm").string() + common + " --chunk 1/2").exit_code,
+            0);
+  ASSERT_TRUE(fs::exists(dir / "farm/coco_instances.json"));  // the last chunk joined the parts
+  fs::remove(dir / "farm/coco_instances.json");               // and verify joins them again
+  const auto verified = run_flythrough("verify " + (dir / "farm").string());
+  ASSERT_EQ(verified.exit_code, 0) << verified.err;
+  for (const char* name : {"coco_instances.json", "cameras.json", "sequence.json"})
+    EXPECT_EQ(slurp(dir / "farm" / name), slurp(dir / "one" / name)) << name;
+  // verify with the inputs rebuilds cameras.json, boxes included, and finds it equal.
+  const auto with_inputs = run_flythrough("verify " + (dir / "farm").string() + " " + scene);
+  EXPECT_EQ(with_inputs.exit_code, 0) << with_inputs.err;
+}
+
+// A frame's damaged part is a frame to re-render, as a damaged image is.
+TEST(CocoAnnotations, VerifyNamesABrokenPart) {
+  const fs::path dir = test::fresh_dir("ft_coco", "broken");
+  ASSERT_EQ(run_flythrough("render -o " + dir.string() +
+                           " --size 48x27 --fps 1 --samples 2 --quiet --frames 0-2 --annotations coco")
+                .exit_code,
+            0);
+  std::ofstream(dir / "frame_00001.objects.json") << R"({"width": 48, "height": 27, "objects": [{"id": 1}]})";
+  const auto run = run_flythrough("verify " + dir.string());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, "--frames 1\n");
+  EXPECT_NE(run.err.find("frame_00001.objects.json: /objects/0/category_id: missing"), std::string::npos) << run.err;
+}
+
+TEST(CocoAnnotations, BadOptionsAreOneLineErrors) {
+  const fs::path dir = test::fresh_dir("ft_coco", "options");
+  const auto bad = run_flythrough("render -o " + dir.string() + " --annotations yolo");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "flythrough: --annotations: \"yolo\" is not an annotation format (the one is coco)\n");
+  const auto vis = run_flythrough("render -o " + dir.string() + " --visibility");
+  EXPECT_EQ(vis.exit_code, 2);
+  EXPECT_EQ(vis.err,
+            "flythrough: --visibility: visible fractions are part of the COCO annotations: add --annotations coco\n");
+  const auto video = run_flythrough("render -o " + (dir / "v.mp4").string() + " --annotations coco");
+  EXPECT_EQ(video.exit_code, 2);
+  EXPECT_EQ(video.err,
+            "flythrough: --annotations: not with a video output: annotations name image files; render into a folder\n");
+}
+
+}  // namespace
+}  // namespace flythrough::test
