@@ -285,8 +285,8 @@ std::string color_suffix(const std::string& format) {
 
 // One item a line, so the file diffs and greps; each item compact.
 void append_list(std::string& out, const char* key, const std::vector<std::string>& items, bool last) {
-  out += "\"" + std::string(key) + "\": [";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ",\n" : "\n") + items[i];
+  out.append("\"").append(key).append("\": [");
+  for (std::size_t i = 0; i < items.size(); ++i) out.append(i ? ",\n" : "\n").append(items[i]);
   out += items.empty() ? "]" : "\n]";
   out += last ? "\n" : ",\n";
 }

@@ -202,6 +202,38 @@ TEST(CocoAnnotations, ChunkedJobJoinsToTheOneMachineFiles) {
   EXPECT_EQ(with_inputs.exit_code, 0) << with_inputs.err;
 }
 
+// --visibility's closed form: quad "Back" (node 0, x and y in -1..1 at z = 0) with quad "Front"
+// (node 1, x in 0..2, y in -1.5..1.5, at z = 0.5) in front of its right half, seen from (0, 0, 5)
+// along -z: the edge x = 0 projects onto the image's centre line at every depth, so Front hides
+// exactly half of Back and visib_fract is 0.5. Tolerance: one pixel column of Back (its
+// unoccluded height in pixels) over its unoccluded pixels, where the rasterizer's tie rule at the
+// shared edge decides; a centred camera puts no pixel centre on it, so it is exact here.
+TEST(CocoAnnotations, VisibleFractionOfAHalfHiddenQuadIsOneHalf) {
+  const fs::path dir = test::fresh_dir("ft_coco", "visibility");
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.gltf")
+      << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1]}],"nodes":[{"name":"Back","mesh":0},{"name":"Front","mesh":0,"translation":[1,0,0.5],"scale":[1,1.5,1]}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"buffers":[{"byteLength":60,"uri":"data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAACAPwAAgD8AAAAAAACAvwAAgD8AAAAAAAABAAIAAAACAAMA"}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},{"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]})";
+  std::ofstream(dir / "path.json") << R"({"duration": 1, "curve": {"points": [[0, 0, 5], [0, 0, 4]]},
+      "orientation": {"mode": "center-of-interest", "center": [0, 0, 0]}})";
+  const auto run = run_flythrough("render " + (dir / "scene.gltf").string() + " " + (dir / "path.json").string() +
+                                  " -o " + (dir / "out").string() +
+                                  " --size 160x90 --fps 1 --samples 2 --quiet --no-check --frames 0"
+                                  " --annotations coco --visibility");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json objects = Json::parse(slurp(dir / "out/cameras.json"))["frames"][0]["objects"];
+  ASSERT_EQ(objects.size(), 2u);
+  const Json& back = objects[0];
+  EXPECT_EQ(back["id"], 1);
+  const double alone = back["pixels_unoccluded"], rows = back["bbox_unoccluded"][3];
+  EXPECT_NEAR(back["visib_fract"].get<double>(), 0.5, rows / alone);
+  EXPECT_NEAR(back["visib_fract"].get<double>(), back["pixels"].get<double>() / alone, 1e-15);
+  // Back's visible box is its unoccluded box's left half; Front is not hidden at all.
+  EXPECT_EQ(back["bbox"][0], back["bbox_unoccluded"][0]);
+  EXPECT_NEAR(back["bbox"][2].get<double>(), back["bbox_unoccluded"][2].get<double>() / 2, 1);
+  EXPECT_EQ(objects[1]["visib_fract"], 1.0);
+  EXPECT_EQ(objects[1]["bbox"], objects[1]["bbox_unoccluded"]);
+}
+
 // A frame's damaged part is a frame to re-render, as a damaged image is.
 TEST(CocoAnnotations, VerifyNamesABrokenPart) {
   const fs::path dir = test::fresh_dir("ft_coco", "broken");
