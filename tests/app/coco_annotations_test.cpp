@@ -126,6 +126,39 @@ TEST(CocoRle, ABoxOnePixelOffIsRefused) {
             "f.json: /width: the frame's part is not of the job's size 6x4");
 }
 
+// Damaged parts (a frame's objects file) are one-line errors naming the key; verify lists the frame.
+TEST(CocoRle, DamagedPartsNameTheKey) {
+  const std::string head = R"({"width": 5, "height": 4, "objects": [)";
+  const std::pair<std::string, std::string> cases[] = {
+      {R"({"width": 5})", "f.json: /width: the frame's part is not of the job's size 5x4"},
+      {R"({"width": 5, "height": 4})", "f.json: /objects: missing or not a list"},
+      {head + R"(3]})", "f.json: /objects/0: has the wrong type"},
+      {head + R"({"id": 0, "category_id": 1, "area": 1}]})", "f.json: /objects/0/id: must be an integer in 1..65535"},
+      {head + R"({"id": 1, "category_id": 1, "area": 1, "bbox": [0, 0, 1]}]})",
+       "f.json: /objects/0/bbox: must be [x, y, w, h] of whole pixels in the image"},
+      {head +
+           R"({"id": 1, "category_id": 1, "area": 1, "bbox": [0, 0, 1, 1], "segmentation": {"size": [5, 4], "counts": ""}}]})",
+       "f.json: /objects/0/segmentation: must be {\"size\": [h, w], \"counts\": RLE string} of this job's size"},
+      {head +
+           R"({"id": 1, "category_id": 1, "area": 1, "bbox": [0, 0, 1, 1], "segmentation": {"size": [4, 5], "counts": "0\u007f"}}]})",
+       "f.json: /objects/0/segmentation/counts: character 1: not a COCO RLE string"},
+      {head +
+           R"({"id": 1, "category_id": 1, "area": 1, "bbox": [0, 0, 1, 1], "segmentation": {"size": [4, 5], "counts": "01"}}]})",
+       "f.json: /objects/0: the mask's runs cover 1 pixels, not w * h = 20"},
+  };
+  for (const auto& [text, message] : cases) {
+    const auto parsed = parse_frame_objects(text, "f.json", 5, 4);
+    ASSERT_FALSE(parsed) << text;
+    EXPECT_EQ(parsed.error().message(), message) << text;
+  }
+  // Ids must be ascending, each once.
+  const std::vector<int> values(20, 3);
+  Json doc = Json::parse(frame_objects_json(5, 4, find_frame_objects(ids_image(5, 4, values), {})));
+  doc["objects"].push_back(doc["objects"][0]);
+  EXPECT_EQ(parse_frame_objects(doc.dump(), "f.json", 5, 4).error().message(),
+            "f.json: /objects/1/id: ids must be ascending, each once");
+}
+
 // Each annotation's mask is the id pass's pixels of its node, its bbox the mask's bounds, its area
 // the pixel count; cameras.json lists the same boxes per frame.
 TEST(CocoAnnotations, MasksEqualTheIdPass) {
