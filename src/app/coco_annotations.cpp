@@ -133,12 +133,16 @@ std::string frame_objects_json(int width, int height, const std::vector<FrameObj
 
 namespace {
 
-std::string slurp_limited(const std::string& file, std::streamsize limit, bool& too_large) {
+// The file's bytes, sized by the file (never a buffer of the limit); too_large past `limit`.
+std::string slurp_limited(const std::string& file, std::uintmax_t limit, bool& too_large) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(file, ec);
+  too_large = !ec && size > limit;
+  if (ec || too_large) return {};
   std::ifstream in(file, std::ios::binary);
-  std::string text(std::size_t(limit) + 1, '\0');
-  in.read(text.data(), limit + 1);
+  std::string text(std::size_t(size), '\0');
+  in.read(text.data(), std::streamsize(size));
   text.resize(std::size_t(in.gcount()));
-  too_large = std::streamsize(text.size()) > limit;
   return text;
 }
 
@@ -249,7 +253,7 @@ Result<std::vector<FrameObject>> read_frame_objects(const std::string& file, int
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return fail(file, "", "missing");
   bool too_large = false;
-  const std::string text = slurp_limited(file, std::streamsize(64) << 20, too_large);
+  const std::string text = slurp_limited(file, std::uintmax_t(64) << 20, too_large);
   if (too_large) return fail(file, "", "larger than 64 MiB: not a frame's objects file");
   return parse_frame_objects(text, file, width, height);
 }
@@ -373,7 +377,7 @@ Result<bool> join_annotations_if_complete(const std::string& out_dir) {
   if (!objects) return fail(objects.error());
   const std::string cameras_file = (fs::path(out_dir) / "cameras.json").string();
   bool too_large = false;
-  const std::string cameras = slurp_limited(cameras_file, std::streamsize(1) << 30, too_large);
+  const std::string cameras = slurp_limited(cameras_file, std::uintmax_t(1) << 30, too_large);
   if (too_large) return fail(cameras_file, "", "larger than 1 GiB");
   auto ids = recorded_object_ids(cameras, cameras_file);
   if (!ids) return fail(ids.error());

@@ -281,6 +281,25 @@ TEST(CocoAnnotations, VerifyNamesABrokenPart) {
   EXPECT_NE(run.err.find("frame_00001.objects.json: /objects/0/category_id: missing"), std::string::npos) << run.err;
 }
 
+// --skip-existing re-renders a frame whose part is missing and joins again; --clean knows the parts.
+TEST(CocoAnnotations, SkipExistingAndCleanKnowTheParts) {
+  const fs::path dir = test::fresh_dir("ft_coco", "resume");
+  const std::string render =
+      "render -o " + dir.string() + " --size 48x27 --fps 1 --samples 2 --quiet --frames 0-2 --annotations coco";
+  ASSERT_EQ(run_flythrough(render).exit_code, 0);
+  const std::string joined = slurp(dir / "coco_instances.json");
+  fs::remove(dir / "frame_00001.objects.json");
+  fs::remove(dir / "coco_instances.json");
+  const auto png_time = fs::last_write_time(dir / "frame_00000.png");
+  ASSERT_EQ(run_flythrough(render + " --skip-existing").exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "frame_00001.objects.json"));
+  EXPECT_EQ(fs::last_write_time(dir / "frame_00000.png"), png_time);  // frame 0 was kept
+  EXPECT_EQ(slurp(dir / "coco_instances.json"), joined);
+  std::ofstream(dir / "frame_00099.objects.json") << "{}";  // past this path's 31 frames at --fps 1
+  ASSERT_EQ(run_flythrough(render + " --skip-existing --clean").exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "frame_00099.objects.json"));
+}
+
 TEST(CocoAnnotations, BadOptionsAreOneLineErrors) {
   const fs::path dir = test::fresh_dir("ft_coco", "options");
   const auto bad = run_flythrough("render -o " + dir.string() + " --annotations yolo");
