@@ -281,6 +281,26 @@ TEST(CocoAnnotations, VerifyNamesABrokenPart) {
   EXPECT_NE(run.err.find("frame_00001.objects.json: /objects/0/category_id: missing"), std::string::npos) << run.err;
 }
 
+// With --classes the categories are the table's classes and a node no class matches is left out.
+TEST(CocoAnnotations, ClassTableGivesTheCategories) {
+  const fs::path dir = test::fresh_dir("ft_coco", "classes");
+  fs::create_directories(dir);
+  std::ofstream(dir / "classes.json") << R"({"classes": [{"name": "ground", "nodes": ["Ground"]}]})";
+  const auto run = run_flythrough("render -o " + (dir / "out").string() +
+                                  " --size 48x27 --fps 1 --samples 2 --quiet --frames 3 --annotations coco --classes " +
+                                  (dir / "classes.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Json coco = Json::parse(slurp(dir / "out/coco_instances.json"));
+  EXPECT_EQ(coco["categories"], Json::parse(R"([{"id": 1, "name": "ground"}])"));
+  ASSERT_EQ(coco["annotations"].size(), 1u);  // the Ground node alone; the others have no class
+  EXPECT_EQ(coco["annotations"][0]["category_id"], 1);
+  const Json record = Json::parse(slurp(dir / "out/sequence.json"));
+  EXPECT_EQ(record["classes"], Json::parse(R"([{"name": "ground", "nodes": ["Ground"]}])"));
+  EXPECT_EQ(record["annotations"], Json::parse(R"(["coco"])"));
+  // cameras.json still lists every visible node's box.
+  EXPECT_GT(Json::parse(slurp(dir / "out/cameras.json"))["frames"][0]["objects"].size(), 1u);
+}
+
 // --skip-existing re-renders a frame whose part is missing and joins again; --clean knows the parts.
 TEST(CocoAnnotations, SkipExistingAndCleanKnowTheParts) {
   const fs::path dir = test::fresh_dir("ft_coco", "resume");
