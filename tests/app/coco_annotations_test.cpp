@@ -63,8 +63,8 @@ FloatImage ids_image(int w, int h, const std::vector<int>& values) {
 }
 
 TEST(CocoRle, KnownStringsOfPycocotools) {
-  // pycocotools.mask.encode(np.asfortranarray(m)) of small masks, written out by hand from maskApi.c's rules:
-  // counts {3, 2, 5} -> '3' '2' '5'; differences from the fourth count on.
+  // The strings pycocotools 2.0.11's mask.encode(np.asfortranarray(m)) gives for 10 x 1 and 198 x 1
+  // masks with these runs (checked once with it; the arithmetic by maskApi.c's rules is beside them).
   const std::vector<std::uint32_t> counts{3, 2, 5};
   EXPECT_EQ(coco_rle_string(counts), "325");
   const std::vector<std::uint32_t> longer{0, 100, 7, 90, 1};
@@ -100,6 +100,27 @@ TEST(CocoRle, ObjectsOfAnIdImageDecodeToItsPixels) {
   const auto classed = find_frame_objects(ids_image(w, h, values), class_of);
   EXPECT_EQ(classed[0].category_id, 1);
   EXPECT_EQ(classed[1].category_id, 0);
+}
+
+// Random id images (runs of every length, long and short, crossing columns): every object's mask
+// decodes to its pixels, and the project's decoder reads back the counts the encoder was given.
+TEST(CocoRle, RandomIdImagesRoundTrip) {
+  std::uint32_t state = 12345;
+  const auto next = [&] { return state = state * 1664525u + 1013904223u; };
+  for (int round = 0; round < 20; ++round) {
+    const int w = 1 + int(next() % 97), h = 1 + int(next() % 61);
+    std::vector<int> values(std::size_t(w) * h);
+    int id = 0;
+    for (int& v : values) {
+      if (next() % 16 == 0) id = int(next() % 6) * (int(next() % 3000) + 1);  // a new run, ids up to 15000
+      v = id;
+    }
+    for (const FrameObject& o : find_frame_objects(ids_image(w, h, values), {})) {
+      const auto mask = decode_mask(o.counts, h, w);
+      for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(mask[i], values[i] == o.box.id ? 1 : 0) << round;
+      ASSERT_TRUE(parse_frame_objects(frame_objects_json(w, h, {o}), "f.json", w, h)) << round;
+    }
+  }
 }
 
 // The sensitivity case: the part's reader decodes each mask and refuses a box one pixel off.
