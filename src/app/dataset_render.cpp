@@ -34,12 +34,14 @@ Result<DatasetPlan> plan_dataset(const DatasetOptions& options, bool transparent
       return fail("", "--split", "the NeRF-synthetic layout has one camera_angle_x, and this path animates the fov");
     plan.split = *split;
   }
-  if (plan.spec.semantic && options.classes.empty())
+  const bool has_table = !options.classes.empty() || !options.recorded_classes.empty();
+  if (plan.spec.semantic && !has_table)
     return fail("", "--passes", "the semantic pass needs --classes FILE.json (docs/dataset.md)");
-  if (!options.classes.empty() && !plan.spec.semantic && !plan.spec.coco)
+  if (has_table && !plan.spec.semantic && !plan.spec.coco)
     return fail("", "--classes", "a class table is for --passes ...,semantic or --annotations coco");
-  if (!options.classes.empty()) {
-    auto table = read_class_table(options.classes);
+  if (has_table) {
+    auto table = options.classes.empty() ? Result<ClassTable>(ClassTable{options.recorded_classes})
+                                         : read_class_table(options.classes);
     if (!table) return fail(table.error());
     for (const SemanticClass& c : table->classes) plan.class_names.push_back(c.name);
     plan.classes = table->classes;

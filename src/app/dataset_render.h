@@ -33,7 +33,8 @@ namespace flythrough {
 struct DatasetOptions {
   OutputOptions output;
   std::string classes;  // --classes FILE.json: the semantic pass's and COCO's class table (class_table.h)
-  std::string split;    // "" : no transforms_<split>.json
+  std::vector<SemanticClass> recorded_classes;  // verify: sequence.json's table, used when `classes` is ""
+  std::string split;                            // "" : no transforms_<split>.json
   std::uint32_t split_seed = 0;
 };
 

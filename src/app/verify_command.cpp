@@ -101,12 +101,14 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const Fra
   same(inputs->path_identity, record.path, "path");
   if (code != kExitOk) return code;
   const OutputOptions output = record_output_options(record);
-  if (output.passes.find("semantic") != std::string::npos) {
+  if (output.passes.find("semantic") != std::string::npos && record.classes.empty()) {
     std::cerr << "flythrough: " << o.out_dir << ": a job with the semantic pass is verified without inputs "
-              << "(its class table is not recorded, so cameras.json cannot be rebuilt)\n";
+              << "(its record, from an older flythrough, has no class table, so cameras.json cannot be rebuilt)\n";
     return kExitBadInput;
   }
-  auto dataset = plan_dataset({.output = output}, record.channels == 4, *inputs, job);
+  DatasetOptions options{.output = output};
+  options.recorded_classes = record.classes;  // the class table as the job had it
+  auto dataset = plan_dataset(options, record.channels == 4, *inputs, job);
   if (!dataset) {
     std::cerr << "flythrough: " << dataset.error().message() << "\n";
     return kExitBadInput;

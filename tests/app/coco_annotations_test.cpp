@@ -322,6 +322,27 @@ TEST(CocoAnnotations, ClassTableGivesTheCategories) {
   EXPECT_GT(Json::parse(slurp(dir / "out/cameras.json"))["frames"][0]["objects"].size(), 1u);
 }
 
+// The recorded class table lets verify rebuild a semantic job's cameras.json from the inputs (it
+// could not before the table was recorded).
+TEST(CocoAnnotations, VerifyRebuildsASemanticJobFromTheRecordedTable) {
+  const fs::path dir = test::fresh_dir("ft_coco", "semantic_verify");
+  fs::create_directories(dir);
+  std::ofstream(dir / "classes.json") << R"({"classes": [{"name": "ground", "nodes": ["Ground"]}]})";
+  const std::string scene = std::string(FLYTHROUGH_SOURCE_DIR) + "/scenes/default.glb";
+  const auto run = run_flythrough("render " + scene + " -o " + (dir / "out").string() +
+                                  " --size 48x27 --fps 1 --samples 2 --quiet --frames 3 --passes color,id,semantic"
+                                  " --annotations coco --classes " +
+                                  (dir / "classes.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto verified = run_flythrough("verify " + (dir / "out").string() + " " + scene);
+  EXPECT_EQ(verified.exit_code, 0) << verified.err;
+  // A table that differs from the one rendered with is found out through cameras.json's classes.
+  std::string record = slurp(dir / "out/sequence.json");
+  record.replace(record.find("\"ground\""), 8, "\"grass\" ");
+  std::ofstream(dir / "out/sequence.json", std::ios::trunc) << record;
+  EXPECT_EQ(run_flythrough("verify " + (dir / "out").string() + " " + scene).exit_code, 1);
+}
+
 // --skip-existing re-renders a frame whose part is missing and joins again; --clean knows the parts.
 TEST(CocoAnnotations, SkipExistingAndCleanKnowTheParts) {
   const fs::path dir = test::fresh_dir("ft_coco", "resume");
