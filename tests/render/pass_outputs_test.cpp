@@ -179,6 +179,41 @@ TEST_F(PassOutputsTest, IdsAreConstantPerObjectWithoutBlendedEdges) {
     EXPECT_EQ(f.object.pixels[i] > 0, f.normal_depth.pixels[i * 4 + 3] > 0) << i;
 }
 
+// --visibility's draw of one node alone (PassTarget::draw_node_alone): the two overlapping cubes
+// above, node 2 drawn alone covers every pixel it shows in the full draw plus the ones node 7 hid,
+// and no other id; the next full draw shows both again (the filter is reset).
+TEST_F(PassOutputsTest, ANodeDrawnAloneShowsOnlyItselfUnoccluded) {
+  Scene scene;
+  const int material = add_material(scene, matte_material({0.8f, 0.8f, 0.8f}));
+  const int cube = add_primitive(scene, make_cube(0.5f), material);
+  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), {-0.45f, 0, 0}));
+  scene.draws.back().node = 2;
+  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), {0.45f, 0, 0.3f}));
+  scene.draws.back().node = 7;
+  const ViewCamera camera{{0.1, 0.4, 3.0}, glm::normalize(glm::dvec3(0, -0.1, -1)), {0, 1, 0}, 45.0};
+  auto renderer = SceneRenderer::create(*context_, scene, {});
+  ASSERT_TRUE(renderer) << renderer.error().message();
+  auto target = PassTarget::create(*context_, {kWidth, kHeight, 1, false, true});
+  ASSERT_TRUE(target) << target.error().message();
+  PassFrame full;
+  ASSERT_TRUE(target->draw(*renderer, camera));
+  ASSERT_TRUE(target->read(full));
+  FloatImage alone;
+  ASSERT_TRUE(target->draw_node_alone(*renderer, camera, 2, alone));
+  long long shown = 0, covered = 0;
+  for (int i = 0; i < kWidth * kHeight; ++i) {
+    EXPECT_TRUE(alone.pixels[i] == 0.0f || alone.pixels[i] == 3.0f) << i;
+    if (full.object.pixels[i] == 3.0f) EXPECT_EQ(alone.pixels[i], 3.0f) << i;
+    shown += full.object.pixels[i] == 3.0f;
+    covered += alone.pixels[i] == 3.0f;
+  }
+  EXPECT_GT(covered, shown);  // node 7, nearer, hides part of node 2
+  PassFrame again;
+  ASSERT_TRUE(target->draw(*renderer, camera));
+  ASSERT_TRUE(target->read(again));
+  EXPECT_EQ(again.object.pixels, full.object.pixels);
+}
+
 // Linear output: an emissive quad's radiance times exposure, no tone mapping, no sRGB; the
 // background cleared to its linear value; premultiplied alpha.
 TEST_F(PassOutputsTest, LinearColorIsRadianceTimesExposureBeforeToneMapping) {
