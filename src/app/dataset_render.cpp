@@ -1,6 +1,7 @@
 #include "app/dataset_render.h"
 
 #include "app/class_table.h"
+#include "app/flow_pass.h"
 #include "app/pass_writer.h"
 
 #include "image/atomic_file.h"
@@ -79,18 +80,31 @@ Result<std::function<Status(int, const ViewCamera&)>> make_pass_step(GlContext& 
                                                                      const PassStepSetup& setup, FrameWriter& writer,
                                                                      Progress& progress) {
   const bool exr = plan.spec.format == ImageFormat::Exr;
-  if (!exr && !plan.spec.geometry()) return std::function<Status(int, const ViewCamera&)>();
-  auto target = PassTarget::create(context, {setup.width, setup.height, setup.samples, exr, plan.spec.geometry()});
-  if (!target) return fail(target.error());
-  auto shared = std::make_shared<PassTarget>(std::move(*target));
+  if (!exr && !plan.spec.geometry() && !plan.spec.any_flow()) return std::function<Status(int, const ViewCamera&)>();
+  std::shared_ptr<PassTarget> shared;  // the GPU pass: EXR color and the geometry passes
+  if (exr || plan.spec.geometry()) {
+    auto target = PassTarget::create(context, {setup.width, setup.height, setup.samples, exr, plan.spec.geometry()});
+    if (!target) return fail(target.error());
+    shared = std::make_shared<PassTarget>(std::move(*target));
+  }
   auto passes = std::make_shared<PassWriter>(plan.spec, setup.out_dir, setup.frame_count, plan.depth_scale, writer,
                                              plan.class_of);
+  std::shared_ptr<FlowPasses> flow;  // the CPU passes: optical flow
+  if (plan.spec.any_flow() && (!setup.inputs || !setup.job))
+    return fail("", "--passes", "the flow passes need the job's scene, path and frames (PassStepSetup)");
+  if (plan.spec.any_flow())
+    flow = std::make_shared<FlowPasses>(*setup.inputs, *setup.job, plan.spec, setup.out_dir, setup.frame_count,
+                                        setup.width, setup.height);
   return std::function<Status(int, const ViewCamera&)>(
-      [shared, passes, &renderer, &progress, exr](int frame, const ViewCamera& camera) -> Status {
-        if (Status drawn = shared->draw(renderer, camera); !drawn) return drawn;
-        PassFrame pixels;
-        if (Status read = shared->read(pixels); !read) return read;
-        if (Status queued = passes->take(frame, std::move(pixels), camera); !queued) return queued;
+      [shared, passes, flow, &renderer, &progress, &writer, exr](int frame, const ViewCamera& camera) -> Status {
+        if (shared) {
+          if (Status drawn = shared->draw(renderer, camera); !drawn) return drawn;
+          PassFrame pixels;
+          if (Status read = shared->read(pixels); !read) return read;
+          if (Status queued = passes->take(frame, std::move(pixels), camera); !queued) return queued;
+        }
+        if (flow)
+          if (Status queued = flow->take(frame, writer); !queued) return queued;
         if (exr) progress.frame_done();  // no color sink ticks it
         return {};
       });

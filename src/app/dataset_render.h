@@ -61,6 +61,9 @@ struct PassStepSetup {
   std::string out_dir;
   int frame_count = 0;  // of the grid: the names' digits
   int width = 0, height = 0, samples = 0;
+  // The flow passes (flow_pass.h): the scene, path and animation, and the job's frames (the neighbours).
+  const LoadedInputs* inputs = nullptr;
+  const FrameSet* job = nullptr;
 };
 
 // The frame loop's per-frame pass step (FrameLoopJob::passes), or an empty function when the plan

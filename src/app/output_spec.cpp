@@ -14,6 +14,8 @@ std::vector<std::string> OutputSpec::pass_names() const {
   if (mask) names.push_back("mask");
   if (id) names.push_back("id");
   if (semantic) names.push_back("semantic");
+  if (flow) names.push_back("flow");
+  if (backward_flow) names.push_back("backward_flow");
   return names;
 }
 
@@ -33,11 +35,14 @@ Status add_pass(OutputSpec& spec, const std::string& name, std::set<std::string>
                : name == "mask"          ? &spec.mask
                : name == "id"            ? &spec.id
                : name == "semantic"      ? &spec.semantic
+               : name == "flow"          ? &spec.flow
+               : name == "backward_flow" ? &spec.backward_flow
                                          : nullptr;
   if (flag == nullptr)
-    return fail("", "--passes",
-                "unknown pass " + quoted(name) +
-                    " (the passes are color, depth, distance, normal, normal_camera, mask, id, semantic)");
+    return fail(
+        "", "--passes",
+        "unknown pass " + quoted(name) +
+            " (the passes are color, depth, distance, normal, normal_camera, mask, id, semantic, flow, backward_flow)");
   *flag = true;
   return {};
 }
@@ -76,18 +81,38 @@ std::vector<FrameFile> frame_files(const OutputSpec& spec) {
   if (spec.mask) files.push_back({"mask_path", ".mask.png"});
   if (spec.id) files.push_back({"id_file_path", ".id.png"});
   if (spec.semantic) files.push_back({"semantic_file_path", ".semantic.png"});
+  // Flow: one EXR with its occluded channel, or KITTI's PNG and an occluded mask beside it.
+  const auto add_flow = [&](const std::string& name) {
+    files.push_back({name + "_file_path", exr ? "." + name + ".exr" : "." + name + ".png"});
+    if (!exr) files.push_back({name + "_occluded_file_path", "." + name + "_occluded.png"});
+  };
+  if (spec.flow) add_flow("flow");
+  if (spec.backward_flow) add_flow("backward_flow");
   return files;
 }
 
 const std::vector<std::string>& all_frame_suffixes() {
   // One name a line keeps the list readable as it grows.
-  static const std::vector<std::string> suffixes{
-      ".png",          ".jpg",
-      ".exr",  // color
-      ".depth.exr",    ".depth.png",  ".distance.exr",
-      ".distance.png",  // depth, distance
-      ".normal.exr",   ".normal.png", ".normal_camera.exr", ".normal_camera.png",
-      ".mask.png",     ".id.png",     ".semantic.png"};
+  static const std::vector<std::string> suffixes{".png",
+                                                 ".jpg",
+                                                 ".exr",  // color
+                                                 ".depth.exr",
+                                                 ".depth.png",
+                                                 ".distance.exr",
+                                                 ".distance.png",  // depth, distance
+                                                 ".normal.exr",
+                                                 ".normal.png",
+                                                 ".normal_camera.exr",
+                                                 ".normal_camera.png",
+                                                 ".mask.png",
+                                                 ".id.png",
+                                                 ".semantic.png",
+                                                 ".flow.exr",
+                                                 ".flow.png",
+                                                 ".flow_occluded.png",
+                                                 ".backward_flow.exr",
+                                                 ".backward_flow.png",
+                                                 ".backward_flow_occluded.png"};
   return suffixes;
 }
 

@@ -23,11 +23,13 @@ struct OutputSpec {
   int quality = 90;  // JPEG quality 1..100
   bool depth = false, distance = false, normal = false, normal_camera = false, mask = false, id = false,
        semantic = false;
+  bool flow = false, backward_flow = false;  // optical flow, from the CPU-posed geometry (flow_pass.h)
 
   // The single-sample pass is drawn (distance and normal_camera are derived from it per frame).
   bool geometry() const { return depth || distance || normal || normal_camera || mask || id || semantic; }
+  bool any_flow() const { return flow || backward_flow; }
   // The default: PNG color alone, which is what `render` wrote before there were passes.
-  bool color_png_only() const { return format == ImageFormat::Png && !geometry(); }
+  bool color_png_only() const { return format == ImageFormat::Png && !geometry() && !any_flow(); }
   std::vector<std::string> pass_names() const;  // "color" first, as sequence.json records them
   std::string format_name() const;              // "png", "jpeg", "exr"
 };

@@ -138,7 +138,8 @@ int render_offscreen(const RenderOptions& options, const RenderPlan& plan, const
                       plan.dataset.spec.format, plan.dataset.spec.quality);
   auto pass_step =
       make_pass_step(**context, *renderer, plan.dataset,
-                     {options.out_dir, total, size.width, size.height, options.camera.samples}, writer, progress);
+                     {options.out_dir, total, size.width, size.height, options.camera.samples, &plan.inputs, &plan.job},
+                     writer, progress);
   if (!pass_step) {
     std::cerr << "flythrough: " << pass_step.error().message() << "\n";
     return kExitRuntime;
@@ -246,7 +247,8 @@ void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
       ->check(integer_in(1, 100))
       ->capture_default_str();
   sub.add_option("--passes", o.output.passes,
-                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id,semantic (color required)")
+                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id,semantic,flow,backward_flow "
+                 "(color required)")
       ->capture_default_str();
   sub.add_option("--classes", o.classes, "The semantic pass's class table: classes with node-name patterns (JSON)")
       ->check(non_empty("leave --classes out without the semantic pass"));

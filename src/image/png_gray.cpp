@@ -36,6 +36,12 @@ Status write_png_gray16(const std::string& path, int width, int height, std::spa
   return write_gray(path, width, height, pixels.data(), pixels.size(), PNG_FORMAT_LINEAR_Y, options);
 }
 
+Status write_png_rgb16(const std::string& path, int width, int height, std::span<const std::uint16_t> rgb,
+                       const FileWriteOptions& options) {
+  if (rgb.size() % 3 != 0) return cannot_write(path, std::to_string(rgb.size()) + " samples are not RGB triples");
+  return write_gray(path, width, height, rgb.data(), rgb.size() / 3, PNG_FORMAT_LINEAR_RGB, options);
+}
+
 Status write_png_gray8(const std::string& path, int width, int height, std::span<const std::uint8_t> pixels,
                        const FileWriteOptions& options) {
   return write_gray(path, width, height, pixels.data(), pixels.size(), PNG_FORMAT_GRAY, options);

@@ -24,6 +24,9 @@ struct GrayImage16 {
 
 [[nodiscard]] Status write_png_gray16(const std::string& path, int width, int height,
                                       std::span<const std::uint16_t> pixels, const FileWriteOptions& options = {});
+// 16-bit RGB, 3 samples a pixel stored as given: KITTI's optical-flow PNGs (the flow passes).
+[[nodiscard]] Status write_png_rgb16(const std::string& path, int width, int height, std::span<const std::uint16_t> rgb,
+                                     const FileWriteOptions& options = {});
 [[nodiscard]] Status write_png_gray8(const std::string& path, int width, int height,
                                      std::span<const std::uint8_t> pixels, const FileWriteOptions& options = {});
 

@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -141,22 +142,29 @@ std::optional<NearestPoint> GeometryIndex::nearest(const glm::dvec3& p) const {
   return search.best;
 }
 
-std::optional<double> GeometryIndex::ray_distance(const glm::dvec3& origin, const glm::dvec3& dir,
-                                                  double max_distance) const {
-  if (!state_->scene || state_->indices.empty() || !(max_distance > 0)) return std::nullopt;
+std::optional<RayHit> GeometryIndex::ray_hit(const glm::dvec3& origin, const glm::dvec3& dir, double min_distance,
+                                             double max_distance) const {
+  if (!state_->scene || state_->indices.empty() || !(max_distance > min_distance)) return std::nullopt;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit hit{};
   hit.ray.org_x = float(origin.x), hit.ray.org_y = float(origin.y), hit.ray.org_z = float(origin.z);
   hit.ray.dir_x = float(dir.x), hit.ray.dir_y = float(dir.y), hit.ray.dir_z = float(dir.z);
-  hit.ray.tnear = 0;
+  hit.ray.tnear = float(std::max(0.0, min_distance));
   hit.ray.tfar = float(max_distance);
   hit.ray.mask = 0xffffffffu;
   hit.ray.flags = 0;
   hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(state_->scene, &context, &hit);
   if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  return double(hit.ray.tfar);
+  return RayHit{double(hit.ray.tfar), hit.hit.primID};
+}
+
+std::optional<double> GeometryIndex::ray_distance(const glm::dvec3& origin, const glm::dvec3& dir,
+                                                  double max_distance) const {
+  const std::optional<RayHit> hit = ray_hit(origin, dir, 0, max_distance);
+  if (!hit) return std::nullopt;
+  return hit->distance;
 }
 
 std::optional<double> GeometryIndex::first_hit(const glm::dvec3& from, const glm::dvec3& to) const {

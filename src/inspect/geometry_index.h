@@ -15,10 +15,17 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 
 namespace flythrough {
+
+// A ray's first triangle: the distance along the ray and the triangle's place in the soup.
+struct RayHit {
+  double distance = 0;
+  std::uint32_t triangle = 0;
+};
 
 struct NearestPoint {
   glm::dvec3 point{0};
@@ -42,6 +49,9 @@ class GeometryIndex {
   std::optional<double> first_hit(const glm::dvec3& from, const glm::dvec3& to) const;
   // Distance along the unit direction `dir` from `origin` to the first triangle, up to `max_distance`.
   std::optional<double> ray_distance(const glm::dvec3& origin, const glm::dvec3& dir, double max_distance) const;
+  // The same, with which triangle it is; hits nearer than `min_distance` are ignored (a near plane).
+  std::optional<RayHit> ray_hit(const glm::dvec3& origin, const glm::dvec3& dir, double min_distance,
+                                double max_distance) const;
 
   struct State;  // the Embree handles and the index's copy of the soup (geometry_index.cpp)
 

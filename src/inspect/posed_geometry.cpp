@@ -43,10 +43,12 @@ void append(const Primitive& prim, const std::vector<glm::vec3>& world, Triangle
   const auto base = static_cast<std::uint32_t>(out.vertices.size());
   out.vertices.insert(out.vertices.end(), world.begin(), world.end());
   for (size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
+    const std::uint32_t source = out.source_count++;
     const std::uint32_t a = prim.indices[i], b = prim.indices[i + 1], c = prim.indices[i + 2];
     if (a >= world.size() || b >= world.size() || c >= world.size()) continue;
     if (!finite(world[a]) || !finite(world[b]) || !finite(world[c])) continue;
     out.indices.insert(out.indices.end(), {base + a, base + b, base + c});
+    out.source.push_back(source);
   }
 }
 
@@ -55,6 +57,8 @@ void append(const Primitive& prim, const std::vector<glm::vec3>& world, Triangle
 void pose_triangles(const Scene& scene, const ScenePose* pose, TriangleSoup& out) {
   out.vertices.clear();
   out.indices.clear();
+  out.source.clear();
+  out.source_count = 0;
   const std::vector<glm::mat4>& node_world = pose ? pose->node_world : scene.node_world;
   static const std::vector<float> no_weights;
   std::vector<glm::vec3> local, world;

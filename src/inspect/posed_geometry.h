@@ -23,6 +23,10 @@ namespace flythrough {
 struct TriangleSoup {
   std::vector<glm::vec3> vertices;
   std::vector<std::uint32_t> indices;  // 3 per triangle
+  // Per triangle: its place in the scene's enumeration of every triangle of every draw and instance,
+  // the same at every pose (dropped triangles leave gaps), so a triangle can be found at another time.
+  std::vector<std::uint32_t> source;
+  std::uint32_t source_count = 0;  // triangles enumerated, dropped ones included
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
