@@ -93,27 +93,22 @@ std::vector<FrameFile> frame_files(const OutputSpec& spec) {
 
 const std::vector<std::string>& all_frame_suffixes() {
   // One name a line keeps the list readable as it grows.
-  static const std::vector<std::string> suffixes{".png",
-                                                 ".jpg",
-                                                 ".exr",  // color
-                                                 ".depth.exr",
-                                                 ".depth.png",
-                                                 ".distance.exr",
-                                                 ".distance.png",  // depth, distance
-                                                 ".normal.exr",
-                                                 ".normal.png",
-                                                 ".normal_camera.exr",
-                                                 ".normal_camera.png",
-                                                 ".mask.png",
-                                                 ".id.png",
-                                                 ".semantic.png",
-                                                 ".flow.exr",
-                                                 ".flow.png",
-                                                 ".flow_occluded.png",
-                                                 ".backward_flow.exr",
-                                                 ".backward_flow.png",
-                                                 ".backward_flow_occluded.png"};
-  return suffixes;
+  static const std::vector<std::string> suffixes{
+      ".png",          ".jpg",
+      ".exr",  // color
+      ".depth.exr",    ".depth.png",  ".distance.exr",
+      ".distance.png",  // depth, distance
+      ".normal.exr",   ".normal.png", ".normal_camera.exr", ".normal_camera.png",
+      ".mask.png",     ".id.png",     ".semantic.png"};
+  // The flow passes' (flow_pass.h), kept apart so the list above stays as it was.
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> list = suffixes;
+    for (const char* name : {".flow.exr", ".flow.png", ".flow_occluded.png", ".backward_flow.exr", ".backward_flow.png",
+                             ".backward_flow_occluded.png"})
+      list.push_back(name);
+    return list;
+  }();
+  return all;
 }
 
 }  // namespace flythrough
