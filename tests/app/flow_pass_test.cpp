@@ -399,6 +399,18 @@ TEST(FlowPass, ChunksWriteTheFilesOneRunDoesAndVerifyKnowsThem) {
   const auto verify = run_flythrough("verify " + (dir / "one").string());
   EXPECT_NE(verify.exit_code, 0);
   EXPECT_NE(verify.err.find("frame_00010.flow_occluded.png"), std::string::npos) << verify.err;
+  // --skip-existing redraws the frame whose mask is missing; a flow file past the grid (21 frames) is
+  // stale: warned about, and removed by --clean.
+  std::ofstream(dir / "one/frame_00030.backward_flow_occluded.png") << "left over";
+  std::string loud = moving_render(dir, dir / "one", job + " --skip-existing");
+  loud.replace(loud.find(" --quiet"), 8, "");
+  const auto resumed = run_flythrough(loud);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("1 of 21 frames to render"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("frames 30 are left"), std::string::npos) << "the stale frame is named: " << resumed.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "one/frame_00010.flow_occluded.png"));
+  EXPECT_EQ(run_flythrough(moving_render(dir, dir / "one", job + " --skip-existing --clean")).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "one/frame_00030.backward_flow_occluded.png"));
   fs::remove_all(dir);
 }
 
