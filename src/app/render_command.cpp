@@ -247,7 +247,7 @@ void add_dataset_options(CLI::App& sub, DatasetOptions& o) {
       ->check(integer_in(1, 100))
       ->capture_default_str();
   sub.add_option("--passes", o.output.passes,
-                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id,semantic,flow,backward_flow "
+                 "Files per frame, from color,depth,distance,normal,normal_camera,mask,id,semantic, flow,backward_flow "
                  "(color required)")
       ->capture_default_str();
   sub.add_option("--classes", o.classes, "The semantic pass's class table: classes with node-name patterns (JSON)")

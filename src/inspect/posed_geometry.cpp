@@ -3,6 +3,7 @@
 #include "scene/deform.h"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 
@@ -39,7 +40,7 @@ glm::vec3 skinned(const Primitive& prim, size_t v, const std::vector<glm::mat4>&
 bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 // Appends the primitive's triangles with its world-space vertices `world`, leaving out non-finite ones.
-void append(const Primitive& prim, const std::vector<glm::vec3>& world, TriangleSoup& out) {
+void append(const Primitive& prim, const std::vector<glm::vec3>& world, std::int8_t front, TriangleSoup& out) {
   const auto base = static_cast<std::uint32_t>(out.vertices.size());
   out.vertices.insert(out.vertices.end(), world.begin(), world.end());
   for (size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
@@ -49,6 +50,7 @@ void append(const Primitive& prim, const std::vector<glm::vec3>& world, Triangle
     if (!finite(world[a]) || !finite(world[b]) || !finite(world[c])) continue;
     out.indices.insert(out.indices.end(), {base + a, base + b, base + c});
     out.source.push_back(source);
+    out.front.push_back(front);
   }
 }
 
@@ -58,6 +60,7 @@ void pose_triangles(const Scene& scene, const ScenePose* pose, TriangleSoup& out
   out.vertices.clear();
   out.indices.clear();
   out.source.clear();
+  out.front.clear();
   out.source_count = 0;
   const std::vector<glm::mat4>& node_world = pose ? pose->node_world : scene.node_world;
   static const std::vector<float> no_weights;
@@ -69,20 +72,25 @@ void pose_triangles(const Scene& scene, const ScenePose* pose, TriangleSoup& out
     const std::vector<float>& pose_weights = pose && draw.node >= 0 && size_t(draw.node) < pose->node_weights.size()
                                                  ? pose->node_weights[size_t(draw.node)]
                                                  : no_weights;
+    const bool double_sided = prim.material >= 0 && size_t(prim.material) < scene.materials.size() &&
+                              scene.materials[size_t(prim.material)].double_sided;
     morphed_positions(prim, draw_weights(draw, pose_weights), local);
     world.resize(local.size());
     if (draw.skin >= 0 && size_t(draw.skin) < scene.skins.size()) {
       const std::vector<glm::mat4> joints = joint_matrices(scene.skins[size_t(draw.skin)], node_world);
       for (size_t v = 0; v < local.size(); ++v) world[v] = skinned(prim, v, joints, local[v]);
-      append(prim, world, out);
+      // The renderer keeps a skinned draw's rest winding (render/draw_pose.cpp).
+      append(prim, world, double_sided ? 0 : draw.flips_winding ? -1 : 1, out);
       continue;
     }
     const glm::mat4 placed = has_node && pose ? node_world[size_t(draw.node)] : draw.world;
+    // As render/draw_pose.cpp: the node's transform (not an instance's) mirrors the winding.
+    const std::int8_t front = double_sided ? 0 : glm::determinant(glm::dmat4(placed)) < 0 ? -1 : 1;
     const std::vector<glm::mat4> one{glm::mat4(1.0f)};
     for (const glm::mat4& instance : draw.instances.empty() ? one : draw.instances) {
       const glm::mat4 m = placed * instance;
       for (size_t v = 0; v < local.size(); ++v) world[v] = glm::vec3(m * glm::vec4(local[v], 1.0f));
-      append(prim, world, out);
+      append(prim, world, front, out);
     }
   }
 }

@@ -27,6 +27,9 @@ struct TriangleSoup {
   // the same at every pose (dropped triangles leave gaps), so a triangle can be found at another time.
   std::vector<std::uint32_t> source;
   std::uint32_t source_count = 0;  // triangles enumerated, dropped ones included
+  // Per triangle, which side the renderer draws: 0 both (double-sided material), +1 the side its
+  // stored winding (a, b, c) shows counter-clockwise, -1 the other (a mirroring node transform).
+  std::vector<std::int8_t> front;
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 

@@ -73,12 +73,35 @@ std::optional<glm::dvec2> project(const FlowCamera& c, const glm::dvec3& p) {
 // The near plane as a distance along a unit ray of the camera.
 double near_along(const FlowCamera& c, const glm::dvec3& dir) { return c.near_plane / -glm::dot(dir, c.back); }
 
-// Whether `to` sees another triangle than `triangle` in front of p.
+// Whether the renderer draws triangle t seen along dir: single-sided materials cull their back faces.
+bool drawn_side(const TriangleSoup& soup, std::uint32_t t, const glm::dvec3& dir) {
+  const std::int8_t front = t < soup.front.size() ? soup.front[t] : 0;
+  if (front == 0) return true;
+  const Corners c = corners(soup, t);
+  const double facing = glm::dot(glm::cross(c.b - c.a, c.c - c.a), dir);  // < 0: the CCW side faces the eye
+  return front > 0 ? facing < 0 : facing > 0;
+}
+
+// The first triangle along the ray that the renderer draws (culled back faces are passed through, at
+// most kMaxCulledHits of them: past that the ray counts as meeting nothing).
+constexpr int kMaxCulledHits = 64;
+std::optional<RayHit> first_drawn(const PosedSurfaces& s, const glm::dvec3& origin, const glm::dvec3& dir,
+                                  double min_distance, double max_distance) {
+  for (int culled = 0; culled < kMaxCulledHits; ++culled) {
+    const auto hit = s.index.ray_hit(origin, dir, min_distance, max_distance);
+    if (!hit || drawn_side(s.soup, hit->triangle, dir)) return hit;
+    min_distance = double(std::nextafter(float(hit->distance), std::numeric_limits<float>::infinity()));
+  }
+  return std::nullopt;
+}
+
+// Whether `to` does not see p on `triangle`: its culled back, or another drawn triangle in front.
 bool hidden(const PosedSurfaces& there, const FlowCamera& to, const glm::dvec3& p, std::uint32_t triangle) {
   const double d = glm::length(p - to.eye);
   if (!(d > 0)) return true;
   const glm::dvec3 dir = (p - to.eye) / d;
-  const auto hit = there.index.ray_hit(to.eye, dir, near_along(to, dir), d * (1 - kOcclusionTolerance));
+  if (!drawn_side(there.soup, triangle, dir)) return true;
+  const auto hit = first_drawn(there, to.eye, dir, near_along(to, dir), d * (1 - kOcclusionTolerance));
   return hit && hit->triangle != triangle;
 }
 
@@ -90,7 +113,7 @@ struct PixelFlow {
 PixelFlow pixel_flow(const PosedSurfaces& here, const FlowCamera& from, const PosedSurfaces& there,
                      const FlowCamera& to, int x, int y) {
   const glm::dvec3 dir = pixel_ray(from, x, y);
-  const auto hit = here.index.ray_hit(from.eye, dir, near_along(from, dir), std::numeric_limits<double>::infinity());
+  const auto hit = first_drawn(here, from.eye, dir, near_along(from, dir), std::numeric_limits<double>::infinity());
   if (!hit) return {};
   const auto uv = barycentrics(corners(here.soup, hit->triangle), from.eye, dir);
   const std::uint32_t source = here.soup.source[hit->triangle];

@@ -114,8 +114,9 @@ std::array<double, 2> project(const Camera& c, const Vec3& p) {
 
 // Away from edges: the pixel and its 8 neighbours are covered and lie on one smooth surface. Inverse
 // depth is affine in the pixel coordinates on a plane, so its second differences across the pixel
-// (rows, columns, diagonals) stay under 1% of 1 / depth there and jump at an edge between surfaces.
-bool interior(const Channels& depth, int x, int y) {
+// (rows, columns, diagonals) stay under `curvature` (1%) of 1 / depth there and jump at an edge
+// between surfaces; curved surfaces (a character, a sphere) need more.
+bool interior(const Channels& depth, int x, int y, double curvature = 0.01) {
   if (x < 1 || y < 1 || x + 1 >= depth.width || y + 1 >= depth.height) return false;
   const auto inverse = [&](int dx, int dy) {
     const double d = depth.at(x + dx, y + dy, 0);
@@ -125,7 +126,7 @@ bool interior(const Channels& depth, int x, int y) {
   static constexpr int kSteps[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
   for (const auto& step : kSteps) {
     const double a = inverse(step[0], step[1]), b = inverse(-step[0], -step[1]);
-    if (centre < 0 || a < 0 || b < 0 || std::abs(a + b - 2 * centre) > 0.01 * centre) return false;
+    if (centre < 0 || a < 0 || b < 0 || std::abs(a + b - 2 * centre) > curvature * centre) return false;
   }
   return true;
 }
@@ -197,25 +198,26 @@ TEST(FlowPass, StaticSceneFlowIsTheDepthReprojectedThroughBothCameras) {
   fs::remove_all(dir);
 }
 
-TEST(FlowPass, ForwardThenBackwardReturnsToTheStart) {
-  const fs::path dir = fresh_dir("ft_flow", "roundtrip");
-  const auto run = run_flythrough("render -o " + dir.string() +
-                                  " --size 64x36 --fps 30 --samples 1 --quiet --frames 240-241 --animation none"
-                                  " --format exr --passes color,depth,flow,backward_flow");
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const Channels depth = read_exr(dir / "frame_00240.depth.exr", {"Z"});
-  const Channels depth1 = read_exr(dir / "frame_00241.depth.exr", {"Z"});
-  const Channels forward = read_exr(dir / "frame_00240.flow.exr", kFlowChannels);
-  const Channels backward = read_exr(dir / "frame_00241.backward_flow.exr", kFlowChannels);
+struct RoundTrip {
   double worst = 0;
   int checked = 0;
+};
+
+// Frame a's forward flow, then frame b's backward flow sampled bilinearly where it lands, at every
+// interior pixel whose point is visible in both (all four samples valid and not occluded).
+RoundTrip round_trip(const fs::path& dir, const std::string& a, const std::string& b, double curvature = 0.01) {
+  const Channels depth = read_exr(dir / (a + ".depth.exr"), {"Z"});
+  const Channels depth1 = read_exr(dir / (b + ".depth.exr"), {"Z"});
+  const Channels forward = read_exr(dir / (a + ".flow.exr"), kFlowChannels);
+  const Channels backward = read_exr(dir / (b + ".backward_flow.exr"), kFlowChannels);
+  RoundTrip out;
   for (int y = 0; y < depth.height; ++y)
     for (int x = 0; x < depth.width; ++x) {
-      if (!interior(depth, x, y) || forward.at(x, y, 3) != 1 || forward.at(x, y, 2) != 0) continue;
-      // Bilinear sample of the backward flow at the point's position in the next frame.
-      const double qx = x + 0.5 + forward.at(x, y, 0) - 0.5, qy = y + 0.5 + forward.at(x, y, 1) - 0.5;
+      if (!interior(depth, x, y, curvature) || forward.at(x, y, 3) != 1 || forward.at(x, y, 2) != 0) continue;
+      // Pixel centres sit at +0.5: the landing point in the next frame's sample grid.
+      const double qx = x + forward.at(x, y, 0), qy = y + forward.at(x, y, 1);
       const int x0 = int(std::floor(qx)), y0 = int(std::floor(qy));
-      if (!interior(depth1, x0, y0) || !interior(depth1, x0 + 1, y0 + 1)) continue;
+      if (!interior(depth1, x0, y0, curvature) || !interior(depth1, x0 + 1, y0 + 1, curvature)) continue;
       const double fx = qx - x0, fy = qy - y0;
       double back[2] = {0, 0};
       bool usable = true;
@@ -226,15 +228,56 @@ TEST(FlowPass, ForwardThenBackwardReturnsToTheStart) {
         for (int c = 0; c < 2; ++c) back[c] += w * backward.at(sx, sy, std::size_t(c));
       }
       if (!usable) continue;
-      worst = std::max(worst, std::hypot(forward.at(x, y, 0) + back[0], forward.at(x, y, 1) + back[1]));
-      ++checked;
+      out.worst = std::max(out.worst, std::hypot(forward.at(x, y, 0) + back[0], forward.at(x, y, 1) + back[1]));
+      ++out.checked;
     }
-  EXPECT_GT(checked, 64 * 36 / 6);
-  // Bilinear interpolation of a smooth field between pixel centres: 0.02 px.
-  EXPECT_LT(worst, 0.02) << "over " << checked << " pixels";
-  RecordProperty("round_trip_worst_px", std::to_string(worst));
+  return out;
+}
+
+// Bilinear interpolation of a smooth field between pixel centres, at one frame of motion: 0.02 px.
+constexpr double kRoundTripTolerance = 0.02;
+
+TEST(FlowPass, ForwardThenBackwardReturnsToTheStart) {
+  const fs::path dir = fresh_dir("ft_flow", "roundtrip");
+  const auto run = run_flythrough("render -o " + dir.string() +
+                                  " --size 64x36 --fps 30 --samples 1 --quiet --frames 240-241 --animation none"
+                                  " --format exr --passes color,depth,flow,backward_flow");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const RoundTrip r = round_trip(dir, "frame_00240", "frame_00241");
+  EXPECT_GT(r.checked, 64 * 36 / 6);
+  EXPECT_LT(r.worst, kRoundTripTolerance) << "over " << r.checked << " pixels";
+  RecordProperty("round_trip_worst_px", std::to_string(r.worst));
   fs::remove_all(dir);
 }
+
+// Skins, morphs and node animation (the project's deform and animated scenes; the Khronos samples when
+// ../shared/gltf-samples is there, skipped without it) on their orbits: forward then backward returns.
+// SimpleInstancing's cubes are a few pixels each, with no interior to compare at this size.
+class FlowRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FlowRoundTrip, OnAnimatedScenes) {
+  const fs::path scene = fs::path(FLYTHROUGH_SOURCE_DIR) / GetParam();
+  if (!fs::exists(scene)) GTEST_SKIP() << scene << " is not here";
+  const fs::path dir = fresh_dir("ft_flow", "scene_roundtrip");
+  const auto run = run_flythrough("render \"" + scene.string() + "\" -o " + dir.string() +
+                                  " --size 160x120 --samples 1 --quiet --no-check --frames 20-21 --format exr"
+                                  " --passes color,depth,flow,backward_flow");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const RoundTrip r = round_trip(dir, "frame_00020", "frame_00021");
+  EXPECT_GT(r.checked, 20) << "the scene covers some of the frame";
+  // A morph bends the surface within the frame step, and the field with it, between pixel centres:
+  // 0.05 px here (AnimatedMorphCube measures 0.028; the rigid and skinned scenes below 0.004).
+  EXPECT_LT(r.worst, 0.05) << "over " << r.checked << " pixels";
+  RecordProperty("round_trip_worst_px", std::to_string(r.worst));
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, FlowRoundTrip,
+                         ::testing::Values("scenes/test/animated.gltf", "scenes/test/deform/deform.gltf",
+                                           "scenes/test/double_sided.gltf",
+                                           "../shared/gltf-samples/CesiumMan/glTF/CesiumMan.gltf",
+                                           "../shared/gltf-samples/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
+                                           "../shared/gltf-samples/RiggedSimple/glTF/RiggedSimple.gltf"));
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

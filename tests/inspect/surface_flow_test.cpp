@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace flythrough {
 namespace {
@@ -117,6 +118,30 @@ TEST(SurfaceFlow, HiddenAndOffScreenPointsAreOccluded) {
   const FlowField off = surface_flow(*posed(at0), c, *posed(at0), away);
   EXPECT_EQ(off.occluded[centre], 1);
   EXPECT_EQ(off.valid[centre], 1);
+}
+
+// The renderer culls the back of a single-sided material: a quad turned away from the camera is passed
+// through (the backdrop's flow shows), unless its material is double-sided; nor does it occlude.
+TEST(SurfaceFlow, CulledBackFacesAreSeenThroughAsTheRendererDoes) {
+  const auto turned = [](float x) {  // wound clockwise seen from +z: its front faces -z
+    std::array<glm::vec3, 4> q = quad_z(-1 + x, 1 + x, -1, 1, 5);
+    std::swap(q[1], q[3]);
+    return q;
+  };
+  const Scene at0 = quads({quad_z(-100, 100, -100, 100, 0), turned(0)});
+  Scene at1 = quads({quad_z(-99.9f, 100.1f, -100, 100, 0), turned(0.5f)});  // backdrop +0.1, quad +0.5 in x
+  const FlowCamera c = camera_at(0);
+  const std::size_t centre = 24 * 64 + 32;
+  const FlowField single = surface_flow(*posed(at0), c, *posed(at1), c);
+  EXPECT_NEAR(single.x[centre], 0.1 * focal_px(c) / 10, kFlowTolerance) << "the backdrop behind the culled quad";
+  EXPECT_EQ(single.occluded[centre], 0) << "a culled face does not occlude";
+  Scene both0 = at0, both1 = at1;
+  for (Scene* s : {&both0, &both1}) {
+    s->materials.resize(1);
+    s->materials[0].double_sided = true;
+  }
+  const FlowField doubled = surface_flow(*posed(both0), c, *posed(both1), c);
+  EXPECT_NEAR(doubled.x[centre], 0.5 * focal_px(c) / 5, kFlowTolerance) << "the double-sided quad itself";
 }
 
 TEST(SurfaceFlow, EmptyFlowIsZeroAndInvalid) {
