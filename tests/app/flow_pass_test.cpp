@@ -250,18 +250,23 @@ TEST(FlowPass, ForwardThenBackwardReturnsToTheStart) {
   fs::remove_all(dir);
 }
 
-// Skins, morphs and node animation (the project's deform and animated scenes; the Khronos samples when
+// Skins, morphs, node animation and instances (the project's deform and animated scenes; the Khronos samples when
 // ../shared/gltf-samples is there, skipped without it) on their orbits: forward then backward returns.
-// SimpleInstancing's cubes are a few pixels each, with no interior to compare at this size.
 class FlowRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+// Small objects need more pixels for an interior to compare.
+std::string size_for(const std::string& scene) {
+  return scene.find("SimpleInstancing") != std::string::npos ? "320x240" : "160x120";
+}
 
 TEST_P(FlowRoundTrip, OnAnimatedScenes) {
   const fs::path scene = fs::path(FLYTHROUGH_SOURCE_DIR) / GetParam();
   if (!fs::exists(scene)) GTEST_SKIP() << scene << " is not here";
   const fs::path dir = fresh_dir("ft_flow", "scene_roundtrip");
-  const auto run = run_flythrough("render \"" + scene.string() + "\" -o " + dir.string() +
-                                  " --size 160x120 --samples 1 --quiet --no-check --frames 20-21 --format exr"
-                                  " --passes color,depth,flow,backward_flow");
+  const auto run =
+      run_flythrough("render \"" + scene.string() + "\" -o " + dir.string() + " --size " + size_for(GetParam()) +
+                     " --samples 1 --quiet --no-check --frames 20-21 --format exr"
+                     " --passes color,depth,flow,backward_flow");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const RoundTrip r = round_trip(dir, "frame_00020", "frame_00021");
   EXPECT_GT(r.checked, 20) << "the scene covers some of the frame";
@@ -277,7 +282,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, FlowRoundTrip,
                                            "scenes/test/double_sided.gltf",
                                            "../shared/gltf-samples/CesiumMan/glTF/CesiumMan.gltf",
                                            "../shared/gltf-samples/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
-                                           "../shared/gltf-samples/RiggedSimple/glTF/RiggedSimple.gltf"));
+                                           "../shared/gltf-samples/RiggedSimple/glTF/RiggedSimple.gltf",
+                                           "../shared/gltf-samples/SimpleInstancing/glTF/SimpleInstancing.gltf"));
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
   static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
