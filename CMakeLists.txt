@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FLYTHROUGH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FLYTHROUGH_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(FLYTHROUGH_FUZZ "libFuzzer build (clang): only motion, pathfile, interop, image, scene and fuzz/" OFF)
+option(FLYTHROUGH_PYTHON "Build the Python module (python/) when Python and nanobind are found" ON)
 
 # Precise floating point everywhere: no -ffast-math, no FMA contraction surprises across builds.
 add_compile_options(-Wall -Wextra -fno-fast-math -ffp-contract=off)
@@ -37,6 +38,10 @@ find_package(OpenEXR 3 REQUIRED CONFIG)
 set(CMAKE_MESSAGE_LOG_LEVEL "${saved_message_log_level}")
 
 enable_testing()
+if(NOT FLYTHROUGH_FUZZ AND NOT FLYTHROUGH_SANITIZE)
+  # Sets FLYTHROUGH_PYTHON_FOUND, and position-independent code for the module when it is.
+  include(cmake/FlythroughPython.cmake)
+endif()
 
 # One target per layer; each folder owns its CMakeLists.txt.
 add_subdirectory(src/base)
@@ -56,7 +61,14 @@ foreach(layer interop image video scene render inspect viewer)
   endif()
 endforeach()
 add_subdirectory(src/app)
+if(FLYTHROUGH_PYTHON_FOUND)
+  add_subdirectory(python)
+endif()
 
+# `pip install .` (scikit-build-core) builds only the module.
+if(SKBUILD)
+  return()
+endif()
 add_subdirectory(tests)
 if(FLYTHROUGH_BENCHMARKS)
   add_subdirectory(bench)

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Debian 12's clang-format is version 14; another version may format a few constructs differently.
-mapfile -t files < <(find src tests bench fuzz -path src/render/glad -prune -o -path '*/node_modules' -prune -o \
+mapfile -t files < <(find src python/src tests bench fuzz -path src/render/glad -prune -o -path '*/node_modules' -prune -o \
                        \( -name '*.cpp' -o -name '*.h' \) -print | sort)
 if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"

@@ -9,11 +9,11 @@ status=0
 while IFS= read -r f; do
   n=$(wc -l < "$f")
   if [ "$n" -gt "$max_file" ]; then echo "file $f: $n lines"; status=1; fi
-done < <(find src -path src/render/glad -prune -o \( -name '*.cpp' -o -name '*.h' \) -print | sort)
+done < <(find src python/src -path src/render/glad -prune -o \( -name '*.cpp' -o -name '*.h' \) -print | sort)
 while IFS=$'\t' read -r name file line end; do
   len=$((end - line + 1))
   if [ "$len" -gt "$max_fn" ]; then echo "function $file:$line $name: $len lines"; status=1; fi
-done < <(find src -path src/render/glad -prune -o \( -name '*.cpp' -o -name '*.h' \) -print | sort |
+done < <(find src python/src -path src/render/glad -prune -o \( -name '*.cpp' -o -name '*.h' \) -print | sort |
          ctags --languages=C++ --kinds-C++=f --fields=+ne -x --_xformat='%N	%F	%n	%{end}' -L - 2>/dev/null |
          awk -F'\t' '$4 != ""')
 exit "$status"

@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libegl-dev libegl1-mesa libgl-dev libglfw3-dev
   xvfb xauth xdotool python3
   python3-jsonschema
+  python3-dev python3-venv python3-numpy python3-pytest
   clang libclang-rt-14-dev clang-format
   libexpected-dev universal-ctags libxxhash-dev
   libembree-dev
@@ -21,10 +22,12 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The Python module's pinned nanobind (pip, in build-venv/); never fails: without it the module is left out.
+bash "$(dirname "$0")/install-python-deps.sh"

@@ -9,8 +9,10 @@ set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 build=${FLYTHROUGH_ASAN_BUILD:-$repo/build-asan}
 # Golden-image comparisons render many frames on llvmpipe, which ASan slows several times; they
-# run the same render code as the render tests that do run here.
-exclude=${FLYTHROUGH_ASAN_EXCLUDE-golden}
+# run the same render code as the render tests that do run here. The python label is not built here
+# (CMakeLists.txt: no module with FLYTHROUGH_SANITIZE: an ASan extension needs libasan preloaded into
+# python3) and is excluded so an old build folder's tests cannot run either.
+exclude=${FLYTHROUGH_ASAN_EXCLUDE-golden|python}
 
 start=$(date +%s)
 # -O1 -g1 instead of RelWithDebInfo's -O2 -g: half the compile time (measured on tinygltf_impl.cpp,

@@ -26,6 +26,9 @@ ALLOWED_LAYERS = {
     "inspect": {"inspect", "scene", "motion", "base"},  # GL-free geometry queries (Embree) for `check`
     "viewer": {"viewer", "render", "scene", "motion", "pathfile", "image", "base"},
     "app": {"app", "viewer", "inspect", "render", "scene", "interop", "motion", "pathfile", "video", "image", "base"},
+    # python/src, the Python module's C++ (docs/python.md): above app, and nothing includes it.
+    "python": {"app", "viewer", "inspect", "render", "scene", "interop", "motion", "pathfile", "video", "image",
+               "base"},
 }
 LAYERS = set(ALLOWED_LAYERS)
 
@@ -43,6 +46,8 @@ SYSTEM_RULES = [
      "JSON parsing belongs to the layers that read files"),
     (re.compile(r"^tl/"), {"base"}, "tl::expected is reached through base/error.h"),
     (re.compile(r"^embree3/"), {"inspect"}, "Embree stays inside src/inspect"),
+    (re.compile(r"^nanobind/"), {"python"}, "nanobind stays inside the Python module (python/src)"),
+    (re.compile(r"^Python\.h$"), {"python"}, "the Python C API stays inside the Python module (python/src)"),
 ]
 
 # src/base is header-only and free of I/O except its one file-access module (file_uri.*: the rule for
@@ -58,42 +63,53 @@ MOTION_SYSTEM = re.compile(r"^(glm/.*|[a-z_0-9]+)$")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
-def check(src: pathlib.Path) -> list[str]:
+def check(src: pathlib.Path, python_src: pathlib.Path | None = None) -> list[str]:
+    """`python_src`: the Python module's C++ folder (layer "python"), checked when it exists."""
     problems = []
-    for path in sorted(src.rglob("*")):
-        if path.suffix not in {".h", ".cpp", ".hpp"} or "glad" in path.relative_to(src).parts:
+    files = [(path, path.relative_to(src).parts[0]) for path in sorted(src.rglob("*"))]
+    if python_src is not None and python_src.is_dir():
+        files += [(path, "python") for path in sorted(python_src.rglob("*"))]
+    for path, layer in files:
+        if path.suffix not in {".h", ".cpp", ".hpp"} or "glad" in path.parts:
             continue
-        layer = path.relative_to(src).parts[0]
         if layer not in LAYERS:
             problems.append(f"{path}: folder src/{layer} is not a known layer (add it to check_layers.py)")
             continue
-        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-            match = INCLUDE.match(line)
-            if not match:
-                continue
-            quote, header = match.groups()
-            where = f"{path}:{number}: {layer} includes {header}"
-            target = header.split("/")[0]
-            if quote == '"':
-                if target not in LAYERS:
-                    problems.append(f"{where}: quoted includes name their layer (\"layer/file.h\")")
-                elif target not in ALLOWED_LAYERS[layer]:
-                    problems.append(f"{where}: {layer} may include only {sorted(ALLOWED_LAYERS[layer])}")
-                continue
-            if (layer == "base" and BASE_IO.match(header) and path.name not in BASE_IO_FILES
-                    and header not in BASE_IO_ALLOWED.get(path.name, set())):
-                problems.append(f"{where}: src/base does I/O only in file_uri.* and input_file.* (docs/architecture.md)")
-            if layer == "motion" and not MOTION_SYSTEM.match(header):
-                problems.append(f"{where}: src/motion includes only motion/, base/, glm and the standard library")
-            for pattern, layers, why in SYSTEM_RULES:
-                if pattern.match(header) and layer not in layers:
-                    problems.append(f"{where}: {why}")
+        problems += check_file(path, layer)
+    return problems
+
+
+def check_file(path: pathlib.Path, layer: str) -> list[str]:
+    problems = []
+    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        match = INCLUDE.match(line)
+        if not match:
+            continue
+        quote, header = match.groups()
+        where = f"{path}:{number}: {layer} includes {header}"
+        target = header.split("/")[0]
+        if quote == '"':
+            if layer == "python" and "/" not in header and (path.parent / header).exists():
+                continue  # python/src's own headers sit beside the sources
+            if target not in LAYERS or target == "python":
+                problems.append(f"{where}: quoted includes name their layer (\"layer/file.h\")")
+            elif target not in ALLOWED_LAYERS[layer]:
+                problems.append(f"{where}: {layer} may include only {sorted(ALLOWED_LAYERS[layer])}")
+            continue
+        if (layer == "base" and BASE_IO.match(header) and path.name not in BASE_IO_FILES
+                and header not in BASE_IO_ALLOWED.get(path.name, set())):
+            problems.append(f"{where}: src/base does I/O only in file_uri.* and input_file.* (docs/architecture.md)")
+        if layer == "motion" and not MOTION_SYSTEM.match(header):
+            problems.append(f"{where}: src/motion includes only motion/, base/, glm and the standard library")
+        for pattern, layers, why in SYSTEM_RULES:
+            if pattern.match(header) and layer not in layers:
+                problems.append(f"{where}: {why}")
     return problems
 
 
 def main() -> int:
     src = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parents[2] / "src")
-    problems = check(src)
+    problems = check(src, src.parent / "python" / "src")
     for problem in problems:
         print(problem)
     print(f"check_layers: {len(problems)} problem(s) in {src}")

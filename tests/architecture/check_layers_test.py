@@ -53,6 +53,19 @@ class LayerRules(unittest.TestCase):
         self.assertEqual(len(problems_for("newlayer", "")), 1)
         self.assertEqual(len(problems_for("scene", '#include "helper.h"\n')), 1)
 
+    def test_python_module_is_above_app_and_keeps_nanobind(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            src, python_src = pathlib.Path(tmp) / "src", pathlib.Path(tmp) / "python" / "src"
+            (src / "app").mkdir(parents=True)
+            python_src.mkdir(parents=True)
+            (src / "app" / "a.cpp").write_text("#include <nanobind/nanobind.h>\n")
+            (python_src / "bindings.h").write_text("")
+            (python_src / "m.cpp").write_text('#include "bindings.h"\n#include "app/cli.h"\n'
+                                              "#include <nanobind/nanobind.h>\n")
+            self.assertEqual(len(check_layers.check(src, python_src)), 1)  # only app's nanobind
+            (src / "app" / "a.cpp").write_text('#include "python/bindings.h"\n')
+            self.assertEqual(len(check_layers.check(src, python_src)), 1)  # nothing includes the module
+
 
 if __name__ == "__main__":
     unittest.main()
