@@ -29,7 +29,7 @@ def poses(scene_file, width, height, frames):
     import flythrough as ft
     scene = ft.Scene(scene_file, quiet=True)
     path = ft.Path.orbit(scene, aspect=width / height)
-    step = max(1, path.frame_count // frames)
+    step = max(1, (path.frame_count - 1) // frames)
     ks = [k * step for k in range(frames + 1)]
     cams = path.sample([k / path.fps for k in ks])
     return ks, cams["c2w"].tolist(), cams["fov"].tolist()

@@ -43,9 +43,10 @@ struct PyPath {
 };
 
 // Raises the exception of a CLI error: exit code 1 flythrough.RenderError (a RuntimeError), 2
-// flythrough.InputError (a ValueError), or flythrough.MissingFileError (a FileNotFoundError) when the
-// error names a file that does not exist. The message is the CLI's line, "flythrough: " included.
-[[noreturn]] void raise(const Error& error, int exit_code);
+// flythrough.InputError (a ValueError), or, for a loader's error (`loading`) naming a file that does
+// not exist, flythrough.MissingFileError (a FileNotFoundError). The message is the CLI's line,
+// "flythrough: " included.
+[[noreturn]] void raise(const Error& error, int exit_code, bool loading = false);
 
 void bind_errors(nb::module_& m);
 void bind_scene_path(nb::module_& m);

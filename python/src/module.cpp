@@ -36,10 +36,10 @@ bool names_missing_file(const Error& error) {
 
 }  // namespace
 
-void raise(const Error& error, int exit_code) {
-  PyObject* type = exit_code == 1              ? render_error_type
-                   : names_missing_file(error) ? missing_file_type
-                                               : input_error_type;
+void raise(const Error& error, int exit_code, bool loading) {
+  PyObject* type = exit_code == 1                         ? render_error_type
+                   : loading && names_missing_file(error) ? missing_file_type
+                                                          : input_error_type;
   const std::string line = "flythrough: " + error.message();
   nb::object exception = nb::steal(PyObject_CallOneArg(type, nb::str(line.c_str()).ptr()));
   if (!exception.is_valid()) throw nb::python_error();

@@ -13,6 +13,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <cstdio>
 #include <mutex>
 #include <optional>
 
@@ -90,13 +91,19 @@ nb::dict draw(PyRenderer& self, const ViewCamera& camera, const AnimationSelecti
   return frame_dict(std::move(frame), *self.capture, camera);
 }
 
+std::string fps_text(double fps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", fps);
+  return text;
+}
+
 // Frame `frame` of `path` (time frame / fps), as `render` draws it: camera, and the animation the
 // path file and the scene's animation option choose.
 nb::dict render_path(PyRenderer& self, const PyPath& path, int frame, bool color, bool linear, bool geometry) {
   if (frame < 0 || frame >= path.frame_count)
     raise({path.name, "frame",
            std::to_string(frame) + " is not a frame of this path (0.." + std::to_string(path.frame_count - 1) + " at " +
-               std::to_string(path.fps) + " fps)"},
+               fps_text(path.fps) + " fps)"},
           2);
   auto playing = animations_for_path(*self.scene.scene, self.scene.name, self.scene.animations,
                                      path.path->spec().animation, path.name);

@@ -43,7 +43,7 @@ PyScene load_scene(std::optional<std::string> file, std::optional<std::string> v
     nb::gil_scoped_release release;
     scene = load_render_scene(out.file, scene_index, quiet, allow_outside_links, out.variant);
   }
-  if (!scene) raise(scene.error(), 2);
+  if (!scene) raise(scene.error(), 2, true);
   // The animation names are checked now, as `render --animation` checks them before drawing.
   if (!out.animations.empty())
     if (auto chosen = choose_animations(*scene, out.name, out.animations, {}); !chosen) raise(chosen.error(), 2);
@@ -52,7 +52,7 @@ PyScene load_scene(std::optional<std::string> file, std::optional<std::string> v
 }
 
 void finish_path(PyPath& out, Result<CameraPath> path, std::optional<double> fps) {
-  if (!path) raise(path.error(), 2);
+  if (!path) raise(path.error(), 2, true);
   out.fps = fps.value_or(path->fps());
   if (!(out.fps > 0) || !std::isfinite(out.fps))
     raise({"", "fps", "must be a positive number of frames per second, got " + std::to_string(out.fps)}, 2);

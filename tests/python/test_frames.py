@@ -117,8 +117,11 @@ def test_bad_option_raises_the_cli_message(ft, tmp_path):
 
 
 def test_frame_outside_the_grid_raises(ft, default_renderer):
-    with pytest.raises(ft.InputError, match="is not a frame of this path"):
+    with pytest.raises(ft.InputError, match="is not a frame of this path") as error:
         default_renderer.render(ft.Path(), frame=901)
+    assert not isinstance(error.value, FileNotFoundError)
+    assert str(error.value) == "flythrough: <embedded>/default.path.json: frame: 901 is not a frame of this path " \
+                               "(0..900 at 30 fps)"
 
 
 def test_ft_render_is_flythrough_render(ft, default_renderer, cli_frames, tmp_path):
