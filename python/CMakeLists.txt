@@ -20,17 +20,22 @@ foreach(file ${package_files})
   list(APPEND copied ${package_dir}/${name})
 endforeach()
 add_custom_target(flythrough_python ALL DEPENDS ${copied} _flythrough)
-# Type stubs of the extension, generated from the built module by nanobind's stubgen.
-nanobind_add_stub(flythrough_stub MODULE flythrough._flythrough OUTPUT ${package_dir}/_flythrough.pyi
-                  PYTHON_PATH ${CMAKE_CURRENT_BINARY_DIR} DEPENDS flythrough_python INCLUDE_PRIVATE)
 
 # Installed only by `pip install .`: `cmake --install build` (README) installs the CLI alone.
 if(SKBUILD)
   install(TARGETS _flythrough LIBRARY DESTINATION flythrough COMPONENT python)
-  install(FILES ${package_files} ${package_dir}/_flythrough.pyi DESTINATION flythrough COMPONENT python)
+  install(FILES ${package_files} DESTINATION flythrough COMPONENT python)
 endif()
 
 if(NOT SKBUILD)
+  # The extension's type stubs are committed (python/flythrough/_flythrough.pyi, so `pip install .`
+  # needs no NumPy at build time to import the module); the build regenerates them with nanobind's
+  # stubgen and python.stubs_current fails when the committed file is out of date.
+  nanobind_add_stub(flythrough_stub MODULE flythrough._flythrough OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/stubgen/_flythrough.pyi
+                    PYTHON_PATH ${CMAKE_CURRENT_BINARY_DIR} DEPENDS flythrough_python INCLUDE_PRIVATE)
+  add_test(NAME python.stubs_current COMMAND ${CMAKE_COMMAND} -E compare_files
+           ${CMAKE_CURRENT_BINARY_DIR}/stubgen/_flythrough.pyi ${CMAKE_CURRENT_SOURCE_DIR}/flythrough/_flythrough.pyi)
+  set_tests_properties(python.stubs_current PROPERTIES LABELS python)
   # pytest through ctest (label python); the tests find the CLI and the build's module.
   # One CTest test per file, so `ctest -j2` runs two at once.
   file(GLOB test_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
