@@ -37,15 +37,6 @@ namespace {
 tl::unexpected<CaptureError> bad_input(const Error& error) { return tl::unexpected(CaptureError{error, 2}); }
 tl::unexpected<CaptureError> runtime(const Error& error) { return tl::unexpected(CaptureError{error, 1}); }
 
-// The channel `first` of 4-channel `rgba` as its own image of `count` channels.
-FloatImage channels_of(const FloatImage& rgba, int first, int count) {
-  FloatImage out = make_float_image(rgba.width, rgba.height, count);
-  const std::size_t pixels = std::size_t(rgba.width) * std::size_t(rgba.height);
-  for (std::size_t i = 0; i < pixels; ++i)
-    for (int c = 0; c < count; ++c) out.pixels[i * count + c] = rgba.pixels[i * 4 + first + c];
-  return out;
-}
-
 // A `flythrough render` command line with only the camera options, as run_cli builds it.
 struct CameraCommand {
   CLI::App app{"flythrough: camera fly-throughs of glTF scenes along exact arc-length paths", "flythrough"};
@@ -184,8 +175,8 @@ Status FrameCapture::draw_current(const CaptureRequest& request, CapturedFrame& 
     if (Status s = p.geometry->draw(*p.renderer, request.camera); !s) return s;
     PassFrame frame;
     if (Status s = p.geometry->read(frame); !s) return s;
-    out.depth = channels_of(frame.normal_depth, 3, 1);
-    out.normal = channels_of(frame.normal_depth, 0, 3);
+    out.depth = float_channels(frame.normal_depth, 3, 1);
+    out.normal = float_channels(frame.normal_depth, 0, 3);
     out.id.resize(frame.object.pixels.size());
     std::transform(frame.object.pixels.begin(), frame.object.pixels.end(), out.id.begin(),
                    [](float v) { return std::uint16_t(std::clamp(v, 0.0f, 65535.0f)); });

@@ -6,6 +6,7 @@
 #include "image/atomic_file.h"
 
 #include "image/exr_io.h"
+#include "image/float_image.h"
 #include "image/png_gray.h"
 #include "image/png_io.h"
 
@@ -47,14 +48,6 @@ std::vector<std::pair<int, std::string>> object_id_table(const Scene& scene) {
 namespace {
 
 using Frame = std::shared_ptr<const PassFrame>;
-
-FloatImage channels_of(const FloatImage& rgba, int first, int count) {
-  FloatImage out = make_float_image(rgba.width, rgba.height, count);
-  const std::size_t pixels = std::size_t(rgba.width) * std::size_t(rgba.height);
-  for (std::size_t i = 0; i < pixels; ++i)
-    for (int c = 0; c < count; ++c) out.pixels[i * count + c] = rgba.pixels[i * 4 + first + c];
-  return out;
-}
 
 // `normals`: 3 or more channels, x, y, z first (the pass's normal_depth or camera_normals_of).
 Status write_normal_png(const std::string& file, const PassFrame& f, const FloatImage& normals) {
@@ -153,12 +146,12 @@ Status PassWriter::take(int frame, PassFrame&& pixels, const ViewCamera& camera,
       write = [path, f] { return write_exr(path, f->color, {"R", "G", "B", "A"}, ExrPixel::Half); };
     } else if (file.key == "depth_file_path") {
       write = exr ? std::function<Status()>([path, f] {
-        return write_exr(path, channels_of(f->normal_depth, 3, 1), {"Z"}, ExrPixel::Float);
+        return write_exr(path, float_channels(f->normal_depth, 3, 1), {"Z"}, ExrPixel::Float);
       })
-                  : [path, f, scale] { return write_scaled_png(path, channels_of(f->normal_depth, 3, 1), scale); };
+                  : [path, f, scale] { return write_scaled_png(path, float_channels(f->normal_depth, 3, 1), scale); };
     } else if (file.key == "normal_file_path") {
       write = exr ? std::function<Status()>([path, f] {
-        return write_exr(path, channels_of(f->normal_depth, 0, 3), {"R", "G", "B"}, ExrPixel::Float);
+        return write_exr(path, float_channels(f->normal_depth, 0, 3), {"R", "G", "B"}, ExrPixel::Float);
       })
                   : [path, f] { return write_normal_png(path, *f, f->normal_depth); };
     } else if (file.key == "distance_file_path") {

@@ -106,7 +106,8 @@ int check_inputs(const VerifyOptions& o, const SequenceRecord& record, const Fra
               << "(its record, from an older flythrough, has no class table, so cameras.json cannot be rebuilt)\n";
     return kExitBadInput;
   }
-  DatasetOptions options{.output = output};
+  DatasetOptions options;
+  options.output = output;
   options.recorded_classes = record.classes;  // the class table as the job had it
   auto dataset = plan_dataset(options, record.channels == 4, *inputs, job);
   if (!dataset) {

@@ -22,6 +22,10 @@ struct FloatImage {
 // A width x height image of `channels` floats per pixel, all `fill`.
 FloatImage make_float_image(int width, int height, int channels, float fill = 0.0f);
 
+// Channels first .. first + count - 1 of every pixel of `image` as an image of their own (the depth channel
+// of the passes' normal + depth image, say). The caller keeps first + count <= image.channels.
+FloatImage float_channels(const FloatImage& image, int first, int count);
+
 // Why `image` cannot be written (size, channel count, pixel count), or "" when it is well formed.
 std::string float_image_problem(const FloatImage& image);
 

@@ -160,9 +160,8 @@ TEST_F(PassOutputsTest, SphereDepthNormalsIdsAndMaskMatchTheClosedForm) {
   EXPECT_LT(worst_angle, 0.01);
 }
 
-// Two objects side by side: each object's pixels hold its own id and nothing else (no blend at
-// the edge where they meet, though the color frame there is 4x MSAA).
-TEST_F(PassOutputsTest, IdsAreConstantPerObjectWithoutBlendedEdges) {
+// Two cubes side by side, nodes 2 and 7, the right one nearer, overlapping in the view of two_cubes_camera().
+Scene two_cubes() {
   Scene scene;
   const int material = add_material(scene, matte_material({0.8f, 0.8f, 0.8f}));
   const int cube = add_primitive(scene, make_cube(0.5f), material);
@@ -170,7 +169,16 @@ TEST_F(PassOutputsTest, IdsAreConstantPerObjectWithoutBlendedEdges) {
   scene.draws.back().node = 2;
   add_draw(scene, cube, glm::translate(glm::mat4(1.0f), {0.45f, 0, 0.3f}));
   scene.draws.back().node = 7;
-  const ViewCamera camera{{0.1, 0.4, 3.0}, glm::normalize(glm::dvec3(0, -0.1, -1)), {0, 1, 0}, 45.0};
+  return scene;
+}
+
+ViewCamera two_cubes_camera() { return {{0.1, 0.4, 3.0}, glm::normalize(glm::dvec3(0, -0.1, -1)), {0, 1, 0}, 45.0}; }
+
+// Two objects side by side: each object's pixels hold its own id and nothing else (no blend at
+// the edge where they meet, though the color frame there is 4x MSAA).
+TEST_F(PassOutputsTest, IdsAreConstantPerObjectWithoutBlendedEdges) {
+  const Scene scene = two_cubes();
+  const ViewCamera camera = two_cubes_camera();
   const PassFrame f = render(scene, camera, {}, false);
   std::set<float> ids(f.object.pixels.begin(), f.object.pixels.end());
   EXPECT_EQ(ids, (std::set<float>{0.0f, 3.0f, 8.0f}));
@@ -183,14 +191,8 @@ TEST_F(PassOutputsTest, IdsAreConstantPerObjectWithoutBlendedEdges) {
 // above, node 2 drawn alone covers every pixel it shows in the full draw plus the ones node 7 hid,
 // and no other id; the next full draw shows both again (the filter is reset).
 TEST_F(PassOutputsTest, ANodeDrawnAloneShowsOnlyItselfUnoccluded) {
-  Scene scene;
-  const int material = add_material(scene, matte_material({0.8f, 0.8f, 0.8f}));
-  const int cube = add_primitive(scene, make_cube(0.5f), material);
-  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), {-0.45f, 0, 0}));
-  scene.draws.back().node = 2;
-  add_draw(scene, cube, glm::translate(glm::mat4(1.0f), {0.45f, 0, 0.3f}));
-  scene.draws.back().node = 7;
-  const ViewCamera camera{{0.1, 0.4, 3.0}, glm::normalize(glm::dvec3(0, -0.1, -1)), {0, 1, 0}, 45.0};
+  const Scene scene = two_cubes();
+  const ViewCamera camera = two_cubes_camera();
   auto renderer = SceneRenderer::create(*context_, scene, {});
   ASSERT_TRUE(renderer) << renderer.error().message();
   auto target = PassTarget::create(*context_, {kWidth, kHeight, 1, false, true});
@@ -203,7 +205,9 @@ TEST_F(PassOutputsTest, ANodeDrawnAloneShowsOnlyItselfUnoccluded) {
   long long shown = 0, covered = 0;
   for (int i = 0; i < kWidth * kHeight; ++i) {
     EXPECT_TRUE(alone.pixels[i] == 0.0f || alone.pixels[i] == 3.0f) << i;
-    if (full.object.pixels[i] == 3.0f) EXPECT_EQ(alone.pixels[i], 3.0f) << i;
+    if (full.object.pixels[i] == 3.0f) {
+      EXPECT_EQ(alone.pixels[i], 3.0f) << i;
+    }
     shown += full.object.pixels[i] == 3.0f;
     covered += alone.pixels[i] == 3.0f;
   }
